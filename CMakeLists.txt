@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.25)
+project(polyaudit VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Floating-point model, pinned for the whole project:
+#  - -ffp-contract=off: the implementations under test must round every
+#    operation as written; contraction into FMA would change their answers.
+#    Only the deliberate FMA lane (src/impl/lane_fma.cc) overrides this.
+#  - -ffast-math (and its parts) is forbidden: it breaks exactness, and the
+#    oracle translation units refuse to compile under __FAST_MATH__.
+#  - CGAL's -frounding-math is added by CGAL::CGAL to the oracle and kept.
+if(CMAKE_CXX_FLAGS MATCHES "fast-math|Ofast" OR CMAKE_CXX_FLAGS_RELEASE MATCHES "fast-math|Ofast")
+  message(FATAL_ERROR "polyaudit must not be built with -ffast-math / -Ofast")
+endif()
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+find_library(GMPXX_LIB gmpxx REQUIRED)
+find_library(GMP_LIB gmp REQUIRED)
+
+# Record the build in every report: compiler, flags, lanes.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+set(POLYAUDIT_BUILD_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} -ffp-contract=off")
+configure_file(src/build_info.h.in ${CMAKE_BINARY_DIR}/generated/polyaudit/build_info.h @ONLY)
+
+# Stage 1: geometry and the case format (no CGAL).
+add_library(pa_cases STATIC
+  src/geom/side.cc
+  src/cases/case.cc
+  src/cases/hexfloat.cc
+  src/cases/case_json.cc)
+target_include_directories(pa_cases PUBLIC include ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(pa_cases PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
+
+# Stage 2: implementations under test, in float/double (strict) and double/FMA.
+add_library(pa_impl STATIC
+  src/impl/lane_strict.cc
+  src/impl/lane_fma.cc
+  src/impl/registry.cc)
+target_link_libraries(pa_impl PUBLIC pa_cases)
+set_source_files_properties(src/impl/lane_fma.cc PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=fast;-mfma")
+
+# Stage 2: the exact oracles. CGAL is included only in src/oracle/cgal_*.cc.
+add_library(pa_oracle STATIC
+  src/oracle/answer.cc
+  src/oracle/cgal_oracle.cc
+  src/oracle/gmp_oracle.cc)
+target_link_libraries(pa_oracle PUBLIC pa_cases ${GMPXX_LIB} ${GMP_LIB})
+target_link_libraries(pa_oracle PRIVATE CGAL::CGAL)
+
+add_executable(polyaudit
+  src/cli/main.cc
+  src/cli/cmd_list.cc
+  src/cli/cmd_eval.cc
+  src/cli/cmd_audit.cc)
+target_link_libraries(polyaudit PRIVATE pa_oracle pa_impl CLI11::CLI11)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,83 @@
+#pragma once
+// The table of built-in implementations under test: one row per (algorithm,
+// lane), each with the kinds it answers, its declared policy and fill rule.
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "polyaudit/cases/case.h"
+#include "polyaudit/geom/side.h"
+#include "polyaudit/geom/types.h"
+
+namespace polyaudit {
+
+/// The floating-point lane an implementation runs in.
+enum class Lane { float32, float64, float64_fma };
+std::string_view name(Lane l);
+
+/// Per-thread reusable buffers, so implementations allocate nothing per case.
+struct Scratch {
+  std::vector<Vec2<float>> f2, f2b;
+  std::vector<Vec2<double>> d2, d2b;
+  std::vector<Vec3<float>> f3;
+  std::vector<Vec3<double>> d3;
+};
+
+/// What a ray test answered; t is meaningful on hit or boundary.
+struct RayAnswer {
+  Hit hit = Hit::miss;
+  double t = 0;
+};
+
+/// What a barycentric implementation answered.
+struct BarycentricAnswer {
+  bool degenerate = false;  ///< the implementation reported "degenerate triangle"
+  std::array<double, 3> lambda{};
+};
+
+/// An implementation's answer to a case; only the member of the case's kind is set.
+struct ImplAnswer {
+  Side side = Side::outside;
+  RayAnswer ray;
+  BarycentricAnswer bary;
+};
+
+using PointTestFn = Side (*)(const Polygon2& poly, Point2 q, Scratch& s);
+using RayTestFn = RayAnswer (*)(const Polygon3& poly, const Ray3& ray, Scratch& s);
+using BarycentricFn = BarycentricAnswer (*)(const Polygon2& tri, Point2 p, Scratch& s);
+using AffineBarycentricFn = BarycentricAnswer (*)(const Polygon3& tri, Point3 p,
+                                                  const Affine3& f, Scratch& s);
+
+/// One implementation under test.
+struct Impl {
+  std::string name;       ///< unique, e.g. "crossing-parity/double/fma"
+  std::string algorithm;  ///< the name without the lane, e.g. "crossing-parity"
+  std::string summary;    ///< one line: algorithm and source
+  std::vector<Kind> kinds;
+  Policy policy = Policy::any;
+  FillRule fill_rule = FillRule::evenodd;
+  Lane lane = Lane::float64;
+  bool available = true;  ///< false for the FMA lane on a CPU without FMA
+  PointTestFn point = nullptr;
+  RayTestFn ray = nullptr;
+  BarycentricFn barycentric = nullptr;
+  AffineBarycentricFn affine_barycentric = nullptr;
+};
+
+/// Every built-in implementation, in a stable order.
+const std::vector<Impl>& builtin_impls();
+
+/// The implementation named `name`, or nullptr.
+const Impl* find_impl(std::string_view name);
+
+/// True when `impl` answers cases of kind `k`.
+bool applies(const Impl& impl, Kind k);
+
+/// Runs `impl` on `c` (whose kind it must apply to).
+ImplAnswer run_impl(const Impl& impl, const Case& c, Scratch& s);
+
+/// True when this CPU executes FMA instructions (the FMA lane needs it).
+bool cpu_has_fma();
+
+}  // namespace polyaudit

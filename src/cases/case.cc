@@ -1,0 +1,37 @@
+#include "polyaudit/cases/case.h"
+
+#include <bit>
+#include <cstdint>
+
+namespace polyaudit {
+namespace {
+
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+bool same(Point2 a, Point2 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y); }
+bool same(Point3 a, Point3 b) {
+  return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
+}
+template <class P>
+bool same(const std::vector<P>& a, const std::vector<P>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!same(a[i], b[i])) return false;
+  return true;
+}
+
+}  // namespace
+
+bool bitwise_equal(const Case& a, const Case& b) {
+  if (a.kind != b.kind) return false;
+  if (is_planar_kind(a.kind)) return same(a.polygon2, b.polygon2) && same(a.query2, b.query2);
+  if (!same(a.polygon3, b.polygon3)) return false;
+  if (is_ray_kind(a.kind)) return same(a.ray.origin, b.ray.origin) && same(a.ray.direction, b.ray.direction);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (!same_bits(a.transform.m[i][j], b.transform.m[i][j])) return false;
+  return same(a.query3, b.query3);
+}
+
+}  // namespace polyaudit

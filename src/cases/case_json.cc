@@ -1,0 +1,272 @@
+#include "polyaudit/cases/case_json.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "polyaudit/cases/hexfloat.h"
+
+namespace polyaudit {
+namespace {
+
+using nlohmann::json;
+
+// --- writing -------------------------------------------------------------
+
+json num(double d) { return hexfloat(d); }
+json point(Point2 p) { return json::array({num(p.x), num(p.y)}); }
+json point(Point3 p) { return json::array({num(p.x), num(p.y), num(p.z)}); }
+template <class P>
+json points(const std::vector<P>& ps) {
+  json a = json::array();
+  for (const P& p : ps) a.push_back(point(p));
+  return a;
+}
+
+const char* polygon_field(Kind k) { return is_triangle_kind(k) ? "triangle" : "polygon"; }
+
+// --- reading -------------------------------------------------------------
+
+// A reader that stops at the first error, naming the field path it was at.
+struct Reader {
+  std::string* err;
+
+  bool fail(const std::string& path, const std::string& what) {
+    *err = fmt::format("field '{}': {}", path, what);
+    return false;
+  }
+  bool number(const json& j, const std::string& path, double* out) {
+    std::string why;
+    if (j.is_string()) {
+      if (!parse_double(j.get_ref<const std::string&>(), out, &why)) return fail(path, why);
+      return true;
+    }
+    if (j.is_number_float()) {
+      *out = j.get<double>();
+      if (!std::isfinite(*out)) return fail(path, "not a finite number");
+      return true;
+    }
+    if (j.is_number_integer()) {
+      // Integers beyond 2^53 would round silently: insist on exact ones.
+      const auto i = j.get<std::int64_t>();
+      const double d = static_cast<double>(i);
+      if (d >= 9223372036854775808.0 || static_cast<std::int64_t>(d) != i)
+        return fail(path, fmt::format("integer {} is not exactly representable as a double", i));
+      *out = d;
+      return true;
+    }
+    if (j.is_number_unsigned()) return fail(path, "integer too large to be represented exactly");
+    return fail(path, fmt::format("expected a number (hexfloat string or decimal), got {}",
+                                  j.type_name()));
+  }
+  bool coords(const json& j, const std::string& path, std::size_t dim, double* out) {
+    if (!j.is_array()) return fail(path, fmt::format("expected an array of {} numbers, got {}",
+                                                     dim, j.type_name()));
+    if (j.size() != dim)
+      return fail(path, fmt::format("expected {} coordinates, got {}", dim, j.size()));
+    for (std::size_t i = 0; i < dim; ++i)
+      if (!number(j[i], fmt::format("{}[{}]", path, i), &out[i])) return false;
+    return true;
+  }
+  bool point2(const json& j, const std::string& path, Point2* p) {
+    double c[2];
+    if (!coords(j, path, 2, c)) return false;
+    *p = {c[0], c[1]};
+    return true;
+  }
+  bool point3(const json& j, const std::string& path, Point3* p) {
+    double c[3];
+    if (!coords(j, path, 3, c)) return false;
+    *p = {c[0], c[1], c[2]};
+    return true;
+  }
+  template <class P, class F>
+  bool polygon(const json& obj, Kind kind, std::vector<P>* out, F read_point) {
+    const std::string field = polygon_field(kind);
+    const json* j = member(obj, field);
+    if (!j) return false;
+    if (!j->is_array()) return fail(field, fmt::format("expected an array of vertices, got {}",
+                                                       j->type_name()));
+    if (is_triangle_kind(kind) && j->size() != 3)
+      return fail(field, fmt::format("a triangle must have exactly 3 vertices, got {}", j->size()));
+    if (j->size() < 3) return fail(field, fmt::format("need at least 3 vertices, got {}", j->size()));
+    out->resize(j->size());
+    for (std::size_t i = 0; i < j->size(); ++i)
+      if (!(this->*read_point)((*j)[i], fmt::format("{}[{}]", field, i), &(*out)[i])) return false;
+    return true;
+  }
+  const json* member(const json& obj, const std::string& key) {
+    auto it = obj.find(key);
+    if (it == obj.end()) {
+      fail(key, "missing");
+      return nullptr;
+    }
+    return &*it;
+  }
+};
+
+std::set<std::string> allowed_fields(Kind k) {
+  std::set<std::string> f{"kind", "note"};
+  f.insert(polygon_field(k));
+  if (is_ray_kind(k)) f.insert("ray");
+  else f.insert("query");
+  if (k == Kind::affine_barycentric) f.insert("transform");
+  return f;
+}
+
+}  // namespace
+
+nlohmann::json case_to_json(const Case& c) {
+  json j;
+  j["kind"] = std::string(name(c.kind));
+  const char* poly = polygon_field(c.kind);
+  if (is_planar_kind(c.kind)) {
+    j[poly] = points(c.polygon2);
+    j["query"] = point(c.query2);
+  } else if (is_ray_kind(c.kind)) {
+    j[poly] = points(c.polygon3);
+    j["ray"] = {{"origin", point(c.ray.origin)}, {"direction", point(c.ray.direction)}};
+  } else {
+    j[poly] = points(c.polygon3);
+    j["query"] = point(c.query3);
+    json rows = json::array();
+    for (const auto& row : c.transform.m)
+      rows.push_back(json::array({num(row[0]), num(row[1]), num(row[2]), num(row[3])}));
+    j["transform"] = rows;
+  }
+  return j;
+}
+
+bool case_from_json(const nlohmann::json& in, Case* out, std::string* err) {
+  Reader r{err};
+  const json* jp = &in;
+  if (in.is_object() && !in.contains("kind") && in.contains("case")) jp = &in["case"];
+  const json& j = *jp;
+  if (!j.is_object()) return r.fail("(case)", fmt::format("expected an object, got {}", j.type_name()));
+  const json* kind = r.member(j, "kind");
+  if (!kind) return false;
+  if (!kind->is_string()) return r.fail("kind", fmt::format("expected a string, got {}", kind->type_name()));
+  auto k = parse_kind(kind->get_ref<const std::string&>());
+  if (!k) return r.fail("kind", fmt::format("unknown kind '{}'", kind->get<std::string>()));
+  Case c;
+  c.kind = *k;
+  const auto allowed = allowed_fields(c.kind);
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (!allowed.count(it.key()))
+      return r.fail(it.key(), fmt::format("unknown field for kind '{}'", name(c.kind)));
+  if (is_planar_kind(c.kind)) {
+    if (!r.polygon(j, c.kind, &c.polygon2, &Reader::point2)) return false;
+    const json* q = r.member(j, "query");
+    if (!q || !r.point2(*q, "query", &c.query2)) return false;
+  } else {
+    if (!r.polygon(j, c.kind, &c.polygon3, &Reader::point3)) return false;
+    if (is_ray_kind(c.kind)) {
+      const json* ray = r.member(j, "ray");
+      if (!ray) return false;
+      if (!ray->is_object()) return r.fail("ray", fmt::format("expected an object, got {}", ray->type_name()));
+      for (auto it = ray->begin(); it != ray->end(); ++it)
+        if (it.key() != "origin" && it.key() != "direction")
+          return r.fail("ray." + it.key(), "unknown field");
+      const json* o = r.member(*ray, "origin");
+      if (!o) return r.fail("ray.origin", "missing");
+      if (!r.point3(*o, "ray.origin", &c.ray.origin)) return false;
+      const json* d = r.member(*ray, "direction");
+      if (!d) return r.fail("ray.direction", "missing");
+      if (!r.point3(*d, "ray.direction", &c.ray.direction)) return false;
+    } else {
+      const json* q = r.member(j, "query");
+      if (!q || !r.point3(*q, "query", &c.query3)) return false;
+      const json* t = r.member(j, "transform");
+      if (!t) return false;
+      if (!t->is_array() || t->size() != 3)
+        return r.fail("transform", "expected 3 rows of 4 numbers ([A | d])");
+      for (std::size_t i = 0; i < 3; ++i)
+        if (!r.coords((*t)[i], fmt::format("transform[{}]", i), 4, c.transform.m[i].data()))
+          return false;
+    }
+  }
+  *out = std::move(c);
+  return true;
+}
+
+bool parse_case_text(const std::string& text, const std::string& path,
+                     std::vector<LocatedCase>* out, std::string* err) {
+  // One document of any layout first; if that fails and the first record is
+  // complete on its own line, JSON Lines.
+  std::vector<std::pair<int, json>> records;
+  json whole;
+  std::size_t error_byte = 0;
+  std::string whole_error;
+  try {
+    whole = json::parse(text);
+  } catch (const json::parse_error& e) {
+    whole = json(json::value_t::discarded);
+    error_byte = e.byte;
+    whole_error = e.what();
+  }
+  const std::size_t first_nl = text.find('\n');
+  const bool looks_like_lines =
+      whole.is_discarded() && first_nl != std::string::npos &&
+      json::accept(text.substr(0, first_nl));
+  if (whole.is_discarded() && !looks_like_lines) {
+    int line = 1;
+    for (std::size_t i = 0; i + 1 < error_byte && i < text.size(); ++i)
+      if (text[i] == '\n') ++line;
+    *err = fmt::format("{}:{}: invalid JSON: {}", path, line, whole_error);
+    return false;
+  }
+  if (!whole.is_discarded()) {
+    int line = 1;
+    for (char ch : text) {  // the record starts at its first non-blank character
+      if (ch == '\n') ++line;
+      else if (ch != ' ' && ch != '\t' && ch != '\r') break;
+    }
+    records.emplace_back(line, std::move(whole));
+  } else {
+    std::istringstream in(text);
+    std::string row;
+    int line = 0;
+    while (std::getline(in, row)) {
+      ++line;
+      if (row.find_first_not_of(" \t\r") == std::string::npos) continue;
+      try {
+        records.emplace_back(line, json::parse(row));
+      } catch (const json::parse_error& e) {
+        *err = fmt::format("{}:{}: invalid JSON: {}", path, line, e.what());
+        return false;
+      }
+    }
+  }
+  if (records.empty()) {
+    *err = fmt::format("{}:1: no case in file", path);
+    return false;
+  }
+  for (auto& [line, j] : records) {
+    LocatedCase lc;
+    lc.line = line;
+    std::string why;
+    if (!case_from_json(j, &lc.value, &why)) {
+      *err = fmt::format("{}:{}: {}", path, line, why);
+      return false;
+    }
+    out->push_back(std::move(lc));
+  }
+  return true;
+}
+
+bool read_case_file(const std::string& path, std::vector<LocatedCase>* out, std::string* err) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) {
+    *err = fmt::format("{}: cannot open: {}", path, std::strerror(errno));
+    return false;
+  }
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return parse_case_text(ss.str(), path, out, err);
+}
+
+}  // namespace polyaudit

@@ -1,0 +1,24 @@
+#pragma once
+// The subcommand table. Only src/cli prints or exits.
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace polyaudit::cli {
+
+/// The process exit status, the only one main() returns.
+enum class ExitCode : int { ok = 0, mismatches_found = 1, usage_or_input_error = 2, internal_error = 3 };
+
+/// A subcommand: registers its options on `sub`, returns the function to run.
+struct Command {
+  const char* name;
+  const char* help;
+  std::function<std::function<ExitCode()>(CLI::App* sub)> setup;
+};
+
+std::function<ExitCode()> setup_list(CLI::App* sub);
+std::function<ExitCode()> setup_eval(CLI::App* sub);
+std::function<ExitCode()> setup_audit(CLI::App* sub);
+
+}  // namespace polyaudit::cli

@@ -1,0 +1,42 @@
+// polyaudit: the command-line driver.
+#include <cstdio>
+#include <vector>
+
+#include "commands.h"
+
+namespace polyaudit::cli {
+namespace {
+
+const Command kCommands[] = {
+    {"audit", "audit implementations against the exact oracles", setup_audit},
+    {"list", "list implementations, kinds, policies and lanes", setup_list},
+    {"eval", "evaluate case files: exact truth and every applicable answer", setup_eval},
+};
+
+}  // namespace
+}  // namespace polyaudit::cli
+
+int main(int argc, char** argv) {
+  using namespace polyaudit::cli;
+  CLI::App app{"polyaudit: exact-arithmetic robustness checker for floating-point inside tests"};
+  app.require_subcommand(1);
+  std::vector<std::pair<CLI::App*, std::function<ExitCode()>>> runs;
+  for (const Command& c : kCommands) {
+    CLI::App* sub = app.add_subcommand(c.name, c.help);
+    runs.emplace_back(sub, c.setup(sub));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : int(ExitCode::usage_or_input_error);
+  }
+  try {
+    for (auto& [sub, run] : runs)
+      if (sub->parsed()) return int(run());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "polyaudit: internal error: %s\n", e.what());
+    return int(ExitCode::internal_error);
+  }
+  return int(ExitCode::usage_or_input_error);
+}

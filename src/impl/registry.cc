@@ -1,0 +1,55 @@
+#include "polyaudit/impl/registry.h"
+
+#include <algorithm>
+
+#include "lanes.h"
+
+namespace polyaudit {
+
+std::string_view name(Lane l) {
+  switch (l) {
+    case Lane::float32: return "float";
+    case Lane::float64: return "double";
+    case Lane::float64_fma: return "double/fma";
+  }
+  return "?";
+}
+
+bool cpu_has_fma() {
+#if defined(__x86_64__) || defined(__i386__)
+  return __builtin_cpu_supports("fma");
+#else
+  return false;
+#endif
+}
+
+const std::vector<Impl>& builtin_impls() {
+  static const std::vector<Impl> table = [] {
+    std::vector<Impl> t;
+    impl::add_strict_lanes(t);
+    impl::add_fma_lane(t, cpu_has_fma());
+    return t;
+  }();
+  return table;
+}
+
+const Impl* find_impl(std::string_view n) {
+  for (const Impl& i : builtin_impls())
+    if (i.name == n) return &i;
+  return nullptr;
+}
+
+bool applies(const Impl& impl, Kind k) {
+  return std::find(impl.kinds.begin(), impl.kinds.end(), k) != impl.kinds.end();
+}
+
+ImplAnswer run_impl(const Impl& impl, const Case& c, Scratch& s) {
+  ImplAnswer a;
+  if (is_point_kind(c.kind)) a.side = impl.point(c.polygon2, c.query2, s);
+  else if (is_ray_kind(c.kind)) a.ray = impl.ray(c.polygon3, c.ray, s);
+  else if (c.kind == Kind::barycentric) a.bary = impl.barycentric(c.polygon2, c.query2, s);
+  else a.bary = impl.affine_barycentric(c.polygon3, c.query3, c.transform, s);
+  return a;
+}
+
+}  // namespace polyaudit

@@ -1,0 +1,174 @@
+// Truth helpers shared by both oracles and every later stage. No CGAL here.
+#include <fmt/format.h>
+
+#include "polyaudit/oracle/truth.h"
+
+namespace polyaudit {
+namespace {
+
+std::string rational(const mpq_class& q) { return q.get_str(); }
+
+nlohmann::json rationals(const std::array<mpq_class, 3>& v) {
+  return nlohmann::json::array({rational(v[0]), rational(v[1]), rational(v[2])});
+}
+
+std::string point_location(const Truth& t, const char* prefix) {
+  if (t.boundary == Boundary::vertex) return fmt::format("{}vertex({})", prefix, t.index);
+  if (t.boundary == Boundary::edge) return fmt::format("{}edge({})", prefix, t.index);
+  return "";
+}
+
+}  // namespace
+
+std::string_view name(Degeneracy d) {
+  switch (d) {
+    case Degeneracy::on_edge: return "on-edge";
+    case Degeneracy::on_vertex: return "on-vertex";
+    case Degeneracy::ray_through_vertex: return "ray-through-vertex";
+    case Degeneracy::zero_length_edge: return "zero-length-edge";
+    case Degeneracy::collinear_edges: return "collinear-edges";
+    case Degeneracy::degenerate_polygon: return "degenerate-polygon";
+    case Degeneracy::self_intersecting: return "self-intersecting";
+    case Degeneracy::ray_parallel: return "ray-parallel";
+    case Degeneracy::ray_in_plane: return "ray-in-plane";
+    case Degeneracy::origin_on_plane: return "origin-on-plane";
+    case Degeneracy::non_planar: return "non-planar";
+  }
+  return "?";
+}
+
+std::vector<std::string> degeneracy_names(Degeneracies set) {
+  std::vector<std::string> out;
+  for (Degeneracy d : kAllDegeneracies)
+    if (has(set, d)) out.emplace_back(name(d));
+  return out;
+}
+
+Side exact_side(const Truth& t, FillRule rule) {
+  if (t.boundary != Boundary::none) return Side::boundary;
+  return covered(t.winding, rule) ? Side::inside : Side::outside;
+}
+
+Hit exact_hit(const Truth& t, FillRule rule) {
+  if (t.meet != PlaneMeet::crosses && t.meet != PlaneMeet::origin_on_plane) return Hit::miss;
+  const Side s = exact_side(t, rule);
+  if (s == Side::outside) return Hit::miss;
+  if (s == Side::boundary || t.meet == PlaneMeet::origin_on_plane) return Hit::boundary;
+  return Hit::hit;
+}
+
+std::string location_name(const Truth& t, FillRule rule) {
+  if (is_ray_kind(t.kind)) {
+    switch (t.meet) {
+      case PlaneMeet::undefined: return "degenerate-plane";
+      case PlaneMeet::parallel: return "parallel";
+      case PlaneMeet::in_plane: return "in-plane";
+      case PlaneMeet::behind: return "behind";
+      case PlaneMeet::origin_on_plane: {
+        const std::string where = point_location(t, "");
+        if (!where.empty()) return "origin-on-plane:" + where;
+        return covered(t.winding, rule) ? "origin-on-plane:inside" : "origin-on-plane:outside";
+      }
+      case PlaneMeet::crosses: {
+        const std::string where = point_location(t, "hit-");
+        if (!where.empty()) return where;
+        return covered(t.winding, rule) ? "hit-interior" : "miss";
+      }
+    }
+  }
+  if ((t.kind == Kind::barycentric || t.kind == Kind::affine_barycentric) && t.triangle_degenerate)
+    return "degenerate-triangle";
+  const std::string where = point_location(t, "on-");
+  if (!where.empty()) return where;
+  return covered(t.winding, rule) ? "inside" : "outside";
+}
+
+nlohmann::json truth_to_json(const Truth& t, FillRule rule) {
+  nlohmann::json j;
+  j["location"] = location_name(t, rule);
+  if (is_point_kind(t.kind)) {
+    j["side"] = std::string(name(exact_side(t, rule)));
+    j["winding"] = t.winding;
+    j["half_open_winding"] = t.half_open_winding;
+  } else if (is_ray_kind(t.kind)) {
+    j["hit"] = std::string(name(exact_hit(t, rule)));
+    if (t.meet == PlaneMeet::crosses || t.meet == PlaneMeet::behind ||
+        t.meet == PlaneMeet::origin_on_plane) {
+      j["t"] = rational(t.t);
+      j["hit_point"] = rationals(t.hit_point);
+      j["winding"] = t.winding;
+    }
+  } else if (!t.triangle_degenerate) {
+    j["lambda"] = rationals(t.lambda);
+    if (t.kind == Kind::affine_barycentric) {
+      if (t.image_degenerate) j["image"] = "degenerate-image";
+      else j["image_lambda"] = rationals(t.image_lambda);
+    }
+  }
+  j["degeneracy"] = degeneracy_names(t.degeneracy);
+  return j;
+}
+
+void locate_by_lambda(Truth& t) {
+  t.boundary = Boundary::none;
+  t.index = -1;
+  t.winding = 0;
+  if (t.triangle_degenerate) return;
+  int zeros = 0, negative = 0, zero_at = -1;
+  for (int k = 0; k < 3; ++k) {
+    if (sgn(t.lambda[k]) == 0) {
+      ++zeros;
+      if (zero_at < 0) zero_at = k;
+    }
+    if (sgn(t.lambda[k]) < 0) ++negative;
+  }
+  if (negative > 0) return;
+  if (zeros == 0) {
+    t.winding = 1;
+  } else if (zeros == 1) {
+    t.boundary = Boundary::edge;
+    t.index = (zero_at + 1) % 3;
+    add(t.degeneracy, Degeneracy::on_edge);
+  } else {
+    t.boundary = Boundary::vertex;
+    add(t.degeneracy, Degeneracy::on_vertex);
+    for (int k = 0; k < 3; ++k)
+      if (sgn(t.lambda[k]) != 0) t.index = k;
+  }
+}
+
+std::string truth_difference(const Truth& a, const Truth& b) {
+  std::string d;
+  auto note = [&](const char* field, const std::string& x, const std::string& y) {
+    if (x != y) d += fmt::format("{}: {} vs {}; ", field, x, y);
+  };
+  note("degeneracy", fmt::format("{}", fmt::join(degeneracy_names(a.degeneracy), ",")),
+       fmt::format("{}", fmt::join(degeneracy_names(b.degeneracy), ",")));
+  if (is_ray_kind(a.kind)) {
+    note("meet", std::to_string(int(a.meet)), std::to_string(int(b.meet)));
+    if (a.meet == b.meet && a.meet != PlaneMeet::parallel && a.meet != PlaneMeet::in_plane &&
+        a.meet != PlaneMeet::undefined) {
+      note("t", rational(a.t), rational(b.t));
+      for (int i = 0; i < 3; ++i) note("hit_point", rational(a.hit_point[i]), rational(b.hit_point[i]));
+    }
+  }
+  if (is_point_kind(a.kind) || is_ray_kind(a.kind)) {
+    note("boundary", std::to_string(int(a.boundary)), std::to_string(int(b.boundary)));
+    note("index", std::to_string(a.index), std::to_string(b.index));
+    // Projection may flip a 3D polygon's orientation, so compare |winding| for rays.
+    const bool ray = is_ray_kind(a.kind);
+    note("winding", std::to_string(ray ? std::labs(a.winding) : a.winding),
+         std::to_string(ray ? std::labs(b.winding) : b.winding));
+    if (!ray) note("half_open_winding", std::to_string(a.half_open_winding), std::to_string(b.half_open_winding));
+  } else {
+    note("triangle_degenerate", std::to_string(a.triangle_degenerate), std::to_string(b.triangle_degenerate));
+    for (int i = 0; i < 3; ++i) note("lambda", rational(a.lambda[i]), rational(b.lambda[i]));
+    note("image_degenerate", std::to_string(a.image_degenerate), std::to_string(b.image_degenerate));
+    for (int i = 0; i < 3; ++i) note("image_lambda", rational(a.image_lambda[i]), rational(b.image_lambda[i]));
+    note("boundary", std::to_string(int(a.boundary)), std::to_string(int(b.boundary)));
+    note("index", std::to_string(a.index), std::to_string(b.index));
+  }
+  return d;
+}
+
+}  // namespace polyaudit

@@ -1,0 +1,271 @@
+// The primary exact oracle, on CGAL's predicates and rational kernels.
+// Tie rules (shared with the GMP oracle, so the two can be compared field by field):
+//  - a query equal to several vertices is on the lowest-index one; a query on
+//    several edges (and no vertex) is on the lowest-index edge;
+//  - winding is counted with PNPOLY's rule: edge (a, b) counts when exactly
+//    one end is strictly above q, +1 upward with q strictly left, -1 downward
+//    with q strictly right. Off the boundary this is the winding number.
+#include <CGAL/Barycentric_coordinates_2/triangle_coordinates_2.h>
+#include <CGAL/Polygon_2_algorithms.h>
+
+#include "exact_kernel.h"
+#include "polyaudit/oracle/oracle.h"
+
+namespace polyaudit {
+namespace {
+
+using oracle::Epick;
+using oracle::Rational;
+using oracle::epick;
+using oracle::exact;
+
+// --- 2D location, written once over a CGAL kernel ---------------------------
+
+template <class K>
+void locate_2d(const std::vector<typename K::Point_2>& poly, const typename K::Point_2& q,
+               Truth& t) {
+  const std::size_t n = poly.size();
+  t.boundary = Boundary::none;
+  t.index = -1;
+  for (std::size_t i = 0; i < n && t.boundary == Boundary::none; ++i)
+    if (poly[i] == q) t.boundary = Boundary::vertex, t.index = int(i);
+  for (std::size_t i = 0; i < n && t.boundary == Boundary::none; ++i) {
+    const auto& a = poly[i];
+    const auto& b = poly[(i + 1) % n];
+    if (a != b && CGAL::orientation(a, b, q) == CGAL::COLLINEAR &&
+        CGAL::collinear_are_ordered_along_line(a, q, b))
+      t.boundary = Boundary::edge, t.index = int(i);
+  }
+  long w = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = poly[i];
+    const auto& b = poly[(i + 1) % n];
+    const bool a_above = CGAL::compare_y(a, q) == CGAL::LARGER;
+    const bool b_above = CGAL::compare_y(b, q) == CGAL::LARGER;
+    if (a_above == b_above) continue;
+    const CGAL::Orientation o = CGAL::orientation(a, b, q);
+    if (!a_above && o == CGAL::LEFT_TURN) ++w;
+    if (a_above && o == CGAL::RIGHT_TURN) --w;
+  }
+  t.half_open_winding = w;
+  t.winding = t.boundary == Boundary::none ? w : 0;
+  if (t.boundary == Boundary::vertex) add(t.degeneracy, Degeneracy::on_vertex);
+  if (t.boundary == Boundary::edge) add(t.degeneracy, Degeneracy::on_edge);
+}
+
+// --- polygon shape classes ---------------------------------------------------
+
+/// Consecutive repeated vertices merged, cyclically.
+template <class P>
+std::vector<P> merge_repeats(const std::vector<P>& poly) {
+  std::vector<P> m;
+  for (const P& p : poly)
+    if (m.empty() || m.back() != p) m.push_back(p);
+  while (m.size() > 1 && m.back() == m.front()) m.pop_back();
+  return m;
+}
+
+bool edges_overlap_2(const std::vector<Epick::Point_2>& m, std::size_t i, std::size_t j) {
+  const std::size_t n = m.size();
+  const auto &a = m[i], &b = m[(i + 1) % n], &c = m[j], &d = m[(j + 1) % n];
+  if ((i + 1) % n == j)  // consecutive: they may only share b
+    return CGAL::orientation(a, b, d) == CGAL::COLLINEAR &&
+           !CGAL::collinear_are_strictly_ordered_along_line(a, b, d);
+  if ((j + 1) % n == i)
+    return CGAL::orientation(c, d, b) == CGAL::COLLINEAR &&
+           !CGAL::collinear_are_strictly_ordered_along_line(c, d, b);
+  return CGAL::do_intersect(Epick::Segment_2(a, b), Epick::Segment_2(c, d));
+}
+
+Degeneracies shape_classes_2(const std::vector<Epick::Point_2>& poly) {
+  Degeneracies d = 0;
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (poly[i] == poly[(i + 1) % n]) add(d, Degeneracy::zero_length_edge);
+  const auto m = merge_repeats(poly);
+  bool all_collinear = true;
+  for (std::size_t i = 2; i < m.size(); ++i)
+    if (CGAL::orientation(m[0], m[1], m[i]) != CGAL::COLLINEAR) all_collinear = false;
+  if (all_collinear) add(d, Degeneracy::degenerate_polygon);
+  if (m.size() < 3) return d;
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (CGAL::orientation(m[(i + m.size() - 1) % m.size()], m[i], m[(i + 1) % m.size()]) ==
+        CGAL::COLLINEAR)
+      add(d, Degeneracy::collinear_edges);
+  for (std::size_t i = 0; i < m.size() && !has(d, Degeneracy::self_intersecting); ++i)
+    for (std::size_t j = i + 1; j < m.size(); ++j)
+      if (edges_overlap_2(m, i, j)) {
+        add(d, Degeneracy::self_intersecting);
+        break;
+      }
+  return d;
+}
+
+// --- point kinds ---------------------------------------------------------------
+
+Truth point_truth(const Case& c) {
+  Truth t;
+  t.kind = c.kind;
+  std::vector<Epick::Point_2> poly;
+  for (Point2 p : c.polygon2) poly.push_back(epick(p));
+  const Epick::Point_2 q = epick(c.query2);
+  t.degeneracy = shape_classes_2(poly);
+  for (const auto& v : poly)
+    if (CGAL::compare_y(v, q) == CGAL::EQUAL) add(t.degeneracy, Degeneracy::ray_through_vertex);
+  locate_2d<Epick>(poly, q, t);
+
+  // Cross-check with CGAL's own bounded_side_2 where its precondition (simple) holds
+  const Degeneracies not_simple = Degeneracies(Degeneracy::self_intersecting) |
+                                  Degeneracies(Degeneracy::degenerate_polygon) |
+                                  Degeneracies(Degeneracy::zero_length_edge);
+  if ((t.degeneracy & not_simple) == 0) {
+    const CGAL::Bounded_side bs = CGAL::bounded_side_2(poly.begin(), poly.end(), q, Epick());
+    const bool agree = bs == CGAL::ON_BOUNDARY ? t.boundary != Boundary::none
+                       : bs == CGAL::ON_BOUNDED_SIDE
+                           ? t.boundary == Boundary::none && t.winding != 0
+                           : t.boundary == Boundary::none && t.winding == 0;
+    if (!agree) t.internal_error = "cgal oracle: bounded_side_2 disagrees with winding";
+  }
+  return t;
+}
+
+// --- ray kinds -----------------------------------------------------------------
+
+Rational::Point_2 drop_axis(const Rational::Point_3& p, int axis) {
+  if (axis == 0) return {p.y(), p.z()};
+  if (axis == 1) return {p.z(), p.x()};
+  return {p.x(), p.y()};
+}
+
+Truth ray_truth(const Case& c) {
+  Truth t;
+  t.kind = c.kind;
+  std::vector<Epick::Point_3> poly;
+  for (Point3 p : c.polygon3) poly.push_back(epick(p));
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (poly[i] == poly[(i + 1) % n]) add(t.degeneracy, Degeneracy::zero_length_edge);
+
+  // The plane through v0, the first vertex unlike it, and the first off their line
+  std::size_t a = 0, b = 0;
+  for (std::size_t i = 1; i < n && a == 0; ++i)
+    if (poly[i] != poly[0]) a = i;
+  for (std::size_t i = a + 1; a != 0 && i < n && b == 0; ++i)
+    if (!CGAL::collinear(poly[0], poly[a], poly[i])) b = i;
+  if (b == 0) {
+    add(t.degeneracy, Degeneracy::degenerate_polygon);
+    t.meet = PlaneMeet::undefined;
+    return t;
+  }
+  for (const auto& v : poly)
+    if (CGAL::orientation(poly[0], poly[a], poly[b], v) != CGAL::COPLANAR) {
+      add(t.degeneracy, Degeneracy::non_planar);
+      t.meet = PlaneMeet::undefined;
+      return t;
+    }
+  const Rational::Point_3 v0 = exact(c.polygon3[0]);
+  const Rational::Vector_3 nrm =
+      CGAL::cross_product(exact(c.polygon3[a]) - v0, exact(c.polygon3[b]) - v0);
+
+  // Project by dropping the dominant axis of the exact normal (ties: lowest axis)
+  const mpq_class ax = abs(nrm.x()), ay = abs(nrm.y()), az = abs(nrm.z());
+  const int axis = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
+  std::vector<Epick::Point_2> flat;
+  std::vector<Rational::Point_2> flat_exact;
+  for (Point3 p : c.polygon3) {
+    const Rational::Point_2 q = drop_axis(exact(p), axis);
+    flat_exact.push_back(q);
+    flat.push_back({q.x().get_d(), q.y().get_d()});  // exact: coordinates are doubles
+  }
+  t.degeneracy |= shape_classes_2(flat);
+
+  const Rational::Point_3 o = exact(c.ray.origin);
+  const Rational::Vector_3 d = exact(c.ray.direction) - CGAL::ORIGIN;
+  const mpq_class nd = nrm * d;
+  const mpq_class num = nrm * (v0 - o);
+  if (sgn(nd) == 0) {
+    const bool in_plane = sgn(num) == 0;
+    t.meet = in_plane ? PlaneMeet::in_plane : PlaneMeet::parallel;
+    add(t.degeneracy, in_plane ? Degeneracy::ray_in_plane : Degeneracy::ray_parallel);
+    return t;
+  }
+  t.t = num / nd;
+  const Rational::Point_3 hit = o + t.t * d;
+  t.hit_point = {hit.x(), hit.y(), hit.z()};
+  if (sgn(t.t) < 0) {
+    t.meet = PlaneMeet::behind;
+    return t;
+  }
+  t.meet = sgn(t.t) == 0 ? PlaneMeet::origin_on_plane : PlaneMeet::crosses;
+  if (t.meet == PlaneMeet::origin_on_plane) add(t.degeneracy, Degeneracy::origin_on_plane);
+  locate_2d<Rational>(flat_exact, drop_axis(hit, axis), t);
+  t.half_open_winding = 0;  // depends on the projection: not part of a ray's truth
+  return t;
+}
+
+// --- barycentric kinds -----------------------------------------------------------
+
+Truth barycentric_truth(const Case& c) {
+  Truth t;
+  t.kind = c.kind;
+  const auto& tri = c.polygon2;
+  if (CGAL::orientation(epick(tri[0]), epick(tri[1]), epick(tri[2])) == CGAL::COLLINEAR) {
+    t.triangle_degenerate = true;
+    add(t.degeneracy, Degeneracy::degenerate_polygon);
+    return t;
+  }
+  std::vector<mpq_class> l;
+  CGAL::Barycentric_coordinates::triangle_coordinates_2(
+      exact(tri[0]), exact(tri[1]), exact(tri[2]), exact(c.query2), std::back_inserter(l),
+      Rational());
+  t.lambda = {l[0], l[1], l[2]};
+  locate_by_lambda(t);
+  return t;
+}
+
+/// Lambda of p in triangle (a, b, c) in 3D, areas signed by the normal; false if degenerate.
+bool lambda_3d(const Rational::Point_3& a, const Rational::Point_3& b, const Rational::Point_3& c,
+               const Rational::Point_3& p, std::array<mpq_class, 3>& out) {
+  const Rational::Vector_3 n = CGAL::cross_product(b - a, c - a);
+  const mpq_class nn = n * n;
+  if (sgn(nn) == 0) return false;
+  out = {n * CGAL::cross_product(b - p, c - p) / nn, n * CGAL::cross_product(p - a, c - a) / nn,
+         n * CGAL::cross_product(b - a, p - a) / nn};
+  return true;
+}
+
+Rational::Point_3 apply_exact(const Affine3& f, const Rational::Point_3& p) {
+  const Rational::Aff_transformation_3 m(
+      mpq_class(f.m[0][0]), mpq_class(f.m[0][1]), mpq_class(f.m[0][2]), mpq_class(f.m[0][3]),
+      mpq_class(f.m[1][0]), mpq_class(f.m[1][1]), mpq_class(f.m[1][2]), mpq_class(f.m[1][3]),
+      mpq_class(f.m[2][0]), mpq_class(f.m[2][1]), mpq_class(f.m[2][2]), mpq_class(f.m[2][3]));
+  return m.transform(p);
+}
+
+Truth affine_truth(const Case& c) {
+  Truth t;
+  t.kind = c.kind;
+  const auto& tri = c.polygon3;
+  const auto a = exact(tri[0]), b = exact(tri[1]), cc = exact(tri[2]), p = exact(c.query3);
+  if (!lambda_3d(a, b, cc, p, t.lambda)) {
+    t.triangle_degenerate = true;
+    add(t.degeneracy, Degeneracy::degenerate_polygon);
+    return t;
+  }
+  locate_by_lambda(t);
+  const Affine3& f = c.transform;
+  t.image_degenerate = !lambda_3d(apply_exact(f, a), apply_exact(f, b), apply_exact(f, cc),
+                                  apply_exact(f, p), t.image_lambda);
+  return t;
+}
+
+}  // namespace
+
+Truth cgal_truth(const Case& c) {
+  if (is_point_kind(c.kind)) return point_truth(c);
+  if (is_ray_kind(c.kind)) return ray_truth(c);
+  if (c.kind == Kind::barycentric) return barycentric_truth(c);
+  return affine_truth(c);
+}
+
+}  // namespace polyaudit

@@ -1,0 +1,31 @@
+#pragma once
+// The only place polyaudit includes CGAL (private to src/oracle).
+//  - Epick: CGAL's exact predicates on the double inputs, filtered.
+//  - Rational: CGAL's Cartesian kernel over GMP rationals, for constructed
+//    points (the ray/plane hit point, transformed points, lambda).
+#ifdef __FAST_MATH__
+#error "the exact oracle must not be compiled with -ffast-math"
+#endif
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/gmpxx.h>
+
+#include "polyaudit/geom/types.h"
+
+namespace polyaudit::oracle {
+
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Rational = CGAL::Simple_cartesian<mpq_class>;
+
+/// Double inputs as Epick points (no rounding: they are the doubles themselves).
+inline Epick::Point_2 epick(Point2 p) { return {p.x, p.y}; }
+inline Epick::Point_3 epick(Point3 p) { return {p.x, p.y, p.z}; }
+
+/// Double inputs as exact rational points (mpq from a double is exact).
+inline Rational::Point_2 exact(Point2 p) { return {mpq_class(p.x), mpq_class(p.y)}; }
+inline Rational::Point_3 exact(Point3 p) {
+  return {mpq_class(p.x), mpq_class(p.y), mpq_class(p.z)};
+}
+
+}  // namespace polyaudit::oracle

@@ -1,0 +1,267 @@
+// The second exact oracle, on GMP rationals alone: no CGAL, and on purpose
+// different algorithms from the primary one, so that a bug in either shows as
+// a disagreement. Same tie rules (see cgal_oracle.cc).
+#ifdef __FAST_MATH__
+#error "the exact oracle must not be compiled with -ffast-math"
+#endif
+
+#include <gmpxx.h>
+
+#include "polyaudit/oracle/oracle.h"
+
+namespace polyaudit {
+namespace {
+
+struct Q2 {
+  mpq_class x, y;
+  bool operator==(const Q2& o) const { return x == o.x && y == o.y; }
+};
+struct Q3 {
+  mpq_class x, y, z;
+  bool operator==(const Q3& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+
+Q2 q2(Point2 p) { return {mpq_class(p.x), mpq_class(p.y)}; }
+Q3 q3(Point3 p) { return {mpq_class(p.x), mpq_class(p.y), mpq_class(p.z)}; }
+Q3 sub(const Q3& a, const Q3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Q3 cross3(const Q3& a, const Q3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+mpq_class dot3(const Q3& a, const Q3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+bool is_zero(const Q3& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0; }
+
+/// Sign of the area of (a, b, c): +1 anticlockwise.
+int orient(const Q2& a, const Q2& b, const Q2& c) {
+  const mpq_class d = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  return sgn(d);
+}
+/// For collinear a, b, c: c lies in the closed bounding box of segment ab.
+bool in_box(const Q2& a, const Q2& b, const Q2& c) {
+  return cmp(c.x, std::min(a.x, b.x)) >= 0 && cmp(c.x, std::max(a.x, b.x)) <= 0 &&
+         cmp(c.y, std::min(a.y, b.y)) >= 0 && cmp(c.y, std::max(a.y, b.y)) <= 0;
+}
+bool segments_meet(const Q2& a, const Q2& b, const Q2& c, const Q2& d) {
+  const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return (o1 == 0 && in_box(a, b, c)) || (o2 == 0 && in_box(a, b, d)) ||
+         (o3 == 0 && in_box(c, d, a)) || (o4 == 0 && in_box(c, d, b));
+}
+
+// --- 2D location: quadrant counting for the winding number --------------------
+
+/// Quadrant of v around q, half-open so every v != q has exactly one.
+int quadrant(const Q2& v, const Q2& q) {
+  if (v.x > q.x && v.y >= q.y) return 0;
+  if (v.x <= q.x && v.y > q.y) return 1;
+  if (v.x < q.x && v.y <= q.y) return 2;
+  return 3;
+}
+
+void locate(const std::vector<Q2>& poly, const Q2& q, Truth& t) {
+  const std::size_t n = poly.size();
+  t.boundary = Boundary::none;
+  t.index = -1;
+  for (std::size_t i = 0; i < n; ++i)
+    if (poly[i] == q) {
+      t.boundary = Boundary::vertex, t.index = int(i);
+      break;
+    }
+  for (std::size_t i = 0; i < n && t.boundary == Boundary::none; ++i) {
+    const Q2 &a = poly[i], &b = poly[(i + 1) % n];
+    if (!(a == b) && orient(a, b, q) == 0 && in_box(a, b, q))
+      t.boundary = Boundary::edge, t.index = int(i);
+  }
+  // PNPOLY's rule, with the crossing abscissa as an exact rational
+  long half_open = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Q2 &a = poly[i], &b = poly[(i + 1) % n];
+    if ((a.y > q.y) == (b.y > q.y)) continue;
+    const mpq_class x_cross = (b.x - a.x) * (q.y - a.y) / (b.y - a.y) + a.x;
+    if (q.x < x_cross) half_open += b.y > a.y ? 1 : -1;
+  }
+  t.half_open_winding = half_open;
+  t.winding = 0;
+  if (t.boundary != Boundary::none) {
+    add(t.degeneracy, t.boundary == Boundary::vertex ? Degeneracy::on_vertex : Degeneracy::on_edge);
+    return;
+  }
+  long quarter_turns = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Q2 &a = poly[i], &b = poly[(i + 1) % n];
+    const int delta = (quadrant(b, q) - quadrant(a, q) + 4) % 4;
+    if (delta == 1) quarter_turns += 1;
+    else if (delta == 3) quarter_turns -= 1;
+    else if (delta == 2) quarter_turns += orient(a, b, q) > 0 ? 2 : -2;
+  }
+  t.winding = quarter_turns / 4;
+}
+
+// --- polygon shape classes ----------------------------------------------------
+
+Degeneracies shape_classes(const std::vector<Q2>& poly) {
+  Degeneracies d = 0;
+  const std::size_t n = poly.size();
+  std::vector<Q2> m;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (poly[i] == poly[(i + 1) % n]) add(d, Degeneracy::zero_length_edge);
+    else m.push_back(poly[i]);  // keep the last of each run of repeats
+  }
+  // every vertex of m differs from its successor, cyclically
+  bool flat = true;
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (orient(m[0], m[m.size() > 1 ? 1 : 0], m[i]) != 0) flat = false;
+  if (flat) add(d, Degeneracy::degenerate_polygon);
+  const std::size_t k = m.size();
+  if (k < 3) return d;
+  for (std::size_t i = 0; i < k; ++i)
+    if (orient(m[(i + k - 1) % k], m[i], m[(i + 1) % k]) == 0) add(d, Degeneracy::collinear_edges);
+  for (std::size_t i = 0; i < k; ++i) {
+    const Q2 &a = m[i], &b = m[(i + 1) % k], &c = m[(i + 2) % k];
+    // consecutive edges ab, bc overlap when c turns back along ab
+    const mpq_class back = (a.x - b.x) * (c.x - b.x) + (a.y - b.y) * (c.y - b.y);
+    if (orient(a, b, c) == 0 && sgn(back) > 0) add(d, Degeneracy::self_intersecting);
+    for (std::size_t j = i + 2; j < k; ++j) {
+      if ((j + 1) % k == i) continue;
+      if (segments_meet(a, b, m[j], m[(j + 1) % k])) add(d, Degeneracy::self_intersecting);
+    }
+  }
+  return d;
+}
+
+// --- kinds ----------------------------------------------------------------------
+
+Truth point_truth(const Case& c) {
+  Truth t;
+  t.kind = c.kind;
+  std::vector<Q2> poly;
+  for (Point2 p : c.polygon2) poly.push_back(q2(p));
+  const Q2 q = q2(c.query2);
+  t.degeneracy = shape_classes(poly);
+  for (const Q2& v : poly)
+    if (v.y == q.y) add(t.degeneracy, Degeneracy::ray_through_vertex);
+  locate(poly, q, t);
+  return t;
+}
+
+/// Keeps the two coordinates other than `axis`, in cyclic order.
+Q2 drop(const Q3& p, int axis) {
+  if (axis == 0) return {p.y, p.z};
+  if (axis == 1) return {p.z, p.x};
+  return {p.x, p.y};
+}
+
+Truth ray_truth(const Case& c) {
+  Truth t;
+  t.kind = c.kind;
+  std::vector<Q3> poly;
+  for (Point3 p : c.polygon3) poly.push_back(q3(p));
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (poly[i] == poly[(i + 1) % n]) add(t.degeneracy, Degeneracy::zero_length_edge);
+  Q3 nrm{0, 0, 0};
+  std::size_t a = 0;
+  for (std::size_t i = 1; i < n && a == 0; ++i)
+    if (!(poly[i] == poly[0])) a = i;
+  for (std::size_t i = a + 1; a != 0 && i < n && is_zero(nrm); ++i)
+    nrm = cross3(sub(poly[a], poly[0]), sub(poly[i], poly[0]));
+  if (is_zero(nrm)) {
+    add(t.degeneracy, Degeneracy::degenerate_polygon);
+    return t;
+  }
+  for (const Q3& v : poly)
+    if (sgn(dot3(nrm, sub(v, poly[0]))) != 0) {
+      add(t.degeneracy, Degeneracy::non_planar);
+      return t;
+    }
+  // Project along the first axis the plane is not parallel to (not the dominant one)
+  const int axis = sgn(nrm.x) != 0 ? 0 : (sgn(nrm.y) != 0 ? 1 : 2);
+  std::vector<Q2> flat;
+  for (const Q3& v : poly) flat.push_back(drop(v, axis));
+  t.degeneracy |= shape_classes(flat);
+
+  const Q3 o = q3(c.ray.origin), d = q3(c.ray.direction);
+  const mpq_class nd = dot3(nrm, d), num = dot3(nrm, sub(poly[0], o));
+  if (sgn(nd) == 0) {
+    const bool in_plane = sgn(num) == 0;
+    t.meet = in_plane ? PlaneMeet::in_plane : PlaneMeet::parallel;
+    add(t.degeneracy, in_plane ? Degeneracy::ray_in_plane : Degeneracy::ray_parallel);
+    return t;
+  }
+  t.t = num / nd;
+  const Q3 hit{o.x + t.t * d.x, o.y + t.t * d.y, o.z + t.t * d.z};
+  t.hit_point = {hit.x, hit.y, hit.z};
+  if (sgn(t.t) < 0) {
+    t.meet = PlaneMeet::behind;
+    return t;
+  }
+  t.meet = sgn(t.t) == 0 ? PlaneMeet::origin_on_plane : PlaneMeet::crosses;
+  if (t.meet == PlaneMeet::origin_on_plane) add(t.degeneracy, Degeneracy::origin_on_plane);
+  locate(flat, drop(hit, axis), t);
+  t.half_open_winding = 0;
+  return t;
+}
+
+Truth barycentric_truth(const Case& c) {
+  Truth t;
+  t.kind = c.kind;
+  const Q2 a = q2(c.polygon2[0]), b = q2(c.polygon2[1]), cc = q2(c.polygon2[2]), p = q2(c.query2);
+  const mpq_class det = (b.x - a.x) * (cc.y - a.y) - (b.y - a.y) * (cc.x - a.x);
+  if (sgn(det) == 0) {
+    t.triangle_degenerate = true;
+    add(t.degeneracy, Degeneracy::degenerate_polygon);
+    return t;
+  }
+  // Solve p - a = l2 (b - a) + l3 (c - a) by Cramer, then l1 = 1 - l2 - l3
+  const mpq_class l2 = ((p.x - a.x) * (cc.y - a.y) - (p.y - a.y) * (cc.x - a.x)) / det;
+  const mpq_class l3 = ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x)) / det;
+  t.lambda = {1 - l2 - l3, l2, l3};
+  locate_by_lambda(t);
+  return t;
+}
+
+/// Lambda of the orthogonal projection of p, from the Gram system of the edges.
+bool gram_lambda(const Q3& a, const Q3& b, const Q3& c, const Q3& p, std::array<mpq_class, 3>& out) {
+  const Q3 e1 = sub(b, a), e2 = sub(c, a), w = sub(p, a);
+  const mpq_class g11 = dot3(e1, e1), g12 = dot3(e1, e2), g22 = dot3(e2, e2);
+  const mpq_class det = g11 * g22 - g12 * g12;
+  if (sgn(det) == 0) return false;
+  const mpq_class r1 = dot3(w, e1), r2 = dot3(w, e2);
+  const mpq_class l2 = (r1 * g22 - r2 * g12) / det, l3 = (g11 * r2 - g12 * r1) / det;
+  out = {1 - l2 - l3, l2, l3};
+  return true;
+}
+
+Q3 transform(const Affine3& f, const Q3& p) {
+  mpq_class r[3];
+  for (int i = 0; i < 3; ++i)
+    r[i] = mpq_class(f.m[i][0]) * p.x + mpq_class(f.m[i][1]) * p.y + mpq_class(f.m[i][2]) * p.z +
+           mpq_class(f.m[i][3]);
+  return {r[0], r[1], r[2]};
+}
+
+Truth affine_truth(const Case& c) {
+  Truth t;
+  t.kind = c.kind;
+  const Q3 a = q3(c.polygon3[0]), b = q3(c.polygon3[1]), cc = q3(c.polygon3[2]), p = q3(c.query3);
+  if (!gram_lambda(a, b, cc, p, t.lambda)) {
+    t.triangle_degenerate = true;
+    add(t.degeneracy, Degeneracy::degenerate_polygon);
+    return t;
+  }
+  locate_by_lambda(t);
+  const Affine3& f = c.transform;
+  t.image_degenerate = !gram_lambda(transform(f, a), transform(f, b), transform(f, cc),
+                                    transform(f, p), t.image_lambda);
+  return t;
+}
+
+}  // namespace
+
+Truth gmp_truth(const Case& c) {
+  if (is_point_kind(c.kind)) return point_truth(c);
+  if (is_ray_kind(c.kind)) return ray_truth(c);
+  if (c.kind == Kind::barycentric) return barycentric_truth(c);
+  return affine_truth(c);
+}
+
+}  // namespace polyaudit
