@@ -59,12 +59,19 @@ add_library(pa_oracle STATIC
 target_link_libraries(pa_oracle PUBLIC pa_cases ${GMPXX_LIB} ${GMP_LIB})
 target_link_libraries(pa_oracle PRIVATE CGAL::CGAL)
 
+# Stage 1: degeneracy-targeted generators (no CGAL).
+add_library(pa_fuzz STATIC
+  src/fuzz/case_class.cc
+  src/fuzz/shapes.cc
+  src/fuzz/generators.cc)
+target_link_libraries(pa_fuzz PUBLIC pa_cases)
+
 add_executable(polyaudit
   src/cli/main.cc
   src/cli/cmd_list.cc
   src/cli/cmd_eval.cc
   src/cli/cmd_audit.cc)
-target_link_libraries(polyaudit PRIVATE pa_oracle pa_impl CLI11::CLI11)
+target_link_libraries(polyaudit PRIVATE pa_oracle pa_impl pa_fuzz CLI11::CLI11)
 
 enable_testing()
 add_subdirectory(tests)

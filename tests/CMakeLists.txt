@@ -1,3 +1,13 @@
+# One Boost.Test binary; ctest runs it once per suite.
 add_executable(polyaudit_tests
-  main_test.cc)
-target_link_libraries(polyaudit_tests PRIVATE pa_oracle pa_impl Boost::unit_test_framework)
+  main_test.cc
+  oracle/oracle_agreement_test.cc
+  fuzz/generators_test.cc)
+target_link_libraries(polyaudit_tests PRIVATE pa_oracle pa_impl pa_fuzz Boost::unit_test_framework)
+target_include_directories(polyaudit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(polyaudit_tests PRIVATE
+  POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+foreach(suite oracle fuzz)
+  add_test(NAME ${suite} COMMAND polyaudit_tests --run_test=${suite} --log_level=message)
+endforeach()

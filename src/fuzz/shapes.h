@@ -1,0 +1,54 @@
+#pragma once
+// Private to src/fuzz: exact polygons on an integer grid, exact queries on
+// them, and the exact maps (powers of two, translations, ulp nudges) applied
+// after. Every value built here is exactly representable by construction.
+#include <cstdint>
+#include <vector>
+
+#include "polyaudit/fuzz/case_class.h"
+#include "polyaudit/fuzz/rng.h"
+#include "polyaudit/geom/types.h"
+
+namespace polyaudit::gen {
+
+/// Which polygons a kind may use.
+enum class ShapeFamily { triangle, convex, any };
+
+/// A polygon on the integer grid (|coordinate| < 2^17), with its classes.
+struct Shape {
+  Polygon2 poly;
+  CaseClasses classes = 0;
+};
+
+Shape make_shape(Rng& rng, ShapeFamily family);
+
+/// Where to put the query, and whether to nudge it afterwards.
+struct QueryPlan {
+  Point2 point;          ///< exact, on the grid or a dyadic point of an edge
+  bool nudge = false;    ///< nudge by ulps once the magnitude map is applied
+};
+
+/// An exact query on or near the shape's degeneracies, or a generic one.
+QueryPlan make_query(Rng& rng, const Polygon2& poly, CaseClasses& classes);
+
+/// An exact power-of-two scale per axis, then a translation.
+struct Magnitude {
+  int exp[3] = {0, 0, 0};
+  double shift[3] = {0, 0, 0};
+};
+
+/// Picks a magnitude map and checks that it is exact on every coordinate in
+/// `coords`; falls back towards the identity when it is not.
+Magnitude make_magnitude(Rng& rng, const std::vector<double>* coords, int dims, bool float_inputs,
+                         CaseClasses& classes);
+
+/// Applies m to coordinate `axis` of a value (exact by make_magnitude's check).
+double apply(const Magnitude& m, int axis, double v);
+
+/// Moves v by k ulps (k in 1..256, small k most often), in float ulps if asked.
+double nudge(Rng& rng, double v, bool float_inputs);
+
+/// Replaces some +0.0 by -0.0; returns true when one was replaced.
+bool sign_zeros(Rng& rng, double& v);
+
+}  // namespace polyaudit::gen

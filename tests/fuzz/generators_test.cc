@@ -1,0 +1,105 @@
+// The generators: deterministic, and every class they claim is really there.
+#include <map>
+
+#include <boost/test/unit_test.hpp>
+
+#include "polyaudit/cases/case_json.h"
+#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/oracle/oracle.h"
+#include "test_print.h"
+
+using namespace polyaudit;
+
+namespace {
+
+constexpr std::uint64_t kSeed = 7;
+
+/// Exact degeneracy each exact generator class must produce, by the oracle.
+struct Claim {
+  CaseClass made;
+  Degeneracy confirmed;
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(fuzz)
+
+BOOST_AUTO_TEST_CASE(same_seed_and_index_give_the_same_bits) {
+  for (Kind k : kAllKinds)
+    for (std::uint64_t i = 0; i < 300; ++i) {
+      const Generated a = generate(k, kSeed, i), b = generate(k, kSeed, i);
+      BOOST_TEST(bitwise_equal(a.value, b.value));
+      BOOST_TEST(a.classes == b.classes);
+    }
+  // and a different index gives a different case (not a constant generator)
+  BOOST_TEST(!bitwise_equal(generate(Kind::point_in_polygon, kSeed, 0).value,
+                            generate(Kind::point_in_polygon, kSeed, 1).value));
+}
+
+BOOST_AUTO_TEST_CASE(exact_classes_are_confirmed_by_the_oracle) {
+  const Claim point_claims[] = {{CaseClass::exact_vertex, Degeneracy::on_vertex},
+                                {CaseClass::through_vertex, Degeneracy::ray_through_vertex},
+                                {CaseClass::repeated_vertex, Degeneracy::zero_length_edge},
+                                {CaseClass::collinear_run, Degeneracy::collinear_edges},
+                                {CaseClass::zero_area, Degeneracy::degenerate_polygon},
+                                {CaseClass::non_simple, Degeneracy::self_intersecting}};
+  for (std::uint64_t i = 0; i < 4000; ++i) {
+    const Generated g = generate(Kind::point_in_polygon, kSeed, i);
+    const Truth t = cgal_truth(g.value);
+    for (const Claim& c : point_claims)
+      if (has(g.classes, c.made))
+        BOOST_TEST(has(t.degeneracy, c.confirmed), name(c.made) << " at index " << i << ": "
+                                                                 << case_to_json(g.value).dump());
+    // a query on an edge is on that edge or, where edges meet, on a vertex
+    if (has(g.classes, CaseClass::exact_edge))
+      BOOST_TEST((t.boundary != Boundary::none), "exact-edge at index " << i);
+  }
+  for (std::uint64_t i = 0; i < 4000; ++i) {
+    const Generated g = generate(Kind::ray_polygon, kSeed, i);
+    const Truth t = cgal_truth(g.value);
+    if (has(t.degeneracy, Degeneracy::degenerate_polygon)) continue;
+    auto ctx = [&] { return case_to_json(g.value).dump(); };
+    if (has(g.classes, CaseClass::in_plane)) BOOST_TEST(t.meet == PlaneMeet::in_plane, ctx());
+    if (has(g.classes, CaseClass::origin_on_plane))
+      BOOST_TEST(t.meet == PlaneMeet::origin_on_plane, ctx());
+    if (has(g.classes, CaseClass::behind)) BOOST_TEST(t.meet == PlaneMeet::behind, ctx());
+    // ray-vertex and ray-edge are claimed only when the ray meets the target exactly
+    if (has(g.classes, CaseClass::ray_vertex))
+      BOOST_TEST(has(t.degeneracy, Degeneracy::on_vertex), ctx());
+    if (has(g.classes, CaseClass::ray_edge))
+      BOOST_TEST(t.boundary != Boundary::none, ctx());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(every_class_appears_early) {
+  // Within the first 2 000 cases of each kind, every class of that kind appears.
+  std::map<std::string, int> seen;
+  for (Kind k : kAllKinds)
+    for (bool f : {false, true})
+      for (std::uint64_t i = 0; i < 2000; ++i)
+        for (const std::string& c : case_class_names(generate(k, kSeed, i, GenOptions{f}).classes))
+          ++seen[c];
+  for (int b = 0; b < kCaseClassCount; ++b) {
+    const std::string n(name(CaseClass(std::uint64_t(1) << b)));
+    BOOST_TEST(seen[n] > 0, "class " << n << " never generated");
+    BOOST_TEST_MESSAGE(n << ": " << seen[n]);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(float_inputs_are_floats) {
+  for (Kind k : kAllKinds)
+    for (std::uint64_t i = 0; i < 2000; ++i) {
+      Generated g = generate(k, kSeed, i, GenOptions{true});
+      std::string bad;
+      auto check = [&](double v) {
+        if (double(float(v)) != v) bad = "not a float";
+      };
+      for (Point2 p : g.value.polygon2) check(p.x), check(p.y);
+      for (Point3 p : g.value.polygon3) check(p.x), check(p.y), check(p.z);
+      check(g.value.query2.x), check(g.value.query2.y);
+      check(g.value.ray.origin.x), check(g.value.ray.direction.z);
+      BOOST_TEST(bad.empty(), name(k) << " index " << i << ": " << case_to_json(g.value).dump());
+    }
+}
+
+BOOST_AUTO_TEST_SUITE_END()

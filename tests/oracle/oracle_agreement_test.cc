@@ -1,0 +1,38 @@
+// The two exact oracles agree on every generated case, degenerate ones included.
+#include <boost/test/unit_test.hpp>
+
+#include "polyaudit/cases/case_json.h"
+#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/oracle/oracle.h"
+#include "test_print.h"
+
+using namespace polyaudit;
+
+namespace {
+
+/// Runs both oracles on `count` cases of `kind`; returns how many disagreed.
+int disagreements(Kind kind, std::uint64_t count, bool float_inputs) {
+  int bad = 0;
+  for (std::uint64_t i = 0; i < count; ++i) {
+    const Generated g = generate(kind, 20261212, i, GenOptions{float_inputs});
+    const Truth a = cgal_truth(g.value), b = gmp_truth(g.value);
+    const std::string diff = truth_difference(a, b) + a.internal_error;
+    if (!diff.empty() && ++bad <= 3)
+      BOOST_TEST_MESSAGE("disagreement: " << diff << " on " << case_to_json(g.value).dump());
+  }
+  return bad;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(oracle)
+
+// 7 kinds x 14 000 double cases + 7 x 1 000 float cases = 105 000 cases.
+BOOST_AUTO_TEST_CASE(agree_on_generated_cases) {
+  for (Kind k : kAllKinds) {
+    BOOST_TEST(disagreements(k, 14000, false) == 0, "kind " << name(k));
+    BOOST_TEST(disagreements(k, 1000, true) == 0, "kind " << name(k) << " (float inputs)");
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()

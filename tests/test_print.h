@@ -1,0 +1,19 @@
+#pragma once
+// Lets Boost.Test print polyaudit's enums in failure messages.
+#include <ostream>
+
+#include "polyaudit/geom/side.h"
+#include "polyaudit/oracle/truth.h"
+
+namespace polyaudit {
+inline std::ostream& operator<<(std::ostream& o, Side s) { return o << name(s); }
+inline std::ostream& operator<<(std::ostream& o, Hit h) { return o << name(h); }
+inline std::ostream& operator<<(std::ostream& o, Kind k) { return o << name(k); }
+inline std::ostream& operator<<(std::ostream& o, Boundary b) {
+  return o << (b == Boundary::none ? "none" : b == Boundary::vertex ? "vertex" : "edge");
+}
+inline std::ostream& operator<<(std::ostream& o, PlaneMeet m) {
+  static const char* const kNames[] = {"crosses", "parallel", "in-plane", "behind", "origin-on-plane", "undefined"};
+  return o << kNames[int(m)];
+}
+}  // namespace polyaudit
