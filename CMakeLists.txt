@@ -66,12 +66,32 @@ add_library(pa_fuzz STATIC
   src/fuzz/generators.cc)
 target_link_libraries(pa_fuzz PUBLIC pa_cases)
 
+# Stage 3: the comparator and the multi-answer checks (no CGAL).
+add_library(pa_check STATIC
+  src/check/compare.cc
+  src/check/metamorphic.cc
+  src/check/partition.cc)
+target_link_libraries(pa_check PUBLIC pa_impl pa_oracle pa_fuzz)
+
+# Stage 4: campaigns over threads.
+add_library(pa_campaign STATIC
+  src/campaign/campaign.cc)
+target_link_libraries(pa_campaign PUBLIC pa_check)
+find_package(Threads REQUIRED)
+target_link_libraries(pa_campaign PUBLIC Threads::Threads)
+
+# Stage 5: logs and reports.
+add_library(pa_report STATIC
+  src/report/report.cc)
+target_link_libraries(pa_report PUBLIC pa_campaign)
+
 add_executable(polyaudit
   src/cli/main.cc
   src/cli/cmd_list.cc
   src/cli/cmd_eval.cc
-  src/cli/cmd_audit.cc)
-target_link_libraries(polyaudit PRIVATE pa_oracle pa_impl pa_fuzz CLI11::CLI11)
+  src/cli/cmd_audit.cc
+  src/cli/campaign_cli.cc)
+target_link_libraries(polyaudit PRIVATE pa_report CLI11::CLI11)
 
 enable_testing()
 add_subdirectory(tests)

@@ -3,7 +3,7 @@ add_executable(polyaudit_tests
   main_test.cc
   oracle/oracle_agreement_test.cc
   fuzz/generators_test.cc)
-target_link_libraries(polyaudit_tests PRIVATE pa_oracle pa_impl pa_fuzz Boost::unit_test_framework)
+target_link_libraries(polyaudit_tests PRIVATE pa_check pa_fuzz Boost::unit_test_framework)
 target_include_directories(polyaudit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(polyaudit_tests PRIVATE
   POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

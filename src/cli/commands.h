@@ -20,5 +20,6 @@ struct Command {
 std::function<ExitCode()> setup_list(CLI::App* sub);
 std::function<ExitCode()> setup_eval(CLI::App* sub);
 std::function<ExitCode()> setup_audit(CLI::App* sub);
+std::function<ExitCode()> setup_fuzz(CLI::App* sub);
 
 }  // namespace polyaudit::cli

@@ -9,6 +9,7 @@ namespace {
 
 const Command kCommands[] = {
     {"audit", "audit implementations against the exact oracles", setup_audit},
+    {"fuzz", "long campaigns: sharded, resumable, deduplicated by signature", setup_fuzz},
     {"list", "list implementations, kinds, policies and lanes", setup_list},
     {"eval", "evaluate case files: exact truth and every applicable answer", setup_eval},
 };

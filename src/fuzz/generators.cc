@@ -1,5 +1,6 @@
 #include "polyaudit/fuzz/generators.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 
@@ -189,7 +190,7 @@ Generated ray_case(Kind kind, Rng& rng, const GenOptions& opt) {
 
 // --- affine-barycentric ---------------------------------------------------------------
 
-Affine3 make_transform(Rng& rng, CaseClasses& classes) {
+Affine3 make_transform(Rng& rng, bool float_inputs, CaseClasses& classes) {
   // cos and sin of 1, 10, 30, 45, 60, 89 and 137.5 degrees, rounded once (Python's math)
   static constexpr double kAngles[][2] = {
       {0x1.ffec097f5af8ap-1, 0x1.1df0b2b89dd1ep-6}, {0x1.f838b8c811c17p-1, 0x1.63a1a7e0b7389p-3},
@@ -225,7 +226,7 @@ Affine3 make_transform(Rng& rng, CaseClasses& classes) {
       g.m[i][i] = c, g.m[i][j] = -sn, g.m[j][i] = sn, g.m[j][j] = c;
     } else if (family == 2) {  // scales: powers of two, mirrors, tiny and huge
       for (int i = 0; i < 3; ++i)
-        g.m[i][i] = std::ldexp(rng.chance(1, 4) ? -1.0 : 1.0, int(rng.range(-60, 60)));
+        g.m[i][i] = std::ldexp(rng.chance(1, 4) ? -1.0 : 1.0, int(rng.range(-60, 60) / (float_inputs ? 3 : 1)));
     } else if (family == 3) {  // non-uniform integer scale
       for (int i = 0; i < 3; ++i) g.m[i][i] = double(rng.range(1, 7));
     } else if (family == 4) {  // shear
@@ -254,15 +255,73 @@ Generated affine_case(Rng& rng, const GenOptions& opt) {
   for (Point2 p : shape.poly) g.value.polygon3.push_back(e(p));
   g.value.query3 = e(plan.point);
   if (plan.nudge) g.value.query3.x = gen::nudge(rng, g.value.query3.x, opt.float_inputs);
-  g.value.transform = make_transform(rng, g.classes);
+  g.value.transform = make_transform(rng, opt.float_inputs, g.classes);
   if (opt.float_inputs)
     for (auto& row : g.value.transform.m)
       for (double& v : row) v = double(float(v));
+  for (auto& row : g.value.transform.m)
+    for (double v : row)
+      if (!std::isfinite(v)) g.value.transform = Affine3{};  // a composition overflowed: identity
   finish(rng, g, opt.float_inputs);
   return g;
 }
 
 }  // namespace
+
+Fan generate_fan(std::uint64_t seed, std::uint64_t index, bool float_inputs) {
+  Rng rng(seed ^ 0xfa4f4f4full, index);
+  // Spokes around the origin, sorted by exact angle, each gap below a half turn
+  const std::int64_t r = std::int64_t(1) << (2 + rng.below(float_inputs ? 8 : 12));
+  std::vector<Point2> spokes;
+  for (bool ok = false; !ok;) {
+    spokes.clear();
+    const std::size_t k = 3 + rng.below(6);
+    while (spokes.size() < k) {
+      const Point2 p{double(rng.range(-r, r)), double(rng.range(-r, r))};
+      if (!(p == Point2{0, 0})) spokes.push_back(p);
+    }
+    auto upper = [](Point2 p) { return p.y > 0 || (p.y == 0 && p.x > 0); };
+    std::sort(spokes.begin(), spokes.end(), [&](Point2 a, Point2 b) {
+      if (upper(a) != upper(b)) return upper(a);
+      return cross(a, b) > 0;  // exact: integers below 2^13
+    });
+    ok = true;
+    for (std::size_t i = 0; i < k; ++i) ok &= cross(spokes[i], spokes[(i + 1) % k]) > 0;
+  }
+  const Point2 centre{double(rng.range(-r, r)), double(rng.range(-r, r))};
+  const int e = int(rng.range(float_inputs ? -20 : -30, float_inputs ? 20 : 30));
+  auto place = [&](Point2 p) { return Point2{std::ldexp(p.x, e), std::ldexp(p.y, e)}; };
+  Fan fan;
+  const std::size_t k = spokes.size();
+  for (std::size_t i = 0; i < k; ++i) {
+    Polygon2 cell{centre, {centre.x + spokes[i].x, centre.y + spokes[i].y},
+                  {centre.x + spokes[(i + 1) % k].x, centre.y + spokes[(i + 1) % k].y}};
+    for (Point2& p : cell) p = place(p);
+    if (rng.chance(1, 2)) std::rotate(cell.begin(), cell.begin() + 1, cell.end());
+    fan.cells2.push_back(cell);
+  }
+  fan.at_vertex = rng.chance(1, 3);
+  Point2 q = centre;
+  if (!fan.at_vertex) {  // a dyadic point of spoke i
+    const Point2 s = spokes[rng.below(k)];
+    const int m = 1 + int(rng.below(4));
+    const double j = double(rng.range(1, (1 << m) - 1)) / double(1 << m);
+    q = {centre.x + s.x * j, centre.y + s.y * j};
+  }
+  fan.query = place(q);
+  // The same fan in 3D, with a ray through the query
+  Embedding emb = make_embedding(rng);
+  emb.c[0] = emb.c[1] = emb.c[2] = 0;  // keeps every coordinate a short integer multiple of 2^e
+  for (const Polygon2& c : fan.cells2) {
+    Polygon3 c3;
+    for (Point2 p : c) c3.push_back(emb(p));
+    fan.cells3.push_back(c3);
+  }
+  const Point3 target = emb(fan.query), d = random_direction(rng, emb.normal());
+  const Point3 scaled_d{std::ldexp(d.x, e), std::ldexp(d.y, e), std::ldexp(d.z, e)};
+  fan.ray = {target - double(rng.range(1, 4)) * scaled_d, scaled_d};
+  return fan;
+}
 
 Generated generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt) {
   Rng rng(seed ^ (std::uint64_t(kind) << 56) ^ (opt.float_inputs ? 0x5bd1e995ull << 32 : 0), index);

@@ -24,3 +24,22 @@ struct Generated {
 Generated generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt = {});
 
 }  // namespace polyaudit
+
+namespace polyaudit {
+
+/// Cells sharing one exact point: a fan of triangles around a centre vertex,
+/// covering a full turn, with the query at the centre or on a spoke. Every
+/// neighbourhood of the query is covered, so exactly one cell owns it under
+/// a half-open rule, and a ray through it must hit some triangle.
+struct Fan {
+  std::vector<Polygon2> cells2;   ///< the fan in the plane (point kinds)
+  std::vector<Polygon3> cells3;   ///< the same fan embedded in 3D (ray kinds)
+  Point2 query;                   ///< on the shared vertex or a shared edge
+  Ray3 ray;                       ///< through the embedded query, not parallel
+  bool at_vertex = false;         ///< query on the centre vertex (else on a spoke)
+};
+
+/// Fan `index` of campaign `seed`; float_inputs keeps every value a float.
+Fan generate_fan(std::uint64_t seed, std::uint64_t index, bool float_inputs);
+
+}  // namespace polyaudit

@@ -1,0 +1,82 @@
+#pragma once
+// A campaign: generated cases -> implementations + exact oracle -> comparator,
+// over threads, until a case count or a deadline. Every finding is re-checked
+// by the second oracle before it is reported.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "polyaudit/check/compare.h"
+#include "polyaudit/fuzz/case_class.h"
+
+namespace polyaudit {
+
+/// One implementation audited on one kind.
+struct Target {
+  const Impl* impl = nullptr;
+  Kind kind = Kind::point_in_polygon;
+};
+
+/// A verified mismatch.
+struct Finding {
+  std::size_t target = 0;        ///< index into the campaign's targets
+  std::uint64_t seed = 0, index = 0;
+  std::string source;            ///< "case", "rotate", "reverse", "scale", "fan"
+  Case value;                    ///< the case that was answered wrongly
+  Truth truth;
+  ImplAnswer got;
+  Mismatches classes = 0;
+  CaseClasses case_classes = 0;
+  int fan_claims = -1;           ///< for partition and watertight: cells that claimed it
+  double seconds = 0;            ///< since the campaign started
+};
+
+/// Counts for one target.
+struct TargetStats {
+  std::uint64_t cases = 0, mismatches = 0;
+  std::uint64_t by_class[std::size(kAllMismatches)] = {};
+  std::uint64_t by_degeneracy[std::size(kAllDegeneracies)] = {};      ///< of mismatching cases
+  std::uint64_t cases_by_degeneracy[std::size(kAllDegeneracies)] = {};
+  std::uint64_t cases_by_class[kCaseClassCount] = {};
+  double first_mismatch_seconds = -1;
+  std::vector<Finding> witnesses;  ///< the first finding of each class
+};
+
+struct CampaignOptions {
+  std::uint64_t seed = 1;
+  double seconds = 30;           ///< wall-clock budget, when cases == 0
+  std::uint64_t cases = 0;       ///< cases per (kind, lane input) group; 0 = by time
+  int jobs = 1;
+  std::uint32_t shard = 0, shards = 1;  ///< this shard of the index space, K/N
+  std::uint64_t first_block = 0;        ///< resume: blocks already done per group
+  CompareOptions compare;
+  const std::atomic<bool>* stop = nullptr;  ///< set by Ctrl-C
+};
+
+/// Called for every verified finding, serialized (one at a time).
+using FindingSink = std::function<void(const Finding&, const Target&)>;
+/// Called about every 0.2 s with (cases so far, mismatches so far, elapsed seconds).
+using ProgressSink = std::function<void(std::uint64_t, std::uint64_t, double)>;
+
+struct CampaignResult {
+  std::vector<TargetStats> stats;      ///< parallel to the targets
+  std::uint64_t oracle_disagreements = 0;
+  std::uint64_t blocks_done = 0;       ///< per group, for --resume
+  double seconds = 0;
+  bool interrupted = false;
+};
+
+/// The targets of every available built-in on each of its kinds, filtered.
+std::vector<Target> builtin_targets(const std::vector<std::string>& impl_globs,
+                                    const std::vector<Kind>& kinds);
+
+/// Runs the campaign. Deterministic in its findings for a given case count.
+CampaignResult run_campaign(const std::vector<Target>& targets, const CampaignOptions& opt,
+                            const FindingSink& on_finding, const ProgressSink& on_progress);
+
+/// Indices in one block; shard K/N takes blocks b with b % N == K.
+inline constexpr std::uint64_t kBlockSize = 64;
+
+}  // namespace polyaudit

@@ -1,0 +1,60 @@
+#pragma once
+// The comparator: an implementation's answer against the exact truth, under
+// the implementation's declared policy and fill rule, as mismatch classes.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "polyaudit/impl/registry.h"
+#include "polyaudit/oracle/truth.h"
+
+namespace polyaudit {
+
+/// Mismatch classes (bit flags), named as in JSON.
+enum class Mismatch : std::uint32_t {
+  misclassified = 1u << 0,      ///< a strict case got the wrong answer
+  false_boundary = 1u << 1,     ///< a strict case was answered "boundary"
+  boundary_policy = 1u << 2,    ///< a boundary case answered against the declared policy
+  partition = 1u << 3,          ///< half-open: a shared point claimed by 0 or >= 2 cells
+  watertight = 1u << 4,         ///< a ray through a shared edge/vertex missed by every triangle
+  inconsistent = 1u << 5,       ///< the answer changed under an exact, convention-preserving rewrite
+  affine_flip = 1u << 6,        ///< inside/outside/boundary pattern changed by an affine map
+  barycentric_error = 1u << 7,  ///< lambda off by more than the declared ulp bound
+  invalid_answer = 1u << 8,     ///< a value outside the answer set, or a NaN lambda
+  crash = 1u << 9,
+  timeout = 1u << 10,
+};
+using Mismatches = std::uint32_t;
+
+inline constexpr Mismatch kAllMismatches[] = {
+    Mismatch::misclassified, Mismatch::false_boundary, Mismatch::boundary_policy,
+    Mismatch::partition,     Mismatch::watertight,     Mismatch::inconsistent,
+    Mismatch::affine_flip,   Mismatch::barycentric_error, Mismatch::invalid_answer,
+    Mismatch::crash,         Mismatch::timeout};
+
+std::string_view name(Mismatch m);
+std::vector<std::string> mismatch_names(Mismatches set);
+constexpr bool has(Mismatches set, Mismatch m) { return (set & std::uint32_t(m)) != 0; }
+
+struct CompareOptions {
+  /// barycentric-error threshold. lambda error in ulps is
+  /// max_k |lambda'_k - lambda_k| / ulp(max_k |lambda_k|), ulp in the lane's
+  /// precision: a normwise error, since the lambdas sum to 1.
+  double max_ulps = 8;
+};
+
+/// True when the boundary answer `got` is allowed under `policy`
+/// (`inside`/`outside` as the answer's side, `boundary` if it said so).
+bool boundary_answer_allowed(Policy policy, Side got);
+
+/// Compares one answer with the truth. Only per-case classes arise here;
+/// partition, watertight and inconsistent need several answers (see check/).
+Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
+                   const CompareOptions& opt);
+
+/// The lambda error in ulps as defined in CompareOptions (inf if got is degenerate or NaN).
+double barycentric_error_ulps(const std::array<mpq_class, 3>& exact,
+                              const BarycentricAnswer& got, Lane lane);
+
+}  // namespace polyaudit

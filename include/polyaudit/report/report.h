@@ -1,0 +1,58 @@
+#pragma once
+// Logs and reports of a campaign: the JSONL mismatch log (flushed per record),
+// the JSON report with its fixed fields, and the text table.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "polyaudit/campaign/campaign.h"
+
+namespace polyaudit {
+
+/// The answer an implementation gave, as JSON (doubles as hexfloats).
+nlohmann::json answer_to_json(Kind kind, const ImplAnswer& a);
+
+/// What the truth requires of `impl`: the exact location plus the policy.
+nlohmann::json expected_to_json(const Impl& impl, const Truth& t);
+
+/// The finding's deduplication signature: a hash of (implementation, lane,
+/// kind, classes, degeneracy, case bits), as 16 hex digits.
+std::string finding_signature(const Finding& f, const Target& target);
+
+/// The replay token printed with every finding: "<seed>:<index>:<kind>[:float]".
+std::string replay_token(const Finding& f, const Target& target);
+
+/// One JSONL record: seed, index, implementation, lane, kind, policy, classes,
+/// degeneracy classes, the case as hexfloat, expected and got.
+nlohmann::json finding_record(const Finding& f, const Target& target);
+
+/// An append-only JSONL file, flushed after every record.
+class JsonlLog {
+ public:
+  JsonlLog() = default;
+  JsonlLog(const JsonlLog&) = delete;
+  JsonlLog& operator=(const JsonlLog&) = delete;
+  ~JsonlLog();
+  /// Opens `path` for appending; false and *err on failure.
+  bool open(const std::string& path, bool truncate, std::string* err);
+  bool is_open() const { return file_ != nullptr; }
+  /// Writes one line and flushes it to the OS; false on a write error.
+  bool write(const nlohmann::json& record);
+
+ private:
+  std::FILE* file_ = nullptr;
+};
+
+/// The JSON report (fields fixed by the spec, plus case and degeneracy tables).
+nlohmann::json report_json(const std::vector<Target>& targets, const CampaignResult& r,
+                           const CampaignOptions& opt);
+
+/// The robustness table printed by `polyaudit audit`.
+std::string report_table(const std::vector<Target>& targets, const CampaignResult& r);
+
+/// Writes text to path through a temporary file and a rename; false and *err on failure.
+bool write_file_atomically(const std::string& path, const std::string& text, std::string* err);
+
+}  // namespace polyaudit

@@ -1,0 +1,277 @@
+#include "polyaudit/campaign/campaign.h"
+
+#include <fnmatch.h>
+
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "polyaudit/check/metamorphic.h"
+#include "polyaudit/check/partition.h"
+#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/oracle/oracle.h"
+
+namespace polyaudit {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// The cases of one kind, in double or in float inputs, and who answers them.
+struct Group {
+  Kind kind;
+  bool float_inputs;
+  std::vector<std::size_t> targets;
+};
+
+template <class E, std::size_t N>
+std::size_t position(const E (&all)[N], E e) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (all[i] == e) return i;
+  return 0;
+}
+
+int bit_index(std::uint64_t bit) {
+  int i = 0;
+  while (bit > 1) bit >>= 1, ++i;
+  return i;
+}
+
+/// Everything one worker thread owns.
+struct Worker {
+  Scratch scratch;
+  std::vector<TargetStats> stats;
+  std::uint64_t disagreements = 0;
+};
+
+class Campaign {
+ public:
+  Campaign(const std::vector<Target>& targets, const CampaignOptions& opt, const FindingSink& sink)
+      : targets_(targets), opt_(opt), sink_(sink), start_(Clock::now()) {
+    for (Kind k : kAllKinds)
+      for (bool f : {false, true}) {
+        Group g{k, f, {}};
+        for (std::size_t t = 0; t < targets.size(); ++t)
+          if (targets[t].kind == k && (targets[t].impl->lane == Lane::float32) == f) g.targets.push_back(t);
+        if (!g.targets.empty()) groups_.push_back(std::move(g));
+      }
+  }
+
+  CampaignResult run(const ProgressSink& progress) {
+    CampaignResult result;
+    result.stats.assign(targets_.size(), {});
+    if (groups_.empty()) return result;
+    std::vector<Worker> workers(std::max(1, opt_.jobs));
+    for (Worker& w : workers) w.stats.assign(targets_.size(), {});
+    std::vector<std::thread> threads;
+    for (Worker& w : workers) threads.emplace_back([&] { work(w); });
+    while (running_ > 0 || !started_all(workers.size())) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (progress && ++ticks_ % 4 == 0) progress(cases_done_, mismatches_, elapsed());
+    }
+    for (auto& t : threads) t.join();
+    for (Worker& w : workers) merge(w, result);
+    result.seconds = elapsed();
+    result.interrupted = opt_.stop && opt_.stop->load();
+    // Tickets go round-robin over groups: every group has done at least this many blocks
+    result.blocks_done = opt_.first_block + tickets_done_ / groups_.size();
+    return result;
+  }
+
+ private:
+  bool started_all(std::size_t n) const { return started_ == n; }
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  bool out_of_budget() const {
+    if (opt_.stop && opt_.stop->load()) return true;
+    return opt_.cases == 0 && elapsed() >= opt_.seconds;
+  }
+
+  void work(Worker& w) {
+    ++running_;
+    ++started_;
+    const std::uint64_t shards = std::max<std::uint32_t>(1, opt_.shards);
+    while (!out_of_budget()) {
+      const std::uint64_t ticket = next_ticket_++;
+      const Group& g = groups_[ticket % groups_.size()];
+      const std::uint64_t local = opt_.first_block + ticket / groups_.size();
+      const std::uint64_t block = local * shards + opt_.shard;
+      if (opt_.cases != 0 && block * kBlockSize >= opt_.cases) break;
+      for (std::uint64_t i = block * kBlockSize; i < (block + 1) * kBlockSize; ++i) {
+        if (opt_.cases != 0 && i >= opt_.cases) break;
+        run_case(w, g, i);
+      }
+      ++tickets_done_;
+    }
+    --running_;
+  }
+
+  void run_case(Worker& w, const Group& g, std::uint64_t i) {
+    const Generated gen = generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs});
+    const Truth truth = cgal_truth(gen.value);
+    if (!truth.internal_error.empty()) {
+      ++w.disagreements;
+      return;
+    }
+    for (std::size_t t : g.targets) {
+      const Impl& impl = *targets_[t].impl;
+      TargetStats& st = w.stats[t];
+      ++st.cases;
+      ++cases_done_;
+      for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d)
+        if (has(truth.degeneracy, kAllDegeneracies[d])) ++st.cases_by_degeneracy[d];
+      for (int c = 0; c < kCaseClassCount; ++c)
+        if (gen.classes & (std::uint64_t(1) << c)) ++st.cases_by_class[c];
+      const ImplAnswer got = run_impl(impl, gen.value, w.scratch);
+      const Mismatches m = compare(impl, gen.value, truth, got, opt_.compare);
+      if (m) report(w, t, i, "case", gen, gen.value, truth, got, m, -1);
+      if (i % 4 == 0) check_rewrites(w, t, i, gen, truth, got);
+    }
+    if (i % 8 == 0 && (g.kind == Kind::point_in_polygon || g.kind == Kind::ray_triangle)) check_fan(w, g, i);
+  }
+
+  void check_rewrites(Worker& w, std::size_t t, std::uint64_t i, const Generated& gen, const Truth& truth,
+                      const ImplAnswer& got) {
+    const Impl& impl = *targets_[t].impl;
+    const bool ray = is_ray_kind(gen.value.kind);
+    if (!ray && !is_point_kind(gen.value.kind)) return;
+    if (ray && (truth.meet == PlaneMeet::in_plane || truth.meet == PlaneMeet::undefined ||
+                has(truth.degeneracy, Degeneracy::degenerate_polygon)))
+      return;
+    const bool on_boundary = ray ? exact_hit(truth, impl.fill_rule) == Hit::boundary
+                                 : exact_side(truth, impl.fill_rule) == Side::boundary;
+    if (on_boundary && impl.policy == Policy::any) return;
+    for (Rewrite r : kAllRewrites) {
+      Case rc;
+      if (!rewrite_case(gen.value, r, i, &rc)) continue;
+      const ImplAnswer again = run_impl(impl, rc, w.scratch);
+      const bool same = ray ? again.ray.hit == got.ray.hit : again.side == got.side;
+      if (same) continue;
+      const Truth rt = cgal_truth(rc);
+      // the rewrite must preserve the exact answer (it does by construction; check)
+      const bool preserved = ray ? exact_hit(rt, impl.fill_rule) == exact_hit(truth, impl.fill_rule)
+                                 : exact_side(rt, impl.fill_rule) == exact_side(truth, impl.fill_rule);
+      if (!preserved) {
+        ++w.disagreements;
+        continue;
+      }
+      Generated rg = gen;
+      rg.value = rc;
+      report(w, t, i, std::string(name(r)), rg, rc, rt, again, Mismatches(Mismatch::inconsistent), -1);
+    }
+  }
+
+  void check_fan(Worker& w, const Group& g, std::uint64_t i) {
+    const Fan fan = generate_fan(opt_.seed, i, g.float_inputs);
+    const bool rays = is_ray_kind(g.kind);
+    bool premise_checked = false, premise = false;
+    for (std::size_t t : g.targets) {
+      const Impl& impl = *targets_[t].impl;
+      const FanVerdict v = rays ? check_watertight(impl, fan, w.scratch) : check_partition(impl, fan, w.scratch);
+      if (!v.mismatch) continue;
+      if (!premise_checked) premise = fan_premise_holds(fan, rays), premise_checked = true;
+      if (!premise) {
+        ++w.disagreements;
+        continue;
+      }
+      // The witness is the fan's first cell, with the claim count beside it
+      Case c;
+      c.kind = rays ? Kind::ray_triangle : Kind::point_in_triangle;
+      if (rays) c.polygon3 = fan.cells3[0], c.ray = fan.ray;
+      else c.polygon2 = fan.cells2[0], c.query2 = fan.query;
+      Generated fg{c, 0};
+      const Truth ft = cgal_truth(c);
+      report(w, t, i, "fan", fg, c, ft, run_impl(impl, c, w.scratch), v.mismatch, v.claims);
+    }
+  }
+
+  void report(Worker& w, std::size_t t, std::uint64_t i, std::string source, const Generated& gen,
+              const Case& value, const Truth& truth, const ImplAnswer& got, Mismatches m, int claims) {
+    // No false reports: the second oracle must agree before anything is said
+    if (source != "fan" && !truth_difference(truth, gmp_truth(value)).empty()) {
+      ++w.disagreements;
+      return;
+    }
+    Finding f;
+    f.target = t, f.seed = opt_.seed, f.index = i, f.source = std::move(source);
+    f.value = value, f.truth = truth, f.got = got, f.classes = m, f.case_classes = gen.classes;
+    f.fan_claims = claims;
+    f.seconds = elapsed();
+    TargetStats& st = w.stats[t];
+    ++st.mismatches;
+    ++mismatches_;
+    for (std::size_t c = 0; c < std::size(kAllMismatches); ++c)
+      if (has(m, kAllMismatches[c])) ++st.by_class[c];
+    for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d)
+      if (has(truth.degeneracy, kAllDegeneracies[d])) ++st.by_degeneracy[d];
+    if (st.first_mismatch_seconds < 0 || f.seconds < st.first_mismatch_seconds) st.first_mismatch_seconds = f.seconds;
+    keep_witness(st, f);
+    std::lock_guard<std::mutex> lock(mu_);
+    if (sink_) sink_(f, targets_[t]);
+  }
+
+  /// Keeps, per class, the finding with the lowest index (deterministic across threads).
+  static void keep_witness(TargetStats& st, const Finding& f) {
+    for (Finding& w : st.witnesses)
+      if (w.classes == f.classes) {
+        if (f.index < w.index) w = f;
+        return;
+      }
+    st.witnesses.push_back(f);
+  }
+
+  void merge(const Worker& w, CampaignResult& r) {
+    r.oracle_disagreements += w.disagreements;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+      const TargetStats& a = w.stats[t];
+      TargetStats& b = r.stats[t];
+      b.cases += a.cases, b.mismatches += a.mismatches;
+      for (std::size_t c = 0; c < std::size(kAllMismatches); ++c) b.by_class[c] += a.by_class[c];
+      for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d) {
+        b.by_degeneracy[d] += a.by_degeneracy[d];
+        b.cases_by_degeneracy[d] += a.cases_by_degeneracy[d];
+      }
+      for (int c = 0; c < kCaseClassCount; ++c) b.cases_by_class[c] += a.cases_by_class[c];
+      if (a.first_mismatch_seconds >= 0 &&
+          (b.first_mismatch_seconds < 0 || a.first_mismatch_seconds < b.first_mismatch_seconds))
+        b.first_mismatch_seconds = a.first_mismatch_seconds;
+      for (const Finding& f : a.witnesses) keep_witness(b, f);
+    }
+  }
+
+  const std::vector<Target>& targets_;
+  const CampaignOptions& opt_;
+  const FindingSink& sink_;
+  const Clock::time_point start_;
+  std::vector<Group> groups_;
+  std::atomic<std::uint64_t> next_ticket_{0}, tickets_done_{0}, cases_done_{0}, mismatches_{0};
+  std::atomic<int> running_{0};
+  std::atomic<std::size_t> started_{0};
+  std::uint64_t ticks_ = 0;
+  std::mutex mu_;
+};
+
+}  // namespace
+
+std::vector<Target> builtin_targets(const std::vector<std::string>& impl_globs, const std::vector<Kind>& kinds) {
+  std::vector<Target> out;
+  for (const Impl& impl : builtin_impls()) {
+    if (!impl.available) continue;
+    bool selected = impl_globs.empty();
+    for (const std::string& g : impl_globs) selected |= fnmatch(g.c_str(), impl.name.c_str(), 0) == 0;
+    if (!selected) continue;
+    for (Kind k : impl.kinds) {
+      bool wanted = kinds.empty();
+      for (Kind w : kinds) wanted |= w == k;
+      if (wanted) out.push_back({&impl, k});
+    }
+  }
+  return out;
+}
+
+CampaignResult run_campaign(const std::vector<Target>& targets, const CampaignOptions& opt,
+                            const FindingSink& on_finding, const ProgressSink& on_progress) {
+  Campaign c(targets, opt, on_finding);
+  return c.run(on_progress);
+}
+
+}  // namespace polyaudit

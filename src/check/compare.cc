@@ -1,0 +1,133 @@
+#include "polyaudit/check/compare.h"
+
+#include <cmath>
+#include <limits>
+
+namespace polyaudit {
+namespace {
+
+constexpr Mismatches bit(Mismatch m) { return Mismatches(m); }
+
+/// The Side implied by lambdas (closed convention: inside iff all >= 0).
+Side side_of_lambda(const std::array<double, 3>& l) {
+  if (l[0] < 0 || l[1] < 0 || l[2] < 0) return Side::outside;
+  if (l[0] == 0 || l[1] == 0 || l[2] == 0) return Side::boundary;
+  return Side::inside;
+}
+
+/// Spacing of the lane's floating-point numbers at |x| (normal range floor).
+double lane_ulp(double x, Lane lane) {
+  const int digits = lane == Lane::float32 ? 24 : 53;
+  const int min_exp = lane == Lane::float32 ? -126 : -1022;
+  int e = 0;
+  std::frexp(std::fabs(x), &e);  // |x| in [2^(e-1), 2^e)
+  return std::ldexp(1.0, std::max(e - 1, min_exp) - digits + 1);
+}
+
+Mismatches compare_side(Policy policy, Side expected, Side got) {
+  if (expected == Side::boundary) return boundary_answer_allowed(policy, got) ? 0 : bit(Mismatch::boundary_policy);
+  if (got == Side::boundary) return bit(Mismatch::false_boundary);
+  return got == expected ? 0 : bit(Mismatch::misclassified);
+}
+
+Side as_side(Hit h) {
+  return h == Hit::hit ? Side::inside : (h == Hit::boundary ? Side::boundary : Side::outside);
+}
+
+Mismatches compare_lambda(const Impl& impl, const Truth& truth, const BarycentricAnswer& got,
+                          const std::array<mpq_class, 3>& exact, bool after_affine,
+                          const CompareOptions& opt) {
+  // "degenerate" for a triangle that is not: lambda is infinitely wrong
+  if (got.degenerate) return bit(Mismatch::barycentric_error);
+  for (double l : got.lambda)
+    if (std::isnan(l)) return bit(Mismatch::invalid_answer);
+  Mismatches m = 0;
+  const Side expected = exact_side(truth, FillRule::evenodd);
+  const Side implied = side_of_lambda(got.lambda);
+  if (after_affine) {
+    const bool allowed = expected == Side::boundary ? boundary_answer_allowed(impl.policy, implied) : implied == expected;
+    if (!allowed) m |= bit(Mismatch::affine_flip);
+  } else {
+    m |= compare_side(impl.policy, expected, implied);
+  }
+  if (barycentric_error_ulps(exact, got, impl.lane) > opt.max_ulps) m |= bit(Mismatch::barycentric_error);
+  return m;
+}
+
+}  // namespace
+
+std::string_view name(Mismatch m) {
+  switch (m) {
+    case Mismatch::misclassified: return "misclassified";
+    case Mismatch::false_boundary: return "false-boundary";
+    case Mismatch::boundary_policy: return "boundary-policy";
+    case Mismatch::partition: return "partition";
+    case Mismatch::watertight: return "watertight";
+    case Mismatch::inconsistent: return "inconsistent";
+    case Mismatch::affine_flip: return "affine-flip";
+    case Mismatch::barycentric_error: return "barycentric-error";
+    case Mismatch::invalid_answer: return "invalid-answer";
+    case Mismatch::crash: return "crash";
+    case Mismatch::timeout: return "timeout";
+  }
+  return "?";
+}
+
+std::vector<std::string> mismatch_names(Mismatches set) {
+  std::vector<std::string> out;
+  for (Mismatch m : kAllMismatches)
+    if (has(set, m)) out.emplace_back(name(m));
+  return out;
+}
+
+bool boundary_answer_allowed(Policy policy, Side got) {
+  switch (policy) {
+    case Policy::closed: return got != Side::outside;
+    case Policy::open: return got != Side::inside;
+    case Policy::reports_boundary: return got == Side::boundary;
+    case Policy::half_open:  // judged over a partition, not per case
+    case Policy::any: return true;
+  }
+  return true;
+}
+
+double barycentric_error_ulps(const std::array<mpq_class, 3>& exact, const BarycentricAnswer& got,
+                              Lane lane) {
+  if (got.degenerate) return std::numeric_limits<double>::infinity();
+  double scale = 0;
+  for (const mpq_class& l : exact) scale = std::max(scale, std::fabs(l.get_d()));
+  const double unit = lane_ulp(scale, lane);
+  double worst = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(got.lambda[k])) return std::numeric_limits<double>::infinity();
+    // |got - exact| exactly in rationals, then rounded once
+    const mpq_class err = abs(mpq_class(got.lambda[k]) - exact[k]);
+    worst = std::max(worst, err.get_d() / unit);
+  }
+  return worst;
+}
+
+Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
+                   const CompareOptions& opt) {
+  if (is_point_kind(c.kind)) {
+    if (int(got.side) < 0 || int(got.side) > 2) return bit(Mismatch::invalid_answer);
+    return compare_side(impl.policy, exact_side(truth, impl.fill_rule), got.side);
+  }
+  if (is_ray_kind(c.kind)) {
+    if (int(got.ray.hit) < 0 || int(got.ray.hit) > 2) return bit(Mismatch::invalid_answer);
+    // A ray in the plane, or a zero-area or non-planar polygon: any valid answer
+    if (truth.meet == PlaneMeet::in_plane || truth.meet == PlaneMeet::undefined ||
+        has(truth.degeneracy, Degeneracy::degenerate_polygon))
+      return 0;
+    return compare_side(impl.policy, as_side(exact_hit(truth, impl.fill_rule)), as_side(got.ray.hit));
+  }
+  if (c.kind == Kind::barycentric) {
+    if (truth.triangle_degenerate) return 0;  // lambda does not exist: any answer
+    return compare_lambda(impl, truth, got.bary, truth.lambda, false, opt);
+  }
+  // affine-barycentric: against the lambda of the untransformed input
+  if (truth.triangle_degenerate || truth.image_degenerate) return 0;
+  return compare_lambda(impl, truth, got.bary, truth.lambda, true, opt);
+}
+
+}  // namespace polyaudit

@@ -1,0 +1,148 @@
+#include "campaign_cli.h"
+
+#include <unistd.h>
+
+#include <csignal>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "polyaudit/report/report.h"
+
+namespace polyaudit::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_interrupt(int) { g_stop = true; }
+
+bool parse_shard(const std::string& s, std::uint32_t* k, std::uint32_t* n) {
+  unsigned a = 0, b = 0;
+  char slash = 0;
+  if (std::sscanf(s.c_str(), "%u%c%u", &a, &slash, &b) != 3 || slash != '/' || b == 0 || a >= b) return false;
+  *k = a, *n = b;
+  return true;
+}
+
+/// The checkpoint: which blocks per group are done, for one seed and shard.
+bool read_checkpoint(const std::string& path, const CampaignOptions& opt, std::uint64_t* blocks, std::string* err) {
+  std::ifstream in(path);
+  if (!in) return true;  // nothing to resume yet
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("blocks_done") || !j["blocks_done"].is_number_unsigned()) {
+    *err = fmt::format("{}:1: field 'blocks_done': missing or not a count (corrupt checkpoint)", path);
+    return false;
+  }
+  if (j.value("seed", std::uint64_t(0)) != opt.seed || j.value("shard", std::string()) != fmt::format("{}/{}", opt.shard, opt.shards)) {
+    *err = fmt::format("{}:1: field 'seed'/'shard': checkpoint is for another campaign", path);
+    return false;
+  }
+  *blocks = j["blocks_done"].get<std::uint64_t>();
+  return true;
+}
+
+}  // namespace
+
+void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
+  sub->add_option("--impl", f.impls, "implementation name or glob (repeatable)");
+  sub->add_option("--test", f.test, "test kind, e.g. point-in-polygon");
+  sub->add_option("--seed", f.seed, "campaign seed");
+  sub->add_option("--seconds", f.seconds, "wall-clock budget in seconds");
+  sub->add_option("--cases", f.cases, "cases per kind (overrides --seconds; deterministic)");
+  sub->add_option("--jobs", f.jobs, "threads (default: all cores)");
+  sub->add_option("--max-ulps", f.max_ulps, "barycentric-error threshold in ulps");
+  sub->add_option("--report", f.report, "write the JSON report to FILE");
+  sub->add_option("--log", f.log, "append every mismatch to FILE (JSON Lines)");
+  sub->add_flag("--progress", f.progress, "live progress line on stderr (when a terminal)");
+  sub->add_flag("--no-progress", f.no_progress, "no progress line");
+  sub->add_flag("--quiet", f.quiet, "print only the summary line");
+}
+
+ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
+  std::vector<Kind> kinds;
+  if (!f.test.empty()) {
+    const auto k = parse_kind(f.test);
+    if (!k) {
+      fmt::print(stderr, "polyaudit: --test: unknown kind '{}'\n", f.test);
+      return ExitCode::usage_or_input_error;
+    }
+    kinds.push_back(*k);
+  }
+  const std::vector<Target> targets = builtin_targets(f.impls, kinds);
+  if (targets.empty()) {
+    fmt::print(stderr, "polyaudit: no implementation matches --impl/--test (see `polyaudit list`)\n");
+    return ExitCode::usage_or_input_error;
+  }
+  CampaignOptions opt;
+  opt.seed = f.seed;
+  opt.seconds = f.seconds;
+  opt.cases = f.cases;
+  opt.jobs = f.jobs > 0 ? f.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+  opt.compare.max_ulps = f.max_ulps;
+  opt.stop = &g_stop;
+  if (!parse_shard(f.shard, &opt.shard, &opt.shards)) {
+    fmt::print(stderr, "polyaudit: --shard: expected K/N with 0 <= K < N, got '{}'\n", f.shard);
+    return ExitCode::usage_or_input_error;
+  }
+  std::string err;
+  if (f.resume && !read_checkpoint(f.checkpoint, opt, &opt.first_block, &err)) {
+    fmt::print(stderr, "polyaudit: {}\n", err);
+    return ExitCode::usage_or_input_error;
+  }
+  JsonlLog log;
+  if (!f.log.empty() && !log.open(f.log, !f.resume, &err)) {
+    fmt::print(stderr, "polyaudit: {}\n", err);
+    return ExitCode::usage_or_input_error;
+  }
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+
+  std::set<std::string> seen;
+  bool log_failed = false;
+  auto sink = [&](const Finding& fd, const Target& t) {
+    if (f.dedup && !seen.insert(finding_signature(fd, t)).second) return;
+    if (!f.quiet)
+      fmt::print("mismatch: {} {} {}\n", fmt::join(mismatch_names(fd.classes), ","), t.impl->name, replay_token(fd, t));
+    if (log.is_open() && !log.write(finding_record(fd, t))) log_failed = true;
+  };
+  const bool show_progress = f.progress && !f.no_progress && !f.quiet && isatty(STDERR_FILENO);
+  auto progress = [&](std::uint64_t cases, std::uint64_t mism, double secs) {
+    if (!show_progress) return;
+    const double rate = secs > 0 ? cases / secs : 0;
+    const double eta = opt.cases ? 0 : std::max(0.0, opt.seconds - secs);
+    fmt::print(stderr, "\r{:>10} cases  {:>9.0f} cases/s  {:>7} mismatches  ETA {:>5.1f} s ", cases, rate, mism, eta);
+  };
+  const CampaignResult r = run_campaign(targets, opt, sink, progress);
+  if (show_progress) fmt::print(stderr, "\n");
+
+  if (!f.quiet) fmt::print("{}", report_table(targets, r));
+  std::uint64_t total = 0, cases = 0;
+  for (const TargetStats& s : r.stats) total += s.mismatches, cases += s.cases;
+  fmt::print("polyaudit: {} cases, {} mismatches, {} targets, {:.1f} s{}\n", cases, total, targets.size(), r.seconds,
+             r.interrupted ? " (interrupted: partial report)" : "");
+  if (!f.report.empty() && !write_file_atomically(f.report, report_json(targets, r, opt).dump(1) + "\n", &err)) {
+    fmt::print(stderr, "polyaudit: {}\n", err);
+    return ExitCode::internal_error;
+  }
+  if (is_fuzz && !f.checkpoint.empty()) {
+    const nlohmann::json cp{{"seed", opt.seed}, {"shard", fmt::format("{}/{}", opt.shard, opt.shards)},
+                            {"blocks_done", r.blocks_done}};
+    if (!write_file_atomically(f.checkpoint, cp.dump() + "\n", &err)) {
+      fmt::print(stderr, "polyaudit: {}\n", err);
+      return ExitCode::internal_error;
+    }
+  }
+  if (log_failed) {
+    fmt::print(stderr, "polyaudit: {}: write failed\n", f.log);
+    return ExitCode::internal_error;
+  }
+  if (r.oracle_disagreements) {
+    fmt::print(stderr, "polyaudit: INTERNAL ERROR: {} oracle disagreements (the two exact oracles differ)\n",
+               r.oracle_disagreements);
+    return ExitCode::internal_error;
+  }
+  return total ? ExitCode::mismatches_found : ExitCode::ok;
+}
+
+}  // namespace polyaudit::cli

@@ -1,0 +1,35 @@
+#pragma once
+// Options and driver shared by `audit` and `fuzz`.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "polyaudit/campaign/campaign.h"
+
+namespace polyaudit::cli {
+
+struct CampaignFlags {
+  std::vector<std::string> impls;
+  std::string test;
+  std::uint64_t seed = 1;
+  double seconds = 30;
+  std::uint64_t cases = 0;
+  int jobs = 0;
+  double max_ulps = 8;
+  std::string report, log;
+  bool progress = true, no_progress = false, quiet = false;
+  // fuzz only
+  std::string shard = "0/1";
+  std::string checkpoint;
+  bool resume = false;
+  bool dedup = false;
+};
+
+/// Registers the options common to audit and fuzz on `sub`.
+void add_campaign_options(CLI::App* sub, CampaignFlags& f);
+
+/// Runs a campaign from parsed flags: prints the table, writes log and report.
+ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz);
+
+}  // namespace polyaudit::cli

@@ -1,0 +1,187 @@
+#include "polyaudit/report/report.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "polyaudit/build_info.h"
+#include "polyaudit/cases/case_json.h"
+#include "polyaudit/cases/hexfloat.h"
+
+namespace polyaudit {
+namespace {
+
+using nlohmann::json;
+
+json counts(const std::uint64_t* values, std::size_t n, auto name_of) {
+  json j = json::object();
+  for (std::size_t i = 0; i < n; ++i)
+    if (values[i]) j[std::string(name_of(i))] = values[i];
+  return j;
+}
+
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ull;
+  return h;
+}
+
+}  // namespace
+
+json answer_to_json(Kind kind, const ImplAnswer& a) {
+  if (is_point_kind(kind)) return {{"side", std::string(name(a.side))}};
+  if (is_ray_kind(kind)) {
+    json j{{"hit", std::string(name(a.ray.hit))}};
+    if (a.ray.hit != Hit::miss) j["t"] = hexfloat(a.ray.t), j["t_decimal"] = decimal17(a.ray.t);
+    return j;
+  }
+  if (a.bary.degenerate) return {{"degenerate", true}};
+  json l = json::array();
+  for (double v : a.bary.lambda) l.push_back(std::isfinite(v) ? hexfloat(v) : (std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf")));
+  return {{"lambda", l}};
+}
+
+json expected_to_json(const Impl& impl, const Truth& t) {
+  json j = truth_to_json(t, impl.fill_rule);
+  j["policy"] = std::string(name(impl.policy));
+  j["fill_rule"] = std::string(name(impl.fill_rule));
+  return j;
+}
+
+std::string finding_signature(const Finding& f, const Target& target) {
+  const std::string key = fmt::format("{}|{}|{}|{}|{}", target.impl->name, name(target.kind), f.classes,
+                                      f.truth.degeneracy, case_to_json(f.value).dump());
+  return fmt::format("{:016x}", fnv1a(key));
+}
+
+std::string replay_token(const Finding& f, const Target& target) {
+  return fmt::format("{}:{}:{}{}", f.seed, f.index, name(target.kind),
+                     target.impl->lane == Lane::float32 ? ":float" : "");
+}
+
+json finding_record(const Finding& f, const Target& target) {
+  const Impl& impl = *target.impl;
+  json j;
+  j["seed"] = f.seed;
+  j["index"] = f.index;
+  j["token"] = replay_token(f, target);
+  j["signature"] = finding_signature(f, target);
+  j["implementation"] = impl.name;
+  j["lane"] = std::string(name(impl.lane));
+  j["kind"] = std::string(name(target.kind));
+  j["policy"] = std::string(name(impl.policy));
+  j["fill_rule"] = std::string(name(impl.fill_rule));
+  j["classes"] = mismatch_names(f.classes);
+  j["degeneracy"] = degeneracy_names(f.truth.degeneracy);
+  j["case_classes"] = case_class_names(f.case_classes);
+  j["source"] = f.source;
+  if (f.fan_claims >= 0) j["fan_claims"] = f.fan_claims;
+  j["case"] = case_to_json(f.value);
+  j["expected"] = expected_to_json(impl, f.truth);
+  j["got"] = answer_to_json(target.kind, f.got);
+  return j;
+}
+
+JsonlLog::~JsonlLog() {
+  if (file_) std::fclose(file_);
+}
+
+bool JsonlLog::open(const std::string& path, bool truncate, std::string* err) {
+  file_ = std::fopen(path.c_str(), truncate ? "w" : "a");
+  if (!file_) *err = fmt::format("{}: cannot open for writing: {}", path, std::strerror(errno));
+  return file_ != nullptr;
+}
+
+bool JsonlLog::write(const json& record) {
+  const std::string line = record.dump() + "\n";
+  return std::fwrite(line.data(), 1, line.size(), file_) == line.size() && std::fflush(file_) == 0;
+}
+
+json report_json(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt) {
+  json j;
+  j["tool"] = "polyaudit";
+  j["version"] = build::version;
+  json lanes = json::array({"float", "double"});
+  if (cpu_has_fma()) lanes.push_back("double/fma");
+  j["build"] = {{"compiler", build::compiler}, {"flags", build::flags},
+                {"fma_lane_flags", "-ffp-contract=fast -mfma"}, {"lanes", lanes}};
+  j["seed"] = opt.seed;
+  j["shard"] = fmt::format("{}/{}", opt.shard, opt.shards);
+  j["seconds"] = r.seconds;
+  j["interrupted"] = r.interrupted;
+  j["oracle_disagreements"] = r.oracle_disagreements;
+  j["max_ulps"] = opt.compare.max_ulps;
+  json results = json::array();
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const Impl& impl = *targets[t].impl;
+    const TargetStats& s = r.stats[t];
+    json e;
+    e["impl"] = impl.name;
+    e["lane"] = std::string(name(impl.lane));
+    e["test"] = std::string(name(targets[t].kind));
+    e["policy"] = std::string(name(impl.policy));
+    e["fill_rule"] = std::string(name(impl.fill_rule));
+    e["cases"] = s.cases;
+    e["seconds"] = r.seconds;
+    e["mismatches"] = s.mismatches;
+    e["by_class"] = counts(s.by_class, std::size(kAllMismatches), [](std::size_t i) { return name(kAllMismatches[i]); });
+    e["by_degeneracy"] = counts(s.by_degeneracy, std::size(kAllDegeneracies), [](std::size_t i) { return name(kAllDegeneracies[i]); });
+    e["cases_by_degeneracy"] = counts(s.cases_by_degeneracy, std::size(kAllDegeneracies), [](std::size_t i) { return name(kAllDegeneracies[i]); });
+    e["cases_by_class"] = counts(s.cases_by_class, kCaseClassCount, [](std::size_t i) { return name(CaseClass(std::uint64_t(1) << i)); });
+    e["first_mismatch_seconds"] = s.first_mismatch_seconds < 0 ? json(nullptr) : json(s.first_mismatch_seconds);
+    json w = json::array();
+    for (const Finding& f : s.witnesses)
+      w.push_back({{"class", mismatch_names(f.classes)}, {"degeneracy", degeneracy_names(f.truth.degeneracy)},
+                   {"token", replay_token(f, targets[t])}, {"source", f.source},
+                   {"case", case_to_json(f.value)}, {"expected", expected_to_json(impl, f.truth)},
+                   {"got", answer_to_json(targets[t].kind, f.got)}});
+    e["witnesses"] = w;
+    results.push_back(e);
+  }
+  j["results"] = results;
+  return j;
+}
+
+std::string report_table(const std::vector<Target>& targets, const CampaignResult& r) {
+  static constexpr const char* kShort[] = {"miscl", "f-bnd", "b-pol", "part", "water", "incon",
+                                           "a-flip", "bary", "inval", "crash", "tmout"};
+  std::string out = fmt::format("{:<38} {:<23} {:>8} {:>7}", "implementation", "test", "cases", "mism");
+  for (const char* c : kShort) out += fmt::format(" {:>6}", c);
+  out += fmt::format(" {:>8}  {}\n", "first(s)", "mismatching degeneracies");
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const TargetStats& s = r.stats[t];
+    out += fmt::format("{:<38} {:<23} {:>8} {:>7}", targets[t].impl->name, name(targets[t].kind), s.cases, s.mismatches);
+    for (std::size_t c = 0; c < std::size(kAllMismatches); ++c) out += fmt::format(" {:>6}", s.by_class[c]);
+    out += s.first_mismatch_seconds < 0 ? fmt::format(" {:>8}", "-") : fmt::format(" {:>8.3f}", s.first_mismatch_seconds);
+    std::string degs;
+    for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d)
+      if (s.by_degeneracy[d]) degs += fmt::format("{}{}={}", degs.empty() ? "  " : " ", name(kAllDegeneracies[d]), s.by_degeneracy[d]);
+    out += degs + "\n";
+  }
+  out += fmt::format("classes: miscl=misclassified f-bnd=false-boundary b-pol=boundary-policy part=partition "
+                     "water=watertight incon=inconsistent a-flip=affine-flip bary=barycentric-error "
+                     "inval=invalid-answer tmout=timeout\n");
+  out += fmt::format("oracle disagreements: {} (must be 0)\n", r.oracle_disagreements);
+  return out;
+}
+
+bool write_file_atomically(const std::string& path, const std::string& text, std::string* err) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) {
+    *err = fmt::format("{}: cannot write: {}", tmp, std::strerror(errno));
+    return false;
+  }
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  if (std::fclose(f) != 0 || !ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    *err = fmt::format("{}: cannot write: {}", path, std::strerror(errno));
+    std::remove(tmp.c_str());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace polyaudit
