@@ -2,12 +2,15 @@
 add_executable(polyaudit_tests
   main_test.cc
   oracle/oracle_agreement_test.cc
-  fuzz/generators_test.cc)
+  fuzz/generators_test.cc
+  cases/case_json_test.cc
+  oracle/oracle_hand_test.cc
+  impl/lecture_impl_test.cc)
 target_link_libraries(polyaudit_tests PRIVATE pa_check pa_fuzz Boost::unit_test_framework)
 target_include_directories(polyaudit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(polyaudit_tests PRIVATE
   POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(suite oracle fuzz)
+foreach(suite cases impl oracle fuzz)
   add_test(NAME ${suite} COMMAND polyaudit_tests --run_test=${suite} --log_level=message)
 endforeach()

@@ -195,6 +195,10 @@ bool case_from_json(const nlohmann::json& in, Case* out, std::string* err) {
 
 bool parse_case_text(const std::string& text, const std::string& path,
                      std::vector<LocatedCase>* out, std::string* err) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+    *err = fmt::format("{}:1: no case in file", path);
+    return false;
+  }
   // One document of any layout first; if that fails and the first record is
   // complete on its own line, JSON Lines.
   std::vector<std::pair<int, json>> records;
