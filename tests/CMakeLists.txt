@@ -5,12 +5,17 @@ add_executable(polyaudit_tests
   fuzz/generators_test.cc
   cases/case_json_test.cc
   oracle/oracle_hand_test.cc
-  impl/lecture_impl_test.cc)
-target_link_libraries(polyaudit_tests PRIVATE pa_check pa_fuzz Boost::unit_test_framework)
+  impl/lecture_impl_test.cc
+  check/compare_test.cc
+  campaign/campaign_test.cc)
+target_link_libraries(polyaudit_tests PRIVATE pa_report Boost::unit_test_framework)
 target_include_directories(polyaudit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(polyaudit_tests PRIVATE
   POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(suite cases impl oracle fuzz)
+foreach(suite cases impl oracle fuzz check campaign)
   add_test(NAME ${suite} COMMAND polyaudit_tests --run_test=${suite} --log_level=message)
 endforeach()
+
+# End-to-end: the binary's exit codes, messages and files
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:polyaudit>)

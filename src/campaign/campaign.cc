@@ -180,12 +180,20 @@ class Campaign {
       else c.polygon2 = fan.cells2[0], c.query2 = fan.query;
       Generated fg{c, 0};
       const Truth ft = cgal_truth(c);
-      report(w, t, i, "fan", fg, c, ft, run_impl(impl, c, w.scratch), v.mismatch, v.claims);
+      std::vector<Case> cells;
+      for (std::size_t k = 0; k < (rays ? fan.cells3.size() : fan.cells2.size()); ++k) {
+        Case cell = c;
+        if (rays) cell.polygon3 = fan.cells3[k];
+        else cell.polygon2 = fan.cells2[k];
+        cells.push_back(cell);
+      }
+      report(w, t, i, "fan", fg, c, ft, run_impl(impl, c, w.scratch), v.mismatch, v.claims, std::move(cells));
     }
   }
 
   void report(Worker& w, std::size_t t, std::uint64_t i, std::string source, const Generated& gen,
-              const Case& value, const Truth& truth, const ImplAnswer& got, Mismatches m, int claims) {
+              const Case& value, const Truth& truth, const ImplAnswer& got, Mismatches m, int claims,
+              std::vector<Case> fan_cells = {}) {
     // No false reports: the second oracle must agree before anything is said
     if (source != "fan" && !truth_difference(truth, gmp_truth(value)).empty()) {
       ++w.disagreements;
@@ -195,6 +203,7 @@ class Campaign {
     f.target = t, f.seed = opt_.seed, f.index = i, f.source = std::move(source);
     f.value = value, f.truth = truth, f.got = got, f.classes = m, f.case_classes = gen.classes;
     f.fan_claims = claims;
+    f.fan_cells = std::move(fan_cells);
     f.seconds = elapsed();
     TargetStats& st = w.stats[t];
     ++st.mismatches;

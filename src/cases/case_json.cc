@@ -144,7 +144,7 @@ nlohmann::json case_to_json(const Case& c) {
 bool case_from_json(const nlohmann::json& in, Case* out, std::string* err) {
   Reader r{err};
   const json* jp = &in;
-  if (in.is_object() && !in.contains("kind") && in.contains("case")) jp = &in["case"];
+  if (in.is_object() && in.contains("case") && in["case"].is_object()) jp = &in["case"];
   const json& j = *jp;
   if (!j.is_object()) return r.fail("(case)", fmt::format("expected an object, got {}", j.type_name()));
   const json* kind = r.member(j, "kind");

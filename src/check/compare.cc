@@ -44,12 +44,15 @@ Mismatches compare_lambda(const Impl& impl, const Truth& truth, const Barycentri
   Mismatches m = 0;
   const Side expected = exact_side(truth, FillRule::evenodd);
   const Side implied = side_of_lambda(got.lambda);
-  if (after_affine) {
-    const bool allowed = expected == Side::boundary ? boundary_answer_allowed(impl.policy, implied) : implied == expected;
-    if (!allowed) m |= bit(Mismatch::affine_flip);
-  } else {
-    m |= compare_side(impl.policy, expected, implied);
-  }
+  // A lambda below the lane's smallest subnormal rounds to 0 even when exact:
+  // answering 0 there is the best a lambda can do, so it is no false boundary.
+  std::array<double, 3> rounded;
+  for (int k = 0; k < 3; ++k)
+    rounded[k] = impl.lane == Lane::float32 ? double(float(exact[k].get_d())) : exact[k].get_d();
+  const bool zero_by_rounding = expected != Side::boundary && side_of_lambda(rounded) == Side::boundary;
+  Mismatches sides = 0;
+  if (!(zero_by_rounding && implied == Side::boundary)) sides = compare_side(impl.policy, expected, implied);
+  if (sides) m |= after_affine ? bit(Mismatch::affine_flip) : sides;
   if (barycentric_error_ulps(exact, got, impl.lane) > opt.max_ulps) m |= bit(Mismatch::barycentric_error);
   return m;
 }

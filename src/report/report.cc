@@ -78,7 +78,12 @@ json finding_record(const Finding& f, const Target& target) {
   j["degeneracy"] = degeneracy_names(f.truth.degeneracy);
   j["case_classes"] = case_class_names(f.case_classes);
   j["source"] = f.source;
-  if (f.fan_claims >= 0) j["fan_claims"] = f.fan_claims;
+  if (f.fan_claims >= 0) {
+    j["fan_claims"] = f.fan_claims;
+    json cells = json::array();
+    for (const Case& c : f.fan_cells) cells.push_back(case_to_json(c));
+    j["fan_cells"] = cells;
+  }
   j["case"] = case_to_json(f.value);
   j["expected"] = expected_to_json(impl, f.truth);
   j["got"] = answer_to_json(target.kind, f.got);

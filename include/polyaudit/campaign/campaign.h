@@ -10,6 +10,7 @@
 
 #include "polyaudit/check/compare.h"
 #include "polyaudit/fuzz/case_class.h"
+#include "polyaudit/fuzz/generators.h"
 
 namespace polyaudit {
 
@@ -30,6 +31,7 @@ struct Finding {
   Mismatches classes = 0;
   CaseClasses case_classes = 0;
   int fan_claims = -1;           ///< for partition and watertight: cells that claimed it
+  std::vector<Case> fan_cells;   ///< for partition and watertight: every cell of the fan
   double seconds = 0;            ///< since the campaign started
 };
 

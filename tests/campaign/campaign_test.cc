@@ -1,0 +1,119 @@
+// Campaigns: deterministic, sharded into disjoint parts that cover everything,
+// and their logs and reports carry the fixed fields.
+#include <cstdio>
+#include <fstream>
+#include <set>
+
+#include <boost/test/unit_test.hpp>
+
+#include "check/test_impls.h"
+#include "polyaudit/report/report.h"
+
+using namespace polyaudit;
+using namespace polyaudit::testing;
+
+namespace {
+
+struct Run {
+  CampaignResult result;
+  std::set<std::pair<std::uint64_t, std::string>> findings;  // (index, source)
+  std::vector<nlohmann::json> records;
+};
+
+Run run(const std::vector<Target>& targets, std::uint32_t shard, std::uint32_t shards, int jobs, std::uint64_t cases = 1000) {
+  CampaignOptions opt;
+  opt.seed = 11;
+  opt.cases = cases;
+  opt.jobs = jobs;
+  opt.shard = shard;
+  opt.shards = shards;
+  Run r;
+  r.result = run_campaign(targets, opt, [&](const Finding& f, const Target& t) {
+    r.findings.insert({f.index, f.source});
+    r.records.push_back(finding_record(f, t));
+  }, nullptr);
+  return r;
+}
+
+const Impl& crossing() { return *find_impl("crossing-parity/double"); }
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(campaign)
+
+BOOST_AUTO_TEST_CASE(shards_are_disjoint_and_cover_everything) {
+  const std::vector<Target> targets{{&crossing(), Kind::point_in_polygon}};
+  const Run whole = run(targets, 0, 1, 2);
+  BOOST_TEST_REQUIRE(!whole.findings.empty());
+  std::set<std::pair<std::uint64_t, std::string>> together;
+  std::uint64_t cases = 0;
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    const Run part = run(targets, k, 3, 1);
+    cases += part.result.stats[0].cases;
+    for (const auto& f : part.findings) BOOST_TEST(together.insert(f).second, "index " << f.first << " in two shards");
+  }
+  BOOST_TEST(cases == whole.result.stats[0].cases);
+  BOOST_TEST((together == whole.findings));
+}
+
+BOOST_AUTO_TEST_CASE(same_seed_same_findings) {
+  const std::vector<Target> targets = builtin_targets({"*/double"}, {Kind::point_in_triangle});
+  const Run a = run(targets, 0, 1, 2, 512), b = run(targets, 0, 1, 1, 512);
+  BOOST_TEST((a.findings == b.findings));
+  for (std::size_t t = 0; t < targets.size(); ++t) BOOST_TEST(a.result.stats[t].mismatches == b.result.stats[t].mismatches);
+}
+
+BOOST_AUTO_TEST_CASE(log_records_and_report_have_the_fixed_fields) {
+  const std::vector<Target> targets{{&crossing(), Kind::point_in_polygon}, {find_impl("woop-watertight/float"), Kind::ray_triangle}};
+  const Run r = run(targets, 0, 1, 2);
+  BOOST_TEST_REQUIRE(!r.records.empty());
+  for (const auto& rec : r.records) {
+    for (const char* field : {"seed", "index", "implementation", "lane", "kind", "policy", "classes", "degeneracy",
+                              "case", "expected", "got", "token", "signature"})
+      BOOST_TEST(rec.contains(field), field);
+    // every double in the case is a hexfloat string
+    const std::string text = rec["case"].dump();
+    BOOST_TEST(text.find("0x") != std::string::npos);
+  }
+  CampaignOptions opt;
+  opt.seed = 11;
+  const nlohmann::json rep = report_json(targets, r.result, opt);
+  for (const char* field : {"tool", "version", "build", "seed", "results", "oracle_disagreements"})
+    BOOST_TEST(rep.contains(field), field);
+  BOOST_TEST(rep["oracle_disagreements"] == 0);
+  for (const char* field : {"compiler", "flags", "lanes"}) BOOST_TEST(rep["build"].contains(field), field);
+  for (const auto& res : rep["results"])
+    for (const char* field : {"impl", "test", "policy", "fill_rule", "cases", "seconds", "mismatches", "by_class",
+                              "by_degeneracy", "first_mismatch_seconds", "witnesses"})
+      BOOST_TEST(res.contains(field), field);
+  const auto& w = rep["results"][0]["witnesses"][0];
+  for (const char* field : {"class", "degeneracy", "case", "expected", "got"}) BOOST_TEST(w.contains(field), field);
+}
+
+BOOST_AUTO_TEST_CASE(jsonl_log_is_flushed_per_record) {
+  const std::string path = "campaign_test_log.jsonl";
+  std::string err;
+  {
+    JsonlLog log;
+    BOOST_TEST_REQUIRE(log.open(path, true, &err), err);
+    BOOST_TEST(log.write({{"a", 1}}));
+    // readable before the log is closed: nothing waits in a buffer
+    std::ifstream in(path);
+    std::string line;
+    BOOST_TEST(std::getline(in, line).good());
+    BOOST_TEST(line == R"({"a":1})");
+  }
+  std::remove(path.c_str());
+}
+
+BOOST_AUTO_TEST_CASE(atomic_writes_leave_no_temp_file) {
+  std::string err;
+  BOOST_TEST_REQUIRE(write_file_atomically("campaign_test_report.json", "{}\n", &err), err);
+  std::ifstream tmp("campaign_test_report.json.tmp");
+  BOOST_TEST(!tmp.good());
+  std::remove("campaign_test_report.json");
+  BOOST_TEST(!write_file_atomically("/nonexistent/dir/report.json", "{}", &err));
+  BOOST_TEST(err.find("/nonexistent/dir/report.json.tmp: cannot write") == 0, err);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

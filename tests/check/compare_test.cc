@@ -1,0 +1,117 @@
+// Each mismatch class is produced by a deliberately broken implementation,
+// and absent for an exact implementation built on the oracle.
+#include <boost/test/unit_test.hpp>
+
+#include "check/test_impls.h"
+#include "polyaudit/campaign/campaign.h"
+#include "test_print.h"
+
+using namespace polyaudit;
+using namespace polyaudit::testing;
+
+namespace {
+
+const std::vector<Kind> kPointKinds{Kind::point_in_polygon, Kind::point_in_convex_polygon, Kind::point_in_triangle};
+
+/// Mismatches per class after `cases` cases per kind of `impl`.
+CampaignResult audit(const Impl& impl, std::uint64_t cases = 1024) {
+  std::vector<Target> targets;
+  for (Kind k : impl.kinds) targets.push_back({&impl, k});
+  CampaignOptions opt;
+  opt.seed = 3;
+  opt.cases = cases;
+  opt.jobs = 2;
+  return run_campaign(targets, opt, nullptr, nullptr);
+}
+
+std::uint64_t count(const CampaignResult& r, Mismatch m) {
+  std::uint64_t n = 0;
+  for (const TargetStats& s : r.stats)
+    for (std::size_t c = 0; c < std::size(kAllMismatches); ++c)
+      if (kAllMismatches[c] == m) n += s.by_class[c];
+  return n;
+}
+
+std::uint64_t total(const CampaignResult& r) {
+  std::uint64_t n = 0;
+  for (const TargetStats& s : r.stats) n += s.mismatches;
+  return n;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(check)
+
+BOOST_AUTO_TEST_CASE(exact_implementations_have_no_mismatch) {
+  Impl point = make_impl("exact-point", kPointKinds, Policy::reports_boundary);
+  point.point = exact_point;
+  Impl ray = make_impl("exact-ray", {Kind::ray_triangle, Kind::ray_polygon}, Policy::reports_boundary);
+  ray.ray = exact_ray;
+  Impl bary = make_impl("exact-lambda", {Kind::barycentric}, Policy::closed);
+  bary.barycentric = exact_lambda;
+  Impl affine = make_impl("exact-affine", {Kind::affine_barycentric}, Policy::closed);
+  affine.affine_barycentric = exact_affine_lambda;
+  for (const Impl* i : {&point, &ray, &bary, &affine}) {
+    const CampaignResult r = audit(*i);
+    BOOST_TEST(total(r) == 0u, i->name);
+    BOOST_TEST(r.oracle_disagreements == 0u);
+    BOOST_TEST(r.stats[0].cases == 1024u);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(each_class_comes_from_its_broken_implementation) {
+  struct Broken {
+    Impl impl;
+    Mismatch expected;
+  };
+  std::vector<Broken> broken;
+  auto add_point = [&](const char* n, PointTestFn f, Policy p, Mismatch m) {
+    Impl i = make_impl(n, kPointKinds, p);
+    i.point = f;
+    broken.push_back({i, m});
+  };
+  add_point("crossing-both-ends", crossing_both_ends, Policy::any, Mismatch::misclassified);
+  add_point("boundary-on-vertex-rows", boundary_on_vertex_rows, Policy::reports_boundary, Mismatch::false_boundary);
+  add_point("open-labelled-closed", open_point, Policy::closed, Mismatch::boundary_policy);
+  add_point("closed-labelled-half-open", closed_point, Policy::half_open, Mismatch::partition);
+  add_point("order-dependent", order_dependent, Policy::reports_boundary, Mismatch::inconsistent);
+  add_point("out-of-range", out_of_range, Policy::any, Mismatch::invalid_answer);
+  Impl ray = make_impl("open-ray-labelled-closed", {Kind::ray_triangle}, Policy::closed);
+  ray.ray = open_ray;
+  broken.push_back({ray, Mismatch::watertight});
+  Impl off = make_impl("lambda-off", {Kind::barycentric}, Policy::closed);
+  off.barycentric = lambda_off;
+  broken.push_back({off, Mismatch::barycentric_error});
+  Impl nan = make_impl("lambda-nan", {Kind::barycentric}, Policy::closed);
+  nan.barycentric = lambda_nan;
+  broken.push_back({nan, Mismatch::invalid_answer});
+  Impl flip = make_impl("affine-sign-lost", {Kind::affine_barycentric}, Policy::closed);
+  flip.affine_barycentric = affine_sign_lost;
+  broken.push_back({flip, Mismatch::affine_flip});
+  for (const Broken& b : broken) {
+    const CampaignResult r = audit(b.impl);
+    BOOST_TEST(count(r, b.expected) > 0u, b.impl.name << " should show " << name(b.expected));
+    BOOST_TEST(r.oracle_disagreements == 0u);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(policies_judge_boundary_answers) {
+  BOOST_TEST(boundary_answer_allowed(Policy::closed, Side::inside));
+  BOOST_TEST(!boundary_answer_allowed(Policy::closed, Side::outside));
+  BOOST_TEST(boundary_answer_allowed(Policy::open, Side::outside));
+  BOOST_TEST(!boundary_answer_allowed(Policy::open, Side::inside));
+  BOOST_TEST(boundary_answer_allowed(Policy::reports_boundary, Side::boundary));
+  BOOST_TEST(!boundary_answer_allowed(Policy::reports_boundary, Side::inside));
+  BOOST_TEST(boundary_answer_allowed(Policy::any, Side::outside));
+}
+
+BOOST_AUTO_TEST_CASE(barycentric_ulps_are_normwise) {
+  const std::array<mpq_class, 3> exact{mpq_class(1, 2), mpq_class(1, 4), mpq_class(1, 4)};
+  BarycentricAnswer got{false, {0.5, 0.25, 0.25}};
+  BOOST_TEST(barycentric_error_ulps(exact, got, Lane::float64) == 0.0);
+  got.lambda[2] = std::nextafter(0.25, 1.0);  // 2^-54 off; the unit is ulp(1/2) = 2^-53
+  BOOST_TEST(barycentric_error_ulps(exact, got, Lane::float64) == 0.5);
+  BOOST_TEST(barycentric_error_ulps(exact, got, Lane::float32) < 1e-8);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

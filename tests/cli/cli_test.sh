@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# End-to-end checks of the polyaudit binary: exit codes, messages, files.
+# Usage: cli_test.sh PATH/TO/polyaudit
+set -u
+PA="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
+WORK="$(mktemp -d)"
+trap 'rm -rf "$WORK"' EXIT
+cd "$WORK"
+failures=0
+pass=0
+
+expect() {  # expect NAME CODE REGEX -- command...
+  local name="$1" code="$2" regex="$3"
+  shift 4
+  local out rc
+  out="$("$@" 2>&1)"
+  rc=$?
+  if [ "$rc" -ne "$code" ] || ! grep -Eq -- "$regex" <<<"$out"; then
+    echo "FAIL $name: exit $rc (want $code), output:"
+    head -20 <<<"$out"
+    failures=$((failures + 1))
+  else
+    pass=$((pass + 1))
+  fi
+}
+
+expect list 0 'woop-watertight/double/fma' -- "$PA" list
+expect list-lanes 0 'lanes: float double double/fma' -- "$PA" list
+
+printf '%s\n' '{"kind":"point-in-polygon","polygon":[[0,0],[4,0],[4,4],[0,4]],"query":[4,2]}' > edge.json
+expect eval-edge 0 'exact \(evenodd\): .*"location":"on-edge\(1\)"' -- "$PA" eval edge.json
+printf '%s\n%s\n' '{"kind":"point-in-polygon","polygon":[[0,0],[4,0],[4,4],[0,4]],"query":[1,1]}' \
+  '{"kind":"point-in-polygon","polygon":[[0,0],[4,0],[4,4]],"query":["nan",1]}' > bad.jsonl
+expect eval-bad-input 2 "bad.jsonl:2: field 'query\[0\]': 'nan' is not a number" -- "$PA" eval bad.jsonl
+expect eval-missing-file 2 'nope.json: cannot open' -- "$PA" eval nope.json
+
+expect audit-unknown-kind 2 "--test: unknown kind 'point-in-circle'" -- "$PA" audit --test point-in-circle
+expect audit-no-impl 2 'no implementation matches' -- "$PA" audit --impl 'no-such-*'
+expect audit-bad-option 2 'not-an-option' -- "$PA" audit --not-an-option
+expect fuzz-bad-shard 2 "--shard: expected K/N" -- "$PA" fuzz --shard 3/2 --cases 64
+
+# An audit that finds mismatches exits 1, writes the log and the report
+expect audit-mismatches 1 '^mismatch: [a-z-]+ crossing-parity/double 5:[0-9]+:point-in-polygon' -- \
+  "$PA" audit --impl crossing-parity/double --test point-in-polygon --cases 512 --seed 5 --log log.jsonl --report report.json
+expect audit-table 1 'oracle disagreements: 0' -- \
+  "$PA" audit --impl crossing-parity/double --test point-in-polygon --cases 512 --seed 5
+[ -s report.json ] && grep -q '"oracle_disagreements": 0' report.json && pass=$((pass + 1)) || { echo "FAIL report.json"; failures=$((failures + 1)); }
+# the log's records replay as cases through eval, bit for bit
+expect log-replays 0 'exact \(evenodd\)' -- "$PA" eval log.jsonl
+
+# fuzz: a checkpoint written atomically, then resumed
+expect fuzz-checkpoint 1 'polyaudit: [0-9]+ cases' -- "$PA" fuzz --impl 'crossing-parity/double' --cases 640 --checkpoint cp.json --jobs 1
+grep -q '"blocks_done":10' cp.json && pass=$((pass + 1)) || { echo "FAIL checkpoint: $(cat cp.json)"; failures=$((failures + 1)); }
+printf 'garbage' > broken.json
+expect fuzz-corrupt-checkpoint 2 "broken.json:1: field 'blocks_done'" -- "$PA" fuzz --resume --checkpoint broken.json --cases 64
+
+# Ctrl-C stops the run, flushes, and writes the partial report
+"$PA" audit --seconds 60 --report partial.json --log partial.jsonl --quiet > /dev/null 2>&1 &
+pid=$!
+sleep 2
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+if [ "$rc" -eq 1 ] && grep -q '"interrupted": true' partial.json; then pass=$((pass + 1)); else
+  echo "FAIL interrupt: exit $rc"; failures=$((failures + 1)); fi
+
+echo "cli: $pass passed, $failures failed"
+[ "$failures" -eq 0 ]
