@@ -5,6 +5,7 @@
 #include <csignal>
 #include <fstream>
 #include <set>
+#include <tuple>
 #include <thread>
 
 #include <fmt/format.h>
@@ -57,6 +58,7 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_flag("--progress", f.progress, "live progress line on stderr (when a terminal)");
   sub->add_flag("--no-progress", f.no_progress, "no progress line");
   sub->add_flag("--quiet", f.quiet, "print only the summary line");
+  sub->add_flag("--verbose", f.verbose, "a mismatch line for every finding, not only the first of each class");
 }
 
 ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
@@ -99,10 +101,13 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
   std::signal(SIGTERM, on_interrupt);
 
   std::set<std::string> seen;
+  std::set<std::tuple<const Impl*, Kind, Mismatches>> announced;
   bool log_failed = false;
   auto sink = [&](const Finding& fd, const Target& t) {
     if (f.dedup && !seen.insert(finding_signature(fd, t)).second) return;
-    if (!f.quiet)
+    // One line per new (implementation, kind, classes), or per finding with --verbose
+    const bool is_new = announced.insert({t.impl, t.kind, fd.classes}).second;
+    if (!f.quiet && (is_new || f.verbose))
       fmt::print("mismatch: {} {} {}\n", fmt::join(mismatch_names(fd.classes), ","), t.impl->name, replay_token(fd, t));
     if (log.is_open() && !log.write(finding_record(fd, t))) log_failed = true;
   };

@@ -18,7 +18,7 @@ struct CampaignFlags {
   int jobs = 0;
   double max_ulps = 8;
   std::string report, log;
-  bool progress = true, no_progress = false, quiet = false;
+  bool progress = true, no_progress = false, quiet = false, verbose = false;
   // fuzz only
   std::string shard = "0/1";
   std::string checkpoint;
