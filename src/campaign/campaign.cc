@@ -161,18 +161,19 @@ class Campaign {
   }
 
   void check_fan(Worker& w, const Group& g, std::uint64_t i) {
-    const Fan fan = generate_fan(opt_.seed, i, g.float_inputs);
     const bool rays = is_ray_kind(g.kind);
-    bool premise_checked = false, premise = false;
+    // Rays alternate between flat fans and corners of closed meshes
+    const Fan fan = rays && i % 16 == 8 ? generate_mesh_corner(opt_.seed, i, g.float_inputs)
+                                        : generate_fan(opt_.seed, i, g.float_inputs);
+    bool premise_checked = false;
+    Premise premise = Premise::fails;
     for (std::size_t t : g.targets) {
       const Impl& impl = *targets_[t].impl;
       const FanVerdict v = rays ? check_watertight(impl, fan, w.scratch) : check_partition(impl, fan, w.scratch);
       if (!v.mismatch) continue;
-      if (!premise_checked) premise = fan_premise_holds(fan, rays), premise_checked = true;
-      if (!premise) {
-        ++w.disagreements;
-        continue;
-      }
+      if (!premise_checked) premise = fan_premise(fan, rays), premise_checked = true;
+      if (premise == Premise::oracles_disagree) ++w.disagreements;
+      if (premise != Premise::holds) continue;
       // The witness is the fan's first cell, with the claim count beside it
       Case c;
       c.kind = rays ? Kind::ray_triangle : Kind::point_in_triangle;

@@ -42,18 +42,18 @@ FanVerdict check_watertight(const Impl& impl, const Fan& fan, Scratch& s) {
   return v;
 }
 
-bool fan_premise_holds(const Fan& fan, bool rays) {
+Premise fan_premise(const Fan& fan, bool rays) {
   const std::size_t n = rays ? fan.cells3.size() : fan.cells2.size();
   std::size_t on_boundary = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Case c = cell_case(fan, i, rays);
     const Truth a = cgal_truth(c), b = gmp_truth(c);
-    if (!truth_difference(a, b).empty()) return false;
-    if (rays && a.meet != PlaneMeet::crosses) return false;
+    if (!truth_difference(a, b).empty()) return Premise::oracles_disagree;
+    if (rays && a.meet != PlaneMeet::crosses) return Premise::fails;
     if (a.boundary != Boundary::none) ++on_boundary;
-    else if (covered(a.winding, FillRule::evenodd)) return false;  // inside a cell: not shared
+    else if (covered(a.winding, FillRule::evenodd)) return Premise::fails;  // inside a cell: not shared
   }
-  return on_boundary >= 2;
+  return on_boundary >= 2 ? Premise::holds : Premise::fails;
 }
 
 }  // namespace polyaudit

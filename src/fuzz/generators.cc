@@ -323,6 +323,82 @@ Fan generate_fan(std::uint64_t seed, std::uint64_t index, bool float_inputs) {
   return fan;
 }
 
+Fan generate_mesh_corner(std::uint64_t seed, std::uint64_t index, bool float_inputs) {
+  Rng rng(seed ^ 0x3e5c0de1ull, index);
+  using Tri = std::array<int, 3>;
+  std::vector<Point3> v;
+  std::vector<Tri> faces;
+  switch (rng.below(3)) {
+    case 0:
+      v = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 0, 4}};
+      faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+      break;
+    case 1:
+      v = {{2, 0, 0}, {-2, 0, 0}, {0, 2, 0}, {0, -2, 0}, {0, 0, 2}, {0, 0, -2}};
+      faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+      break;
+    default:
+      for (int i = 0; i < 8; ++i) v.push_back({double(i & 1) * 4, double(i >> 1 & 1) * 4, double(i >> 2 & 1) * 4});
+      faces = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+               {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  }
+  // An exact integer map with det != 0 (everything below stays small integers
+  // and eighths); the power-of-two scale comes last
+  Vec3<double> cols[3];
+  do {
+    for (auto& c : cols) c = {double(rng.range(-2, 2)), double(rng.range(-2, 2)), double(rng.range(-2, 2))};
+  } while (dot(cols[0], cross(cols[1], cols[2])) == 0);
+  const int ex = int(rng.range(float_inputs ? -20 : -40, float_inputs ? 20 : 40));
+  for (Point3& p : v) p = p.x * cols[0] + p.y * cols[1] + p.z * cols[2];
+  // Outward normals: the solid's centroid is on the inner side of every face
+  Point3 centre{0, 0, 0};
+  for (Point3 p : v) centre = centre + p;  // exact: small integers times 2^ex
+  for (Tri& f : faces) {
+    const Point3 n = cross(v[f[1]] - v[f[0]], v[f[2]] - v[f[0]]);
+    if (dot(n, double(v.size()) * v[f[0]] - centre) < 0) std::swap(f[1], f[2]);
+  }
+  // The target: a vertex, or a dyadic point of an edge, and the faces around it
+  Fan fan;
+  fan.at_vertex = rng.chance(1, 2);
+  std::vector<Tri> around;
+  Point3 target;
+  if (fan.at_vertex) {
+    const int k = int(rng.below(v.size()));
+    for (const Tri& f : faces)
+      if (f[0] == k || f[1] == k || f[2] == k) around.push_back(f);
+    target = v[k];
+  } else {
+    const Tri& f = faces[rng.below(faces.size())];
+    const int j = int(rng.below(3)), a = f[j], b = f[(j + 1) % 3];
+    for (const Tri& g : faces) {
+      const int shared = (g[0] == a || g[1] == a || g[2] == a) + (g[0] == b || g[1] == b || g[2] == b);
+      if (shared == 2) around.push_back(g);
+    }
+    const double s = double(rng.range(1, 7)) / 8;
+    target = v[a] + s * (v[b] - v[a]);
+  }
+  // A direction into the solid across every face around the target
+  std::vector<Point3> normals;
+  for (const Tri& f : around) normals.push_back(cross(v[f[1]] - v[f[0]], v[f[2]] - v[f[0]]));
+  Point3 d{0, 0, 0};
+  for (int tries = 0; tries < 256; ++tries) {
+    const Point3 c{double(rng.range(-8, 8)), double(rng.range(-8, 8)), double(rng.range(-8, 8))};
+    bool enters = true;
+    for (Point3 n : normals) enters &= dot(c, n) < 0;
+    if (enters) {
+      d = c;
+      break;
+    }
+  }
+  if (d == Point3{0, 0, 0}) {  // fall back to minus the sum of the normals' signs
+    for (Point3 n : normals) d = d - n;
+  }
+  auto scale = [&](Point3 p) { return Point3{std::ldexp(p.x, ex), std::ldexp(p.y, ex), std::ldexp(p.z, ex)}; };
+  for (const Tri& f : around) fan.cells3.push_back({scale(v[f[0]]), scale(v[f[1]]), scale(v[f[2]])});
+  fan.ray = {scale(target - double(rng.range(1, 4)) * d), scale(d)};
+  return fan;
+}
+
 Generated generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt) {
   Rng rng(seed ^ (std::uint64_t(kind) << 56) ^ (opt.float_inputs ? 0x5bd1e995ull << 32 : 0), index);
   auto build = [&] {

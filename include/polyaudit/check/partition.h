@@ -20,8 +20,11 @@ FanVerdict check_partition(const Impl& impl, const Fan& fan, Scratch& s);
 /// least one triangle (every policy but open), and exactly one under half-open.
 FanVerdict check_watertight(const Impl& impl, const Fan& fan, Scratch& s);
 
-/// True when both oracles agree that the fan's query is on the boundary of
-/// the cells around it and outside the others (the checks' premise).
-bool fan_premise_holds(const Fan& fan, bool rays);
+/// Whether the checks' premise holds: the fan's query (or the ray's hit) is on
+/// the boundary of at least two cells and in no cell's interior.
+enum class Premise { holds, fails, oracles_disagree };
+
+/// Checks the premise with both oracles.
+Premise fan_premise(const Fan& fan, bool rays);
 
 }  // namespace polyaudit
