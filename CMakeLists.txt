@@ -80,18 +80,30 @@ target_link_libraries(pa_campaign PUBLIC pa_check)
 find_package(Threads REQUIRED)
 target_link_libraries(pa_campaign PUBLIC Threads::Threads)
 
-# Stage 5: logs and reports.
+# Stage 5: the minimizer.
+add_library(pa_minimize STATIC
+  src/minimize/minimize.cc)
+target_link_libraries(pa_minimize PUBLIC pa_campaign)
+
+# Stage 6: logs, reports, the corpus and pictures.
 add_library(pa_report STATIC
   src/report/report.cc)
-target_link_libraries(pa_report PUBLIC pa_campaign)
+target_link_libraries(pa_report PUBLIC pa_campaign pa_minimize)
+
+add_library(pa_corpus STATIC
+  src/corpus/corpus.cc)
+target_link_libraries(pa_corpus PUBLIC pa_report)
 
 add_executable(polyaudit
   src/cli/main.cc
   src/cli/cmd_list.cc
   src/cli/cmd_eval.cc
   src/cli/cmd_audit.cc
-  src/cli/campaign_cli.cc)
-target_link_libraries(polyaudit PRIVATE pa_report CLI11::CLI11)
+  src/cli/campaign_cli.cc
+  src/cli/finding_input.cc
+  src/cli/cmd_minimize.cc
+  src/cli/cmd_corpus.cc)
+target_link_libraries(polyaudit PRIVATE pa_corpus CLI11::CLI11)
 
 enable_testing()
 add_subdirectory(tests)

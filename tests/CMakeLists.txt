@@ -7,13 +7,14 @@ add_executable(polyaudit_tests
   oracle/oracle_hand_test.cc
   impl/lecture_impl_test.cc
   check/compare_test.cc
-  campaign/campaign_test.cc)
-target_link_libraries(polyaudit_tests PRIVATE pa_report Boost::unit_test_framework)
+  campaign/campaign_test.cc
+  corpus/corpus_regression_test.cc)
+target_link_libraries(polyaudit_tests PRIVATE pa_corpus Boost::unit_test_framework)
 target_include_directories(polyaudit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(polyaudit_tests PRIVATE
   POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(suite cases impl oracle fuzz check campaign)
+foreach(suite cases impl oracle fuzz check campaign corpus)
   add_test(NAME ${suite} COMMAND polyaudit_tests --run_test=${suite} --log_level=message)
 endforeach()
 

@@ -131,33 +131,13 @@ class Campaign {
 
   void check_rewrites(Worker& w, std::size_t t, std::uint64_t i, const Generated& gen, const Truth& truth,
                       const ImplAnswer& got) {
-    const Impl& impl = *targets_[t].impl;
-    const bool ray = is_ray_kind(gen.value.kind);
-    if (!ray && !is_point_kind(gen.value.kind)) return;
-    if (ray && (truth.meet == PlaneMeet::in_plane || truth.meet == PlaneMeet::undefined ||
-                has(truth.degeneracy, Degeneracy::degenerate_polygon)))
-      return;
-    const bool on_boundary = ray ? exact_hit(truth, impl.fill_rule) == Hit::boundary
-                                 : exact_side(truth, impl.fill_rule) == Side::boundary;
-    if (on_boundary && impl.policy == Policy::any) return;
-    for (Rewrite r : kAllRewrites) {
-      Case rc;
-      if (!rewrite_case(gen.value, r, i, &rc)) continue;
-      const ImplAnswer again = run_impl(impl, rc, w.scratch);
-      const bool same = ray ? again.ray.hit == got.ray.hit : again.side == got.side;
-      if (same) continue;
-      const Truth rt = cgal_truth(rc);
-      // the rewrite must preserve the exact answer (it does by construction; check)
-      const bool preserved = ray ? exact_hit(rt, impl.fill_rule) == exact_hit(truth, impl.fill_rule)
-                                 : exact_side(rt, impl.fill_rule) == exact_side(truth, impl.fill_rule);
-      if (!preserved) {
-        ++w.disagreements;
-        continue;
-      }
+    int broken = 0;
+    for (Inconsistency& x : find_inconsistencies(*targets_[t].impl, gen.value, truth, got, i, w.scratch, &broken)) {
       Generated rg = gen;
-      rg.value = rc;
-      report(w, t, i, std::string(name(r)), rg, rc, rt, again, Mismatches(Mismatch::inconsistent), -1);
+      rg.value = x.value;
+      report(w, t, i, std::string(name(x.rewrite)), rg, x.value, x.truth, x.got, Mismatches(Mismatch::inconsistent), -1);
     }
+    w.disagreements += broken;
   }
 
   void check_fan(Worker& w, const Group& g, std::uint64_t i) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "polyaudit/oracle/oracle.h"
+
 namespace polyaudit {
 namespace {
 
@@ -48,6 +50,37 @@ bool rewrite_case(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
     ok = ok && scale_exact(out->ray.origin.x, k) && scale_exact(out->ray.origin.y, k) &&
          scale_exact(out->ray.origin.z, k);
   return ok;
+}
+
+std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c, const Truth& truth,
+                                                const ImplAnswer& got, std::uint64_t salt, Scratch& s,
+                                                int* broken) {
+  std::vector<Inconsistency> out;
+  const bool ray = is_ray_kind(c.kind);
+  if (!ray && !is_point_kind(c.kind)) return out;
+  // Rays in the plane and degenerate polygons accept any answer: nothing to compare
+  if (ray && (truth.meet == PlaneMeet::in_plane || truth.meet == PlaneMeet::undefined ||
+              has(truth.degeneracy, Degeneracy::degenerate_polygon)))
+    return out;
+  const auto exact = [&](const Truth& t) {
+    return ray ? int(exact_hit(t, impl.fill_rule)) : int(exact_side(t, impl.fill_rule));
+  };
+  const bool on_boundary = ray ? exact_hit(truth, impl.fill_rule) == Hit::boundary
+                               : exact_side(truth, impl.fill_rule) == Side::boundary;
+  if (on_boundary && impl.policy == Policy::any) return out;
+  for (Rewrite r : kAllRewrites) {
+    Case rc;
+    if (!rewrite_case(c, r, salt, &rc)) continue;
+    const ImplAnswer again = run_impl(impl, rc, s);
+    if (ray ? again.ray.hit == got.ray.hit : again.side == got.side) continue;
+    Truth rt = cgal_truth(rc);
+    if (exact(rt) != exact(truth)) {
+      ++*broken;
+      continue;
+    }
+    out.push_back({r, std::move(rc), std::move(rt), again});
+  }
+  return out;
 }
 
 }  // namespace polyaudit

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "polyaudit/minimize/minimize.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit::cli {
@@ -58,6 +59,8 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_flag("--progress", f.progress, "live progress line on stderr (when a terminal)");
   sub->add_flag("--no-progress", f.no_progress, "no progress line");
   sub->add_flag("--quiet", f.quiet, "print only the summary line");
+  sub->add_flag("--no-minimize", f.no_minimize, "keep witnesses as found");
+  sub->add_option("--minimize-seconds", f.minimize_seconds, "minimizer bound per witness");
   sub->add_flag("--verbose", f.verbose, "a mismatch line for every finding, not only the first of each class");
 }
 
@@ -118,15 +121,30 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
     const double eta = opt.cases ? 0 : std::max(0.0, opt.seconds - secs);
     fmt::print(stderr, "\r{:>10} cases  {:>9.0f} cases/s  {:>7} mismatches  ETA {:>5.1f} s ", cases, rate, mism, eta);
   };
-  const CampaignResult r = run_campaign(targets, opt, sink, progress);
+  CampaignResult r = run_campaign(targets, opt, sink, progress);
   if (show_progress) fmt::print(stderr, "\n");
+  MinimizeSummary minimized;
+  if (!f.no_minimize) {
+    MinimizeOptions mo;
+    mo.seconds = f.minimize_seconds;
+    mo.compare = opt.compare;
+    minimized = minimize_witnesses(targets, r, mo, opt.jobs);
+  }
 
   if (!f.quiet) fmt::print("{}", report_table(targets, r));
   std::uint64_t total = 0, cases = 0;
   for (const TargetStats& s : r.stats) total += s.mismatches, cases += s.cases;
   fmt::print("polyaudit: {} cases, {} mismatches, {} targets, {:.1f} s{}\n", cases, total, targets.size(), r.seconds,
              r.interrupted ? " (interrupted: partial report)" : "");
-  if (!f.report.empty() && !write_file_atomically(f.report, report_json(targets, r, opt).dump(1) + "\n", &err)) {
+  if (!f.no_minimize && minimized.witnesses)
+    fmt::print("polyaudit: minimized {} of {} witnesses: median vertices={} bits={} ({} unconfirmed, kept as found)\n",
+               minimized.verified, minimized.witnesses, minimized.median_vertices, minimized.median_bits,
+               minimized.unverified);
+  nlohmann::json report = report_json(targets, r, opt);
+  report["minimize"] = {{"enabled", !f.no_minimize}, {"witnesses", minimized.witnesses},
+                        {"verified", minimized.verified}, {"unverified", minimized.unverified},
+                        {"median_vertices", minimized.median_vertices}, {"median_bits", minimized.median_bits}};
+  if (!f.report.empty() && !write_file_atomically(f.report, report.dump(1) + "\n", &err)) {
     fmt::print(stderr, "polyaudit: {}\n", err);
     return ExitCode::internal_error;
   }

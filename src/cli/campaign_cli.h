@@ -19,6 +19,8 @@ struct CampaignFlags {
   double max_ulps = 8;
   std::string report, log;
   bool progress = true, no_progress = false, quiet = false, verbose = false;
+  bool no_minimize = false;
+  double minimize_seconds = 2;
   // fuzz only
   std::string shard = "0/1";
   std::string checkpoint;

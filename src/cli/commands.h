@@ -21,5 +21,8 @@ std::function<ExitCode()> setup_list(CLI::App* sub);
 std::function<ExitCode()> setup_eval(CLI::App* sub);
 std::function<ExitCode()> setup_audit(CLI::App* sub);
 std::function<ExitCode()> setup_fuzz(CLI::App* sub);
+std::function<ExitCode()> setup_minimize(CLI::App* sub);
+std::function<ExitCode()> setup_corpus(CLI::App* sub);
+std::function<ExitCode()> setup_replay(CLI::App* sub);
 
 }  // namespace polyaudit::cli

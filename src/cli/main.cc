@@ -12,6 +12,9 @@ const Command kCommands[] = {
     {"fuzz", "long campaigns: sharded, resumable, deduplicated by signature", setup_fuzz},
     {"list", "list implementations, kinds, policies and lanes", setup_list},
     {"eval", "evaluate case files: exact truth and every applicable answer", setup_eval},
+    {"minimize", "shrink findings (case, log, report) to readable witnesses", setup_minimize},
+    {"corpus", "the regression corpus: add findings, update after a change", setup_corpus},
+    {"replay", "re-run corpus entries; exit 1 when any answer differs", setup_replay},
 };
 
 }  // namespace

@@ -141,6 +141,7 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
     for (const Finding& f : s.witnesses)
       w.push_back({{"class", mismatch_names(f.classes)}, {"degeneracy", degeneracy_names(f.truth.degeneracy)},
                    {"token", replay_token(f, targets[t])}, {"source", f.source},
+                   {"minimized", f.minimized}, {"signature", finding_signature(f, targets[t])},
                    {"case", case_to_json(f.value)}, {"expected", expected_to_json(impl, f.truth)},
                    {"got", answer_to_json(targets[t].kind, f.got)}});
     e["witnesses"] = w;

@@ -33,6 +33,7 @@ struct Finding {
   int fan_claims = -1;           ///< for partition and watertight: cells that claimed it
   std::vector<Case> fan_cells;   ///< for partition and watertight: every cell of the fan
   double seconds = 0;            ///< since the campaign started
+  bool minimized = false;        ///< value is the minimizer's output, not the generated case
 };
 
 /// Counts for one target.

@@ -1,0 +1,56 @@
+#pragma once
+// The regression corpus: tests/corpus/<kind>/<signature>.json, each a
+// minimized case with its recorded exact answer and the answer of every
+// built-in implementation that applies to it.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "polyaudit/cases/case.h"
+
+namespace polyaudit {
+
+/// One corpus file.
+struct CorpusEntry {
+  std::string signature;
+  Case value;
+  nlohmann::json found_by;  ///< implementation, classes, token of the finding (or {})
+  nlohmann::json expected;  ///< {"evenodd": truth, "nonzero": truth} as truth_to_json
+  nlohmann::json answers;   ///< {implementation name: answer_to_json}
+};
+
+/// The exact truth of c under both fill rules, as recorded in the corpus.
+nlohmann::json record_expected(const Case& c);
+/// The answer of every available built-in that applies to c.
+nlohmann::json record_answers(const Case& c);
+
+/// A fresh entry for c: expected and answers recorded now. An empty
+/// signature is replaced by a hash of the case alone.
+CorpusEntry make_entry(const Case& c, nlohmann::json found_by, std::string signature);
+
+nlohmann::json entry_to_json(const CorpusEntry& e);
+/// Parses an entry; *err names the field ("field 'answers': ...").
+bool entry_from_json(const nlohmann::json& j, CorpusEntry* out, std::string* err);
+
+/// Reads a corpus file; errors read "<path>:<line>: field '<f>': <problem>".
+bool read_entry_file(const std::string& path, CorpusEntry* out, std::string* err);
+/// Writes <dir>/<kind>/<signature>.json atomically; returns the path via *path.
+bool write_entry(const std::string& dir, const CorpusEntry& e, std::string* path, std::string* err);
+
+/// Every .json file under `path` (a file is returned alone), sorted.
+std::vector<std::string> corpus_files(const std::string& path);
+
+/// One recorded value that the current build answers differently.
+struct Difference {
+  std::string field;     ///< "expected.evenodd" or "answers.<implementation>"
+  std::string recorded;
+  std::string received;
+};
+
+/// Re-runs the oracles and every recorded implementation. An implementation
+/// that no longer exists is a difference; one unavailable on this CPU (the
+/// FMA lane without FMA) is skipped.
+std::vector<Difference> replay_entry(const CorpusEntry& e);
+
+}  // namespace polyaudit

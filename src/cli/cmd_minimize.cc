@@ -1,0 +1,66 @@
+// polyaudit minimize FILE: shrink findings to readable witnesses.
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "finding_input.h"
+#include "polyaudit/cases/case_json.h"
+#include "polyaudit/minimize/minimize.h"
+
+namespace polyaudit::cli {
+
+std::function<ExitCode()> setup_minimize(CLI::App* sub) {
+  struct Flags {
+    std::string file, impl;
+    double seconds = 2;
+    double max_ulps = 8;
+  };
+  auto f = std::make_shared<Flags>();
+  sub->add_option("file", f->file, "a case file, a JSONL log or a JSON report")->required();
+  sub->add_option("--impl", f->impl, "implementation to minimize against (default: the record's)");
+  sub->add_option("--minimize-seconds", f->seconds, "bound per finding");
+  sub->add_option("--max-ulps", f->max_ulps, "barycentric-error threshold in ulps");
+  return [f] {
+    std::vector<InputFinding> input;
+    std::string err;
+    if (!read_findings(f->file, &input, &err)) {
+      fmt::print(stderr, "polyaudit: {}\n", err);
+      return ExitCode::usage_or_input_error;
+    }
+    MinimizeOptions opt;
+    opt.seconds = f->seconds;
+    opt.compare.max_ulps = f->max_ulps;
+    ExitCode rc = ExitCode::ok;
+    for (const InputFinding& in : input) {
+      const std::string impl_name = f->impl.empty() ? in.impl : f->impl;
+      const Impl* impl = find_impl(impl_name);
+      if (!impl || !applies(*impl, in.value.kind)) {
+        fmt::print(stderr, "polyaudit: {}: {} (use --impl NAME; see `polyaudit list`)\n", in.where,
+                   impl_name.empty() ? "no implementation named" : "no implementation '" + impl_name + "' for this kind");
+        return ExitCode::usage_or_input_error;
+      }
+      Scratch s;
+      Truth t;
+      const Mismatches target = in.classes ? in.classes : classify_case(*impl, in.value, opt.compare, s, &t);
+      if (!target) {
+        fmt::print("{}: {} shows no mismatch on this case\n", in.where, impl->name);
+        continue;
+      }
+      fmt::print("{}: {} {}\n", in.where, impl->name, fmt::join(mismatch_names(target), ","));
+      const Minimized m = minimize(*impl, in.value, target, opt, [](const MinimizeStep& st) {
+        fmt::print("minimize: {} vertices={} bits={}\n", st.pass, st.vertices, st.bits);
+      });
+      if (!m.verified) {
+        fmt::print(stderr, "polyaudit: INTERNAL ERROR: the second oracle disagrees on the minimized case\n");
+        rc = ExitCode::internal_error;
+        continue;
+      }
+      fmt::print("minimized: {} ({} evaluations) {}\n", fmt::join(mismatch_names(m.classes), ","), m.evaluations,
+                 case_to_json(m.value).dump());
+      fmt::print("exact: {}\n", truth_to_json(m.truth, impl->fill_rule).dump());
+      if (rc == ExitCode::ok) rc = ExitCode::mismatches_found;
+    }
+    return rc;
+  };
+}
+
+}  // namespace polyaudit::cli

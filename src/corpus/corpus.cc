@@ -1,0 +1,153 @@
+#include "polyaudit/corpus/corpus.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "polyaudit/cases/case_json.h"
+#include "polyaudit/impl/registry.h"
+#include "polyaudit/oracle/oracle.h"
+#include "polyaudit/report/report.h"
+
+namespace polyaudit {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ull;
+  return h;
+}
+
+}  // namespace
+
+json record_expected(const Case& c) {
+  const Truth t = cgal_truth(c);
+  return {{"evenodd", truth_to_json(t, FillRule::evenodd)}, {"nonzero", truth_to_json(t, FillRule::nonzero)}};
+}
+
+json record_answers(const Case& c) {
+  json a = json::object();
+  Scratch s;
+  for (const Impl& impl : builtin_impls())
+    if (impl.available && applies(impl, c.kind)) a[impl.name] = answer_to_json(c.kind, run_impl(impl, c, s));
+  return a;
+}
+
+CorpusEntry make_entry(const Case& c, json found_by, std::string signature) {
+  CorpusEntry e;
+  e.value = c;
+  e.found_by = found_by.is_null() ? json::object() : std::move(found_by);
+  e.signature = signature.empty() ? fmt::format("{:016x}", fnv1a(case_to_json(c).dump())) : std::move(signature);
+  e.expected = record_expected(c);
+  e.answers = record_answers(c);
+  return e;
+}
+
+json entry_to_json(const CorpusEntry& e) {
+  return {{"signature", e.signature}, {"kind", std::string(name(e.value.kind))}, {"found_by", e.found_by},
+          {"case", case_to_json(e.value)}, {"expected", e.expected}, {"answers", e.answers}};
+}
+
+bool entry_from_json(const json& j, CorpusEntry* out, std::string* err) {
+  auto fail = [&](const std::string& field, const std::string& what) {
+    *err = fmt::format("field '{}': {}", field, what);
+    return false;
+  };
+  if (!j.is_object()) return fail("(entry)", fmt::format("expected an object, got {}", j.type_name()));
+  for (const char* f : {"signature", "case", "expected", "answers"})
+    if (!j.contains(f)) return fail(f, "missing");
+  if (!j["signature"].is_string() || j["signature"].get<std::string>().empty())
+    return fail("signature", "expected a non-empty string");
+  std::string why;
+  if (!case_from_json(j["case"], &out->value, &why)) return fail("case", why);
+  if (!j["expected"].is_object() || !j["expected"].contains("evenodd") || !j["expected"].contains("nonzero"))
+    return fail("expected", "expected an object with 'evenodd' and 'nonzero'");
+  if (!j["answers"].is_object()) return fail("answers", fmt::format("expected an object, got {}", j["answers"].type_name()));
+  for (auto it = j["answers"].begin(); it != j["answers"].end(); ++it)
+    if (!it->is_object()) return fail("answers." + it.key(), "expected an answer object");
+  if (j.contains("kind") && j["kind"] != std::string(name(out->value.kind)))
+    return fail("kind", "does not match the case's kind");
+  out->signature = j["signature"].get<std::string>();
+  out->found_by = j.value("found_by", json::object());
+  out->expected = j["expected"];
+  out->answers = j["answers"];
+  return true;
+}
+
+bool read_entry_file(const std::string& path, CorpusEntry* out, std::string* err) {
+  std::ifstream in(path);
+  if (!in) {
+    *err = fmt::format("{}: cannot open", path);
+    return false;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  json j;
+  try {
+    j = json::parse(ss.str());
+  } catch (const json::parse_error& e) {
+    const std::string text = ss.str();
+    const int line = 1 + int(std::count(text.begin(), text.begin() + std::min<std::size_t>(e.byte, text.size()), '\n'));
+    *err = fmt::format("{}:{}: invalid JSON: {}", path, line, e.what());
+    return false;
+  }
+  std::string why;
+  if (!entry_from_json(j, out, &why)) {
+    *err = fmt::format("{}:1: {}", path, why);
+    return false;
+  }
+  return true;
+}
+
+bool write_entry(const std::string& dir, const CorpusEntry& e, std::string* path, std::string* err) {
+  const fs::path folder = fs::path(dir) / std::string(name(e.value.kind));
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) {
+    *err = fmt::format("{}: cannot create: {}", folder.string(), ec.message());
+    return false;
+  }
+  *path = (folder / (e.signature + ".json")).string();
+  return write_file_atomically(*path, entry_to_json(e).dump(1) + "\n", err);
+}
+
+std::vector<std::string> corpus_files(const std::string& path) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) return {path};
+  for (auto it = fs::recursive_directory_iterator(path, ec); !ec && it != fs::recursive_directory_iterator(); ++it)
+    if (it->is_regular_file() && it->path().extension() == ".json") out.push_back(it->path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<Difference> replay_entry(const CorpusEntry& e) {
+  std::vector<Difference> out;
+  const json expected = record_expected(e.value);
+  for (const char* rule : {"evenodd", "nonzero"})
+    if (e.expected[rule] != expected[rule])
+      out.push_back({fmt::format("expected.{}", rule), e.expected[rule].dump(), expected[rule].dump()});
+  const Truth second = gmp_truth(e.value);
+  const std::string diff = truth_difference(cgal_truth(e.value), second);
+  if (!diff.empty()) out.push_back({"oracles", "agreement", diff});
+  Scratch s;
+  for (auto it = e.answers.begin(); it != e.answers.end(); ++it) {
+    const Impl* impl = find_impl(it.key());
+    if (!impl) {
+      out.push_back({"answers." + it.key(), it->dump(), "(no such implementation)"});
+      continue;
+    }
+    if (!impl->available) continue;
+    const json got = answer_to_json(e.value.kind, run_impl(*impl, e.value, s));
+    if (got != *it) out.push_back({"answers." + it.key(), it->dump(), got.dump()});
+  }
+  return out;
+}
+
+}  // namespace polyaudit

@@ -1,0 +1,380 @@
+#include "polyaudit/minimize/minimize.h"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+
+#include "polyaudit/check/metamorphic.h"
+#include "polyaudit/oracle/oracle.h"
+
+namespace polyaudit {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// v rounded to b significant bits (to nearest, ties to even).
+double round_to_bits(double v, int b) {
+  if (v == 0 || !std::isfinite(v)) return v;
+  int e = 0;
+  const double m = std::frexp(v, &e);
+  return std::ldexp(std::nearbyint(std::ldexp(m, b)), e - b);
+}
+
+/// a + b is exact iff its rounding error, found by TwoSum (Knuth), is zero.
+bool exact_sum(double a, double b) {
+  const double s = a + b, bb = s - a;
+  return std::isfinite(s) && (a - (s - bb)) + (b - bb) == 0;
+}
+
+/// The coordinates of a case: positions (translated and scaled together),
+/// directions (scaled on their own) and transform entries.
+struct Coordinates {
+  std::vector<double*> positions, directions, transform;
+};
+
+Coordinates coordinates(Case& c) {
+  Coordinates k;
+  if (is_planar_kind(c.kind)) {
+    for (Point2& p : c.polygon2) k.positions.insert(k.positions.end(), {&p.x, &p.y});
+    k.positions.insert(k.positions.end(), {&c.query2.x, &c.query2.y});
+    return k;
+  }
+  for (Point3& p : c.polygon3) k.positions.insert(k.positions.end(), {&p.x, &p.y, &p.z});
+  if (is_ray_kind(c.kind)) {
+    k.positions.insert(k.positions.end(), {&c.ray.origin.x, &c.ray.origin.y, &c.ray.origin.z});
+    k.directions = {&c.ray.direction.x, &c.ray.direction.y, &c.ray.direction.z};
+  } else {
+    k.positions.insert(k.positions.end(), {&c.query3.x, &c.query3.y, &c.query3.z});
+    for (auto& row : c.transform.m)
+      for (double& v : row) k.transform.push_back(&v);
+  }
+  return k;
+}
+
+std::size_t vertex_count(const Case& c) { return is_planar_kind(c.kind) ? c.polygon2.size() : c.polygon3.size(); }
+
+/// Simpler values than v, simplest first: 0, v in fewer bits, nearby small integers.
+std::vector<double> simpler_values(double v, const std::vector<double>& others) {
+  std::vector<double> out{0};
+  const int bits = significant_bits(v);
+  for (int b = 1; b < bits; ++b) out.push_back(round_to_bits(v, b));
+  if (std::fabs(v) < 0x1p20)
+    for (double d : {0.0, 1.0, -1.0}) out.push_back(std::trunc(v) + d);
+  for (double o : others) out.push_back(o);  // equal to another coordinate: a simpler incidence
+  std::vector<double> kept;
+  for (double c : out)
+    if (std::isfinite(c) && c != v && significant_bits(c) <= bits) kept.push_back(c);
+  std::stable_sort(kept.begin(), kept.end(), [](double a, double b) {
+    const int ba = significant_bits(a), bb = significant_bits(b);
+    if (ba != bb) return ba < bb;
+    return std::abs(a == 0 ? 0 : std::ilogb(a)) < std::abs(b == 0 ? 0 : std::ilogb(b));
+  });
+  kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+  return kept;
+}
+
+class Search {
+ public:
+  Search(const Impl& impl, const Case& c, Mismatches target, const MinimizeOptions& opt,
+         const std::function<void(const MinimizeStep&)>& on_step)
+      : impl_(impl), target_(target), opt_(opt), on_step_(on_step),
+        deadline_(Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt.seconds))) {
+    out_.value = c;
+    out_.classes = classify_case(impl_, c, opt_.compare, scratch_, &out_.truth);
+    size_ = case_size(c, out_.truth.degeneracy);
+    original_degeneracy_ = out_.truth.degeneracy;
+  }
+
+  Minimized run() {
+    for (bool progress = true; progress && !exhausted();) {
+      progress = false;
+      progress |= drop_vertices();
+      progress |= snap_coordinates();
+      progress |= shrink_ulps();
+      progress |= translate_and_scale();
+      progress |= simplify_transform();
+    }
+    out_.evaluations = evaluations_;
+    out_.verified = truth_difference(out_.truth, gmp_truth(out_.value)).empty();
+    return out_;
+  }
+
+ private:
+  bool exhausted() const { return evaluations_ >= opt_.max_evaluations || Clock::now() >= deadline_; }
+
+  /// Takes c if it still shows every target class and is simpler.
+  bool accept(const Case& c, const char* pass) {
+    if (exhausted()) return false;
+    ++evaluations_;
+    Truth t;
+    const Mismatches m = classify_case(impl_, c, opt_.compare, scratch_, &t);
+    if ((m & target_) != target_) return false;
+    // The same failure, not another one: no degeneracy class the original lacks
+    if ((t.degeneracy & ~original_degeneracy_) != 0) return false;
+    const CaseSize s = case_size(c, t.degeneracy);
+    if (!simpler(s, size_)) return false;
+    out_.value = c, out_.truth = std::move(t), out_.classes = m, size_ = s;
+    const MinimizeStep step{pass, s.vertices, s.max_bits};
+    out_.steps.push_back(step);
+    if (on_step_) on_step_(step);
+    return true;
+  }
+
+  /// ddmin over the vertex list, keeping at least 3 (triangles keep exactly 3).
+  bool drop_vertices() {
+    if (is_triangle_kind(out_.value.kind)) return false;
+    bool any = false;
+    for (std::size_t chunk = vertex_count(out_.value) / 2; chunk >= 1 && !exhausted(); chunk /= 2)
+      for (std::size_t start = 0; start + chunk <= vertex_count(out_.value) && !exhausted();) {
+        if (vertex_count(out_.value) - chunk < 3) break;
+        Case c = out_.value;
+        if (is_planar_kind(c.kind)) c.polygon2.erase(c.polygon2.begin() + start, c.polygon2.begin() + start + chunk);
+        else c.polygon3.erase(c.polygon3.begin() + start, c.polygon3.begin() + start + chunk);
+        if (accept(c, "drop_vertices")) any = true;
+        else start += chunk;
+      }
+    return any;
+  }
+
+  /// Each coordinate to the simplest double that keeps the failure.
+  bool snap_coordinates() {
+    bool any = false;
+    const std::size_t n = coordinates(out_.value).positions.size() + coordinates(out_.value).directions.size();
+    for (std::size_t k = 0; k < n && !exhausted(); ++k) {
+      Case base = out_.value;
+      Coordinates co = coordinates(base);
+      std::vector<double*> all = co.positions;
+      all.insert(all.end(), co.directions.begin(), co.directions.end());
+      std::vector<double> others;
+      for (double* p : all)
+        if (p != all[k]) others.push_back(*p);
+      for (double v : simpler_values(*all[k], others)) {
+        Case c = out_.value;
+        Coordinates cc = coordinates(c);
+        std::vector<double*> ca = cc.positions;
+        ca.insert(ca.end(), cc.directions.begin(), cc.directions.end());
+        *ca[k] = v;
+        if (accept(c, "snap_coordinates")) {
+          any = true;
+          break;
+        }
+      }
+    }
+    return any;
+  }
+
+  /// Each coordinate a few ulps from a short value: halve the ulp distance.
+  bool shrink_ulps() {
+    bool any = false;
+    const std::size_t n = coordinates(out_.value).positions.size();
+    for (std::size_t k = 0; k < n && !exhausted(); ++k) {
+      const double v = *coordinates(out_.value).positions[k];
+      const double anchor = round_to_bits(v, std::max(1, significant_bits(v) - 12));
+      if (anchor == v || std::signbit(anchor) != std::signbit(v)) continue;
+      const std::int64_t from = std::bit_cast<std::int64_t>(anchor), to = std::bit_cast<std::int64_t>(v);
+      for (std::int64_t dist = (to - from) / 2; dist != 0 && !exhausted(); dist /= 2) {
+        Case c = out_.value;
+        *coordinates(c).positions[k] = std::bit_cast<double>(from + dist);
+        if (accept(c, "shrink_ulps")) any = true;
+      }
+    }
+    return any;
+  }
+
+  /// Translate positions by a short amount, and scale by powers of two, toward small magnitudes.
+  bool translate_and_scale() {
+    bool any = false;
+    const int dims = is_planar_kind(out_.value.kind) ? 2 : 3;
+    for (int axis = 0; axis < dims && !exhausted(); ++axis) {
+      const double first = *coordinates(out_.value).positions[axis];
+      for (int b = 1; b <= 8; ++b) {
+        const double shift = round_to_bits(first, b);
+        if (shift == 0) continue;
+        Case c = out_.value;
+        bool exact = true;
+        const auto pos = coordinates(c).positions;
+        for (std::size_t i = axis; i < pos.size(); i += dims) {
+          exact &= exact_sum(*pos[i], -shift);
+          *pos[i] -= shift;
+        }
+        if (exact && accept(c, "translate")) {
+          any = true;
+          break;
+        }
+      }
+    }
+    auto rescale = [&](bool directions) {
+      const Coordinates co = coordinates(out_.value);
+      const auto& vals = directions ? co.directions : co.positions;
+      int top = -1100;
+      for (double* p : vals)
+        if (*p != 0) top = std::max(top, std::ilogb(*p));
+      if (top == -1100 || top == 0) return;
+      for (int k : {-top, -top + 2, -top / 2}) {
+        if (k == 0) continue;
+        Case c = out_.value;
+        const Coordinates cc = coordinates(c);
+        bool exact = true;
+        for (double* p : directions ? cc.directions : cc.positions) {
+          const double s = std::ldexp(*p, k);
+          exact &= std::isfinite(s) && std::ldexp(s, -k) == *p;
+          *p = s;
+        }
+        if (exact && accept(c, "scale")) {
+          any = true;
+          return;
+        }
+      }
+    };
+    rescale(false);
+    rescale(true);
+    return any;
+  }
+
+  /// Transform entries toward the identity, then toward short values.
+  bool simplify_transform() {
+    if (out_.value.kind != Kind::affine_barycentric) return false;
+    bool any = false;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 4 && !exhausted(); ++j) {
+        const double v = out_.value.transform.m[i][j], identity = i == j ? 1 : 0;
+        std::vector<double> candidates{identity};
+        for (double s : simpler_values(v, {})) candidates.push_back(s);
+        for (double s : candidates) {
+          if (s == v) continue;
+          Case c = out_.value;
+          c.transform.m[i][j] = s;
+          if (accept(c, "simplify_transform")) {
+            any = true;
+            break;
+          }
+        }
+      }
+    return any;
+  }
+
+  const Impl& impl_;
+  const Mismatches target_;
+  const MinimizeOptions& opt_;
+  const std::function<void(const MinimizeStep&)>& on_step_;
+  const Clock::time_point deadline_;
+  Scratch scratch_;
+  Minimized out_;
+  CaseSize size_;
+  Degeneracies original_degeneracy_ = 0;
+  std::uint64_t evaluations_ = 0;
+};
+
+}  // namespace
+
+Mismatches classify_case(const Impl& impl, const Case& c, const CompareOptions& opt, Scratch& s, Truth* truth) {
+  *truth = cgal_truth(c);
+  if (!truth->internal_error.empty()) return 0;
+  const ImplAnswer got = run_impl(impl, c, s);
+  Mismatches m = compare(impl, c, *truth, got, opt);
+  int broken = 0;
+  for (std::uint64_t salt : {0, 1, 2, 3, 9, 10})
+    if (!find_inconsistencies(impl, c, *truth, got, salt, s, &broken).empty()) {
+      m |= Mismatches(Mismatch::inconsistent);
+      break;
+    }
+  return m;
+}
+
+int significant_bits(double d) {
+  if (d == 0 || !std::isfinite(d)) return 0;
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(d);
+  std::uint64_t mant = bits & ((std::uint64_t(1) << 52) - 1);
+  if ((bits >> 52 & 0x7ff) != 0) mant |= std::uint64_t(1) << 52;
+  return 64 - std::countl_zero(mant) - std::countr_zero(mant);
+}
+
+CaseSize case_size(const Case& c, Degeneracies degeneracy) {
+  CaseSize s;
+  s.vertices = vertex_count(c);
+  Case copy = c;
+  const Coordinates co = coordinates(copy);
+  for (const auto* group : {&co.positions, &co.directions, &co.transform})
+    for (double* p : *group) {
+      const int b = significant_bits(*p);
+      s.max_bits = std::max(s.max_bits, b);
+      s.total_bits += b;
+      if (*p != 0) s.total_exponent += std::abs(std::ilogb(*p));
+    }
+  s.degeneracies = std::popcount(degeneracy);
+  return s;
+}
+
+bool simpler(const CaseSize& a, const CaseSize& b) {
+  if (a.vertices != b.vertices) return a.vertices < b.vertices;
+  if (a.total_bits != b.total_bits) return a.total_bits < b.total_bits;
+  if (a.degeneracies != b.degeneracies) return a.degeneracies < b.degeneracies;
+  return a.total_exponent < b.total_exponent;
+}
+
+Minimized minimize(const Impl& impl, const Case& c, Mismatches target, const MinimizeOptions& opt,
+                   const std::function<void(const MinimizeStep&)>& on_step) {
+  return Search(impl, c, target, opt, on_step).run();
+}
+
+}  // namespace polyaudit
+
+#include <atomic>
+#include <thread>
+
+namespace polyaudit {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+}  // namespace
+
+MinimizeSummary minimize_witnesses(const std::vector<Target>& targets, CampaignResult& result,
+                                   const MinimizeOptions& opt, int jobs) {
+  std::vector<std::pair<std::size_t, Finding*>> work;
+  for (std::size_t t = 0; t < result.stats.size(); ++t)
+    for (Finding& f : result.stats[t].witnesses)
+      if (f.source != "fan") work.push_back({t, &f});
+  std::atomic<std::size_t> next{0}, unverified{0};
+  auto worker = [&] {
+    Scratch s;
+    for (std::size_t k = next++; k < work.size(); k = next++) {
+      Finding& f = *work[k].second;
+      const Impl& impl = *targets[work[k].first].impl;
+      const Minimized m = minimize(impl, f.value, f.classes, opt);
+      if (!m.verified) {
+        ++unverified;
+        continue;
+      }
+      f.value = m.value;
+      f.truth = m.truth;
+      f.got = run_impl(impl, m.value, s);
+      f.minimized = true;
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  MinimizeSummary sum;
+  std::vector<double> vertices, bits;
+  for (auto& [t, f] : work) {
+    if (!f->minimized) continue;
+    const CaseSize s = case_size(f->value, f->truth.degeneracy);
+    vertices.push_back(double(s.vertices));
+    bits.push_back(double(s.max_bits));
+  }
+  sum.witnesses = work.size();
+  sum.unverified = unverified;
+  sum.verified = vertices.size();
+  sum.median_vertices = median(vertices);
+  sum.median_bits = median(bits);
+  return sum;
+}
+
+}  // namespace polyaudit
