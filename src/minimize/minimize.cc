@@ -91,6 +91,7 @@ class Search {
       progress = false;
       progress |= drop_vertices();
       progress |= snap_coordinates();
+      progress |= snap_shared_values();
       progress |= shrink_ulps();
       progress |= translate_and_scale();
       progress |= simplify_transform();
@@ -156,6 +157,33 @@ class Search {
         ca.insert(ca.end(), cc.directions.begin(), cc.directions.end());
         *ca[k] = v;
         if (accept(c, "snap_coordinates")) {
+          any = true;
+          break;
+        }
+      }
+    }
+    return any;
+  }
+
+  /// Every coordinate equal to a value at once, so that incidences (a query on
+  /// a vertex, on a vertex's horizontal line) survive the snap.
+  bool snap_shared_values() {
+    bool any = false;
+    std::vector<double> values;
+    for (double* p : coordinates(out_.value).positions) values.push_back(*p);
+    std::sort(values.begin(), values.end());
+    values.erase(std::unique(values.begin(), values.end()), values.end());
+    for (double v : values) {
+      if (exhausted()) break;
+      std::vector<double> others;
+      for (double o : values)
+        if (o != v) others.push_back(o);
+      for (double target : simpler_values(v, others)) {
+        Case c = out_.value;
+        bool touched = false;
+        for (double* p : coordinates(c).positions)
+          if (std::bit_cast<std::uint64_t>(*p) == std::bit_cast<std::uint64_t>(v)) *p = target, touched = true;
+        if (touched && accept(c, "snap_shared_values")) {
           any = true;
           break;
         }

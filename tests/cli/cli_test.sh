@@ -64,5 +64,21 @@ rc=$?
 if [ "$rc" -eq 1 ] && grep -q '"interrupted": true' partial.json; then pass=$((pass + 1)); else
   echo "FAIL interrupt: exit $rc"; failures=$((failures + 1)); fi
 
+# minimize: one line per accepted step, then the witness
+expect minimize-steps 1 '^minimize: [a-z_]+ vertices=[0-9]+ bits=[0-9]+' -- "$PA" minimize log.jsonl --minimize-seconds 1
+expect minimize-needs-impl 2 'use --impl NAME' -- "$PA" minimize edge.json
+
+# corpus add, replay (clean: exit 0), a tampered entry (exit 1), update
+expect corpus-add 0 'corpus: [1-9][0-9]* added' -- "$PA" corpus add report.json --dir corpus
+expect replay-clean 0 'replay: [0-9]+ entries, 0 differ' -- "$PA" replay corpus
+entry="$(find corpus -name '*.json' | head -1)"
+sed -i 's/"side": "inside"/"side": "SWAPPED"/; s/"side": "outside"/"side": "inside"/; s/"side": "SWAPPED"/"side": "outside"/' "$entry"
+expect replay-differs 1 'replay: .*: answers\..*: expected .*, received ' -- "$PA" replay corpus
+expect corpus-update 0 'corpus: 1 of [0-9]+ entries re-recorded' -- "$PA" corpus update --dir corpus
+expect replay-after-update 0 '0 differ' -- "$PA" replay corpus
+printf '{"signature":"x"}' > corpus/point-in-polygon/bad.json
+expect replay-bad-entry 2 "bad.json:1: field 'case': missing" -- "$PA" replay corpus
+expect replay-nothing 2 'no corpus files' -- "$PA" replay empty-dir-that-does-not-exist
+
 echo "cli: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]
