@@ -87,7 +87,8 @@ target_link_libraries(pa_minimize PUBLIC pa_campaign)
 
 # Stage 6: logs, reports, the corpus and pictures.
 add_library(pa_report STATIC
-  src/report/report.cc)
+  src/report/report.cc
+  src/report/svg.cc)
 target_link_libraries(pa_report PUBLIC pa_campaign pa_minimize)
 
 add_library(pa_corpus STATIC
@@ -102,7 +103,8 @@ add_executable(polyaudit
   src/cli/campaign_cli.cc
   src/cli/finding_input.cc
   src/cli/cmd_minimize.cc
-  src/cli/cmd_corpus.cc)
+  src/cli/cmd_corpus.cc
+  src/cli/cmd_show.cc)
 target_link_libraries(polyaudit PRIVATE pa_corpus CLI11::CLI11)
 
 enable_testing()

@@ -24,5 +24,6 @@ std::function<ExitCode()> setup_fuzz(CLI::App* sub);
 std::function<ExitCode()> setup_minimize(CLI::App* sub);
 std::function<ExitCode()> setup_corpus(CLI::App* sub);
 std::function<ExitCode()> setup_replay(CLI::App* sub);
+std::function<ExitCode()> setup_show(CLI::App* sub);
 
 }  // namespace polyaudit::cli

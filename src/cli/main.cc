@@ -15,6 +15,7 @@ const Command kCommands[] = {
     {"minimize", "shrink findings (case, log, report) to readable witnesses", setup_minimize},
     {"corpus", "the regression corpus: add findings, update after a change", setup_corpus},
     {"replay", "re-run corpus entries; exit 1 when any answer differs", setup_replay},
+    {"show", "draw a case as SVG, with the doubles around it", setup_show},
 };
 
 }  // namespace

@@ -80,5 +80,10 @@ printf '{"signature":"x"}' > corpus/point-in-polygon/bad.json
 expect replay-bad-entry 2 "bad.json:1: field 'case': missing" -- "$PA" replay corpus
 expect replay-nothing 2 'no corpus files' -- "$PA" replay empty-dir-that-does-not-exist
 
+# show: an SVG of a case, with the implementation's wrong doubles ringed
+expect show-svg 0 'show: wrote case.svg' -- "$PA" show edge.json --impl crossing-parity/double --svg case.svg
+grep -q '<svg' case.svg && grep -q 'red rings: crossing-parity/double' case.svg && pass=$((pass + 1)) || { echo "FAIL case.svg"; failures=$((failures + 1)); }
+expect show-bad-impl 2 "--impl: no implementation 'nope'" -- "$PA" show edge.json --impl nope --svg x.svg
+
 echo "cli: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]

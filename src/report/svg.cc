@@ -1,0 +1,188 @@
+#include "polyaudit/report/svg.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "polyaudit/cases/hexfloat.h"
+#include "polyaudit/oracle/oracle.h"
+
+namespace polyaudit {
+namespace {
+
+/// The case seen in 2D: the polygon, the point of interest, and how to move
+/// that point by (i, j) ulps and ask again.
+struct Planar {
+  Polygon2 poly;
+  Point2 focus;
+  int axis = 2;  ///< rays: the dropped axis
+};
+
+Point2 drop(Point3 p, int axis) {
+  if (axis == 0) return {p.y, p.z};
+  if (axis == 1) return {p.z, p.x};
+  return {p.x, p.y};
+}
+
+Planar planar(const Case& c, const Truth& t) {
+  Planar p;
+  if (is_planar_kind(c.kind)) {
+    p.poly = c.polygon2;
+    p.focus = c.query2;
+    return p;
+  }
+  // Drop the dominant axis of the first non-degenerate normal
+  Vec3<double> n{0, 0, 1};
+  const auto& v = c.polygon3;
+  for (std::size_t i = 2; i < v.size(); ++i) {
+    n = cross(v[1] - v[0], v[i] - v[0]);
+    if (!(n == Vec3<double>{0, 0, 0})) break;
+  }
+  const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+  p.axis = ax >= ay && ax >= az ? 0 : (ay >= az ? 1 : 2);
+  for (Point3 q : v) p.poly.push_back(drop(q, p.axis));
+  const Point3 hit = is_ray_kind(c.kind) && t.meet != PlaneMeet::parallel && t.meet != PlaneMeet::in_plane &&
+                             t.meet != PlaneMeet::undefined
+                         ? Point3{t.hit_point[0].get_d(), t.hit_point[1].get_d(), t.hit_point[2].get_d()}
+                         : (is_ray_kind(c.kind) ? c.ray.origin : c.query3);
+  p.focus = drop(hit, p.axis);
+  return p;
+}
+
+/// v moved by k ulps, in float ulps for the float lane.
+double svg_step(double v, long k, bool in_float) {
+  for (long i = 0; i < std::labs(k); ++i)
+    v = in_float ? double(std::nextafter(float(v), k > 0 ? INFINITY : -INFINITY))
+                 : std::nextafter(v, k > 0 ? INFINITY : -INFINITY);
+  return v;
+}
+
+/// The case moved by (i, j) ulps: the query, or the ray's origin in the plane's two axes.
+Case moved(const Case& c, const Planar& p, long i, long j, bool f) {
+  Case m = c;
+  auto step = [f](double v, long k) { return svg_step(v, k, f); };
+  if (is_planar_kind(c.kind)) {
+    m.query2 = {step(c.query2.x, i), step(c.query2.y, j)};
+  } else if (is_ray_kind(c.kind)) {
+    double* o[3] = {&m.ray.origin.x, &m.ray.origin.y, &m.ray.origin.z};
+    const int u = (p.axis + 1) % 3, w = (p.axis + 2) % 3;
+    *o[u] = step(*o[u], i), *o[w] = step(*o[w], j);
+  } else {
+    double* q[3] = {&m.query3.x, &m.query3.y, &m.query3.z};
+    const int u = (p.axis + 1) % 3, w = (p.axis + 2) % 3;
+    *q[u] = step(*q[u], i), *q[w] = step(*q[w], j);
+  }
+  return m;
+}
+
+/// The exact side of a case, whatever its kind (hits as inside).
+Side side_of(const Case& c, const Truth& t) {
+  if (is_ray_kind(c.kind)) {
+    const Hit h = exact_hit(t, FillRule::evenodd);
+    return h == Hit::hit ? Side::inside : (h == Hit::boundary ? Side::boundary : Side::outside);
+  }
+  return exact_side(t, FillRule::evenodd);
+}
+
+double ulp_at(double v, double fallback, bool in_float) {
+  const double a = std::fabs(v) > 0 ? std::fabs(v) : fallback;
+  return in_float ? double(std::nextafter(float(a), INFINITY)) - a : std::nextafter(a, INFINITY) - a;
+}
+
+}  // namespace
+
+std::string case_svg(const Case& c, const SvgOptions& opt) {
+  const Truth truth = cgal_truth(c);
+  const Planar p = planar(c, truth);
+  std::string s = R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
+  s += R"~(<rect width="860" height="520" fill="white"/>)~";
+
+  // Left: the polygon, fitted to a 400 x 400 box
+  double lo_x = p.focus.x, hi_x = lo_x, lo_y = p.focus.y, hi_y = lo_y;
+  for (Point2 v : p.poly) lo_x = std::min(lo_x, v.x), hi_x = std::max(hi_x, v.x), lo_y = std::min(lo_y, v.y), hi_y = std::max(hi_y, v.y);
+  const double span = std::max({hi_x - lo_x, hi_y - lo_y, 1e-300});
+  auto X = [&](double x) { return 30 + 400 * (x - lo_x) / span; };
+  auto Y = [&](double y) { return 450 - 400 * (y - lo_y) / span; };
+  std::string pts;
+  for (Point2 v : p.poly) pts += fmt::format("{:.3f},{:.3f} ", X(v.x), Y(v.y));
+  s += fmt::format(R"~(<polygon points="{}" fill="#cfe0f5" fill-rule="evenodd" stroke="#1f3b73" stroke-width="1.5"/>)~", pts);
+  for (std::size_t i = 0; i < p.poly.size(); ++i)
+    s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="3" fill="#1f3b73"/><text x="{:.3f}" y="{:.3f}">v{}</text>)~",
+                     X(p.poly[i].x), Y(p.poly[i].y), X(p.poly[i].x) + 5, Y(p.poly[i].y) - 5, i);
+  s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="5" fill="none" stroke="#c0392b" stroke-width="2"/>)~", X(p.focus.x), Y(p.focus.y));
+  s += fmt::format(R"~(<text x="20" y="20" font-size="13">{}: exact {}{}</text>)~", name(c.kind),
+                   location_name(truth, FillRule::evenodd),
+                   is_ray_kind(c.kind) ? fmt::format(" (ray projected along axis {})", "xyz"[p.axis]) : "");
+
+  // Right: the doubles around the focus, in ulps
+  const int g = opt.half_width;
+  const bool in_float = opt.impl && opt.impl->lane == Lane::float32;
+  const bool ray = is_ray_kind(c.kind);
+  // Rays: the dots are rays whose origin moved by (i, j) ulps in the plane's two axes
+  const Point2 grid_at = ray ? drop(c.ray.origin, p.axis) : p.focus;
+  const double ux = ulp_at(grid_at.x, std::max(std::fabs(lo_x), std::fabs(hi_x)) * 0x1p-52, in_float);
+  const double uy = ulp_at(grid_at.y, std::max(std::fabs(lo_y), std::fabs(hi_y)) * 0x1p-52, in_float);
+  const double box = 380, x0 = 460, y0 = 60, cell = box / (2 * g);
+  auto IX = [&](double i) { return x0 + (i + g) * cell; };
+  auto IY = [&](double j) { return y0 + box - (j + g) * cell; };
+  s += fmt::format(R"~(<defs><clipPath id="inset"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath></defs>)~", x0, y0, box, box);
+  s += fmt::format(R"~(<rect x="{}" y="{}" width="{}" height="{}" fill="#fafafa" stroke="#999"/>)~", x0, y0, box, box);
+  // Edges, exactly, through the actual doubles: ulps are not uniform across a
+  // power of two, so positions are found between the neighbouring rows/columns
+  std::vector<mpq_class> xs, ys;
+  for (int i = -g - 1; i <= g + 1; ++i) xs.emplace_back(svg_step(p.focus.x, i, in_float));
+  for (int j = -g - 1; j <= g + 1; ++j) ys.emplace_back(svg_step(p.focus.y, j, in_float));
+  auto index_of = [&](const std::vector<mpq_class>& grid, const mpq_class& v) {
+    if (v <= grid.front()) return double(-g - 2);
+    for (std::size_t k = 1; k < grid.size(); ++k)
+      if (v <= grid[k]) return double(k) - g - 2 + mpq_class((v - grid[k - 1]) / (grid[k] - grid[k - 1])).get_d();
+    return double(g + 2);
+  };
+  for (std::size_t k = 0; k < p.poly.size() && !ray; ++k) {
+    const Point2 a = p.poly[k], b = p.poly[(k + 1) % p.poly.size()];
+    if (a == b) continue;
+    std::string line;
+    if (a.x == b.x) {
+      const double col = index_of(xs, mpq_class(a.x));
+      line = fmt::format("{:.3f},{:.3f} {:.3f},{:.3f}", IX(col), IY(-g - 2), IX(col), IY(g + 2));
+    } else {
+      const mpq_class slope = (mpq_class(b.y) - a.y) / (mpq_class(b.x) - a.x);
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        const mpq_class y = mpq_class(a.y) + slope * (xs[i] - a.x);
+        line += fmt::format("{:.3f},{:.3f} ", IX(double(i) - g - 1), IY(index_of(ys, y)));
+      }
+    }
+    s += fmt::format(R"~(<polyline points="{}" fill="none" stroke="#1f3b73" stroke-width="1.5" clip-path="url(#inset)"/>)~", line);
+  }
+  Scratch scratch;
+  int wrong = 0;
+  for (int i = -g; i <= g; ++i)
+    for (int j = -g; j <= g; ++j) {
+      const Case m = moved(c, p, i, j, in_float);
+      const Truth t = cgal_truth(m);
+      const Side side = side_of(m, t);
+      const char* fill = side == Side::inside ? "#2e6fd0" : (side == Side::boundary ? "#111" : "#fff");
+      s += fmt::format(R"~(<circle cx="{:.2f}" cy="{:.2f}" r="{:.2f}" fill="{}" stroke="#555" stroke-width="0.6"/>)~",
+                       IX(i), IY(j), cell * 0.22, fill);
+      if (opt.impl && applies(*opt.impl, c.kind) &&
+          compare(*opt.impl, m, t, run_impl(*opt.impl, m, scratch), CompareOptions{}) != 0) {
+        ++wrong;
+        s += fmt::format(R"~(<circle cx="{:.2f}" cy="{:.2f}" r="{:.2f}" fill="none" stroke="#c0392b" stroke-width="1.6"/>)~",
+                         IX(i), IY(j), cell * 0.4);
+      }
+    }
+  s += fmt::format(R"~(<rect x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" fill="none" stroke="#e67e22" stroke-width="1.5"/>)~",
+                   IX(-0.5), IY(0.5), cell, cell);
+  s += fmt::format(R"~(<text x="{}" y="{}">{} around it, +-{} ulps: x ulp {}, y ulp {}</text>)~", x0, y0 - 28,
+                   ray ? "ray origins" : (in_float ? "floats" : "doubles"), g, hexfloat(ux), hexfloat(uy));
+  s += fmt::format(R"~(<text x="{}" y="{}">blue: exact inside, black: boundary, white: outside</text>)~", x0, y0 - 14);
+  if (opt.impl)
+    s += fmt::format(R"~(<text x="{}" y="{}" fill="#c0392b">red rings: {} wrong ({} of {})</text>)~", x0, y0 + box + 18,
+                     opt.impl->name, wrong, (2 * g + 1) * (2 * g + 1));
+  s += fmt::format(R"~(<text x="20" y="478">focus x = {} ({})</text>)~", hexfloat(p.focus.x), decimal17(p.focus.x));
+  s += fmt::format(R"~(<text x="20" y="494">focus y = {} ({})</text>)~", hexfloat(p.focus.y), decimal17(p.focus.y));
+  s += "</svg>\n";
+  return s;
+}
+
+}  // namespace polyaudit
