@@ -5,7 +5,6 @@
 #include <csignal>
 #include <fstream>
 #include <set>
-#include <tuple>
 #include <thread>
 
 #include <fmt/format.h>
@@ -104,13 +103,11 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
   std::signal(SIGTERM, on_interrupt);
 
   std::set<std::string> seen;
-  std::set<std::tuple<const Impl*, Kind, Mismatches>> announced;
   bool log_failed = false;
   auto sink = [&](const Finding& fd, const Target& t) {
     if (f.dedup && !seen.insert(finding_signature(fd, t)).second) return;
-    // One line per new (implementation, kind, classes), or per finding with --verbose
-    const bool is_new = announced.insert({t.impl, t.kind, fd.classes}).second;
-    if (!f.quiet && (is_new || f.verbose))
+    // Every finding as it happens with --verbose; otherwise the minimized witnesses at the end
+    if (f.verbose)
       fmt::print("mismatch: {} {} {}\n", fmt::join(mismatch_names(fd.classes), ","), t.impl->name, replay_token(fd, t));
     if (log.is_open() && !log.write(finding_record(fd, t))) log_failed = true;
   };
@@ -131,6 +128,14 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
     minimized = minimize_witnesses(targets, r, mo, opt.jobs);
   }
 
+  if (!f.quiet && !f.verbose)
+    for (std::size_t t = 0; t < targets.size(); ++t)
+      for (const Finding& w : r.stats[t].witnesses) {
+        const CaseSize size = case_size(w.value, w.truth.degeneracy);
+        fmt::print("mismatch: {} {} {} signature={} vertices={} bits={}{}\n", fmt::join(mismatch_names(w.classes), ","),
+                   targets[t].impl->name, replay_token(w, targets[t]), finding_signature(w, targets[t]), size.vertices,
+                   size.max_bits, w.minimized ? "" : " (as found)");
+      }
   if (!f.quiet) fmt::print("{}", report_table(targets, r));
   std::uint64_t total = 0, cases = 0;
   for (const TargetStats& s : r.stats) total += s.mismatches, cases += s.cases;
