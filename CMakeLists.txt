@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(polyaudit VERSION 0.1.0 LANGUAGES CXX)
+project(polyaudit VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -66,6 +66,11 @@ add_library(pa_fuzz STATIC
   src/fuzz/generators.cc)
 target_link_libraries(pa_fuzz PUBLIC pa_cases)
 
+# Stage 2: users' implementations through the C plugin ABI, in child processes.
+add_library(pa_plugin_host STATIC
+  src/plugin_host/plugin_host.cc)
+target_link_libraries(pa_plugin_host PUBLIC pa_impl ${CMAKE_DL_LIBS})
+
 # Stage 3: the comparator and the multi-answer checks (no CGAL).
 add_library(pa_check STATIC
   src/check/compare.cc
@@ -88,6 +93,7 @@ target_link_libraries(pa_minimize PUBLIC pa_campaign)
 # Stage 6: logs, reports, the corpus and pictures.
 add_library(pa_report STATIC
   src/report/report.cc
+  src/report/formats.cc
   src/report/svg.cc)
 target_link_libraries(pa_report PUBLIC pa_campaign pa_minimize)
 
@@ -95,8 +101,9 @@ add_library(pa_corpus STATIC
   src/corpus/corpus.cc)
 target_link_libraries(pa_corpus PUBLIC pa_report)
 
-add_executable(polyaudit
-  src/cli/main.cc
+# The command line, as a library so a custom audit binary can link it.
+add_library(pa_cli STATIC
+  src/cli/cli.cc
   src/cli/cmd_list.cc
   src/cli/cmd_eval.cc
   src/cli/cmd_audit.cc
@@ -104,8 +111,23 @@ add_executable(polyaudit
   src/cli/finding_input.cc
   src/cli/cmd_minimize.cc
   src/cli/cmd_corpus.cc
-  src/cli/cmd_show.cc)
-target_link_libraries(polyaudit PRIVATE pa_corpus CLI11::CLI11)
+  src/cli/cmd_show.cc
+  src/cli/cmd_serve_plugin.cc)
+target_include_directories(pa_cli PUBLIC src/cli)
+target_link_libraries(pa_cli PUBLIC pa_corpus pa_plugin_host CLI11::CLI11)
+
+add_executable(polyaudit src/cli/main.cc)
+target_link_libraries(polyaudit PRIVATE pa_cli)
+
+# Example plugins (the C ABI of include/polyaudit/plugin.h) and a custom audit binary
+foreach(example point_crossing ray_moller bary_cramer)
+  add_library(example_${example} MODULE examples/plugins/${example}.c)
+  set_target_properties(example_${example} PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
+  target_link_libraries(example_${example} PRIVATE m)
+endforeach()
+add_executable(custom_audit examples/custom_audit/custom_audit.cc)
+set_target_properties(custom_audit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
+target_link_libraries(custom_audit PRIVATE pa_cli)
 
 enable_testing()
 add_subdirectory(tests)

@@ -10,15 +10,22 @@ add_executable(polyaudit_tests
   campaign/campaign_test.cc
   corpus/corpus_regression_test.cc
   corpus/corpus_test.cc
-  minimize/minimize_test.cc)
+  minimize/minimize_test.cc
+  report/formats_test.cc)
 target_link_libraries(polyaudit_tests PRIVATE pa_corpus Boost::unit_test_framework)
 target_include_directories(polyaudit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(polyaudit_tests PRIVATE
   POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(suite cases impl oracle fuzz check campaign minimizer corpus_files corpus)
+foreach(suite cases impl oracle fuzz check campaign minimizer corpus_files corpus report_formats)
   add_test(NAME ${suite} COMMAND polyaudit_tests --run_test=${suite} --log_level=message)
 endforeach()
 
+# Plugins that crash, hang or answer out of range, for the isolation tests
+add_library(test_misbehaving MODULE plugins/misbehaving.c)
+set_target_properties(test_misbehaving PROPERTIES PREFIX "lib")
+
 # End-to-end: the binary's exit codes, messages and files
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:polyaudit>)
+add_test(NAME plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_test.sh $<TARGET_FILE:polyaudit>
+         ${CMAKE_BINARY_DIR}/examples $<TARGET_FILE:test_misbehaving> $<TARGET_FILE:custom_audit>)

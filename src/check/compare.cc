@@ -112,6 +112,8 @@ double barycentric_error_ulps(const std::array<mpq_class, 3>& exact, const Baryc
 
 Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
                    const CompareOptions& opt) {
+  if (got.outcome == Outcome::crashed) return bit(Mismatch::crash);
+  if (got.outcome == Outcome::timed_out) return bit(Mismatch::timeout);
   if (is_point_kind(c.kind)) {
     if (int(got.side) < 0 || int(got.side) > 2) return bit(Mismatch::invalid_answer);
     return compare_side(impl.policy, exact_side(truth, impl.fill_rule), got.side);

@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 
 #include "polyaudit/minimize/minimize.h"
+#include "polyaudit/plugin_host/plugin_host.h"
+#include "polyaudit/report/formats.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit::cli {
@@ -45,8 +47,18 @@ bool read_checkpoint(const std::string& path, const CampaignOptions& opt, std::u
 
 }  // namespace
 
+std::string self_executable() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  return n > 0 ? std::string(buf, std::size_t(n)) : std::string("polyaudit");
+}
+
 void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_option("--impl", f.impls, "implementation name or glob (repeatable)");
+  sub->add_option("--plugin", f.plugins, "audit your own function: PATH.so:SYMBOL (with --test; repeatable)");
+  sub->add_option("--policy", f.policy, "a plugin's boundary convention: closed, open, half-open, reports-boundary, any");
+  sub->add_option("--fill-rule", f.fill_rule, "a plugin's fill rule: evenodd or nonzero");
+  sub->add_option("--timeout-ms", f.timeout_ms, "a plugin call slower than this is a `timeout`");
   sub->add_option("--test", f.test, "test kind, e.g. point-in-polygon");
   sub->add_option("--seed", f.seed, "campaign seed");
   sub->add_option("--seconds", f.seconds, "wall-clock budget in seconds");
@@ -55,6 +67,9 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_option("--max-ulps", f.max_ulps, "barycentric-error threshold in ulps");
   sub->add_option("--report", f.report, "write the JSON report to FILE");
   sub->add_option("--log", f.log, "append every mismatch to FILE (JSON Lines)");
+  sub->add_option("--markdown", f.markdown, "write a Markdown summary (for a pull-request comment)");
+  sub->add_option("--sarif", f.sarif, "write SARIF 2.1.0 (for code scanning)");
+  sub->add_option("--junit", f.junit, "write JUnit XML (a testcase per implementation x class)");
   sub->add_flag("--progress", f.progress, "live progress line on stderr (when a terminal)");
   sub->add_flag("--no-progress", f.no_progress, "no progress line");
   sub->add_flag("--quiet", f.quiet, "print only the summary line");
@@ -73,7 +88,31 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
     }
     kinds.push_back(*k);
   }
-  const std::vector<Target> targets = builtin_targets(f.impls, kinds);
+  if (!f.plugins.empty()) {
+    const auto policy = parse_policy(f.policy);
+    const auto fill = parse_fill_rule(f.fill_rule);
+    if (!policy || !fill || kinds.size() != 1 || !plugin_kind_supported(kinds[0]) || f.timeout_ms <= 0) {
+      fmt::print(stderr, "polyaudit: --plugin: {}\n",
+                 !policy ? fmt::format("--policy: unknown policy '{}'", f.policy)
+                 : !fill ? fmt::format("--fill-rule: unknown fill rule '{}'", f.fill_rule)
+                 : f.timeout_ms <= 0 ? std::string("--timeout-ms must be positive")
+                 : kinds.empty() ? std::string("--test KIND is required with a plugin")
+                                 : fmt::format("kind '{}' has no plugin signature (see include/polyaudit/plugin.h)", f.test));
+      return ExitCode::usage_or_input_error;
+    }
+    enable_plugins(self_executable(), f.timeout_ms);
+    for (const std::string& spec : f.plugins) {
+      std::string why;
+      if (!probe_plugin(spec, kinds[0], &why)) {
+        fmt::print(stderr, "polyaudit: --plugin {}: {}\n", spec, why);
+        return ExitCode::usage_or_input_error;
+      }
+      register_implementation(make_plugin_impl(spec, kinds[0], *policy, *fill));
+    }
+  }
+  std::vector<std::string> globs = f.impls;
+  if (!f.plugins.empty() && globs.empty()) globs.push_back("plugin:*");
+  const std::vector<Target> targets = builtin_targets(globs, kinds);
   if (targets.empty()) {
     fmt::print(stderr, "polyaudit: no implementation matches --impl/--test (see `polyaudit list`)\n");
     return ExitCode::usage_or_input_error;
@@ -153,6 +192,15 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
     fmt::print(stderr, "polyaudit: {}\n", err);
     return ExitCode::internal_error;
   }
+  const std::pair<const std::string*, std::string> extra[] = {
+      {&f.markdown, f.markdown.empty() ? "" : report_markdown(targets, r)},
+      {&f.sarif, f.sarif.empty() ? "" : report_sarif(targets, r).dump(1) + "\n"},
+      {&f.junit, f.junit.empty() ? "" : report_junit(targets, r)}};
+  for (const auto& [path, text] : extra)
+    if (!path->empty() && !write_file_atomically(*path, text, &err)) {
+      fmt::print(stderr, "polyaudit: {}\n", err);
+      return ExitCode::internal_error;
+    }
   if (is_fuzz && !f.checkpoint.empty()) {
     const nlohmann::json cp{{"seed", opt.seed}, {"shard", fmt::format("{}/{}", opt.shard, opt.shards)},
                             {"blocks_done", r.blocks_done}};

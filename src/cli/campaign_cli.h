@@ -17,10 +17,14 @@ struct CampaignFlags {
   std::uint64_t cases = 0;
   int jobs = 0;
   double max_ulps = 8;
-  std::string report, log;
+  std::string report, log, markdown, sarif, junit;
   bool progress = true, no_progress = false, quiet = false, verbose = false;
   bool no_minimize = false;
   double minimize_seconds = 2;
+  // users' plugins
+  std::vector<std::string> plugins;
+  std::string policy = "closed", fill_rule = "evenodd";
+  int timeout_ms = 1000;
   // fuzz only
   std::string shard = "0/1";
   std::string checkpoint;
@@ -30,6 +34,9 @@ struct CampaignFlags {
 
 /// Registers the options common to audit and fuzz on `sub`.
 void add_campaign_options(CLI::App* sub, CampaignFlags& f);
+
+/// The path of this executable (it also serves plugin calls).
+std::string self_executable();
 
 /// Runs a campaign from parsed flags: prints the table, writes log and report.
 ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz);

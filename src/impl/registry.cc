@@ -23,14 +23,33 @@ bool cpu_has_fma() {
 #endif
 }
 
-const std::vector<Impl>& builtin_impls() {
-  static const std::vector<Impl> table = [] {
-    std::vector<Impl> t;
-    impl::add_strict_lanes(t);
-    impl::add_fma_lane(t, cpu_has_fma());
-    return t;
+namespace {
+
+std::deque<Impl>& table() {
+  static std::deque<Impl> t = [] {
+    std::vector<Impl> v;
+    impl::add_strict_lanes(v);
+    impl::add_fma_lane(v, cpu_has_fma());
+    return std::deque<Impl>(v.begin(), v.end());
   }();
-  return table;
+  return t;
+}
+
+ExternalCallerFactory g_external_factory = nullptr;
+
+}  // namespace
+
+void set_external_caller_factory(ExternalCallerFactory f) { g_external_factory = f; }
+
+Scratch::Scratch() {
+  if (g_external_factory) external = g_external_factory();
+}
+
+const std::deque<Impl>& builtin_impls() { return table(); }
+
+const Impl& register_implementation(Impl impl) {
+  table().push_back(std::move(impl));  // a deque keeps earlier references valid
+  return table().back();
 }
 
 const Impl* find_impl(std::string_view n) {
@@ -44,6 +63,12 @@ bool applies(const Impl& impl, Kind k) {
 }
 
 ImplAnswer run_impl(const Impl& impl, const Case& c, Scratch& s) {
+  if (!impl.plugin.empty()) {
+    if (s.external) return s.external->call(impl, c);
+    ImplAnswer none;
+    none.outcome = Outcome::crashed;  // no way to reach it: never silently "answered"
+    return none;
+  }
   ImplAnswer a;
   if (is_point_kind(c.kind)) a.side = impl.point(c.polygon2, c.query2, s);
   else if (is_ray_kind(c.kind)) a.ray = impl.ray(c.polygon3, c.ray, s);

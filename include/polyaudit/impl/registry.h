@@ -2,6 +2,8 @@
 // The table of built-in implementations under test: one row per (algorithm,
 // lane), each with the kinds it answers, its declared policy and fill rule.
 #include <array>
+#include <deque>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,12 +18,30 @@ namespace polyaudit {
 enum class Lane { float32, float64, float64_fma };
 std::string_view name(Lane l);
 
-/// Per-thread reusable buffers, so implementations allocate nothing per case.
+struct Impl;
+struct ImplAnswer;
+
+/// Runs implementations that live outside this process (plugins), one
+/// isolated child per instance.
+class ExternalCaller {
+ public:
+  virtual ~ExternalCaller() = default;
+  virtual ImplAnswer call(const Impl& impl, const Case& c) = 0;
+};
+
+/// Makes an ExternalCaller for each Scratch; set once by the driver when a plugin is loaded.
+using ExternalCallerFactory = std::unique_ptr<ExternalCaller> (*)();
+void set_external_caller_factory(ExternalCallerFactory f);
+
+/// Per-thread reusable buffers, so implementations allocate nothing per case,
+/// and this thread's connection to out-of-process implementations.
 struct Scratch {
+  Scratch();
   std::vector<Vec2<float>> f2, f2b;
   std::vector<Vec2<double>> d2, d2b;
   std::vector<Vec3<float>> f3;
   std::vector<Vec3<double>> d3;
+  std::unique_ptr<ExternalCaller> external;
 };
 
 /// What a ray test answered; t is meaningful on hit or boundary.
@@ -36,8 +56,12 @@ struct BarycentricAnswer {
   std::array<double, 3> lambda{};
 };
 
+/// Whether the implementation returned at all.
+enum class Outcome { answered, crashed, timed_out };
+
 /// An implementation's answer to a case; only the member of the case's kind is set.
 struct ImplAnswer {
+  Outcome outcome = Outcome::answered;
   Side side = Side::outside;
   RayAnswer ray;
   BarycentricAnswer bary;
@@ -59,14 +83,19 @@ struct Impl {
   FillRule fill_rule = FillRule::evenodd;
   Lane lane = Lane::float64;
   bool available = true;  ///< false for the FMA lane on a CPU without FMA
+  std::string plugin;     ///< "PATH:SYMBOL" for a plugin, run by Scratch::external
   PointTestFn point = nullptr;
   RayTestFn ray = nullptr;
   BarycentricFn barycentric = nullptr;
   AffineBarycentricFn affine_barycentric = nullptr;
 };
 
-/// Every built-in implementation, in a stable order.
-const std::vector<Impl>& builtin_impls();
+/// Every built-in implementation, in a stable order, then the registered ones.
+const std::deque<Impl>& builtin_impls();
+
+/// Adds an implementation (a custom audit binary's own, or a plugin) to the
+/// table. Call before any audit starts; the name must be unique.
+const Impl& register_implementation(Impl impl);
 
 /// The implementation named `name`, or nullptr.
 const Impl* find_impl(std::string_view name);

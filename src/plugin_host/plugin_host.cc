@@ -1,0 +1,290 @@
+#include "polyaudit/plugin_host/plugin_host.h"
+
+#include <dlfcn.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <fcntl.h>
+#include <map>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "polyaudit/plugin.h"
+
+extern char** environ;
+
+namespace polyaudit {
+namespace {
+
+std::string g_server;
+int g_timeout_ms = 1000;
+
+// --- the wire: one request, one reply, native byte order (same machine) -----
+
+struct Reply {
+  std::int32_t ret;
+  double values[3];
+};
+
+bool write_all(int fd, const void* data, std::size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w, n -= std::size_t(w);
+  }
+  return true;
+}
+
+bool read_all(int fd, void* data, std::size_t n) {
+  char* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t r = ::read(fd, p, n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    p += r, n -= std::size_t(r);
+  }
+  return true;
+}
+
+/// The request for a case: vertex count, then every double the signature takes.
+std::vector<double> encode(const Case& c) {
+  std::vector<double> d;
+  if (is_ray_kind(c.kind)) {
+    for (Point3 p : c.polygon3) d.insert(d.end(), {p.x, p.y, p.z});
+    d.insert(d.end(), {c.ray.origin.x, c.ray.origin.y, c.ray.origin.z, c.ray.direction.x, c.ray.direction.y,
+                       c.ray.direction.z});
+  } else {
+    for (Point2 p : c.polygon2) d.insert(d.end(), {p.x, p.y});
+    d.insert(d.end(), {c.query2.x, c.query2.y});
+  }
+  return d;
+}
+
+std::size_t vertices(const Case& c) { return is_ray_kind(c.kind) ? c.polygon3.size() : c.polygon2.size(); }
+
+Side side_of(int r) {
+  switch (r) {
+    case 0: return Side::outside;
+    case 1: return Side::inside;
+    case 2: return Side::boundary;
+  }
+  return static_cast<Side>(100 + r);  // outside the answer set: invalid-answer
+}
+
+Hit hit_of(int r) {
+  switch (r) {
+    case 0: return Hit::miss;
+    case 1: return Hit::hit;
+    case 2: return Hit::boundary;
+  }
+  return static_cast<Hit>(100 + r);
+}
+
+/// One child process serving one plugin.
+class Child {
+ public:
+  ~Child() { stop(); }
+
+  /// Starts the server; false and *err (the child's own words) on failure.
+  bool start(const std::string& spec, Kind kind, std::string* err) {
+    int to_child[2], from_child[2];
+    if (::pipe2(to_child, O_CLOEXEC) != 0 || ::pipe2(from_child, O_CLOEXEC) != 0) {
+      *err = fmt::format("pipe: {}", std::strerror(errno));
+      return false;
+    }
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_adddup2(&fa, to_child[0], 0);
+    posix_spawn_file_actions_adddup2(&fa, from_child[1], 1);
+    const std::string k(name(kind));
+    std::vector<std::string> args{g_server, "serve-plugin", spec, k};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const int rc = ::posix_spawn(&pid_, g_server.c_str(), &fa, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    ::close(to_child[0]);
+    ::close(from_child[1]);
+    in_ = to_child[1], out_ = from_child[0];
+    if (rc != 0) {
+      *err = fmt::format("cannot start {}: {}", g_server, std::strerror(rc));
+      stop();
+      return false;
+    }
+    // Handshake: status, then a message
+    std::int32_t status = -1, len = 0;
+    if (!read_all(out_, &status, sizeof status) || !read_all(out_, &len, sizeof len) || len < 0 || len > 4096) {
+      *err = "the plugin server died while loading the plugin";
+      stop();
+      return false;
+    }
+    std::string msg(std::size_t(len), '\0');
+    read_all(out_, msg.data(), msg.size());
+    if (status != 0) {
+      *err = msg;
+      stop();
+      return false;
+    }
+    return true;
+  }
+
+  bool running() const { return pid_ > 0; }
+
+  /// Sends one case; the outcome says whether it answered.
+  Outcome ask(const Case& c, Reply* reply) {
+    const std::vector<double> data = encode(c);
+    const std::uint32_t header[2] = {std::uint32_t(vertices(c)), std::uint32_t(data.size())};
+    if (!write_all(in_, header, sizeof header) || !write_all(in_, data.data(), data.size() * sizeof(double)))
+      return died();
+    pollfd p{out_, POLLIN, 0};
+    int ready;
+    do ready = ::poll(&p, 1, g_timeout_ms);
+    while (ready < 0 && errno == EINTR);
+    if (ready == 0) {
+      ::kill(pid_, SIGKILL);
+      stop();
+      return Outcome::timed_out;
+    }
+    if (!read_all(out_, reply, sizeof *reply)) return died();
+    return Outcome::answered;
+  }
+
+ private:
+  Outcome died() {
+    stop();
+    return Outcome::crashed;
+  }
+  void stop() {
+    if (in_ >= 0) ::close(in_);
+    if (out_ >= 0) ::close(out_);
+    in_ = out_ = -1;
+    if (pid_ > 0) {
+      int status = 0;
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, &status, 0);
+    }
+    pid_ = -1;
+  }
+  pid_t pid_ = -1;
+  int in_ = -1, out_ = -1;
+};
+
+/// A Scratch's connection to plugins: one child per plugin, restarted after a crash.
+class ProcessCaller : public ExternalCaller {
+ public:
+  ImplAnswer call(const Impl& impl, const Case& c) override {
+    Child& child = children_[impl.name];
+    ImplAnswer a;
+    std::string err;
+    if (!child.running() && !child.start(impl.plugin, c.kind, &err)) {
+      a.outcome = Outcome::crashed;
+      return a;
+    }
+    Reply r{};
+    a.outcome = child.ask(c, &r);
+    if (a.outcome != Outcome::answered) return a;
+    if (is_point_kind(c.kind)) {
+      a.side = side_of(r.ret);
+    } else if (is_ray_kind(c.kind)) {
+      a.ray.hit = hit_of(r.ret);
+      a.ray.t = r.values[0];
+    } else {
+      a.bary.degenerate = r.ret != 0;
+      a.bary.lambda = {r.values[0], r.values[1], r.values[2]};
+    }
+    return a;
+  }
+
+ private:
+  std::map<std::string, Child> children_;
+};
+
+std::unique_ptr<ExternalCaller> make_caller() { return std::make_unique<ProcessCaller>(); }
+
+std::pair<std::string, std::string> split_spec(const std::string& spec) {
+  const std::size_t colon = spec.rfind(':');
+  if (colon == std::string::npos) return {spec, ""};
+  return {spec.substr(0, colon), spec.substr(colon + 1)};
+}
+
+void handshake(std::int32_t status, const std::string& msg) {
+  const std::int32_t len = std::int32_t(msg.size());
+  write_all(1, &status, sizeof status);
+  write_all(1, &len, sizeof len);
+  write_all(1, msg.data(), msg.size());
+}
+
+}  // namespace
+
+bool plugin_kind_supported(Kind k) { return is_point_kind(k) || is_ray_kind(k) || k == Kind::barycentric; }
+
+Impl make_plugin_impl(const std::string& spec, Kind kind, Policy policy, FillRule fill) {
+  Impl i;
+  i.name = "plugin:" + split_spec(spec).second;
+  i.algorithm = i.name;
+  i.summary = "user plugin " + spec;
+  i.kinds = {kind};
+  i.policy = policy;
+  i.fill_rule = fill;
+  i.lane = Lane::float64;
+  i.plugin = spec;
+  return i;
+}
+
+bool probe_plugin(const std::string& spec, Kind kind, std::string* err) {
+  Child c;
+  return c.start(spec, kind, err);
+}
+
+void enable_plugins(const std::string& server, int timeout_ms) {
+  g_server = server;
+  g_timeout_ms = timeout_ms;
+  set_external_caller_factory(make_caller);
+}
+
+int serve_plugin(const std::string& spec, Kind kind) {
+  const auto [path, symbol] = split_spec(spec);
+  if (symbol.empty()) {
+    handshake(1, fmt::format("'{}': expected PATH.so:SYMBOL", spec));
+    return 2;
+  }
+  void* lib = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!lib) {
+    handshake(1, fmt::format("cannot load library: {}", ::dlerror()));
+    return 2;
+  }
+  void* fn = ::dlsym(lib, symbol.c_str());
+  if (!fn) {
+    handshake(1, fmt::format("no symbol '{}' in {}", symbol, path));
+    return 2;
+  }
+  handshake(0, "");
+  std::vector<double> d;
+  for (;;) {
+    std::uint32_t header[2];
+    if (!read_all(0, header, sizeof header)) return 0;  // the parent closed the pipe
+    d.resize(header[1]);
+    if (!read_all(0, d.data(), d.size() * sizeof(double))) return 0;
+    const std::size_t n = header[0];
+    Reply r{};
+    if (is_point_kind(kind)) {
+      r.ret = reinterpret_cast<polyaudit_point_fn>(fn)(d.data(), n, d[2 * n], d[2 * n + 1]);
+    } else if (is_ray_kind(kind)) {
+      r.ret = reinterpret_cast<polyaudit_ray_fn>(fn)(d.data(), n, &d[3 * n], &d[3 * n + 3], &r.values[0]);
+    } else {
+      r.ret = reinterpret_cast<polyaudit_barycentric_fn>(fn)(d.data(), d[6], d[7], r.values);
+    }
+    if (!write_all(1, &r, sizeof r)) return 0;
+  }
+}
+
+}  // namespace polyaudit

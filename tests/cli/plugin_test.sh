@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# End-to-end plugin audits: the example plugins, isolation of crashes and
+# hangs, clear errors, the report formats, and a custom audit binary.
+# Usage: plugin_test.sh POLYAUDIT EXAMPLES_DIR MISBEHAVING_SO CUSTOM_AUDIT
+set -u
+abs() { echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; }
+PA="$(abs "$1")"; EX="$(cd "$2" && pwd)"; BAD="$(abs "$3")"; CUSTOM="$(abs "$4")"
+WORK="$(mktemp -d)"
+trap 'rm -rf "$WORK"' EXIT
+cd "$WORK"
+failures=0
+pass=0
+expect() {  # expect NAME CODE REGEX -- command...
+  local name="$1" code="$2" regex="$3"
+  shift 4
+  local out rc
+  out="$("$@" 2>&1)"
+  rc=$?
+  if [ "$rc" -ne "$code" ] || ! grep -Eq -- "$regex" <<<"$out"; then
+    echo "FAIL $name: exit $rc (want $code), output:"; head -20 <<<"$out"; failures=$((failures + 1))
+  else pass=$((pass + 1)); fi
+}
+check() {  # check NAME COMMAND...: passes when the command succeeds
+  if "${@:2}" > /dev/null 2>&1; then pass=$((pass + 1)); else echo "FAIL $1"; failures=$((failures + 1)); fi
+}
+
+# The three example plugins, one per signature, audited like built-ins
+expect point-plugin 1 'plugin:crossing_test +point-in-polygon' -- "$PA" audit --plugin "$EX/libexample_point_crossing.so:crossing_test" \
+  --test point-in-polygon --policy half-open --cases 1024 --report point.json --markdown point.md --sarif point.sarif --junit point.xml
+check point-report grep -q '"impl": "plugin:crossing_test"' point.json
+check point-markdown grep -q '| plugin:crossing_test | point-in-polygon |' point.md
+check point-sarif grep -q '"version": "2.1.0"' point.sarif
+check point-junit grep -q '<testsuites' point.xml
+expect ray-plugin 1 'plugin:moller_trumbore +ray-triangle' -- "$PA" audit --plugin "$EX/libexample_ray_moller.so:moller_trumbore" \
+  --test ray-triangle --policy closed --cases 512
+expect bary-plugin 1 'plugin:barycentric +barycentric' -- "$PA" audit --plugin "$EX/libexample_bary_cramer.so:barycentric" \
+  --test barycentric --cases 512
+
+# Isolation: a segfault on a vertex hit is a `crash` with that case; a hang is a `timeout`
+expect crash 1 '^mismatch: crash plugin:crash_on_vertex' -- "$PA" audit --plugin "$BAD:crash_on_vertex" --test point-in-triangle \
+  --policy reports-boundary --cases 256 --log crash.jsonl --report crash.json
+check crash-case-on-vertex grep -q '"classes":\["crash"\].*"degeneracy":\["on-vertex"' crash.jsonl
+check crash-report-complete grep -q '"cases": 256' crash.json
+expect timeout 1 '^mismatch: timeout plugin:hang_on_vertex' -- "$PA" audit --plugin "$BAD:hang_on_vertex" --test point-in-triangle \
+  --policy reports-boundary --cases 64 --timeout-ms 50 --minimize-seconds 0.5
+expect invalid 1 'invalid-answer plugin:returns_seven' -- "$PA" audit --plugin "$BAD:returns_seven" --test point-in-polygon --cases 64
+
+# Clear errors, exit 2
+expect missing-library 2 'cannot load library: .*nope.so' -- "$PA" audit --plugin ./nope.so:f --test point-in-polygon
+expect missing-symbol 2 "no symbol 'not_there'" -- "$PA" audit --plugin "$BAD:not_there" --test point-in-polygon
+expect wrong-kind 2 "kind 'affine-barycentric' has no plugin signature" -- "$PA" audit --plugin "$BAD:crash_on_vertex" --test affine-barycentric
+expect no-kind 2 '--test KIND is required' -- "$PA" audit --plugin "$BAD:crash_on_vertex"
+expect bad-policy 2 "unknown policy 'sideways'" -- "$PA" audit --plugin "$BAD:crash_on_vertex" --test point-in-polygon --policy sideways
+
+# A custom audit binary with its own registered implementation
+expect custom-binary 1 'mine/halfspace-eps +point-in-triangle' -- "$CUSTOM" audit --impl 'mine/*' --cases 512
+
+echo "plugins: $pass passed, $failures failed"
+[ "$failures" -eq 0 ]
