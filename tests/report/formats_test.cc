@@ -84,8 +84,9 @@ BOOST_AUTO_TEST_CASE(junit_is_well_formed_with_a_testcase_per_class) {
   const std::string xml = report_junit(targets, r);
   std::string why;
   BOOST_TEST(well_formed(xml, &why), why);
-  const std::ptrdiff_t cases = std::distance(std::sregex_iterator(xml.begin(), xml.end(), std::regex("<testcase ")),
-                                             std::sregex_iterator());
+  const std::regex testcase("<testcase ");
+  const std::ptrdiff_t cases =
+      std::distance(std::sregex_iterator(xml.begin(), xml.end(), testcase), std::sregex_iterator());
   BOOST_TEST(cases == std::ptrdiff_t(targets.size() * std::size(kAllMismatches)));
   BOOST_TEST(xml.find("<failure message=") != std::string::npos);
   std::string bad = "<a><b></a>";
