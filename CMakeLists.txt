@@ -24,6 +24,7 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 find_library(GMPXX_LIB gmpxx REQUIRED)
 find_library(GMP_LIB gmp REQUIRED)
@@ -94,8 +95,9 @@ target_link_libraries(pa_minimize PUBLIC pa_campaign)
 add_library(pa_report STATIC
   src/report/report.cc
   src/report/formats.cc
+  src/report/grid.cc
   src/report/svg.cc)
-target_link_libraries(pa_report PUBLIC pa_campaign pa_minimize)
+target_link_libraries(pa_report PUBLIC pa_campaign pa_minimize PNG::PNG)
 
 add_library(pa_corpus STATIC
   src/corpus/corpus.cc)
@@ -112,7 +114,8 @@ add_library(pa_cli STATIC
   src/cli/cmd_minimize.cc
   src/cli/cmd_corpus.cc
   src/cli/cmd_show.cc
-  src/cli/cmd_serve_plugin.cc)
+  src/cli/cmd_serve_plugin.cc
+  src/cli/cmd_grid.cc)
 target_include_directories(pa_cli PUBLIC src/cli)
 target_link_libraries(pa_cli PUBLIC pa_corpus pa_plugin_host CLI11::CLI11)
 

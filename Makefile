@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 PKGS  := cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libboost-test-dev \
-         libcli11-dev libfmt-dev nlohmann-json3-dev
+         libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev
 SUDO  := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: deps configure build audit test clean

@@ -11,13 +11,14 @@ add_executable(polyaudit_tests
   corpus/corpus_regression_test.cc
   corpus/corpus_test.cc
   minimize/minimize_test.cc
-  report/formats_test.cc)
+  report/formats_test.cc
+  report/grid_test.cc)
 target_link_libraries(polyaudit_tests PRIVATE pa_corpus Boost::unit_test_framework)
 target_include_directories(polyaudit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(polyaudit_tests PRIVATE
   POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(suite cases impl oracle fuzz check campaign minimizer corpus_files corpus report_formats)
+foreach(suite cases impl oracle fuzz check campaign minimizer corpus_files corpus report_formats grid)
   add_test(NAME ${suite} COMMAND polyaudit_tests --run_test=${suite} --log_level=message)
 endforeach()
 

@@ -16,6 +16,7 @@ const Command kCommands[] = {
     {"corpus", "the regression corpus: add findings, update after a change", setup_corpus},
     {"replay", "re-run corpus entries; exit 1 when any answer differs", setup_replay},
     {"show", "draw a case as SVG, with the doubles around it", setup_show},
+    {"grid", "danger maps: the ulp grid around a degenerate configuration, PNG and SVG", setup_grid},
     {"serve-plugin", "", setup_serve_plugin},
 };
 

@@ -1,0 +1,215 @@
+#include "polyaudit/report/grid.h"
+
+#include <png.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include <fmt/format.h>
+#include <gmpxx.h>
+
+#include "polyaudit/check/compare.h"
+#include "polyaudit/oracle/oracle.h"
+
+namespace polyaudit {
+namespace {
+
+/// v moved by k ulps (k may be negative), in float ulps when `in_float`.
+double up(double v, int k, bool in_float = false) {
+  const double dir = k > 0 ? INFINITY : -INFINITY;
+  for (int i = 0; i < std::abs(k); ++i)
+    v = in_float ? double(std::nextafter(float(v), float(dir))) : std::nextafter(v, dir);
+  return v;
+}
+
+constexpr unsigned char kColours[kCellKinds][3] = {
+    {120, 170, 230},  // correct positive / inside
+    {235, 235, 235},  // correct negative / outside
+    {40, 40, 40},     // correct zero / boundary
+    {240, 160, 40},   // false zero
+    {210, 40, 40},    // wrong side
+    {150, 60, 180},   // false nonzero
+};
+constexpr const char* kCellNames[kCellKinds] = {"correct+", "correct-", "correct0", "false-zero", "wrong-side",
+                                                 "false-nonzero"};
+
+void count(DangerMap& m) {
+  m.counts.fill(0);
+  for (Cell c : m.cells) ++m.counts[int(c)];
+}
+
+Cell classify_sign(int exact, int got) {
+  if (exact == got) return exact > 0 ? Cell::correct_positive : (exact < 0 ? Cell::correct_negative : Cell::correct_zero);
+  if (got == 0) return Cell::false_zero;
+  if (exact == 0) return Cell::false_nonzero;
+  return Cell::wrong_side;
+}
+
+int sign_of(Side s) { return s == Side::inside ? 1 : (s == Side::outside ? -1 : 0); }
+
+/// The case an implementation is mapped on, before stepping.
+Case base_case(Kind kind, bool near_vertex) {
+  Case c;
+  c.kind = kind;
+  if (is_ray_kind(kind)) {
+    c.polygon3 = {{0, 0, 0}, {8, 1, 3}, {2, 9, 5}};
+    const Point3 target = near_vertex ? Point3{8, 1, 3} : Point3{4, 0.5, 1.5};  // a vertex, or edge 0's midpoint
+    c.ray.direction = {-1, -2, -7};
+    c.ray.origin = {target.x + 1, target.y + 2, target.z + 7};
+    return c;
+  }
+  // The edge (-24,-24)-(24,24) through (0.5, 0.5), or the vertex (0.5, 0.5) of a skew triangle
+  c.polygon2 = near_vertex ? Polygon2{{0.5, 0.5}, {12, 13}, {24, 7}} : Polygon2{{-24, -24}, {24, 24}, {24, -24}};
+  c.query2 = {0.5, 0.5};
+  if (kind == Kind::affine_barycentric) {
+    for (Point2 p : c.polygon2) c.polygon3.push_back({p.x, p.y, 0});
+    c.query3 = {0.5, 0.5, 0};
+    c.transform.m = {{{0.6, -0.8, 0, 1}, {0.8, 0.6, 0, -2}, {0, 0, 1, 0}}};  // rotation by a 3-4-5 triple
+  }
+  return c;
+}
+
+Case stepped(const Case& base, int i, int j, bool f) {
+  Case c = base;
+  if (is_ray_kind(c.kind)) c.ray.origin.x = up(c.ray.origin.x, i, f), c.ray.origin.y = up(c.ray.origin.y, j, f);
+  else if (c.kind == Kind::affine_barycentric) c.query3.x = up(c.query3.x, i, f), c.query3.y = up(c.query3.y, j, f);
+  else c.query2 = {up(c.query2.x, i, f), up(c.query2.y, j, f)};
+  return c;
+}
+
+/// The exact and the answered side of one case (hits and all-lambda-positive as inside).
+std::pair<Side, Side> sides(const Impl& impl, const Case& c, Scratch& s) {
+  const Truth t = cgal_truth(c);
+  const ImplAnswer a = run_impl(impl, c, s);
+  if (is_point_kind(c.kind)) return {exact_side(t, impl.fill_rule), a.side};
+  if (is_ray_kind(c.kind)) {
+    auto as_side = [](Hit h) { return h == Hit::hit ? Side::inside : (h == Hit::boundary ? Side::boundary : Side::outside); };
+    return {as_side(exact_hit(t, impl.fill_rule)), as_side(a.ray.hit)};
+  }
+  const auto& l = a.bary.lambda;
+  const Side got = a.bary.degenerate || l[0] < 0 || l[1] < 0 || l[2] < 0 ? Side::outside
+                   : (l[0] == 0 || l[1] == 0 || l[2] == 0)                ? Side::boundary
+                                                                          : Side::inside;
+  return {exact_side(t, FillRule::evenodd), got};
+}
+
+}  // namespace
+
+DangerMap orientation_map(int config, int size) {
+  struct Config {
+    Point2 p, q, r;
+  };
+  static const Config kConfigs[] = {
+      {{0.5, 0.5}, {12, 12}, {24, 24}},
+      {{0.50000000000002531, 0.5000000000000171}, {17.300000000000001, 17.300000000000001},
+       {24.00000000000005, 24.0000000000000517765}},
+      {{0.5, 0.5}, {8.8000000000000007, 8.8000000000000007}, {12.1, 12.1}},
+  };
+  const Config& k = kConfigs[std::clamp(config, 1, 3) - 1];
+  DangerMap m;
+  m.size = size;
+  m.title = fmt::format("orientation, classroom configuration {} (Kettner et al.)", config);
+  const mpq_class qx(k.q.x), qy(k.q.y), rx(k.r.x), ry(k.r.y);
+  for (int j = 0; j < size; ++j)
+    for (int i = 0; i < size; ++i) {
+      const double px = up(k.p.x, i), py = up(k.p.y, j);
+      const double naive = (k.q.x - px) * (k.r.y - py) - (k.q.y - py) * (k.r.x - px);
+      const mpq_class exact = (qx - px) * (ry - py) - (qy - py) * (rx - px);
+      m.cells.push_back(classify_sign(sgn(exact), naive > 0 ? 1 : (naive < 0 ? -1 : 0)));
+    }
+  count(m);
+  return m;
+}
+
+DangerMap implementation_map(const Impl& impl, bool near_vertex, int size) {
+  const Kind kind = applies(impl, Kind::point_in_triangle) ? Kind::point_in_triangle
+                    : applies(impl, Kind::ray_triangle)    ? Kind::ray_triangle
+                                                           : impl.kinds.front();
+  const Case base = base_case(kind, near_vertex);
+  DangerMap m;
+  m.size = size;
+  m.title = fmt::format("{} on {}, near {}", impl.name, name(kind), near_vertex ? "a vertex" : "an edge");
+  Scratch s;
+  for (int j = 0; j < size; ++j)
+    for (int i = 0; i < size; ++i) {
+      // the float lane steps in float ulps, so its inputs lose nothing on entry
+      const Case c = stepped(base, i - size / 2, j - size / 2, impl.lane == Lane::float32);
+      const auto [exact, got] = sides(impl, c, s);
+      Cell cell = classify_sign(sign_of(exact), sign_of(got));
+      // a boundary point answered as the policy allows is correct
+      if (exact == Side::boundary && got != Side::boundary && boundary_answer_allowed(impl.policy, got))
+        cell = Cell::correct_zero;
+      m.cells.push_back(cell);
+    }
+  count(m);
+  return m;
+}
+
+std::string map_counts(const DangerMap& m) {
+  const long correct = m.counts[0] + m.counts[1] + m.counts[2];
+  return fmt::format("correct={} false-zero={} wrong-side={} false-nonzero={}", correct, m.counts[int(Cell::false_zero)],
+                     m.counts[int(Cell::wrong_side)], m.counts[int(Cell::false_nonzero)]);
+}
+
+bool write_map_png(const DangerMap& m, const std::string& path, std::string* err) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) {
+    *err = fmt::format("{}: cannot write", tmp);
+    return false;
+  }
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(f);
+    std::remove(tmp.c_str());
+    *err = fmt::format("{}: libpng failed", path);
+    return false;
+  }
+  const int scale = 2, w = m.size * scale;
+  png_init_io(png, f);
+  png_set_IHDR(png, info, w, w, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  std::vector<unsigned char> row(std::size_t(w) * 3);
+  for (int y = w - 1; y >= 0; --y) {  // the first PNG row is the top: j = size - 1
+    for (int x = 0; x < w; ++x) {
+      const unsigned char* c = kColours[int(m.cells[std::size_t(y / scale) * m.size + x / scale])];
+      std::copy(c, c + 3, row.begin() + 3 * x);
+    }
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    *err = fmt::format("{}: cannot write", path);
+    return false;
+  }
+  return true;
+}
+
+std::string map_svg(const DangerMap& m) {
+  const int px = 2, top = 40, w = m.size * px;
+  std::string s = fmt::format(R"~(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" font-family="monospace" font-size="11">)~",
+                              std::max(w, 560) + 20, w + top + 60);
+  s += fmt::format(R"~(<rect width="100%" height="100%" fill="white"/><text x="10" y="16">{}</text>)~", m.title);
+  s += fmt::format(R"~(<text x="10" y="32">{}</text>)~", map_counts(m));
+  for (int j = 0; j < m.size; ++j)
+    for (int i = 0; i < m.size;) {
+      const Cell c = m.cells[std::size_t(j) * m.size + i];
+      int run = 1;
+      while (i + run < m.size && m.cells[std::size_t(j) * m.size + i + run] == c) ++run;
+      const unsigned char* rgb = kColours[int(c)];
+      s += fmt::format(R"~(<rect x="{}" y="{}" width="{}" height="{}" fill="#{:02x}{:02x}{:02x}"/>)~", 10 + i * px,
+                       top + (m.size - 1 - j) * px, run * px, px, rgb[0], rgb[1], rgb[2]);
+      i += run;
+    }
+  for (int k = 0; k < kCellKinds; ++k)
+    s += fmt::format(R"~(<rect x="{}" y="{}" width="10" height="10" fill="#{:02x}{:02x}{:02x}" stroke="#333"/><text x="{}" y="{}">{}</text>)~",
+                     10 + k * 95, top + w + 14, kColours[k][0], kColours[k][1], kColours[k][2], 24 + k * 95, top + w + 23,
+                     kCellNames[k]);
+  return s + "</svg>\n";
+}
+
+}  // namespace polyaudit
