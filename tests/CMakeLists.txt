@@ -5,6 +5,7 @@ add_executable(polyaudit_tests
   fuzz/generators_test.cc
   cases/case_json_test.cc
   oracle/oracle_hand_test.cc
+  oracle/affine_theorem_test.cc
   impl/lecture_impl_test.cc
   check/compare_test.cc
   campaign/campaign_test.cc

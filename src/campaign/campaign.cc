@@ -3,6 +3,7 @@
 #include <fnmatch.h>
 
 #include <chrono>
+#include <cmath>
 #include <mutex>
 #include <thread>
 
@@ -123,10 +124,30 @@ class Campaign {
         if (gen.classes & (std::uint64_t(1) << c)) ++st.cases_by_class[c];
       const ImplAnswer got = run_impl(impl, gen.value, w.scratch);
       const Mismatches m = compare(impl, gen.value, truth, got, opt_.compare);
-      if (m) report(w, t, i, "case", gen, gen.value, truth, got, m, -1);
+      std::string cause;
+      if (g.kind == Kind::affine_barycentric) cause = record_drift(st, impl, gen, truth, got, m);
+      if (m) report(w, t, i, "case", gen, gen.value, truth, got, m, -1, {}, cause);
       if (i % 4 == 0) check_rewrites(w, t, i, gen, truth, got);
     }
     if (i % 8 == 0 && (g.kind == Kind::point_in_polygon || g.kind == Kind::ray_triangle)) check_fan(w, g, i);
+  }
+
+  /// Adds one affine case to its families' drift and flip tables; returns the flip's cause.
+  static std::string record_drift(TargetStats& st, const Impl& impl, const Generated& gen, const Truth& truth,
+                                  const ImplAnswer& got, Mismatches m) {
+    if (truth.triangle_degenerate || truth.image_degenerate) return "";
+    const double err = barycentric_error_ulps(truth.lambda, got.bary, impl.lane);
+    const bool flip = has(m, Mismatch::affine_flip);
+    const FlipCause cause = flip ? flip_cause(impl, gen.value, truth) : FlipCause::inside_test;
+    for (std::size_t f = 0; f < kFamilySlots; ++f) {
+      if (f < std::size(kTransformFamilies) && !has(gen.classes, kTransformFamilies[f])) continue;
+      FamilyStats& fs = st.families[f];
+      ++fs.cases;
+      if (std::isfinite(err)) fs.ulps.push_back(err);
+      else ++fs.failed;
+      if (flip) ++(cause == FlipCause::transform_rounding ? fs.flips_transform : fs.flips_inside_test);
+    }
+    return flip ? std::string(name(cause)) : "";
   }
 
   void check_rewrites(Worker& w, std::size_t t, std::uint64_t i, const Generated& gen, const Truth& truth,
@@ -174,7 +195,7 @@ class Campaign {
 
   void report(Worker& w, std::size_t t, std::uint64_t i, std::string source, const Generated& gen,
               const Case& value, const Truth& truth, const ImplAnswer& got, Mismatches m, int claims,
-              std::vector<Case> fan_cells = {}) {
+              std::vector<Case> fan_cells = {}, std::string cause = "") {
     // No false reports: the second oracle must agree before anything is said
     if (source != "fan" && !truth_difference(truth, gmp_truth(value)).empty()) {
       ++w.disagreements;
@@ -185,6 +206,7 @@ class Campaign {
     f.value = value, f.truth = truth, f.got = got, f.classes = m, f.case_classes = gen.classes;
     f.fan_claims = claims;
     f.fan_cells = std::move(fan_cells);
+    f.flip_cause = std::move(cause);
     f.seconds = elapsed();
     TargetStats& st = w.stats[t];
     ++st.mismatches;
@@ -225,6 +247,13 @@ class Campaign {
           (b.first_mismatch_seconds < 0 || a.first_mismatch_seconds < b.first_mismatch_seconds))
         b.first_mismatch_seconds = a.first_mismatch_seconds;
       for (const Finding& f : a.witnesses) keep_witness(b, f);
+      for (std::size_t k = 0; k < kFamilySlots; ++k) {
+        const FamilyStats& x = a.families[k];
+        FamilyStats& y = b.families[k];
+        y.cases += x.cases, y.flips_transform += x.flips_transform, y.flips_inside_test += x.flips_inside_test;
+        y.failed += x.failed;
+        y.ulps.insert(y.ulps.end(), x.ulps.begin(), x.ulps.end());
+      }
     }
   }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "polyaudit/oracle/oracle.h"
+
 namespace polyaudit {
 namespace {
 
@@ -58,6 +60,22 @@ Mismatches compare_lambda(const Impl& impl, const Truth& truth, const Barycentri
 }
 
 }  // namespace
+
+std::string_view name(FlipCause c) {
+  return c == FlipCause::transform_rounding ? "transform-rounding" : "inside-test";
+}
+
+FlipCause flip_cause(const Impl& impl, const Case& c, const Truth& truth) {
+  if (!impl.affine_transform) return FlipCause::inside_test;
+  Case image;
+  image.kind = Kind::affine_barycentric;
+  for (Point3 v : c.polygon3) image.polygon3.push_back(impl.affine_transform(c.transform, v));
+  image.query3 = impl.affine_transform(c.transform, c.query3);  // the identity transform is the default
+  const Truth rounded = cgal_truth(image);
+  if (rounded.triangle_degenerate) return FlipCause::transform_rounding;  // the image collapsed
+  return exact_side(rounded, FillRule::evenodd) == exact_side(truth, FillRule::evenodd) ? FlipCause::inside_test
+                                                                                         : FlipCause::transform_rounding;
+}
 
 std::string_view name(Mismatch m) {
   switch (m) {
@@ -131,7 +149,7 @@ Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const Im
     return compare_lambda(impl, truth, got.bary, truth.lambda, false, opt);
   }
   // affine-barycentric: against the lambda of the untransformed input
-  if (truth.triangle_degenerate || truth.image_degenerate) return 0;
+  if (truth.triangle_degenerate || truth.image_degenerate || has(truth.degeneracy, Degeneracy::non_planar)) return 0;
   return compare_lambda(impl, truth, got.bary, truth.lambda, true, opt);
 }
 

@@ -175,7 +175,7 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
                    targets[t].impl->name, replay_token(w, targets[t]), finding_signature(w, targets[t]), size.vertices,
                    size.max_bits, w.minimized ? "" : " (as found)");
       }
-  if (!f.quiet) fmt::print("{}", report_table(targets, r));
+  if (!f.quiet) fmt::print("{}{}", report_table(targets, r), affine_table(targets, r));
   std::uint64_t total = 0, cases = 0;
   for (const TargetStats& s : r.stats) total += s.mismatches, cases += s.cases;
   fmt::print("polyaudit: {} cases, {} mismatches, {} targets, {:.1f} s{}\n", cases, total, targets.size(), r.seconds,

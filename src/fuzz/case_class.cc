@@ -35,6 +35,12 @@ std::string_view name(CaseClass c) {
     case CaseClass::behind: return "behind";
     case CaseClass::float_representable: return "float-representable";
     case CaseClass::degenerate_transform: return "degenerate-transform";
+    case CaseClass::rotation_rational: return "rotation-rational";
+    case CaseClass::rotation_angle: return "rotation-angle";
+    case CaseClass::scale: return "scale";
+    case CaseClass::shear: return "shear";
+    case CaseClass::translation: return "translation";
+    case CaseClass::composition: return "composition";
   }
   return "?";
 }

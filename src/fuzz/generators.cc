@@ -210,11 +210,13 @@ Affine3 make_transform(Rng& rng, bool float_inputs, CaseClasses& classes) {
     f = r;
   };
   const int steps = 1 + int(rng.below(3));
+  if (steps > 1) add(classes, CaseClass::composition);
   for (int s = 0; s < steps; ++s) {
     Affine3 g;
     const std::uint64_t family = rng.below(7);
     if (family <= 1) {  // rotation about an axis: a Pythagorean triple or an angle
       double c, sn;
+      add(classes, family == 0 ? CaseClass::rotation_rational : CaseClass::rotation_angle);
       if (family == 0) {
         const auto& t = kTriples[rng.below(5)];
         c = double(t[0]) / t[2], sn = double(t[1]) / t[2];
@@ -225,13 +227,17 @@ Affine3 make_transform(Rng& rng, bool float_inputs, CaseClasses& classes) {
       const int ax = int(rng.below(3)), i = (ax + 1) % 3, j = (ax + 2) % 3;
       g.m[i][i] = c, g.m[i][j] = -sn, g.m[j][i] = sn, g.m[j][j] = c;
     } else if (family == 2) {  // scales: powers of two, mirrors, tiny and huge
+      add(classes, CaseClass::scale);
       for (int i = 0; i < 3; ++i)
         g.m[i][i] = std::ldexp(rng.chance(1, 4) ? -1.0 : 1.0, int(rng.range(-60, 60) / (float_inputs ? 3 : 1)));
     } else if (family == 3) {  // non-uniform integer scale
+      add(classes, CaseClass::scale);
       for (int i = 0; i < 3; ++i) g.m[i][i] = double(rng.range(1, 7));
     } else if (family == 4) {  // shear
+      add(classes, CaseClass::shear);
       g.m[rng.below(3)][rng.below(3)] += double(rng.range(-3, 3)) / double(1 << rng.below(3));
     } else if (family == 5) {  // translation, small or huge
+      add(classes, CaseClass::translation);
       for (int i = 0; i < 3; ++i) g.m[i][3] = std::ldexp(double(rng.range(-8, 8)), rng.chance(1, 3) ? 40 : 0);
     } else {  // singular (a zero row), sometimes nudged to near-singular
       const int i = int(rng.below(3));
@@ -251,10 +257,18 @@ Generated affine_case(Rng& rng, const GenOptions& opt) {
   g.classes = shape.classes & ~(std::uint64_t(CaseClass::clockwise));
   const gen::QueryPlan plan = gen::make_query(rng, shape.poly, g.classes);
   g.classes &= ~(std::uint64_t(CaseClass::through_vertex) | std::uint64_t(CaseClass::tangent_vertex));
-  const Embedding e = make_embedding(rng);
+  // The query must lie exactly in the triangle's plane: a nudged query gets
+  // an axis-aligned plane, where embedding a double loses nothing
+  Embedding e = make_embedding(rng);
+  Point2 q = plan.point;
+  if (plan.nudge) {
+    e = Embedding{};
+    e.m[0][0] = e.m[1][1] = 1;
+    e.c[2] = double(rng.range(-8, 8));
+    q.x = gen::nudge(rng, q.x, opt.float_inputs);
+  }
   for (Point2 p : shape.poly) g.value.polygon3.push_back(e(p));
-  g.value.query3 = e(plan.point);
-  if (plan.nudge) g.value.query3.x = gen::nudge(rng, g.value.query3.x, opt.float_inputs);
+  g.value.query3 = e(q);
   g.value.transform = make_transform(rng, opt.float_inputs, g.classes);
   if (opt.float_inputs)
     for (auto& row : g.value.transform.m)

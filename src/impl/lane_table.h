@@ -136,6 +136,13 @@ BarycentricAnswer barycentric_entry(const Polygon2& tri, Point2 p, Scratch&) {
                                               to_lane<T>(tri[2]), to_lane<T>(p)));
 }
 
+/// The transform stage alone, rounded in T, returned as doubles.
+template <class T>
+Point3 affine_transform_entry(const Affine3& f, Point3 p) {
+  const Vec3<T> q = apply_affine(f, to_lane<T>(p));
+  return {double(q.x), double(q.y), double(q.z)};
+}
+
 /// The affine pipeline: transform triangle and point in T, then 3D barycentric.
 template <class T>
 BarycentricAnswer affine_barycentric_entry(const Polygon3& tri, Point3 p, const Affine3& f,
@@ -212,9 +219,10 @@ void add_lane(std::vector<Impl>& out, Lane lane, bool available) {
   // Barycentric coordinates, plain and after an affine transform
   add("barycentric-cramer", "barycentric coordinates by Cramer's rule (signed areas)",
       {Kind::barycentric}, Policy::closed, FillRule::evenodd).barycentric = barycentric_entry<T>;
-  add("affine+barycentric-3d", "transform triangle and point, then 3D barycentric coordinates",
-      {Kind::affine_barycentric}, Policy::closed, FillRule::evenodd).affine_barycentric =
-      affine_barycentric_entry<T>;
+  Impl& affine = add("affine+barycentric-3d", "transform triangle and point, then 3D barycentric coordinates",
+                      {Kind::affine_barycentric}, Policy::closed, FillRule::evenodd);
+  affine.affine_barycentric = affine_barycentric_entry<T>;
+  affine.affine_transform = affine_transform_entry<T>;
 }
 
 }  // namespace POLYAUDIT_FP_LANE

@@ -253,9 +253,18 @@ Truth affine_truth(const Case& c) {
     return t;
   }
   locate_by_lambda(t);
+  if (CGAL::orientation(epick(tri[0]), epick(tri[1]), epick(tri[2]), epick(c.query3)) != CGAL::COPLANAR)
+    add(t.degeneracy, Degeneracy::non_planar);  // lambda is then that of P's projection: not affine-invariant
+  // A singular map has no barycentric image to speak of, whatever the triangle's image
   const Affine3& f = c.transform;
-  t.image_degenerate = !lambda_3d(apply_exact(f, a), apply_exact(f, b), apply_exact(f, cc),
-                                  apply_exact(f, p), t.image_lambda);
+  const Rational::Aff_transformation_3 m(
+      mpq_class(f.m[0][0]), mpq_class(f.m[0][1]), mpq_class(f.m[0][2]), mpq_class(f.m[1][0]), mpq_class(f.m[1][1]),
+      mpq_class(f.m[1][2]), mpq_class(f.m[2][0]), mpq_class(f.m[2][1]), mpq_class(f.m[2][2]));
+  t.image_degenerate = sgn(m.cartesian(0, 0) * (m.cartesian(1, 1) * m.cartesian(2, 2) - m.cartesian(1, 2) * m.cartesian(2, 1)) -
+                           m.cartesian(0, 1) * (m.cartesian(1, 0) * m.cartesian(2, 2) - m.cartesian(1, 2) * m.cartesian(2, 0)) +
+                           m.cartesian(0, 2) * (m.cartesian(1, 0) * m.cartesian(2, 1) - m.cartesian(1, 1) * m.cartesian(2, 0))) == 0 ||
+                       !lambda_3d(apply_exact(f, a), apply_exact(f, b), apply_exact(f, cc), apply_exact(f, p), t.image_lambda);
+  if (t.image_degenerate) t.image_lambda = {};
   return t;
 }
 

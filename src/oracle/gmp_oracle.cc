@@ -249,9 +249,15 @@ Truth affine_truth(const Case& c) {
     return t;
   }
   locate_by_lambda(t);
+  if (sgn(dot3(cross3(sub(b, a), sub(cc, a)), sub(p, a))) != 0) add(t.degeneracy, Degeneracy::non_planar);
+  // det A by the rule of Sarrus (the CGAL oracle expands by cofactors)
   const Affine3& f = c.transform;
-  t.image_degenerate = !gram_lambda(transform(f, a), transform(f, b), transform(f, cc),
-                                    transform(f, p), t.image_lambda);
+  auto e = [&](int i, int j) { return mpq_class(f.m[i][j]); };
+  const mpq_class det = e(0, 0) * e(1, 1) * e(2, 2) + e(0, 1) * e(1, 2) * e(2, 0) + e(0, 2) * e(1, 0) * e(2, 1) -
+                        e(0, 2) * e(1, 1) * e(2, 0) - e(0, 0) * e(1, 2) * e(2, 1) - e(0, 1) * e(1, 0) * e(2, 2);
+  t.image_degenerate = sgn(det) == 0 || !gram_lambda(transform(f, a), transform(f, b), transform(f, cc),
+                                                      transform(f, p), t.image_lambda);
+  if (t.image_degenerate) t.image_lambda = {};
   return t;
 }
 

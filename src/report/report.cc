@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
@@ -20,6 +21,31 @@ json counts(const std::uint64_t* values, std::size_t n, auto name_of) {
   json j = json::object();
   for (std::size_t i = 0; i < n; ++i)
     if (values[i]) j[std::string(name_of(i))] = values[i];
+  return j;
+}
+
+/// The q-quantile of v (sorted in place); 0 for none.
+double quantile(std::vector<double>& v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5))];
+}
+
+std::string family_name(std::size_t f) {
+  return f < std::size(kTransformFamilies) ? std::string(name(kTransformFamilies[f])) : "all";
+}
+
+json family_json(const TargetStats& s) {
+  json j = json::object();
+  for (std::size_t f = 0; f < kFamilySlots; ++f) {
+    std::vector<double> u = s.families[f].ulps;
+    std::sort(u.begin(), u.end());
+    const FamilyStats& fs = s.families[f];
+    if (!fs.cases) continue;
+    j[family_name(f)] = {{"cases", fs.cases}, {"median_ulps", quantile(u, 0.5)}, {"p99_ulps", quantile(u, 0.99)},
+                         {"max_ulps", u.empty() ? 0.0 : u.back()}, {"nan_or_degenerate", fs.failed},
+                         {"flips_transform_rounding", fs.flips_transform}, {"flips_inside_test", fs.flips_inside_test}};
+  }
   return j;
 }
 
@@ -78,6 +104,7 @@ json finding_record(const Finding& f, const Target& target) {
   j["degeneracy"] = degeneracy_names(f.truth.degeneracy);
   j["case_classes"] = case_class_names(f.case_classes);
   j["source"] = f.source;
+  if (!f.flip_cause.empty()) j["flip_cause"] = f.flip_cause;
   if (f.fan_claims >= 0) {
     j["fan_claims"] = f.fan_claims;
     json cells = json::array();
@@ -136,6 +163,7 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
     e["by_degeneracy"] = counts(s.by_degeneracy, std::size(kAllDegeneracies), [](std::size_t i) { return name(kAllDegeneracies[i]); });
     e["cases_by_degeneracy"] = counts(s.cases_by_degeneracy, std::size(kAllDegeneracies), [](std::size_t i) { return name(kAllDegeneracies[i]); });
     e["cases_by_class"] = counts(s.cases_by_class, kCaseClassCount, [](std::size_t i) { return name(CaseClass(std::uint64_t(1) << i)); });
+    if (targets[t].kind == Kind::affine_barycentric) e["affine"] = family_json(s);
     e["first_mismatch_seconds"] = s.first_mismatch_seconds < 0 ? json(nullptr) : json(s.first_mismatch_seconds);
     json w = json::array();
     for (const Finding& f : s.witnesses)
@@ -171,6 +199,28 @@ std::string report_table(const std::vector<Target>& targets, const CampaignResul
                      "water=watertight incon=inconsistent a-flip=affine-flip bary=barycentric-error "
                      "inval=invalid-answer tmout=timeout\n");
   out += fmt::format("oracle disagreements: {} (must be 0)\n", r.oracle_disagreements);
+  return out;
+}
+
+std::string affine_table(const std::vector<Target>& targets, const CampaignResult& r) {
+  std::string out;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    if (targets[t].kind != Kind::affine_barycentric) continue;
+    if (out.empty())
+      out = fmt::format("\n{:<34} {:<21} {:>7} {:>10} {:>10} {:>12} {:>8} {:>10} {:>11}\n", "affine pipeline", "transform family",
+                        "cases", "median ulp", "p99 ulp", "max ulp", "nan/deg", "flips:xf", "flips:test");
+    for (std::size_t f = 0; f < kFamilySlots; ++f) {
+      const FamilyStats& fs = r.stats[t].families[f];
+      if (!fs.cases) continue;
+      std::vector<double> u = fs.ulps;
+      std::sort(u.begin(), u.end());  // before the arguments: their order of evaluation is unspecified
+      out += fmt::format("{:<34} {:<21} {:>7} {:>10.3g} {:>10.3g} {:>12.3g} {:>8} {:>10} {:>11}\n", targets[t].impl->name,
+                         family_name(f), fs.cases, quantile(u, 0.5), quantile(u, 0.99), u.empty() ? 0.0 : u.back(), fs.failed,
+                         fs.flips_transform, fs.flips_inside_test);
+    }
+  }
+  if (!out.empty())
+    out += "flips:xf = the transform's rounding moved the point across an edge; flips:test = the inside test failed on its input\n";
   return out;
 }
 

@@ -2,6 +2,7 @@
 // A campaign: generated cases -> implementations + exact oracle -> comparator,
 // over threads, until a case count or a deadline. Every finding is re-checked
 // by the second oracle before it is reported.
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -34,7 +35,18 @@ struct Finding {
   std::vector<Case> fan_cells;   ///< for partition and watertight: every cell of the fan
   double seconds = 0;            ///< since the campaign started
   bool minimized = false;        ///< value is the minimizer's output, not the generated case
+  std::string flip_cause;        ///< affine-flip: "transform-rounding" or "inside-test"
 };
+
+/// An affine pipeline's drift and flips for one transform family.
+struct FamilyStats {
+  std::uint64_t cases = 0;
+  std::uint64_t flips_transform = 0, flips_inside_test = 0;  ///< affine-flips by cause
+  std::uint64_t failed = 0;   ///< NaN or "degenerate" for a non-singular map
+  std::vector<double> ulps;   ///< the lambda error of every answered case, in ulps
+};
+/// kTransformFamilies, then every case of the target.
+inline constexpr std::size_t kFamilySlots = std::size(kTransformFamilies) + 1;
 
 /// Counts for one target.
 struct TargetStats {
@@ -45,6 +57,7 @@ struct TargetStats {
   std::uint64_t cases_by_class[kCaseClassCount] = {};
   double first_mismatch_seconds = -1;
   std::vector<Finding> witnesses;  ///< the first finding of each class
+  std::array<FamilyStats, kFamilySlots> families;  ///< affine-barycentric targets only
 };
 
 struct CampaignOptions {

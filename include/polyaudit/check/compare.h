@@ -53,6 +53,16 @@ bool boundary_answer_allowed(Policy policy, Side got);
 Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
                    const CompareOptions& opt);
 
+/// Why an affine-flip happened: the transform's rounding moved the point
+/// across an edge (the exact test on the rounded image already disagrees
+/// with the untransformed truth), or the inside test failed on what it got.
+enum class FlipCause { transform_rounding, inside_test };
+std::string_view name(FlipCause c);
+
+/// The cause of an affine-flip of impl on c (impl.affine_transform is the
+/// pipeline's first stage; without one the inside test is blamed).
+FlipCause flip_cause(const Impl& impl, const Case& c, const Truth& truth);
+
 /// The lambda error in ulps as defined in CompareOptions (inf if got is degenerate or NaN).
 double barycentric_error_ulps(const std::array<mpq_class, 3>& exact,
                               const BarycentricAnswer& got, Lane lane);

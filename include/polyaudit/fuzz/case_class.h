@@ -45,10 +45,22 @@ enum class CaseClass : std::uint64_t {
   // lanes and transforms
   float_representable = 1ull << 29,  ///< every input is a float (float lanes)
   degenerate_transform = 1ull << 30, ///< singular or near-singular affine map
+  // transform families (affine-barycentric; a composition has several)
+  rotation_rational = 1ull << 31,  ///< from a Pythagorean triple (rounded once to double)
+  rotation_angle = 1ull << 32,     ///< from an angle (cos and sin rounded once)
+  scale = 1ull << 33,              ///< powers of two, mirrors, integer factors
+  shear = 1ull << 34,
+  translation = 1ull << 35,        ///< small or huge (2^40)
+  composition = 1ull << 36,        ///< two or three maps multiplied in double
 };
 using CaseClasses = std::uint64_t;
 
-inline constexpr int kCaseClassCount = 31;
+inline constexpr int kCaseClassCount = 37;
+
+/// The transform-family classes, in bit order.
+inline constexpr CaseClass kTransformFamilies[] = {
+    CaseClass::rotation_rational, CaseClass::rotation_angle, CaseClass::scale, CaseClass::shear,
+    CaseClass::translation,       CaseClass::composition,    CaseClass::degenerate_transform};
 
 std::string_view name(CaseClass c);
 /// The names of the classes in `set`, in bit order.

@@ -72,6 +72,8 @@ using RayTestFn = RayAnswer (*)(const Polygon3& poly, const Ray3& ray, Scratch& 
 using BarycentricFn = BarycentricAnswer (*)(const Polygon2& tri, Point2 p, Scratch& s);
 using AffineBarycentricFn = BarycentricAnswer (*)(const Polygon3& tri, Point3 p,
                                                   const Affine3& f, Scratch& s);
+/// The transform stage of an affine pipeline alone, in the lane's arithmetic.
+using AffineTransformFn = Point3 (*)(const Affine3& f, Point3 p);
 
 /// One implementation under test.
 struct Impl {
@@ -88,6 +90,7 @@ struct Impl {
   RayTestFn ray = nullptr;
   BarycentricFn barycentric = nullptr;
   AffineBarycentricFn affine_barycentric = nullptr;
+  AffineTransformFn affine_transform = nullptr;  ///< with affine_barycentric: its first stage
 };
 
 /// Every built-in implementation, in a stable order, then the registered ones.
