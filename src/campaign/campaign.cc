@@ -171,10 +171,16 @@ class Campaign {
     for (std::size_t t : g.targets) {
       const Impl& impl = *targets_[t].impl;
       const FanVerdict v = rays ? check_watertight(impl, fan, w.scratch) : check_partition(impl, fan, w.scratch);
+      const bool counted = fan.transformed && v.applicable;
+      if (counted) ++w.stats[t].transformed_corners;
       if (!v.mismatch) continue;
       if (!premise_checked) premise = fan_premise(fan, rays), premise_checked = true;
       if (premise == Premise::oracles_disagree) ++w.disagreements;
-      if (premise != Premise::holds) continue;
+      if (premise != Premise::holds) {
+        if (counted) --w.stats[t].transformed_corners;  // not a shared point after all: not a check
+        continue;
+      }
+      if (counted) ++w.stats[t].transformed_leaks;
       // The witness is the fan's first cell, with the claim count beside it
       Case c;
       c.kind = rays ? Kind::ray_triangle : Kind::point_in_triangle;
@@ -189,7 +195,8 @@ class Campaign {
         else cell.polygon2 = fan.cells2[k];
         cells.push_back(cell);
       }
-      report(w, t, i, "fan", fg, c, ft, run_impl(impl, c, w.scratch), v.mismatch, v.claims, std::move(cells));
+      report(w, t, i, fan.transformed ? "transformed-mesh" : "fan", fg, c, ft, run_impl(impl, c, w.scratch), v.mismatch,
+             v.claims, std::move(cells));
     }
   }
 
@@ -197,7 +204,7 @@ class Campaign {
               const Case& value, const Truth& truth, const ImplAnswer& got, Mismatches m, int claims,
               std::vector<Case> fan_cells = {}, std::string cause = "") {
     // No false reports: the second oracle must agree before anything is said
-    if (source != "fan" && !truth_difference(truth, gmp_truth(value)).empty()) {
+    if (claims < 0 && !truth_difference(truth, gmp_truth(value)).empty()) {
       ++w.disagreements;
       return;
     }
@@ -247,6 +254,7 @@ class Campaign {
           (b.first_mismatch_seconds < 0 || a.first_mismatch_seconds < b.first_mismatch_seconds))
         b.first_mismatch_seconds = a.first_mismatch_seconds;
       for (const Finding& f : a.witnesses) keep_witness(b, f);
+      b.transformed_corners += a.transformed_corners, b.transformed_leaks += a.transformed_leaks;
       for (std::size_t k = 0; k < kFamilySlots; ++k) {
         const FamilyStats& x = a.families[k];
         FamilyStats& y = b.families[k];

@@ -1,5 +1,7 @@
 #include "polyaudit/check/partition.h"
 
+#include <gmpxx.h>
+
 #include "polyaudit/oracle/oracle.h"
 
 namespace polyaudit {
@@ -42,6 +44,14 @@ FanVerdict check_watertight(const Impl& impl, const Fan& fan, Scratch& s) {
   return v;
 }
 
+/// Sign of d . ((b - a) x (c - a)), exactly.
+int crossing_sign(const Polygon3& cell, Point3 d) {
+  auto q = [](double v) { return mpq_class(v); };
+  const mpq_class ux = q(cell[1].x) - cell[0].x, uy = q(cell[1].y) - cell[0].y, uz = q(cell[1].z) - cell[0].z;
+  const mpq_class vx = q(cell[2].x) - cell[0].x, vy = q(cell[2].y) - cell[0].y, vz = q(cell[2].z) - cell[0].z;
+  return sgn(d.x * (uy * vz - uz * vy) + d.y * (uz * vx - ux * vz) + d.z * (ux * vy - uy * vx));
+}
+
 Premise fan_premise(const Fan& fan, bool rays) {
   const std::size_t n = rays ? fan.cells3.size() : fan.cells2.size();
   std::size_t on_boundary = 0;
@@ -52,6 +62,13 @@ Premise fan_premise(const Fan& fan, bool rays) {
     if (rays && a.meet != PlaneMeet::crosses) return Premise::fails;
     if (a.boundary != Boundary::none) ++on_boundary;
     else if (covered(a.winding, FillRule::evenodd)) return Premise::fails;  // inside a cell: not shared
+  }
+  if (rays) {
+    // The ray must cross the surface there, not graze it: every cell's plane
+    // crossed in the same direction (a flat fan always is)
+    const int first = crossing_sign(fan.cells3[0], fan.ray.direction);
+    for (const Polygon3& cell : fan.cells3)
+      if (first == 0 || crossing_sign(cell, fan.ray.direction) != first) return Premise::fails;
   }
   return on_boundary >= 2 ? Premise::holds : Premise::fails;
 }

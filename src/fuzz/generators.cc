@@ -337,6 +337,70 @@ Fan generate_fan(std::uint64_t seed, std::uint64_t index, bool float_inputs) {
   return fan;
 }
 
+namespace {
+
+/// f(p) in double, each row rounded left to right: the transformed mesh is
+/// the mesh of these rounded vertices.
+Point3 apply_rounded(const Affine3& f, Point3 p) {
+  double r[3];
+  for (int i = 0; i < 3; ++i) r[i] = f.m[i][0] * p.x + f.m[i][1] * p.y + f.m[i][2] * p.z + f.m[i][3];
+  return {r[0], r[1], r[2]};
+}
+
+bool exact_sum(double a, double b) {
+  const double s = a + b, bb = s - a;
+  return std::isfinite(s) && (a - (s - bb)) + (b - bb) == 0;
+}
+
+/// The corner under a non-singular transform family: vertices rounded in
+/// double, the target recomputed exactly on the rounded mesh (the vertex, or
+/// the exact midpoint of the rounded edge), and an origin on the ray through
+/// it found exactly. False when no exact ray was found.
+bool transform_corner(Rng& rng, const std::vector<Point3>& v, const std::vector<std::array<int, 3>>& around,
+                      bool at_vertex, Point3 target, Point3 d, Fan& fan) {
+  CaseClasses families = 0;
+  Affine3 f;
+  for (int tries = 0; tries < 8; ++tries) {
+    families = 0;
+    f = make_transform(rng, false, families);
+    if (!has(families, CaseClass::degenerate_transform)) break;
+  }
+  if (has(families, CaseClass::degenerate_transform)) return false;
+  // The target on the rounded mesh: a vertex maps to a vertex; an edge point
+  // becomes the midpoint of the rounded edge when that is exact
+  Point3 t2{};
+  bool found = false;
+  for (std::size_t k = 0; k < v.size() && !found; ++k)
+    if (v[k] == target) t2 = apply_rounded(f, v[k]), found = true;
+  if (!found && !at_vertex) {
+    for (std::size_t a = 0; a < v.size() && !found; ++a)
+      for (std::size_t b = 0; b < v.size() && !found; ++b)
+        if (a != b && v[a] + v[b] == 2.0 * target) {
+          const Point3 pa = apply_rounded(f, v[a]), pb = apply_rounded(f, v[b]);
+          if (exact_sum(pa.x, pb.x) && exact_sum(pa.y, pb.y) && exact_sum(pa.z, pb.z))
+            t2 = 0.5 * (pa + pb), found = true;
+        }
+  }
+  if (!found) return false;
+  Affine3 linear = f;
+  for (auto& row : linear.m) row[3] = 0;
+  const Point3 d2 = apply_rounded(linear, d);
+  // An origin exactly on the ray: target - 2^-k d, exact in every coordinate
+  for (int k = 0; k <= 80; ++k) {
+    const Point3 step{std::ldexp(d2.x, -k), std::ldexp(d2.y, -k), std::ldexp(d2.z, -k)};
+    if (exact_sum(t2.x, -step.x) && exact_sum(t2.y, -step.y) && exact_sum(t2.z, -step.z)) {
+      for (const auto& face : around)
+        fan.cells3.push_back({apply_rounded(f, v[face[0]]), apply_rounded(f, v[face[1]]), apply_rounded(f, v[face[2]])});
+      fan.ray = {t2 - step, d2};
+      fan.transformed = true;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 Fan generate_mesh_corner(std::uint64_t seed, std::uint64_t index, bool float_inputs) {
   Rng rng(seed ^ 0x3e5c0de1ull, index);
   using Tri = std::array<int, 3>;
@@ -408,6 +472,7 @@ Fan generate_mesh_corner(std::uint64_t seed, std::uint64_t index, bool float_inp
     for (Point3 n : normals) d = d - n;
   }
   auto scale = [&](Point3 p) { return Point3{std::ldexp(p.x, ex), std::ldexp(p.y, ex), std::ldexp(p.z, ex)}; };
+  if (!float_inputs && rng.chance(1, 2) && transform_corner(rng, v, around, fan.at_vertex, target, d, fan)) return fan;
   for (const Tri& f : around) fan.cells3.push_back({scale(v[f[0]]), scale(v[f[1]]), scale(v[f[2]])});
   fan.ray = {scale(target - double(rng.range(1, 4)) * d), scale(d)};
   return fan;

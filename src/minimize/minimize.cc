@@ -368,7 +368,7 @@ MinimizeSummary minimize_witnesses(const std::vector<Target>& targets, CampaignR
   std::vector<std::pair<std::size_t, Finding*>> work;
   for (std::size_t t = 0; t < result.stats.size(); ++t)
     for (Finding& f : result.stats[t].witnesses)
-      if (f.source != "fan") work.push_back({t, &f});
+      if (f.fan_claims < 0) work.push_back({t, &f});
   std::atomic<std::size_t> next{0}, unverified{0};
   auto worker = [&] {
     Scratch s;

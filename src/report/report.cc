@@ -164,6 +164,8 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
     e["cases_by_degeneracy"] = counts(s.cases_by_degeneracy, std::size(kAllDegeneracies), [](std::size_t i) { return name(kAllDegeneracies[i]); });
     e["cases_by_class"] = counts(s.cases_by_class, kCaseClassCount, [](std::size_t i) { return name(CaseClass(std::uint64_t(1) << i)); });
     if (targets[t].kind == Kind::affine_barycentric) e["affine"] = family_json(s);
+    if (s.transformed_corners)
+      e["transformed_meshes"] = {{"corners_checked", s.transformed_corners}, {"watertight", s.transformed_leaks}};
     e["first_mismatch_seconds"] = s.first_mismatch_seconds < 0 ? json(nullptr) : json(s.first_mismatch_seconds);
     json w = json::array();
     for (const Finding& f : s.witnesses)
@@ -219,7 +221,13 @@ std::string affine_table(const std::vector<Target>& targets, const CampaignResul
                          fs.flips_transform, fs.flips_inside_test);
     }
   }
-  if (!out.empty())
+  std::string meshes;
+  for (std::size_t t = 0; t < targets.size(); ++t)
+    if (r.stats[t].transformed_corners)
+      meshes += fmt::format("{:<38} {:>8} {:>10}\n", targets[t].impl->name, r.stats[t].transformed_corners, r.stats[t].transformed_leaks);
+  if (!meshes.empty())
+    out += fmt::format("\n{:<38} {:>8} {:>10}\n", "transformed meshes: ray test", "corners", "watertight") + meshes;
+  if (out.find("affine pipeline") != std::string::npos)
     out += "flips:xf = the transform's rounding moved the point across an edge; flips:test = the inside test failed on its input\n";
   return out;
 }

@@ -58,6 +58,7 @@ struct TargetStats {
   double first_mismatch_seconds = -1;
   std::vector<Finding> witnesses;  ///< the first finding of each class
   std::array<FamilyStats, kFamilySlots> families;  ///< affine-barycentric targets only
+  std::uint64_t transformed_corners = 0, transformed_leaks = 0;  ///< ray tests on transformed meshes
 };
 
 struct CampaignOptions {

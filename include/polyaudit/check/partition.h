@@ -21,7 +21,8 @@ FanVerdict check_partition(const Impl& impl, const Fan& fan, Scratch& s);
 FanVerdict check_watertight(const Impl& impl, const Fan& fan, Scratch& s);
 
 /// Whether the checks' premise holds: the fan's query (or the ray's hit) is on
-/// the boundary of at least two cells and in no cell's interior.
+/// the boundary of at least two cells and in no cell's interior, and a ray
+/// crosses every cell's plane the same way (it passes through the surface).
 enum class Premise { holds, fails, oracles_disagree };
 
 /// Checks the premise with both oracles.

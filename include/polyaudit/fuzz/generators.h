@@ -37,6 +37,7 @@ struct Fan {
   Point2 query;                   ///< on the shared vertex or a shared edge
   Ray3 ray;                       ///< through the embedded query, not parallel
   bool at_vertex = false;         ///< query on the centre vertex (else on a spoke)
+  bool transformed = false;       ///< a mesh corner under a rounded affine transform
 };
 
 /// Fan `index` of campaign `seed`; float_inputs keeps every value a float.
@@ -46,7 +47,9 @@ Fan generate_fan(std::uint64_t seed, std::uint64_t index, bool float_inputs);
 /// cube, each under an exact integer map): the faces around one vertex, or
 /// the two faces of one edge, with a ray that enters the solid exactly
 /// through that vertex or a dyadic point of that edge. Only cells3 and ray
-/// are set: a watertight test must hit at least one of the faces.
+/// are set: a watertight test must hit at least one of the faces. Half of
+/// them are transformed by a non-singular transform family, rounded in
+/// double, with the ray through the point computed exactly on the rounded mesh.
 Fan generate_mesh_corner(std::uint64_t seed, std::uint64_t index, bool float_inputs);
 
 }  // namespace polyaudit
