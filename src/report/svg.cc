@@ -89,9 +89,70 @@ double ulp_at(double v, double fallback, bool in_float) {
   return in_float ? double(std::nextafter(float(a), INFINITY)) - a : std::nextafter(a, INFINITY) - a;
 }
 
+/// One panel: a triangle in 3D, projected along its dominant normal axis, and a point.
+std::string triangle_panel(const Polygon3& tri, Point3 q, double x0, const std::string& title, const char* colour) {
+  const Vec3<double> n = cross(tri[1] - tri[0], tri[2] - tri[0]);
+  const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+  const int axis = ax >= ay && ax >= az ? 0 : (ay >= az ? 1 : 2);
+  Polygon2 p;
+  for (Point3 v : tri) p.push_back(drop(v, axis));
+  const Point2 f = drop(q, axis);
+  double lo_x = f.x, hi_x = f.x, lo_y = f.y, hi_y = f.y;
+  for (Point2 v : p) lo_x = std::min(lo_x, v.x), hi_x = std::max(hi_x, v.x), lo_y = std::min(lo_y, v.y), hi_y = std::max(hi_y, v.y);
+  const double span = std::max({hi_x - lo_x, hi_y - lo_y, 1e-300});
+  auto X = [&](double x) { return x0 + 20 + 360 * (x - lo_x) / span; };
+  auto Y = [&](double y) { return 420 - 360 * (y - lo_y) / span; };
+  std::string pts;
+  for (Point2 v : p) pts += fmt::format("{:.3f},{:.3f} ", X(v.x), Y(v.y));
+  std::string s = fmt::format(R"~(<polygon points="{}" fill="#cfe0f5" stroke="#1f3b73" stroke-width="1.5"/>)~", pts);
+  for (std::size_t i = 0; i < 3; ++i)
+    s += fmt::format(R"~(<text x="{:.3f}" y="{:.3f}">{}</text>)~", X(p[i].x) + 5, Y(p[i].y) - 5, "ABC"[i]);
+  s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="6" fill="none" stroke="{}" stroke-width="2.5"/>)~", X(f.x), Y(f.y), colour);
+  s += fmt::format(R"~(<text x="{}" y="36" font-size="13">{}</text>)~", x0 + 10, title);
+  return s;
+}
+
+/// Before and after an affine map: the flipped point marked.
+std::string affine_svg(const Case& c, const SvgOptions& opt) {
+  const Truth truth = cgal_truth(c);
+  auto map = [&](Point3 v) {
+    if (opt.impl && opt.impl->affine_transform) return opt.impl->affine_transform(c.transform, v);
+    double r[3];
+    for (int i = 0; i < 3; ++i) r[i] = c.transform.m[i][0] * v.x + c.transform.m[i][1] * v.y + c.transform.m[i][2] * v.z + c.transform.m[i][3];
+    return Point3{r[0], r[1], r[2]};
+  };
+  Polygon3 image;
+  for (Point3 v : c.polygon3) image.push_back(map(v));
+  const Point3 q = map(c.query3);
+  std::string verdict = "no implementation given";
+  const char* colour = "#1f3b73";
+  if (opt.impl) {
+    Scratch s;
+    const ImplAnswer a = run_impl(*opt.impl, c, s);
+    const Mismatches m = compare(*opt.impl, c, truth, a, CompareOptions{1e300});
+    const bool flip = has(m, Mismatch::affine_flip);
+    colour = flip ? "#c0392b" : "#1f3b73";
+    verdict = fmt::format("{}: lambda = [{:.6g}, {:.6g}, {:.6g}]{}", opt.impl->name, a.bary.lambda[0], a.bary.lambda[1],
+                          a.bary.lambda[2],
+                          flip ? fmt::format(" - FLIP, cause: {}", name(flip_cause(*opt.impl, c, truth))) : "");
+  }
+  Case rounded;
+  rounded.kind = Kind::affine_barycentric;
+  rounded.polygon3 = image;
+  rounded.query3 = q;
+  std::string s = R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="500" font-family="monospace" font-size="11"><rect width="860" height="500" fill="white"/>)~";
+  s += fmt::format(R"~(<text x="10" y="16" font-size="13">affine-barycentric: before and after f(p) = A p + d, rounded in double</text>)~");
+  s += triangle_panel(c.polygon3, c.query3, 0, "before: exact " + location_name(truth, FillRule::evenodd), "#1f3b73");
+  s += triangle_panel(image, q, 430, "after (rounded): exact " + location_name(cgal_truth(rounded), FillRule::evenodd), colour);
+  s += fmt::format(R"~(<text x="10" y="460">{}</text>)~", verdict);
+  s += fmt::format(R"~(<text x="10" y="478">P = ({}, {}, {})</text>)~", hexfloat(c.query3.x), hexfloat(c.query3.y), hexfloat(c.query3.z));
+  return s + "</svg>\n";
+}
+
 }  // namespace
 
 std::string case_svg(const Case& c, const SvgOptions& opt) {
+  if (c.kind == Kind::affine_barycentric) return affine_svg(c, opt);
   const Truth truth = cgal_truth(c);
   const Planar p = planar(c, truth);
   std::string s = R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";

@@ -4,6 +4,7 @@
 
 #include "check/test_impls.h"
 #include "polyaudit/campaign/campaign.h"
+#include "polyaudit/fuzz/generators.h"
 #include "test_print.h"
 
 using namespace polyaudit;
@@ -112,6 +113,63 @@ BOOST_AUTO_TEST_CASE(barycentric_ulps_are_normwise) {
   got.lambda[2] = std::nextafter(0.25, 1.0);  // 2^-54 off; the unit is ulp(1/2) = 2^-53
   BOOST_TEST(barycentric_error_ulps(exact, got, Lane::float64) == 0.5);
   BOOST_TEST(barycentric_error_ulps(exact, got, Lane::float32) < 1e-8);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+namespace {
+
+/// The pipeline's transform stage, rounded in double.
+Point3 rounded_transform(const Affine3& f, Point3 p) {
+  double r[3];
+  for (int i = 0; i < 3; ++i) r[i] = f.m[i][0] * p.x + f.m[i][1] * p.y + f.m[i][2] * p.z + f.m[i][3];
+  return {r[0], r[1], r[2]};
+}
+
+/// Transform rounded in double, then the exact lambda of what it produced.
+BarycentricAnswer exact_after_rounding(const Polygon3& tri, Point3 q, const Affine3& f, Scratch&) {
+  Case image;
+  image.kind = Kind::affine_barycentric;
+  for (Point3 v : tri) image.polygon3.push_back(rounded_transform(f, v));
+  image.query3 = rounded_transform(f, q);
+  const Truth t = cgal_truth(image);
+  if (t.triangle_degenerate) return {true, {}};
+  return {false, {t.lambda[0].get_d(), t.lambda[1].get_d(), t.lambda[2].get_d()}};
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(check)
+
+BOOST_AUTO_TEST_CASE(flips_are_attributed_to_their_cause) {
+  // An exact inside test after a rounded transform: every flip is the transform's
+  Impl exact_test = make_impl("exact-test-after-rounding", {Kind::affine_barycentric}, Policy::closed);
+  exact_test.affine_barycentric = exact_after_rounding;
+  exact_test.affine_transform = rounded_transform;
+  const CampaignResult r = [&] {
+    CampaignOptions opt;
+    opt.seed = 4;
+    opt.cases = 4096;
+    return run_campaign({{&exact_test, Kind::affine_barycentric}}, opt, nullptr, nullptr);
+  }();
+  const FamilyStats& all = r.stats[0].families[kFamilySlots - 1];
+  BOOST_TEST(all.flips_transform > 0u);
+  BOOST_TEST(all.flips_inside_test == 0u);
+  // An exact transform (powers of two) before the lecture's test: every flip is the test's
+  const Impl& lecture = *find_impl("affine+barycentric-3d/double");
+  int flips = 0;
+  Scratch s;
+  for (std::uint64_t i = 0; i < 4000; ++i) {
+    Case c = generate(Kind::affine_barycentric, 4, i).value;
+    c.transform = Affine3{};
+    c.transform.m[0][0] = 2, c.transform.m[1][1] = 0.25, c.transform.m[2][2] = -8;
+    const Truth t = cgal_truth(c);
+    if (!has(compare(lecture, c, t, run_impl(lecture, c, s), CompareOptions{1e300}), Mismatch::affine_flip)) continue;
+    ++flips;
+    BOOST_TEST((flip_cause(lecture, c, t) == FlipCause::inside_test), "index " << i);
+  }
+  BOOST_TEST_MESSAGE("flips under an exact transform: " << flips);
+  BOOST_TEST(flips > 0);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
