@@ -25,7 +25,9 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
-find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+if(NOT DEFINED POLYAUDIT_BUILD_TESTS OR POLYAUDIT_BUILD_TESTS)
+  find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+endif()
 find_library(GMPXX_LIB gmpxx REQUIRED)
 find_library(GMP_LIB gmp REQUIRED)
 
@@ -64,7 +66,8 @@ target_link_libraries(pa_oracle PRIVATE CGAL::CGAL)
 add_library(pa_fuzz STATIC
   src/fuzz/case_class.cc
   src/fuzz/shapes.cc
-  src/fuzz/generators.cc)
+  src/fuzz/generators.cc
+  src/fuzz/byte_decoder.cc)
 target_link_libraries(pa_fuzz PUBLIC pa_cases)
 
 # Stage 2: users' implementations through the C plugin ABI, in child processes.
@@ -132,5 +135,10 @@ add_executable(custom_audit examples/custom_audit/custom_audit.cc)
 set_target_properties(custom_audit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
 target_link_libraries(custom_audit PRIVATE pa_cli)
 
-enable_testing()
-add_subdirectory(tests)
+add_subdirectory(fuzz)
+
+option(POLYAUDIT_BUILD_TESTS "build the test suite" ON)
+if(POLYAUDIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

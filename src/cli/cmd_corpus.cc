@@ -7,6 +7,7 @@
 #include "finding_input.h"
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/corpus/corpus.h"
+#include "polyaudit/fuzz/byte_decoder.h"
 #include "polyaudit/oracle/oracle.h"
 #include "polyaudit/minimize/minimize.h"
 #include "polyaudit/report/report.h"
@@ -66,7 +67,38 @@ std::function<ExitCode()> setup_corpus(CLI::App* sub) {
   add->add_option("--minimize-seconds", f->seconds, "minimizer bound per finding");
   CLI::App* update = sub->add_subcommand("update", "re-record every entry after a deliberate change; print the diff");
   update->add_option("--dir", f->dir, "corpus directory");
-  return [f, add, update] {
+  CLI::App* seeds = sub->add_subcommand("seeds", "write fuzzer seed corpora (one folder per fuzz target) from the corpus");
+  seeds->add_option("--dir", f->dir, "corpus directory");
+  auto out = std::make_shared<std::string>();
+  seeds->add_option("--out", *out, "folder for the seeds")->required();
+  return [f, add, update, seeds, out] {
+    if (seeds->parsed()) {
+      int written = 0;
+      std::string err;
+      for (const std::string& path : corpus_files(f->dir)) {
+        CorpusEntry e;
+        if (!read_entry_file(path, &e, &err)) {
+          fmt::print(stderr, "polyaudit: {}\n", err);
+          return ExitCode::usage_or_input_error;
+        }
+        std::string target(name(e.value.kind));
+        for (char& c : target)
+          if (c == '-') c = '_';
+        const auto bytes = encode_case(e.value);
+        const std::filesystem::path dir = std::filesystem::path(*out) / ("fuzz_" + target);
+        std::filesystem::create_directories(dir);
+        std::filesystem::create_directories(std::filesystem::path(*out) / "fuzz_case_parser");
+        if (!write_file_atomically((dir / e.signature).string(), std::string(bytes.begin(), bytes.end()), &err) ||
+            !write_file_atomically((std::filesystem::path(*out) / "fuzz_case_parser" / e.signature).string(),
+                                   case_to_json(e.value).dump(), &err)) {
+          fmt::print(stderr, "polyaudit: {}\n", err);
+          return ExitCode::internal_error;
+        }
+        ++written;
+      }
+      fmt::print("corpus: {} seeds written to {}\n", written, *out);
+      return ExitCode::ok;
+    }
     std::string err;
     if (add->parsed()) {
       int added = 0, known = 0;
