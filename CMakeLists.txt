@@ -118,7 +118,8 @@ add_library(pa_cli STATIC
   src/cli/cmd_corpus.cc
   src/cli/cmd_show.cc
   src/cli/cmd_serve_plugin.cc
-  src/cli/cmd_grid.cc)
+  src/cli/cmd_grid.cc
+  src/cli/cmd_merge.cc)
 target_include_directories(pa_cli PUBLIC src/cli)
 target_link_libraries(pa_cli PUBLIC pa_corpus pa_plugin_host CLI11::CLI11)
 

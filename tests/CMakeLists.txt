@@ -3,6 +3,7 @@ add_executable(polyaudit_tests
   main_test.cc
   oracle/oracle_agreement_test.cc
   fuzz/generators_test.cc
+  fuzz/byte_decoder_test.cc
   cases/case_json_test.cc
   oracle/oracle_hand_test.cc
   oracle/affine_theorem_test.cc
@@ -31,3 +32,5 @@ set_target_properties(test_misbehaving PROPERTIES PREFIX "lib")
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:polyaudit>)
 add_test(NAME plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_test.sh $<TARGET_FILE:polyaudit>
          ${CMAKE_BINARY_DIR}/examples $<TARGET_FILE:test_misbehaving> $<TARGET_FILE:custom_audit>)
+add_test(NAME fuzz_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_replay_test.sh $<TARGET_FILE:polyaudit>
+         ${CMAKE_BINARY_DIR}/fuzz ${PROJECT_SOURCE_DIR}/tests/corpus)

@@ -10,6 +10,7 @@ namespace {
 const Command kCommands[] = {
     {"audit", "audit implementations against the exact oracles", setup_audit},
     {"fuzz", "long campaigns: sharded, resumable, deduplicated by signature", setup_fuzz},
+    {"merge", "merge JSONL logs of several machines or shards, one record per signature", setup_merge},
     {"list", "list implementations, kinds, policies and lanes", setup_list},
     {"eval", "evaluate case files: exact truth and every applicable answer", setup_eval},
     {"minimize", "shrink findings (case, log, report) to readable witnesses", setup_minimize},

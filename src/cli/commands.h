@@ -27,6 +27,7 @@ std::function<ExitCode()> setup_replay(CLI::App* sub);
 std::function<ExitCode()> setup_show(CLI::App* sub);
 std::function<ExitCode()> setup_serve_plugin(CLI::App* sub);
 std::function<ExitCode()> setup_grid(CLI::App* sub);
+std::function<ExitCode()> setup_merge(CLI::App* sub);
 
 /// The whole command line: what main() runs (and a custom audit binary too).
 int run(int argc, char** argv);

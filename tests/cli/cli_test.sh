@@ -85,5 +85,21 @@ expect show-svg 0 'show: wrote case.svg' -- "$PA" show edge.json --impl crossing
 grep -q '<svg' case.svg && grep -q 'red rings: crossing-parity/double' case.svg && pass=$((pass + 1)) || { echo "FAIL case.svg"; failures=$((failures + 1)); }
 expect show-bad-impl 2 "--impl: no implementation 'nope'" -- "$PA" show edge.json --impl nope --svg x.svg
 
+# shards on two "machines", merged: every signature once
+"$PA" fuzz --impl crossing-parity/double --cases 1024 --shard 0/2 --log shard0.jsonl --checkpoint cp0.json --no-minimize > /dev/null
+"$PA" fuzz --impl crossing-parity/double --cases 1024 --shard 1/2 --log shard1.jsonl --checkpoint cp1.json --no-minimize > /dev/null
+expect merge 0 'merge: [0-9]+ records, [0-9]+ distinct signatures' -- "$PA" merge shard0.jsonl shard1.jsonl shard0.jsonl --out merged.jsonl
+[ "$(wc -l < merged.jsonl)" -eq "$(cat shard0.jsonl shard1.jsonl | wc -l)" ] && pass=$((pass + 1)) || { echo "FAIL merge count"; failures=$((failures + 1)); }
+printf '{"a":1}\n' > nosig.jsonl
+expect merge-bad 2 "nosig.jsonl:1: field 'signature'" -- "$PA" merge nosig.jsonl --out x.jsonl
+
+# durability: a killed audit leaves only complete, flushed records
+"$PA" audit --seconds 30 --log killed.jsonl --quiet --verbose > /dev/null 2>&1 &
+pid=$!
+sleep 2
+kill -KILL "$pid"; wait "$pid" 2>/dev/null
+if [ -s killed.jsonl ] && "$PA" eval killed.jsonl > /dev/null 2>&1; then pass=$((pass + 1)); else
+  echo "FAIL durability: the killed audit's log is empty or has a broken record"; failures=$((failures + 1)); fi
+
 echo "cli: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]
