@@ -18,12 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ull;
-  return h;
-}
-
 }  // namespace
 
 json record_expected(const Case& c) {
@@ -43,7 +37,7 @@ CorpusEntry make_entry(const Case& c, json found_by, std::string signature) {
   CorpusEntry e;
   e.value = c;
   e.found_by = found_by.is_null() ? json::object() : std::move(found_by);
-  e.signature = signature.empty() ? fmt::format("{:016x}", fnv1a(case_to_json(c).dump())) : std::move(signature);
+  e.signature = signature.empty() ? content_hash(case_to_json(c).dump()) : std::move(signature);
   e.expected = record_expected(c);
   e.answers = record_answers(c);
   return e;

@@ -347,11 +347,6 @@ Point3 apply_rounded(const Affine3& f, Point3 p) {
   return {r[0], r[1], r[2]};
 }
 
-bool exact_sum(double a, double b) {
-  const double s = a + b, bb = s - a;
-  return std::isfinite(s) && (a - (s - bb)) + (b - bb) == 0;
-}
-
 /// The corner under a non-singular transform family: vertices rounded in
 /// double, the target recomputed exactly on the rounded mesh (the vertex, or
 /// the exact midpoint of the rounded edge), and an origin on the ray through

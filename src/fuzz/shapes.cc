@@ -235,13 +235,6 @@ QueryPlan make_query(Rng& rng, const Polygon2& poly, CaseClasses& classes) {
 
 namespace {
 
-/// a + b is exact iff its rounding error, found by TwoSum (Knuth), is zero.
-bool exact_sum(double a, double b) {
-  const double s = a + b;
-  const double bb = s - a;
-  return std::isfinite(s) && (a - (s - bb)) + (b - bb) == 0;
-}
-
 bool map_is_exact(const Magnitude& m, const std::vector<double>& coords, int dims, bool float_inputs) {
   for (std::size_t i = 0; i < coords.size(); ++i) {
     const int axis = int(i % dims);

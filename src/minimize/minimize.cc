@@ -21,12 +21,6 @@ double round_to_bits(double v, int b) {
   return std::ldexp(std::nearbyint(std::ldexp(m, b)), e - b);
 }
 
-/// a + b is exact iff its rounding error, found by TwoSum (Knuth), is zero.
-bool exact_sum(double a, double b) {
-  const double s = a + b, bb = s - a;
-  return std::isfinite(s) && (a - (s - bb)) + (b - bb) == 0;
-}
-
 /// The coordinates of a case: positions (translated and scaled together),
 /// directions (scaled on their own) and transform entries.
 struct Coordinates {

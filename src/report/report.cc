@@ -57,6 +57,8 @@ std::uint64_t fnv1a(const std::string& s) {
 
 }  // namespace
 
+std::string content_hash(const std::string& text) { return fmt::format("{:016x}", fnv1a(text)); }
+
 json answer_to_json(Kind kind, const ImplAnswer& a) {
   if (is_point_kind(kind)) return {{"side", std::string(name(a.side))}};
   if (is_ray_kind(kind)) {
@@ -80,7 +82,7 @@ json expected_to_json(const Impl& impl, const Truth& t) {
 std::string finding_signature(const Finding& f, const Target& target) {
   const std::string key = fmt::format("{}|{}|{}|{}|{}", target.impl->name, name(target.kind), f.classes,
                                       f.truth.degeneracy, case_to_json(f.value).dump());
-  return fmt::format("{:016x}", fnv1a(key));
+  return content_hash(key);
 }
 
 std::string replay_token(const Finding& f, const Target& target) {

@@ -2,28 +2,11 @@
 # End-to-end checks of the polyaudit binary: exit codes, messages, files.
 # Usage: cli_test.sh PATH/TO/polyaudit
 set -u
-PA="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
+. "$(dirname "$0")/lib.sh"
+PA="$(abs "$1")"
 WORK="$(mktemp -d)"
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK"
-failures=0
-pass=0
-
-expect() {  # expect NAME CODE REGEX -- command...
-  local name="$1" code="$2" regex="$3"
-  shift 4
-  local out rc
-  out="$("$@" 2>&1)"
-  rc=$?
-  if [ "$rc" -ne "$code" ] || ! grep -Eq -- "$regex" <<<"$out"; then
-    echo "FAIL $name: exit $rc (want $code), output:"
-    head -20 <<<"$out"
-    failures=$((failures + 1))
-  else
-    pass=$((pass + 1))
-  fi
-}
-
 expect list 0 'woop-watertight/double/fma' -- "$PA" list
 expect list-lanes 0 'lanes: float double double/fma' -- "$PA" list
 

@@ -3,23 +3,11 @@
 # hangs, clear errors, the report formats, and a custom audit binary.
 # Usage: plugin_test.sh POLYAUDIT EXAMPLES_DIR MISBEHAVING_SO CUSTOM_AUDIT
 set -u
-abs() { echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; }
+. "$(dirname "$0")/lib.sh"
 PA="$(abs "$1")"; EX="$(cd "$2" && pwd)"; BAD="$(abs "$3")"; CUSTOM="$(abs "$4")"
 WORK="$(mktemp -d)"
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK"
-failures=0
-pass=0
-expect() {  # expect NAME CODE REGEX -- command...
-  local name="$1" code="$2" regex="$3"
-  shift 4
-  local out rc
-  out="$("$@" 2>&1)"
-  rc=$?
-  if [ "$rc" -ne "$code" ] || ! grep -Eq -- "$regex" <<<"$out"; then
-    echo "FAIL $name: exit $rc (want $code), output:"; head -20 <<<"$out"; failures=$((failures + 1))
-  else pass=$((pass + 1)); fi
-}
 check() {  # check NAME COMMAND...: passes when the command succeeds
   if "${@:2}" > /dev/null 2>&1; then pass=$((pass + 1)); else echo "FAIL $1"; failures=$((failures + 1)); fi
 }

@@ -51,6 +51,13 @@ template <class T> bool operator==(Vec3<T> a, Vec3<T> b) {
   return a.x == b.x && a.y == b.y && a.z == b.z;
 }
 
+/// True when a + b is exact: its rounding error, found by TwoSum (Knuth), is
+/// zero, and the sum is finite. Needs -ffp-contract=off, as the whole build has.
+inline bool exact_sum(double a, double b) {
+  const double s = a + b, bb = s - a;
+  return s - s == 0 && (a - (s - bb)) + (b - bb) == 0;
+}
+
 /// Converts a double-stored point to lane scalar T (rounding to nearest for float).
 template <class T> Vec2<T> to_lane(Point2 p) { return {T(p.x), T(p.y)}; }
 template <class T> Vec3<T> to_lane(Point3 p) { return {T(p.x), T(p.y), T(p.z)}; }

@@ -17,6 +17,9 @@ nlohmann::json answer_to_json(Kind kind, const ImplAnswer& a);
 /// What the truth requires of `impl`: the exact location plus the policy.
 nlohmann::json expected_to_json(const Impl& impl, const Truth& t);
 
+/// A 64-bit FNV-1a hash of text, as 16 hex digits.
+std::string content_hash(const std::string& text);
+
 /// The finding's deduplication signature: a hash of (implementation, lane,
 /// kind, classes, degeneracy, case bits), as 16 hex digits.
 std::string finding_signature(const Finding& f, const Target& target);

@@ -1,0 +1,19 @@
+# Shared by the end-to-end scripts: expect NAME CODE REGEX -- command...
+# passes when the command exits with CODE and its output matches REGEX.
+failures=0
+pass=0
+expect() {
+  local name="$1" code="$2" regex="$3"
+  shift 4
+  local out rc
+  out="$("$@" 2>&1)"
+  rc=$?
+  if [ "$rc" -ne "$code" ] || ! grep -Eq -- "$regex" <<<"$out"; then
+    echo "FAIL $name: exit $rc (want $code), output:"
+    head -20 <<<"$out"
+    failures=$((failures + 1))
+  else
+    pass=$((pass + 1))
+  fi
+}
+abs() { echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; }
