@@ -34,3 +34,4 @@ add_test(NAME plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_test.sh $<T
          ${CMAKE_BINARY_DIR}/examples $<TARGET_FILE:test_misbehaving> $<TARGET_FILE:custom_audit>)
 add_test(NAME fuzz_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_replay_test.sh $<TARGET_FILE:polyaudit>
          ${CMAKE_BINARY_DIR}/fuzz ${PROJECT_SOURCE_DIR}/tests/corpus)
+add_test(NAME hostile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_test.sh $<TARGET_FILE:polyaudit>)

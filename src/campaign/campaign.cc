@@ -31,12 +31,6 @@ std::size_t position(const E (&all)[N], E e) {
   return 0;
 }
 
-int bit_index(std::uint64_t bit) {
-  int i = 0;
-  while (bit > 1) bit >>= 1, ++i;
-  return i;
-}
-
 /// Everything one worker thread owns.
 struct Worker {
   Scratch scratch;

@@ -1,5 +1,6 @@
 #include "polyaudit/cases/case_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -14,6 +15,9 @@ namespace polyaudit {
 namespace {
 
 using nlohmann::json;
+
+constexpr std::size_t kMaxRecordBytes = std::size_t(8) << 20;  // 8 MiB: 100 000 vertices fit
+constexpr std::size_t kMaxVertices = 100000;
 
 // --- writing -------------------------------------------------------------
 
@@ -50,6 +54,8 @@ struct Reader {
       if (!std::isfinite(*out)) return fail(path, "not a finite number");
       return true;
     }
+    if (j.is_number_unsigned() && j.get<std::uint64_t>() > (std::uint64_t(1) << 53))
+      return fail(path, "integer too large to be represented exactly");
     if (j.is_number_integer()) {
       // Integers beyond 2^53 would round silently: insist on exact ones.
       const auto i = j.get<std::int64_t>();
@@ -94,6 +100,8 @@ struct Reader {
     if (is_triangle_kind(kind) && j->size() != 3)
       return fail(field, fmt::format("a triangle must have exactly 3 vertices, got {}", j->size()));
     if (j->size() < 3) return fail(field, fmt::format("need at least 3 vertices, got {}", j->size()));
+    if (j->size() > kMaxVertices)
+      return fail(field, fmt::format("{} vertices: more than the limit of {}", j->size(), kMaxVertices));
     out->resize(j->size());
     for (std::size_t i = 0; i < j->size(); ++i)
       if (!(this->*read_point)((*j)[i], fmt::format("{}[{}]", field, i), &(*out)[i])) return false;
@@ -119,6 +127,7 @@ std::set<std::string> allowed_fields(Kind k) {
 }
 
 }  // namespace
+
 
 nlohmann::json case_to_json(const Case& c) {
   json j;
@@ -193,8 +202,59 @@ bool case_from_json(const nlohmann::json& in, Case* out, std::string* err) {
   return true;
 }
 
+namespace {
+
+/// Parses one JSON value, refusing duplicated keys (JSON allows them; a
+/// case with two "kind"s is ambiguous). Throws parse_error on bad JSON;
+/// *duplicate names the first duplicated key.
+json parse_strict(const std::string& text, std::string* duplicate) {
+  std::vector<std::set<std::string>> keys;
+  json::parser_callback_t cb = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) keys.emplace_back();
+    else if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+    else if (event == json::parse_event_t::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second &&
+             duplicate->empty())
+      *duplicate = parsed.get<std::string>();
+    return true;
+  };
+  return json::parse(text, cb);
+}
+
+}  // namespace
+
+bool parse_json_document(const std::string& text, const std::string& path, nlohmann::json* out, std::string* err) {
+  if (text.size() > kMaxRecordBytes * 4) {
+    *err = fmt::format("{}:1: file larger than {} MiB", path, kMaxRecordBytes * 4 >> 20);
+    return false;
+  }
+  std::string duplicate;
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+    *err = fmt::format("{}:1: no case in file", path);
+    return false;
+  }
+  try {
+    *out = parse_strict(text, &duplicate);
+  } catch (const json::parse_error& e) {
+    const int line = 1 + int(std::count(text.begin(), text.begin() + std::min<std::size_t>(e.byte, text.size()), '\n'));
+    *err = fmt::format("{}:{}: invalid JSON: {}", path, line, e.what());
+    return false;
+  } catch (const json::exception& e) {  // e.g. a number that overflows a double
+    *err = fmt::format("{}:1: invalid JSON: {}", path, e.what());
+    return false;
+  }
+  if (!duplicate.empty()) {
+    *err = fmt::format("{}:1: field '{}': duplicated key", path, duplicate);
+    return false;
+  }
+  return true;
+}
+
 bool parse_case_text(const std::string& text, const std::string& path,
                      std::vector<LocatedCase>* out, std::string* err) {
+  if (text.size() > kMaxRecordBytes * 4) {
+    *err = fmt::format("{}:1: file larger than {} MiB", path, kMaxRecordBytes * 4 >> 20);
+    return false;
+  }
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     *err = fmt::format("{}:1: no case in file", path);
     return false;
@@ -204,18 +264,23 @@ bool parse_case_text(const std::string& text, const std::string& path,
   std::vector<std::pair<int, json>> records;
   json whole;
   std::size_t error_byte = 0;
-  std::string whole_error;
+  std::string whole_error, duplicate;
   try {
-    whole = json::parse(text);
+    whole = parse_strict(text, &duplicate);
   } catch (const json::parse_error& e) {
     whole = json(json::value_t::discarded);
     error_byte = e.byte;
     whole_error = e.what();
+  } catch (const json::exception& e) {
+    whole = json(json::value_t::discarded);
+    whole_error = e.what();
   }
   const std::size_t first_nl = text.find('\n');
-  const bool looks_like_lines =
-      whole.is_discarded() && first_nl != std::string::npos &&
-      json::accept(text.substr(0, first_nl));
+  bool looks_like_lines = false;
+  try {
+    looks_like_lines = whole.is_discarded() && first_nl != std::string::npos && json::accept(text.substr(0, first_nl));
+  } catch (const json::exception&) {
+  }
   if (whole.is_discarded() && !looks_like_lines) {
     int line = 1;
     for (std::size_t i = 0; i + 1 < error_byte && i < text.size(); ++i)
@@ -224,6 +289,10 @@ bool parse_case_text(const std::string& text, const std::string& path,
     return false;
   }
   if (!whole.is_discarded()) {
+    if (!duplicate.empty()) {
+      *err = fmt::format("{}:1: field '{}': duplicated key", path, duplicate);
+      return false;
+    }
     int line = 1;
     for (char ch : text) {  // the record starts at its first non-blank character
       if (ch == '\n') ++line;
@@ -237,9 +306,18 @@ bool parse_case_text(const std::string& text, const std::string& path,
     while (std::getline(in, row)) {
       ++line;
       if (row.find_first_not_of(" \t\r") == std::string::npos) continue;
+      if (row.size() > kMaxRecordBytes) {
+        *err = fmt::format("{}:{}: line longer than {} MiB", path, line, kMaxRecordBytes >> 20);
+        return false;
+      }
       try {
-        records.emplace_back(line, json::parse(row));
-      } catch (const json::parse_error& e) {
+        std::string dup;
+        records.emplace_back(line, parse_strict(row, &dup));
+        if (!dup.empty()) {
+          *err = fmt::format("{}:{}: field '{}': duplicated key", path, line, dup);
+          return false;
+        }
+      } catch (const json::exception& e) {
         *err = fmt::format("{}:{}: invalid JSON: {}", path, line, e.what());
         return false;
       }

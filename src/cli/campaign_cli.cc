@@ -61,9 +61,10 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_option("--timeout-ms", f.timeout_ms, "a plugin call slower than this is a `timeout`");
   sub->add_option("--test", f.test, "test kind, e.g. point-in-polygon");
   sub->add_option("--seed", f.seed, "campaign seed");
-  sub->add_option("--seconds", f.seconds, "wall-clock budget in seconds");
-  sub->add_option("--cases", f.cases, "cases per kind (overrides --seconds; deterministic)");
-  sub->add_option("--jobs", f.jobs, "threads (default: all cores)");
+  sub->add_option("--seconds", f.seconds, "wall-clock budget in seconds")->check(CLI::Range(0.0, 1e7));
+  sub->add_option("--cases", f.cases, "cases per kind (overrides --seconds; deterministic)")
+      ->check(CLI::Range(std::uint64_t(0), std::uint64_t(1) << 48));
+  sub->add_option("--jobs", f.jobs, "threads (default: all cores)")->check(CLI::Range(0, 1024));
   sub->add_option("--max-ulps", f.max_ulps, "barycentric-error threshold in ulps");
   sub->add_option("--report", f.report, "write the JSON report to FILE");
   sub->add_option("--log", f.log, "append every mismatch to FILE (JSON Lines)");

@@ -66,7 +66,16 @@ bool read_findings(const std::string& path, std::vector<InputFinding>* out, std:
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();
-  json whole = json::parse(text, nullptr, false);
+  json whole;
+  std::string why;
+  if (!parse_json_document(text, path, &whole, &why)) {
+    // not one document: JSON Lines, or an error worth reporting as it is
+    if (text.find('\n') == std::string::npos || text.find('\n') + 1 >= text.size()) {
+      *err = why;
+      return false;
+    }
+    whole = json(json::value_t::discarded);
+  }
   if (!whole.is_discarded() && whole.is_object() && whole.contains("results")) {
     // A JSON report: its witnesses, with their implementation and classes
     if (!whole["results"].is_array()) {

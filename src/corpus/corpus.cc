@@ -83,14 +83,7 @@ bool read_entry_file(const std::string& path, CorpusEntry* out, std::string* err
   std::stringstream ss;
   ss << in.rdbuf();
   json j;
-  try {
-    j = json::parse(ss.str());
-  } catch (const json::parse_error& e) {
-    const std::string text = ss.str();
-    const int line = 1 + int(std::count(text.begin(), text.begin() + std::min<std::size_t>(e.byte, text.size()), '\n'));
-    *err = fmt::format("{}:{}: invalid JSON: {}", path, line, e.what());
-    return false;
-  }
+  if (!parse_json_document(ss.str(), path, &j, err)) return false;
   std::string why;
   if (!entry_from_json(j, out, &why)) {
     *err = fmt::format("{}:1: {}", path, why);
