@@ -54,8 +54,14 @@ struct Reader {
       if (!std::isfinite(*out)) return fail(path, "not a finite number");
       return true;
     }
-    if (j.is_number_unsigned() && j.get<std::uint64_t>() > (std::uint64_t(1) << 53))
-      return fail(path, "integer too large to be represented exactly");
+    if (j.is_number_unsigned()) {  // JSON's positive integers
+      const auto u = j.get<std::uint64_t>();
+      const double d = static_cast<double>(u);
+      if (d >= 18446744073709551616.0 || static_cast<std::uint64_t>(d) != u)
+        return fail(path, fmt::format("integer {} is not exactly representable as a double", u));
+      *out = d;
+      return true;
+    }
     if (j.is_number_integer()) {
       // Integers beyond 2^53 would round silently: insist on exact ones.
       const auto i = j.get<std::int64_t>();
@@ -65,7 +71,6 @@ struct Reader {
       *out = d;
       return true;
     }
-    if (j.is_number_unsigned()) return fail(path, "integer too large to be represented exactly");
     return fail(path, fmt::format("expected a number (hexfloat string or decimal), got {}",
                                   j.type_name()));
   }

@@ -26,7 +26,7 @@ bad overflow "{\"kind\":\"point-in-polygon\",$SQ,\"query\":[\"1e999\",1]}" 'over
 bad overflow-number "{\"kind\":\"point-in-polygon\",$SQ,\"query\":[1e999,1]}" "field 'query\[0\]'|invalid JSON"
 bad non-hex "{\"kind\":\"point-in-polygon\",$SQ,\"query\":[\"0xZZ\",1]}" "field 'query\[0\]': '0xZZ' has trailing characters"
 bad hex-trailing "{\"kind\":\"point-in-polygon\",$SQ,\"query\":[\"0x1p+3q\",1]}" 'has trailing characters'
-bad big-integer "{\"kind\":\"point-in-polygon\",$SQ,\"query\":[18446744073709551615,1]}" 'too large to be represented exactly'
+bad big-integer "{\"kind\":\"point-in-polygon\",$SQ,\"query\":[18446744073709551615,1]}" 'integer 18446744073709551615 is not exactly representable'
 bad wrong-type-query "{\"kind\":\"point-in-polygon\",$SQ,\"query\":\"origin\"}" "field 'query': expected an array of 2 numbers, got string"
 bad wrong-type-vertex '{"kind":"point-in-polygon","polygon":[{"x":0},[4,0],[4,4]],"query":[1,1]}' "field 'polygon\[0\]': expected an array"
 bad negative-n '{"kind":"point-in-polygon","polygon":-3,"query":[1,1]}' "field 'polygon': expected an array of vertices, got number"
