@@ -21,8 +21,9 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
+# Exit 1 means "mismatches found", the expected result for the built-ins.
 audit: build
-	./$(BUILD)/polyaudit audit
+	@./$(BUILD)/polyaudit audit; rc=$$?; [ $$rc -le 1 ] || exit $$rc
 
 test: build
 	cd $(BUILD) && ctest --no-tests=error --output-on-failure -j $(JOBS)
