@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fcntl.h>
@@ -178,10 +179,38 @@ class Child {
   int in_ = -1, out_ = -1;
 };
 
+/// The transform stage polyaudit runs for a barycentric plugin under affine
+/// maps: f(p) rounded in double, each row left to right.
+Point3 transform_in_double(const Affine3& f, Point3 p) {
+  double r[3];
+  for (int i = 0; i < 3; ++i) r[i] = f.m[i][0] * p.x + f.m[i][1] * p.y + f.m[i][2] * p.z + f.m[i][3];
+  return {r[0], r[1], r[2]};
+}
+
+/// An affine-barycentric case as the plugin's 2D barycentric call: the image
+/// in double, projected along the dominant axis of its normal (barycentric
+/// coordinates survive that projection, an affine bijection of the plane).
+Case as_barycentric_call(const Case& c) {
+  Polygon3 img;
+  for (Point3 v : c.polygon3) img.push_back(transform_in_double(c.transform, v));
+  const Point3 q = transform_in_double(c.transform, c.query3);
+  const Vec3<double> n = cross(img[1] - img[0], img[2] - img[0]);
+  const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+  const int axis = ax >= ay && ax >= az ? 0 : (ay >= az ? 1 : 2);
+  auto drop = [axis](Point3 p) { return axis == 0 ? Point2{p.y, p.z} : (axis == 1 ? Point2{p.z, p.x} : Point2{p.x, p.y}); };
+  Case b;
+  b.kind = Kind::barycentric;
+  for (Point3 v : img) b.polygon2.push_back(drop(v));
+  b.query2 = drop(q);
+  return b;
+}
+
 /// A Scratch's connection to plugins: one child per plugin, restarted after a crash.
 class ProcessCaller : public ExternalCaller {
  public:
-  ImplAnswer call(const Impl& impl, const Case& c) override {
+  ImplAnswer call(const Impl& impl, const Case& given) override {
+    // Under affine maps a barycentric plugin answers the transformed, projected triangle
+    const Case c = given.kind == Kind::affine_barycentric ? as_barycentric_call(given) : given;
     Child& child = children_[impl.name];
     ImplAnswer a;
     std::string err;
@@ -225,7 +254,9 @@ void handshake(std::int32_t status, const std::string& msg) {
 
 }  // namespace
 
-bool plugin_kind_supported(Kind k) { return is_point_kind(k) || is_ray_kind(k) || k == Kind::barycentric; }
+bool plugin_kind_supported(Kind k) {
+  return is_point_kind(k) || is_ray_kind(k) || k == Kind::barycentric || k == Kind::affine_barycentric;
+}
 
 Impl make_plugin_impl(const std::string& spec, Kind kind, Policy policy, FillRule fill) {
   Impl i;
@@ -237,12 +268,13 @@ Impl make_plugin_impl(const std::string& spec, Kind kind, Policy policy, FillRul
   i.fill_rule = fill;
   i.lane = Lane::float64;
   i.plugin = spec;
+  if (kind == Kind::affine_barycentric) i.affine_transform = transform_in_double;  // for flip provenance
   return i;
 }
 
 bool probe_plugin(const std::string& spec, Kind kind, std::string* err) {
   Child c;
-  return c.start(spec, kind, err);
+  return c.start(spec, kind == Kind::affine_barycentric ? Kind::barycentric : kind, err);
 }
 
 void enable_plugins(const std::string& server, int timeout_ms) {

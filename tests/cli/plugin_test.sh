@@ -24,6 +24,11 @@ expect ray-plugin 1 'plugin:moller_trumbore +ray-triangle' -- "$PA" audit --plug
 expect bary-plugin 1 'plugin:barycentric +barycentric' -- "$PA" audit --plugin "$EX/libexample_bary_cramer.so:barycentric" \
   --test barycentric --cases 512
 
+# The barycentric plugin under affine maps: drift and flips by cause
+expect affine-plugin 1 'plugin:barycentric +rotation-rational' -- "$PA" audit --plugin "$EX/libexample_bary_cramer.so:barycentric" \
+  --test affine-barycentric --cases 512 --report affine.json
+check affine-report grep -q '"flips_transform_rounding"' affine.json
+
 # Isolation: a segfault on a vertex hit is a `crash` with that case; a hang is a `timeout`
 expect crash 1 '^mismatch: crash plugin:crash_on_vertex' -- "$PA" audit --plugin "$BAD:crash_on_vertex" --test point-in-triangle \
   --policy reports-boundary --cases 256 --log crash.jsonl --report crash.json
@@ -36,7 +41,7 @@ expect invalid 1 'invalid-answer plugin:returns_seven' -- "$PA" audit --plugin "
 # Clear errors, exit 2
 expect missing-library 2 'cannot load library: .*nope.so' -- "$PA" audit --plugin ./nope.so:f --test point-in-polygon
 expect missing-symbol 2 "no symbol 'not_there'" -- "$PA" audit --plugin "$BAD:not_there" --test point-in-polygon
-expect wrong-kind 2 "kind 'affine-barycentric' has no plugin signature" -- "$PA" audit --plugin "$BAD:crash_on_vertex" --test affine-barycentric
+expect wrong-kind 2 "unknown kind 'point-in-sphere'" -- "$PA" audit --plugin "$BAD:crash_on_vertex" --test point-in-sphere
 expect no-kind 2 '--test KIND is required' -- "$PA" audit --plugin "$BAD:crash_on_vertex"
 expect bad-policy 2 "unknown policy 'sideways'" -- "$PA" audit --plugin "$BAD:crash_on_vertex" --test point-in-polygon --policy sideways
 
