@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <map>
 #include <cmath>
 
 #include "polyaudit/fuzz/rng.h"
@@ -401,7 +402,25 @@ Fan generate_mesh_corner(std::uint64_t seed, std::uint64_t index, bool float_inp
   using Tri = std::array<int, 3>;
   std::vector<Point3> v;
   std::vector<Tri> faces;
-  switch (rng.below(3)) {
+  switch (rng.below(4)) {
+    case 3: {  // a subdivided sphere: the octahedron's faces split in four, new vertices pushed out
+      v = {{16, 0, 0}, {-16, 0, 0}, {0, 16, 0}, {0, -16, 0}, {0, 0, 16}, {0, 0, -16}};
+      const std::vector<Tri> octa = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+      std::map<std::pair<int, int>, int> mid;
+      auto midpoint = [&](int a, int b) {
+        const auto key = std::minmax(a, b);
+        if (auto it = mid.find(key); it != mid.end()) return it->second;
+        const Point3 m = 0.5 * (v[a] + v[b]);
+        const double len = std::sqrt(dot(m, m));  // rounded to integers below: exact from here on
+        v.push_back({std::round(16 * m.x / len), std::round(16 * m.y / len), std::round(16 * m.z / len)});
+        return mid[key] = int(v.size()) - 1;
+      };
+      for (const Tri& f : octa) {
+        const int ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
+        faces.insert(faces.end(), {{f[0], ab, ca}, {ab, f[1], bc}, {ca, bc, f[2]}, {ab, bc, ca}});
+      }
+      break;
+    }
     case 0:
       v = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 0, 4}};
       faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};

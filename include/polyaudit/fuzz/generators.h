@@ -44,7 +44,7 @@ struct Fan {
 Fan generate_fan(std::uint64_t seed, std::uint64_t index, bool float_inputs);
 
 /// A corner of a small closed mesh (tetrahedron, octahedron, triangulated
-/// cube, each under an exact integer map): the faces around one vertex, or
+/// cube, subdivided sphere, each under an exact integer map): the faces around one vertex, or
 /// the two faces of one edge, with a ray that enters the solid exactly
 /// through that vertex or a dyadic point of that edge. Only cells3 and ray
 /// are set: a watertight test must hit at least one of the faces. Half of
