@@ -24,13 +24,6 @@ struct Group {
   std::vector<std::size_t> targets;
 };
 
-template <class E, std::size_t N>
-std::size_t position(const E (&all)[N], E e) {
-  for (std::size_t i = 0; i < N; ++i)
-    if (all[i] == e) return i;
-  return 0;
-}
-
 /// Everything one worker thread owns.
 struct Worker {
   Scratch scratch;
