@@ -15,7 +15,9 @@ add_executable(polyaudit_tests
   minimize/minimize_test.cc
   report/formats_test.cc
   report/grid_test.cc)
-target_link_libraries(polyaudit_tests PRIVATE pa_corpus Boost::unit_test_framework)
+# The header-only ("included") Boost.Test: linking the shared library as well would
+# give two copies of its statics (a double free at exit, seen under ASan).
+target_link_libraries(polyaudit_tests PRIVATE pa_corpus Boost::headers)
 target_include_directories(polyaudit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(polyaudit_tests PRIVATE
   POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
