@@ -97,6 +97,7 @@ target_link_libraries(pa_minimize PUBLIC pa_campaign)
 # Stage 6: logs, reports, the corpus and pictures.
 add_library(pa_report STATIC
   src/report/report.cc
+  src/report/jsonl.cc
   src/report/formats.cc
   src/report/grid.cc
   src/report/svg.cc)

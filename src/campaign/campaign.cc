@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "polyaudit/check/metamorphic.h"
@@ -54,19 +55,34 @@ class Campaign {
     for (Worker& w : workers) threads.emplace_back([&] { work(w); });
     while (running_ > 0 || !started_all(workers.size())) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      if (progress && ++ticks_ % 4 == 0) progress(cases_done_, mismatches_, elapsed());
+      if (progress && ++ticks_ % 4 == 0) progress(Progress{cases_done_, mismatches_, elapsed(), blocks_committed()});
     }
     for (auto& t : threads) t.join();
     for (Worker& w : workers) merge(w, result);
     result.seconds = elapsed();
     result.interrupted = opt_.stop && opt_.stop->load();
-    // Tickets go round-robin over groups: every group has done at least this many blocks
-    result.blocks_done = opt_.first_block + tickets_done_ / groups_.size();
+    result.blocks_done = blocks_committed();
     return result;
   }
 
  private:
   bool started_all(std::size_t n) const { return started_ == n; }
+
+  /// Tickets go round-robin over groups, and finish out of order across
+  /// threads: every group has done the blocks below the contiguous prefix.
+  std::uint64_t blocks_committed() {
+    std::lock_guard<std::mutex> lock(ticket_mu_);
+    return opt_.first_block + tickets_contiguous_ / groups_.size();
+  }
+
+  void finish_ticket(std::uint64_t ticket) {
+    std::lock_guard<std::mutex> lock(ticket_mu_);
+    tickets_ahead_.insert(ticket);
+    while (!tickets_ahead_.empty() && *tickets_ahead_.begin() == tickets_contiguous_) {
+      tickets_ahead_.erase(tickets_ahead_.begin());
+      ++tickets_contiguous_;
+    }
+  }
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
   bool out_of_budget() const {
@@ -88,7 +104,7 @@ class Campaign {
         if (opt_.cases != 0 && i >= opt_.cases) break;
         run_case(w, g, i);
       }
-      ++tickets_done_;
+      finish_ticket(ticket);
     }
     --running_;
   }
@@ -257,7 +273,10 @@ class Campaign {
   const FindingSink& sink_;
   const Clock::time_point start_;
   std::vector<Group> groups_;
-  std::atomic<std::uint64_t> next_ticket_{0}, tickets_done_{0}, cases_done_{0}, mismatches_{0};
+  std::atomic<std::uint64_t> next_ticket_{0}, cases_done_{0}, mismatches_{0};
+  std::mutex ticket_mu_;
+  std::set<std::uint64_t> tickets_ahead_;  ///< finished, above the contiguous prefix
+  std::uint64_t tickets_contiguous_ = 0;
   std::atomic<int> running_{0};
   std::atomic<std::size_t> started_{0};
   std::uint64_t ticks_ = 0;

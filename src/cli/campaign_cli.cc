@@ -12,6 +12,7 @@
 #include "polyaudit/minimize/minimize.h"
 #include "polyaudit/plugin_host/plugin_host.h"
 #include "polyaudit/report/formats.h"
+#include "polyaudit/report/jsonl.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit::cli {
@@ -43,6 +44,26 @@ bool read_checkpoint(const std::string& path, const CampaignOptions& opt, std::u
   }
   *blocks = j["blocks_done"].get<std::uint64_t>();
   return true;
+}
+
+bool write_checkpoint(const std::string& path, const CampaignOptions& opt, std::uint64_t blocks, std::string* err) {
+  const nlohmann::json cp{{"seed", opt.seed}, {"shard", fmt::format("{}/{}", opt.shard, opt.shards)},
+                          {"blocks_done", blocks}};
+  return write_file_atomically(path, cp.dump() + "\n", err);
+}
+
+/// Before a resumed run appends to its log: the signatures already there (so
+/// that blocks re-run after the checkpoint log nothing twice), and the partial
+/// last record of a killed run cut off and reported.
+bool reopen_log_for_resume(const std::string& path, std::set<std::string>* signatures, std::string* err) {
+  if (::access(path.c_str(), F_OK) != 0) return true;  // killed before its first record
+  JsonlContents log;
+  if (!read_jsonl(path, &log, err)) return false;
+  std::vector<std::string> logged;
+  if (!record_signatures(path, log, &logged, err)) return false;
+  signatures->insert(logged.begin(), logged.end());
+  if (log.partial_bytes) fmt::print(stderr, "polyaudit: {}; its finding is found again\n", partial_line_notice(path, log));
+  return drop_partial_line(path, log, err);
 }
 
 }  // namespace
@@ -134,15 +155,15 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
     fmt::print(stderr, "polyaudit: {}\n", err);
     return ExitCode::usage_or_input_error;
   }
+  std::set<std::string> seen;
   JsonlLog log;
-  if (!f.log.empty() && !log.open(f.log, !f.resume, &err)) {
+  if (!f.log.empty() && ((f.resume && !reopen_log_for_resume(f.log, &seen, &err)) || !log.open(f.log, !f.resume, &err))) {
     fmt::print(stderr, "polyaudit: {}\n", err);
     return ExitCode::usage_or_input_error;
   }
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
 
-  std::set<std::string> seen;
   bool log_failed = false;
   auto sink = [&](const Finding& fd, const Target& t) {
     if (f.dedup && !seen.insert(finding_signature(fd, t)).second) return;
@@ -152,11 +173,21 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
     if (log.is_open() && !log.write(finding_record(fd, t))) log_failed = true;
   };
   const bool show_progress = f.progress && !f.no_progress && !f.quiet && isatty(STDERR_FILENO);
-  auto progress = [&](std::uint64_t cases, std::uint64_t mism, double secs) {
+  const bool checkpoints = is_fuzz && !f.checkpoint.empty();
+  std::uint64_t checkpointed = opt.first_block;
+  double checkpointed_at = 0;
+  bool checkpoint_failed = false;
+  auto progress = [&](const Progress& p) {
+    // A checkpoint about every second, of blocks whose findings are all in the log
+    if (checkpoints && p.blocks_committed > checkpointed && p.seconds - checkpointed_at >= 1.0) {
+      checkpoint_failed |= !write_checkpoint(f.checkpoint, opt, p.blocks_committed, &err);
+      checkpointed = p.blocks_committed, checkpointed_at = p.seconds;
+    }
     if (!show_progress) return;
-    const double rate = secs > 0 ? cases / secs : 0;
-    const double eta = opt.cases ? 0 : std::max(0.0, opt.seconds - secs);
-    fmt::print(stderr, "\r{:>10} cases  {:>9.0f} cases/s  {:>7} mismatches  ETA {:>5.1f} s ", cases, rate, mism, eta);
+    const double rate = p.seconds > 0 ? p.cases / p.seconds : 0;
+    const double eta = opt.cases ? 0 : std::max(0.0, opt.seconds - p.seconds);
+    fmt::print(stderr, "\r{:>10} cases  {:>9.0f} cases/s  {:>7} mismatches  ETA {:>5.1f} s ", p.cases, rate,
+               p.mismatches, eta);
   };
   CampaignResult r = run_campaign(targets, opt, sink, progress);
   if (show_progress) fmt::print(stderr, "\n");
@@ -202,10 +233,8 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
       fmt::print(stderr, "polyaudit: {}\n", err);
       return ExitCode::internal_error;
     }
-  if (is_fuzz && !f.checkpoint.empty()) {
-    const nlohmann::json cp{{"seed", opt.seed}, {"shard", fmt::format("{}/{}", opt.shard, opt.shards)},
-                            {"blocks_done", r.blocks_done}};
-    if (!write_file_atomically(f.checkpoint, cp.dump() + "\n", &err)) {
+  if (checkpoints) {
+    if (!write_checkpoint(f.checkpoint, opt, r.blocks_done, &err) || checkpoint_failed) {
       fmt::print(stderr, "polyaudit: {}\n", err);
       return ExitCode::internal_error;
     }

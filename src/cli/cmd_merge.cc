@@ -1,12 +1,12 @@
 // polyaudit merge LOG...: the logs of several machines or shards as one,
 // each finding signature once (the first seen).
-#include <fstream>
 #include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "polyaudit/report/jsonl.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit::cli {
@@ -23,29 +23,23 @@ std::function<ExitCode()> setup_merge(CLI::App* sub) {
     std::set<std::string> seen;
     std::string merged;
     std::size_t records = 0;
+    std::string err;
     for (const std::string& path : f->logs) {
-      std::ifstream in(path);
-      if (!in) {
-        fmt::print(stderr, "polyaudit: {}: cannot open\n", path);
+      JsonlContents log;
+      if (!read_jsonl(path, &log, &err)) {
+        fmt::print(stderr, "polyaudit: {}\n", err);
         return ExitCode::usage_or_input_error;
       }
-      std::string line;
-      for (int n = 1; std::getline(in, line); ++n) {
-        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-        const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-        if (j.is_discarded() || !j.is_object()) {
-          fmt::print(stderr, "polyaudit: {}:{}: invalid JSON record\n", path, n);
-          return ExitCode::usage_or_input_error;
-        }
-        if (!j.contains("signature") || !j["signature"].is_string()) {
-          fmt::print(stderr, "polyaudit: {}:{}: field 'signature': missing or not a string\n", path, n);
-          return ExitCode::usage_or_input_error;
-        }
-        ++records;
-        if (seen.insert(j["signature"].get<std::string>()).second) merged += j.dump() + "\n";
+      if (log.partial_bytes) fmt::print(stderr, "polyaudit: {}\n", partial_line_notice(path, log));
+      std::vector<std::string> signatures;
+      if (!record_signatures(path, log, &signatures, &err)) {
+        fmt::print(stderr, "polyaudit: {}\n", err);
+        return ExitCode::usage_or_input_error;
       }
+      records += signatures.size();
+      for (std::size_t k = 0; k < signatures.size(); ++k)
+        if (seen.insert(signatures[k]).second) merged += log.records[k].value.dump() + "\n";
     }
-    std::string err;
     if (!write_file_atomically(f->out, merged, &err)) {
       fmt::print(stderr, "polyaudit: {}\n", err);
       return ExitCode::internal_error;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "polyaudit/cases/case_json.h"
+#include "polyaudit/report/jsonl.h"
 
 namespace polyaudit::cli {
 namespace {
@@ -65,7 +66,7 @@ bool read_findings(const std::string& path, std::vector<InputFinding>* out, std:
   }
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
+  std::string text = ss.str();
   json whole;
   std::string why;
   if (!parse_json_document(text, path, &whole, &why)) {
@@ -99,7 +100,13 @@ bool read_findings(const std::string& path, std::vector<InputFinding>* out, std:
     out->push_back(std::move(f));
     return true;
   }
-  // JSON Lines (a log); parse_case_text gives the precise error for bad lines
+  // JSON Lines (a log); parse_case_text gives the precise error for bad lines.
+  // A killed writer's partial last line is reported and left out.
+  JsonlContents log;
+  if (read_jsonl(path, &log, &why) && log.partial_bytes) {
+    fmt::print(stderr, "polyaudit: {}\n", partial_line_notice(path, log));
+    text.resize(log.complete_bytes);
+  }
   std::vector<LocatedCase> cases;
   if (!parse_case_text(text, path, &cases, err)) return false;
   std::istringstream lines(text);

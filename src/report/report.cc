@@ -119,21 +119,6 @@ json finding_record(const Finding& f, const Target& target) {
   return j;
 }
 
-JsonlLog::~JsonlLog() {
-  if (file_) std::fclose(file_);
-}
-
-bool JsonlLog::open(const std::string& path, bool truncate, std::string* err) {
-  file_ = std::fopen(path.c_str(), truncate ? "w" : "a");
-  if (!file_) *err = fmt::format("{}: cannot open for writing: {}", path, std::strerror(errno));
-  return file_ != nullptr;
-}
-
-bool JsonlLog::write(const json& record) {
-  const std::string line = record.dump() + "\n";
-  return std::fwrite(line.data(), 1, line.size(), file_) == line.size() && std::fflush(file_) == 0;
-}
-
 json report_json(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt) {
   json j;
   j["tool"] = "polyaudit";

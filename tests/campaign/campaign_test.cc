@@ -7,6 +7,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "check/test_impls.h"
+#include "polyaudit/report/jsonl.h"
 #include "polyaudit/report/report.h"
 
 using namespace polyaudit;
@@ -103,6 +104,48 @@ BOOST_AUTO_TEST_CASE(jsonl_log_is_flushed_per_record) {
     BOOST_TEST(std::getline(in, line).good());
     BOOST_TEST(line == R"({"a":1})");
   }
+  std::remove(path.c_str());
+}
+
+BOOST_AUTO_TEST_CASE(jsonl_reader_drops_only_a_partial_last_line) {
+  const std::string path = "campaign_test_partial.jsonl";
+  std::string err;
+  auto write = [&](const std::string& text) { std::ofstream(path, std::ios::binary) << text; };
+  JsonlContents c;
+  // a killed writer: two records, then a prefix of the third
+  write("{\"a\":1}\n\n{\"a\":2}\n{\"a\":");
+  BOOST_TEST_REQUIRE(read_jsonl(path, &c, &err), err);
+  BOOST_TEST(c.records.size() == 2u);
+  BOOST_TEST(c.records[1].line == 3);
+  BOOST_TEST(c.partial_line == 4);
+  BOOST_TEST(c.partial_bytes == 5u);
+  BOOST_TEST(partial_line_notice(path, c) ==
+             "campaign_test_partial.jsonl:4: dropped a partial last record (5 bytes, no newline: its writer was "
+             "killed mid-record)");
+  // cut, then appended to: every line is a whole record again
+  BOOST_TEST_REQUIRE(drop_partial_line(path, c, &err), err);
+  {
+    JsonlLog log;
+    BOOST_TEST_REQUIRE(log.open(path, false, &err), err);
+    BOOST_TEST(log.write({{"a", 3}}));
+  }
+  BOOST_TEST_REQUIRE(read_jsonl(path, &c, &err), err);
+  BOOST_TEST(c.records.size() == 3u);
+  BOOST_TEST(c.partial_bytes == 0u);
+  BOOST_TEST(c.records[2].value["a"] == 3);
+  // a whole record without its newline is kept, and appending does not glue onto it
+  write("{\"a\":1}");
+  {
+    JsonlLog log;
+    BOOST_TEST_REQUIRE(log.open(path, false, &err), err);
+    BOOST_TEST(log.write({{"a", 2}}));
+  }
+  BOOST_TEST_REQUIRE(read_jsonl(path, &c, &err), err);
+  BOOST_TEST(c.records.size() == 2u);
+  // damage anywhere but the end is an error, with the line
+  write("{\"a\":1}\n{\"a\":\n{\"a\":3}\n");
+  BOOST_TEST(!read_jsonl(path, &c, &err));
+  BOOST_TEST(err.find("campaign_test_partial.jsonl:2: not a JSON object") == 0, err);
   std::remove(path.c_str());
 }
 

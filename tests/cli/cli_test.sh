@@ -76,13 +76,5 @@ expect merge 0 'merge: [0-9]+ records, [0-9]+ distinct signatures' -- "$PA" merg
 printf '{"a":1}\n' > nosig.jsonl
 expect merge-bad 2 "nosig.jsonl:1: field 'signature'" -- "$PA" merge nosig.jsonl --out x.jsonl
 
-# durability: a killed audit leaves only complete, flushed records
-"$PA" audit --seconds 30 --log killed.jsonl --quiet --verbose > /dev/null 2>&1 &
-pid=$!
-sleep 2
-kill -KILL "$pid"; wait "$pid" 2>/dev/null
-if [ -s killed.jsonl ] && "$PA" eval killed.jsonl > /dev/null 2>&1; then pass=$((pass + 1)); else
-  echo "FAIL durability: the killed audit's log is empty or has a broken record"; failures=$((failures + 1)); fi
-
 echo "cli: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]

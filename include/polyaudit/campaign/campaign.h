@@ -74,8 +74,16 @@ struct CampaignOptions {
 
 /// Called for every verified finding, serialized (one at a time).
 using FindingSink = std::function<void(const Finding&, const Target&)>;
-/// Called about every 0.2 s with (cases so far, mismatches so far, elapsed seconds).
-using ProgressSink = std::function<void(std::uint64_t, std::uint64_t, double)>;
+/// Where a running campaign stands.
+struct Progress {
+  std::uint64_t cases = 0, mismatches = 0;
+  double seconds = 0;
+  /// Blocks per group whose findings have all reached the sink: a checkpoint
+  /// of this value never skips a finding on --resume.
+  std::uint64_t blocks_committed = 0;
+};
+/// Called about every 0.2 s from the thread that called run_campaign.
+using ProgressSink = std::function<void(const Progress&)>;
 
 struct CampaignResult {
   std::vector<TargetStats> stats;      ///< parallel to the targets

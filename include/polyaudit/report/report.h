@@ -1,6 +1,6 @@
 #pragma once
-// Logs and reports of a campaign: the JSONL mismatch log (flushed per record),
-// the JSON report with its fixed fields, and the text table.
+// Reports of a campaign: the JSONL record of a finding, the JSON report with
+// its fixed fields, and the text table.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -30,23 +30,6 @@ std::string replay_token(const Finding& f, const Target& target);
 /// One JSONL record: seed, index, implementation, lane, kind, policy, classes,
 /// degeneracy classes, the case as hexfloat, expected and got.
 nlohmann::json finding_record(const Finding& f, const Target& target);
-
-/// An append-only JSONL file, flushed after every record.
-class JsonlLog {
- public:
-  JsonlLog() = default;
-  JsonlLog(const JsonlLog&) = delete;
-  JsonlLog& operator=(const JsonlLog&) = delete;
-  ~JsonlLog();
-  /// Opens `path` for appending; false and *err on failure.
-  bool open(const std::string& path, bool truncate, std::string* err);
-  bool is_open() const { return file_ != nullptr; }
-  /// Writes one line and flushes it to the OS; false on a write error.
-  bool write(const nlohmann::json& record);
-
- private:
-  std::FILE* file_ = nullptr;
-};
 
 /// The JSON report (fields fixed by the spec, plus case and degeneracy tables).
 nlohmann::json report_json(const std::vector<Target>& targets, const CampaignResult& r,
