@@ -6,17 +6,23 @@ PKGS  := cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libboost-test-dev \
 SUDO  := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 ASAN_BUILD ?= build-asan
+FUZZ_SECONDS ?= 20
 SANITIZE := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 
-.PHONY: deps configure build audit test test-asan fuzz-check clean
+.PHONY: deps configure build audit test test-asan fuzz-check fuzz-check-afl clean
 
-deps:
-	@missing=$$(for p in $(PKGS); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+# Installs the Debian packages of $(1) that are missing (apt-get update first).
+define install_missing
+	@missing=$$(for p in $(1); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
 	if [ -n "$$missing" ]; then \
 	  echo "installing: $$missing"; \
 	  $(SUDO) apt-get update && \
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y --no-install-recommends $$missing; \
 	fi
+endef
+
+deps:
+	$(call install_missing,$(PKGS))
 
 configure: deps
 	@[ -f $(BUILD)/CMakeCache.txt ] || cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
@@ -40,12 +46,17 @@ test-asan: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  $(ASAN_BUILD)/tests/polyaudit_tests
 
-# Builds the libFuzzer targets through .clusterfuzzlite/build.sh with clang and
-# runs each for a few seconds (needs clang and libclang-rt-14-dev).
+# Builds the fuzz targets through .clusterfuzzlite/build.sh and runs each for
+# FUZZ_SECONDS (default 20): with clang's libFuzzer (needs clang and
+# libclang-rt-14-dev), or with AFL++ (Debian's afl++).
+FUZZ_TOOLS = clang libclang-rt-14-dev zip unzip
 fuzz-check: deps
-	@missing=$$(for p in clang libclang-rt-14-dev zip unzip; do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
-	if [ -n "$$missing" ]; then $(SUDO) apt-get update && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y --no-install-recommends $$missing; fi
-	./fuzz/check_build_sh.sh
+	$(call install_missing,$(FUZZ_TOOLS))
+	FUZZ_SECONDS=$(FUZZ_SECONDS) ./fuzz/check_build_sh.sh libfuzzer
+
+fuzz-check-afl: deps
+	$(call install_missing,$(FUZZ_TOOLS) afl++)
+	FUZZ_SECONDS=$(FUZZ_SECONDS) ./fuzz/check_build_sh.sh afl
 
 clean:
 	rm -rf $(BUILD)

@@ -116,6 +116,7 @@ class Campaign {
       ++w.disagreements;
       return;
     }
+    int verified = -1;  // the second oracle's verdict on this case, once for all targets
     for (std::size_t t : g.targets) {
       const Impl& impl = *targets_[t].impl;
       TargetStats& st = w.stats[t];
@@ -129,7 +130,7 @@ class Campaign {
       const Mismatches m = compare(impl, gen.value, truth, got, opt_.compare);
       std::string cause;
       if (g.kind == Kind::affine_barycentric) cause = record_drift(st, impl, gen, truth, got, m);
-      if (m) report(w, t, i, "case", gen, gen.value, truth, got, m, -1, {}, cause);
+      if (m) report(w, t, i, "case", gen, gen.value, truth, got, m, -1, {}, cause, &verified);
       if (i % 4 == 0) check_rewrites(w, t, i, gen, truth, got);
     }
     if (i % 8 == 0 && (g.kind == Kind::point_in_polygon || g.kind == Kind::ray_triangle)) check_fan(w, g, i);
@@ -205,11 +206,16 @@ class Campaign {
 
   void report(Worker& w, std::size_t t, std::uint64_t i, std::string source, const Generated& gen,
               const Case& value, const Truth& truth, const ImplAnswer& got, Mismatches m, int claims,
-              std::vector<Case> fan_cells = {}, std::string cause = "") {
+              std::vector<Case> fan_cells = {}, std::string cause = "", int* verified = nullptr) {
     // No false reports: the second oracle must agree before anything is said
-    if (claims < 0 && !truth_difference(truth, gmp_truth(value)).empty()) {
-      ++w.disagreements;
-      return;
+    if (claims < 0) {
+      int local = -1;
+      int& v = verified ? *verified : local;
+      if (v < 0) v = truth_difference(truth, gmp_truth(value)).empty();
+      if (!v) {
+        ++w.disagreements;
+        return;
+      }
     }
     Finding f;
     f.target = t, f.seed = opt_.seed, f.index = i, f.source = std::move(source);

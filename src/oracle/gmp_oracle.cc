@@ -40,7 +40,14 @@ bool in_box(const Q2& a, const Q2& b, const Q2& c) {
   return cmp(c.x, std::min(a.x, b.x)) >= 0 && cmp(c.x, std::max(a.x, b.x)) <= 0 &&
          cmp(c.y, std::min(a.y, b.y)) >= 0 && cmp(c.y, std::max(a.y, b.y)) <= 0;
 }
+/// The closed bounding boxes of segments ab and cd are disjoint (then the
+/// segments cannot meet, and no orientation is needed).
+bool boxes_apart(const Q2& a, const Q2& b, const Q2& c, const Q2& d) {
+  return std::max(a.x, b.x) < std::min(c.x, d.x) || std::max(c.x, d.x) < std::min(a.x, b.x) ||
+         std::max(a.y, b.y) < std::min(c.y, d.y) || std::max(c.y, d.y) < std::min(a.y, b.y);
+}
 bool segments_meet(const Q2& a, const Q2& b, const Q2& c, const Q2& d) {
+  if (boxes_apart(a, b, c, d)) return false;
   const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
   return (o1 == 0 && in_box(a, b, c)) || (o2 == 0 && in_box(a, b, d)) ||
@@ -115,7 +122,7 @@ Degeneracies shape_classes(const std::vector<Q2>& poly) {
   if (k < 3) return d;
   for (std::size_t i = 0; i < k; ++i)
     if (orient(m[(i + k - 1) % k], m[i], m[(i + 1) % k]) == 0) add(d, Degeneracy::collinear_edges);
-  for (std::size_t i = 0; i < k; ++i) {
+  for (std::size_t i = 0; i < k && !has(d, Degeneracy::self_intersecting); ++i) {
     const Q2 &a = m[i], &b = m[(i + 1) % k], &c = m[(i + 2) % k];
     // consecutive edges ab, bc overlap when c turns back along ab
     const mpq_class back = (a.x - b.x) * (c.x - b.x) + (a.y - b.y) * (c.y - b.y);

@@ -39,7 +39,10 @@ bool read_jsonl(const std::string& path, JsonlContents* out, std::string* err) {
   }
   std::ostringstream buf;
   buf << in.rdbuf();
-  const std::string text = buf.str();
+  return parse_jsonl(buf.str(), path, out, err);
+}
+
+bool parse_jsonl(const std::string& text, const std::string& path, JsonlContents* out, std::string* err) {
   *out = JsonlContents{};
   std::size_t pos = 0;
   for (int line = 1; pos < text.size(); ++line) {

@@ -47,6 +47,8 @@ struct JsonlContents {
 /// ...") on a file that cannot be read or a complete line that is not a JSON
 /// object.
 bool read_jsonl(const std::string& path, JsonlContents* out, std::string* err);
+/// The same on text already read; `path` names it in errors.
+bool parse_jsonl(const std::string& text, const std::string& path, JsonlContents* out, std::string* err);
 
 /// The report of a dropped partial line, "path:line: ...", or "" for none.
 std::string partial_line_notice(const std::string& path, const JsonlContents& c);
