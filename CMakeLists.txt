@@ -67,6 +67,7 @@ add_library(pa_fuzz STATIC
   src/fuzz/case_class.cc
   src/fuzz/shapes.cc
   src/fuzz/generators.cc
+  src/fuzz/uniform.cc
   src/fuzz/byte_decoder.cc)
 target_link_libraries(pa_fuzz PUBLIC pa_cases)
 

@@ -110,7 +110,7 @@ class Campaign {
   }
 
   void run_case(Worker& w, const Group& g, std::uint64_t i) {
-    const Generated gen = generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs});
+    const Generated gen = generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs, opt_.uniform_inputs});
     const Truth truth = cgal_truth(gen.value);
     if (!truth.internal_error.empty()) {
       ++w.disagreements;
@@ -133,7 +133,7 @@ class Campaign {
       if (m) report(w, t, i, "case", gen, gen.value, truth, got, m, -1, {}, cause, &verified);
       if (i % 4 == 0) check_rewrites(w, t, i, gen, truth, got);
     }
-    if (i % 8 == 0 && (g.kind == Kind::point_in_polygon || g.kind == Kind::ray_triangle)) check_fan(w, g, i);
+    if (i % 8 == 0 && !opt_.uniform_inputs && (g.kind == Kind::point_in_polygon || g.kind == Kind::ray_triangle)) check_fan(w, g, i);
   }
 
   /// Adds one affine case to its families' drift and flip tables; returns the flip's cause.
@@ -228,13 +228,21 @@ class Campaign {
     ++st.mismatches;
     ++mismatches_;
     for (std::size_t c = 0; c < std::size(kAllMismatches); ++c)
-      if (has(m, kAllMismatches[c])) ++st.by_class[c];
+      if (has(m, kAllMismatches[c])) {
+        ++st.by_class[c];
+        note_first(st, c, i, f.seconds);
+      }
     for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d)
       if (has(truth.degeneracy, kAllDegeneracies[d])) ++st.by_degeneracy[d];
     if (st.first_mismatch_seconds < 0 || f.seconds < st.first_mismatch_seconds) st.first_mismatch_seconds = f.seconds;
     keep_witness(st, f);
     std::lock_guard<std::mutex> lock(mu_);
     if (sink_) sink_(f, targets_[t]);
+  }
+
+  static void note_first(TargetStats& st, std::size_t c, std::uint64_t index, double seconds) {
+    st.first_index_by_class[c] = std::min(st.first_index_by_class[c], index);
+    if (st.first_seconds_by_class[c] < 0 || seconds < st.first_seconds_by_class[c]) st.first_seconds_by_class[c] = seconds;
   }
 
   /// Keeps, per class, the finding with the lowest index (deterministic across threads).
@@ -253,7 +261,10 @@ class Campaign {
       const TargetStats& a = w.stats[t];
       TargetStats& b = r.stats[t];
       b.cases += a.cases, b.mismatches += a.mismatches;
-      for (std::size_t c = 0; c < std::size(kAllMismatches); ++c) b.by_class[c] += a.by_class[c];
+      for (std::size_t c = 0; c < std::size(kAllMismatches); ++c) {
+        b.by_class[c] += a.by_class[c];
+        if (a.first_index_by_class[c] != TargetStats::kNever) note_first(b, c, a.first_index_by_class[c], a.first_seconds_by_class[c]);
+      }
       for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d) {
         b.by_degeneracy[d] += a.by_degeneracy[d];
         b.cases_by_degeneracy[d] += a.cases_by_degeneracy[d];

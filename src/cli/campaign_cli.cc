@@ -97,6 +97,7 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_flag("--quiet", f.quiet, "print only the summary line");
   sub->add_flag("--no-minimize", f.no_minimize, "keep witnesses as found");
   sub->add_option("--minimize-seconds", f.minimize_seconds, "minimizer bound per witness");
+  sub->add_flag("--uniform", f.uniform, "baseline: uniform random inputs instead of the degeneracy-targeted generators");
   sub->add_flag("--verbose", f.verbose, "a mismatch line for every finding, not only the first of each class");
 }
 
@@ -145,6 +146,7 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
   opt.cases = f.cases;
   opt.jobs = f.jobs > 0 ? f.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
   opt.compare.max_ulps = f.max_ulps;
+  opt.uniform_inputs = f.uniform;
   opt.stop = &g_stop;
   if (!parse_shard(f.shard, &opt.shard, &opt.shards)) {
     fmt::print(stderr, "polyaudit: --shard: expected K/N with 0 <= K < N, got '{}'\n", f.shard);

@@ -19,7 +19,7 @@ struct CampaignFlags {
   double max_ulps = 8;
   std::string report, log, markdown, sarif, junit;
   bool progress = true, no_progress = false, quiet = false, verbose = false;
-  bool no_minimize = false;
+  bool no_minimize = false, uniform = false;
   double minimize_seconds = 2;
   // users' plugins
   std::vector<std::string> plugins;

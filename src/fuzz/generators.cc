@@ -495,6 +495,7 @@ Fan generate_mesh_corner(std::uint64_t seed, std::uint64_t index, bool float_inp
 Generated generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt) {
   Rng rng(seed ^ (std::uint64_t(kind) << 56) ^ (opt.float_inputs ? 0x5bd1e995ull << 32 : 0), index);
   auto build = [&] {
+    if (opt.uniform) return generate_uniform(kind, rng, opt.float_inputs);
     if (is_ray_kind(kind)) return ray_case(kind, rng, opt);
     if (kind == Kind::affine_barycentric) return affine_case(rng, opt);
     return planar_case(kind, rng, opt);

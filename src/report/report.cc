@@ -154,6 +154,12 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
     if (s.transformed_corners)
       e["transformed_meshes"] = {{"corners_checked", s.transformed_corners}, {"watertight", s.transformed_leaks}};
     e["first_mismatch_seconds"] = s.first_mismatch_seconds < 0 ? json(nullptr) : json(s.first_mismatch_seconds);
+    json first = json::object();
+    for (std::size_t c = 0; c < std::size(kAllMismatches); ++c)
+      if (s.first_index_by_class[c] != TargetStats::kNever)
+        first[std::string(name(kAllMismatches[c]))] = {{"case_index", s.first_index_by_class[c]},
+                                                       {"seconds", s.first_seconds_by_class[c]}};
+    e["first_detection"] = first;
     json w = json::array();
     for (const Finding& f : s.witnesses)
       w.push_back({{"class", mismatch_names(f.classes)}, {"degeneracy", degeneracy_names(f.truth.degeneracy)},

@@ -2,6 +2,7 @@
 // A campaign: generated cases -> implementations + exact oracle -> comparator,
 // over threads, until a case count or a deadline. Every finding is re-checked
 // by the second oracle before it is reported.
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -56,6 +57,15 @@ struct TargetStats {
   std::uint64_t cases_by_degeneracy[std::size(kAllDegeneracies)] = {};
   std::uint64_t cases_by_class[kCaseClassCount] = {};
   double first_mismatch_seconds = -1;
+  /// Time to first detection of each class: the lowest case index that shows
+  /// it (deterministic), and the earliest time it was seen (-1: never).
+  std::uint64_t first_index_by_class[std::size(kAllMismatches)];
+  double first_seconds_by_class[std::size(kAllMismatches)];
+  TargetStats() {
+    std::fill(std::begin(first_index_by_class), std::end(first_index_by_class), kNever);
+    std::fill(std::begin(first_seconds_by_class), std::end(first_seconds_by_class), -1.0);
+  }
+  static constexpr std::uint64_t kNever = ~std::uint64_t(0);
   std::vector<Finding> witnesses;  ///< the first finding of each class
   std::array<FamilyStats, kFamilySlots> families;  ///< affine-barycentric targets only
   std::uint64_t transformed_corners = 0, transformed_leaks = 0;  ///< ray tests on transformed meshes
@@ -68,6 +78,7 @@ struct CampaignOptions {
   int jobs = 1;
   std::uint32_t shard = 0, shards = 1;  ///< this shard of the index space, K/N
   std::uint64_t first_block = 0;        ///< resume: blocks already done per group
+  bool uniform_inputs = false;          ///< the baseline generator (no fans or mesh corners)
   CompareOptions compare;
   const std::atomic<bool>* stop = nullptr;  ///< set by Ctrl-C
 };

@@ -12,6 +12,8 @@ struct GenOptions {
   /// Every coordinate a float, ulp nudges in float ulps, magnitudes in float
   /// range: the inputs of the float lanes, which then lose nothing on entry.
   bool float_inputs = false;
+  /// The baseline: uniform random inputs on a fine grid, no targeted degeneracy.
+  bool uniform = false;
 };
 
 /// A generated case with the classes it was built for.
@@ -19,6 +21,10 @@ struct Generated {
   Case value;
   CaseClasses classes = 0;
 };
+
+class Rng;
+/// One case of the uniform baseline (used by generate when opt.uniform).
+Generated generate_uniform(Kind kind, Rng& rng, bool float_inputs);
 
 /// Case `index` of the campaign `seed` for `kind`.
 Generated generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt = {});

@@ -1,0 +1,101 @@
+// The baseline generator: uniform random inputs on a fine dyadic grid, with
+// no targeted degeneracy. It exists to be compared with: the time a
+// campaign on it takes to find each class shows what the degeneracy-targeted
+// generators buy.
+#include <algorithm>
+#include <cmath>
+
+#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/fuzz/rng.h"
+
+namespace polyaudit {
+namespace {
+
+/// Grid steps: coordinates are k * 2^-bits with |k| <= 2^bits, so they are
+/// exact in the lane's inputs (21 bits fit a float) and z = a x + b y with
+/// small integers a, b stays exact, which keeps 3D polygons planar.
+struct Grid {
+  int bits;
+  std::int64_t k(Rng& rng) const { return rng.range(-(std::int64_t(1) << bits), std::int64_t(1) << bits); }
+  double of(std::int64_t k) const { return std::ldexp(double(k), -bits); }
+};
+
+using IPoint = std::pair<std::int64_t, std::int64_t>;
+
+std::int64_t cross(IPoint o, IPoint a, IPoint b) {
+  return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
+}
+
+/// n random points, sorted by exact angle around the origin (a polygon that
+/// may self-intersect when the origin is outside their hull), or their convex hull.
+std::vector<IPoint> random_polygon(Rng& rng, const Grid& g, std::size_t n, bool convex) {
+  std::vector<IPoint> p(n);
+  for (IPoint& v : p) v = {g.k(rng), g.k(rng)};
+  if (convex) {  // monotone chain; retried by the caller when fewer than 3 remain
+    std::sort(p.begin(), p.end());
+    std::vector<IPoint> hull(2 * p.size());
+    std::size_t h = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      while (h >= 2 && cross(hull[h - 2], hull[h - 1], p[i]) <= 0) --h;
+      hull[h++] = p[i];
+    }
+    for (std::size_t i = p.size() - 1, lower = h + 1; i-- > 0;) {
+      while (h >= lower && cross(hull[h - 2], hull[h - 1], p[i]) <= 0) --h;
+      hull[h++] = p[i];
+    }
+    hull.resize(h > 1 ? h - 1 : h);
+    return hull;
+  }
+  auto upper = [](IPoint v) { return v.second > 0 || (v.second == 0 && v.first > 0); };
+  std::sort(p.begin(), p.end(), [&](IPoint a, IPoint b) {
+    if (upper(a) != upper(b)) return upper(a);
+    return cross({0, 0}, a, b) > 0;
+  });
+  return p;
+}
+
+Polygon2 to_polygon(const std::vector<IPoint>& p, const Grid& g) {
+  Polygon2 out;
+  for (IPoint v : p) out.push_back({g.of(v.first), g.of(v.second)});
+  return out;
+}
+
+}  // namespace
+
+Generated generate_uniform(Kind kind, Rng& rng, bool float_inputs) {
+  const Grid g{float_inputs ? 20 : 30};
+  Generated out;
+  out.classes = std::uint64_t(CaseClass::generic);
+  Case& c = out.value;
+  c.kind = kind;
+  const bool convex = kind == Kind::point_in_convex_polygon;
+  const std::size_t n = is_triangle_kind(kind) ? 3 : 3 + rng.below(10);
+  std::vector<IPoint> poly;
+  do poly = random_polygon(rng, g, convex ? n + 3 : n, convex);
+  while (poly.size() < 3);
+  const Point2 q{g.of(g.k(rng)), g.of(g.k(rng))};
+  if (is_planar_kind(kind)) {
+    c.polygon2 = to_polygon(poly, g);
+    c.query2 = q;
+    return out;
+  }
+  // In 3D: the plane z = a x + b y, exact on the grid
+  const double a = double(rng.range(-3, 3)), b = double(rng.range(-3, 3));
+  auto lift = [&](Point2 p) { return Point3{p.x, p.y, a * p.x + b * p.y}; };
+  for (Point2 p : to_polygon(poly, g)) c.polygon3.push_back(lift(p));
+  if (kind == Kind::affine_barycentric) {
+    c.query3 = lift(q);
+    for (auto& row : c.transform.m)
+      for (double& v : row) v = g.of(g.k(rng));
+    return out;
+  }
+  // A ray from a random origin towards a random point of the polygon's box
+  const Point3 o{2 * g.of(g.k(rng)), 2 * g.of(g.k(rng)), 2 * g.of(g.k(rng))};
+  const Point3 target = lift(q);
+  Point3 d = target - o;
+  if (float_inputs) d = {double(float(d.x)), double(float(d.y)), double(float(d.z))};
+  c.ray = {o, d};
+  return out;
+}
+
+}  // namespace polyaudit
