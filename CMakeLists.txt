@@ -54,11 +54,13 @@ target_link_libraries(pa_impl PUBLIC pa_cases)
 set_source_files_properties(src/impl/lane_fma.cc PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=fast;-mfma")
 
-# Stage 2: the exact oracles. CGAL is included only in src/oracle/cgal_*.cc.
+# Stage 2: the exact oracles. CGAL is included only here, in src/oracle
+# (cgal_oracle.cc, and predicates.cc for the filter test and the benchmark).
 add_library(pa_oracle STATIC
   src/oracle/answer.cc
   src/oracle/cgal_oracle.cc
-  src/oracle/gmp_oracle.cc)
+  src/oracle/gmp_oracle.cc
+  src/oracle/predicates.cc)
 target_link_libraries(pa_oracle PUBLIC pa_cases ${GMPXX_LIB} ${GMP_LIB})
 target_link_libraries(pa_oracle PRIVATE CGAL::CGAL)
 

@@ -7,6 +7,7 @@ add_executable(polyaudit_tests
   cases/case_json_test.cc
   oracle/oracle_hand_test.cc
   oracle/affine_theorem_test.cc
+  oracle/static_filter_test.cc
   impl/lecture_impl_test.cc
   check/compare_test.cc
   campaign/campaign_test.cc

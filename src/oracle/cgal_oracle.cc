@@ -18,6 +18,7 @@ using oracle::Epick;
 using oracle::Rational;
 using oracle::epick;
 using oracle::exact;
+using oracle::orient;
 
 // --- 2D location, written once over a CGAL kernel ---------------------------
 
@@ -32,7 +33,7 @@ void locate_2d(const std::vector<typename K::Point_2>& poly, const typename K::P
   for (std::size_t i = 0; i < n && t.boundary == Boundary::none; ++i) {
     const auto& a = poly[i];
     const auto& b = poly[(i + 1) % n];
-    if (a != b && CGAL::orientation(a, b, q) == CGAL::COLLINEAR &&
+    if (a != b && orient(a, b, q) == CGAL::COLLINEAR &&
         CGAL::collinear_are_ordered_along_line(a, q, b))
       t.boundary = Boundary::edge, t.index = int(i);
   }
@@ -43,7 +44,7 @@ void locate_2d(const std::vector<typename K::Point_2>& poly, const typename K::P
     const bool a_above = CGAL::compare_y(a, q) == CGAL::LARGER;
     const bool b_above = CGAL::compare_y(b, q) == CGAL::LARGER;
     if (a_above == b_above) continue;
-    const CGAL::Orientation o = CGAL::orientation(a, b, q);
+    const CGAL::Orientation o = orient(a, b, q);
     if (!a_above && o == CGAL::LEFT_TURN) ++w;
     if (a_above && o == CGAL::RIGHT_TURN) --w;
   }
@@ -69,11 +70,15 @@ bool edges_overlap_2(const std::vector<Epick::Point_2>& m, std::size_t i, std::s
   const std::size_t n = m.size();
   const auto &a = m[i], &b = m[(i + 1) % n], &c = m[j], &d = m[(j + 1) % n];
   if ((i + 1) % n == j)  // consecutive: they may only share b
-    return CGAL::orientation(a, b, d) == CGAL::COLLINEAR &&
+    return orient(a, b, d) == CGAL::COLLINEAR &&
            !CGAL::collinear_are_strictly_ordered_along_line(a, b, d);
   if ((j + 1) % n == i)
-    return CGAL::orientation(c, d, b) == CGAL::COLLINEAR &&
+    return orient(c, d, b) == CGAL::COLLINEAR &&
            !CGAL::collinear_are_strictly_ordered_along_line(c, d, b);
+  // Disjoint bounding boxes (exact comparisons of the inputs): no orientation needed
+  if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) || std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
+      std::max(a.y(), b.y()) < std::min(c.y(), d.y()) || std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
+    return false;
   return CGAL::do_intersect(Epick::Segment_2(a, b), Epick::Segment_2(c, d));
 }
 
@@ -85,11 +90,11 @@ Degeneracies shape_classes_2(const std::vector<Epick::Point_2>& poly) {
   const auto m = merge_repeats(poly);
   bool all_collinear = true;
   for (std::size_t i = 2; i < m.size(); ++i)
-    if (CGAL::orientation(m[0], m[1], m[i]) != CGAL::COLLINEAR) all_collinear = false;
+    if (orient(m[0], m[1], m[i]) != CGAL::COLLINEAR) all_collinear = false;
   if (all_collinear) add(d, Degeneracy::degenerate_polygon);
   if (m.size() < 3) return d;
   for (std::size_t i = 0; i < m.size(); ++i)
-    if (CGAL::orientation(m[(i + m.size() - 1) % m.size()], m[i], m[(i + 1) % m.size()]) ==
+    if (orient(m[(i + m.size() - 1) % m.size()], m[i], m[(i + 1) % m.size()]) ==
         CGAL::COLLINEAR)
       add(d, Degeneracy::collinear_edges);
   for (std::size_t i = 0; i < m.size() && !has(d, Degeneracy::self_intersecting); ++i)
@@ -158,7 +163,7 @@ Truth ray_truth(const Case& c) {
     return t;
   }
   for (const auto& v : poly)
-    if (CGAL::orientation(poly[0], poly[a], poly[b], v) != CGAL::COPLANAR) {
+    if (orient(poly[0], poly[a], poly[b], v) != CGAL::COPLANAR) {
       add(t.degeneracy, Degeneracy::non_planar);
       t.meet = PlaneMeet::undefined;
       return t;
@@ -209,7 +214,7 @@ Truth barycentric_truth(const Case& c) {
   Truth t;
   t.kind = c.kind;
   const auto& tri = c.polygon2;
-  if (CGAL::orientation(epick(tri[0]), epick(tri[1]), epick(tri[2])) == CGAL::COLLINEAR) {
+  if (orient(epick(tri[0]), epick(tri[1]), epick(tri[2])) == CGAL::COLLINEAR) {
     t.triangle_degenerate = true;
     add(t.degeneracy, Degeneracy::degenerate_polygon);
     return t;
@@ -253,7 +258,7 @@ Truth affine_truth(const Case& c) {
     return t;
   }
   locate_by_lambda(t);
-  if (CGAL::orientation(epick(tri[0]), epick(tri[1]), epick(tri[2]), epick(c.query3)) != CGAL::COPLANAR)
+  if (orient(epick(tri[0]), epick(tri[1]), epick(tri[2]), epick(c.query3)) != CGAL::COPLANAR)
     add(t.degeneracy, Degeneracy::non_planar);  // lambda is then that of P's projection: not affine-invariant
   // A singular map has no barycentric image to speak of, whatever the triangle's image
   const Affine3& f = c.transform;
