@@ -9,7 +9,7 @@ ASAN_BUILD ?= build-asan
 FUZZ_SECONDS ?= 20
 SANITIZE := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 
-.PHONY: deps configure build audit test test-asan fuzz-check fuzz-check-afl clean
+.PHONY: deps configure build audit test test-asan fuzz-check fuzz-check-afl bench clean
 
 # Installs the Debian packages of $(1) that are missing (apt-get update first).
 define install_missing
@@ -57,6 +57,14 @@ fuzz-check: deps
 fuzz-check-afl: deps
 	$(call install_missing,$(FUZZ_TOOLS) afl++)
 	FUZZ_SECONDS=$(FUZZ_SECONDS) ./fuzz/check_build_sh.sh afl
+
+# The benchmark (Google Benchmark, libbenchmark-dev): prints the ratios and
+# writes $(BUILD)/bench.json. Figures are ratios within one run.
+bench: deps
+	$(call install_missing,libbenchmark-dev)
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j $(JOBS) --target polyaudit_bench
+	./$(BUILD)/polyaudit_bench --json $(BUILD)/bench.json
 
 clean:
 	rm -rf $(BUILD)

@@ -39,3 +39,15 @@ add_test(NAME fuzz_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_replay_te
          ${CMAKE_BINARY_DIR}/fuzz ${PROJECT_SOURCE_DIR}/tests/corpus)
 add_test(NAME hostile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_test.sh $<TARGET_FILE:polyaudit>)
 add_test(NAME durability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/durability_test.sh $<TARGET_FILE:polyaudit>)
+
+# The benchmark (make bench): built on request only. Speed is measured here,
+# as ratios within one run, never asserted in a test.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(polyaudit_bench EXCLUDE_FROM_ALL bench/bench.cc)
+  target_link_libraries(polyaudit_bench PRIVATE pa_campaign pa_plugin_host benchmark::benchmark)
+  target_compile_definitions(polyaudit_bench PRIVATE POLYAUDIT_EXE="$<TARGET_FILE:polyaudit>"
+                             POLYAUDIT_PLUGIN_DIR="${CMAKE_BINARY_DIR}/examples")
+  add_dependencies(polyaudit_bench polyaudit example_point_crossing)
+  set_target_properties(polyaudit_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()

@@ -59,7 +59,8 @@ class Campaign {
     }
     for (auto& t : threads) t.join();
     for (Worker& w : workers) merge(w, result);
-    result.seconds = elapsed();
+    // until the last worker finished, not until the polling loop noticed
+    result.seconds = std::chrono::duration<double>(last_finish_ - start_).count();
     result.interrupted = opt_.stop && opt_.stop->load();
     result.blocks_done = blocks_committed();
     return result;
@@ -105,6 +106,10 @@ class Campaign {
         run_case(w, g, i);
       }
       finish_ticket(ticket);
+    }
+    {
+      std::lock_guard<std::mutex> lock(ticket_mu_);
+      last_finish_ = std::max(last_finish_, Clock::now());
     }
     --running_;
   }
@@ -294,6 +299,7 @@ class Campaign {
   std::mutex ticket_mu_;
   std::set<std::uint64_t> tickets_ahead_;  ///< finished, above the contiguous prefix
   std::uint64_t tickets_contiguous_ = 0;
+  Clock::time_point last_finish_ = start_;
   std::atomic<int> running_{0};
   std::atomic<std::size_t> started_{0};
   std::uint64_t ticks_ = 0;

@@ -1,0 +1,262 @@
+// polyaudit's benchmark: what exact checking costs next to the code it checks.
+// All figures come from one process, so they are compared as ratios:
+//  1. per kind, the implementation alone on pre-generated cases (the limit)
+//     against a one-target campaign (generator + implementation + oracle +
+//     comparator + verification), on uniform (generic) and on the targeted,
+//     degenerate-heavy mix;
+//  2. the orientation predicate: naive double, the static filter + CGAL,
+//     CGAL Epick, Epeck and plain GMP rationals;
+//  3. thread scaling, 1 thread against all;
+//  4. a plugin audit (isolated child process) against the same algorithm built in;
+//  5. time to first detection of each class per built-in, targeted against uniform.
+// Usage: polyaudit_bench [--json FILE] [--polyaudit EXE] [--plugins DIR] [--seconds S]
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <thread>
+
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "polyaudit/campaign/campaign.h"
+#include "polyaudit/fuzz/rng.h"
+#include "polyaudit/oracle/predicates.h"
+#include "polyaudit/plugin_host/plugin_host.h"
+
+using namespace polyaudit;
+using nlohmann::json;
+
+namespace {
+
+/// The representative built-in (double lane) measured for each kind.
+const std::pair<Kind, const char*> kSubjects[] = {
+    {Kind::point_in_polygon, "crossing-parity/double"},
+    {Kind::point_in_convex_polygon, "halfspace-convex/double"},
+    {Kind::point_in_triangle, "barycentric-inside/double"},
+    {Kind::ray_triangle, "moller-trumbore/double"},
+    {Kind::ray_polygon, "ray-plane+crossing-parity/double"},
+    {Kind::barycentric, "barycentric-cramer/double"},
+    {Kind::affine_barycentric, "affine+barycentric-3d/double"},
+};
+constexpr std::size_t kPregenerated = 4096;
+
+/// Google Benchmark's results, kept by name for the ratios.
+class Collector : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> items_per_second;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      auto it = r.counters.find("items_per_second");
+      const std::string name = r.benchmark_name();
+      if (it != r.counters.end()) items_per_second[name.substr(0, name.find("/min_time:"))] = it->second;
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+std::vector<Case> pregenerate(Kind kind, bool uniform) {
+  std::vector<Case> cases;
+  for (std::uint64_t i = 0; i < kPregenerated; ++i) cases.push_back(generate(kind, 1, i, GenOptions{false, uniform}).value);
+  return cases;
+}
+
+void register_impl_alone(Kind kind, const Impl& impl, bool uniform) {
+  auto cases = std::make_shared<std::vector<Case>>(pregenerate(kind, uniform));
+  benchmark::RegisterBenchmark(fmt::format("impl/{}/{}", name(kind), uniform ? "generic" : "degenerate").c_str(),
+                               [cases, &impl](benchmark::State& st) {
+                                 Scratch scratch;
+                                 std::size_t i = 0;
+                                 for (auto _ : st) {
+                                   ImplAnswer a = run_impl(impl, (*cases)[i++ % cases->size()], scratch);
+                                   benchmark::DoNotOptimize(a);
+                                 }
+                                 st.SetItemsProcessed(st.iterations());
+                               })->MinTime(0.3);
+}
+
+/// Orientation queries: generic (uniform grid points) or degenerate (the
+/// targeted generator's edges with their queries and next vertices).
+template <bool ThreeD>
+auto orientation_inputs(bool degenerate) {
+  std::vector<std::array<std::conditional_t<ThreeD, Point3, Point2>, ThreeD ? 4 : 3>> out;
+  for (std::uint64_t i = 0; out.size() < kPregenerated; ++i) {
+    if constexpr (ThreeD) {
+      const Case c = generate(Kind::ray_polygon, 3, i, GenOptions{false, !degenerate}).value;
+      // degenerate: the polygon's own (coplanar) vertices; generic: the ray's origin
+      for (std::size_t k = 3; degenerate && k < c.polygon3.size() && out.size() < kPregenerated; ++k)
+        out.push_back({c.polygon3[0], c.polygon3[1], c.polygon3[2], c.polygon3[k]});
+      out.push_back({c.polygon3[0], c.polygon3[1], c.polygon3[2], c.ray.origin});
+    } else {
+      const Case c = generate(Kind::point_in_polygon, 3, i, GenOptions{false, !degenerate}).value;
+      for (std::size_t k = 0; k < c.polygon2.size() && out.size() < kPregenerated; ++k)
+        out.push_back({c.polygon2[k], c.polygon2[(k + 1) % c.polygon2.size()], c.query2});
+    }
+  }
+  return out;
+}
+
+void register_orientations() {
+  const std::pair<PredicateEngine, const char*> engines[] = {{PredicateEngine::naive, "naive"},
+                                                             {PredicateEngine::filtered, "filter+epick"},
+                                                             {PredicateEngine::epick, "epick"},
+                                                             {PredicateEngine::epeck, "epeck"},
+                                                             {PredicateEngine::gmp, "gmp"}};
+  for (bool degenerate : {false, true}) {
+    auto in2 = std::make_shared<decltype(orientation_inputs<false>(false))>(orientation_inputs<false>(degenerate));
+    auto in3 = std::make_shared<decltype(orientation_inputs<true>(false))>(orientation_inputs<true>(degenerate));
+    const char* mix = degenerate ? "degenerate" : "generic";
+    for (auto [engine, ename] : engines) {
+      benchmark::RegisterBenchmark(fmt::format("orient2d/{}/{}", ename, mix).c_str(), [in2, engine](benchmark::State& st) {
+        std::size_t i = 0;
+        for (auto _ : st) {
+          const auto& q = (*in2)[i++ % in2->size()];
+          benchmark::DoNotOptimize(orientation(engine, q[0], q[1], q[2]));
+        }
+        st.SetItemsProcessed(st.iterations());
+      })->MinTime(0.2);
+      benchmark::RegisterBenchmark(fmt::format("orient3d/{}/{}", ename, mix).c_str(), [in3, engine](benchmark::State& st) {
+        std::size_t i = 0;
+        for (auto _ : st) {
+          const auto& q = (*in3)[i++ % in3->size()];
+          benchmark::DoNotOptimize(orientation(engine, q[0], q[1], q[2], q[3]));
+        }
+        st.SetItemsProcessed(st.iterations());
+      })->MinTime(0.2);
+    }
+  }
+}
+
+struct CampaignRate {
+  double target_cases_per_second = 0;
+  CampaignResult result;
+};
+
+CampaignRate time_campaign(const std::vector<Target>& targets, std::uint64_t cases, int jobs, bool uniform,
+                           double seconds = 0) {
+  CampaignOptions opt;
+  opt.seed = 1, opt.cases = cases, opt.jobs = jobs, opt.uniform_inputs = uniform;
+  if (seconds > 0) opt.cases = 0, opt.seconds = seconds;
+  CampaignRate r;
+  r.result = run_campaign(targets, opt, nullptr, nullptr);
+  std::uint64_t n = 0;
+  for (const TargetStats& s : r.result.stats) n += s.cases;
+  r.target_cases_per_second = r.result.seconds > 0 ? double(n) / r.result.seconds : 0;
+  return r;
+}
+
+std::string arg(int argc, char** argv, const char* flag, std::string fallback) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], flag) == 0) return argv[i + 1];
+  return fallback;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string json_path = arg(argc, argv, "--json", "bench.json");
+  const std::string exe = arg(argc, argv, "--polyaudit", POLYAUDIT_EXE);
+  const std::string plugins = arg(argc, argv, "--plugins", POLYAUDIT_PLUGIN_DIR);
+  const double detect_seconds = std::stod(arg(argc, argv, "--seconds", "10"));
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  json out;
+  out["machine"] = {{"cores", cores}};
+
+  // 1 and 2: Google Benchmark on the implementations alone and the predicates
+  for (auto [kind, impl_name] : kSubjects) {
+    const std::vector<Target> t = builtin_targets({impl_name}, {kind});
+    for (bool uniform : {true, false}) register_impl_alone(kind, *t.at(0).impl, uniform);
+  }
+  register_orientations();
+  int gb_argc = 1;
+  benchmark::Initialize(&gb_argc, argv);
+  Collector collector;
+  benchmark::RunSpecifiedBenchmarks(&collector);
+  for (const auto& [n, v] : collector.items_per_second) out["items_per_second"][n] = v;
+
+  fmt::print("\n== campaign (one target, 1 thread) against the implementation alone ==\n");
+  fmt::print("{:<26} {:<11} {:>14} {:>14} {:>8}\n", "kind", "mix", "impl alone/s", "campaign/s", "ratio");
+  for (auto [kind, impl_name] : kSubjects) {
+    const std::vector<Target> t = builtin_targets({impl_name}, {kind});
+    for (bool uniform : {true, false}) {
+      const std::string mix = uniform ? "generic" : "degenerate";
+      const double alone = collector.items_per_second[fmt::format("impl/{}/{}", name(kind), mix)];
+      const CampaignRate c = time_campaign(t, 0, 1, uniform, 1.0);
+      const double ratio = alone > 0 ? c.target_cases_per_second / alone : 0;
+      fmt::print("{:<26} {:<11} {:>14.0f} {:>14.0f} {:>8.4f}\n", name(kind), mix, alone, c.target_cases_per_second, ratio);
+      out["campaign_vs_impl"].push_back({{"kind", name(kind)}, {"impl", impl_name}, {"mix", mix},
+                                         {"impl_alone_per_second", alone},
+                                         {"campaign_per_second", c.target_cases_per_second}, {"ratio", ratio}});
+    }
+  }
+
+  fmt::print("\n== orientation predicates, relative to naive double ==\n");
+  for (const char* dim : {"orient2d", "orient3d"})
+    for (const char* mix : {"generic", "degenerate"}) {
+      const double naive = collector.items_per_second[fmt::format("{}/naive/{}", dim, mix)];
+      for (const char* e : {"filter+epick", "epick", "epeck", "gmp"}) {
+        const double v = collector.items_per_second[fmt::format("{}/{}/{}", dim, e, mix)];
+        const double cost = v > 0 ? naive / v : 0;
+        fmt::print("{} {:<11} {:<13} {:>7.1f}x naive\n", dim, mix, e, cost);
+        out["predicate_cost_vs_naive"][dim][mix][e] = cost;
+      }
+    }
+
+  fmt::print("\n== threads: every built-in, 1 thread against {} ==\n", cores);
+  const std::vector<Target> all = builtin_targets({}, {});
+  const CampaignRate one = time_campaign(all, 0, 1, false, 3.0), many = time_campaign(all, 0, cores, false, 3.0);
+  const double scaling = one.target_cases_per_second > 0 ? many.target_cases_per_second / one.target_cases_per_second : 0;
+  fmt::print("1 thread {:.0f}/s, {} threads {:.0f}/s: scaling {:.2f}x\n", one.target_cases_per_second, cores,
+             many.target_cases_per_second, scaling);
+  out["threads"] = {{"one", one.target_cases_per_second}, {"all", many.target_cases_per_second}, {"cores", cores},
+                    {"scaling", scaling}};
+
+  fmt::print("\n== plugin (isolated child) against built-in, crossing test, point-in-polygon, {} threads ==\n", cores);
+  enable_plugins(exe, 1000);
+  const std::string spec = plugins + "/libexample_point_crossing.so:crossing_test";
+  std::string why;
+  if (probe_plugin(spec, Kind::point_in_polygon, &why)) {
+    const Impl& plugin = register_implementation(make_plugin_impl(spec, Kind::point_in_polygon, Policy::half_open, FillRule::evenodd));
+    const CampaignRate p = time_campaign({{&plugin, Kind::point_in_polygon}}, 0, cores, false, 2.0);
+    const CampaignRate b = time_campaign(builtin_targets({"crossing-parity/double"}, {Kind::point_in_polygon}), 0, cores, false, 2.0);
+    const double ratio = b.target_cases_per_second > 0 ? p.target_cases_per_second / b.target_cases_per_second : 0;
+    fmt::print("plugin {:.0f}/s, built-in {:.0f}/s: ratio {:.2f}\n", p.target_cases_per_second, b.target_cases_per_second, ratio);
+    out["plugin_vs_builtin"] = {{"plugin", p.target_cases_per_second}, {"builtin", b.target_cases_per_second}, {"ratio", ratio}};
+  } else {
+    fmt::print("plugin not measured: {}\n", why);
+  }
+
+  fmt::print("\n== time to first detection, {} s each, {} threads: targeted generators against uniform ==\n",
+             detect_seconds, cores);
+  const CampaignRate targeted = time_campaign(all, 0, cores, false, detect_seconds);
+  const CampaignRate uniform = time_campaign(all, 0, cores, true, detect_seconds);
+  std::size_t found_t = 0, found_u = 0;
+  for (std::size_t t = 0; t < all.size(); ++t) {
+    const TargetStats &a = targeted.result.stats[t], &b = uniform.result.stats[t];
+    std::string line;
+    for (std::size_t c = 0; c < std::size(kAllMismatches); ++c) {
+      const bool ta = a.first_index_by_class[c] != TargetStats::kNever, ub = b.first_index_by_class[c] != TargetStats::kNever;
+      if (!ta && !ub) continue;
+      found_t += ta, found_u += ub;
+      auto when = [](const TargetStats& s, std::size_t k) {
+        return s.first_index_by_class[k] == TargetStats::kNever
+                   ? std::string("never")
+                   : fmt::format("#{} {:.3f}s", s.first_index_by_class[k], s.first_seconds_by_class[k]);
+      };
+      line += fmt::format(" {}: {} / {};", name(kAllMismatches[c]), when(a, c), when(b, c));
+      out["first_detection"][fmt::format("{} {}", all[t].impl->name, name(all[t].kind))][std::string(name(kAllMismatches[c]))] = {
+          {"targeted_case_index", ta ? json(a.first_index_by_class[c]) : json(nullptr)},
+          {"targeted_seconds", ta ? json(a.first_seconds_by_class[c]) : json(nullptr)},
+          {"uniform_case_index", ub ? json(b.first_index_by_class[c]) : json(nullptr)},
+          {"uniform_seconds", ub ? json(b.first_seconds_by_class[c]) : json(nullptr)}};
+    }
+    if (!line.empty()) fmt::print("{} {}:{}\n", all[t].impl->name, name(all[t].kind), line);
+  }
+  fmt::print("(implementation, class) pairs found: targeted {}, uniform {}\n", found_t, found_u);
+  out["first_detection_pairs"] = {{"targeted", found_t}, {"uniform", found_u}};
+
+  std::ofstream(json_path) << out.dump(1) << "\n";
+  fmt::print("\nwritten to {}\n", json_path);
+  return 0;
+}
