@@ -6,13 +6,30 @@
 #include <numeric>
 
 namespace polyaudit::gen {
-namespace {
-
-using IPoint = std::pair<std::int64_t, std::int64_t>;
 
 std::int64_t icross(IPoint o, IPoint a, IPoint b) {
   return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
 }
+
+std::vector<IPoint> convex_hull(std::vector<IPoint> pts) {
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return pts;
+  std::vector<IPoint> h(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && icross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && icross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+namespace {
 
 IPoint grid_point(Rng& rng, std::int64_t r) { return {rng.range(-r, r), rng.range(-r, r)}; }
 
@@ -32,25 +49,6 @@ std::vector<IPoint> ring_points(Rng& rng, std::size_t n, std::int64_t r) {
     return a.first * a.first + a.second * a.second < b.first * b.first + b.second * b.second;
   });
   return pts;
-}
-
-/// Andrew's monotone chain on exact integers; anticlockwise, no collinear points.
-std::vector<IPoint> convex_hull(std::vector<IPoint> pts) {
-  std::sort(pts.begin(), pts.end());
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return pts;
-  std::vector<IPoint> h(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && icross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && icross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  h.resize(k - 1);
-  return h;
 }
 
 Polygon2 to_polygon(const std::vector<IPoint>& pts, IPoint offset = {0, 0}) {

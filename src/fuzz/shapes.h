@@ -3,6 +3,7 @@
 // them, and the exact maps (powers of two, translations, ulp nudges) applied
 // after. Every value built here is exactly representable by construction.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "polyaudit/fuzz/case_class.h"
@@ -10,6 +11,13 @@
 #include "polyaudit/geom/types.h"
 
 namespace polyaudit::gen {
+
+/// A point of the integer grid, and the exact sign of the turn o, a, b.
+using IPoint = std::pair<std::int64_t, std::int64_t>;
+std::int64_t icross(IPoint o, IPoint a, IPoint b);
+
+/// Andrew's monotone chain on exact integers; anticlockwise, no collinear points.
+std::vector<IPoint> convex_hull(std::vector<IPoint> pts);
 
 /// Which polygons a kind may use.
 enum class ShapeFamily { triangle, convex, any };

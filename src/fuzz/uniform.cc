@@ -7,49 +7,33 @@
 
 #include "polyaudit/fuzz/generators.h"
 #include "polyaudit/fuzz/rng.h"
+#include "shapes.h"
 
 namespace polyaudit {
 namespace {
 
 /// Grid steps: coordinates are k * 2^-bits with |k| <= 2^bits, so they are
 /// exact in the lane's inputs (21 bits fit a float) and z = a x + b y with
-/// small integers a, b stays exact, which keeps 3D polygons planar.
+/// small integers a, b stays exact, which keeps 3D polygons planar. At 29
+/// bits the hull's integer cross products stay below 2^62.
 struct Grid {
   int bits;
   std::int64_t k(Rng& rng) const { return rng.range(-(std::int64_t(1) << bits), std::int64_t(1) << bits); }
   double of(std::int64_t k) const { return std::ldexp(double(k), -bits); }
 };
 
-using IPoint = std::pair<std::int64_t, std::int64_t>;
-
-std::int64_t cross(IPoint o, IPoint a, IPoint b) {
-  return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
-}
+using gen::IPoint;
 
 /// n random points, sorted by exact angle around the origin (a polygon that
 /// may self-intersect when the origin is outside their hull), or their convex hull.
 std::vector<IPoint> random_polygon(Rng& rng, const Grid& g, std::size_t n, bool convex) {
   std::vector<IPoint> p(n);
   for (IPoint& v : p) v = {g.k(rng), g.k(rng)};
-  if (convex) {  // monotone chain; retried by the caller when fewer than 3 remain
-    std::sort(p.begin(), p.end());
-    std::vector<IPoint> hull(2 * p.size());
-    std::size_t h = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      while (h >= 2 && cross(hull[h - 2], hull[h - 1], p[i]) <= 0) --h;
-      hull[h++] = p[i];
-    }
-    for (std::size_t i = p.size() - 1, lower = h + 1; i-- > 0;) {
-      while (h >= lower && cross(hull[h - 2], hull[h - 1], p[i]) <= 0) --h;
-      hull[h++] = p[i];
-    }
-    hull.resize(h > 1 ? h - 1 : h);
-    return hull;
-  }
+  if (convex) return gen::convex_hull(p);  // retried by the caller when fewer than 3 remain
   auto upper = [](IPoint v) { return v.second > 0 || (v.second == 0 && v.first > 0); };
   std::sort(p.begin(), p.end(), [&](IPoint a, IPoint b) {
     if (upper(a) != upper(b)) return upper(a);
-    return cross({0, 0}, a, b) > 0;
+    return gen::icross({0, 0}, a, b) > 0;
   });
   return p;
 }
@@ -63,7 +47,7 @@ Polygon2 to_polygon(const std::vector<IPoint>& p, const Grid& g) {
 }  // namespace
 
 Generated generate_uniform(Kind kind, Rng& rng, bool float_inputs) {
-  const Grid g{float_inputs ? 20 : 30};
+  const Grid g{float_inputs ? 20 : 29};
   Generated out;
   out.classes = std::uint64_t(CaseClass::generic);
   Case& c = out.value;

@@ -4,9 +4,7 @@
 set -u
 . "$(dirname "$0")/lib.sh"
 PA="$(abs "$1")"
-WORK="$(mktemp -d)"
-trap 'rm -rf "$WORK"' EXIT
-cd "$WORK"
+enter_workdir
 expect list 0 'woop-watertight/double/fma' -- "$PA" list
 expect list-lanes 0 'lanes: float double double/fma' -- "$PA" list
 

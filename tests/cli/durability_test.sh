@@ -9,9 +9,7 @@
 set -u
 . "$(dirname "$0")/lib.sh"
 PA="$(abs "$1")"
-WORK="$(mktemp -d)"
-trap 'rm -rf "$WORK"' EXIT
-cd "$WORK"
+enter_workdir
 CAMPAIGN=(fuzz --cases 6000 --seed 5 --jobs 2 --no-minimize --quiet)
 signatures() { grep -o '"signature":"[0-9a-f]*"' "$1" | sort; }
 

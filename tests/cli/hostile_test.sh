@@ -5,9 +5,7 @@
 set -u
 . "$(dirname "$0")/lib.sh"
 PA="$(abs "$1")"
-WORK="$(mktemp -d)"
-trap 'rm -rf "$WORK"' EXIT
-cd "$WORK"
+enter_workdir
 mkdir corpus
 SQ='"polygon":[[0,0],[4,0],[4,4],[0,4]]'
 n=0

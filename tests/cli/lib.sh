@@ -17,3 +17,9 @@ expect() {
   fi
 }
 abs() { echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; }
+# A fresh working directory, entered, and removed when the script exits.
+enter_workdir() {
+  WORK="$(mktemp -d)"
+  trap 'rm -rf "$WORK"' EXIT
+  cd "$WORK" || exit 1
+}

@@ -5,9 +5,7 @@
 set -u
 . "$(dirname "$0")/lib.sh"
 PA="$(abs "$1")"; EX="$(cd "$2" && pwd)"; BAD="$(abs "$3")"; CUSTOM="$(abs "$4")"
-WORK="$(mktemp -d)"
-trap 'rm -rf "$WORK"' EXIT
-cd "$WORK"
+enter_workdir
 check() {  # check NAME COMMAND...: passes when the command succeeds
   if "${@:2}" > /dev/null 2>&1; then pass=$((pass + 1)); else echo "FAIL $1"; failures=$((failures + 1)); fi
 }
