@@ -107,7 +107,9 @@ void register_orientations() {
     auto in2 = std::make_shared<decltype(orientation_inputs<false>(false))>(orientation_inputs<false>(degenerate));
     auto in3 = std::make_shared<decltype(orientation_inputs<true>(false))>(orientation_inputs<true>(degenerate));
     const char* mix = degenerate ? "degenerate" : "generic";
-    for (auto [engine, ename] : engines) {
+    for (const auto& entry : engines) {
+      const PredicateEngine engine = entry.first;  // a plain variable: lambdas capture it (clang 14)
+      const char* ename = entry.second;
       benchmark::RegisterBenchmark(fmt::format("orient2d/{}/{}", ename, mix).c_str(), [in2, engine](benchmark::State& st) {
         std::size_t i = 0;
         for (auto _ : st) {
