@@ -101,6 +101,7 @@ class Campaign {
       const std::uint64_t local = opt_.first_block + ticket / groups_.size();
       const std::uint64_t block = local * shards + opt_.shard;
       if (opt_.cases != 0 && block * kBlockSize >= opt_.cases) break;
+      prefetch_plugins(w, g, block);
       for (std::uint64_t i = block * kBlockSize; i < (block + 1) * kBlockSize; ++i) {
         if (opt_.cases != 0 && i >= opt_.cases) break;
         run_case(w, g, i);
@@ -112,6 +113,28 @@ class Campaign {
       last_finish_ = std::max(last_finish_, Clock::now());
     }
     --running_;
+  }
+
+  /// Out-of-process targets answer a whole block (its cases and their
+  /// rewrites) in a few round trips instead of one per case.
+  void prefetch_plugins(Worker& w, const Group& g, std::uint64_t block) {
+    if (!w.scratch.external) return;
+    std::vector<Case> cases;
+    for (std::size_t t : g.targets) {
+      const Impl& impl = *targets_[t].impl;
+      if (impl.plugin.empty()) continue;
+      if (cases.empty())
+        for (std::uint64_t i = block * kBlockSize; i < (block + 1) * kBlockSize; ++i) {
+          if (opt_.cases != 0 && i >= opt_.cases) break;
+          const Case c = generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs, opt_.uniform_inputs}).value;
+          cases.push_back(c);
+          Case rewritten;
+          if (i % 4 == 0)  // as check_rewrites will ask
+            for (Rewrite r : kAllRewrites)
+              if (rewrite_case(c, r, i, &rewritten)) cases.push_back(rewritten);
+        }
+      w.scratch.external->prefetch(impl, cases);
+    }
   }
 
   void run_case(Worker& w, const Group& g, std::uint64_t i) {

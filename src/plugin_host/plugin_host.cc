@@ -10,9 +10,11 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
 #include <cstring>
 #include <fcntl.h>
 #include <map>
+#include <unordered_map>
 #include <vector>
 
 #include <fmt/format.h>
@@ -142,24 +144,82 @@ class Child {
 
   /// Sends one case; the outcome says whether it answered.
   Outcome ask(const Case& c, Reply* reply) {
-    const std::vector<double> data = encode(c);
-    const std::uint32_t header[2] = {std::uint32_t(vertices(c)), std::uint32_t(data.size())};
-    if (!write_all(in_, header, sizeof header) || !write_all(in_, data.data(), data.size() * sizeof(double)))
-      return died();
-    pollfd p{out_, POLLIN, 0};
-    int ready;
-    do ready = ::poll(&p, 1, g_timeout_ms);
-    while (ready < 0 && errno == EINTR);
-    if (ready == 0) {
-      ::kill(pid_, SIGKILL);
-      stop();
-      return Outcome::timed_out;
+    std::vector<char> request;
+    append_request(c, &request);
+    if (!write_all(in_, request.data(), request.size())) return died();
+    return receive(reply);
+  }
+
+  /// Sends several requests in one write (at most kBatchBytes, less than a
+  /// pipe's capacity, so the write cannot block on a hung child), then reads
+  /// the replies one by one, each within the timeout. Returns the outcomes of
+  /// a prefix of the cases, up to and including the first that did not answer:
+  /// the child answers in order, so that one crashed or hung on it.
+  std::vector<Outcome> ask_batch(const std::vector<const Case*>& cases, std::vector<Reply>* replies) {
+    std::vector<Outcome> out;
+    std::vector<char> request;
+    for (std::size_t first = 0; first < cases.size();) {
+      request.clear();
+      std::size_t last = first;
+      while (last < cases.size()) {
+        const std::size_t before = request.size();
+        append_request(*cases[last], &request);
+        if (request.size() > kBatchBytes) {
+          request.resize(before);
+          break;
+        }
+        ++last;
+      }
+      // A case too big for a batch, or a child already gone: call() asks on its own
+      if (last == first || !write_all(in_, request.data(), request.size())) return out;
+      for (std::size_t k = first; k < last; ++k) {
+        replies->emplace_back();
+        out.push_back(receive(&replies->back(), last - k - 1));
+        if (out.back() != Outcome::answered) return out;
+      }
+      first = last;
     }
-    if (!read_all(out_, reply, sizeof *reply)) return died();
-    return Outcome::answered;
+    return out;
   }
 
  private:
+  static constexpr std::size_t kBatchBytes = 32 * 1024;
+
+  static void append_request(const Case& c, std::vector<char>* out) {
+    const std::vector<double> data = encode(c);
+    const std::uint32_t header[2] = {std::uint32_t(vertices(c)), std::uint32_t(data.size())};
+    const char* h = reinterpret_cast<const char*>(header);
+    const char* d = reinterpret_cast<const char*>(data.data());
+    out->insert(out->end(), h, h + sizeof header);
+    out->insert(out->end(), d, d + data.size() * sizeof(double));
+  }
+
+  /// The next reply, within the timeout. `expected` more replies are on
+  /// their way, so one read may take them all (they are kept in rx_).
+  Outcome receive(Reply* reply, std::size_t expected = 0) {
+    const std::size_t want = sizeof *reply * (1 + expected);
+    while (rx_.size() < sizeof *reply) {
+      pollfd p{out_, POLLIN, 0};
+      int ready;
+      do ready = ::poll(&p, 1, g_timeout_ms);
+      while (ready < 0 && errno == EINTR);
+      if (ready == 0) {
+        ::kill(pid_, SIGKILL);
+        stop();
+        return Outcome::timed_out;
+      }
+      char buf[64 * sizeof(Reply)];
+      ssize_t r;
+      do r = ::read(out_, buf, std::min(sizeof buf, want - rx_.size()));
+      while (r < 0 && errno == EINTR);
+      if (r <= 0) return died();
+      rx_.insert(rx_.end(), buf, buf + r);
+    }
+    std::memcpy(reply, rx_.data(), sizeof *reply);
+    rx_.erase(rx_.begin(), rx_.begin() + sizeof *reply);
+    return Outcome::answered;
+  }
+
   Outcome died() {
     stop();
     return Outcome::crashed;
@@ -168,6 +228,7 @@ class Child {
     if (in_ >= 0) ::close(in_);
     if (out_ >= 0) ::close(out_);
     in_ = out_ = -1;
+    rx_.clear();
     if (pid_ > 0) {
       int status = 0;
       ::kill(pid_, SIGKILL);
@@ -177,6 +238,7 @@ class Child {
   }
   pid_t pid_ = -1;
   int in_ = -1, out_ = -1;
+  std::vector<char> rx_;  ///< received bytes not yet taken as a reply
 };
 
 /// The transform stage polyaudit runs for a barycentric plugin under affine
@@ -205,36 +267,77 @@ Case as_barycentric_call(const Case& c) {
   return b;
 }
 
-/// A Scratch's connection to plugins: one child per plugin, restarted after a crash.
+/// The answer of a reply, for a case of `kind`.
+ImplAnswer answer_of(Kind kind, Outcome outcome, const Reply& r) {
+  ImplAnswer a;
+  a.outcome = outcome;
+  if (outcome != Outcome::answered) return a;
+  if (is_point_kind(kind)) {
+    a.side = side_of(r.ret);
+  } else if (is_ray_kind(kind)) {
+    a.ray.hit = hit_of(r.ret);
+    a.ray.t = r.values[0];
+  } else {
+    a.bary.degenerate = r.ret != 0;
+    a.bary.lambda = {r.values[0], r.values[1], r.values[2]};
+  }
+  return a;
+}
+
+/// A 64-bit FNV-1a hash of a case's bits, for the prefetched answers.
+std::uint64_t case_hash(const Case& c) {
+  std::uint64_t h = 0xcbf29ce484222325ull ^ std::uint64_t(c.kind);
+  auto mix = [&h](double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    for (int i = 0; i < 8; ++i) h = (h ^ ((bits >> (8 * i)) & 0xff)) * 0x100000001b3ull;
+  };
+  for (const double v : encode(c)) mix(v);
+  return h;
+}
+
+/// A Scratch's connection to plugins: one child per plugin, restarted after a
+/// crash, with the answers of the last prefetched batch.
 class ProcessCaller : public ExternalCaller {
  public:
   ImplAnswer call(const Impl& impl, const Case& given) override {
     // Under affine maps a barycentric plugin answers the transformed, projected triangle
     const Case c = given.kind == Kind::affine_barycentric ? as_barycentric_call(given) : given;
-    Child& child = children_[impl.name];
-    ImplAnswer a;
-    std::string err;
-    if (!child.running() && !child.start(impl.plugin, c.kind, &err)) {
-      a.outcome = Outcome::crashed;
-      return a;
-    }
+    Plugin& p = plugins_[impl.name];
+    const auto range = p.prefetched.equal_range(case_hash(c));
+    for (auto it = range.first; it != range.second; ++it)
+      if (bitwise_equal(it->second.first, c)) return it->second.second;
     Reply r{};
-    a.outcome = child.ask(c, &r);
-    if (a.outcome != Outcome::answered) return a;
-    if (is_point_kind(c.kind)) {
-      a.side = side_of(r.ret);
-    } else if (is_ray_kind(c.kind)) {
-      a.ray.hit = hit_of(r.ret);
-      a.ray.t = r.values[0];
-    } else {
-      a.bary.degenerate = r.ret != 0;
-      a.bary.lambda = {r.values[0], r.values[1], r.values[2]};
-    }
-    return a;
+    Outcome o = Outcome::crashed;
+    if (start(impl, p, c.kind)) o = p.child.ask(c, &r);
+    return answer_of(c.kind, o, r);
+  }
+
+  void prefetch(const Impl& impl, const std::vector<Case>& given) override {
+    Plugin& p = plugins_[impl.name];
+    p.prefetched.clear();
+    if (given.empty()) return;
+    std::vector<Case> cases;
+    for (const Case& g : given) cases.push_back(g.kind == Kind::affine_barycentric ? as_barycentric_call(g) : g);
+    if (!start(impl, p, cases[0].kind)) return;  // each call() reports the crash itself
+    std::vector<const Case*> ptrs;
+    for (const Case& c : cases) ptrs.push_back(&c);
+    std::vector<Reply> replies;
+    const std::vector<Outcome> outcomes = p.child.ask_batch(ptrs, &replies);
+    for (std::size_t k = 0; k < outcomes.size(); ++k)
+      p.prefetched.emplace(case_hash(cases[k]), std::make_pair(cases[k], answer_of(cases[k].kind, outcomes[k], replies[k])));
   }
 
  private:
-  std::map<std::string, Child> children_;
+  struct Plugin {
+    Child child;
+    std::unordered_multimap<std::uint64_t, std::pair<Case, ImplAnswer>> prefetched;
+  };
+  static bool start(const Impl& impl, Plugin& p, Kind kind) {
+    std::string err;
+    return p.child.running() || p.child.start(impl.plugin, kind, &err);
+  }
+  std::map<std::string, Plugin> plugins_;
 };
 
 std::unique_ptr<ExternalCaller> make_caller() { return std::make_unique<ProcessCaller>(); }
@@ -244,6 +347,33 @@ std::pair<std::string, std::string> split_spec(const std::string& spec) {
   if (colon == std::string::npos) return {spec, ""};
   return {spec.substr(0, colon), spec.substr(colon + 1)};
 }
+
+/// Buffered reads of stdin for the plugin server: a batch of requests in a
+/// few system calls. (Replies are written one by one, so that a hang or a
+/// crash is always attributed to the case being answered.)
+class InputBuffer {
+ public:
+  bool read(void* data, std::size_t n) {
+    char* p = static_cast<char*>(data);
+    while (n > 0) {
+      if (pos_ == end_) {
+        ssize_t r;
+        do r = ::read(0, buf_, sizeof buf_);
+        while (r < 0 && errno == EINTR);
+        if (r <= 0) return false;
+        pos_ = 0, end_ = std::size_t(r);
+      }
+      const std::size_t k = std::min(n, end_ - pos_);
+      std::memcpy(p, buf_ + pos_, k);
+      p += k, n -= k, pos_ += k;
+    }
+    return true;
+  }
+
+ private:
+  char buf_[64 * 1024];
+  std::size_t pos_ = 0, end_ = 0;
+};
 
 void handshake(std::int32_t status, const std::string& msg) {
   const std::int32_t len = std::int32_t(msg.size());
@@ -278,6 +408,8 @@ bool probe_plugin(const std::string& spec, Kind kind, std::string* err) {
 }
 
 void enable_plugins(const std::string& server, int timeout_ms) {
+  // A child that dies while a request is being written must give EPIPE, not kill polyaudit
+  ::signal(SIGPIPE, SIG_IGN);
   g_server = server;
   g_timeout_ms = timeout_ms;
   set_external_caller_factory(make_caller);
@@ -301,11 +433,12 @@ int serve_plugin(const std::string& spec, Kind kind) {
   }
   handshake(0, "");
   std::vector<double> d;
+  InputBuffer in;
   for (;;) {
     std::uint32_t header[2];
-    if (!read_all(0, header, sizeof header)) return 0;  // the parent closed the pipe
+    if (!in.read(header, sizeof header)) return 0;  // the parent closed the pipe
     d.resize(header[1]);
-    if (!read_all(0, d.data(), d.size() * sizeof(double))) return 0;
+    if (!in.read(d.data(), d.size() * sizeof(double))) return 0;
     const std::size_t n = header[0];
     Reply r{};
     if (is_point_kind(kind)) {

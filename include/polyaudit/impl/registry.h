@@ -27,6 +27,11 @@ class ExternalCaller {
  public:
   virtual ~ExternalCaller() = default;
   virtual ImplAnswer call(const Impl& impl, const Case& c) = 0;
+  /// Answers these cases ahead, in as few round trips as possible; a later
+  /// call() on a bitwise-equal case returns the stored answer. Optional.
+  virtual void prefetch(const Impl& impl, const std::vector<Case>& cases) {
+    (void)impl, (void)cases;
+  }
 };
 
 /// Makes an ExternalCaller for each Scratch; set once by the driver when a plugin is loaded.
