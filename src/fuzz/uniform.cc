@@ -17,9 +17,11 @@ namespace {
 /// small integers a, b stays exact, which keeps 3D polygons planar. At 29
 /// bits the hull's integer cross products stay below 2^62.
 struct Grid {
+  explicit Grid(int b) : bits(b), unit(std::ldexp(1.0, -b)) {}
   int bits;
+  double unit;
   std::int64_t k(Rng& rng) const { return rng.range(-(std::int64_t(1) << bits), std::int64_t(1) << bits); }
-  double of(std::int64_t k) const { return std::ldexp(double(k), -bits); }
+  double of(std::int64_t k) const { return double(k) * unit; }  // exact: unit is a power of two
 };
 
 using gen::IPoint;
@@ -47,7 +49,7 @@ Polygon2 to_polygon(const std::vector<IPoint>& p, const Grid& g) {
 }  // namespace
 
 Generated generate_uniform(Kind kind, Rng& rng, bool float_inputs) {
-  const Grid g{float_inputs ? 20 : 29};
+  const Grid g(float_inputs ? 20 : 29);
   Generated out;
   out.classes = std::uint64_t(CaseClass::generic);
   Case& c = out.value;

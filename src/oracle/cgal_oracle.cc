@@ -66,7 +66,14 @@ std::vector<P> merge_repeats(const std::vector<P>& poly) {
   return m;
 }
 
-bool edges_overlap_2(const std::vector<Epick::Point_2>& m, std::size_t i, std::size_t j) {
+/// The closed bounding box of an edge; comparisons of input doubles are exact.
+struct EdgeBox {
+  double x0, x1, y0, y1;
+  bool apart(const EdgeBox& o) const { return x1 < o.x0 || o.x1 < x0 || y1 < o.y0 || o.y1 < y0; }
+};
+
+bool edges_overlap_2(const std::vector<Epick::Point_2>& m, const std::vector<EdgeBox>& boxes, std::size_t i,
+                     std::size_t j) {
   const std::size_t n = m.size();
   const auto &a = m[i], &b = m[(i + 1) % n], &c = m[j], &d = m[(j + 1) % n];
   if ((i + 1) % n == j)  // consecutive: they may only share b
@@ -75,10 +82,7 @@ bool edges_overlap_2(const std::vector<Epick::Point_2>& m, std::size_t i, std::s
   if ((j + 1) % n == i)
     return orient(c, d, b) == CGAL::COLLINEAR &&
            !CGAL::collinear_are_strictly_ordered_along_line(c, d, b);
-  // Disjoint bounding boxes (exact comparisons of the inputs): no orientation needed
-  if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) || std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
-      std::max(a.y(), b.y()) < std::min(c.y(), d.y()) || std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
-    return false;
+  if (boxes[i].apart(boxes[j])) return false;  // no orientation needed
   return CGAL::do_intersect(Epick::Segment_2(a, b), Epick::Segment_2(c, d));
 }
 
@@ -89,7 +93,7 @@ Degeneracies shape_classes_2(const std::vector<Epick::Point_2>& poly) {
     if (poly[i] == poly[(i + 1) % n]) add(d, Degeneracy::zero_length_edge);
   const auto m = merge_repeats(poly);
   bool all_collinear = true;
-  for (std::size_t i = 2; i < m.size(); ++i)
+  for (std::size_t i = 2; i < m.size() && all_collinear; ++i)
     if (orient(m[0], m[1], m[i]) != CGAL::COLLINEAR) all_collinear = false;
   if (all_collinear) add(d, Degeneracy::degenerate_polygon);
   if (m.size() < 3) return d;
@@ -97,9 +101,14 @@ Degeneracies shape_classes_2(const std::vector<Epick::Point_2>& poly) {
     if (orient(m[(i + m.size() - 1) % m.size()], m[i], m[(i + 1) % m.size()]) ==
         CGAL::COLLINEAR)
       add(d, Degeneracy::collinear_edges);
+  std::vector<EdgeBox> boxes;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const auto &a = m[i], &b = m[(i + 1) % m.size()];
+    boxes.push_back({std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.y(), b.y())});
+  }
   for (std::size_t i = 0; i < m.size() && !has(d, Degeneracy::self_intersecting); ++i)
     for (std::size_t j = i + 1; j < m.size(); ++j)
-      if (edges_overlap_2(m, i, j)) {
+      if (edges_overlap_2(m, boxes, i, j)) {
         add(d, Degeneracy::self_intersecting);
         break;
       }
