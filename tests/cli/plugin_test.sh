@@ -32,8 +32,13 @@ expect crash 1 '^mismatch: crash plugin:crash_on_vertex' -- "$PA" audit --plugin
   --policy reports-boundary --cases 256 --log crash.jsonl --report crash.json
 check crash-case-on-vertex grep -q '"classes":\["crash"\].*"degeneracy":\["on-vertex"' crash.jsonl
 check crash-report-complete grep -q '"cases": 256' crash.json
+# Plugins answer whole blocks per round trip: a crash or hang must still be pinned on its own case, never a neighbour
+only_on_vertex() { ! grep "\"classes\":\[\"$1\"\]" "$2" | grep -vq '"degeneracy":\[[^]]*"on-vertex"'; }
+check crash-only-on-vertex only_on_vertex crash crash.jsonl
 expect timeout 1 '^mismatch: timeout plugin:hang_on_vertex' -- "$PA" audit --plugin "$BAD:hang_on_vertex" --test point-in-triangle \
-  --policy reports-boundary --cases 64 --timeout-ms 50 --minimize-seconds 0.5
+  --policy reports-boundary --cases 64 --timeout-ms 50 --minimize-seconds 0.5 --log hang.jsonl
+check timeout-only-on-vertex only_on_vertex timeout hang.jsonl
+check timeout-logged grep -q '"classes":\["timeout"\]' hang.jsonl
 expect invalid 1 'invalid-answer plugin:returns_seven' -- "$PA" audit --plugin "$BAD:returns_seven" --test point-in-polygon --cases 64
 
 # Clear errors, exit 2
