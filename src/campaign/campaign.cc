@@ -30,6 +30,7 @@ struct Worker {
   Scratch scratch;
   std::vector<TargetStats> stats;
   std::uint64_t disagreements = 0;
+  std::uint64_t cases_since_progress = 0;  ///< target-cases not yet added to the shared count
 };
 
 class Campaign {
@@ -107,6 +108,9 @@ class Campaign {
         run_case(w, g, i);
       }
       finish_ticket(ticket);
+      // Shared counters once per block: a per-case atomic would bounce its cache line between threads
+      cases_done_ += w.cases_since_progress;
+      w.cases_since_progress = 0;
     }
     {
       std::lock_guard<std::mutex> lock(ticket_mu_);
@@ -149,7 +153,7 @@ class Campaign {
       const Impl& impl = *targets_[t].impl;
       TargetStats& st = w.stats[t];
       ++st.cases;
-      ++cases_done_;
+      ++w.cases_since_progress;
       for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d)
         if (has(truth.degeneracy, kAllDegeneracies[d])) ++st.cases_by_degeneracy[d];
       for (int c = 0; c < kCaseClassCount; ++c)
@@ -264,8 +268,10 @@ class Campaign {
       if (has(truth.degeneracy, kAllDegeneracies[d])) ++st.by_degeneracy[d];
     if (st.first_mismatch_seconds < 0 || f.seconds < st.first_mismatch_seconds) st.first_mismatch_seconds = f.seconds;
     keep_witness(st, f);
-    std::lock_guard<std::mutex> lock(mu_);
-    if (sink_) sink_(f, targets_[t]);
+    if (sink_) {
+      std::lock_guard<std::mutex> lock(mu_);
+      sink_(f, targets_[t]);
+    }
   }
 
   static void note_first(TargetStats& st, std::size_t c, std::uint64_t index, double seconds) {

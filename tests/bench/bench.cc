@@ -148,6 +148,36 @@ CampaignRate time_campaign(const std::vector<Target>& targets, std::uint64_t cas
   return r;
 }
 
+/// Cases per second of the implementation alone on pre-generated cases, timed directly.
+double impl_alone_rate(const Impl& impl, const std::vector<Case>& cases, double seconds) {
+  Scratch scratch;
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  std::uint64_t n = 0;
+  double elapsed = 0;
+  do {
+    for (const Case& c : cases) {
+      ImplAnswer a = run_impl(impl, c, scratch);
+      benchmark::DoNotOptimize(a);
+    }
+    n += cases.size();
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  } while (elapsed < seconds);
+  return double(n) / elapsed;
+}
+
+/// The best rate of each of two campaigns over interleaved repeats: on a
+/// shared machine the best run is the one least disturbed by others.
+std::pair<double, double> best_of_interleaved(const std::vector<Target>& a, int jobs_a, const std::vector<Target>& b,
+                                              int jobs_b, double seconds, int repeats = 3) {
+  double ra = 0, rb = 0;
+  for (int k = 0; k < repeats; ++k) {
+    ra = std::max(ra, time_campaign(a, 0, jobs_a, false, seconds).target_cases_per_second);
+    rb = std::max(rb, time_campaign(b, 0, jobs_b, false, seconds).target_cases_per_second);
+  }
+  return {ra, rb};
+}
+
 std::string arg(int argc, char** argv, const char* flag, std::string fallback) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], flag) == 0) return argv[i + 1];
@@ -193,6 +223,27 @@ int main(int argc, char** argv) {
     }
   }
 
+  fmt::print("\n== campaign with every double-input target of a kind (as audit runs it), 1 thread ==\n");
+  fmt::print("{:<26} {:<11} {:>8} {:>14} {:>14} {:>8}\n", "kind", "mix", "targets", "impls alone/s", "campaign/s", "ratio");
+  for (const auto& subject : kSubjects) {
+    const Kind kind = subject.first;
+    const std::vector<Target> targets = builtin_targets({"*/double", "*/double/fma"}, {kind});
+    for (bool uniform : {true, false}) {
+      const std::vector<Case> cases = pregenerate(kind, uniform);
+      double seconds_per_case = 0;  // every target once, alone
+      for (const Target& t : targets) seconds_per_case += 1 / impl_alone_rate(*t.impl, cases, 0.1);
+      const CampaignRate c = time_campaign(targets, 0, 1, uniform, 1.0);
+      const double campaign_cases = c.target_cases_per_second / double(targets.size());
+      const double ratio = campaign_cases * seconds_per_case;
+      const std::string mix = uniform ? "generic" : "degenerate";
+      fmt::print("{:<26} {:<11} {:>8} {:>14.0f} {:>14.0f} {:>8.4f}\n", name(kind), mix, targets.size(),
+                 1 / seconds_per_case, campaign_cases, ratio);
+      out["campaign_all_targets_vs_impls"].push_back({{"kind", name(kind)}, {"mix", mix}, {"targets", targets.size()},
+                                                      {"impls_alone_cases_per_second", 1 / seconds_per_case},
+                                                      {"campaign_cases_per_second", campaign_cases}, {"ratio", ratio}});
+    }
+  }
+
   fmt::print("\n== orientation predicates, relative to naive double ==\n");
   for (const char* dim : {"orient2d", "orient3d"})
     for (const char* mix : {"generic", "degenerate"}) {
@@ -207,12 +258,11 @@ int main(int argc, char** argv) {
 
   fmt::print("\n== threads: every built-in, 1 thread against {} ==\n", cores);
   const std::vector<Target> all = builtin_targets({}, {});
-  const CampaignRate one = time_campaign(all, 0, 1, false, 3.0), many = time_campaign(all, 0, cores, false, 3.0);
-  const double scaling = one.target_cases_per_second > 0 ? many.target_cases_per_second / one.target_cases_per_second : 0;
-  fmt::print("1 thread {:.0f}/s, {} threads {:.0f}/s: scaling {:.2f}x\n", one.target_cases_per_second, cores,
-             many.target_cases_per_second, scaling);
-  out["threads"] = {{"one", one.target_cases_per_second}, {"all", many.target_cases_per_second}, {"cores", cores},
-                    {"scaling", scaling}};
+  const auto [one, many] = best_of_interleaved(all, 1, all, cores, 2.0);
+  const double scaling = one > 0 ? many / one : 0;
+  fmt::print("1 thread {:.0f}/s, {} threads {:.0f}/s (best of 3 interleaved runs each): scaling {:.2f}x\n", one,
+             cores, many, scaling);
+  out["threads"] = {{"one", one}, {"all", many}, {"cores", cores}, {"scaling", scaling}};
 
   fmt::print("\n== plugin (isolated child) against built-in, crossing test, point-in-polygon, {} threads ==\n", cores);
   enable_plugins(exe, 1000);
@@ -220,11 +270,11 @@ int main(int argc, char** argv) {
   std::string why;
   if (probe_plugin(spec, Kind::point_in_polygon, &why)) {
     const Impl& plugin = register_implementation(make_plugin_impl(spec, Kind::point_in_polygon, Policy::half_open, FillRule::evenodd));
-    const CampaignRate p = time_campaign({{&plugin, Kind::point_in_polygon}}, 0, cores, false, 2.0);
-    const CampaignRate b = time_campaign(builtin_targets({"crossing-parity/double"}, {Kind::point_in_polygon}), 0, cores, false, 2.0);
-    const double ratio = b.target_cases_per_second > 0 ? p.target_cases_per_second / b.target_cases_per_second : 0;
-    fmt::print("plugin {:.0f}/s, built-in {:.0f}/s: ratio {:.2f}\n", p.target_cases_per_second, b.target_cases_per_second, ratio);
-    out["plugin_vs_builtin"] = {{"plugin", p.target_cases_per_second}, {"builtin", b.target_cases_per_second}, {"ratio", ratio}};
+    const auto [p, b] = best_of_interleaved({{&plugin, Kind::point_in_polygon}}, cores,
+                                            builtin_targets({"crossing-parity/double"}, {Kind::point_in_polygon}), cores, 2.0);
+    const double ratio = b > 0 ? p / b : 0;
+    fmt::print("plugin {:.0f}/s, built-in {:.0f}/s (best of 3 interleaved runs each): ratio {:.2f}\n", p, b, ratio);
+    out["plugin_vs_builtin"] = {{"plugin", p}, {"builtin", b}, {"ratio", ratio}};
   } else {
     fmt::print("plugin not measured: {}\n", why);
   }
