@@ -32,8 +32,17 @@ bool is_zero(const Q3& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) ==
 
 /// Sign of the area of (a, b, c): +1 anticlockwise.
 int orient(const Q2& a, const Q2& b, const Q2& c) {
-  const mpq_class d = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-  return sgn(d);
+  // (b.x - a.x)(c.y - a.y) against (b.y - a.y)(c.x - a.x), in this thread's
+  // reused rationals: no allocation once their limbs have grown
+  thread_local mpq_class u, v, w, z;
+  mpq_sub(u.get_mpq_t(), b.x.get_mpq_t(), a.x.get_mpq_t());
+  mpq_sub(v.get_mpq_t(), c.y.get_mpq_t(), a.y.get_mpq_t());
+  mpq_mul(u.get_mpq_t(), u.get_mpq_t(), v.get_mpq_t());
+  mpq_sub(w.get_mpq_t(), b.y.get_mpq_t(), a.y.get_mpq_t());
+  mpq_sub(z.get_mpq_t(), c.x.get_mpq_t(), a.x.get_mpq_t());
+  mpq_mul(w.get_mpq_t(), w.get_mpq_t(), z.get_mpq_t());
+  const int c = cmp(u, w);  // any sign-carrying int: callers multiply signs
+  return (c > 0) - (c < 0);
 }
 /// For collinear a, b, c: c lies in the closed bounding box of segment ab.
 bool in_box(const Q2& a, const Q2& b, const Q2& c) {
