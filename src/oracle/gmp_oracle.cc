@@ -41,8 +41,8 @@ int orient(const Q2& a, const Q2& b, const Q2& c) {
   mpq_sub(w.get_mpq_t(), b.y.get_mpq_t(), a.y.get_mpq_t());
   mpq_sub(z.get_mpq_t(), c.x.get_mpq_t(), a.x.get_mpq_t());
   mpq_mul(w.get_mpq_t(), w.get_mpq_t(), z.get_mpq_t());
-  const int c = cmp(u, w);  // any sign-carrying int: callers multiply signs
-  return (c > 0) - (c < 0);
+  const int order = cmp(u, w);  // any sign-carrying int: callers multiply signs
+  return (order > 0) - (order < 0);
 }
 /// For collinear a, b, c: c lies in the closed bounding box of segment ab.
 bool in_box(const Q2& a, const Q2& b, const Q2& c) {
