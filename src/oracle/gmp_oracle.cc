@@ -5,6 +5,9 @@
 #error "the exact oracle must not be compiled with -ffast-math"
 #endif
 
+#include <climits>
+#include <cmath>
+
 #include <gmpxx.h>
 
 #include "polyaudit/oracle/oracle.h"
@@ -12,10 +15,15 @@
 namespace polyaudit {
 namespace {
 
-struct Q2 {
-  mpq_class x, y;
-  bool operator==(const Q2& o) const { return x == o.x && y == o.y; }
+/// A point in exact numbers: rationals, or integers for the point kinds'
+/// shape classes (every input double scaled by one common power of two).
+template <class N>
+struct P2 {
+  N x, y;
+  bool operator==(const P2& o) const { return x == o.x && y == o.y; }
 };
+using Q2 = P2<mpq_class>;
+using Z2 = P2<mpz_class>;
 struct Q3 {
   mpq_class x, y, z;
   bool operator==(const Q3& o) const { return x == o.x && y == o.y && z == o.z; }
@@ -31,31 +39,31 @@ mpq_class dot3(const Q3& a, const Q3& b) { return a.x * b.x + a.y * b.y + a.z * 
 bool is_zero(const Q3& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0; }
 
 /// Sign of the area of (a, b, c): +1 anticlockwise.
-int orient(const Q2& a, const Q2& b, const Q2& c) {
+template <class N>
+int orient(const P2<N>& a, const P2<N>& b, const P2<N>& c) {
   // (b.x - a.x)(c.y - a.y) against (b.y - a.y)(c.x - a.x), in this thread's
-  // reused rationals: no allocation once their limbs have grown
-  thread_local mpq_class u, v, w, z;
-  mpq_sub(u.get_mpq_t(), b.x.get_mpq_t(), a.x.get_mpq_t());
-  mpq_sub(v.get_mpq_t(), c.y.get_mpq_t(), a.y.get_mpq_t());
-  mpq_mul(u.get_mpq_t(), u.get_mpq_t(), v.get_mpq_t());
-  mpq_sub(w.get_mpq_t(), b.y.get_mpq_t(), a.y.get_mpq_t());
-  mpq_sub(z.get_mpq_t(), c.x.get_mpq_t(), a.x.get_mpq_t());
-  mpq_mul(w.get_mpq_t(), w.get_mpq_t(), z.get_mpq_t());
+  // reused numbers: no allocation once their limbs have grown
+  thread_local N u, v, w, z;
+  u = b.x - a.x, v = c.y - a.y, u *= v;
+  w = b.y - a.y, z = c.x - a.x, w *= z;
   const int order = cmp(u, w);  // any sign-carrying int: callers multiply signs
   return (order > 0) - (order < 0);
 }
 /// For collinear a, b, c: c lies in the closed bounding box of segment ab.
-bool in_box(const Q2& a, const Q2& b, const Q2& c) {
+template <class N>
+bool in_box(const P2<N>& a, const P2<N>& b, const P2<N>& c) {
   return cmp(c.x, std::min(a.x, b.x)) >= 0 && cmp(c.x, std::max(a.x, b.x)) <= 0 &&
          cmp(c.y, std::min(a.y, b.y)) >= 0 && cmp(c.y, std::max(a.y, b.y)) <= 0;
 }
 /// The closed bounding boxes of segments ab and cd are disjoint (then the
 /// segments cannot meet, and no orientation is needed).
-bool boxes_apart(const Q2& a, const Q2& b, const Q2& c, const Q2& d) {
+template <class N>
+bool boxes_apart(const P2<N>& a, const P2<N>& b, const P2<N>& c, const P2<N>& d) {
   return std::max(a.x, b.x) < std::min(c.x, d.x) || std::max(c.x, d.x) < std::min(a.x, b.x) ||
          std::max(a.y, b.y) < std::min(c.y, d.y) || std::max(c.y, d.y) < std::min(a.y, b.y);
 }
-bool segments_meet(const Q2& a, const Q2& b, const Q2& c, const Q2& d) {
+template <class N>
+bool segments_meet(const P2<N>& a, const P2<N>& b, const P2<N>& c, const P2<N>& d) {
   if (boxes_apart(a, b, c, d)) return false;
   const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
@@ -114,10 +122,11 @@ void locate(const std::vector<Q2>& poly, const Q2& q, Truth& t) {
 
 // --- polygon shape classes ----------------------------------------------------
 
-Degeneracies shape_classes(const std::vector<Q2>& poly) {
+template <class N>
+Degeneracies shape_classes(const std::vector<P2<N>>& poly) {
   Degeneracies d = 0;
   const std::size_t n = poly.size();
-  std::vector<Q2> m;
+  std::vector<P2<N>> m;
   for (std::size_t i = 0; i < n; ++i) {
     if (poly[i] == poly[(i + 1) % n]) add(d, Degeneracy::zero_length_edge);
     else m.push_back(poly[i]);  // keep the last of each run of repeats
@@ -132,9 +141,9 @@ Degeneracies shape_classes(const std::vector<Q2>& poly) {
   for (std::size_t i = 0; i < k; ++i)
     if (orient(m[(i + k - 1) % k], m[i], m[(i + 1) % k]) == 0) add(d, Degeneracy::collinear_edges);
   for (std::size_t i = 0; i < k && !has(d, Degeneracy::self_intersecting); ++i) {
-    const Q2 &a = m[i], &b = m[(i + 1) % k], &c = m[(i + 2) % k];
+    const P2<N> &a = m[i], &b = m[(i + 1) % k], &c = m[(i + 2) % k];
     // consecutive edges ab, bc overlap when c turns back along ab
-    const mpq_class back = (a.x - b.x) * (c.x - b.x) + (a.y - b.y) * (c.y - b.y);
+    const N back = (a.x - b.x) * (c.x - b.x) + (a.y - b.y) * (c.y - b.y);
     if (orient(a, b, c) == 0 && sgn(back) > 0) add(d, Degeneracy::self_intersecting);
     for (std::size_t j = i + 2; j < k; ++j) {
       if ((j + 1) % k == i) continue;
@@ -146,13 +155,38 @@ Degeneracies shape_classes(const std::vector<Q2>& poly) {
 
 // --- kinds ----------------------------------------------------------------------
 
+/// The polygon as integers: each double is m * 2^e exactly (|m| < 2^53), so
+/// scaling all of them by 2^-min(e) gives integers in the same configuration.
+std::vector<Z2> as_integers(const Polygon2& poly) {
+  int low = INT_MAX;
+  auto split = [](double v, long* m) {
+    int e = 0;
+    *m = long(std::ldexp(std::frexp(v, &e), 53));
+    return e - 53;
+  };
+  long m = 0;
+  for (Point2 p : poly)
+    for (double v : {p.x, p.y})
+      if (v != 0) low = std::min(low, split(v, &m));
+  std::vector<Z2> out;
+  auto scaled = [&](double v) {
+    if (v == 0) return mpz_class(0);
+    const int e = split(v, &m);
+    mpz_class z(m);
+    mpz_mul_2exp(z.get_mpz_t(), z.get_mpz_t(), mp_bitcnt_t(e - low));
+    return z;
+  };
+  for (Point2 p : poly) out.push_back({scaled(p.x), scaled(p.y)});
+  return out;
+}
+
 Truth point_truth(const Case& c) {
   Truth t;
   t.kind = c.kind;
   std::vector<Q2> poly;
   for (Point2 p : c.polygon2) poly.push_back(q2(p));
   const Q2 q = q2(c.query2);
-  t.degeneracy = shape_classes(poly);
+  t.degeneracy = shape_classes(as_integers(c.polygon2));
   for (const Q2& v : poly)
     if (v.y == q.y) add(t.degeneracy, Degeneracy::ray_through_vertex);
   locate(poly, q, t);
