@@ -180,8 +180,8 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
   double checkpointed_at = 0;
   bool checkpoint_failed = false;
   auto progress = [&](const Progress& p) {
-    // A checkpoint about every second, of blocks whose findings are all in the log
-    if (checkpoints && p.blocks_committed > checkpointed && p.seconds - checkpointed_at >= 1.0) {
+    // A checkpoint about every half second, of blocks whose findings are all in the log
+    if (checkpoints && p.blocks_committed > checkpointed && p.seconds - checkpointed_at >= 0.5) {
       checkpoint_failed |= !write_checkpoint(f.checkpoint, opt, p.blocks_committed, &err);
       checkpointed = p.blocks_committed, checkpointed_at = p.seconds;
     }

@@ -10,7 +10,7 @@ set -u
 . "$(dirname "$0")/lib.sh"
 PA="$(abs "$1")"
 enter_workdir
-CAMPAIGN=(fuzz --cases 6000 --seed 5 --jobs 2 --no-minimize --quiet)
+CAMPAIGN=(fuzz --cases 14000 --seed 5 --jobs 2 --no-minimize --quiet)
 signatures() { grep -o '"signature":"[0-9a-f]*"' "$1" | sort; }
 
 "$PA" "${CAMPAIGN[@]}" --log reference.jsonl --checkpoint reference.json > /dev/null
@@ -20,8 +20,15 @@ kills=0
 for leg in $(seq 1 30); do
   "$PA" "${CAMPAIGN[@]}" --log killed.jsonl --checkpoint killed.json --resume > /dev/null 2> "leg$leg.err" &
   pid=$!
-  # a random moment between 1.0 and 1.9 s: after the first checkpoint, before the end
-  sleep "1.$((RANDOM % 10))"
+  # a random moment after the leg's first checkpoint: it has read the log back
+  # (a large log takes a while) and made progress
+  before="$(cat killed.json 2> /dev/null)"
+  for _ in $(seq 1 300); do
+    [ "$(cat killed.json 2> /dev/null)" != "$before" ] && break
+    kill -0 "$pid" 2> /dev/null || break
+    sleep 0.1
+  done
+  sleep "0.$((RANDOM % 10))"
   if [ "$kills" -ge 4 ] || ! kill -KILL "$pid" 2> /dev/null; then
     wait "$pid"; rc=$?
     [ "$rc" -le 1 ] && pass=$((pass + 1)) || { echo "FAIL durability: the last leg exited $rc"; cat "leg$leg.err"; failures=$((failures + 1)); }
@@ -29,8 +36,11 @@ for leg in $(seq 1 30); do
   fi
   wait "$pid" 2> /dev/null
   kills=$((kills + 1))
-  # every complete record parses; only a last, unterminated line may be partial
-  expect "log-after-kill-$kills" 0 'merge: [0-9]+ records' -- "$PA" merge killed.jsonl --out check.jsonl
+  # the log's end, where a kill lands, parses: only a last, unterminated line
+  # may be partial (records never change once written; the whole log is
+  # checked at the end)
+  tail -n 3000 killed.jsonl > recent.jsonl
+  expect "log-after-kill-$kills" 0 'merge: [0-9]+ records' -- "$PA" merge recent.jsonl --out check.jsonl
   expect "checkpoint-after-kill-$kills" 0 '"blocks_done":[0-9]+' -- cat killed.json
   # once, a kill in the middle of a record: what the log holds if SIGKILL lands inside write(2)
   if [ "$kills" -eq 2 ]; then
