@@ -29,7 +29,9 @@ bool parse_shard(const std::string& s, std::uint32_t* k, std::uint32_t* n) {
   return true;
 }
 
-/// The checkpoint: which blocks per group are done, for one seed and shard.
+std::string generator_name(const CampaignOptions& opt) { return opt.uniform_inputs ? "uniform" : "targeted"; }
+
+/// The checkpoint: which blocks per group are done, for one seed, shard and generator.
 bool read_checkpoint(const std::string& path, const CampaignOptions& opt, std::uint64_t* blocks, std::string* err) {
   std::ifstream in(path);
   if (!in) return true;  // nothing to resume yet
@@ -38,8 +40,9 @@ bool read_checkpoint(const std::string& path, const CampaignOptions& opt, std::u
     *err = fmt::format("{}:1: field 'blocks_done': missing or not a count (corrupt checkpoint)", path);
     return false;
   }
-  if (j.value("seed", std::uint64_t(0)) != opt.seed || j.value("shard", std::string()) != fmt::format("{}/{}", opt.shard, opt.shards)) {
-    *err = fmt::format("{}:1: field 'seed'/'shard': checkpoint is for another campaign", path);
+  if (j.value("seed", std::uint64_t(0)) != opt.seed || j.value("shard", std::string()) != fmt::format("{}/{}", opt.shard, opt.shards) ||
+      j.value("generator", std::string("targeted")) != generator_name(opt)) {
+    *err = fmt::format("{}:1: field 'seed'/'shard'/'generator': checkpoint is for another campaign", path);
     return false;
   }
   *blocks = j["blocks_done"].get<std::uint64_t>();
@@ -48,7 +51,7 @@ bool read_checkpoint(const std::string& path, const CampaignOptions& opt, std::u
 
 bool write_checkpoint(const std::string& path, const CampaignOptions& opt, std::uint64_t blocks, std::string* err) {
   const nlohmann::json cp{{"seed", opt.seed}, {"shard", fmt::format("{}/{}", opt.shard, opt.shards)},
-                          {"blocks_done", blocks}};
+                          {"generator", generator_name(opt)}, {"blocks_done", blocks}};
   return write_file_atomically(path, cp.dump() + "\n", err);
 }
 

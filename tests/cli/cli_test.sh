@@ -34,6 +34,8 @@ expect fuzz-checkpoint 1 'polyaudit: [0-9]+ cases' -- "$PA" fuzz --impl 'crossin
 grep -q '"blocks_done":10' cp.json && pass=$((pass + 1)) || { echo "FAIL checkpoint: $(cat cp.json)"; failures=$((failures + 1)); }
 printf 'garbage' > broken.json
 expect fuzz-corrupt-checkpoint 2 "broken.json:1: field 'blocks_done'" -- "$PA" fuzz --resume --checkpoint broken.json --cases 64
+expect fuzz-checkpoint-other-generator 2 "cp.json:1: field 'seed'/'shard'/'generator': checkpoint is for another campaign" -- \
+  "$PA" fuzz --impl 'crossing-parity/double' --cases 640 --checkpoint cp.json --resume --uniform
 
 # Ctrl-C stops the run, flushes, and writes the partial report
 "$PA" audit --seconds 60 --report partial.json --log partial.jsonl --quiet > /dev/null 2>&1 &
