@@ -119,6 +119,9 @@ class Campaign {
     --running_;
   }
 
+  /// Every fourth case is also asked under its metamorphic rewrites (salted by its index).
+  static bool checks_rewrites(std::uint64_t i) { return i % 4 == 0; }
+
   /// Out-of-process targets answer a whole block (its cases and their
   /// rewrites) in a few round trips instead of one per case.
   void prefetch_plugins(Worker& w, const Group& g, std::uint64_t block) {
@@ -133,7 +136,7 @@ class Campaign {
           const Case c = generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs, opt_.uniform_inputs}).value;
           cases.push_back(c);
           Case rewritten;
-          if (i % 4 == 0)  // as check_rewrites will ask
+          if (checks_rewrites(i))
             for (Rewrite r : kAllRewrites)
               if (rewrite_case(c, r, i, &rewritten)) cases.push_back(rewritten);
         }
@@ -163,7 +166,7 @@ class Campaign {
       std::string cause;
       if (g.kind == Kind::affine_barycentric) cause = record_drift(st, impl, gen, truth, got, m);
       if (m) report(w, t, i, "case", gen, gen.value, truth, got, m, -1, {}, cause, &verified);
-      if (i % 4 == 0) check_rewrites(w, t, i, gen, truth, got);
+      if (checks_rewrites(i)) check_rewrites(w, t, i, gen, truth, got);
     }
     if (i % 8 == 0 && !opt_.uniform_inputs && (g.kind == Kind::point_in_polygon || g.kind == Kind::ray_triangle)) check_fan(w, g, i);
   }

@@ -103,7 +103,7 @@ bool read_findings(const std::string& path, std::vector<InputFinding>* out, std:
   // JSON Lines (a log); parse_case_text gives the precise error for bad lines.
   // A killed writer's partial last line is reported and left out.
   JsonlContents log;
-  if (read_jsonl(path, &log, &why) && log.partial_bytes) {
+  if (parse_jsonl(text, path, &log, &why) && log.partial_bytes) {
     fmt::print(stderr, "polyaudit: {}\n", partial_line_notice(path, log));
     text.resize(log.complete_bytes);
   }

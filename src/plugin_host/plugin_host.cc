@@ -7,10 +7,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
-#include <algorithm>
 #include <cstring>
 #include <fcntl.h>
 #include <map>
@@ -155,7 +155,7 @@ class Child {
   /// the replies one by one, each within the timeout. Returns the outcomes of
   /// a prefix of the cases, up to and including the first that did not answer:
   /// the child answers in order, so that one crashed or hung on it.
-  std::vector<Outcome> ask_batch(const std::vector<const Case*>& cases, std::vector<Reply>* replies) {
+  std::vector<Outcome> ask_batch(const std::vector<Case>& cases, std::vector<Reply>* replies) {
     std::vector<Outcome> out;
     std::vector<char> request;
     for (std::size_t first = 0; first < cases.size();) {
@@ -163,7 +163,7 @@ class Child {
       std::size_t last = first;
       while (last < cases.size()) {
         const std::size_t before = request.size();
-        append_request(*cases[last], &request);
+        append_request(cases[last], &request);
         if (request.size() > kBatchBytes) {
           request.resize(before);
           break;
@@ -320,10 +320,8 @@ class ProcessCaller : public ExternalCaller {
     std::vector<Case> cases;
     for (const Case& g : given) cases.push_back(g.kind == Kind::affine_barycentric ? as_barycentric_call(g) : g);
     if (!start(impl, p, cases[0].kind)) return;  // each call() reports the crash itself
-    std::vector<const Case*> ptrs;
-    for (const Case& c : cases) ptrs.push_back(&c);
     std::vector<Reply> replies;
-    const std::vector<Outcome> outcomes = p.child.ask_batch(ptrs, &replies);
+    const std::vector<Outcome> outcomes = p.child.ask_batch(cases, &replies);
     for (std::size_t k = 0; k < outcomes.size(); ++k)
       p.prefetched.emplace(case_hash(cases[k]), std::make_pair(cases[k], answer_of(cases[k].kind, outcomes[k], replies[k])));
   }
