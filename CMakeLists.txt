@@ -36,14 +36,21 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(POLYAUDIT_BUILD_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} -ffp-contract=off")
 configure_file(src/build_info.h.in ${CMAKE_BINARY_DIR}/generated/polyaudit/build_info.h @ONLY)
 
+# Whole files in and out (the one reader and the one atomic writer).
+add_library(pa_io STATIC src/io/text_file.cc)
+target_include_directories(pa_io PUBLIC include)
+target_link_libraries(pa_io PUBLIC fmt::fmt)
+
 # Stage 1: geometry and the case format (no CGAL).
 add_library(pa_cases STATIC
-  src/geom/side.cc
+  src/geom/answer.cc
+  src/geom/contract.cc
   src/cases/case.cc
   src/cases/hexfloat.cc
+  src/cases/json_text.cc
   src/cases/case_json.cc)
 target_include_directories(pa_cases PUBLIC include ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(pa_cases PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(pa_cases PUBLIC pa_io fmt::fmt nlohmann_json::nlohmann_json)
 
 # Stage 2: implementations under test, in float/double (strict) and double/FMA.
 add_library(pa_impl STATIC
@@ -57,7 +64,7 @@ set_source_files_properties(src/impl/lane_fma.cc PROPERTIES
 # Stage 2: the exact oracles. CGAL is included only here, in src/oracle
 # (cgal_oracle.cc, and predicates.cc for the filter test and the benchmark).
 add_library(pa_oracle STATIC
-  src/oracle/answer.cc
+  src/oracle/truth.cc
   src/oracle/cgal_oracle.cc
   src/oracle/gmp_oracle.cc
   src/oracle/predicates.cc)
@@ -65,13 +72,13 @@ target_link_libraries(pa_oracle PUBLIC pa_cases ${GMPXX_LIB} ${GMP_LIB})
 target_link_libraries(pa_oracle PRIVATE CGAL::CGAL)
 
 # Stage 1: degeneracy-targeted generators (no CGAL).
-add_library(pa_fuzz STATIC
-  src/fuzz/case_class.cc
-  src/fuzz/shapes.cc
-  src/fuzz/generators.cc
-  src/fuzz/uniform.cc
-  src/fuzz/byte_decoder.cc)
-target_link_libraries(pa_fuzz PUBLIC pa_cases)
+add_library(pa_generate STATIC
+  src/generate/case_class.cc
+  src/generate/shapes.cc
+  src/generate/generators.cc
+  src/generate/uniform.cc
+  src/generate/byte_decoder.cc)
+target_link_libraries(pa_generate PUBLIC pa_cases)
 
 # Stage 2: users' implementations through the C plugin ABI, in child processes.
 add_library(pa_plugin_host STATIC
@@ -81,34 +88,46 @@ target_link_libraries(pa_plugin_host PUBLIC pa_impl ${CMAKE_DL_LIBS})
 # Stage 3: the comparator and the multi-answer checks (no CGAL).
 add_library(pa_check STATIC
   src/check/compare.cc
+  src/check/classify.cc
   src/check/metamorphic.cc
   src/check/partition.cc)
-target_link_libraries(pa_check PUBLIC pa_impl pa_oracle pa_fuzz)
+target_link_libraries(pa_check PUBLIC pa_impl pa_oracle pa_generate)
 
 # Stage 4: campaigns over threads.
 add_library(pa_campaign STATIC
-  src/campaign/campaign.cc)
+  src/campaign/campaign.cc
+  src/campaign/checkpoint.cc)
 target_link_libraries(pa_campaign PUBLIC pa_check)
 find_package(Threads REQUIRED)
 target_link_libraries(pa_campaign PUBLIC Threads::Threads)
 
 # Stage 5: the minimizer.
 add_library(pa_minimize STATIC
-  src/minimize/minimize.cc)
+  src/minimize/minimize.cc
+  src/minimize/witnesses.cc)
 target_link_libraries(pa_minimize PUBLIC pa_campaign)
 
-# Stage 6: logs, reports, the corpus and pictures.
+# Stage 6: logs, reports and pictures.
 add_library(pa_report STATIC
   src/report/report.cc
   src/report/jsonl.cc
   src/report/formats.cc
   src/report/grid.cc
-  src/report/svg.cc)
-target_link_libraries(pa_report PUBLIC pa_campaign pa_minimize PNG::PNG)
+  src/report/svg.cc
+  src/report/finding_read.cc
+  src/report/outputs.cc)
+target_link_libraries(pa_report PUBLIC pa_campaign PNG::PNG)
 
+# Stage 7: the regression corpus, and findings read back from any file.
 add_library(pa_corpus STATIC
-  src/corpus/corpus.cc)
-target_link_libraries(pa_corpus PUBLIC pa_report)
+  src/corpus/corpus.cc
+  src/corpus/finding_input.cc)
+target_link_libraries(pa_corpus PUBLIC pa_report pa_minimize)
+
+# The whole run of audit and fuzz: every stage in order, within one budget.
+add_library(pa_pipeline STATIC
+  src/pipeline/run.cc)
+target_link_libraries(pa_pipeline PUBLIC pa_minimize pa_report pa_plugin_host)
 
 # The command line, as a library so a custom audit binary can link it.
 add_library(pa_cli STATIC
@@ -117,7 +136,6 @@ add_library(pa_cli STATIC
   src/cli/cmd_eval.cc
   src/cli/cmd_audit.cc
   src/cli/campaign_cli.cc
-  src/cli/finding_input.cc
   src/cli/cmd_minimize.cc
   src/cli/cmd_corpus.cc
   src/cli/cmd_show.cc
@@ -125,7 +143,7 @@ add_library(pa_cli STATIC
   src/cli/cmd_grid.cc
   src/cli/cmd_merge.cc)
 target_include_directories(pa_cli PUBLIC src/cli)
-target_link_libraries(pa_cli PUBLIC pa_corpus pa_plugin_host CLI11::CLI11)
+target_link_libraries(pa_cli PUBLIC pa_corpus pa_pipeline CLI11::CLI11)
 
 add_executable(polyaudit src/cli/main.cc)
 target_link_libraries(polyaudit PRIVATE pa_cli)

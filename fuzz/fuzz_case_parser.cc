@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!ok && err.empty()) std::abort();  // a failure always says why
   if (!ok && err.rfind("fuzz:", 0) != 0) std::abort();  // and names the file
   // The log reader: whole records, then at most one partial line, within the text
-  polyaudit::JsonlContents log;
+  polyaudit::JsonRecords log;
   if (polyaudit::parse_jsonl(text, "fuzz", &log, &err)) {
     if (log.complete_bytes + log.partial_bytes > size) std::abort();
     for (std::size_t r = 1; r < log.records.size(); ++r)

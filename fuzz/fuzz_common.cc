@@ -9,7 +9,7 @@
 
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/check/compare.h"
-#include "polyaudit/fuzz/byte_decoder.h"
+#include "polyaudit/generate/byte_decoder.h"
 #include "polyaudit/oracle/oracle.h"
 
 namespace polyaudit::fuzz {
@@ -64,7 +64,7 @@ int run_input(Kind kind, const std::uint8_t* data, std::size_t size) {
   static thread_local Scratch scratch;
   std::size_t k = 0;
   bool verified = false, checked = false;
-  for (const Impl& impl : builtin_impls()) {
+  for (const Impl& impl : registered_impls()) {
     if (!impl.available || !applies(impl, kind) || k >= kMaxImpls) continue;
     const std::size_t slot = k++;
     if (only && fnmatch(only, impl.name.c_str(), 0) != 0) continue;

@@ -4,7 +4,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "polyaudit/geom/side.h"
+#include "polyaudit/geom/answer.h"
+#include "polyaudit/geom/contract.h"
 
 namespace polyaudit::fuzz {
 

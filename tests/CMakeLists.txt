@@ -2,8 +2,8 @@
 add_executable(polyaudit_tests
   main_test.cc
   oracle/oracle_agreement_test.cc
-  fuzz/generators_test.cc
-  fuzz/byte_decoder_test.cc
+  generate/generators_test.cc
+  generate/byte_decoder_test.cc
   cases/case_json_test.cc
   oracle/oracle_hand_test.cc
   oracle/affine_theorem_test.cc
@@ -23,7 +23,7 @@ target_include_directories(polyaudit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(polyaudit_tests PRIVATE
   POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(suite cases impl oracle fuzz check campaign minimizer corpus_files corpus report_formats grid)
+foreach(suite cases impl oracle generators check campaign minimizer corpus_files corpus report_formats grid)
   add_test(NAME ${suite} COMMAND polyaudit_tests --run_test=${suite} --log_level=message)
 endforeach()
 

@@ -2,7 +2,8 @@
 // Lets Boost.Test print polyaudit's enums in failure messages.
 #include <ostream>
 
-#include "polyaudit/geom/side.h"
+#include "polyaudit/geom/answer.h"
+#include "polyaudit/geom/contract.h"
 #include "polyaudit/oracle/truth.h"
 
 namespace polyaudit {

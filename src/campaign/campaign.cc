@@ -10,7 +10,7 @@
 
 #include "polyaudit/check/metamorphic.h"
 #include "polyaudit/check/partition.h"
-#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/generate/generators.h"
 #include "polyaudit/oracle/oracle.h"
 
 namespace polyaudit {
@@ -23,6 +23,21 @@ struct Group {
   Kind kind;
   bool float_inputs;
   std::vector<std::size_t> targets;
+};
+
+/// One wrong answer, before the second oracle has confirmed it.
+struct Observation {
+  std::size_t target = 0;
+  std::uint64_t index = 0;
+  FindingSource source = FindingSource::generated_case;
+  CaseClasses case_classes = 0;
+  const Case* value = nullptr;
+  const Truth* truth = nullptr;
+  ImplAnswer got;
+  Mismatches classes = 0;
+  int fan_claims = -1;           ///< fans only: how many cells claimed the point
+  std::vector<Case> fan_cells;   ///< fans only
+  std::optional<FlipCause> flip_cause;
 };
 
 /// Everything one worker thread owns.
@@ -163,18 +178,20 @@ class Campaign {
         if (gen.classes & (std::uint64_t(1) << c)) ++st.cases_by_class[c];
       const ImplAnswer got = run_impl(impl, gen.value, w.scratch);
       const Mismatches m = compare(impl, gen.value, truth, got, opt_.compare);
-      std::string cause;
+      std::optional<FlipCause> cause;
       if (g.kind == Kind::affine_barycentric) cause = record_drift(st, impl, gen, truth, got, m);
-      if (m) report(w, t, i, "case", gen, gen.value, truth, got, m, -1, {}, cause, &verified);
+      if (m)
+        report(w, Observation{t, i, FindingSource::generated_case, gen.classes, &gen.value, &truth, got, m, -1, {}, cause},
+               &verified);
       if (checks_rewrites(i)) check_rewrites(w, t, i, gen, truth, got);
     }
     if (i % 8 == 0 && !opt_.uniform_inputs && (g.kind == Kind::point_in_polygon || g.kind == Kind::ray_triangle)) check_fan(w, g, i);
   }
 
   /// Adds one affine case to its families' drift and flip tables; returns the flip's cause.
-  static std::string record_drift(TargetStats& st, const Impl& impl, const Generated& gen, const Truth& truth,
+  static std::optional<FlipCause> record_drift(TargetStats& st, const Impl& impl, const Generated& gen, const Truth& truth,
                                   const ImplAnswer& got, Mismatches m) {
-    if (truth.triangle_degenerate || truth.image_degenerate) return "";
+    if (truth.triangle_degenerate || truth.image_degenerate) return std::nullopt;
     const double err = barycentric_error_ulps(truth.lambda, got.bary, impl.lane);
     const bool flip = has(m, Mismatch::affine_flip);
     const FlipCause cause = flip ? flip_cause(impl, gen.value, truth) : FlipCause::inside_test;
@@ -186,17 +203,15 @@ class Campaign {
       else ++fs.failed;
       if (flip) ++(cause == FlipCause::transform_rounding ? fs.flips_transform : fs.flips_inside_test);
     }
-    return flip ? std::string(name(cause)) : "";
+    return flip ? std::optional(cause) : std::nullopt;
   }
 
   void check_rewrites(Worker& w, std::size_t t, std::uint64_t i, const Generated& gen, const Truth& truth,
                       const ImplAnswer& got) {
     int broken = 0;
-    for (Inconsistency& x : find_inconsistencies(*targets_[t].impl, gen.value, truth, got, i, w.scratch, &broken)) {
-      Generated rg = gen;
-      rg.value = x.value;
-      report(w, t, i, std::string(name(x.rewrite)), rg, x.value, x.truth, x.got, Mismatches(Mismatch::inconsistent), -1);
-    }
+    for (const Inconsistency& x : find_inconsistencies(*targets_[t].impl, gen.value, truth, got, i, w.scratch, &broken))
+      report(w, Observation{t, i, source_of(x.rewrite), gen.classes, &x.value, &x.truth, x.got,
+                            Mismatches(Mismatch::inconsistent)});
     w.disagreements += broken;
   }
 
@@ -225,7 +240,6 @@ class Campaign {
       c.kind = rays ? Kind::ray_triangle : Kind::point_in_triangle;
       if (rays) c.polygon3 = fan.cells3[0], c.ray = fan.ray;
       else c.polygon2 = fan.cells2[0], c.query2 = fan.query;
-      Generated fg{c, 0};
       const Truth ft = cgal_truth(c);
       std::vector<Case> cells;
       for (std::size_t k = 0; k < (rays ? fan.cells3.size() : fan.cells2.size()); ++k) {
@@ -234,30 +248,35 @@ class Campaign {
         else cell.polygon2 = fan.cells2[k];
         cells.push_back(cell);
       }
-      report(w, t, i, fan.transformed ? "transformed-mesh" : "fan", fg, c, ft, run_impl(impl, c, w.scratch), v.mismatch,
-             v.claims, std::move(cells));
+      report(w, Observation{t, i, fan.transformed ? FindingSource::transformed_mesh : FindingSource::fan, 0, &c, &ft,
+                            run_impl(impl, c, w.scratch), v.mismatch, v.claims, std::move(cells)});
     }
   }
 
-  void report(Worker& w, std::size_t t, std::uint64_t i, std::string source, const Generated& gen,
-              const Case& value, const Truth& truth, const ImplAnswer& got, Mismatches m, int claims,
-              std::vector<Case> fan_cells = {}, std::string cause = "", int* verified = nullptr) {
+  /// Reports an observation once the second oracle confirms it. *verified
+  /// caches that oracle's verdict on the case for the other targets (-1: not asked yet).
+  void report(Worker& w, Observation o, int* verified = nullptr) {
     // No false reports: the second oracle must agree before anything is said
-    if (claims < 0) {
+    // (a fan's premise was already checked by both)
+    if (o.fan_claims < 0) {
       int local = -1;
       int& v = verified ? *verified : local;
-      if (v < 0) v = truth_difference(truth, gmp_truth(value)).empty();
+      if (v < 0) v = truth_difference(*o.truth, gmp_truth(*o.value)).empty();
       if (!v) {
         ++w.disagreements;
         return;
       }
     }
+    const std::size_t t = o.target;
+    const std::uint64_t i = o.index;
+    const Mismatches m = o.classes;
+    const Truth& truth = *o.truth;
     Finding f;
-    f.target = t, f.seed = opt_.seed, f.index = i, f.source = std::move(source);
-    f.value = value, f.truth = truth, f.got = got, f.classes = m, f.case_classes = gen.classes;
-    f.fan_claims = claims;
-    f.fan_cells = std::move(fan_cells);
-    f.flip_cause = std::move(cause);
+    f.target = t, f.seed = opt_.seed, f.index = i, f.source = o.source;
+    f.value = *o.value, f.truth = truth, f.got = o.got, f.classes = m, f.case_classes = o.case_classes;
+    f.fan_claims = o.fan_claims;
+    f.fan_cells = std::move(o.fan_cells);
+    f.flip_cause = o.flip_cause;
     f.seconds = elapsed();
     TargetStats& st = w.stats[t];
     ++st.mismatches;
@@ -340,9 +359,30 @@ class Campaign {
 
 }  // namespace
 
-std::vector<Target> builtin_targets(const std::vector<std::string>& impl_globs, const std::vector<Kind>& kinds) {
+std::string_view name(FindingSource s) {
+  switch (s) {
+    case FindingSource::generated_case: return "case";
+    case FindingSource::rotate: return "rotate";
+    case FindingSource::reverse: return "reverse";
+    case FindingSource::scale: return "scale";
+    case FindingSource::fan: return "fan";
+    case FindingSource::transformed_mesh: return "transformed-mesh";
+  }
+  return "?";
+}
+
+FindingSource source_of(Rewrite r) {
+  switch (r) {
+    case Rewrite::rotate: return FindingSource::rotate;
+    case Rewrite::reverse: return FindingSource::reverse;
+    case Rewrite::scale: return FindingSource::scale;
+  }
+  return FindingSource::rotate;
+}
+
+std::vector<Target> select_targets(const std::vector<std::string>& impl_globs, const std::vector<Kind>& kinds) {
   std::vector<Target> out;
-  for (const Impl& impl : builtin_impls()) {
+  for (const Impl& impl : registered_impls()) {
     if (!impl.available) continue;
     bool selected = impl_globs.empty();
     for (const std::string& g : impl_globs) selected |= fnmatch(g.c_str(), impl.name.c_str(), 0) == 0;

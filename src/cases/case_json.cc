@@ -3,20 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "polyaudit/cases/hexfloat.h"
+#include "polyaudit/cases/json_text.h"
+#include "polyaudit/io/text_file.h"
 
 namespace polyaudit {
 namespace {
 
 using nlohmann::json;
 
-constexpr std::size_t kMaxRecordBytes = std::size_t(8) << 20;  // 8 MiB: 100 000 vertices fit
 constexpr std::size_t kMaxVertices = 100000;
 
 // --- writing -------------------------------------------------------------
@@ -207,137 +206,20 @@ bool case_from_json(const nlohmann::json& in, Case* out, std::string* err) {
   return true;
 }
 
-namespace {
-
-/// Parses one JSON value, refusing duplicated keys (JSON allows them; a
-/// case with two "kind"s is ambiguous). Throws parse_error on bad JSON;
-/// *duplicate names the first duplicated key.
-json parse_strict(const std::string& text, std::string* duplicate) {
-  std::vector<std::set<std::string>> keys;
-  json::parser_callback_t cb = [&](int, json::parse_event_t event, json& parsed) {
-    if (event == json::parse_event_t::object_start) keys.emplace_back();
-    else if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-    else if (event == json::parse_event_t::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second &&
-             duplicate->empty())
-      *duplicate = parsed.get<std::string>();
-    return true;
-  };
-  return json::parse(text, cb);
-}
-
-}  // namespace
-
-bool parse_json_document(const std::string& text, const std::string& path, nlohmann::json* out, std::string* err) {
-  if (text.size() > kMaxRecordBytes * 4) {
-    *err = fmt::format("{}:1: file larger than {} MiB", path, kMaxRecordBytes * 4 >> 20);
-    return false;
-  }
-  std::string duplicate;
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+bool parse_case_text(const std::string& text, const std::string& path, std::vector<LocatedCase>* out,
+                     std::string* err) {
+  JsonRecords records;
+  if (!parse_json_records(text, path, JsonReadOptions{}, &records, err)) return false;
+  if (records.records.empty()) {
     *err = fmt::format("{}:1: no case in file", path);
     return false;
   }
-  try {
-    *out = parse_strict(text, &duplicate);
-  } catch (const json::parse_error& e) {
-    const int line = 1 + int(std::count(text.begin(), text.begin() + std::min<std::size_t>(e.byte, text.size()), '\n'));
-    *err = fmt::format("{}:{}: invalid JSON: {}", path, line, e.what());
-    return false;
-  } catch (const json::exception& e) {  // e.g. a number that overflows a double
-    *err = fmt::format("{}:1: invalid JSON: {}", path, e.what());
-    return false;
-  }
-  if (!duplicate.empty()) {
-    *err = fmt::format("{}:1: field '{}': duplicated key", path, duplicate);
-    return false;
-  }
-  return true;
-}
-
-bool parse_case_text(const std::string& text, const std::string& path,
-                     std::vector<LocatedCase>* out, std::string* err) {
-  if (text.size() > kMaxRecordBytes * 4) {
-    *err = fmt::format("{}:1: file larger than {} MiB", path, kMaxRecordBytes * 4 >> 20);
-    return false;
-  }
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
-    *err = fmt::format("{}:1: no case in file", path);
-    return false;
-  }
-  // One document of any layout first; if that fails and the first record is
-  // complete on its own line, JSON Lines.
-  std::vector<std::pair<int, json>> records;
-  json whole;
-  std::size_t error_byte = 0;
-  std::string whole_error, duplicate;
-  try {
-    whole = parse_strict(text, &duplicate);
-  } catch (const json::parse_error& e) {
-    whole = json(json::value_t::discarded);
-    error_byte = e.byte;
-    whole_error = e.what();
-  } catch (const json::exception& e) {
-    whole = json(json::value_t::discarded);
-    whole_error = e.what();
-  }
-  const std::size_t first_nl = text.find('\n');
-  bool looks_like_lines = false;
-  try {
-    looks_like_lines = whole.is_discarded() && first_nl != std::string::npos && json::accept(text.substr(0, first_nl));
-  } catch (const json::exception&) {
-  }
-  if (whole.is_discarded() && !looks_like_lines) {
-    int line = 1;
-    for (std::size_t i = 0; i + 1 < error_byte && i < text.size(); ++i)
-      if (text[i] == '\n') ++line;
-    *err = fmt::format("{}:{}: invalid JSON: {}", path, line, whole_error);
-    return false;
-  }
-  if (!whole.is_discarded()) {
-    if (!duplicate.empty()) {
-      *err = fmt::format("{}:1: field '{}': duplicated key", path, duplicate);
-      return false;
-    }
-    int line = 1;
-    for (char ch : text) {  // the record starts at its first non-blank character
-      if (ch == '\n') ++line;
-      else if (ch != ' ' && ch != '\t' && ch != '\r') break;
-    }
-    records.emplace_back(line, std::move(whole));
-  } else {
-    std::istringstream in(text);
-    std::string row;
-    int line = 0;
-    while (std::getline(in, row)) {
-      ++line;
-      if (row.find_first_not_of(" \t\r") == std::string::npos) continue;
-      if (row.size() > kMaxRecordBytes) {
-        *err = fmt::format("{}:{}: line longer than {} MiB", path, line, kMaxRecordBytes >> 20);
-        return false;
-      }
-      try {
-        std::string dup;
-        records.emplace_back(line, parse_strict(row, &dup));
-        if (!dup.empty()) {
-          *err = fmt::format("{}:{}: field '{}': duplicated key", path, line, dup);
-          return false;
-        }
-      } catch (const json::exception& e) {
-        *err = fmt::format("{}:{}: invalid JSON: {}", path, line, e.what());
-        return false;
-      }
-    }
-  }
-  if (records.empty()) {
-    *err = fmt::format("{}:1: no case in file", path);
-    return false;
-  }
-  for (auto& [line, j] : records) {
+  for (JsonRecord& r : records.records) {
     LocatedCase lc;
-    lc.line = line;
+    lc.line = r.line;
     std::string why;
-    if (!case_from_json(j, &lc.value, &why)) {
-      *err = fmt::format("{}:{}: {}", path, line, why);
+    if (!case_from_json(r.value, &lc.value, &why)) {
+      *err = fmt::format("{}:{}: {}", path, r.line, why);
       return false;
     }
     out->push_back(std::move(lc));
@@ -346,14 +228,8 @@ bool parse_case_text(const std::string& text, const std::string& path,
 }
 
 bool read_case_file(const std::string& path, std::vector<LocatedCase>* out, std::string* err) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
-    *err = fmt::format("{}: cannot open: {}", path, std::strerror(errno));
-    return false;
-  }
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parse_case_text(ss.str(), path, out, err);
+  std::string text;
+  return read_text_file(path, &text, err) && parse_case_text(text, path, out, err);
 }
 
 }  // namespace polyaudit

@@ -23,6 +23,16 @@ const Command kCommands[] = {
 
 }  // namespace
 
+bool load_findings(const std::string& path, std::vector<RecordedFinding>* out) {
+  std::string notice, err;
+  if (!read_findings(path, out, &notice, &err)) {
+    std::fprintf(stderr, "polyaudit: %s\n", err.c_str());
+    return false;
+  }
+  if (!notice.empty()) std::fprintf(stderr, "polyaudit: %s\n", notice.c_str());
+  return true;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"polyaudit: exact-arithmetic robustness checker for floating-point inside tests"};
   app.require_subcommand(1);

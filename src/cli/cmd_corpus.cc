@@ -4,19 +4,20 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "finding_input.h"
+#include "polyaudit/corpus/finding_input.h"
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/corpus/corpus.h"
-#include "polyaudit/fuzz/byte_decoder.h"
+#include "polyaudit/generate/byte_decoder.h"
 #include "polyaudit/oracle/oracle.h"
 #include "polyaudit/minimize/minimize.h"
+#include "polyaudit/io/text_file.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit::cli {
 namespace {
 
 /// Minimizes a finding (when it names an implementation) and makes its entry.
-bool entry_for(const InputFinding& in, bool do_minimize, double seconds, CorpusEntry* out, std::string* err) {
+bool entry_for(const RecordedFinding& in, bool do_minimize, double seconds, CorpusEntry* out, std::string* err) {
   if (in.impl.empty()) {
     *out = make_entry(in.value, nlohmann::json::object(), "");
     return true;
@@ -103,12 +104,9 @@ std::function<ExitCode()> setup_corpus(CLI::App* sub) {
     if (add->parsed()) {
       int added = 0, known = 0;
       for (const std::string& file : f->files) {
-        std::vector<InputFinding> input;
-        if (!read_findings(file, &input, &err)) {
-          fmt::print(stderr, "polyaudit: {}\n", err);
-          return ExitCode::usage_or_input_error;
-        }
-        for (const InputFinding& in : input) {
+        std::vector<RecordedFinding> input;
+        if (!load_findings(file, &input)) return ExitCode::usage_or_input_error;
+        for (const RecordedFinding& in : input) {
           CorpusEntry e;
           if (!entry_for(in, !f->no_minimize, f->seconds, &e, &err)) {
             fmt::print(stderr, "polyaudit: {}\n", err);

@@ -50,7 +50,7 @@ std::function<ExitCode()> setup_eval(CLI::App* sub) {
                      truth.internal_error);
           rc = ExitCode::internal_error;
         }
-        for (const Impl& impl : builtin_impls())
+        for (const Impl& impl : registered_impls())
           if (impl.available && applies(impl, lc.value.kind))
             fmt::print("  {:<38} {}\n", impl.name,
                        answer_text(impl, lc.value.kind, run_impl(impl, lc.value, scratch)));

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "polyaudit/report/grid.h"
+#include "polyaudit/io/text_file.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit::cli {
@@ -52,7 +53,7 @@ std::function<ExitCode()> setup_grid(CLI::App* sub) {
       for (int k = 1; k <= 3; ++k)
         if (!emit(orientation_map(k, f->size), path(fmt::format("classroom-{}", k), ".png"), path(fmt::format("classroom-{}", k), ".svg")))
           return ExitCode::internal_error;
-      for (const Impl& impl : builtin_impls())
+      for (const Impl& impl : registered_impls())
         for (bool vertex : {false, true})
           if (impl.available) {
             const std::string stem = impl.name + (vertex ? "-vertex" : "-edge");

@@ -10,7 +10,7 @@ std::function<ExitCode()> setup_list(CLI::App* sub) {
   (void)sub;
   return [] {
     fmt::print("{:<38} {:<10} {:<16} {:<8} {}\n", "implementation", "lane", "policy", "fill", "kinds");
-    for (const Impl& i : builtin_impls()) {
+    for (const Impl& i : registered_impls()) {
       std::string kinds;
       for (Kind k : i.kinds) kinds += (kinds.empty() ? "" : ",") + std::string(name(k));
       fmt::print("{:<38} {:<10} {:<16} {:<8} {}{}\n", i.name, name(i.lane), name(i.policy),

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "polyaudit/report/jsonl.h"
+#include "polyaudit/io/text_file.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit::cli {
@@ -25,7 +26,7 @@ std::function<ExitCode()> setup_merge(CLI::App* sub) {
     std::size_t records = 0;
     std::string err;
     for (const std::string& path : f->logs) {
-      JsonlContents log;
+      JsonRecords log;
       if (!read_jsonl(path, &log, &err)) {
         fmt::print(stderr, "polyaudit: {}\n", err);
         return ExitCode::usage_or_input_error;

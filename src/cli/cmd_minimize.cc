@@ -2,7 +2,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "finding_input.h"
+#include "polyaudit/corpus/finding_input.h"
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/minimize/minimize.h"
 
@@ -20,17 +20,14 @@ std::function<ExitCode()> setup_minimize(CLI::App* sub) {
   sub->add_option("--minimize-seconds", f->seconds, "bound per finding");
   sub->add_option("--max-ulps", f->max_ulps, "barycentric-error threshold in ulps");
   return [f] {
-    std::vector<InputFinding> input;
+    std::vector<RecordedFinding> input;
     std::string err;
-    if (!read_findings(f->file, &input, &err)) {
-      fmt::print(stderr, "polyaudit: {}\n", err);
-      return ExitCode::usage_or_input_error;
-    }
+    if (!load_findings(f->file, &input)) return ExitCode::usage_or_input_error;
     MinimizeOptions opt;
     opt.seconds = f->seconds;
     opt.compare.max_ulps = f->max_ulps;
     ExitCode rc = ExitCode::ok;
-    for (const InputFinding& in : input) {
+    for (const RecordedFinding& in : input) {
       const std::string impl_name = f->impl.empty() ? in.impl : f->impl;
       const Impl* impl = find_impl(impl_name);
       if (!impl || !applies(*impl, in.value.kind)) {

@@ -2,7 +2,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "finding_input.h"
+#include "polyaudit/corpus/finding_input.h"
+#include "polyaudit/io/text_file.h"
 #include "polyaudit/report/report.h"
 #include "polyaudit/report/svg.h"
 
@@ -21,18 +22,15 @@ std::function<ExitCode()> setup_show(CLI::App* sub) {
   sub->add_option("--ulps", f->half_width, "inset half-width in ulps");
   sub->add_option("--record", f->index, "which record of a log (0-based)");
   return [f] {
-    std::vector<InputFinding> input;
+    std::vector<RecordedFinding> input;
     std::string err;
-    if (!read_findings(f->file, &input, &err)) {
-      fmt::print(stderr, "polyaudit: {}\n", err);
-      return ExitCode::usage_or_input_error;
-    }
+    if (!load_findings(f->file, &input)) return ExitCode::usage_or_input_error;
     if (f->index < 0 || std::size_t(f->index) >= input.size() || f->half_width < 1 || f->half_width > 64) {
       fmt::print(stderr, "polyaudit: --record {} / --ulps {}: out of range ({} records; ulps 1..64)\n", f->index,
                  f->half_width, input.size());
       return ExitCode::usage_or_input_error;
     }
-    const InputFinding& in = input[f->index];
+    const RecordedFinding& in = input[f->index];
     SvgOptions opt;
     opt.half_width = f->half_width;
     const std::string impl = f->impl.empty() ? in.impl : f->impl;

@@ -2,8 +2,11 @@
 // The subcommand table. Only src/cli prints or exits.
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "polyaudit/corpus/finding_input.h"
 
 namespace polyaudit::cli {
 
@@ -28,6 +31,10 @@ std::function<ExitCode()> setup_show(CLI::App* sub);
 std::function<ExitCode()> setup_serve_plugin(CLI::App* sub);
 std::function<ExitCode()> setup_grid(CLI::App* sub);
 std::function<ExitCode()> setup_merge(CLI::App* sub);
+
+/// Reads the findings of a file for a command, printing its error or its
+/// notice (a dropped partial line) on stderr; false on bad input.
+bool load_findings(const std::string& path, std::vector<RecordedFinding>* out);
 
 /// The whole command line: what main() runs (and a custom audit binary too).
 int run(int argc, char** argv);

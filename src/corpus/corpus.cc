@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/impl/registry.h"
+#include "polyaudit/io/text_file.h"
 #include "polyaudit/oracle/oracle.h"
 #include "polyaudit/report/report.h"
 
@@ -28,7 +27,7 @@ json record_expected(const Case& c) {
 json record_answers(const Case& c) {
   json a = json::object();
   Scratch s;
-  for (const Impl& impl : builtin_impls())
+  for (const Impl& impl : registered_impls())
     if (impl.available && applies(impl, c.kind)) a[impl.name] = answer_to_json(c.kind, run_impl(impl, c, s));
   return a;
 }
@@ -75,15 +74,9 @@ bool entry_from_json(const json& j, CorpusEntry* out, std::string* err) {
 }
 
 bool read_entry_file(const std::string& path, CorpusEntry* out, std::string* err) {
-  std::ifstream in(path);
-  if (!in) {
-    *err = fmt::format("{}: cannot open", path);
-    return false;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string text;
   json j;
-  if (!parse_json_document(ss.str(), path, &j, err)) return false;
+  if (!read_text_file(path, &text, err) || !parse_json_document(text, path, &j, err)) return false;
   std::string why;
   if (!entry_from_json(j, out, &why)) {
     *err = fmt::format("{}:1: {}", path, why);

@@ -45,7 +45,7 @@ Scratch::Scratch() {
   if (g_external_factory) external = g_external_factory();
 }
 
-const std::deque<Impl>& builtin_impls() { return table(); }
+const std::deque<Impl>& registered_impls() { return table(); }
 
 const Impl& register_implementation(Impl impl) {
   table().push_back(std::move(impl));  // a deque keeps earlier references valid
@@ -53,7 +53,7 @@ const Impl& register_implementation(Impl impl) {
 }
 
 const Impl* find_impl(std::string_view n) {
-  for (const Impl& i : builtin_impls())
+  for (const Impl& i : registered_impls())
     if (i.name == n) return &i;
   return nullptr;
 }

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "polyaudit/check/classify.h"
 #include "polyaudit/check/metamorphic.h"
 #include "polyaudit/oracle/oracle.h"
 
@@ -73,7 +74,8 @@ class Search {
   Search(const Impl& impl, const Case& c, Mismatches target, const MinimizeOptions& opt,
          const std::function<void(const MinimizeStep&)>& on_step)
       : impl_(impl), target_(target), opt_(opt), on_step_(on_step),
-        deadline_(Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt.seconds))) {
+        deadline_(std::min(opt.deadline, Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                             std::chrono::duration<double>(opt.seconds)))) {
     out_.value = c;
     out_.classes = classify_case(impl_, c, opt_.compare, scratch_, &out_.truth);
     size_ = case_size(c, out_.truth.degeneracy);
@@ -290,20 +292,6 @@ class Search {
 
 }  // namespace
 
-Mismatches classify_case(const Impl& impl, const Case& c, const CompareOptions& opt, Scratch& s, Truth* truth) {
-  *truth = cgal_truth(c);
-  if (!truth->internal_error.empty()) return 0;
-  const ImplAnswer got = run_impl(impl, c, s);
-  Mismatches m = compare(impl, c, *truth, got, opt);
-  int broken = 0;
-  for (std::uint64_t salt : {0, 1, 2, 3, 9, 10})
-    if (!find_inconsistencies(impl, c, *truth, got, salt, s, &broken).empty()) {
-      m |= Mismatches(Mismatch::inconsistent);
-      break;
-    }
-  return m;
-}
-
 int significant_bits(double d) {
   if (d == 0 || !std::isfinite(d)) return 0;
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(d);
@@ -342,61 +330,3 @@ Minimized minimize(const Impl& impl, const Case& c, Mismatches target, const Min
 
 }  // namespace polyaudit
 
-#include <atomic>
-#include <thread>
-
-namespace polyaudit {
-namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
-
-}  // namespace
-
-MinimizeSummary minimize_witnesses(const std::vector<Target>& targets, CampaignResult& result,
-                                   const MinimizeOptions& opt, int jobs) {
-  std::vector<std::pair<std::size_t, Finding*>> work;
-  for (std::size_t t = 0; t < result.stats.size(); ++t)
-    for (Finding& f : result.stats[t].witnesses)
-      if (f.fan_claims < 0) work.push_back({t, &f});
-  std::atomic<std::size_t> next{0}, unverified{0};
-  auto worker = [&] {
-    Scratch s;
-    for (std::size_t k = next++; k < work.size(); k = next++) {
-      Finding& f = *work[k].second;
-      const Impl& impl = *targets[work[k].first].impl;
-      const Minimized m = minimize(impl, f.value, f.classes, opt);
-      if (!m.verified) {
-        ++unverified;
-        continue;
-      }
-      f.value = m.value;
-      f.truth = m.truth;
-      f.got = run_impl(impl, m.value, s);
-      f.minimized = true;
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
-  for (auto& t : threads) t.join();
-  MinimizeSummary sum;
-  std::vector<double> vertices, bits;
-  for (auto& [t, f] : work) {
-    if (!f->minimized) continue;
-    const CaseSize s = case_size(f->value, f->truth.degeneracy);
-    vertices.push_back(double(s.vertices));
-    bits.push_back(double(s.max_bits));
-  }
-  sum.witnesses = work.size();
-  sum.unverified = unverified;
-  sum.verified = vertices.size();
-  sum.median_vertices = median(vertices);
-  sum.median_bits = median(bits);
-  return sum;
-}
-
-}  // namespace polyaudit

@@ -105,8 +105,8 @@ json finding_record(const Finding& f, const Target& target) {
   j["classes"] = mismatch_names(f.classes);
   j["degeneracy"] = degeneracy_names(f.truth.degeneracy);
   j["case_classes"] = case_class_names(f.case_classes);
-  j["source"] = f.source;
-  if (!f.flip_cause.empty()) j["flip_cause"] = f.flip_cause;
+  j["source"] = std::string(name(f.source));
+  if (f.flip_cause) j["flip_cause"] = std::string(name(*f.flip_cause));
   if (f.fan_claims >= 0) {
     j["fan_claims"] = f.fan_claims;
     json cells = json::array();
@@ -163,7 +163,7 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
     json w = json::array();
     for (const Finding& f : s.witnesses)
       w.push_back({{"class", mismatch_names(f.classes)}, {"degeneracy", degeneracy_names(f.truth.degeneracy)},
-                   {"token", replay_token(f, targets[t])}, {"source", f.source},
+                   {"token", replay_token(f, targets[t])}, {"source", std::string(name(f.source))},
                    {"minimized", f.minimized}, {"signature", finding_signature(f, targets[t])},
                    {"case", case_to_json(f.value)}, {"expected", expected_to_json(impl, f.truth)},
                    {"got", answer_to_json(targets[t].kind, f.got)}});
@@ -171,6 +171,11 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
     results.push_back(e);
   }
   j["results"] = results;
+  const WitnessSummary& m = r.minimized;
+  j["minimize"] = {{"enabled", m.enabled},     {"witnesses", m.witnesses},
+                   {"verified", m.verified},   {"unverified", m.unverified},
+                   {"not_reached", m.not_reached}, {"median_vertices", m.median_vertices},
+                   {"median_bits", m.median_bits}};
   return j;
 }
 
@@ -223,22 +228,6 @@ std::string affine_table(const std::vector<Target>& targets, const CampaignResul
   if (out.find("affine pipeline") != std::string::npos)
     out += "flips:xf = the transform's rounding moved the point across an edge; flips:test = the inside test failed on its input\n";
   return out;
-}
-
-bool write_file_atomically(const std::string& path, const std::string& text, std::string* err) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) {
-    *err = fmt::format("{}: cannot write: {}", tmp, std::strerror(errno));
-    return false;
-  }
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
-  if (std::fclose(f) != 0 || !ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    *err = fmt::format("{}: cannot write: {}", path, std::strerror(errno));
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
 }
 
 }  // namespace polyaudit

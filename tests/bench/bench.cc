@@ -21,7 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "polyaudit/campaign/campaign.h"
-#include "polyaudit/fuzz/rng.h"
+#include "polyaudit/generate/rng.h"
 #include "polyaudit/oracle/predicates.h"
 #include "polyaudit/plugin_host/plugin_host.h"
 
@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
 
   // 1 and 2: Google Benchmark on the implementations alone and the predicates
   for (auto [kind, impl_name] : kSubjects) {
-    const std::vector<Target> t = builtin_targets({impl_name}, {kind});
+    const std::vector<Target> t = select_targets({impl_name}, {kind});
     for (bool uniform : {true, false}) register_impl_alone(kind, *t.at(0).impl, uniform);
   }
   register_orientations();
@@ -210,7 +210,7 @@ int main(int argc, char** argv) {
   fmt::print("\n== campaign (one target, 1 thread) against the implementation alone ==\n");
   fmt::print("{:<26} {:<11} {:>14} {:>14} {:>8}\n", "kind", "mix", "impl alone/s", "campaign/s", "ratio");
   for (auto [kind, impl_name] : kSubjects) {
-    const std::vector<Target> t = builtin_targets({impl_name}, {kind});
+    const std::vector<Target> t = select_targets({impl_name}, {kind});
     for (bool uniform : {true, false}) {
       const std::string mix = uniform ? "generic" : "degenerate";
       const double alone = collector.items_per_second[fmt::format("impl/{}/{}", name(kind), mix)];
@@ -227,7 +227,7 @@ int main(int argc, char** argv) {
   fmt::print("{:<26} {:<11} {:>8} {:>14} {:>14} {:>8}\n", "kind", "mix", "targets", "impls alone/s", "campaign/s", "ratio");
   for (const auto& subject : kSubjects) {
     const Kind kind = subject.first;
-    const std::vector<Target> targets = builtin_targets({"*/double", "*/double/fma"}, {kind});
+    const std::vector<Target> targets = select_targets({"*/double", "*/double/fma"}, {kind});
     for (bool uniform : {true, false}) {
       const std::vector<Case> cases = pregenerate(kind, uniform);
       double seconds_per_case = 0;  // every target once, alone
@@ -257,7 +257,7 @@ int main(int argc, char** argv) {
     }
 
   fmt::print("\n== threads: every built-in, 1 thread against {} ==\n", cores);
-  const std::vector<Target> all = builtin_targets({}, {});
+  const std::vector<Target> all = select_targets({}, {});
   const auto [one, many] = best_of_interleaved(all, 1, all, cores, 2.0);
   const double scaling = one > 0 ? many / one : 0;
   fmt::print("1 thread {:.0f}/s, {} threads {:.0f}/s (best of 3 interleaved runs each): scaling {:.2f}x\n", one,
@@ -271,7 +271,7 @@ int main(int argc, char** argv) {
   if (probe_plugin(spec, Kind::point_in_polygon, &why)) {
     const Impl& plugin = register_implementation(make_plugin_impl(spec, Kind::point_in_polygon, Policy::half_open, FillRule::evenodd));
     const auto [p, b] = best_of_interleaved({{&plugin, Kind::point_in_polygon}}, cores,
-                                            builtin_targets({"crossing-parity/double"}, {Kind::point_in_polygon}), cores, 2.0);
+                                            select_targets({"crossing-parity/double"}, {Kind::point_in_polygon}), cores, 2.0);
     const double ratio = b > 0 ? p / b : 0;
     fmt::print("plugin {:.0f}/s, built-in {:.0f}/s (best of 3 interleaved runs each): ratio {:.2f}\n", p, b, ratio);
     out["plugin_vs_builtin"] = {{"plugin", p}, {"builtin", b}, {"ratio", ratio}};

@@ -7,6 +7,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "check/test_impls.h"
+#include "polyaudit/io/text_file.h"
 #include "polyaudit/report/jsonl.h"
 #include "polyaudit/report/report.h"
 
@@ -30,7 +31,7 @@ Run run(const std::vector<Target>& targets, std::uint32_t shard, std::uint32_t s
   opt.shards = shards;
   Run r;
   r.result = run_campaign(targets, opt, [&](const Finding& f, const Target& t) {
-    r.findings.insert({f.index, f.source});
+    r.findings.insert({f.index, std::string(name(f.source))});
     r.records.push_back(finding_record(f, t));
   }, nullptr);
   return r;
@@ -58,7 +59,7 @@ BOOST_AUTO_TEST_CASE(shards_are_disjoint_and_cover_everything) {
 }
 
 BOOST_AUTO_TEST_CASE(same_seed_same_findings) {
-  const std::vector<Target> targets = builtin_targets({"*/double"}, {Kind::point_in_triangle});
+  const std::vector<Target> targets = select_targets({"*/double"}, {Kind::point_in_triangle});
   const Run a = run(targets, 0, 1, 2, 512), b = run(targets, 0, 1, 1, 512);
   BOOST_TEST((a.findings == b.findings));
   for (std::size_t t = 0; t < targets.size(); ++t) BOOST_TEST(a.result.stats[t].mismatches == b.result.stats[t].mismatches);
@@ -111,7 +112,7 @@ BOOST_AUTO_TEST_CASE(jsonl_reader_drops_only_a_partial_last_line) {
   const std::string path = "campaign_test_partial.jsonl";
   std::string err;
   auto write = [&](const std::string& text) { std::ofstream(path, std::ios::binary) << text; };
-  JsonlContents c;
+  JsonRecords c;
   // a killed writer: two records, then a prefix of the third
   write("{\"a\":1}\n\n{\"a\":2}\n{\"a\":");
   BOOST_TEST_REQUIRE(read_jsonl(path, &c, &err), err);

@@ -8,7 +8,7 @@
 
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/cases/hexfloat.h"
-#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/generate/generators.h"
 
 using namespace polyaudit;
 

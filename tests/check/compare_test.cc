@@ -4,7 +4,7 @@
 
 #include "check/test_impls.h"
 #include "polyaudit/campaign/campaign.h"
-#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/generate/generators.h"
 #include "test_print.h"
 
 using namespace polyaudit;

@@ -61,7 +61,7 @@ BOOST_AUTO_TEST_CASE(textbook_cases) {
   ray_miss.ray.origin = {3, 3, 5};
   Case ray_away = ray_hit;
   ray_away.ray.direction = {0, 0, 1};
-  for (const Impl& i : builtin_impls()) {
+  for (const Impl& i : registered_impls()) {
     if (!i.available) continue;
     if (i.point && applies(i, Kind::point_in_convex_polygon)) {
       BOOST_TEST(answer(i, inside) == "inside", i.name);

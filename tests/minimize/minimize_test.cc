@@ -4,7 +4,7 @@
 
 #include "check/test_impls.h"
 #include "polyaudit/cases/case_json.h"
-#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/generate/generators.h"
 #include "polyaudit/minimize/minimize.h"
 #include "test_print.h"
 

@@ -2,7 +2,7 @@
 // coordinates, lambda(f(P); f(A), f(B), f(C)) = lambda(P; A, B, C).
 #include <boost/test/unit_test.hpp>
 
-#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/generate/generators.h"
 #include "polyaudit/oracle/oracle.h"
 
 using namespace polyaudit;

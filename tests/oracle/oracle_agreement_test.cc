@@ -2,7 +2,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "polyaudit/cases/case_json.h"
-#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/generate/generators.h"
 #include "polyaudit/oracle/oracle.h"
 #include "test_print.h"
 

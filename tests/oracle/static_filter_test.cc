@@ -6,8 +6,8 @@
 
 #include <boost/test/unit_test.hpp>
 
-#include "polyaudit/fuzz/generators.h"
-#include "polyaudit/fuzz/rng.h"
+#include "polyaudit/generate/generators.h"
+#include "polyaudit/generate/rng.h"
 #include "polyaudit/oracle/predicates.h"
 
 using namespace polyaudit;

@@ -52,7 +52,7 @@ bool well_formed(const std::string& xml, std::string* why) {
 BOOST_AUTO_TEST_SUITE(report_formats)
 
 BOOST_AUTO_TEST_CASE(sarif_has_the_2_1_0_structure) {
-  const std::vector<Target> targets = builtin_targets({"crossing-parity/double", "moller-trumbore/float"}, {});
+  const std::vector<Target> targets = select_targets({"crossing-parity/double", "moller-trumbore/float"}, {});
   const CampaignResult r = audit(targets);
   const nlohmann::json s = report_sarif(targets, r);
   BOOST_TEST(s["version"] == "2.1.0");
@@ -79,7 +79,7 @@ BOOST_AUTO_TEST_CASE(sarif_has_the_2_1_0_structure) {
 }
 
 BOOST_AUTO_TEST_CASE(junit_is_well_formed_with_a_testcase_per_class) {
-  const std::vector<Target> targets = builtin_targets({"barycentric-cramer/double", "halfspace-convex/double"}, {});
+  const std::vector<Target> targets = select_targets({"barycentric-cramer/double", "halfspace-convex/double"}, {});
   const CampaignResult r = audit(targets);
   const std::string xml = report_junit(targets, r);
   std::string why;
@@ -94,7 +94,7 @@ BOOST_AUTO_TEST_CASE(junit_is_well_formed_with_a_testcase_per_class) {
 }
 
 BOOST_AUTO_TEST_CASE(markdown_has_a_row_per_target) {
-  const std::vector<Target> targets = builtin_targets({"woop-watertight/*"}, {});
+  const std::vector<Target> targets = select_targets({"woop-watertight/*"}, {});
   const std::string md = report_markdown(targets, audit(targets));
   for (const Target& t : targets)
     BOOST_TEST(md.find("| " + t.impl->name + " | " + std::string(name(t.kind)) + " |") != std::string::npos, t.impl->name);

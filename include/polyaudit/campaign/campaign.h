@@ -7,12 +7,14 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "polyaudit/check/compare.h"
-#include "polyaudit/fuzz/case_class.h"
-#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/check/metamorphic.h"
+#include "polyaudit/generate/case_class.h"
+#include "polyaudit/generate/generators.h"
 
 namespace polyaudit {
 
@@ -22,11 +24,28 @@ struct Target {
   Kind kind = Kind::point_in_polygon;
 };
 
+/// What a finding was answered on.
+enum class FindingSource {
+  generated_case,    ///< the generated case itself ("case")
+  rotate,            ///< its rotation, reversal or scale (`inconsistent`)
+  reverse,
+  scale,
+  fan,               ///< a cell of a fan around a shared point (partition, watertight)
+  transformed_mesh,  ///< a face of a transformed closed mesh (watertight)
+};
+inline constexpr FindingSource kAllFindingSources[] = {FindingSource::generated_case, FindingSource::rotate,
+                                                       FindingSource::reverse,        FindingSource::scale,
+                                                       FindingSource::fan,            FindingSource::transformed_mesh};
+/// The name in JSON: "case", "rotate", "reverse", "scale", "fan", "transformed-mesh".
+std::string_view name(FindingSource s);
+/// The source a rewrite's inconsistency is found on.
+FindingSource source_of(Rewrite r);
+
 /// A verified mismatch.
 struct Finding {
   std::size_t target = 0;        ///< index into the campaign's targets
   std::uint64_t seed = 0, index = 0;
-  std::string source;            ///< "case", "rotate", "reverse", "scale", "fan"
+  FindingSource source = FindingSource::generated_case;
   Case value;                    ///< the case that was answered wrongly
   Truth truth;
   ImplAnswer got;
@@ -36,7 +55,7 @@ struct Finding {
   std::vector<Case> fan_cells;   ///< for partition and watertight: every cell of the fan
   double seconds = 0;            ///< since the campaign started
   bool minimized = false;        ///< value is the minimizer's output, not the generated case
-  std::string flip_cause;        ///< affine-flip: "transform-rounding" or "inside-test"
+  std::optional<FlipCause> flip_cause;  ///< affine-flip only
 };
 
 /// An affine pipeline's drift and flips for one transform family.
@@ -96,16 +115,26 @@ struct Progress {
 /// Called about every 0.2 s from the thread that called run_campaign.
 using ProgressSink = std::function<void(const Progress&)>;
 
+/// Quality figures of the minimized witnesses (filled by the minimizing stage).
+struct WitnessSummary {
+  bool enabled = false;  ///< false: witnesses kept as found
+  std::size_t witnesses = 0, verified = 0, unverified = 0;
+  std::size_t not_reached = 0;  ///< not minimized before the run's deadline: kept as found
+  double median_vertices = 0, median_bits = 0;
+};
+
 struct CampaignResult {
   std::vector<TargetStats> stats;      ///< parallel to the targets
+  WitnessSummary minimized;
   std::uint64_t oracle_disagreements = 0;
   std::uint64_t blocks_done = 0;       ///< per group, for --resume
   double seconds = 0;
   bool interrupted = false;
 };
 
-/// The targets of every available built-in on each of its kinds, filtered.
-std::vector<Target> builtin_targets(const std::vector<std::string>& impl_globs,
+/// The targets of every available registered implementation (built-in or
+/// plugin) on each of its kinds, filtered by name globs and kinds.
+std::vector<Target> select_targets(const std::vector<std::string>& impl_globs,
                                     const std::vector<Kind>& kinds);
 
 /// Runs the campaign. Deterministic in its findings for a given case count.

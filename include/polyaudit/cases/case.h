@@ -1,6 +1,7 @@
 #pragma once
 // A Case is a test kind plus its inputs, in doubles, exactly as replayed.
-#include "polyaudit/geom/side.h"
+#include "polyaudit/geom/answer.h"
+#include "polyaudit/geom/contract.h"
 #include "polyaudit/geom/types.h"
 
 namespace polyaudit {

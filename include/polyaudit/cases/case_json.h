@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "polyaudit/cases/case.h"
+#include "polyaudit/cases/json_text.h"
 
 namespace polyaudit {
 
@@ -26,10 +27,6 @@ struct LocatedCase {
 /// Reads a file that holds one JSON document (any layout) or JSON Lines.
 /// Errors read "<path>:<line>: <problem>", the line being where the record starts.
 bool read_case_file(const std::string& path, std::vector<LocatedCase>* out, std::string* err);
-
-/// Parses one JSON document strictly (no duplicated keys, at most 32 MiB);
-/// errors read "<path>:<line>: ...".
-bool parse_json_document(const std::string& text, const std::string& path, nlohmann::json* out, std::string* err);
 
 /// Same as read_case_file, on text already in memory; `path` only names it.
 bool parse_case_text(const std::string& text, const std::string& path,

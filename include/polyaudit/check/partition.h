@@ -2,7 +2,7 @@
 // Checks that need several answers: the half-open partition of a fan's
 // shared point, and the watertightness of a fan of triangles under a ray.
 #include "polyaudit/check/compare.h"
-#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/generate/generators.h"
 
 namespace polyaudit {
 

@@ -9,7 +9,7 @@
 #include <array>
 #include <optional>
 
-#include "polyaudit/geom/side.h"
+#include "polyaudit/geom/answer.h"
 #include "polyaudit/geom/types.h"
 #include "polyaudit/impl/lane.h"
 

@@ -3,7 +3,7 @@
 // polygon if it is in the negative half-space of all the line segments".
 #include <span>
 
-#include "polyaudit/geom/side.h"
+#include "polyaudit/geom/answer.h"
 #include "polyaudit/geom/types.h"
 #include "polyaudit/impl/lane.h"
 

@@ -9,7 +9,8 @@
 #include <vector>
 
 #include "polyaudit/cases/case.h"
-#include "polyaudit/geom/side.h"
+#include "polyaudit/geom/answer.h"
+#include "polyaudit/geom/contract.h"
 #include "polyaudit/geom/types.h"
 
 namespace polyaudit {
@@ -98,8 +99,9 @@ struct Impl {
   AffineTransformFn affine_transform = nullptr;  ///< with affine_barycentric: its first stage
 };
 
-/// Every built-in implementation, in a stable order, then the registered ones.
-const std::deque<Impl>& builtin_impls();
+/// Every implementation: the built-ins in a stable order, then the registered
+/// ones (a custom audit binary's own, and plugins).
+const std::deque<Impl>& registered_impls();
 
 /// Adds an implementation (a custom audit binary's own, or a plugin) to the
 /// table. Call before any audit starts; the name must be unique.

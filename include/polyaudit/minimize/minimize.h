@@ -2,18 +2,15 @@
 // The minimizer: shrinks a failing case to a witness a person can read, by
 // named passes, each accepted only when the same implementation still shows
 // the same mismatch classes on the exact oracle.
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "polyaudit/check/compare.h"
+#include "polyaudit/check/classify.h"
 
 namespace polyaudit {
-
-/// The per-case classes of impl on c: compare() plus `inconsistent` when an
-/// exact rewrite changes the answer. *truth receives the exact truth.
-Mismatches classify_case(const Impl& impl, const Case& c, const CompareOptions& opt, Scratch& s, Truth* truth);
 
 /// Significant bits of a double's mantissa (0 for zero, 1 for powers of two).
 int significant_bits(double d);
@@ -33,6 +30,8 @@ bool simpler(const CaseSize& a, const CaseSize& b);
 
 struct MinimizeOptions {
   double seconds = 2;                ///< wall-clock bound per finding
+  /// No step after this moment, whatever `seconds` allows (the run's budget)
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   std::uint64_t max_evaluations = 20000;  ///< deterministic bound per finding
   CompareOptions compare;
 };
@@ -60,21 +59,3 @@ Minimized minimize(const Impl& impl, const Case& c, Mismatches target, const Min
 
 }  // namespace polyaudit
 
-#include "polyaudit/campaign/campaign.h"
-
-namespace polyaudit {
-
-/// Quality figures of minimized witnesses.
-struct MinimizeSummary {
-  std::size_t witnesses = 0, verified = 0, unverified = 0;
-  double median_vertices = 0, median_bits = 0;
-};
-
-/// Minimizes every per-case witness of a campaign in place (fan witnesses of
-/// partition and watertight are left as found), over `jobs` threads. A
-/// witness whose minimized form the second oracle does not confirm keeps its
-/// original case and counts as unverified.
-MinimizeSummary minimize_witnesses(const std::vector<Target>& targets, CampaignResult& result,
-                                   const MinimizeOptions& opt, int jobs);
-
-}  // namespace polyaudit

@@ -11,7 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "polyaudit/cases/case.h"
-#include "polyaudit/geom/side.h"
+#include "polyaudit/geom/answer.h"
+#include "polyaudit/geom/contract.h"
 
 namespace polyaudit {
 

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "polyaudit/cases/json_text.h"
+
 namespace polyaudit {
 
 /// An append-only JSONL file, flushed after every record.
@@ -27,38 +29,22 @@ class JsonlLog {
   std::FILE* file_ = nullptr;
 };
 
-/// One complete record of a log, with its 1-based line number.
-struct JsonlRecord {
-  int line = 0;
-  nlohmann::json value;
-};
-
-/// A log read back. Every record ends in a newline, because each is written
-/// whole and then flushed; so an unterminated last line that does not parse
-/// is what a writer killed mid-record leaves, and it is dropped, not an error.
-struct JsonlContents {
-  std::vector<JsonlRecord> records;
-  std::size_t complete_bytes = 0;  ///< the file's length without the partial line
-  std::size_t partial_bytes = 0;   ///< 0 when the last record is complete
-  int partial_line = 0;
-};
-
-/// Reads a JSONL file; blank lines are skipped. False and *err ("path:line:
-/// ...") on a file that cannot be read or a complete line that is not a JSON
-/// object.
-bool read_jsonl(const std::string& path, JsonlContents* out, std::string* err);
+/// Reads a log: JSON Lines of objects, blank lines skipped. Every record
+/// ends in a newline, because each is written whole and then flushed; so an
+/// unterminated last line that does not parse is what a writer killed
+/// mid-record leaves, and it is dropped (out->partial_bytes), not an error.
+/// False and *err ("path:line: ...") on a file that cannot be read or a
+/// complete line that is not a JSON object.
+bool read_jsonl(const std::string& path, JsonRecords* out, std::string* err);
 /// The same on text already read; `path` names it in errors.
-bool parse_jsonl(const std::string& text, const std::string& path, JsonlContents* out, std::string* err);
-
-/// The report of a dropped partial line, "path:line: ...", or "" for none.
-std::string partial_line_notice(const std::string& path, const JsonlContents& c);
+bool parse_jsonl(const std::string& text, const std::string& path, JsonRecords* out, std::string* err);
 
 /// The 'signature' field of every record, in order; false and *err naming the
 /// line of a record without one.
-bool record_signatures(const std::string& path, const JsonlContents& c, std::vector<std::string>* out,
+bool record_signatures(const std::string& path, const JsonRecords& c, std::vector<std::string>* out,
                        std::string* err);
 
 /// Cuts the partial last line off the file so that appending stays valid.
-bool drop_partial_line(const std::string& path, const JsonlContents& c, std::string* err);
+bool drop_partial_line(const std::string& path, const JsonRecords& c, std::string* err);
 
 }  // namespace polyaudit

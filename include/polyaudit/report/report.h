@@ -42,7 +42,4 @@ std::string report_table(const std::vector<Target>& targets, const CampaignResul
 /// cases, lambda error median/p99/max in ulps, flips by cause (empty if none).
 std::string affine_table(const std::vector<Target>& targets, const CampaignResult& r);
 
-/// Writes text to path through a temporary file and a rename; false and *err on failure.
-bool write_file_atomically(const std::string& path, const std::string& text, std::string* err);
-
 }  // namespace polyaudit

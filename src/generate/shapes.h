@@ -1,13 +1,13 @@
 #pragma once
-// Private to src/fuzz: exact polygons on an integer grid, exact queries on
+// Private to src/generate: exact polygons on an integer grid, exact queries on
 // them, and the exact maps (powers of two, translations, ulp nudges) applied
 // after. Every value built here is exactly representable by construction.
 #include <cstdint>
 #include <utility>
 #include <vector>
 
-#include "polyaudit/fuzz/case_class.h"
-#include "polyaudit/fuzz/rng.h"
+#include "polyaudit/generate/case_class.h"
+#include "polyaudit/generate/rng.h"
 #include "polyaudit/geom/types.h"
 
 namespace polyaudit::gen {

@@ -1,4 +1,4 @@
-#include "polyaudit/fuzz/case_class.h"
+#include "polyaudit/generate/case_class.h"
 
 namespace polyaudit {
 

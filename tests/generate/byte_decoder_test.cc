@@ -2,13 +2,13 @@
 #include <boost/test/unit_test.hpp>
 
 #include "polyaudit/cases/case_json.h"
-#include "polyaudit/fuzz/byte_decoder.h"
-#include "polyaudit/fuzz/generators.h"
-#include "polyaudit/fuzz/rng.h"
+#include "polyaudit/generate/byte_decoder.h"
+#include "polyaudit/generate/generators.h"
+#include "polyaudit/generate/rng.h"
 
 using namespace polyaudit;
 
-BOOST_AUTO_TEST_SUITE(fuzz)
+BOOST_AUTO_TEST_SUITE(generators)
 
 BOOST_AUTO_TEST_CASE(encoded_cases_decode_bit_for_bit) {
   for (Kind k : kAllKinds)

@@ -4,7 +4,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "polyaudit/cases/case_json.h"
-#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/generate/generators.h"
 #include "polyaudit/oracle/oracle.h"
 #include "test_print.h"
 
@@ -22,7 +22,7 @@ struct Claim {
 
 }  // namespace
 
-BOOST_AUTO_TEST_SUITE(fuzz)
+BOOST_AUTO_TEST_SUITE(generators)
 
 BOOST_AUTO_TEST_CASE(same_seed_and_index_give_the_same_bits) {
   for (Kind k : kAllKinds)

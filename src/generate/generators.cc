@@ -1,11 +1,11 @@
-#include "polyaudit/fuzz/generators.h"
+#include "polyaudit/generate/generators.h"
 
 #include <algorithm>
 #include <cfloat>
 #include <map>
 #include <cmath>
 
-#include "polyaudit/fuzz/rng.h"
+#include "polyaudit/generate/rng.h"
 #include "shapes.h"
 
 namespace polyaudit {

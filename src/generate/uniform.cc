@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "polyaudit/fuzz/generators.h"
-#include "polyaudit/fuzz/rng.h"
+#include "polyaudit/generate/generators.h"
+#include "polyaudit/generate/rng.h"
 #include "shapes.h"
 
 namespace polyaudit {

@@ -1,4 +1,4 @@
-#include "polyaudit/fuzz/byte_decoder.h"
+#include "polyaudit/generate/byte_decoder.h"
 
 #include <bit>
 #include <cfloat>

@@ -1,4 +1,4 @@
-#include "polyaudit/geom/side.h"
+#include "polyaudit/geom/contract.h"
 
 #include <array>
 #include <utility>
@@ -43,22 +43,6 @@ constexpr std::array<std::pair<Kind, std::string_view>, 7> kKindNames{{
 
 }  // namespace
 
-std::string_view name(Side s) {
-  switch (s) {
-    case Side::outside: return "outside";
-    case Side::boundary: return "boundary";
-    case Side::inside: return "inside";
-  }
-  return "?";
-}
-std::string_view name(Hit h) {
-  switch (h) {
-    case Hit::miss: return "miss";
-    case Hit::boundary: return "boundary";
-    case Hit::hit: return "hit";
-  }
-  return "?";
-}
 std::string_view name(Policy p) { return lookup(kPolicyNames, p); }
 std::string_view name(FillRule f) { return lookup(kFillNames, f); }
 std::string_view name(Kind k) { return lookup(kKindNames, k); }

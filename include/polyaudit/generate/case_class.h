@@ -1,6 +1,6 @@
 #pragma once
 // The classes a generated case was built for. The report counts cases per
-// class; the oracle confirms the exact ones (see tests/fuzz/generators_test.cc).
+// class; the oracle confirms the exact ones (see tests/generate/generators_test.cc).
 #include <cstdint>
 #include <string>
 #include <string_view>

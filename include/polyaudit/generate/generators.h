@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "polyaudit/cases/case.h"
-#include "polyaudit/fuzz/case_class.h"
+#include "polyaudit/generate/case_class.h"
 
 namespace polyaudit {
 

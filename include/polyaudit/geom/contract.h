@@ -1,15 +1,10 @@
 #pragma once
-// Three-valued answers, boundary conventions, fill rules and test kinds.
+// What an implementation promises and what it is asked: boundary
+// conventions, fill rules and the test kinds.
 #include <optional>
 #include <string_view>
 
 namespace polyaudit {
-
-/// Answer of a point-in-polygon test.
-enum class Side { outside, boundary, inside };
-
-/// Answer of a ray test: boundary means an edge, a vertex, or t = 0.
-enum class Hit { miss, boundary, hit };
 
 /// Boundary convention an implementation promises.
 enum class Policy {
@@ -41,8 +36,6 @@ inline constexpr Kind kAllKinds[] = {Kind::point_in_polygon,   Kind::point_in_co
 inline constexpr Policy kAllPolicies[] = {Policy::closed, Policy::open, Policy::half_open,
                                           Policy::reports_boundary, Policy::any};
 
-std::string_view name(Side s);
-std::string_view name(Hit h);
 std::string_view name(Policy p);
 std::string_view name(FillRule f);
 std::string_view name(Kind k);

@@ -1,0 +1,17 @@
+#pragma once
+// Whole files in and out, for every stage: the one reader of a file's bytes
+// and the one atomic writer (a temporary file, flushed, then renamed).
+#include <string>
+
+namespace polyaudit {
+
+/// Reads the whole file at `path` into *text; false and *err
+/// ("<path>: cannot open: <reason>") when it cannot be read.
+bool read_text_file(const std::string& path, std::string* text, std::string* err);
+
+/// Writes `text` to `path` through "<path>.tmp" and a rename, so that readers
+/// see the old file or the new one, never a part. False and *err
+/// ("<path>: cannot write: <reason>") on failure; the old file is then kept.
+bool write_file_atomically(const std::string& path, const std::string& text, std::string* err);
+
+}  // namespace polyaudit

@@ -1,0 +1,68 @@
+#pragma once
+// One whole run of `audit` or `fuzz`, the library entry point behind both
+// commands: select the targets (registering plugins), resume from a
+// checkpoint, run the campaign with its log, minimize the witnesses, and
+// write every output, all within the run's time budget.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "polyaudit/campaign/campaign.h"
+#include "polyaudit/report/outputs.h"
+
+namespace polyaudit {
+
+/// Users' implementations through the plugin ABI, all of one kind.
+struct PluginRequest {
+  std::vector<std::string> specs;  ///< "PATH.so:SYMBOL"
+  Policy policy = Policy::closed;
+  FillRule fill_rule = FillRule::evenodd;
+  int timeout_ms = 1000;
+  std::string server;  ///< the executable that serves plugin calls (this binary)
+};
+
+struct RunRequest {
+  std::vector<std::string> impl_globs;  ///< none: every implementation (plugins alone when there are plugins)
+  std::optional<Kind> kind;             ///< none: every kind
+  PluginRequest plugins;
+  /// seconds bounds the whole run: the campaign stops early enough for the
+  /// minimizer to finish by then (unless cases > 0, which runs to the count).
+  CampaignOptions campaign;
+  bool minimize = true;
+  double minimize_seconds = 2;  ///< bound per witness, within the run's budget
+  std::string log;              ///< JSONL log; empty: none
+  bool log_each_signature_once = false;
+  std::string checkpoint;       ///< empty: none (fuzz writes one)
+  bool resume = false;
+  OutputPaths outputs;
+};
+
+/// What the caller hears while the run goes on.
+struct RunEvents {
+  FindingSink on_finding;                            ///< every verified finding, serialized
+  ProgressSink on_progress;                          ///< about every 0.2 s
+  std::function<void(const std::string&)> on_notice;  ///< e.g. a partial log line dropped on resume
+};
+
+enum class RunStatus {
+  ok,                    ///< ran; see the result for mismatches
+  input_error,           ///< bad request or input (the error names it); nothing written
+  output_error,          ///< a log, checkpoint or report could not be written
+  oracle_disagreement,   ///< the two exact oracles differ: an internal error
+};
+
+struct RunOutcome {
+  RunStatus status = RunStatus::ok;
+  std::string error;
+  std::vector<Target> targets;
+  CampaignResult result;
+};
+
+/// The fraction of a timed run's budget kept for the minimizer.
+inline constexpr double kMinimizeShare = 0.1;
+
+/// Runs the whole pipeline for `request`.
+RunOutcome run_audit(const RunRequest& request, const RunEvents& events);
+
+}  // namespace polyaudit

@@ -1,0 +1,23 @@
+#include "polyaudit/check/classify.h"
+
+#include "polyaudit/check/metamorphic.h"
+#include "polyaudit/oracle/oracle.h"
+
+namespace polyaudit {
+
+Mismatches classify_case(const Impl& impl, const Case& c, const CompareOptions& opt, Scratch& s, Truth* truth) {
+  *truth = cgal_truth(c);
+  if (!truth->internal_error.empty()) return 0;
+  const ImplAnswer got = run_impl(impl, c, s);
+  Mismatches m = compare(impl, c, *truth, got, opt);
+  // A few salts: rotations by several offsets, scales by several powers of two
+  int broken = 0;
+  for (std::uint64_t salt : {0, 1, 2, 3, 9, 10})
+    if (!find_inconsistencies(impl, c, *truth, got, salt, s, &broken).empty()) {
+      m |= Mismatches(Mismatch::inconsistent);
+      break;
+    }
+  return m;
+}
+
+}  // namespace polyaudit

@@ -1,0 +1,68 @@
+#include "polyaudit/minimize/witnesses.h"
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
+namespace polyaudit {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+/// The figures of the minimized witnesses among `work`.
+WitnessSummary summarize(const std::vector<std::pair<std::size_t, Finding*>>& work, std::size_t unverified) {
+  std::vector<double> vertices, bits;
+  for (const auto& [t, f] : work) {
+    if (!f->minimized) continue;
+    const CaseSize s = case_size(f->value, f->truth.degeneracy);
+    vertices.push_back(double(s.vertices));
+    bits.push_back(double(s.max_bits));
+  }
+  WitnessSummary sum;
+  sum.enabled = true;
+  sum.witnesses = work.size();
+  sum.unverified = unverified;
+  sum.verified = vertices.size();
+  sum.not_reached = sum.witnesses - sum.verified - sum.unverified;
+  sum.median_vertices = median(vertices);
+  sum.median_bits = median(bits);
+  return sum;
+}
+
+}  // namespace
+
+void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& result, const MinimizeOptions& opt,
+                        int jobs) {
+  std::vector<std::pair<std::size_t, Finding*>> work;
+  for (std::size_t t = 0; t < result.stats.size(); ++t)
+    for (Finding& f : result.stats[t].witnesses)
+      if (f.fan_claims < 0) work.push_back({t, &f});
+  std::atomic<std::size_t> next{0}, unverified{0};
+  auto worker = [&] {
+    Scratch s;
+    for (std::size_t k = next++; k < work.size() && std::chrono::steady_clock::now() < opt.deadline; k = next++) {
+      Finding& f = *work[k].second;
+      const Impl& impl = *targets[work[k].first].impl;
+      const Minimized m = minimize(impl, f.value, f.classes, opt);
+      if (!m.verified) {
+        ++unverified;
+        continue;
+      }
+      f.value = m.value;
+      f.truth = m.truth;
+      f.got = run_impl(impl, m.value, s);
+      f.minimized = true;
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  result.minimized = summarize(work, unverified);
+}
+
+}  // namespace polyaudit
