@@ -3,8 +3,8 @@
 # POLYAUDIT_FUZZ_ENGINE (e.g. -fsanitize=fuzzer, or $LIB_FUZZING_ENGINE) they
 # are libFuzzer binaries.
 set(POLYAUDIT_FUZZ_ENGINE "" CACHE STRING "link flags of the fuzzing engine (empty: replay main)")
-add_library(pa_generate_common STATIC fuzz_common.cc)
-target_link_libraries(pa_generate_common PUBLIC pa_check)
+add_library(pa_fuzz_common STATIC fuzz_common.cc)
+target_link_libraries(pa_fuzz_common PUBLIC pa_check)
 set(POLYAUDIT_FUZZ_TARGETS point_in_polygon point_in_convex_polygon point_in_triangle ray_triangle ray_polygon
     barycentric affine_barycentric case_parser)
 foreach(t ${POLYAUDIT_FUZZ_TARGETS})
@@ -14,6 +14,6 @@ foreach(t ${POLYAUDIT_FUZZ_TARGETS})
   else()
     add_executable(fuzz_${t} fuzz_${t}.cc replay_main.cc)
   endif()
-  target_link_libraries(fuzz_${t} PRIVATE pa_generate_common pa_corpus)
+  target_link_libraries(fuzz_${t} PRIVATE pa_fuzz_common pa_corpus)
   set_target_properties(fuzz_${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
 endforeach()

@@ -4,9 +4,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
+#include <string>
 #include <vector>
+
+#include "polyaudit/io/text_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
@@ -21,8 +22,11 @@ int main(int argc, char** argv) {
     if (fs::is_regular_file(argv[a])) files.push_back(argv[a]);
     std::sort(files.begin(), files.end());
     for (const fs::path& p : files) {
-      std::ifstream in(p, std::ios::binary);
-      const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      std::string bytes, err;
+      if (!polyaudit::read_text_file(p.string(), &bytes, &err)) {
+        std::fprintf(stderr, "replay: %s\n", err.c_str());
+        return 2;
+      }
       LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
       ++runs;
     }

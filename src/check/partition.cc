@@ -1,8 +1,7 @@
 #include "polyaudit/check/partition.h"
 
-#include <gmpxx.h>
-
 #include "polyaudit/oracle/oracle.h"
+#include "polyaudit/oracle/predicates.h"
 
 namespace polyaudit {
 namespace {
@@ -44,13 +43,8 @@ FanVerdict check_watertight(const Impl& impl, const Fan& fan, Scratch& s) {
   return v;
 }
 
-/// Sign of d . ((b - a) x (c - a)), exactly.
-int crossing_sign(const Polygon3& cell, Point3 d) {
-  auto q = [](double v) { return mpq_class(v); };
-  const mpq_class ux = q(cell[1].x) - cell[0].x, uy = q(cell[1].y) - cell[0].y, uz = q(cell[1].z) - cell[0].z;
-  const mpq_class vx = q(cell[2].x) - cell[0].x, vy = q(cell[2].y) - cell[0].y, vz = q(cell[2].z) - cell[0].z;
-  return sgn(d.x * (uy * vz - uz * vy) + d.y * (uz * vx - ux * vz) + d.z * (ux * vy - uy * vx));
-}
+/// Which way the direction d crosses a cell's plane, exactly.
+Orientation crossing_sign(const Polygon3& cell, Point3 d) { return crossing_direction(cell[0], cell[1], cell[2], d); }
 
 Premise fan_premise(const Fan& fan, bool rays) {
   const std::size_t n = rays ? fan.cells3.size() : fan.cells2.size();
@@ -66,9 +60,9 @@ Premise fan_premise(const Fan& fan, bool rays) {
   if (rays) {
     // The ray must cross the surface there, not graze it: every cell's plane
     // crossed in the same direction (a flat fan always is)
-    const int first = crossing_sign(fan.cells3[0], fan.ray.direction);
+    const Orientation first = crossing_sign(fan.cells3[0], fan.ray.direction);
     for (const Polygon3& cell : fan.cells3)
-      if (first == 0 || crossing_sign(cell, fan.ray.direction) != first) return Premise::fails;
+      if (first == Orientation::zero || crossing_sign(cell, fan.ray.direction) != first) return Premise::fails;
   }
   return on_boundary >= 2 ? Premise::holds : Premise::fails;
 }

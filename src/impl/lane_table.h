@@ -4,7 +4,7 @@
 // that lane's namespace, so each lane gets its own instantiations.
 #include <span>
 
-#include "polyaudit/impl/affine.h"
+#include "polyaudit/geom/affine.h"
 #include "polyaudit/impl/barycentric.h"
 #include "polyaudit/impl/crossing_number.h"
 #include "polyaudit/impl/halfspace_convex.h"

@@ -1,5 +1,6 @@
-// The orientation predicate on each engine (see predicates.h). A CGAL
-// translation unit of its own, so that Epeck is compiled once, here.
+// The exact predicates for the other stages, and the orientation on each
+// engine (see predicates.h). A CGAL translation unit of its own, so that
+// Epeck is compiled once, here.
 #include "polyaudit/oracle/predicates.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -58,6 +59,17 @@ Orientation orientation(PredicateEngine e, Point3 p, Point3 q, Point3 r, Point3 
     }
   }
   return Orientation::zero;
+}
+
+Orientation exact_orientation(Point2 p, Point2 q, Point2 r) { return orientation(PredicateEngine::filtered, p, q, r); }
+Orientation exact_orientation(Point3 p, Point3 q, Point3 r, Point3 s) {
+  return orientation(PredicateEngine::filtered, p, q, r, s);
+}
+
+Orientation crossing_direction(Point3 a, Point3 b, Point3 c, Point3 d) {
+  const oracle::Rational::Point_3 ea = oracle::exact(a);
+  const oracle::Rational::Vector_3 dir(mpq_class(d.x), mpq_class(d.y), mpq_class(d.z));
+  return from(CGAL::orientation(oracle::exact(b) - ea, oracle::exact(c) - ea, dir));
 }
 
 Orientation filter_only(Point2 p, Point2 q, Point2 r) { return from(oracle::filtered_orientation(p, q, r)); }

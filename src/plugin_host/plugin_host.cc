@@ -19,6 +19,8 @@
 
 #include <fmt/format.h>
 
+#include "polyaudit/geom/affine.h"
+#include "polyaudit/geom/project.h"
 #include "polyaudit/plugin.h"
 
 extern char** environ;
@@ -243,11 +245,7 @@ class Child {
 
 /// The transform stage polyaudit runs for a barycentric plugin under affine
 /// maps: f(p) rounded in double, each row left to right.
-Point3 transform_in_double(const Affine3& f, Point3 p) {
-  double r[3];
-  for (int i = 0; i < 3; ++i) r[i] = f.m[i][0] * p.x + f.m[i][1] * p.y + f.m[i][2] * p.z + f.m[i][3];
-  return {r[0], r[1], r[2]};
-}
+Point3 transform_in_double(const Affine3& f, Point3 p) { return apply_affine(f, p); }
 
 /// An affine-barycentric case as the plugin's 2D barycentric call: the image
 /// in double, projected along the dominant axis of its normal (barycentric
@@ -256,14 +254,11 @@ Case as_barycentric_call(const Case& c) {
   Polygon3 img;
   for (Point3 v : c.polygon3) img.push_back(transform_in_double(c.transform, v));
   const Point3 q = transform_in_double(c.transform, c.query3);
-  const Vec3<double> n = cross(img[1] - img[0], img[2] - img[0]);
-  const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
-  const int axis = ax >= ay && ax >= az ? 0 : (ay >= az ? 1 : 2);
-  auto drop = [axis](Point3 p) { return axis == 0 ? Point2{p.y, p.z} : (axis == 1 ? Point2{p.z, p.x} : Point2{p.x, p.y}); };
+  const int axis = triangle_axis(img[0], img[1], img[2]);
   Case b;
   b.kind = Kind::barycentric;
-  for (Point3 v : img) b.polygon2.push_back(drop(v));
-  b.query2 = drop(q);
+  project_polygon<double>(img, axis, b.polygon2);
+  b.query2 = drop_axis(q, axis);
   return b;
 }
 

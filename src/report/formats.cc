@@ -54,7 +54,7 @@ std::string implementation_source(const Impl& impl) {
   if (starts("barycentric")) return "include/polyaudit/impl/barycentric.h";
   if (starts("moller")) return "include/polyaudit/impl/moller_trumbore.h";
   if (starts("woop")) return "include/polyaudit/impl/woop_watertight.h";
-  if (starts("affine")) return "include/polyaudit/impl/affine.h";
+  if (starts("affine")) return "include/polyaudit/geom/affine.h";
   return impl.name;  // registered by a custom audit binary: its own name
 }
 

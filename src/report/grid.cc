@@ -6,10 +6,11 @@
 #include <cstdio>
 
 #include <fmt/format.h>
-#include <gmpxx.h>
 
 #include "polyaudit/check/compare.h"
+#include "polyaudit/io/text_file.h"
 #include "polyaudit/oracle/oracle.h"
+#include "polyaudit/oracle/predicates.h"
 
 namespace polyaudit {
 namespace {
@@ -93,6 +94,38 @@ std::pair<Side, Side> sides(const Impl& impl, const Case& c, Scratch& s) {
   return {exact_side(t, FillRule::evenodd), got};
 }
 
+/// libpng's output, appended to a string.
+extern "C" void append_png_bytes(png_structp png, png_bytep data, png_size_t n) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), n);
+}
+extern "C" void flush_nothing(png_structp) {}
+
+/// The map as a PNG, two pixels per grid point, j = 0 at the bottom.
+bool encode_png(const DangerMap& m, std::string* out) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  const int scale = 2, w = m.size * scale;
+  png_set_write_fn(png, out, append_png_bytes, flush_nothing);
+  png_set_IHDR(png, info, w, w, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  std::vector<unsigned char> row(std::size_t(w) * 3);
+  for (int y = w - 1; y >= 0; --y) {  // the first PNG row is the top: j = size - 1
+    for (int x = 0; x < w; ++x) {
+      const unsigned char* c = kColours[int(m.cells[std::size_t(y / scale) * m.size + x / scale])];
+      std::copy(c, c + 3, row.begin() + 3 * x);
+    }
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
 }  // namespace
 
 DangerMap orientation_map(int config, int size) {
@@ -109,13 +142,11 @@ DangerMap orientation_map(int config, int size) {
   DangerMap m;
   m.size = size;
   m.title = fmt::format("orientation, classroom configuration {} (Kettner et al.)", config);
-  const mpq_class qx(k.q.x), qy(k.q.y), rx(k.r.x), ry(k.r.y);
   for (int j = 0; j < size; ++j)
     for (int i = 0; i < size; ++i) {
-      const double px = up(k.p.x, i), py = up(k.p.y, j);
-      const double naive = (k.q.x - px) * (k.r.y - py) - (k.q.y - py) * (k.r.x - px);
-      const mpq_class exact = (qx - px) * (ry - py) - (qy - py) * (rx - px);
-      m.cells.push_back(classify_sign(sgn(exact), naive > 0 ? 1 : (naive < 0 ? -1 : 0)));
+      const Point2 p{up(k.p.x, i), up(k.p.y, j)};
+      m.cells.push_back(classify_sign(int(exact_orientation(p, k.q, k.r)),
+                                      int(orientation(PredicateEngine::naive, p, k.q, k.r))));
     }
   count(m);
   return m;
@@ -152,41 +183,12 @@ std::string map_counts(const DangerMap& m) {
 }
 
 bool write_map_png(const DangerMap& m, const std::string& path, std::string* err) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) {
-    *err = fmt::format("{}: cannot write", tmp);
-    return false;
-  }
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!png || !info || setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    std::fclose(f);
-    std::remove(tmp.c_str());
+  std::string bytes;
+  if (!encode_png(m, &bytes)) {
     *err = fmt::format("{}: libpng failed", path);
     return false;
   }
-  const int scale = 2, w = m.size * scale;
-  png_init_io(png, f);
-  png_set_IHDR(png, info, w, w, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  std::vector<unsigned char> row(std::size_t(w) * 3);
-  for (int y = w - 1; y >= 0; --y) {  // the first PNG row is the top: j = size - 1
-    for (int x = 0; x < w; ++x) {
-      const unsigned char* c = kColours[int(m.cells[std::size_t(y / scale) * m.size + x / scale])];
-      std::copy(c, c + 3, row.begin() + 3 * x);
-    }
-    png_write_row(png, row.data());
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    *err = fmt::format("{}: cannot write", path);
-    return false;
-  }
-  return true;
+  return write_file_atomically(path, bytes, err);
 }
 
 std::string map_svg(const DangerMap& m) {

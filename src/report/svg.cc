@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 
 #include "polyaudit/cases/hexfloat.h"
+#include "polyaudit/geom/affine.h"
+#include "polyaudit/geom/project.h"
 #include "polyaudit/oracle/oracle.h"
 
 namespace polyaudit {
@@ -18,12 +20,6 @@ struct Planar {
   int axis = 2;  ///< rays: the dropped axis
 };
 
-Point2 drop(Point3 p, int axis) {
-  if (axis == 0) return {p.y, p.z};
-  if (axis == 1) return {p.z, p.x};
-  return {p.x, p.y};
-}
-
 Planar planar(const Case& c, const Truth& t) {
   Planar p;
   if (is_planar_kind(c.kind)) {
@@ -32,20 +28,13 @@ Planar planar(const Case& c, const Truth& t) {
     return p;
   }
   // Drop the dominant axis of the first non-degenerate normal
-  Vec3<double> n{0, 0, 1};
-  const auto& v = c.polygon3;
-  for (std::size_t i = 2; i < v.size(); ++i) {
-    n = cross(v[1] - v[0], v[i] - v[0]);
-    if (!(n == Vec3<double>{0, 0, 0})) break;
-  }
-  const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
-  p.axis = ax >= ay && ax >= az ? 0 : (ay >= az ? 1 : 2);
-  for (Point3 q : v) p.poly.push_back(drop(q, p.axis));
+  p.axis = polygon_axis<double>(c.polygon3);
+  project_polygon<double>(c.polygon3, p.axis, p.poly);
   const Point3 hit = is_ray_kind(c.kind) && t.meet != PlaneMeet::parallel && t.meet != PlaneMeet::in_plane &&
                              t.meet != PlaneMeet::undefined
                          ? Point3{t.hit_point[0].get_d(), t.hit_point[1].get_d(), t.hit_point[2].get_d()}
                          : (is_ray_kind(c.kind) ? c.ray.origin : c.query3);
-  p.focus = drop(hit, p.axis);
+  p.focus = drop_axis(hit, p.axis);
   return p;
 }
 
@@ -91,12 +80,10 @@ double ulp_at(double v, double fallback, bool in_float) {
 
 /// One panel: a triangle in 3D, projected along its dominant normal axis, and a point.
 std::string triangle_panel(const Polygon3& tri, Point3 q, double x0, const std::string& title, const char* colour) {
-  const Vec3<double> n = cross(tri[1] - tri[0], tri[2] - tri[0]);
-  const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
-  const int axis = ax >= ay && ax >= az ? 0 : (ay >= az ? 1 : 2);
+  const int axis = triangle_axis(tri[0], tri[1], tri[2]);
   Polygon2 p;
-  for (Point3 v : tri) p.push_back(drop(v, axis));
-  const Point2 f = drop(q, axis);
+  project_polygon<double>(tri, axis, p);
+  const Point2 f = drop_axis(q, axis);
   double lo_x = f.x, hi_x = f.x, lo_y = f.y, hi_y = f.y;
   for (Point2 v : p) lo_x = std::min(lo_x, v.x), hi_x = std::max(hi_x, v.x), lo_y = std::min(lo_y, v.y), hi_y = std::max(hi_y, v.y);
   const double span = std::max({hi_x - lo_x, hi_y - lo_y, 1e-300});
@@ -117,9 +104,7 @@ std::string affine_svg(const Case& c, const SvgOptions& opt) {
   const Truth truth = cgal_truth(c);
   auto map = [&](Point3 v) {
     if (opt.impl && opt.impl->affine_transform) return opt.impl->affine_transform(c.transform, v);
-    double r[3];
-    for (int i = 0; i < 3; ++i) r[i] = c.transform.m[i][0] * v.x + c.transform.m[i][1] * v.y + c.transform.m[i][2] * v.z + c.transform.m[i][3];
-    return Point3{r[0], r[1], r[2]};
+    return apply_affine(c.transform, v);
   };
   Polygon3 image;
   for (Point3 v : c.polygon3) image.push_back(map(v));
@@ -180,7 +165,7 @@ std::string case_svg(const Case& c, const SvgOptions& opt) {
   const bool in_float = opt.impl && opt.impl->lane == Lane::float32;
   const bool ray = is_ray_kind(c.kind);
   // Rays: the dots are rays whose origin moved by (i, j) ulps in the plane's two axes
-  const Point2 grid_at = ray ? drop(c.ray.origin, p.axis) : p.focus;
+  const Point2 grid_at = ray ? drop_axis(c.ray.origin, p.axis) : p.focus;
   const double ux = ulp_at(grid_at.x, std::max(std::fabs(lo_x), std::fabs(hi_x)) * 0x1p-52, in_float);
   const double uy = ulp_at(grid_at.y, std::max(std::fabs(lo_y), std::fabs(hi_y)) * 0x1p-52, in_float);
   const double box = 380, x0 = 460, y0 = 60, cell = box / (2 * g);

@@ -1,11 +1,12 @@
 #pragma once
-// The lecture's ray/plane intersection and the projection of a 3D polygon to
-// 2D by dropping the dominant axis of its normal.
+// The lecture's ray/plane intersection (the projection to 2D that follows it
+// is geom/project.h).
 #include <cmath>
 #include <optional>
 #include <span>
 #include <vector>
 
+#include "polyaudit/geom/project.h"
 #include "polyaudit/geom/types.h"
 #include "polyaudit/impl/lane.h"
 
@@ -42,29 +43,6 @@ std::optional<PlaneHit<T>> ray_plane_intersect(const Plane<T>& pl, Vec3<T> p0, V
   const T t = (pl.k - dot(pl.n, p0)) / nd;
   if (t < 0) return std::nullopt;
   return PlaneHit<T>{t, p0 + t * d};
-}
-
-/// Index (0, 1, 2 for x, y, z) of the largest |component| of n; ties go to the lower axis.
-template <class T>
-int dominant_axis(Vec3<T> n) {
-  const T ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
-  if (ax >= ay && ax >= az) return 0;
-  return ay >= az ? 1 : 2;
-}
-
-/// Drops coordinate `axis` of p, keeping the other two in cyclic order.
-template <class T>
-Vec2<T> drop_axis(Vec3<T> p, int axis) {
-  if (axis == 0) return {p.y, p.z};
-  if (axis == 1) return {p.z, p.x};
-  return {p.x, p.y};
-}
-
-/// Projects a polygon by dropping `axis`, into out (reused scratch space).
-template <class T>
-void project_polygon(std::span<const Vec3<T>> poly, int axis, std::vector<Vec2<T>>& out) {
-  out.resize(poly.size());
-  for (std::size_t i = 0; i < poly.size(); ++i) out[i] = drop_axis(poly[i], axis);
 }
 
 }  // namespace POLYAUDIT_FP_LANE

@@ -1,6 +1,7 @@
 #pragma once
-// The orientation predicate on several exact engines, for the filter's guard
-// test and the benchmark. The oracles use the filtered one.
+// THE exact orientation predicates, for every stage that needs one outside
+// the oracles (danger maps, fan premises), on several engines for the
+// filter's guard test and the benchmark. The oracles use the filtered one.
 #include "polyaudit/geom/types.h"
 
 namespace polyaudit {
@@ -19,6 +20,14 @@ enum class PredicateEngine {
 Orientation orientation(PredicateEngine e, Point2 p, Point2 q, Point2 r);
 /// The sign of det[q - p, r - p, s - p].
 Orientation orientation(PredicateEngine e, Point3 p, Point3 q, Point3 r, Point3 s);
+
+/// Exact orientations, through the filter (the engine the oracles use).
+Orientation exact_orientation(Point2 p, Point2 q, Point2 r);
+Orientation exact_orientation(Point3 p, Point3 q, Point3 r, Point3 s);
+
+/// The sign of d . ((b - a) x (c - a)), exactly: which way the direction d
+/// crosses the plane of the triangle a, b, c (zero: parallel to it).
+Orientation crossing_direction(Point3 a, Point3 b, Point3 c, Point3 d);
 
 /// The static filter alone: its sign, or zero when it cannot decide.
 Orientation filter_only(Point2 p, Point2 q, Point2 r);

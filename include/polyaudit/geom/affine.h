@@ -1,9 +1,11 @@
 #pragma once
-// Homogeneous affine transforms f(p) = A p + d, applied in floating point.
+// Homogeneous affine transforms f(p) = A p + d, applied in floating point:
+// the one affine map of polyaudit, used by the affine pipelines under test,
+// by the plugin host and by the pictures.
+#include "polyaudit/geom/fp_lane.h"
 #include "polyaudit/geom/types.h"
-#include "polyaudit/impl/lane.h"
 
-namespace polyaudit::impl {
+namespace polyaudit {
 inline namespace POLYAUDIT_FP_LANE {
 
 /// f(p) = [A | d] (p, 1): each row is rounded as a0 x + a1 y + a2 z + d, left to right.
@@ -18,4 +20,4 @@ Vec3<T> apply_affine(const Affine3& f, Vec3<T> p) {
 }
 
 }  // namespace POLYAUDIT_FP_LANE
-}  // namespace polyaudit::impl
+}  // namespace polyaudit
