@@ -121,7 +121,8 @@ target_link_libraries(pa_report PUBLIC pa_campaign PNG::PNG)
 # Stage 7: the regression corpus, and findings read back from any file.
 add_library(pa_corpus STATIC
   src/corpus/corpus.cc
-  src/corpus/finding_input.cc)
+  src/corpus/finding_input.cc
+  src/corpus/maintain.cc)
 target_link_libraries(pa_corpus PUBLIC pa_report pa_minimize)
 
 # The whole run of audit and fuzz: every stage in order, within one budget.

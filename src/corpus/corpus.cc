@@ -85,6 +85,10 @@ bool read_entry_file(const std::string& path, CorpusEntry* out, std::string* err
   return true;
 }
 
+std::string entry_path(const std::string& dir, const CorpusEntry& e) {
+  return (fs::path(dir) / std::string(name(e.value.kind)) / (e.signature + ".json")).string();
+}
+
 bool write_entry(const std::string& dir, const CorpusEntry& e, std::string* path, std::string* err) {
   const fs::path folder = fs::path(dir) / std::string(name(e.value.kind));
   std::error_code ec;
@@ -93,7 +97,7 @@ bool write_entry(const std::string& dir, const CorpusEntry& e, std::string* path
     *err = fmt::format("{}: cannot create: {}", folder.string(), ec.message());
     return false;
   }
-  *path = (folder / (e.signature + ".json")).string();
+  *path = entry_path(dir, e);
   return write_file_atomically(*path, entry_to_json(e).dump(1) + "\n", err);
 }
 

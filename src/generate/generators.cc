@@ -397,97 +397,127 @@ bool transform_corner(Rng& rng, const std::vector<Point3>& v, const std::vector<
 
 }  // namespace
 
-Fan generate_mesh_corner(std::uint64_t seed, std::uint64_t index, bool float_inputs) {
-  Rng rng(seed ^ 0x3e5c0de1ull, index);
-  using Tri = std::array<int, 3>;
+namespace {
+
+using Tri = std::array<int, 3>;
+
+/// A closed triangle mesh of small integer vertices.
+struct Mesh {
   std::vector<Point3> v;
   std::vector<Tri> faces;
-  switch (rng.below(4)) {
-    case 3: {  // a subdivided sphere: the octahedron's faces split in four, new vertices pushed out
-      v = {{16, 0, 0}, {-16, 0, 0}, {0, 16, 0}, {0, -16, 0}, {0, 0, 16}, {0, 0, -16}};
-      const std::vector<Tri> octa = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-      std::map<std::pair<int, int>, int> mid;
-      auto midpoint = [&](int a, int b) {
-        const auto key = std::minmax(a, b);
-        if (auto it = mid.find(key); it != mid.end()) return it->second;
-        const Point3 m = 0.5 * (v[a] + v[b]);
-        const double len = std::sqrt(dot(m, m));  // rounded to integers below: exact from here on
-        v.push_back({std::round(16 * m.x / len), std::round(16 * m.y / len), std::round(16 * m.z / len)});
-        return mid[key] = int(v.size()) - 1;
-      };
-      for (const Tri& f : octa) {
-        const int ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
-        faces.insert(faces.end(), {{f[0], ab, ca}, {ab, f[1], bc}, {ca, bc, f[2]}, {ab, bc, ca}});
-      }
-      break;
-    }
-    case 0:
-      v = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 0, 4}};
-      faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
-      break;
-    case 1:
-      v = {{2, 0, 0}, {-2, 0, 0}, {0, 2, 0}, {0, -2, 0}, {0, 0, 2}, {0, 0, -2}};
-      faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-      break;
-    default:
-      for (int i = 0; i < 8; ++i) v.push_back({double(i & 1) * 4, double(i >> 1 & 1) * 4, double(i >> 2 & 1) * 4});
-      faces = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-               {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+};
+
+/// An octahedron of radius 16 with each face split in four, the new vertices
+/// pushed out to the sphere and rounded to integers.
+Mesh subdivided_sphere() {
+  Mesh m;
+  m.v = {{16, 0, 0}, {-16, 0, 0}, {0, 16, 0}, {0, -16, 0}, {0, 0, 16}, {0, 0, -16}};
+  const std::vector<Tri> octa = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  std::map<std::pair<int, int>, int> mid;
+  auto midpoint = [&](int a, int b) {
+    const auto key = std::minmax(a, b);
+    if (auto it = mid.find(key); it != mid.end()) return it->second;
+    const Point3 c = 0.5 * (m.v[a] + m.v[b]);
+    const double len = std::sqrt(dot(c, c));  // rounded to integers below: exact from here on
+    m.v.push_back({std::round(16 * c.x / len), std::round(16 * c.y / len), std::round(16 * c.z / len)});
+    return mid[key] = int(m.v.size()) - 1;
+  };
+  for (const Tri& f : octa) {
+    const int ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
+    m.faces.insert(m.faces.end(), {{f[0], ab, ca}, {ab, f[1], bc}, {ca, bc, f[2]}, {ab, bc, ca}});
   }
-  // An exact integer map with det != 0 (everything below stays small integers
-  // and eighths); the power-of-two scale comes last
+  return m;
+}
+
+/// A tetrahedron, an octahedron, a cube or a subdivided sphere.
+Mesh closed_mesh(Rng& rng) {
+  Mesh m;
+  switch (rng.below(4)) {
+    case 3: return subdivided_sphere();
+    case 0:
+      m.v = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 0, 4}};
+      m.faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+      return m;
+    case 1:
+      m.v = {{2, 0, 0}, {-2, 0, 0}, {0, 2, 0}, {0, -2, 0}, {0, 0, 2}, {0, 0, -2}};
+      m.faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+      return m;
+    default:
+      for (int i = 0; i < 8; ++i) m.v.push_back({double(i & 1) * 4, double(i >> 1 & 1) * 4, double(i >> 2 & 1) * 4});
+      m.faces = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+      return m;
+  }
+}
+
+/// Maps the mesh by an exact integer matrix with det != 0 (everything stays
+/// small integers and eighths) and orients every face outward; returns the
+/// power-of-two scale exponent to apply last.
+int map_exactly(Rng& rng, Mesh& m, bool float_inputs) {
   Vec3<double> cols[3];
   do {
     for (auto& c : cols) c = {double(rng.range(-2, 2)), double(rng.range(-2, 2)), double(rng.range(-2, 2))};
   } while (dot(cols[0], cross(cols[1], cols[2])) == 0);
   const int ex = int(rng.range(float_inputs ? -20 : -40, float_inputs ? 20 : 40));
-  for (Point3& p : v) p = p.x * cols[0] + p.y * cols[1] + p.z * cols[2];
+  for (Point3& p : m.v) p = p.x * cols[0] + p.y * cols[1] + p.z * cols[2];
   // Outward normals: the solid's centroid is on the inner side of every face
   Point3 centre{0, 0, 0};
-  for (Point3 p : v) centre = centre + p;  // exact: small integers times 2^ex
-  for (Tri& f : faces) {
-    const Point3 n = cross(v[f[1]] - v[f[0]], v[f[2]] - v[f[0]]);
-    if (dot(n, double(v.size()) * v[f[0]] - centre) < 0) std::swap(f[1], f[2]);
+  for (Point3 p : m.v) centre = centre + p;  // exact: small integers times 2^ex
+  for (Tri& f : m.faces) {
+    const Point3 n = cross(m.v[f[1]] - m.v[f[0]], m.v[f[2]] - m.v[f[0]]);
+    if (dot(n, double(m.v.size()) * m.v[f[0]] - centre) < 0) std::swap(f[1], f[2]);
   }
-  // The target: a vertex, or a dyadic point of an edge, and the faces around it
-  Fan fan;
-  fan.at_vertex = rng.chance(1, 2);
-  std::vector<Tri> around;
-  Point3 target;
-  if (fan.at_vertex) {
-    const int k = int(rng.below(v.size()));
-    for (const Tri& f : faces)
-      if (f[0] == k || f[1] == k || f[2] == k) around.push_back(f);
-    target = v[k];
-  } else {
-    const Tri& f = faces[rng.below(faces.size())];
-    const int j = int(rng.below(3)), a = f[j], b = f[(j + 1) % 3];
-    for (const Tri& g : faces) {
-      const int shared = (g[0] == a || g[1] == a || g[2] == a) + (g[0] == b || g[1] == b || g[2] == b);
-      if (shared == 2) around.push_back(g);
-    }
-    const double s = double(rng.range(1, 7)) / 8;
-    target = v[a] + s * (v[b] - v[a]);
+  return ex;
+}
+
+/// The target: a vertex, or a dyadic point of an edge; *around receives the faces sharing it.
+Point3 pick_target(Rng& rng, const Mesh& m, bool at_vertex, std::vector<Tri>* around) {
+  if (at_vertex) {
+    const int k = int(rng.below(m.v.size()));
+    for (const Tri& f : m.faces)
+      if (f[0] == k || f[1] == k || f[2] == k) around->push_back(f);
+    return m.v[k];
   }
-  // A direction into the solid across every face around the target
+  const Tri& f = m.faces[rng.below(m.faces.size())];
+  const int j = int(rng.below(3)), a = f[j], b = f[(j + 1) % 3];
+  for (const Tri& g : m.faces) {
+    const int shared = (g[0] == a || g[1] == a || g[2] == a) + (g[0] == b || g[1] == b || g[2] == b);
+    if (shared == 2) around->push_back(g);
+  }
+  const double s = double(rng.range(1, 7)) / 8;
+  return m.v[a] + s * (m.v[b] - m.v[a]);
+}
+
+/// A small integer direction into the solid across every face around the target.
+Point3 entering_direction(Rng& rng, const Mesh& m, const std::vector<Tri>& around) {
   std::vector<Point3> normals;
-  for (const Tri& f : around) normals.push_back(cross(v[f[1]] - v[f[0]], v[f[2]] - v[f[0]]));
-  Point3 d{0, 0, 0};
+  for (const Tri& f : around) normals.push_back(cross(m.v[f[1]] - m.v[f[0]], m.v[f[2]] - m.v[f[0]]));
   for (int tries = 0; tries < 256; ++tries) {
     const Point3 c{double(rng.range(-8, 8)), double(rng.range(-8, 8)), double(rng.range(-8, 8))};
     bool enters = true;
     for (Point3 n : normals) enters &= dot(c, n) < 0;
-    if (enters) {
-      d = c;
-      break;
-    }
+    if (enters) return c;
   }
-  if (d == Point3{0, 0, 0}) {  // fall back to minus the sum of the normals' signs
-    for (Point3 n : normals) d = d - n;
-  }
+  Point3 d{0, 0, 0};  // fall back to minus the sum of the normals
+  for (Point3 n : normals) d = d - n;
+  return d;
+}
+
+}  // namespace
+
+Fan generate_mesh_corner(std::uint64_t seed, std::uint64_t index, bool float_inputs) {
+  Rng rng(seed ^ 0x3e5c0de1ull, index);
+  Mesh m = closed_mesh(rng);
+  const int ex = map_exactly(rng, m, float_inputs);
+  Fan fan;
+  fan.at_vertex = rng.chance(1, 2);
+  std::vector<Tri> around;
+  const Point3 target = pick_target(rng, m, fan.at_vertex, &around);
+  const Point3 d = entering_direction(rng, m, around);
   auto scale = [&](Point3 p) { return Point3{std::ldexp(p.x, ex), std::ldexp(p.y, ex), std::ldexp(p.z, ex)}; };
-  if (!float_inputs && rng.chance(1, 2) && transform_corner(rng, v, around, fan.at_vertex, target, d, fan)) return fan;
-  for (const Tri& f : around) fan.cells3.push_back({scale(v[f[0]]), scale(v[f[1]]), scale(v[f[2]])});
+  if (!float_inputs && rng.chance(1, 2) && transform_corner(rng, m.v, around, fan.at_vertex, target, d, fan))
+    return fan;
+  for (const Tri& f : around) fan.cells3.push_back({scale(m.v[f[0]]), scale(m.v[f[1]]), scale(m.v[f[2]])});
   fan.ray = {scale(target - double(rng.range(1, 4)) * d), scale(d)};
   return fan;
 }

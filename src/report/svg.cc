@@ -134,97 +134,148 @@ std::string affine_svg(const Case& c, const SvgOptions& opt) {
   return s + "</svg>\n";
 }
 
-}  // namespace
+/// The bounding box of a planar view: its polygon and its focus.
+struct Box {
+  double lo_x, hi_x, lo_y, hi_y;
+};
 
-std::string case_svg(const Case& c, const SvgOptions& opt) {
-  if (c.kind == Kind::affine_barycentric) return affine_svg(c, opt);
-  const Truth truth = cgal_truth(c);
-  const Planar p = planar(c, truth);
-  std::string s = R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
-  s += R"~(<rect width="860" height="520" fill="white"/>)~";
+Box bounds(const Planar& p) {
+  Box b{p.focus.x, p.focus.x, p.focus.y, p.focus.y};
+  for (Point2 v : p.poly)
+    b.lo_x = std::min(b.lo_x, v.x), b.hi_x = std::max(b.hi_x, v.x), b.lo_y = std::min(b.lo_y, v.y),
+    b.hi_y = std::max(b.hi_y, v.y);
+  return b;
+}
 
-  // Left: the polygon, fitted to a 400 x 400 box
-  double lo_x = p.focus.x, hi_x = lo_x, lo_y = p.focus.y, hi_y = lo_y;
-  for (Point2 v : p.poly) lo_x = std::min(lo_x, v.x), hi_x = std::max(hi_x, v.x), lo_y = std::min(lo_y, v.y), hi_y = std::max(hi_y, v.y);
-  const double span = std::max({hi_x - lo_x, hi_y - lo_y, 1e-300});
-  auto X = [&](double x) { return 30 + 400 * (x - lo_x) / span; };
-  auto Y = [&](double y) { return 450 - 400 * (y - lo_y) / span; };
+/// Left: the polygon, fitted to a 400 x 400 box, the focus ringed.
+std::string overview_panel(const Case& c, const Planar& p, const Truth& truth, const Box& b) {
+  const double span = std::max({b.hi_x - b.lo_x, b.hi_y - b.lo_y, 1e-300});
+  auto X = [&](double x) { return 30 + 400 * (x - b.lo_x) / span; };
+  auto Y = [&](double y) { return 450 - 400 * (y - b.lo_y) / span; };
   std::string pts;
   for (Point2 v : p.poly) pts += fmt::format("{:.3f},{:.3f} ", X(v.x), Y(v.y));
-  s += fmt::format(R"~(<polygon points="{}" fill="#cfe0f5" fill-rule="evenodd" stroke="#1f3b73" stroke-width="1.5"/>)~", pts);
+  std::string s = fmt::format(
+      R"~(<polygon points="{}" fill="#cfe0f5" fill-rule="evenodd" stroke="#1f3b73" stroke-width="1.5"/>)~", pts);
   for (std::size_t i = 0; i < p.poly.size(); ++i)
     s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="3" fill="#1f3b73"/><text x="{:.3f}" y="{:.3f}">v{}</text>)~",
                      X(p.poly[i].x), Y(p.poly[i].y), X(p.poly[i].x) + 5, Y(p.poly[i].y) - 5, i);
-  s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="5" fill="none" stroke="#c0392b" stroke-width="2"/>)~", X(p.focus.x), Y(p.focus.y));
+  s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="5" fill="none" stroke="#c0392b" stroke-width="2"/>)~",
+                   X(p.focus.x), Y(p.focus.y));
   s += fmt::format(R"~(<text x="20" y="20" font-size="13">{}: exact {}{}</text>)~", name(c.kind),
                    location_name(truth, FillRule::evenodd),
                    is_ray_kind(c.kind) ? fmt::format(" (ray projected along axis {})", "xyz"[p.axis]) : "");
+  return s;
+}
 
-  // Right: the doubles around the focus, in ulps
-  const int g = opt.half_width;
-  const bool in_float = opt.impl && opt.impl->lane == Lane::float32;
-  const bool ray = is_ray_kind(c.kind);
-  // Rays: the dots are rays whose origin moved by (i, j) ulps in the plane's two axes
-  const Point2 grid_at = ray ? drop_axis(c.ray.origin, p.axis) : p.focus;
-  const double ux = ulp_at(grid_at.x, std::max(std::fabs(lo_x), std::fabs(hi_x)) * 0x1p-52, in_float);
-  const double uy = ulp_at(grid_at.y, std::max(std::fabs(lo_y), std::fabs(hi_y)) * 0x1p-52, in_float);
-  const double box = 380, x0 = 460, y0 = 60, cell = box / (2 * g);
-  auto IX = [&](double i) { return x0 + (i + g) * cell; };
-  auto IY = [&](double j) { return y0 + box - (j + g) * cell; };
-  s += fmt::format(R"~(<defs><clipPath id="inset"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath></defs>)~", x0, y0, box, box);
-  s += fmt::format(R"~(<rect x="{}" y="{}" width="{}" height="{}" fill="#fafafa" stroke="#999"/>)~", x0, y0, box, box);
-  // Edges, exactly, through the actual doubles: ulps are not uniform across a
-  // power of two, so positions are found between the neighbouring rows/columns
+/// Right: the inset of the doubles around the focus, +-g ulps on each axis.
+struct Inset {
+  int g = 8;
+  bool in_float = false;
+  double box = 380, x0 = 460, y0 = 60, cell = 0;
+  double ix(double i) const { return x0 + (i + g) * cell; }
+  double iy(double j) const { return y0 + box - (j + g) * cell; }
+};
+
+/// The polygon's edges in the inset, exactly through the actual doubles: ulps
+/// are not uniform across a power of two, so positions are found between the
+/// neighbouring rows and columns.
+std::string inset_edges(const Planar& p, const Inset& in) {
+  const int g = in.g;
   std::vector<mpq_class> xs, ys;
-  for (int i = -g - 1; i <= g + 1; ++i) xs.emplace_back(svg_step(p.focus.x, i, in_float));
-  for (int j = -g - 1; j <= g + 1; ++j) ys.emplace_back(svg_step(p.focus.y, j, in_float));
+  for (int i = -g - 1; i <= g + 1; ++i) xs.emplace_back(svg_step(p.focus.x, i, in.in_float));
+  for (int j = -g - 1; j <= g + 1; ++j) ys.emplace_back(svg_step(p.focus.y, j, in.in_float));
   auto index_of = [&](const std::vector<mpq_class>& grid, const mpq_class& v) {
     if (v <= grid.front()) return double(-g - 2);
     for (std::size_t k = 1; k < grid.size(); ++k)
       if (v <= grid[k]) return double(k) - g - 2 + mpq_class((v - grid[k - 1]) / (grid[k] - grid[k - 1])).get_d();
     return double(g + 2);
   };
-  for (std::size_t k = 0; k < p.poly.size() && !ray; ++k) {
+  std::string s;
+  for (std::size_t k = 0; k < p.poly.size(); ++k) {
     const Point2 a = p.poly[k], b = p.poly[(k + 1) % p.poly.size()];
     if (a == b) continue;
     std::string line;
     if (a.x == b.x) {
       const double col = index_of(xs, mpq_class(a.x));
-      line = fmt::format("{:.3f},{:.3f} {:.3f},{:.3f}", IX(col), IY(-g - 2), IX(col), IY(g + 2));
+      line = fmt::format("{:.3f},{:.3f} {:.3f},{:.3f}", in.ix(col), in.iy(-g - 2), in.ix(col), in.iy(g + 2));
     } else {
       const mpq_class slope = (mpq_class(b.y) - a.y) / (mpq_class(b.x) - a.x);
       for (std::size_t i = 0; i < xs.size(); ++i) {
         const mpq_class y = mpq_class(a.y) + slope * (xs[i] - a.x);
-        line += fmt::format("{:.3f},{:.3f} ", IX(double(i) - g - 1), IY(index_of(ys, y)));
+        line += fmt::format("{:.3f},{:.3f} ", in.ix(double(i) - g - 1), in.iy(index_of(ys, y)));
       }
     }
-    s += fmt::format(R"~(<polyline points="{}" fill="none" stroke="#1f3b73" stroke-width="1.5" clip-path="url(#inset)"/>)~", line);
+    s += fmt::format(
+        R"~(<polyline points="{}" fill="none" stroke="#1f3b73" stroke-width="1.5" clip-path="url(#inset)"/>)~", line);
   }
+  return s;
+}
+
+/// A dot per moved case, coloured by its exact side, ringed red where the
+/// implementation is wrong; *wrong counts the rings.
+std::string inset_dots(const Case& c, const Planar& p, const Inset& in, const SvgOptions& opt, int* wrong) {
+  std::string s;
   Scratch scratch;
-  int wrong = 0;
-  for (int i = -g; i <= g; ++i)
-    for (int j = -g; j <= g; ++j) {
-      const Case m = moved(c, p, i, j, in_float);
+  for (int i = -in.g; i <= in.g; ++i)
+    for (int j = -in.g; j <= in.g; ++j) {
+      const Case m = moved(c, p, i, j, in.in_float);
       const Truth t = cgal_truth(m);
       const Side side = side_of(m, t);
       const char* fill = side == Side::inside ? "#2e6fd0" : (side == Side::boundary ? "#111" : "#fff");
       s += fmt::format(R"~(<circle cx="{:.2f}" cy="{:.2f}" r="{:.2f}" fill="{}" stroke="#555" stroke-width="0.6"/>)~",
-                       IX(i), IY(j), cell * 0.22, fill);
+                       in.ix(i), in.iy(j), in.cell * 0.22, fill);
       if (opt.impl && applies(*opt.impl, c.kind) &&
           compare(*opt.impl, m, t, run_impl(*opt.impl, m, scratch), CompareOptions{}) != 0) {
-        ++wrong;
-        s += fmt::format(R"~(<circle cx="{:.2f}" cy="{:.2f}" r="{:.2f}" fill="none" stroke="#c0392b" stroke-width="1.6"/>)~",
-                         IX(i), IY(j), cell * 0.4);
+        ++*wrong;
+        s += fmt::format(
+            R"~(<circle cx="{:.2f}" cy="{:.2f}" r="{:.2f}" fill="none" stroke="#c0392b" stroke-width="1.6"/>)~",
+            in.ix(i), in.iy(j), in.cell * 0.4);
       }
     }
-  s += fmt::format(R"~(<rect x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" fill="none" stroke="#e67e22" stroke-width="1.5"/>)~",
-                   IX(-0.5), IY(0.5), cell, cell);
-  s += fmt::format(R"~(<text x="{}" y="{}">{} around it, +-{} ulps: x ulp {}, y ulp {}</text>)~", x0, y0 - 28,
-                   ray ? "ray origins" : (in_float ? "floats" : "doubles"), g, hexfloat(ux), hexfloat(uy));
-  s += fmt::format(R"~(<text x="{}" y="{}">blue: exact inside, black: boundary, white: outside</text>)~", x0, y0 - 14);
+  return s;
+}
+
+/// The inset with its frame, labels and the focus marked.
+std::string inset_panel(const Case& c, const Planar& p, const Box& b, const SvgOptions& opt) {
+  Inset in;
+  in.g = opt.half_width;
+  in.in_float = opt.impl && opt.impl->lane == Lane::float32;
+  in.cell = in.box / (2 * in.g);
+  const bool ray = is_ray_kind(c.kind);
+  // Rays: the dots are rays whose origin moved by (i, j) ulps in the plane's two axes
+  const Point2 grid_at = ray ? drop_axis(c.ray.origin, p.axis) : p.focus;
+  const double ux = ulp_at(grid_at.x, std::max(std::fabs(b.lo_x), std::fabs(b.hi_x)) * 0x1p-52, in.in_float);
+  const double uy = ulp_at(grid_at.y, std::max(std::fabs(b.lo_y), std::fabs(b.hi_y)) * 0x1p-52, in.in_float);
+  std::string s = fmt::format(R"~(<defs><clipPath id="inset"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath></defs>)~",
+                              in.x0, in.y0, in.box, in.box);
+  s += fmt::format(R"~(<rect x="{}" y="{}" width="{}" height="{}" fill="#fafafa" stroke="#999"/>)~", in.x0, in.y0, in.box,
+                   in.box);
+  if (!ray) s += inset_edges(p, in);
+  int wrong = 0;
+  s += inset_dots(c, p, in, opt, &wrong);
+  s += fmt::format(
+      R"~(<rect x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" fill="none" stroke="#e67e22" stroke-width="1.5"/>)~",
+      in.ix(-0.5), in.iy(0.5), in.cell, in.cell);
+  s += fmt::format(R"~(<text x="{}" y="{}">{} around it, +-{} ulps: x ulp {}, y ulp {}</text>)~", in.x0, in.y0 - 28,
+                   ray ? "ray origins" : (in.in_float ? "floats" : "doubles"), in.g, hexfloat(ux), hexfloat(uy));
+  s += fmt::format(R"~(<text x="{}" y="{}">blue: exact inside, black: boundary, white: outside</text>)~", in.x0, in.y0 - 14);
   if (opt.impl)
-    s += fmt::format(R"~(<text x="{}" y="{}" fill="#c0392b">red rings: {} wrong ({} of {})</text>)~", x0, y0 + box + 18,
-                     opt.impl->name, wrong, (2 * g + 1) * (2 * g + 1));
+    s += fmt::format(R"~(<text x="{}" y="{}" fill="#c0392b">red rings: {} wrong ({} of {})</text>)~", in.x0,
+                     in.y0 + in.box + 18, opt.impl->name, wrong, (2 * in.g + 1) * (2 * in.g + 1));
+  return s;
+}
+
+}  // namespace
+
+std::string case_svg(const Case& c, const SvgOptions& opt) {
+  if (c.kind == Kind::affine_barycentric) return affine_svg(c, opt);
+  const Truth truth = cgal_truth(c);
+  const Planar p = planar(c, truth);
+  const Box b = bounds(p);
+  std::string s = R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
+  s += R"~(<rect width="860" height="520" fill="white"/>)~";
+  s += overview_panel(c, p, truth, b);
+  s += inset_panel(c, p, b, opt);
   s += fmt::format(R"~(<text x="20" y="478">focus x = {} ({})</text>)~", hexfloat(p.focus.x), decimal17(p.focus.x));
   s += fmt::format(R"~(<text x="20" y="494">focus y = {} ({})</text>)~", hexfloat(p.focus.y), decimal17(p.focus.y));
   s += "</svg>\n";

@@ -35,6 +35,8 @@ bool entry_from_json(const nlohmann::json& j, CorpusEntry* out, std::string* err
 
 /// Reads a corpus file; errors read "<path>:<line>: field '<f>': <problem>".
 bool read_entry_file(const std::string& path, CorpusEntry* out, std::string* err);
+/// The path of an entry in the corpus at dir: <dir>/<kind>/<signature>.json.
+std::string entry_path(const std::string& dir, const CorpusEntry& e);
 /// Writes <dir>/<kind>/<signature>.json atomically; returns the path via *path.
 bool write_entry(const std::string& dir, const CorpusEntry& e, std::string* path, std::string* err);
 
