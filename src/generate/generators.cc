@@ -122,6 +122,51 @@ Point3 random_direction(Rng& rng, Point3 n) {
 
 // --- ray kinds --------------------------------------------------------------------
 
+/// A ray toward a target on the embedded plane, before the magnitude map.
+struct RayPlacement {
+  Point3 origin, direction;
+  bool nudge_dir = false, nudge_origin = false;
+  bool exact_hit = false;  ///< the ray meets the target exactly
+};
+
+/// Places the ray: through the target from in front (the common mode), from
+/// behind, from the plane itself, or in or nearly in the plane.
+RayPlacement place_ray(Rng& rng, const Embedding& e, const gen::QueryPlan& plan, CaseClasses where,
+                       CaseClasses& classes) {
+  const Point3 n = e.normal(), target = e(plan.point);
+  const double t0 = double(rng.range(1, 8)) / double(1 << rng.below(4));
+  Point3 d = random_direction(rng, n), o;
+  bool nudge_dir = false, nudge_origin = false;
+  const std::uint64_t mode = rng.below(16);
+  if (mode == 9) {
+    o = target + t0 * d;
+    add(classes, CaseClass::behind);
+  } else if (mode == 10 || mode == 11) {
+    o = target;
+    nudge_origin = mode == 11;
+    add(classes, mode == 10 ? CaseClass::origin_on_plane : CaseClass::origin_near_plane);
+  } else if (mode == 12 || mode == 13) {
+    d = e.direction(double(rng.range(-4, 4)), double(rng.range(1, 4)));
+    o = target - t0 * d;
+    if (mode == 13) {
+      o = o + double(rng.range(1, 3)) * n;
+      nudge_dir = true;
+    }
+    add(classes, mode == 12 ? CaseClass::in_plane : CaseClass::nearly_parallel);
+  } else {
+    o = target - t0 * d;
+    nudge_dir = plan.nudge || mode >= 14;
+    if (nudge_dir) add(classes, CaseClass::near_hit);
+  }
+  // The ray meets the target exactly only when nothing was nudged and t >= 0
+  const bool exact_hit = !nudge_dir && !nudge_origin && !plan.nudge && mode != 9 && mode < 12;
+  if (exact_hit && has(where, CaseClass::exact_vertex)) add(classes, CaseClass::ray_vertex);
+  if (exact_hit && has(where, CaseClass::exact_edge)) add(classes, CaseClass::ray_edge);
+  if (mode != 12 && mode != 13)
+    add(classes, dot(d, n) < 0 ? CaseClass::front_facing : CaseClass::back_facing);
+  return RayPlacement{o, d, nudge_dir, nudge_origin, exact_hit};
+}
+
 Generated ray_case(Kind kind, Rng& rng, const GenOptions& opt) {
   Generated g;
   g.value.kind = kind;
@@ -131,37 +176,9 @@ Generated ray_case(Kind kind, Rng& rng, const GenOptions& opt) {
   CaseClasses where = 0;
   const gen::QueryPlan plan = gen::make_query(rng, shape.poly, where);
   const Embedding e = make_embedding(rng);
-  const Point3 n = e.normal(), target = e(plan.point);
-  const double t0 = double(rng.range(1, 8)) / double(1 << rng.below(4));
-  Point3 d = random_direction(rng, n), o;
-  bool nudge_dir = false, nudge_origin = false;
-  const std::uint64_t mode = rng.below(16);
-  if (mode == 9) {
-    o = target + t0 * d;
-    add(g.classes, CaseClass::behind);
-  } else if (mode == 10 || mode == 11) {
-    o = target;
-    nudge_origin = mode == 11;
-    add(g.classes, mode == 10 ? CaseClass::origin_on_plane : CaseClass::origin_near_plane);
-  } else if (mode == 12 || mode == 13) {
-    d = e.direction(double(rng.range(-4, 4)), double(rng.range(1, 4)));
-    o = target - t0 * d;
-    if (mode == 13) {
-      o = o + double(rng.range(1, 3)) * n;
-      nudge_dir = true;
-    }
-    add(g.classes, mode == 12 ? CaseClass::in_plane : CaseClass::nearly_parallel);
-  } else {
-    o = target - t0 * d;
-    nudge_dir = plan.nudge || mode >= 14;
-    if (nudge_dir) add(g.classes, CaseClass::near_hit);
-  }
-  // The ray meets the target exactly only when nothing was nudged and t >= 0
-  const bool exact_hit = !nudge_dir && !nudge_origin && !plan.nudge && mode != 9 && mode < 12;
-  if (exact_hit && has(where, CaseClass::exact_vertex)) add(g.classes, CaseClass::ray_vertex);
-  if (exact_hit && has(where, CaseClass::exact_edge)) add(g.classes, CaseClass::ray_edge);
-  if (mode != 12 && mode != 13)
-    add(g.classes, dot(d, n) < 0 ? CaseClass::front_facing : CaseClass::back_facing);
+  const RayPlacement ray = place_ray(rng, e, plan, where, g.classes);
+  const Point3 o = ray.origin, d = ray.direction;
+  const bool nudge_dir = ray.nudge_dir, nudge_origin = ray.nudge_origin;
 
   // The magnitude map x -> 2^e x + T, applied to points; directions only scale
   std::vector<Point3> pts;

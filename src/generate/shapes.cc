@@ -108,6 +108,54 @@ void tag_shape(Shape& s) {
   if (twice_area(p) < 0) add(s.classes, CaseClass::clockwise);
 }
 
+/// A star polygon {n/k}: nested regions of winding >= 2.
+Polygon2 star_polygon_shape(Rng& rng, std::int64_t r) {
+  const std::int64_t rr = std::max<std::int64_t>(r, 16);
+  // vertices in convex position, so that every {n/k} with k >= 2 crosses itself
+  std::vector<IPoint> ring;
+  while (ring.size() < 5) ring = convex_hull(ring_points(rng, 12, rr));
+  std::vector<std::size_t> steps;  // k with 2 <= k < n/2 and gcd(n, k) = 1
+  for (;; ring.pop_back()) {
+    for (std::size_t k = 2; 2 * k < ring.size(); ++k)
+      if (std::gcd(ring.size(), k) == 1) steps.push_back(k);
+    if (!steps.empty()) break;
+  }
+  const std::size_t n = ring.size(), k = steps[rng.below(steps.size())];
+  std::vector<IPoint> star;
+  for (std::size_t i = 0; i < n; ++i) star.push_back(ring[(i * k) % n]);
+  return to_polygon(star);
+}
+
+/// Zero area: every vertex on one line.
+Polygon2 collinear_shape(Rng& rng, std::int64_t r) {
+  const IPoint a = grid_point(rng, r / 2);
+  IPoint v{rng.range(-3, 3), rng.range(-3, 3)};
+  if (v.first == 0 && v.second == 0) v.first = 1;
+  const std::int64_t m = std::max<std::int64_t>(1, r / 8);
+  std::vector<IPoint> pts;
+  const std::size_t n = 3 + rng.below(4);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t t = rng.range(-m, m);
+    pts.push_back({a.first + t * v.first, a.second + t * v.second});
+  }
+  return to_polygon(pts);
+}
+
+/// Modifiers: a repeated vertex; dyadic points inserted into an edge.
+void add_modifiers(Rng& rng, Polygon2& poly) {
+  if (rng.chance(1, 8)) {
+    const std::size_t i = rng.below(poly.size());
+    poly.insert(poly.begin() + i, poly[i]);
+  }
+  if (rng.chance(1, 8)) {
+    const std::size_t i = rng.below(poly.size());
+    const Point2 a = poly[i], b = poly[(i + 1) % poly.size()];
+    const Point2 m1{a.x + (b.x - a.x) / 4, a.y + (b.y - a.y) / 4};
+    const Point2 m2{a.x + (b.x - a.x) / 2, a.y + (b.y - a.y) / 2};
+    poly.insert(poly.begin() + i + 1, {m1, m2});
+  }
+}
+
 }  // namespace
 
 Shape make_shape(Rng& rng, ShapeFamily family) {
@@ -129,48 +177,14 @@ Shape make_shape(Rng& rng, ShapeFamily family) {
       const std::size_t n = large ? 64 + rng.below(65) : 5 + rng.below(4);
       s.poly = to_polygon(ring_points(rng, n, rr), grid_point(rng, rr / 2));
       add(s.classes, CaseClass::star_shaped);
-    } else if (pick <= 7) {  // star polygon {n/k}: nested regions of winding >= 2
-      const std::int64_t rr = std::max<std::int64_t>(r, 16);
-      // vertices in convex position, so that every {n/k} with k >= 2 crosses itself
-      std::vector<IPoint> ring;
-      while (ring.size() < 5) ring = convex_hull(ring_points(rng, 12, rr));
-      std::vector<std::size_t> steps;  // k with 2 <= k < n/2 and gcd(n, k) = 1
-      for (;; ring.pop_back()) {
-        for (std::size_t k = 2; 2 * k < ring.size(); ++k)
-          if (std::gcd(ring.size(), k) == 1) steps.push_back(k);
-        if (!steps.empty()) break;
-      }
-      const std::size_t n = ring.size(), k = steps[rng.below(steps.size())];
-      std::vector<IPoint> star;
-      for (std::size_t i = 0; i < n; ++i) star.push_back(ring[(i * k) % n]);
-      s.poly = to_polygon(star);
+    } else if (pick <= 7) {
+      s.poly = star_polygon_shape(rng, r);
       add(s.classes, CaseClass::non_simple);
-    } else {  // zero area: every vertex on one line
-      const IPoint a = grid_point(rng, r / 2);
-      IPoint v{rng.range(-3, 3), rng.range(-3, 3)};
-      if (v.first == 0 && v.second == 0) v.first = 1;
-      const std::int64_t m = std::max<std::int64_t>(1, r / 8);
-      std::vector<IPoint> pts;
-      const std::size_t n = 3 + rng.below(4);
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::int64_t t = rng.range(-m, m);
-        pts.push_back({a.first + t * v.first, a.second + t * v.second});
-      }
-      s.poly = to_polygon(pts);
+    } else {
+      s.poly = collinear_shape(rng, r);
       add(s.classes, CaseClass::zero_area);
     }
-    // Modifiers: a repeated vertex; dyadic points inserted into an edge
-    if (rng.chance(1, 8)) {
-      const std::size_t i = rng.below(s.poly.size());
-      s.poly.insert(s.poly.begin() + i, s.poly[i]);
-    }
-    if (rng.chance(1, 8)) {
-      const std::size_t i = rng.below(s.poly.size());
-      const Point2 a = s.poly[i], b = s.poly[(i + 1) % s.poly.size()];
-      const Point2 m1{a.x + (b.x - a.x) / 4, a.y + (b.y - a.y) / 4};
-      const Point2 m2{a.x + (b.x - a.x) / 2, a.y + (b.y - a.y) / 2};
-      s.poly.insert(s.poly.begin() + i + 1, {m1, m2});
-    }
+    add_modifiers(rng, s.poly);
   }
   if (rng.chance(1, 2)) std::reverse(s.poly.begin(), s.poly.end());
   tag_shape(s);
