@@ -18,7 +18,12 @@ endif()
 if(CMAKE_CXX_FLAGS MATCHES "fast-math|Ofast" OR CMAKE_CXX_FLAGS_RELEASE MATCHES "fast-math|Ofast")
   message(FATAL_ERROR "polyaudit must not be built with -ffast-math / -Ofast")
 endif()
-add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -Wshadow)
+# CI builds treat every warning as an error (make ... WERROR=ON).
+option(POLYAUDIT_WERROR "warnings are errors" OFF)
+if(POLYAUDIT_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(fmt REQUIRED)

@@ -211,7 +211,7 @@ class Campaign {
     int broken = 0;
     for (const Inconsistency& x : find_inconsistencies(*targets_[t].impl, gen.value, truth, got, i, w.scratch, &broken))
       report(w, Observation{t, i, source_of(x.rewrite), gen.classes, &x.value, &x.truth, x.got,
-                            Mismatches(Mismatch::inconsistent)});
+                            Mismatches(Mismatch::inconsistent), -1, {}, std::nullopt});
     w.disagreements += broken;
   }
 
@@ -249,7 +249,7 @@ class Campaign {
         cells.push_back(cell);
       }
       report(w, Observation{t, i, fan.transformed ? FindingSource::transformed_mesh : FindingSource::fan, 0, &c, &ft,
-                            run_impl(impl, c, w.scratch), v.mismatch, v.claims, std::move(cells)});
+                            run_impl(impl, c, w.scratch), v.mismatch, v.claims, std::move(cells), std::nullopt});
     }
   }
 

@@ -12,7 +12,10 @@ std::function<ExitCode()> setup_list(CLI::App* sub) {
     fmt::print("{:<38} {:<10} {:<16} {:<8} {}\n", "implementation", "lane", "policy", "fill", "kinds");
     for (const Impl& i : registered_impls()) {
       std::string kinds;
-      for (Kind k : i.kinds) kinds += (kinds.empty() ? "" : ",") + std::string(name(k));
+      for (Kind k : i.kinds) {
+        if (!kinds.empty()) kinds += ',';
+        kinds += name(k);
+      }
       fmt::print("{:<38} {:<10} {:<16} {:<8} {}{}\n", i.name, name(i.lane), name(i.policy),
                  name(i.fill_rule), kinds, i.available ? "" : "  (unavailable: no FMA on this CPU)");
     }
