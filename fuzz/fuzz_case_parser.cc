@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<polyaudit::LocatedCase> cases;
   std::string err;
   const bool ok = polyaudit::parse_case_text(text, "fuzz", &cases, &err);
-  if (!ok && err.empty()) std::abort();  // a failure always says why
+  if (!ok && err.empty()) std::abort();                 // a failure always says why
   if (!ok && err.rfind("fuzz:", 0) != 0) std::abort();  // and names the file
   // The log reader: whole records, then at most one partial line, within the text
   polyaudit::JsonRecords log;

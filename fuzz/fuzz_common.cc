@@ -58,7 +58,8 @@ int run_input(Kind kind, const std::uint8_t* data, std::size_t size) {
   const Case c = decode_case(kind, data, size);
   const Truth truth = cgal_truth(c);
   if (!truth.internal_error.empty()) {
-    std::fprintf(stderr, "polyaudit: INTERNAL ERROR: %s on %s\n", truth.internal_error.c_str(), case_to_json(c).dump().c_str());
+    std::fprintf(stderr, "polyaudit: INTERNAL ERROR: %s on %s\n", truth.internal_error.c_str(),
+                 case_to_json(c).dump().c_str());
     std::abort();
   }
   static thread_local Scratch scratch;

@@ -4,7 +4,7 @@
  *     --test point-in-polygon --policy half-open --fill-rule evenodd */
 #include <stddef.h>
 
-int crossing_test(const double *xy, size_t n, double qx, double qy) {
+int crossing_test(const double* xy, size_t n, double qx, double qy) {
   int inside = 0;
   for (size_t i = 0, j = n - 1; i < n; j = i++) {
     const double xi = xy[2 * i], yi = xy[2 * i + 1], xj = xy[2 * j], yj = xy[2 * j + 1];

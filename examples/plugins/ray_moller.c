@@ -6,7 +6,7 @@
 
 #define EPSILON 0.000001
 
-int moller_trumbore(const double *v, size_t n, const double o[3], const double d[3], double *t) {
+int moller_trumbore(const double* v, size_t n, const double o[3], const double d[3], double* t) {
   if (n != 3) return 0;
   const double e1[3] = {v[3] - v[0], v[4] - v[1], v[5] - v[2]};
   const double e2[3] = {v[6] - v[0], v[7] - v[1], v[8] - v[2]};

@@ -16,13 +16,12 @@ extern "C" {
 /* point-in-polygon, point-in-convex-polygon, point-in-triangle.
  * xy holds n vertices as x0,y0,x1,y1,...
  * Returns 0 outside, 1 inside, 2 on the boundary. */
-typedef int (*polyaudit_point_fn)(const double *xy, size_t n, double qx, double qy);
+typedef int (*polyaudit_point_fn)(const double* xy, size_t n, double qx, double qy);
 
 /* ray-triangle, ray-polygon. xyz holds n vertices as x0,y0,z0,...; the ray is
  * origin + t * dir, t >= 0. Returns 0 miss, 1 hit, 2 hit on the boundary
  * (edge, vertex, or t = 0), and writes t on a hit. */
-typedef int (*polyaudit_ray_fn)(const double *xyz, size_t n, const double origin[3], const double dir[3],
-                                double *t);
+typedef int (*polyaudit_ray_fn)(const double* xyz, size_t n, const double origin[3], const double dir[3], double* t);
 
 /* barycentric. tri holds x0,y0,x1,y1,x2,y2. Returns 0 and writes lambda, or
  * nonzero for "degenerate triangle". */

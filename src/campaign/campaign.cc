@@ -35,8 +35,8 @@ struct Observation {
   const Truth* truth = nullptr;
   ImplAnswer got;
   Mismatches classes = 0;
-  int fan_claims = -1;           ///< fans only: how many cells claimed the point
-  std::vector<Case> fan_cells;   ///< fans only
+  int fan_claims = -1;          ///< fans only: how many cells claimed the point
+  std::vector<Case> fan_cells;  ///< fans only
   std::optional<FlipCause> flip_cause;
 };
 
@@ -68,6 +68,7 @@ class Campaign {
     std::vector<Worker> workers(std::max(1, opt_.jobs));
     for (Worker& w : workers) w.stats.assign(targets_.size(), {});
     std::vector<std::thread> threads;
+    threads.reserve(workers.size());
     for (Worker& w : workers) threads.emplace_back([&] { work(w); });
     while (running_ > 0 || !started_all(workers.size())) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -181,16 +182,18 @@ class Campaign {
       std::optional<FlipCause> cause;
       if (g.kind == Kind::affine_barycentric) cause = record_drift(st, impl, gen, truth, got, m);
       if (m)
-        report(w, Observation{t, i, FindingSource::generated_case, gen.classes, &gen.value, &truth, got, m, -1, {}, cause},
+        report(w,
+               Observation{t, i, FindingSource::generated_case, gen.classes, &gen.value, &truth, got, m, -1, {}, cause},
                &verified);
       if (checks_rewrites(i)) check_rewrites(w, t, i, gen, truth, got);
     }
-    if (i % 8 == 0 && !opt_.uniform_inputs && (g.kind == Kind::point_in_polygon || g.kind == Kind::ray_triangle)) check_fan(w, g, i);
+    if (i % 8 == 0 && !opt_.uniform_inputs && (g.kind == Kind::point_in_polygon || g.kind == Kind::ray_triangle))
+      check_fan(w, g, i);
   }
 
   /// Adds one affine case to its families' drift and flip tables; returns the flip's cause.
-  static std::optional<FlipCause> record_drift(TargetStats& st, const Impl& impl, const Generated& gen, const Truth& truth,
-                                  const ImplAnswer& got, Mismatches m) {
+  static std::optional<FlipCause> record_drift(TargetStats& st, const Impl& impl, const Generated& gen,
+                                               const Truth& truth, const ImplAnswer& got, Mismatches m) {
     if (truth.triangle_degenerate || truth.image_degenerate) return std::nullopt;
     const double err = barycentric_error_ulps(truth.lambda, got.bary, impl.lane);
     const bool flip = has(m, Mismatch::affine_flip);
@@ -199,8 +202,10 @@ class Campaign {
       if (f < std::size(kTransformFamilies) && !has(gen.classes, kTransformFamilies[f])) continue;
       FamilyStats& fs = st.families[f];
       ++fs.cases;
-      if (std::isfinite(err)) fs.ulps.push_back(err);
-      else ++fs.failed;
+      if (std::isfinite(err))
+        fs.ulps.push_back(err);
+      else
+        ++fs.failed;
       if (flip) ++(cause == FlipCause::transform_rounding ? fs.flips_transform : fs.flips_inside_test);
     }
     return flip ? std::optional(cause) : std::nullopt;
@@ -210,8 +215,17 @@ class Campaign {
                       const ImplAnswer& got) {
     int broken = 0;
     for (const Inconsistency& x : find_inconsistencies(*targets_[t].impl, gen.value, truth, got, i, w.scratch, &broken))
-      report(w, Observation{t, i, source_of(x.rewrite), gen.classes, &x.value, &x.truth, x.got,
-                            Mismatches(Mismatch::inconsistent), -1, {}, std::nullopt});
+      report(w, Observation{t,
+                            i,
+                            source_of(x.rewrite),
+                            gen.classes,
+                            &x.value,
+                            &x.truth,
+                            x.got,
+                            Mismatches(Mismatch::inconsistent),
+                            -1,
+                            {},
+                            std::nullopt});
     w.disagreements += broken;
   }
 
@@ -238,14 +252,18 @@ class Campaign {
       // The witness is the fan's first cell, with the claim count beside it
       Case c;
       c.kind = rays ? Kind::ray_triangle : Kind::point_in_triangle;
-      if (rays) c.polygon3 = fan.cells3[0], c.ray = fan.ray;
-      else c.polygon2 = fan.cells2[0], c.query2 = fan.query;
+      if (rays)
+        c.polygon3 = fan.cells3[0], c.ray = fan.ray;
+      else
+        c.polygon2 = fan.cells2[0], c.query2 = fan.query;
       const Truth ft = cgal_truth(c);
       std::vector<Case> cells;
       for (std::size_t k = 0; k < (rays ? fan.cells3.size() : fan.cells2.size()); ++k) {
         Case cell = c;
-        if (rays) cell.polygon3 = fan.cells3[k];
-        else cell.polygon2 = fan.cells2[k];
+        if (rays)
+          cell.polygon3 = fan.cells3[k];
+        else
+          cell.polygon2 = fan.cells2[k];
         cells.push_back(cell);
       }
       report(w, Observation{t, i, fan.transformed ? FindingSource::transformed_mesh : FindingSource::fan, 0, &c, &ft,
@@ -298,7 +316,8 @@ class Campaign {
 
   static void note_first(TargetStats& st, std::size_t c, std::uint64_t index, double seconds) {
     st.first_index_by_class[c] = std::min(st.first_index_by_class[c], index);
-    if (st.first_seconds_by_class[c] < 0 || seconds < st.first_seconds_by_class[c]) st.first_seconds_by_class[c] = seconds;
+    if (st.first_seconds_by_class[c] < 0 || seconds < st.first_seconds_by_class[c])
+      st.first_seconds_by_class[c] = seconds;
   }
 
   /// Keeps, per class, the finding with the lowest index (deterministic across threads).
@@ -319,7 +338,8 @@ class Campaign {
       b.cases += a.cases, b.mismatches += a.mismatches;
       for (std::size_t c = 0; c < std::size(kAllMismatches); ++c) {
         b.by_class[c] += a.by_class[c];
-        if (a.first_index_by_class[c] != TargetStats::kNever) note_first(b, c, a.first_index_by_class[c], a.first_seconds_by_class[c]);
+        if (a.first_index_by_class[c] != TargetStats::kNever)
+          note_first(b, c, a.first_index_by_class[c], a.first_seconds_by_class[c]);
       }
       for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d) {
         b.by_degeneracy[d] += a.by_degeneracy[d];

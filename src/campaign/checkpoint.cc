@@ -30,8 +30,10 @@ bool read_checkpoint(const std::string& path, const CampaignOptions& opt, std::u
   const auto text_field = [&](const char* key, const std::string& fallback) {
     return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : fallback;
   };
-  const bool same_seed = j.contains("seed") && j["seed"].is_number_unsigned() && j["seed"].get<std::uint64_t>() == opt.seed;
-  if (!same_seed || text_field("shard", "") != shard_name(opt) || text_field("generator", "targeted") != generator_name(opt)) {
+  const bool same_seed =
+      j.contains("seed") && j["seed"].is_number_unsigned() && j["seed"].get<std::uint64_t>() == opt.seed;
+  if (!same_seed || text_field("shard", "") != shard_name(opt) ||
+      text_field("generator", "targeted") != generator_name(opt)) {
     *err = fmt::format("{}:1: field 'seed'/'shard'/'generator': checkpoint is for another campaign", path);
     return false;
   }
@@ -40,8 +42,8 @@ bool read_checkpoint(const std::string& path, const CampaignOptions& opt, std::u
 }
 
 bool write_checkpoint(const std::string& path, const CampaignOptions& opt, std::uint64_t blocks, std::string* err) {
-  const nlohmann::json cp{{"seed", opt.seed}, {"shard", shard_name(opt)}, {"generator", generator_name(opt)},
-                          {"blocks_done", blocks}};
+  const nlohmann::json cp{
+      {"seed", opt.seed}, {"shard", shard_name(opt)}, {"generator", generator_name(opt)}, {"blocks_done", blocks}};
   return write_file_atomically(path, cp.dump() + "\n", err);
 }
 

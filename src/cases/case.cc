@@ -6,13 +6,9 @@
 namespace polyaudit {
 namespace {
 
-bool same_bits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 bool same(Point2 a, Point2 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y); }
-bool same(Point3 a, Point3 b) {
-  return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
+bool same(Point3 a, Point3 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z); }
 template <class P>
 bool same(const std::vector<P>& a, const std::vector<P>& b) {
   if (a.size() != b.size()) return false;

@@ -38,11 +38,11 @@ const char* polygon_field(Kind k) { return is_triangle_kind(k) ? "triangle" : "p
 struct Reader {
   std::string* err;
 
-  bool fail(const std::string& path, const std::string& what) {
+  bool fail(const std::string& path, const std::string& what) const {
     *err = fmt::format("field '{}': {}", path, what);
     return false;
   }
-  bool number(const json& j, const std::string& path, double* out) {
+  bool number(const json& j, const std::string& path, double* out) const {
     std::string why;
     if (j.is_string()) {
       if (!parse_double(j.get_ref<const std::string&>(), out, &why)) return fail(path, why);
@@ -70,37 +70,33 @@ struct Reader {
       *out = d;
       return true;
     }
-    return fail(path, fmt::format("expected a number (hexfloat string or decimal), got {}",
-                                  j.type_name()));
+    return fail(path, fmt::format("expected a number (hexfloat string or decimal), got {}", j.type_name()));
   }
-  bool coords(const json& j, const std::string& path, std::size_t dim, double* out) {
-    if (!j.is_array()) return fail(path, fmt::format("expected an array of {} numbers, got {}",
-                                                     dim, j.type_name()));
-    if (j.size() != dim)
-      return fail(path, fmt::format("expected {} coordinates, got {}", dim, j.size()));
+  bool coords(const json& j, const std::string& path, std::size_t dim, double* out) const {
+    if (!j.is_array()) return fail(path, fmt::format("expected an array of {} numbers, got {}", dim, j.type_name()));
+    if (j.size() != dim) return fail(path, fmt::format("expected {} coordinates, got {}", dim, j.size()));
     for (std::size_t i = 0; i < dim; ++i)
       if (!number(j[i], fmt::format("{}[{}]", path, i), &out[i])) return false;
     return true;
   }
-  bool point2(const json& j, const std::string& path, Point2* p) {
+  bool point2(const json& j, const std::string& path, Point2* p) const {
     double c[2];
     if (!coords(j, path, 2, c)) return false;
     *p = {c[0], c[1]};
     return true;
   }
-  bool point3(const json& j, const std::string& path, Point3* p) {
+  bool point3(const json& j, const std::string& path, Point3* p) const {
     double c[3];
     if (!coords(j, path, 3, c)) return false;
     *p = {c[0], c[1], c[2]};
     return true;
   }
   template <class P, class F>
-  bool polygon(const json& obj, Kind kind, std::vector<P>* out, F read_point) {
+  bool polygon(const json& obj, Kind kind, std::vector<P>* out, F read_point) const {
     const std::string field = polygon_field(kind);
     const json* j = member(obj, field);
     if (!j) return false;
-    if (!j->is_array()) return fail(field, fmt::format("expected an array of vertices, got {}",
-                                                       j->type_name()));
+    if (!j->is_array()) return fail(field, fmt::format("expected an array of vertices, got {}", j->type_name()));
     if (is_triangle_kind(kind) && j->size() != 3)
       return fail(field, fmt::format("a triangle must have exactly 3 vertices, got {}", j->size()));
     if (j->size() < 3) return fail(field, fmt::format("need at least 3 vertices, got {}", j->size()));
@@ -111,7 +107,7 @@ struct Reader {
       if (!(this->*read_point)((*j)[i], fmt::format("{}[{}]", field, i), &(*out)[i])) return false;
     return true;
   }
-  const json* member(const json& obj, const std::string& key) {
+  const json* member(const json& obj, const std::string& key) const {
     auto it = obj.find(key);
     if (it == obj.end()) {
       fail(key, "missing");
@@ -124,14 +120,15 @@ struct Reader {
 std::set<std::string> allowed_fields(Kind k) {
   std::set<std::string> f{"kind", "note"};
   f.insert(polygon_field(k));
-  if (is_ray_kind(k)) f.insert("ray");
-  else f.insert("query");
+  if (is_ray_kind(k))
+    f.insert("ray");
+  else
+    f.insert("query");
   if (k == Kind::affine_barycentric) f.insert("transform");
   return f;
 }
 
 }  // namespace
-
 
 nlohmann::json case_to_json(const Case& c) {
   json j;
@@ -169,8 +166,7 @@ bool case_from_json(const nlohmann::json& in, Case* out, std::string* err) {
   c.kind = *k;
   const auto allowed = allowed_fields(c.kind);
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (!allowed.count(it.key()))
-      return r.fail(it.key(), fmt::format("unknown field for kind '{}'", name(c.kind)));
+    if (!allowed.count(it.key())) return r.fail(it.key(), fmt::format("unknown field for kind '{}'", name(c.kind)));
   if (is_planar_kind(c.kind)) {
     if (!r.polygon(j, c.kind, &c.polygon2, &Reader::point2)) return false;
     const json* q = r.member(j, "query");
@@ -182,8 +178,7 @@ bool case_from_json(const nlohmann::json& in, Case* out, std::string* err) {
       if (!ray) return false;
       if (!ray->is_object()) return r.fail("ray", fmt::format("expected an object, got {}", ray->type_name()));
       for (auto it = ray->begin(); it != ray->end(); ++it)
-        if (it.key() != "origin" && it.key() != "direction")
-          return r.fail("ray." + it.key(), "unknown field");
+        if (it.key() != "origin" && it.key() != "direction") return r.fail("ray." + it.key(), "unknown field");
       const json* o = r.member(*ray, "origin");
       if (!o) return r.fail("ray.origin", "missing");
       if (!r.point3(*o, "ray.origin", &c.ray.origin)) return false;
@@ -195,11 +190,9 @@ bool case_from_json(const nlohmann::json& in, Case* out, std::string* err) {
       if (!q || !r.point3(*q, "query", &c.query3)) return false;
       const json* t = r.member(j, "transform");
       if (!t) return false;
-      if (!t->is_array() || t->size() != 3)
-        return r.fail("transform", "expected 3 rows of 4 numbers ([A | d])");
+      if (!t->is_array() || t->size() != 3) return r.fail("transform", "expected 3 rows of 4 numbers ([A | d])");
       for (std::size_t i = 0; i < 3; ++i)
-        if (!r.coords((*t)[i], fmt::format("transform[{}]", i), 4, c.transform.m[i].data()))
-          return false;
+        if (!r.coords((*t)[i], fmt::format("transform[{}]", i), 4, c.transform.m[i].data())) return false;
     }
   }
   *out = std::move(c);

@@ -1,10 +1,10 @@
 #include "polyaudit/cases/hexfloat.h"
 
+#include <fmt/format.h>
+#include <fmt/printf.h>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fmt/format.h>
-#include <fmt/printf.h>
 
 namespace polyaudit {
 

@@ -16,10 +16,12 @@ using nlohmann::json;
 json parse_strict(const std::string& text, std::string* duplicate) {
   std::vector<std::set<std::string>> keys;
   json::parser_callback_t cb = [&](int, json::parse_event_t event, json& parsed) {
-    if (event == json::parse_event_t::object_start) keys.emplace_back();
-    else if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-    else if (event == json::parse_event_t::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second &&
-             duplicate->empty())
+    if (event == json::parse_event_t::object_start)
+      keys.emplace_back();
+    else if (event == json::parse_event_t::object_end && !keys.empty())
+      keys.pop_back();
+    else if (event == json::parse_event_t::key && !keys.empty() &&
+             !keys.back().insert(parsed.get<std::string>()).second && duplicate->empty())
       *duplicate = parsed.get<std::string>();
     return true;
   };
@@ -87,9 +89,9 @@ bool parse_lines(const std::string& text, const std::string& path, const JsonRea
         out->partial_bytes = row.size(), out->partial_line = line;
         return true;
       }
-      *err = fmt::format("{}:{}: {}{}", path, line, why,
-                         opt.allow_partial_last_line ? " (a corrupt record; only a last, unterminated line may be partial)"
-                                                     : "");
+      *err = fmt::format(
+          "{}:{}: {}{}", path, line, why,
+          opt.allow_partial_last_line ? " (a corrupt record; only a last, unterminated line may be partial)" : "");
       return false;
     }
     out->records.push_back({line, std::move(value)});
@@ -126,8 +128,8 @@ bool parse_json_document(const std::string& text, const std::string& path, json*
   return true;
 }
 
-bool parse_json_records(const std::string& text, const std::string& path, const JsonReadOptions& opt,
-                        JsonRecords* out, std::string* err) {
+bool parse_json_records(const std::string& text, const std::string& path, const JsonReadOptions& opt, JsonRecords* out,
+                        std::string* err) {
   *out = JsonRecords{};
   if (opt.limit_file_size && text.size() > kMaxFileBytes) {
     *err = fmt::format("{}:1: file larger than {} MiB", path, kMaxFileBytes >> 20);

@@ -32,13 +32,10 @@ Mismatches compare_side(Policy policy, Side expected, Side got) {
   return got == expected ? 0 : bit(Mismatch::misclassified);
 }
 
-Side as_side(Hit h) {
-  return h == Hit::hit ? Side::inside : (h == Hit::boundary ? Side::boundary : Side::outside);
-}
+Side as_side(Hit h) { return h == Hit::hit ? Side::inside : (h == Hit::boundary ? Side::boundary : Side::outside); }
 
 Mismatches compare_lambda(const Impl& impl, const Truth& truth, const BarycentricAnswer& got,
-                          const std::array<mpq_class, 3>& exact, bool after_affine,
-                          const CompareOptions& opt) {
+                          const std::array<mpq_class, 3>& exact, bool after_affine, const CompareOptions& opt) {
   // "degenerate" for a triangle that is not: lambda is infinitely wrong
   if (got.degenerate) return bit(Mismatch::barycentric_error);
   for (double l : got.lambda)
@@ -61,9 +58,7 @@ Mismatches compare_lambda(const Impl& impl, const Truth& truth, const Barycentri
 
 }  // namespace
 
-std::string_view name(FlipCause c) {
-  return c == FlipCause::transform_rounding ? "transform-rounding" : "inside-test";
-}
+std::string_view name(FlipCause c) { return c == FlipCause::transform_rounding ? "transform-rounding" : "inside-test"; }
 
 FlipCause flip_cause(const Impl& impl, const Case& c, const Truth& truth) {
   if (!impl.affine_transform) return FlipCause::inside_test;
@@ -74,7 +69,7 @@ FlipCause flip_cause(const Impl& impl, const Case& c, const Truth& truth) {
   const Truth rounded = cgal_truth(image);
   if (rounded.triangle_degenerate) return FlipCause::transform_rounding;  // the image collapsed
   return exact_side(rounded, FillRule::evenodd) == exact_side(truth, FillRule::evenodd) ? FlipCause::inside_test
-                                                                                         : FlipCause::transform_rounding;
+                                                                                        : FlipCause::transform_rounding;
 }
 
 std::string_view name(Mismatch m) {
@@ -112,8 +107,7 @@ bool boundary_answer_allowed(Policy policy, Side got) {
   return true;
 }
 
-double barycentric_error_ulps(const std::array<mpq_class, 3>& exact, const BarycentricAnswer& got,
-                              Lane lane) {
+double barycentric_error_ulps(const std::array<mpq_class, 3>& exact, const BarycentricAnswer& got, Lane lane) {
   if (got.degenerate) return std::numeric_limits<double>::infinity();
   double scale = 0;
   for (const mpq_class& l : exact) scale = std::max(scale, std::fabs(l.get_d()));

@@ -18,8 +18,10 @@ bool scale_exact(double& v, int k) {
 
 template <class P>
 void rotate_reverse(std::vector<P>& poly, Rewrite r, std::uint64_t salt) {
-  if (r == Rewrite::reverse) std::reverse(poly.begin(), poly.end());
-  else std::rotate(poly.begin(), poly.begin() + 1 + salt % (poly.size() - 1), poly.end());
+  if (r == Rewrite::reverse)
+    std::reverse(poly.begin(), poly.end());
+  else
+    std::rotate(poly.begin(), poly.begin() + 1 + salt % (poly.size() - 1), poly.end());
 }
 
 }  // namespace
@@ -37,15 +39,18 @@ bool rewrite_case(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
   if (!is_point_kind(c.kind) && !is_ray_kind(c.kind)) return false;
   *out = c;
   if (r != Rewrite::scale) {
-    if (is_point_kind(c.kind)) rotate_reverse(out->polygon2, r, salt);
-    else rotate_reverse(out->polygon3, r, salt);
+    if (is_point_kind(c.kind))
+      rotate_reverse(out->polygon2, r, salt);
+    else
+      rotate_reverse(out->polygon3, r, salt);
     return true;
   }
   const int k = int(1 + salt % 8) * (salt & 8 ? -1 : 1);
   bool ok = true;
   for (Point2& p : out->polygon2) ok = ok && scale_exact(p.x, k) && scale_exact(p.y, k);
   for (Point3& p : out->polygon3) ok = ok && scale_exact(p.x, k) && scale_exact(p.y, k) && scale_exact(p.z, k);
-  if (is_point_kind(c.kind)) ok = ok && scale_exact(out->query2.x, k) && scale_exact(out->query2.y, k);
+  if (is_point_kind(c.kind))
+    ok = ok && scale_exact(out->query2.x, k) && scale_exact(out->query2.y, k);
   else
     ok = ok && scale_exact(out->ray.origin.x, k) && scale_exact(out->ray.origin.y, k) &&
          scale_exact(out->ray.origin.z, k);
@@ -53,8 +58,7 @@ bool rewrite_case(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
 }
 
 std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c, const Truth& truth,
-                                                const ImplAnswer& got, std::uint64_t salt, Scratch& s,
-                                                int* broken) {
+                                                const ImplAnswer& got, std::uint64_t salt, Scratch& s, int* broken) {
   std::vector<Inconsistency> out;
   const bool ray = is_ray_kind(c.kind);
   if (!ray && !is_point_kind(c.kind)) return out;
@@ -65,8 +69,8 @@ std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c,
   const auto exact = [&](const Truth& t) {
     return ray ? int(exact_hit(t, impl.fill_rule)) : int(exact_side(t, impl.fill_rule));
   };
-  const bool on_boundary = ray ? exact_hit(truth, impl.fill_rule) == Hit::boundary
-                               : exact_side(truth, impl.fill_rule) == Side::boundary;
+  const bool on_boundary =
+      ray ? exact_hit(truth, impl.fill_rule) == Hit::boundary : exact_side(truth, impl.fill_rule) == Side::boundary;
   if (on_boundary && impl.policy == Policy::any) return out;
   for (Rewrite r : kAllRewrites) {
     Case rc;

@@ -54,8 +54,10 @@ Premise fan_premise(const Fan& fan, bool rays) {
     const Truth a = cgal_truth(c), b = gmp_truth(c);
     if (!truth_difference(a, b).empty()) return Premise::oracles_disagree;
     if (rays && a.meet != PlaneMeet::crosses) return Premise::fails;
-    if (a.boundary != Boundary::none) ++on_boundary;
-    else if (covered(a.winding, FillRule::evenodd)) return Premise::fails;  // inside a cell: not shared
+    if (a.boundary != Boundary::none)
+      ++on_boundary;
+    else if (covered(a.winding, FillRule::evenodd))
+      return Premise::fails;  // inside a cell: not shared
   }
   if (rays) {
     // The ray must cross the surface there, not graze it: every cell's plane

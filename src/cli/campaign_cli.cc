@@ -30,8 +30,10 @@ bool make_request(const CampaignFlags& f, bool is_fuzz, RunRequest* rq, std::str
   if (!f.test.empty() && !(rq->kind = parse_kind(f.test))) *err = fmt::format("--test: unknown kind '{}'", f.test);
   const auto policy = parse_policy(f.policy);
   const auto fill = parse_fill_rule(f.fill_rule);
-  if (!f.plugins.empty() && !policy) *err = fmt::format("--plugin: --policy: unknown policy '{}'", f.policy);
-  else if (!f.plugins.empty() && !fill) *err = fmt::format("--plugin: --fill-rule: unknown fill rule '{}'", f.fill_rule);
+  if (!f.plugins.empty() && !policy)
+    *err = fmt::format("--plugin: --policy: unknown policy '{}'", f.policy);
+  else if (!f.plugins.empty() && !fill)
+    *err = fmt::format("--plugin: --fill-rule: unknown fill rule '{}'", f.fill_rule);
   CampaignOptions& opt = rq->campaign;
   if (!parse_shard(f.shard, &opt.shard, &opt.shards))
     *err = fmt::format("--shard: expected K/N with 0 <= K < N, got '{}'", f.shard);
@@ -75,17 +77,18 @@ void print_summary(const CampaignFlags& f, const RunOutcome& out) {
              r.interrupted ? " (interrupted: partial report)" : "");
   const WitnessSummary& m = r.minimized;
   if (m.enabled && m.witnesses)
-    fmt::print("polyaudit: minimized {} of {} witnesses: median vertices={} bits={} ({} unconfirmed, kept as found){}\n",
-               m.verified, m.witnesses, m.median_vertices, m.median_bits, m.unverified,
-               m.not_reached ? fmt::format("; {} not reached within --seconds, kept as found", m.not_reached) : "");
+    fmt::print(
+        "polyaudit: minimized {} of {} witnesses: median vertices={} bits={} ({} unconfirmed, kept as found){}\n",
+        m.verified, m.witnesses, m.median_vertices, m.median_bits, m.unverified,
+        m.not_reached ? fmt::format("; {} not reached within --seconds, kept as found", m.not_reached) : "");
 }
 
 /// A live progress line on stderr.
 void print_progress(const Progress& p, const CampaignOptions& opt) {
   const double rate = p.seconds > 0 ? double(p.cases) / p.seconds : 0;
   const double eta = opt.cases ? 0 : std::max(0.0, opt.seconds - p.seconds);
-  fmt::print(stderr, "\r{:>10} cases  {:>9.0f} cases/s  {:>7} mismatches  ETA {:>5.1f} s ", p.cases, rate,
-             p.mismatches, eta);
+  fmt::print(stderr, "\r{:>10} cases  {:>9.0f} cases/s  {:>7} mismatches  ETA {:>5.1f} s ", p.cases, rate, p.mismatches,
+             eta);
 }
 
 }  // namespace
@@ -99,12 +102,15 @@ std::string self_executable() {
 void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_option("--impl", f.impls, "implementation name or glob (repeatable)");
   sub->add_option("--plugin", f.plugins, "audit your own function: PATH.so:SYMBOL (with --test; repeatable)");
-  sub->add_option("--policy", f.policy, "a plugin's boundary convention: closed, open, half-open, reports-boundary, any");
+  sub->add_option("--policy", f.policy,
+                  "a plugin's boundary convention: closed, open, half-open, reports-boundary, any");
   sub->add_option("--fill-rule", f.fill_rule, "a plugin's fill rule: evenodd or nonzero");
   sub->add_option("--timeout-ms", f.timeout_ms, "a plugin call slower than this is a `timeout`");
   sub->add_option("--test", f.test, "test kind, e.g. point-in-polygon");
   sub->add_option("--seed", f.seed, "campaign seed");
-  sub->add_option("--seconds", f.seconds, "wall-clock budget of the whole run, minimization included (the campaign stops at 90% of it)")->check(CLI::Range(0.0, 1e7));
+  sub->add_option("--seconds", f.seconds,
+                  "wall-clock budget of the whole run, minimization included (the campaign stops at 90% of it)")
+      ->check(CLI::Range(0.0, 1e7));
   sub->add_option("--cases", f.cases, "cases per kind (overrides --seconds; deterministic)")
       ->check(CLI::Range(std::uint64_t(0), std::uint64_t(1) << 48));
   sub->add_option("--jobs", f.jobs, "threads (default: all cores)")->check(CLI::Range(0, 1024));
@@ -119,7 +125,8 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_flag("--quiet", f.quiet, "print only the summary line");
   sub->add_flag("--no-minimize", f.no_minimize, "keep witnesses as found");
   sub->add_option("--minimize-seconds", f.minimize_seconds, "minimizer bound per witness (within --seconds)");
-  sub->add_flag("--uniform", f.uniform, "baseline: uniform random inputs instead of the degeneracy-targeted generators");
+  sub->add_flag("--uniform", f.uniform,
+                "baseline: uniform random inputs instead of the degeneracy-targeted generators");
   sub->add_flag("--verbose", f.verbose, "a mismatch line for every finding, not only the first of each class");
 }
 

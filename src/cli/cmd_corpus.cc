@@ -67,7 +67,8 @@ std::function<ExitCode()> setup_corpus(CLI::App* sub) {
   add->add_option("--minimize-seconds", f->seconds, "minimizer bound per finding");
   CLI::App* update = sub->add_subcommand("update", "re-record every entry after a deliberate change; print the diff");
   update->add_option("--dir", f->dir, "corpus directory");
-  CLI::App* seeds = sub->add_subcommand("seeds", "write fuzzer seed corpora (one folder per fuzz target) from the corpus");
+  CLI::App* seeds =
+      sub->add_subcommand("seeds", "write fuzzer seed corpora (one folder per fuzz target) from the corpus");
   seeds->add_option("--dir", f->dir, "corpus directory");
   seeds->add_option("--out", f->seeds_out, "folder for the seeds")->required();
   return [f, add, seeds] {

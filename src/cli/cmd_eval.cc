@@ -52,8 +52,7 @@ std::function<ExitCode()> setup_eval(CLI::App* sub) {
         }
         for (const Impl& impl : registered_impls())
           if (impl.available && applies(impl, lc.value.kind))
-            fmt::print("  {:<38} {}\n", impl.name,
-                       answer_text(impl, lc.value.kind, run_impl(impl, lc.value, scratch)));
+            fmt::print("  {:<38} {}\n", impl.name, answer_text(impl, lc.value.kind, run_impl(impl, lc.value, scratch)));
       }
     }
     return rc;

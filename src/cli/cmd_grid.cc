@@ -4,8 +4,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "polyaudit/report/grid.h"
 #include "polyaudit/io/text_file.h"
+#include "polyaudit/report/grid.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit::cli {
@@ -22,7 +22,8 @@ struct GridFlags {
 bool emit(const DangerMap& m, const std::string& png, const std::string& svg) {
   fmt::print("grid: {}: {}\n", m.title, map_counts(m));
   std::string err;
-  if ((!png.empty() && !write_map_png(m, png, &err)) || (!svg.empty() && !write_file_atomically(svg, map_svg(m), &err))) {
+  if ((!png.empty() && !write_map_png(m, png, &err)) ||
+      (!svg.empty() && !write_file_atomically(svg, map_svg(m), &err))) {
     fmt::print(stderr, "polyaudit: {}\n", err);
     return false;
   }
@@ -72,7 +73,7 @@ ExitCode run_grid(const GridFlags& f) {
     return ExitCode::usage_or_input_error;
   }
   return emit(implementation_map(*impl, f.near == "vertex", f.size), f.png, f.svg) ? ExitCode::ok
-                                                                                  : ExitCode::internal_error;
+                                                                                   : ExitCode::internal_error;
 }
 
 }  // namespace

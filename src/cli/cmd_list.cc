@@ -16,8 +16,8 @@ std::function<ExitCode()> setup_list(CLI::App* sub) {
         if (!kinds.empty()) kinds += ',';
         kinds += name(k);
       }
-      fmt::print("{:<38} {:<10} {:<16} {:<8} {}{}\n", i.name, name(i.lane), name(i.policy),
-                 name(i.fill_rule), kinds, i.available ? "" : "  (unavailable: no FMA on this CPU)");
+      fmt::print("{:<38} {:<10} {:<16} {:<8} {}{}\n", i.name, name(i.lane), name(i.policy), name(i.fill_rule), kinds,
+                 i.available ? "" : "  (unavailable: no FMA on this CPU)");
     }
     fmt::print("\nkinds:");
     for (Kind k : kAllKinds) fmt::print(" {}", name(k));

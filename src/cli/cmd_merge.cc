@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "polyaudit/report/jsonl.h"
 #include "polyaudit/io/text_file.h"
+#include "polyaudit/report/jsonl.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit::cli {

@@ -2,8 +2,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "polyaudit/corpus/finding_input.h"
 #include "polyaudit/cases/case_json.h"
+#include "polyaudit/corpus/finding_input.h"
 #include "polyaudit/minimize/minimize.h"
 
 namespace polyaudit::cli {
@@ -31,8 +31,9 @@ std::function<ExitCode()> setup_minimize(CLI::App* sub) {
       const std::string impl_name = f->impl.empty() ? in.impl : f->impl;
       const Impl* impl = find_impl(impl_name);
       if (!impl || !applies(*impl, in.value.kind)) {
-        fmt::print(stderr, "polyaudit: {}: {} (use --impl NAME; see `polyaudit list`)\n", in.where,
-                   impl_name.empty() ? "no implementation named" : "no implementation '" + impl_name + "' for this kind");
+        fmt::print(
+            stderr, "polyaudit: {}: {} (use --impl NAME; see `polyaudit list`)\n", in.where,
+            impl_name.empty() ? "no implementation named" : "no implementation '" + impl_name + "' for this kind");
         return ExitCode::usage_or_input_error;
       }
       Scratch s;

@@ -43,8 +43,9 @@ CorpusEntry make_entry(const Case& c, json found_by, std::string signature) {
 }
 
 json entry_to_json(const CorpusEntry& e) {
-  return {{"signature", e.signature}, {"kind", std::string(name(e.value.kind))}, {"found_by", e.found_by},
-          {"case", case_to_json(e.value)}, {"expected", e.expected}, {"answers", e.answers}};
+  return {{"signature", e.signature}, {"kind", std::string(name(e.value.kind))},
+          {"found_by", e.found_by},   {"case", case_to_json(e.value)},
+          {"expected", e.expected},   {"answers", e.answers}};
 }
 
 bool entry_from_json(const json& j, CorpusEntry* out, std::string* err) {
@@ -61,7 +62,8 @@ bool entry_from_json(const json& j, CorpusEntry* out, std::string* err) {
   if (!case_from_json(j["case"], &out->value, &why)) return fail("case", why);
   if (!j["expected"].is_object() || !j["expected"].contains("evenodd") || !j["expected"].contains("nonzero"))
     return fail("expected", "expected an object with 'evenodd' and 'nonzero'");
-  if (!j["answers"].is_object()) return fail("answers", fmt::format("expected an object, got {}", j["answers"].type_name()));
+  if (!j["answers"].is_object())
+    return fail("answers", fmt::format("expected an object, got {}", j["answers"].type_name()));
   for (auto it = j["answers"].begin(); it != j["answers"].end(); ++it)
     if (!it->is_object()) return fail("answers." + it.key(), "expected an answer object");
   if (j.contains("kind") && j["kind"] != std::string(name(out->value.kind)))

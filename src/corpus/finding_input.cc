@@ -7,8 +7,7 @@
 
 namespace polyaudit {
 
-bool read_findings(const std::string& path, std::vector<RecordedFinding>* out, std::string* notice,
-                   std::string* err) {
+bool read_findings(const std::string& path, std::vector<RecordedFinding>* out, std::string* notice, std::string* err) {
   std::string text;
   if (!read_text_file(path, &text, err)) return false;
   JsonRecords records;
@@ -24,8 +23,7 @@ bool read_findings(const std::string& path, std::vector<RecordedFinding>* out, s
     // A corpus entry names its finding in "found_by"; a log record is its own origin
     const bool entry = r.value.is_object() && r.value.contains("found_by") && r.value["found_by"].is_object();
     RecordedFinding f;
-    if (!finding_from_json(r.value, entry ? r.value["found_by"] : r.value, fmt::format("{}:{}", path, r.line), &f,
-                           err))
+    if (!finding_from_json(r.value, entry ? r.value["found_by"] : r.value, fmt::format("{}:{}", path, r.line), &f, err))
       return false;
     out->push_back(std::move(f));
   }

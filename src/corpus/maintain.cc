@@ -27,8 +27,7 @@ std::string fuzz_target(Kind k) {
 
 }  // namespace
 
-CorpusStatus entry_for_finding(const RecordedFinding& in, const EntryOptions& opt, CorpusEntry* out,
-                               std::string* err) {
+CorpusStatus entry_for_finding(const RecordedFinding& in, const EntryOptions& opt, CorpusEntry* out, std::string* err) {
   if (in.impl.empty()) {
     *out = make_entry(in.value, nlohmann::json::object(), "");
     return CorpusStatus::ok;
@@ -55,8 +54,10 @@ CorpusStatus entry_for_finding(const RecordedFinding& in, const EntryOptions& op
   } else {
     f.truth = cgal_truth(f.value);
   }
-  const nlohmann::json found_by{{"implementation", impl->name}, {"classes", mismatch_names(f.classes)},
-                                {"token", in.token}, {"minimized", f.minimized}};
+  const nlohmann::json found_by{{"implementation", impl->name},
+                                {"classes", mismatch_names(f.classes)},
+                                {"token", in.token},
+                                {"minimized", f.minimized}};
   *out = make_entry(f.value, found_by, finding_signature(f, Target{impl, in.value.kind}));
   return CorpusStatus::ok;
 }

@@ -8,10 +8,11 @@
 namespace polyaudit {
 namespace {
 
-constexpr double kSpecial[32] = {0.0,     -0.0,    0.5,       1.0,       -1.0,       12.0,     24.0,    17.3,
-                                 8.8,     12.1,    0.1,       1.0 / 3,   1e15,       1e6,      0x1p40,  -0x1p40,
-                                 0x1p-500, 0x1p-1074, -0x1p-1074, DBL_MIN, DBL_MIN / 2, 0x1p-1022 * 3, 0x1p500, 0x1p-26,
-                                 0x1p26,  0x1p-53, 1 + 0x1p-52, 1 - 0x1p-53, 0x1p1000, -0x1p-1000, 0.75,    3.0};
+constexpr double kSpecial[32] = {0.0,           -0.0,       0.5,      1.0,       -1.0,       12.0,        24.0,
+                                 17.3,          8.8,        12.1,     0.1,       1.0 / 3,    1e15,        1e6,
+                                 0x1p40,        -0x1p40,    0x1p-500, 0x1p-1074, -0x1p-1074, DBL_MIN,     DBL_MIN / 2,
+                                 0x1p-1022 * 3, 0x1p500,    0x1p-26,  0x1p26,    0x1p-53,    1 + 0x1p-52, 1 - 0x1p-53,
+                                 0x1p1000,      -0x1p-1000, 0.75,     3.0};
 
 struct Bytes {
   const std::uint8_t* data;
@@ -78,7 +79,8 @@ Case decode_case(Kind kind, const std::uint8_t* data, std::size_t size) {
 
 std::vector<std::uint8_t> encode_case(const Case& c) {
   std::vector<std::uint8_t> out;
-  if (!is_triangle_kind(c.kind)) out.push_back(std::uint8_t((is_planar_kind(c.kind) ? c.polygon2.size() : c.polygon3.size()) - 3));
+  if (!is_triangle_kind(c.kind))
+    out.push_back(std::uint8_t((is_planar_kind(c.kind) ? c.polygon2.size() : c.polygon3.size()) - 3));
   if (is_planar_kind(c.kind)) {
     for (Point2 p : c.polygon2) encode_value(out, p.x), encode_value(out, p.y);
     encode_value(out, c.query2.x), encode_value(out, c.query2.y);

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cfloat>
-#include <map>
 #include <cmath>
+#include <map>
 
 #include "polyaudit/generate/rng.h"
 #include "shapes.h"
@@ -32,9 +32,8 @@ void for_each_coord(Case& c, F f) {
   for (Point2& p : c.polygon2) f(p.x), f(p.y);
   f(c.query2.x), f(c.query2.y);
   for (Point3& p : c.polygon3) f(p.x), f(p.y), f(p.z);
-  for (double* v : {&c.ray.origin.x, &c.ray.origin.y, &c.ray.origin.z, &c.ray.direction.x,
-                    &c.ray.direction.y, &c.ray.direction.z, &c.query3.x, &c.query3.y,
-                    &c.query3.z})
+  for (double* v : {&c.ray.origin.x, &c.ray.origin.y, &c.ray.origin.z, &c.ray.direction.x, &c.ray.direction.y,
+                    &c.ray.direction.z, &c.query3.x, &c.query3.y, &c.query3.z})
     f(*v);
 }
 
@@ -162,16 +161,15 @@ RayPlacement place_ray(Rng& rng, const Embedding& e, const gen::QueryPlan& plan,
   const bool exact_hit = !nudge_dir && !nudge_origin && !plan.nudge && mode != 9 && mode < 12;
   if (exact_hit && has(where, CaseClass::exact_vertex)) add(classes, CaseClass::ray_vertex);
   if (exact_hit && has(where, CaseClass::exact_edge)) add(classes, CaseClass::ray_edge);
-  if (mode != 12 && mode != 13)
-    add(classes, dot(d, n) < 0 ? CaseClass::front_facing : CaseClass::back_facing);
+  if (mode != 12 && mode != 13) add(classes, dot(d, n) < 0 ? CaseClass::front_facing : CaseClass::back_facing);
   return RayPlacement{o, d, nudge_dir, nudge_origin, exact_hit};
 }
 
 Generated ray_case(Kind kind, Rng& rng, const GenOptions& opt) {
   Generated g;
   g.value.kind = kind;
-  gen::Shape shape = gen::make_shape(rng, kind == Kind::ray_triangle ? gen::ShapeFamily::triangle
-                                                                     : gen::ShapeFamily::any);
+  gen::Shape shape =
+      gen::make_shape(rng, kind == Kind::ray_triangle ? gen::ShapeFamily::triangle : gen::ShapeFamily::any);
   g.classes = shape.classes & ~(std::uint64_t(CaseClass::clockwise));
   CaseClasses where = 0;
   const gen::QueryPlan plan = gen::make_query(rng, shape.poly, where);
@@ -326,7 +324,8 @@ Fan generate_fan(std::uint64_t seed, std::uint64_t index, bool float_inputs) {
   Fan fan;
   const std::size_t k = spokes.size();
   for (std::size_t i = 0; i < k; ++i) {
-    Polygon2 cell{centre, {centre.x + spokes[i].x, centre.y + spokes[i].y},
+    Polygon2 cell{centre,
+                  {centre.x + spokes[i].x, centre.y + spokes[i].y},
                   {centre.x + spokes[(i + 1) % k].x, centre.y + spokes[(i + 1) % k].y}};
     for (Point2& p : cell) p = place(p);
     if (rng.chance(1, 2)) std::rotate(cell.begin(), cell.begin() + 1, cell.end());
@@ -403,7 +402,8 @@ bool transform_corner(Rng& rng, const std::vector<Point3>& v, const std::vector<
     const Point3 step{std::ldexp(d2.x, -k), std::ldexp(d2.y, -k), std::ldexp(d2.z, -k)};
     if (exact_sum(t2.x, -step.x) && exact_sum(t2.y, -step.y) && exact_sum(t2.z, -step.z)) {
       for (const auto& face : around)
-        fan.cells3.push_back({apply_rounded(f, v[face[0]]), apply_rounded(f, v[face[1]]), apply_rounded(f, v[face[2]])});
+        fan.cells3.push_back(
+            {apply_rounded(f, v[face[0]]), apply_rounded(f, v[face[1]]), apply_rounded(f, v[face[2]])});
       fan.ray = {t2 - step, d2};
       fan.transformed = true;
       return true;
@@ -429,7 +429,8 @@ struct Mesh {
 Mesh subdivided_sphere() {
   Mesh m;
   m.v = {{16, 0, 0}, {-16, 0, 0}, {0, 16, 0}, {0, -16, 0}, {0, 0, 16}, {0, 0, -16}};
-  const std::vector<Tri> octa = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  const std::vector<Tri> octa = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                                 {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
   std::map<std::pair<int, int>, int> mid;
   auto midpoint = [&](int a, int b) {
     const auto key = std::minmax(a, b);
@@ -508,6 +509,7 @@ Point3 pick_target(Rng& rng, const Mesh& m, bool at_vertex, std::vector<Tri>* ar
 /// A small integer direction into the solid across every face around the target.
 Point3 entering_direction(Rng& rng, const Mesh& m, const std::vector<Tri>& around) {
   std::vector<Point3> normals;
+  normals.reserve(around.size());
   for (const Tri& f : around) normals.push_back(cross(m.v[f[1]] - m.v[f[0]], m.v[f[2]] - m.v[f[0]]));
   for (int tries = 0; tries < 256; ++tries) {
     const Point3 c{double(rng.range(-8, 8)), double(rng.range(-8, 8)), double(rng.range(-8, 8))};

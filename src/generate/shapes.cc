@@ -310,8 +310,10 @@ double nudge(Rng& rng, double v, bool float_inputs) {
   const std::uint64_t k = 1 + rng.below(std::uint64_t(1) << rng.below(9));
   const bool up = rng.chance(1, 2);
   for (std::uint64_t i = 0; i < k; ++i) {
-    if (float_inputs) v = std::nextafter(float(v), up ? FLT_MAX : -FLT_MAX);
-    else v = std::nextafter(v, up ? DBL_MAX : -DBL_MAX);
+    if (float_inputs)
+      v = std::nextafter(float(v), up ? FLT_MAX : -FLT_MAX);
+    else
+      v = std::nextafter(v, up ? DBL_MAX : -DBL_MAX);
   }
   return v;
 }

@@ -32,8 +32,8 @@ Shape make_shape(Rng& rng, ShapeFamily family);
 
 /// Where to put the query, and whether to nudge it afterwards.
 struct QueryPlan {
-  Point2 point;          ///< exact, on the grid or a dyadic point of an edge
-  bool nudge = false;    ///< nudge by ulps once the magnitude map is applied
+  Point2 point;        ///< exact, on the grid or a dyadic point of an edge
+  bool nudge = false;  ///< nudge by ulps once the magnitude map is applied
 };
 
 /// An exact query on or near the shape's degeneracies, or a generic one.

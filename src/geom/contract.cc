@@ -7,8 +7,7 @@ namespace polyaudit {
 namespace {
 
 template <class E, std::size_t N>
-std::optional<E> parse(const std::array<std::pair<E, std::string_view>, N>& table,
-                       std::string_view s) {
+std::optional<E> parse(const std::array<std::pair<E, std::string_view>, N>& table, std::string_view s) {
   for (auto& [e, n] : table)
     if (n == s) return e;
   return std::nullopt;

@@ -10,8 +10,6 @@
 
 namespace polyaudit::impl {
 
-void add_fma_lane(std::vector<Impl>& out, bool available) {
-  add_lane<double>(out, Lane::float64_fma, available);
-}
+void add_fma_lane(std::vector<Impl>& out, bool available) { add_lane<double>(out, Lane::float64_fma, available); }
 
 }  // namespace polyaudit::impl

@@ -17,15 +17,36 @@
 namespace polyaudit::impl {
 inline namespace POLYAUDIT_FP_LANE {
 
-template <class T> std::vector<Vec2<T>>& buf2(Scratch& s);
-template <> inline std::vector<Vec2<float>>& buf2<float>(Scratch& s) { return s.f2; }
-template <> inline std::vector<Vec2<double>>& buf2<double>(Scratch& s) { return s.d2; }
-template <class T> std::vector<Vec2<T>>& buf2b(Scratch& s);
-template <> inline std::vector<Vec2<float>>& buf2b<float>(Scratch& s) { return s.f2b; }
-template <> inline std::vector<Vec2<double>>& buf2b<double>(Scratch& s) { return s.d2b; }
-template <class T> std::vector<Vec3<T>>& buf3(Scratch& s);
-template <> inline std::vector<Vec3<float>>& buf3<float>(Scratch& s) { return s.f3; }
-template <> inline std::vector<Vec3<double>>& buf3<double>(Scratch& s) { return s.d3; }
+template <class T>
+std::vector<Vec2<T>>& buf2(Scratch& s);
+template <>
+inline std::vector<Vec2<float>>& buf2<float>(Scratch& s) {
+  return s.f2;
+}
+template <>
+inline std::vector<Vec2<double>>& buf2<double>(Scratch& s) {
+  return s.d2;
+}
+template <class T>
+std::vector<Vec2<T>>& buf2b(Scratch& s);
+template <>
+inline std::vector<Vec2<float>>& buf2b<float>(Scratch& s) {
+  return s.f2b;
+}
+template <>
+inline std::vector<Vec2<double>>& buf2b<double>(Scratch& s) {
+  return s.d2b;
+}
+template <class T>
+std::vector<Vec3<T>>& buf3(Scratch& s);
+template <>
+inline std::vector<Vec3<float>>& buf3<float>(Scratch& s) {
+  return s.f3;
+}
+template <>
+inline std::vector<Vec3<double>>& buf3<double>(Scratch& s) {
+  return s.d3;
+}
 
 /// The case's 2D polygon rounded to T, in scratch space.
 template <class T>
@@ -45,22 +66,28 @@ std::span<const Vec3<T>> lane_polygon(const Polygon3& poly, Scratch& s) {
 
 // --- 2D point tests, as Side under their fill rule --------------------------
 
-template <class T> Side winding_nonzero(std::span<const Vec2<T>> p, Vec2<T> q) {
+template <class T>
+Side winding_nonzero(std::span<const Vec2<T>> p, Vec2<T> q) {
   return winding_number_angles(p, q) != 0 ? Side::inside : Side::outside;
 }
-template <class T> Side winding_evenodd(std::span<const Vec2<T>> p, Vec2<T> q) {
+template <class T>
+Side winding_evenodd(std::span<const Vec2<T>> p, Vec2<T> q) {
   return winding_number_angles(p, q) % 2 != 0 ? Side::inside : Side::outside;
 }
-template <class T> Side crossing_nonzero(std::span<const Vec2<T>> p, Vec2<T> q) {
+template <class T>
+Side crossing_nonzero(std::span<const Vec2<T>> p, Vec2<T> q) {
   return crossing_number_signed(p, q) != 0 ? Side::inside : Side::outside;
 }
-template <class T> Side crossing_evenodd(std::span<const Vec2<T>> p, Vec2<T> q) {
+template <class T>
+Side crossing_evenodd(std::span<const Vec2<T>> p, Vec2<T> q) {
   return crossing_number_parity(p, q) ? Side::inside : Side::outside;
 }
-template <class T> Side halfspace(std::span<const Vec2<T>> p, Vec2<T> q) {
+template <class T>
+Side halfspace(std::span<const Vec2<T>> p, Vec2<T> q) {
   return halfspace_convex(p, q);
 }
-template <class T> Side barycentric_side(std::span<const Vec2<T>> p, Vec2<T> q) {
+template <class T>
+Side barycentric_side(std::span<const Vec2<T>> p, Vec2<T> q) {
   return barycentric_inside(p[0], p[1], p[2], q);
 }
 
@@ -103,8 +130,7 @@ RayAnswer ray_winding_3d(const Polygon3& poly, const Ray3& ray, Scratch& s) {
 template <class T>
 RayAnswer ray_barycentric_3d(const Polygon3& poly, const Ray3& ray, Scratch& s) {
   const auto p = lane_polygon<T>(poly, s);
-  const auto h = ray_plane_intersect(polygon_plane(p), to_lane<T>(ray.origin),
-                                     to_lane<T>(ray.direction));
+  const auto h = ray_plane_intersect(polygon_plane(p), to_lane<T>(ray.origin), to_lane<T>(ray.direction));
   if (!h) return {};
   const auto l = barycentric_coordinates_3d(p[0], p[1], p[2], h->point);
   if (!l || (*l)[0] < 0 || (*l)[1] < 0 || (*l)[2] < 0) return {};
@@ -116,8 +142,8 @@ using TriangleRayTest = std::optional<T> (*)(Vec3<T>, Vec3<T>, Vec3<T>, Vec3<T>,
 
 template <class T, TriangleRayTest<T> Test>
 RayAnswer triangle_ray_entry(const Polygon3& tri, const Ray3& ray, Scratch&) {
-  const auto t = Test(to_lane<T>(tri[0]), to_lane<T>(tri[1]), to_lane<T>(tri[2]),
-                      to_lane<T>(ray.origin), to_lane<T>(ray.direction));
+  const auto t = Test(to_lane<T>(tri[0]), to_lane<T>(tri[1]), to_lane<T>(tri[2]), to_lane<T>(ray.origin),
+                      to_lane<T>(ray.direction));
   if (!t) return {};
   return {Hit::hit, double(*t)};
 }
@@ -132,8 +158,8 @@ BarycentricAnswer as_answer(const L& l) {
 
 template <class T>
 BarycentricAnswer barycentric_entry(const Polygon2& tri, Point2 p, Scratch&) {
-  return as_answer<T>(barycentric_coordinates(to_lane<T>(tri[0]), to_lane<T>(tri[1]),
-                                              to_lane<T>(tri[2]), to_lane<T>(p)));
+  return as_answer<T>(
+      barycentric_coordinates(to_lane<T>(tri[0]), to_lane<T>(tri[1]), to_lane<T>(tri[2]), to_lane<T>(p)));
 }
 
 /// The transform stage alone, rounded in T, returned as doubles.
@@ -145,8 +171,7 @@ Point3 affine_transform_entry(const Affine3& f, Point3 p) {
 
 /// The affine pipeline: transform triangle and point in T, then 3D barycentric.
 template <class T>
-BarycentricAnswer affine_barycentric_entry(const Polygon3& tri, Point3 p, const Affine3& f,
-                                           Scratch&) {
+BarycentricAnswer affine_barycentric_entry(const Polygon3& tri, Point3 p, const Affine3& f, Scratch&) {
   auto map = [&](Point3 x) { return apply_affine(f, to_lane<T>(x)); };
   return as_answer<T>(barycentric_coordinates_3d(map(tri[0]), map(tri[1]), map(tri[2]), map(p)));
 }
@@ -160,11 +185,9 @@ inline namespace POLYAUDIT_FP_LANE {
 /// Appends every algorithm in lane `lane`, run in scalar T.
 template <class T>
 void add_lane(std::vector<Impl>& out, Lane lane, bool available) {
-  constexpr Kind kAnyPolygon[] = {Kind::point_in_polygon, Kind::point_in_convex_polygon,
-                                  Kind::point_in_triangle};
+  constexpr Kind kAnyPolygon[] = {Kind::point_in_polygon, Kind::point_in_convex_polygon, Kind::point_in_triangle};
   constexpr Kind kConvex[] = {Kind::point_in_convex_polygon, Kind::point_in_triangle};
-  auto add = [&](std::string algorithm, std::string summary, std::vector<Kind> kinds, Policy p,
-                 FillRule f) -> Impl& {
+  auto add = [&](std::string algorithm, std::string summary, std::vector<Kind> kinds, Policy p, FillRule f) -> Impl& {
     Impl& i = out.emplace_back();
     i.name = algorithm + "/" + std::string(name(lane));
     i.algorithm = std::move(algorithm);
@@ -182,45 +205,59 @@ void add_lane(std::vector<Impl>& out, Lane lane, bool available) {
   const std::vector<Kind> ray_tri{Kind::ray_triangle};
 
   // The lecture's 2D point-in-polygon tests
-  add("winding-angles-nonzero", "winding number by summed atan2 angles, nonzero rule",
-      any_polygon, Policy::any, FillRule::nonzero).point = point_entry<T, winding_nonzero<T>>;
-  add("winding-angles-evenodd", "winding number by summed atan2 angles, even-odd rule",
-      any_polygon, Policy::any, FillRule::evenodd).point = point_entry<T, winding_evenodd<T>>;
-  add("crossing-signed", "infinite ray test, +1/-1 per crossing (PNPOLY tie rule), nonzero rule",
-      any_polygon, Policy::half_open, FillRule::nonzero).point = point_entry<T, crossing_nonzero<T>>;
-  add("crossing-parity", "infinite ray test, crossing parity (PNPOLY), even-odd rule",
-      any_polygon, Policy::half_open, FillRule::evenodd).point = point_entry<T, crossing_evenodd<T>>;
-  add("halfspace-convex", "half-space test for convex polygons, either orientation",
-      convex, Policy::closed, FillRule::evenodd).point = point_entry<T, halfspace<T>>;
-  add("barycentric-inside", "barycentric coordinates by Cramer's rule, inside iff all >= 0",
-      {Kind::point_in_triangle}, Policy::closed, FillRule::evenodd).point =
-      point_entry<T, barycentric_side<T>>;
+  add("winding-angles-nonzero", "winding number by summed atan2 angles, nonzero rule", any_polygon, Policy::any,
+      FillRule::nonzero)
+      .point = point_entry<T, winding_nonzero<T>>;
+  add("winding-angles-evenodd", "winding number by summed atan2 angles, even-odd rule", any_polygon, Policy::any,
+      FillRule::evenodd)
+      .point = point_entry<T, winding_evenodd<T>>;
+  add("crossing-signed", "infinite ray test, +1/-1 per crossing (PNPOLY tie rule), nonzero rule", any_polygon,
+      Policy::half_open, FillRule::nonzero)
+      .point = point_entry<T, crossing_nonzero<T>>;
+  add("crossing-parity", "infinite ray test, crossing parity (PNPOLY), even-odd rule", any_polygon, Policy::half_open,
+      FillRule::evenodd)
+      .point = point_entry<T, crossing_evenodd<T>>;
+  add("halfspace-convex", "half-space test for convex polygons, either orientation", convex, Policy::closed,
+      FillRule::evenodd)
+      .point = point_entry<T, halfspace<T>>;
+  add("barycentric-inside", "barycentric coordinates by Cramer's rule, inside iff all >= 0", {Kind::point_in_triangle},
+      Policy::closed, FillRule::evenodd)
+      .point = point_entry<T, barycentric_side<T>>;
 
   // The lecture's 3D pipeline: ray/plane, then projection and a 2D test
-  add("ray-plane+crossing-parity", "ray/plane, drop dominant axis, crossing parity",
-      ray_any, Policy::half_open, FillRule::evenodd).ray = ray_via_projection<T, crossing_evenodd<T>>;
-  add("ray-plane+crossing-signed", "ray/plane, drop dominant axis, signed crossings",
-      ray_any, Policy::half_open, FillRule::nonzero).ray = ray_via_projection<T, crossing_nonzero<T>>;
-  add("ray-plane+winding-angles", "ray/plane, drop dominant axis, 2D winding angles",
-      ray_any, Policy::any, FillRule::nonzero).ray = ray_via_projection<T, winding_nonzero<T>>;
-  add("ray-plane+winding-angles-3d", "ray/plane, 3D winding angles signed by the normal",
-      ray_any, Policy::any, FillRule::nonzero).ray = ray_winding_3d<T>;
-  add("ray-plane+halfspace", "ray/plane, drop dominant axis, half-space test",
-      ray_tri, Policy::closed, FillRule::evenodd).ray = ray_via_projection<T, halfspace<T>>;
-  add("ray-plane+barycentric-3d", "ray/plane, 3D barycentric coordinates signed by the normal",
-      ray_tri, Policy::closed, FillRule::evenodd).ray = ray_barycentric_3d<T>;
+  add("ray-plane+crossing-parity", "ray/plane, drop dominant axis, crossing parity", ray_any, Policy::half_open,
+      FillRule::evenodd)
+      .ray = ray_via_projection<T, crossing_evenodd<T>>;
+  add("ray-plane+crossing-signed", "ray/plane, drop dominant axis, signed crossings", ray_any, Policy::half_open,
+      FillRule::nonzero)
+      .ray = ray_via_projection<T, crossing_nonzero<T>>;
+  add("ray-plane+winding-angles", "ray/plane, drop dominant axis, 2D winding angles", ray_any, Policy::any,
+      FillRule::nonzero)
+      .ray = ray_via_projection<T, winding_nonzero<T>>;
+  add("ray-plane+winding-angles-3d", "ray/plane, 3D winding angles signed by the normal", ray_any, Policy::any,
+      FillRule::nonzero)
+      .ray = ray_winding_3d<T>;
+  add("ray-plane+halfspace", "ray/plane, drop dominant axis, half-space test", ray_tri, Policy::closed,
+      FillRule::evenodd)
+      .ray = ray_via_projection<T, halfspace<T>>;
+  add("ray-plane+barycentric-3d", "ray/plane, 3D barycentric coordinates signed by the normal", ray_tri, Policy::closed,
+      FillRule::evenodd)
+      .ray = ray_barycentric_3d<T>;
 
   // The two ray/triangle anchors
-  add("moller-trumbore", "Moller & Trumbore 1997, non-culling, det == 0 as parallel test",
-      ray_tri, Policy::closed, FillRule::evenodd).ray = triangle_ray_entry<T, moller_trumbore<T>>;
-  add("woop-watertight", "Woop, Benthin & Wald 2013 watertight test, non-culling",
-      ray_tri, Policy::closed, FillRule::evenodd).ray = triangle_ray_entry<T, woop_watertight<T>>;
+  add("moller-trumbore", "Moller & Trumbore 1997, non-culling, det == 0 as parallel test", ray_tri, Policy::closed,
+      FillRule::evenodd)
+      .ray = triangle_ray_entry<T, moller_trumbore<T>>;
+  add("woop-watertight", "Woop, Benthin & Wald 2013 watertight test, non-culling", ray_tri, Policy::closed,
+      FillRule::evenodd)
+      .ray = triangle_ray_entry<T, woop_watertight<T>>;
 
   // Barycentric coordinates, plain and after an affine transform
-  add("barycentric-cramer", "barycentric coordinates by Cramer's rule (signed areas)",
-      {Kind::barycentric}, Policy::closed, FillRule::evenodd).barycentric = barycentric_entry<T>;
+  add("barycentric-cramer", "barycentric coordinates by Cramer's rule (signed areas)", {Kind::barycentric},
+      Policy::closed, FillRule::evenodd)
+      .barycentric = barycentric_entry<T>;
   Impl& affine = add("affine+barycentric-3d", "transform triangle and point, then 3D barycentric coordinates",
-                      {Kind::affine_barycentric}, Policy::closed, FillRule::evenodd);
+                     {Kind::affine_barycentric}, Policy::closed, FillRule::evenodd);
   affine.affine_barycentric = affine_barycentric_entry<T>;
   affine.affine_transform = affine_transform_entry<T>;
 }

@@ -73,9 +73,12 @@ class Search {
  public:
   Search(const Impl& impl, const Case& c, Mismatches target, const MinimizeOptions& opt,
          const std::function<void(const MinimizeStep&)>& on_step)
-      : impl_(impl), target_(target), opt_(opt), on_step_(on_step),
+      : impl_(impl),
+        target_(target),
+        opt_(opt),
+        on_step_(on_step),
         deadline_(std::min(opt.deadline, Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                             std::chrono::duration<double>(opt.seconds)))) {
+                                                            std::chrono::duration<double>(opt.seconds)))) {
     out_.value = c;
     out_.classes = classify_case(impl_, c, opt_.compare, scratch_, &out_.truth);
     size_ = case_size(c, out_.truth.degeneracy);
@@ -126,10 +129,14 @@ class Search {
       for (std::size_t start = 0; start + chunk <= vertex_count(out_.value) && !exhausted();) {
         if (vertex_count(out_.value) - chunk < 3) break;
         Case c = out_.value;
-        if (is_planar_kind(c.kind)) c.polygon2.erase(c.polygon2.begin() + start, c.polygon2.begin() + start + chunk);
-        else c.polygon3.erase(c.polygon3.begin() + start, c.polygon3.begin() + start + chunk);
-        if (accept(c, "drop_vertices")) any = true;
-        else start += chunk;
+        if (is_planar_kind(c.kind))
+          c.polygon2.erase(c.polygon2.begin() + start, c.polygon2.begin() + start + chunk);
+        else
+          c.polygon3.erase(c.polygon3.begin() + start, c.polygon3.begin() + start + chunk);
+        if (accept(c, "drop_vertices"))
+          any = true;
+        else
+          start += chunk;
       }
     return any;
   }
@@ -329,4 +336,3 @@ Minimized minimize(const Impl& impl, const Case& c, Mismatches target, const Min
 }
 
 }  // namespace polyaudit
-

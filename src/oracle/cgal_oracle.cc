@@ -15,16 +15,15 @@ namespace polyaudit {
 namespace {
 
 using oracle::Epick;
-using oracle::Rational;
 using oracle::epick;
 using oracle::exact;
 using oracle::orient;
+using oracle::Rational;
 
 // --- 2D location, written once over a CGAL kernel ---------------------------
 
 template <class K>
-void locate_2d(const std::vector<typename K::Point_2>& poly, const typename K::Point_2& q,
-               Truth& t) {
+void locate_2d(const std::vector<typename K::Point_2>& poly, const typename K::Point_2& q, Truth& t) {
   const std::size_t n = poly.size();
   t.boundary = Boundary::none;
   t.index = -1;
@@ -33,8 +32,7 @@ void locate_2d(const std::vector<typename K::Point_2>& poly, const typename K::P
   for (std::size_t i = 0; i < n && t.boundary == Boundary::none; ++i) {
     const auto& a = poly[i];
     const auto& b = poly[(i + 1) % n];
-    if (a != b && orient(a, b, q) == CGAL::COLLINEAR &&
-        CGAL::collinear_are_ordered_along_line(a, q, b))
+    if (a != b && orient(a, b, q) == CGAL::COLLINEAR && CGAL::collinear_are_ordered_along_line(a, q, b))
       t.boundary = Boundary::edge, t.index = int(i);
   }
   long w = 0;
@@ -77,11 +75,9 @@ bool edges_overlap_2(const std::vector<Epick::Point_2>& m, const std::vector<Edg
   const std::size_t n = m.size();
   const auto &a = m[i], &b = m[(i + 1) % n], &c = m[j], &d = m[(j + 1) % n];
   if ((i + 1) % n == j)  // consecutive: they may only share b
-    return orient(a, b, d) == CGAL::COLLINEAR &&
-           !CGAL::collinear_are_strictly_ordered_along_line(a, b, d);
+    return orient(a, b, d) == CGAL::COLLINEAR && !CGAL::collinear_are_strictly_ordered_along_line(a, b, d);
   if ((j + 1) % n == i)
-    return orient(c, d, b) == CGAL::COLLINEAR &&
-           !CGAL::collinear_are_strictly_ordered_along_line(c, d, b);
+    return orient(c, d, b) == CGAL::COLLINEAR && !CGAL::collinear_are_strictly_ordered_along_line(c, d, b);
   if (boxes[i].apart(boxes[j])) return false;  // no orientation needed
   return CGAL::do_intersect(Epick::Segment_2(a, b), Epick::Segment_2(c, d));
 }
@@ -98,8 +94,7 @@ Degeneracies shape_classes_2(const std::vector<Epick::Point_2>& poly) {
   if (all_collinear) add(d, Degeneracy::degenerate_polygon);
   if (m.size() < 3) return d;
   for (std::size_t i = 0; i < m.size(); ++i)
-    if (orient(m[(i + m.size() - 1) % m.size()], m[i], m[(i + 1) % m.size()]) ==
-        CGAL::COLLINEAR)
+    if (orient(m[(i + m.size() - 1) % m.size()], m[i], m[(i + 1) % m.size()]) == CGAL::COLLINEAR)
       add(d, Degeneracy::collinear_edges);
   std::vector<EdgeBox> boxes;
   for (std::size_t i = 0; i < m.size(); ++i) {
@@ -134,10 +129,9 @@ Truth point_truth(const Case& c) {
                                   Degeneracies(Degeneracy::zero_length_edge);
   if ((t.degeneracy & not_simple) == 0) {
     const CGAL::Bounded_side bs = CGAL::bounded_side_2(poly.begin(), poly.end(), q, Epick());
-    const bool agree = bs == CGAL::ON_BOUNDARY ? t.boundary != Boundary::none
-                       : bs == CGAL::ON_BOUNDED_SIDE
-                           ? t.boundary == Boundary::none && t.winding != 0
-                           : t.boundary == Boundary::none && t.winding == 0;
+    const bool agree = bs == CGAL::ON_BOUNDARY       ? t.boundary != Boundary::none
+                       : bs == CGAL::ON_BOUNDED_SIDE ? t.boundary == Boundary::none && t.winding != 0
+                                                     : t.boundary == Boundary::none && t.winding == 0;
     if (!agree) t.internal_error = "cgal oracle: bounded_side_2 disagrees with winding";
   }
   return t;
@@ -178,8 +172,7 @@ Truth ray_truth(const Case& c) {
       return t;
     }
   const Rational::Point_3 v0 = exact(c.polygon3[0]);
-  const Rational::Vector_3 nrm =
-      CGAL::cross_product(exact(c.polygon3[a]) - v0, exact(c.polygon3[b]) - v0);
+  const Rational::Vector_3 nrm = CGAL::cross_product(exact(c.polygon3[a]) - v0, exact(c.polygon3[b]) - v0);
 
   // Project by dropping the dominant axis of the exact normal (ties: lowest axis)
   const mpq_class ax = abs(nrm.x()), ay = abs(nrm.y()), az = abs(nrm.z());
@@ -229,9 +222,8 @@ Truth barycentric_truth(const Case& c) {
     return t;
   }
   std::vector<mpq_class> l;
-  CGAL::Barycentric_coordinates::triangle_coordinates_2(
-      exact(tri[0]), exact(tri[1]), exact(tri[2]), exact(c.query2), std::back_inserter(l),
-      Rational());
+  CGAL::Barycentric_coordinates::triangle_coordinates_2(exact(tri[0]), exact(tri[1]), exact(tri[2]), exact(c.query2),
+                                                        std::back_inserter(l), Rational());
   t.lambda = {l[0], l[1], l[2]};
   locate_by_lambda(t);
   return t;
@@ -249,10 +241,10 @@ bool lambda_3d(const Rational::Point_3& a, const Rational::Point_3& b, const Rat
 }
 
 Rational::Point_3 apply_exact(const Affine3& f, const Rational::Point_3& p) {
-  const Rational::Aff_transformation_3 m(
-      mpq_class(f.m[0][0]), mpq_class(f.m[0][1]), mpq_class(f.m[0][2]), mpq_class(f.m[0][3]),
-      mpq_class(f.m[1][0]), mpq_class(f.m[1][1]), mpq_class(f.m[1][2]), mpq_class(f.m[1][3]),
-      mpq_class(f.m[2][0]), mpq_class(f.m[2][1]), mpq_class(f.m[2][2]), mpq_class(f.m[2][3]));
+  const Rational::Aff_transformation_3 m(mpq_class(f.m[0][0]), mpq_class(f.m[0][1]), mpq_class(f.m[0][2]),
+                                         mpq_class(f.m[0][3]), mpq_class(f.m[1][0]), mpq_class(f.m[1][1]),
+                                         mpq_class(f.m[1][2]), mpq_class(f.m[1][3]), mpq_class(f.m[2][0]),
+                                         mpq_class(f.m[2][1]), mpq_class(f.m[2][2]), mpq_class(f.m[2][3]));
   return m.transform(p);
 }
 
@@ -271,13 +263,14 @@ Truth affine_truth(const Case& c) {
     add(t.degeneracy, Degeneracy::non_planar);  // lambda is then that of P's projection: not affine-invariant
   // A singular map has no barycentric image to speak of, whatever the triangle's image
   const Affine3& f = c.transform;
-  const Rational::Aff_transformation_3 m(
-      mpq_class(f.m[0][0]), mpq_class(f.m[0][1]), mpq_class(f.m[0][2]), mpq_class(f.m[1][0]), mpq_class(f.m[1][1]),
-      mpq_class(f.m[1][2]), mpq_class(f.m[2][0]), mpq_class(f.m[2][1]), mpq_class(f.m[2][2]));
-  t.image_degenerate = sgn(m.cartesian(0, 0) * (m.cartesian(1, 1) * m.cartesian(2, 2) - m.cartesian(1, 2) * m.cartesian(2, 1)) -
-                           m.cartesian(0, 1) * (m.cartesian(1, 0) * m.cartesian(2, 2) - m.cartesian(1, 2) * m.cartesian(2, 0)) +
-                           m.cartesian(0, 2) * (m.cartesian(1, 0) * m.cartesian(2, 1) - m.cartesian(1, 1) * m.cartesian(2, 0))) == 0 ||
-                       !lambda_3d(apply_exact(f, a), apply_exact(f, b), apply_exact(f, cc), apply_exact(f, p), t.image_lambda);
+  const Rational::Aff_transformation_3 m(mpq_class(f.m[0][0]), mpq_class(f.m[0][1]), mpq_class(f.m[0][2]),
+                                         mpq_class(f.m[1][0]), mpq_class(f.m[1][1]), mpq_class(f.m[1][2]),
+                                         mpq_class(f.m[2][0]), mpq_class(f.m[2][1]), mpq_class(f.m[2][2]));
+  t.image_degenerate =
+      sgn(m.cartesian(0, 0) * (m.cartesian(1, 1) * m.cartesian(2, 2) - m.cartesian(1, 2) * m.cartesian(2, 1)) -
+          m.cartesian(0, 1) * (m.cartesian(1, 0) * m.cartesian(2, 2) - m.cartesian(1, 2) * m.cartesian(2, 0)) +
+          m.cartesian(0, 2) * (m.cartesian(1, 0) * m.cartesian(2, 1) - m.cartesian(1, 1) * m.cartesian(2, 0))) == 0 ||
+      !lambda_3d(apply_exact(f, a), apply_exact(f, b), apply_exact(f, cc), apply_exact(f, p), t.image_lambda);
   if (t.image_degenerate) t.image_lambda = {};
   return t;
 }

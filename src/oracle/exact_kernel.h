@@ -26,9 +26,7 @@ inline Epick::Point_3 epick(Point3 p) { return {p.x, p.y, p.z}; }
 
 /// Double inputs as exact rational points (mpq from a double is exact).
 inline Rational::Point_2 exact(Point2 p) { return {mpq_class(p.x), mpq_class(p.y)}; }
-inline Rational::Point_3 exact(Point3 p) {
-  return {mpq_class(p.x), mpq_class(p.y), mpq_class(p.z)};
-}
+inline Rational::Point_3 exact(Point3 p) { return {mpq_class(p.x), mpq_class(p.y), mpq_class(p.z)}; }
 
 /// CGAL's orientation behind Shewchuk's stage-A filter (static_filter.h): the
 /// filter answers the clear cases, CGAL the rest. Any other kernel: CGAL alone.

@@ -32,9 +32,7 @@ struct Q3 {
 Q2 q2(Point2 p) { return {mpq_class(p.x), mpq_class(p.y)}; }
 Q3 q3(Point3 p) { return {mpq_class(p.x), mpq_class(p.y), mpq_class(p.z)}; }
 Q3 sub(const Q3& a, const Q3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Q3 cross3(const Q3& a, const Q3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
+Q3 cross3(const Q3& a, const Q3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 mpq_class dot3(const Q3& a, const Q3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 bool is_zero(const Q3& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0; }
 
@@ -52,8 +50,8 @@ int orient(const P2<N>& a, const P2<N>& b, const P2<N>& c) {
 /// For collinear a, b, c: c lies in the closed bounding box of segment ab.
 template <class N>
 bool in_box(const P2<N>& a, const P2<N>& b, const P2<N>& c) {
-  return cmp(c.x, std::min(a.x, b.x)) >= 0 && cmp(c.x, std::max(a.x, b.x)) <= 0 &&
-         cmp(c.y, std::min(a.y, b.y)) >= 0 && cmp(c.y, std::max(a.y, b.y)) <= 0;
+  return cmp(c.x, std::min(a.x, b.x)) >= 0 && cmp(c.x, std::max(a.x, b.x)) <= 0 && cmp(c.y, std::min(a.y, b.y)) >= 0 &&
+         cmp(c.y, std::max(a.y, b.y)) <= 0;
 }
 /// The closed bounding boxes of segments ab and cd are disjoint (then the
 /// segments cannot meet, and no orientation is needed).
@@ -67,8 +65,8 @@ bool segments_meet(const P2<N>& a, const P2<N>& b, const P2<N>& c, const P2<N>& 
   if (boxes_apart(a, b, c, d)) return false;
   const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return (o1 == 0 && in_box(a, b, c)) || (o2 == 0 && in_box(a, b, d)) ||
-         (o3 == 0 && in_box(c, d, a)) || (o4 == 0 && in_box(c, d, b));
+  return (o1 == 0 && in_box(a, b, c)) || (o2 == 0 && in_box(a, b, d)) || (o3 == 0 && in_box(c, d, a)) ||
+         (o4 == 0 && in_box(c, d, b));
 }
 
 // --- 2D location: quadrant counting for the winding number --------------------
@@ -92,8 +90,7 @@ void locate(const std::vector<Q2>& poly, const Q2& q, Truth& t) {
     }
   for (std::size_t i = 0; i < n && t.boundary == Boundary::none; ++i) {
     const Q2 &a = poly[i], &b = poly[(i + 1) % n];
-    if (!(a == b) && orient(a, b, q) == 0 && in_box(a, b, q))
-      t.boundary = Boundary::edge, t.index = int(i);
+    if (!(a == b) && orient(a, b, q) == 0 && in_box(a, b, q)) t.boundary = Boundary::edge, t.index = int(i);
   }
   // PNPOLY's rule, with the crossing abscissa as an exact rational
   long half_open = 0;
@@ -113,9 +110,12 @@ void locate(const std::vector<Q2>& poly, const Q2& q, Truth& t) {
   for (std::size_t i = 0; i < n; ++i) {
     const Q2 &a = poly[i], &b = poly[(i + 1) % n];
     const int delta = (quadrant(b, q) - quadrant(a, q) + 4) % 4;
-    if (delta == 1) quarter_turns += 1;
-    else if (delta == 3) quarter_turns -= 1;
-    else if (delta == 2) quarter_turns += orient(a, b, q) > 0 ? 2 : -2;
+    if (delta == 1)
+      quarter_turns += 1;
+    else if (delta == 3)
+      quarter_turns -= 1;
+    else if (delta == 2)
+      quarter_turns += orient(a, b, q) > 0 ? 2 : -2;
   }
   t.winding = quarter_turns / 4;
 }
@@ -128,8 +128,10 @@ Degeneracies shape_classes(const std::vector<P2<N>>& poly) {
   const std::size_t n = poly.size();
   std::vector<P2<N>> m;
   for (std::size_t i = 0; i < n; ++i) {
-    if (poly[i] == poly[(i + 1) % n]) add(d, Degeneracy::zero_length_edge);
-    else m.push_back(poly[i]);  // keep the last of each run of repeats
+    if (poly[i] == poly[(i + 1) % n])
+      add(d, Degeneracy::zero_length_edge);
+    else
+      m.push_back(poly[i]);  // keep the last of each run of repeats
   }
   // every vertex of m differs from its successor, cyclically
   bool flat = true;
@@ -141,7 +143,7 @@ Degeneracies shape_classes(const std::vector<P2<N>>& poly) {
   for (std::size_t i = 0; i < k; ++i)
     if (orient(m[(i + k - 1) % k], m[i], m[(i + 1) % k]) == 0) add(d, Degeneracy::collinear_edges);
   for (std::size_t i = 0; i < k && !has(d, Degeneracy::self_intersecting); ++i) {
-    const P2<N> &a = m[i], &b = m[(i + 1) % k], &c = m[(i + 2) % k];
+    const P2<N>&a = m[i], &b = m[(i + 1) % k], &c = m[(i + 2) % k];
     // consecutive edges ab, bc overlap when c turns back along ab
     const N back = (a.x - b.x) * (c.x - b.x) + (a.y - b.y) * (c.y - b.y);
     if (orient(a, b, c) == 0 && sgn(back) > 0) add(d, Degeneracy::self_intersecting);
@@ -226,6 +228,7 @@ Truth ray_truth(const Case& c) {
   // Project along the first axis the plane is not parallel to (not the dominant one)
   const int axis = sgn(nrm.x) != 0 ? 0 : (sgn(nrm.y) != 0 ? 1 : 2);
   std::vector<Q2> flat;
+  flat.reserve(poly.size());
   for (const Q3& v : poly) flat.push_back(drop(v, axis));
   t.degeneracy |= shape_classes(flat);
 
@@ -284,8 +287,7 @@ bool gram_lambda(const Q3& a, const Q3& b, const Q3& c, const Q3& p, std::array<
 Q3 transform(const Affine3& f, const Q3& p) {
   mpq_class r[3];
   for (int i = 0; i < 3; ++i)
-    r[i] = mpq_class(f.m[i][0]) * p.x + mpq_class(f.m[i][1]) * p.y + mpq_class(f.m[i][2]) * p.z +
-           mpq_class(f.m[i][3]);
+    r[i] = mpq_class(f.m[i][0]) * p.x + mpq_class(f.m[i][1]) * p.y + mpq_class(f.m[i][2]) * p.z + mpq_class(f.m[i][3]);
   return {r[0], r[1], r[2]};
 }
 
@@ -306,7 +308,7 @@ Truth affine_truth(const Case& c) {
   const mpq_class det = e(0, 0) * e(1, 1) * e(2, 2) + e(0, 1) * e(1, 2) * e(2, 0) + e(0, 2) * e(1, 0) * e(2, 1) -
                         e(0, 2) * e(1, 1) * e(2, 0) - e(0, 0) * e(1, 2) * e(2, 1) - e(0, 1) * e(1, 0) * e(2, 2);
   t.image_degenerate = sgn(det) == 0 || !gram_lambda(transform(f, a), transform(f, b), transform(f, cc),
-                                                      transform(f, p), t.image_lambda);
+                                                     transform(f, p), t.image_lambda);
   if (t.image_degenerate) t.image_lambda = {};
   return t;
 }

@@ -29,7 +29,8 @@ Orientation orientation(PredicateEngine e, Point2 p, Point2 q, Point2 r) {
       return from(CGAL::orientation(Epeck::Point_2(p.x, p.y), Epeck::Point_2(q.x, q.y), Epeck::Point_2(r.x, r.y)));
     case PredicateEngine::gmp: {
       const mpq_class px(p.x), py(p.y);
-      return sign_of(mpq_class((mpq_class(q.x) - px) * (mpq_class(r.y) - py) - (mpq_class(q.y) - py) * (mpq_class(r.x) - px)));
+      return sign_of(
+          mpq_class((mpq_class(q.x) - px) * (mpq_class(r.y) - py) - (mpq_class(q.y) - py) * (mpq_class(r.x) - px)));
     }
     case PredicateEngine::naive: return sign_of((q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x));
   }

@@ -65,12 +65,12 @@ std::string location_name(const Truth& t, FillRule rule) {
       case PlaneMeet::in_plane: return "in-plane";
       case PlaneMeet::behind: return "behind";
       case PlaneMeet::origin_on_plane: {
-        const std::string where = point_location(t, "");
+        std::string where = point_location(t, "");
         if (!where.empty()) return "origin-on-plane:" + where;
         return covered(t.winding, rule) ? "origin-on-plane:inside" : "origin-on-plane:outside";
       }
       case PlaneMeet::crosses: {
-        const std::string where = point_location(t, "hit-");
+        std::string where = point_location(t, "hit-");
         if (!where.empty()) return where;
         return covered(t.winding, rule) ? "hit-interior" : "miss";
       }
@@ -78,7 +78,7 @@ std::string location_name(const Truth& t, FillRule rule) {
   }
   if ((t.kind == Kind::barycentric || t.kind == Kind::affine_barycentric) && t.triangle_degenerate)
     return "degenerate-triangle";
-  const std::string where = point_location(t, "on-");
+  std::string where = point_location(t, "on-");
   if (!where.empty()) return where;
   return covered(t.winding, rule) ? "inside" : "outside";
 }
@@ -92,8 +92,7 @@ nlohmann::json truth_to_json(const Truth& t, FillRule rule) {
     j["half_open_winding"] = t.half_open_winding;
   } else if (is_ray_kind(t.kind)) {
     j["hit"] = std::string(name(exact_hit(t, rule)));
-    if (t.meet == PlaneMeet::crosses || t.meet == PlaneMeet::behind ||
-        t.meet == PlaneMeet::origin_on_plane) {
+    if (t.meet == PlaneMeet::crosses || t.meet == PlaneMeet::behind || t.meet == PlaneMeet::origin_on_plane) {
       j["t"] = rational(t.t);
       j["hit_point"] = rationals(t.hit_point);
       j["winding"] = t.winding;
@@ -101,8 +100,10 @@ nlohmann::json truth_to_json(const Truth& t, FillRule rule) {
   } else if (!t.triangle_degenerate) {
     j["lambda"] = rationals(t.lambda);
     if (t.kind == Kind::affine_barycentric) {
-      if (t.image_degenerate) j["image"] = "degenerate-image";
-      else j["image_lambda"] = rationals(t.image_lambda);
+      if (t.image_degenerate)
+        j["image"] = "degenerate-image";
+      else
+        j["image_lambda"] = rationals(t.image_lambda);
     }
   }
   j["degeneracy"] = degeneracy_names(t.degeneracy);

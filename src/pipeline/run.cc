@@ -22,8 +22,10 @@ using Clock = std::chrono::steady_clock;
 bool register_plugins(const RunRequest& rq, std::string* err) {
   const PluginRequest& p = rq.plugins;
   if (p.specs.empty()) return true;
-  if (p.timeout_ms <= 0) *err = "--plugin: --timeout-ms must be positive";
-  else if (!rq.kind) *err = "--plugin: --test KIND is required with a plugin";
+  if (p.timeout_ms <= 0)
+    *err = "--plugin: --timeout-ms must be positive";
+  else if (!rq.kind)
+    *err = "--plugin: --test KIND is required with a plugin";
   else if (!plugin_kind_supported(*rq.kind))
     *err = fmt::format("--plugin: kind '{}' has no plugin signature (see include/polyaudit/plugin.h)", name(*rq.kind));
   if (!err->empty()) return false;
@@ -79,7 +81,8 @@ class Recorder {
 
   void checkpoint(std::uint64_t blocks) {
     std::string err;
-    if (!rq_.checkpoint.empty() && !write_checkpoint(rq_.checkpoint, opt_, blocks, &err) && error_.empty()) error_ = err;
+    if (!rq_.checkpoint.empty() && !write_checkpoint(rq_.checkpoint, opt_, blocks, &err) && error_.empty())
+      error_ = err;
     checkpointed_ = blocks;
   }
 
@@ -132,14 +135,18 @@ RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
     MinimizeOptions mo;
     mo.seconds = rq.minimize_seconds;
     mo.compare = opt.compare;
-    if (opt.cases == 0) mo.deadline = start + std::chrono::duration_cast<Clock::duration>(
-                                                  std::chrono::duration<double>(rq.campaign.seconds));
+    if (opt.cases == 0)
+      mo.deadline =
+          start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(rq.campaign.seconds));
     minimize_witnesses(out.targets, out.result, mo, opt.jobs);
   }
   recorder.checkpoint(out.result.blocks_done);
-  if (!write_outputs(rq.outputs, out.targets, out.result, opt, &err)) out.status = RunStatus::output_error, out.error = err;
-  else if (!recorder.error().empty()) out.status = RunStatus::output_error, out.error = recorder.error();
-  else if (out.result.oracle_disagreements) out.status = RunStatus::oracle_disagreement;
+  if (!write_outputs(rq.outputs, out.targets, out.result, opt, &err))
+    out.status = RunStatus::output_error, out.error = err;
+  else if (!recorder.error().empty())
+    out.status = RunStatus::output_error, out.error = recorder.error();
+  else if (out.result.oracle_disagreements)
+    out.status = RunStatus::oracle_disagreement;
   return out;
 }
 

@@ -7,12 +7,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fcntl.h>
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fcntl.h>
 #include <map>
 #include <unordered_map>
 #include <vector>
@@ -22,8 +22,6 @@
 #include "polyaudit/geom/affine.h"
 #include "polyaudit/geom/project.h"
 #include "polyaudit/plugin.h"
-
-extern char** environ;
 
 namespace polyaudit {
 namespace {
@@ -65,8 +63,8 @@ std::vector<double> encode(const Case& c) {
   std::vector<double> d;
   if (is_ray_kind(c.kind)) {
     for (Point3 p : c.polygon3) d.insert(d.end(), {p.x, p.y, p.z});
-    d.insert(d.end(), {c.ray.origin.x, c.ray.origin.y, c.ray.origin.z, c.ray.direction.x, c.ray.direction.y,
-                       c.ray.direction.z});
+    d.insert(d.end(),
+             {c.ray.origin.x, c.ray.origin.y, c.ray.origin.z, c.ray.direction.x, c.ray.direction.y, c.ray.direction.z});
   } else {
     for (Point2 p : c.polygon2) d.insert(d.end(), {p.x, p.y});
     d.insert(d.end(), {c.query2.x, c.query2.y});
@@ -113,6 +111,7 @@ class Child {
     const std::string k(name(kind));
     std::vector<std::string> args{g_server, "serve-plugin", spec, k};
     std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     const int rc = ::posix_spawn(&pid_, g_server.c_str(), &fa, nullptr, argv.data(), environ);
@@ -313,12 +312,14 @@ class ProcessCaller : public ExternalCaller {
     p.prefetched.clear();
     if (given.empty()) return;
     std::vector<Case> cases;
+    cases.reserve(given.size());
     for (const Case& g : given) cases.push_back(g.kind == Kind::affine_barycentric ? as_barycentric_call(g) : g);
     if (!start(impl, p, cases[0].kind)) return;  // each call() reports the crash itself
     std::vector<Reply> replies;
     const std::vector<Outcome> outcomes = p.child.ask_batch(cases, &replies);
     for (std::size_t k = 0; k < outcomes.size(); ++k)
-      p.prefetched.emplace(case_hash(cases[k]), std::make_pair(cases[k], answer_of(cases[k].kind, outcomes[k], replies[k])));
+      p.prefetched.emplace(case_hash(cases[k]),
+                           std::make_pair(cases[k], answer_of(cases[k].kind, outcomes[k], replies[k])));
   }
 
  private:

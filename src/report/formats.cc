@@ -59,13 +59,15 @@ std::string implementation_source(const Impl& impl) {
 }
 
 std::string report_markdown(const std::vector<Target>& targets, const CampaignResult& r) {
-  std::string md = "## polyaudit\n\n| implementation | test | policy | cases | mismatches | classes | first mismatch (s) |\n"
-                   "|---|---|---|---:|---:|---|---:|\n";
+  std::string md =
+      "## polyaudit\n\n| implementation | test | policy | cases | mismatches | classes | first mismatch (s) |\n"
+      "|---|---|---|---:|---:|---|---:|\n";
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const TargetStats& s = r.stats[t];
     std::string classes;
     for (std::size_t c = 0; c < std::size(kAllMismatches); ++c)
-      if (s.by_class[c]) classes += fmt::format("{}{} {}", classes.empty() ? "" : ", ", name(kAllMismatches[c]), s.by_class[c]);
+      if (s.by_class[c])
+        classes += fmt::format("{}{} {}", classes.empty() ? "" : ", ", name(kAllMismatches[c]), s.by_class[c]);
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", targets[t].impl->name, name(targets[t].kind),
                       name(targets[t].impl->policy), s.cases, s.mismatches, classes.empty() ? "–" : classes,
                       s.first_mismatch_seconds < 0 ? "–" : fmt::format("{:.3f}", s.first_mismatch_seconds));
@@ -84,7 +86,8 @@ nlohmann::json report_sarif(const std::vector<Target>& targets, const CampaignRe
     for (const Finding& w : r.stats[t].witnesses) {
       const std::string sig = finding_signature(w, targets[t]);
       if (!signatures.insert(sig).second) continue;
-      const std::string rule = fmt::format("{}/{}", fmt::join(mismatch_names(w.classes), "+"), rule_degeneracy(w.truth.degeneracy));
+      const std::string rule =
+          fmt::format("{}/{}", fmt::join(mismatch_names(w.classes), "+"), rule_degeneracy(w.truth.degeneracy));
       if (rule_ids.insert(rule).second)
         rules.push_back({{"id", rule}, {"shortDescription", {{"text", "floating-point inside test: " + rule}}}});
       results.push_back(
@@ -98,8 +101,9 @@ nlohmann::json report_sarif(const std::vector<Target>& targets, const CampaignRe
     }
   return {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
           {"version", "2.1.0"},
-          {"runs", json::array({{{"tool", {{"driver", {{"name", "polyaudit"}, {"version", build::version}, {"rules", rules}}}}},
-                                 {"results", results}}})}};
+          {"runs",
+           json::array({{{"tool", {{"driver", {{"name", "polyaudit"}, {"version", build::version}, {"rules", rules}}}}},
+                         {"results", results}}})}};
 }
 
 std::string report_junit(const std::vector<Target>& targets, const CampaignResult& r) {
@@ -123,8 +127,9 @@ std::string report_junit(const std::vector<Target>& targets, const CampaignResul
       cases += "</testcase>\n";
     }
     tests += std::size(kAllMismatches), failures += suite_failures;
-    body += fmt::format(R"(  <testsuite name="{}" tests="{}" failures="{}">)", xml_escape(suite), std::size(kAllMismatches),
-                        suite_failures) + "\n" + cases + "  </testsuite>\n";
+    body += fmt::format(R"(  <testsuite name="{}" tests="{}" failures="{}">)", xml_escape(suite),
+                        std::size(kAllMismatches), suite_failures) +
+            "\n" + cases + "  </testsuite>\n";
   }
   return fmt::format(R"(<?xml version="1.0" encoding="UTF-8"?>)") + "\n" +
          fmt::format(R"(<testsuites name="polyaudit" tests="{}" failures="{}">)", tests, failures) + "\n" + body +

@@ -31,8 +31,8 @@ constexpr unsigned char kColours[kCellKinds][3] = {
     {210, 40, 40},    // wrong side
     {150, 60, 180},   // false nonzero
 };
-constexpr const char* kCellNames[kCellKinds] = {"correct+", "correct-", "correct0", "false-zero", "wrong-side",
-                                                 "false-nonzero"};
+constexpr const char* kCellNames[kCellKinds] = {"correct+",   "correct-",   "correct0",
+                                                "false-zero", "wrong-side", "false-nonzero"};
 
 void count(DangerMap& m) {
   m.counts.fill(0);
@@ -40,7 +40,8 @@ void count(DangerMap& m) {
 }
 
 Cell classify_sign(int exact, int got) {
-  if (exact == got) return exact > 0 ? Cell::correct_positive : (exact < 0 ? Cell::correct_negative : Cell::correct_zero);
+  if (exact == got)
+    return exact > 0 ? Cell::correct_positive : (exact < 0 ? Cell::correct_negative : Cell::correct_zero);
   if (got == 0) return Cell::false_zero;
   if (exact == 0) return Cell::false_nonzero;
   return Cell::wrong_side;
@@ -72,9 +73,12 @@ Case base_case(Kind kind, bool near_vertex) {
 
 Case stepped(const Case& base, int i, int j, bool f) {
   Case c = base;
-  if (is_ray_kind(c.kind)) c.ray.origin.x = up(c.ray.origin.x, i, f), c.ray.origin.y = up(c.ray.origin.y, j, f);
-  else if (c.kind == Kind::affine_barycentric) c.query3.x = up(c.query3.x, i, f), c.query3.y = up(c.query3.y, j, f);
-  else c.query2 = {up(c.query2.x, i, f), up(c.query2.y, j, f)};
+  if (is_ray_kind(c.kind))
+    c.ray.origin.x = up(c.ray.origin.x, i, f), c.ray.origin.y = up(c.ray.origin.y, j, f);
+  else if (c.kind == Kind::affine_barycentric)
+    c.query3.x = up(c.query3.x, i, f), c.query3.y = up(c.query3.y, j, f);
+  else
+    c.query2 = {up(c.query2.x, i, f), up(c.query2.y, j, f)};
   return c;
 }
 
@@ -84,13 +88,15 @@ std::pair<Side, Side> sides(const Impl& impl, const Case& c, Scratch& s) {
   const ImplAnswer a = run_impl(impl, c, s);
   if (is_point_kind(c.kind)) return {exact_side(t, impl.fill_rule), a.side};
   if (is_ray_kind(c.kind)) {
-    auto as_side = [](Hit h) { return h == Hit::hit ? Side::inside : (h == Hit::boundary ? Side::boundary : Side::outside); };
+    auto as_side = [](Hit h) {
+      return h == Hit::hit ? Side::inside : (h == Hit::boundary ? Side::boundary : Side::outside);
+    };
     return {as_side(exact_hit(t, impl.fill_rule)), as_side(a.ray.hit)};
   }
   const auto& l = a.bary.lambda;
   const Side got = a.bary.degenerate || l[0] < 0 || l[1] < 0 || l[2] < 0 ? Side::outside
-                   : (l[0] == 0 || l[1] == 0 || l[2] == 0)                ? Side::boundary
-                                                                          : Side::inside;
+                   : (l[0] == 0 || l[1] == 0 || l[2] == 0)               ? Side::boundary
+                                                                         : Side::inside;
   return {exact_side(t, FillRule::evenodd), got};
 }
 
@@ -134,7 +140,8 @@ DangerMap orientation_map(int config, int size) {
   };
   static const Config kConfigs[] = {
       {{0.5, 0.5}, {12, 12}, {24, 24}},
-      {{0.50000000000002531, 0.5000000000000171}, {17.300000000000001, 17.300000000000001},
+      {{0.50000000000002531, 0.5000000000000171},
+       {17.300000000000001, 17.300000000000001},
        {24.00000000000005, 24.0000000000000517765}},
       {{0.5, 0.5}, {8.8000000000000007, 8.8000000000000007}, {12.1, 12.1}},
   };
@@ -145,8 +152,8 @@ DangerMap orientation_map(int config, int size) {
   for (int j = 0; j < size; ++j)
     for (int i = 0; i < size; ++i) {
       const Point2 p{up(k.p.x, i), up(k.p.y, j)};
-      m.cells.push_back(classify_sign(int(exact_orientation(p, k.q, k.r)),
-                                      int(orientation(PredicateEngine::naive, p, k.q, k.r))));
+      m.cells.push_back(
+          classify_sign(int(exact_orientation(p, k.q, k.r)), int(orientation(PredicateEngine::naive, p, k.q, k.r))));
     }
   count(m);
   return m;
@@ -178,8 +185,9 @@ DangerMap implementation_map(const Impl& impl, bool near_vertex, int size) {
 
 std::string map_counts(const DangerMap& m) {
   const long correct = m.counts[0] + m.counts[1] + m.counts[2];
-  return fmt::format("correct={} false-zero={} wrong-side={} false-nonzero={}", correct, m.counts[int(Cell::false_zero)],
-                     m.counts[int(Cell::wrong_side)], m.counts[int(Cell::false_nonzero)]);
+  return fmt::format("correct={} false-zero={} wrong-side={} false-nonzero={}", correct,
+                     m.counts[int(Cell::false_zero)], m.counts[int(Cell::wrong_side)],
+                     m.counts[int(Cell::false_nonzero)]);
 }
 
 bool write_map_png(const DangerMap& m, const std::string& path, std::string* err) {
@@ -193,8 +201,9 @@ bool write_map_png(const DangerMap& m, const std::string& path, std::string* err
 
 std::string map_svg(const DangerMap& m) {
   const int px = 2, top = 40, w = m.size * px;
-  std::string s = fmt::format(R"~(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" font-family="monospace" font-size="11">)~",
-                              std::max(w, 560) + 20, w + top + 60);
+  std::string s = fmt::format(
+      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" font-family="monospace" font-size="11">)~",
+      std::max(w, 560) + 20, w + top + 60);
   s += fmt::format(R"~(<rect width="100%" height="100%" fill="white"/><text x="10" y="16">{}</text>)~", m.title);
   s += fmt::format(R"~(<text x="10" y="32">{}</text>)~", map_counts(m));
   for (int j = 0; j < m.size; ++j)
@@ -208,9 +217,10 @@ std::string map_svg(const DangerMap& m) {
       i += run;
     }
   for (int k = 0; k < kCellKinds; ++k)
-    s += fmt::format(R"~(<rect x="{}" y="{}" width="10" height="10" fill="#{:02x}{:02x}{:02x}" stroke="#333"/><text x="{}" y="{}">{}</text>)~",
-                     10 + k * 95, top + w + 14, kColours[k][0], kColours[k][1], kColours[k][2], 24 + k * 95, top + w + 23,
-                     kCellNames[k]);
+    s += fmt::format(
+        R"~(<rect x="{}" y="{}" width="10" height="10" fill="#{:02x}{:02x}{:02x}" stroke="#333"/><text x="{}" y="{}">{}</text>)~",
+        10 + k * 95, top + w + 14, kColours[k][0], kColours[k][1], kColours[k][2], 24 + k * 95, top + w + 23,
+        kCellNames[k]);
   return s + "</svg>\n";
 }
 

@@ -37,13 +37,15 @@ bool read_jsonl(const std::string& path, JsonRecords* out, std::string* err) {
 }
 
 bool parse_jsonl(const std::string& text, const std::string& path, JsonRecords* out, std::string* err) {
-  const JsonReadOptions opt{.allow_partial_last_line = true, .lines_only = true, .limit_file_size = false,
-                            .strict_keys = false, .objects_only = true};
+  const JsonReadOptions opt{.allow_partial_last_line = true,
+                            .lines_only = true,
+                            .limit_file_size = false,
+                            .strict_keys = false,
+                            .objects_only = true};
   return parse_json_records(text, path, opt, out, err);
 }
 
-bool record_signatures(const std::string& path, const JsonRecords& c, std::vector<std::string>* out,
-                       std::string* err) {
+bool record_signatures(const std::string& path, const JsonRecords& c, std::vector<std::string>* out, std::string* err) {
   for (const JsonRecord& r : c.records) {
     if (!r.value.contains("signature") || !r.value["signature"].is_string()) {
       *err = fmt::format("{}:{}: field 'signature': missing or not a string", path, r.line);

@@ -1,9 +1,9 @@
 #include "polyaudit/report/report.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
@@ -28,7 +28,7 @@ json counts(const std::uint64_t* values, std::size_t n, auto name_of) {
 double quantile(std::vector<double>& v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5))];
+  return v[std::min(v.size() - 1, std::size_t(std::lround(q * double(v.size() - 1))))];
 }
 
 std::string family_name(std::size_t f) {
@@ -42,9 +42,13 @@ json family_json(const TargetStats& s) {
     std::sort(u.begin(), u.end());
     const FamilyStats& fs = s.families[f];
     if (!fs.cases) continue;
-    j[family_name(f)] = {{"cases", fs.cases}, {"median_ulps", quantile(u, 0.5)}, {"p99_ulps", quantile(u, 0.99)},
-                         {"max_ulps", u.empty() ? 0.0 : u.back()}, {"nan_or_degenerate", fs.failed},
-                         {"flips_transform_rounding", fs.flips_transform}, {"flips_inside_test", fs.flips_inside_test}};
+    j[family_name(f)] = {{"cases", fs.cases},
+                         {"median_ulps", quantile(u, 0.5)},
+                         {"p99_ulps", quantile(u, 0.99)},
+                         {"max_ulps", u.empty() ? 0.0 : u.back()},
+                         {"nan_or_degenerate", fs.failed},
+                         {"flips_transform_rounding", fs.flips_transform},
+                         {"flips_inside_test", fs.flips_inside_test}};
   }
   return j;
 }
@@ -68,7 +72,8 @@ json answer_to_json(Kind kind, const ImplAnswer& a) {
   }
   if (a.bary.degenerate) return {{"degenerate", true}};
   json l = json::array();
-  for (double v : a.bary.lambda) l.push_back(std::isfinite(v) ? hexfloat(v) : (std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf")));
+  for (double v : a.bary.lambda)
+    l.push_back(std::isfinite(v) ? hexfloat(v) : (std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf")));
   return {{"lambda", l}};
 }
 
@@ -125,8 +130,10 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
   j["version"] = build::version;
   json lanes = json::array({"float", "double"});
   if (cpu_has_fma()) lanes.push_back("double/fma");
-  j["build"] = {{"compiler", build::compiler}, {"flags", build::flags},
-                {"fma_lane_flags", "-ffp-contract=fast -mfma"}, {"lanes", lanes}};
+  j["build"] = {{"compiler", build::compiler},
+                {"flags", build::flags},
+                {"fma_lane_flags", "-ffp-contract=fast -mfma"},
+                {"lanes", lanes}};
   j["seed"] = opt.seed;
   j["shard"] = fmt::format("{}/{}", opt.shard, opt.shards);
   j["seconds"] = r.seconds;
@@ -146,10 +153,14 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
     e["cases"] = s.cases;
     e["seconds"] = r.seconds;
     e["mismatches"] = s.mismatches;
-    e["by_class"] = counts(s.by_class, std::size(kAllMismatches), [](std::size_t i) { return name(kAllMismatches[i]); });
-    e["by_degeneracy"] = counts(s.by_degeneracy, std::size(kAllDegeneracies), [](std::size_t i) { return name(kAllDegeneracies[i]); });
-    e["cases_by_degeneracy"] = counts(s.cases_by_degeneracy, std::size(kAllDegeneracies), [](std::size_t i) { return name(kAllDegeneracies[i]); });
-    e["cases_by_class"] = counts(s.cases_by_class, kCaseClassCount, [](std::size_t i) { return name(CaseClass(std::uint64_t(1) << i)); });
+    e["by_class"] =
+        counts(s.by_class, std::size(kAllMismatches), [](std::size_t i) { return name(kAllMismatches[i]); });
+    e["by_degeneracy"] =
+        counts(s.by_degeneracy, std::size(kAllDegeneracies), [](std::size_t i) { return name(kAllDegeneracies[i]); });
+    e["cases_by_degeneracy"] = counts(s.cases_by_degeneracy, std::size(kAllDegeneracies),
+                                      [](std::size_t i) { return name(kAllDegeneracies[i]); });
+    e["cases_by_class"] =
+        counts(s.cases_by_class, kCaseClassCount, [](std::size_t i) { return name(CaseClass(std::uint64_t(1) << i)); });
     if (targets[t].kind == Kind::affine_barycentric) e["affine"] = family_json(s);
     if (s.transformed_corners)
       e["transformed_meshes"] = {{"corners_checked", s.transformed_corners}, {"watertight", s.transformed_leaks}};
@@ -162,42 +173,50 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
     e["first_detection"] = first;
     json w = json::array();
     for (const Finding& f : s.witnesses)
-      w.push_back({{"class", mismatch_names(f.classes)}, {"degeneracy", degeneracy_names(f.truth.degeneracy)},
-                   {"token", replay_token(f, targets[t])}, {"source", std::string(name(f.source))},
-                   {"minimized", f.minimized}, {"signature", finding_signature(f, targets[t])},
-                   {"case", case_to_json(f.value)}, {"expected", expected_to_json(impl, f.truth)},
+      w.push_back({{"class", mismatch_names(f.classes)},
+                   {"degeneracy", degeneracy_names(f.truth.degeneracy)},
+                   {"token", replay_token(f, targets[t])},
+                   {"source", std::string(name(f.source))},
+                   {"minimized", f.minimized},
+                   {"signature", finding_signature(f, targets[t])},
+                   {"case", case_to_json(f.value)},
+                   {"expected", expected_to_json(impl, f.truth)},
                    {"got", answer_to_json(targets[t].kind, f.got)}});
     e["witnesses"] = w;
     results.push_back(e);
   }
   j["results"] = results;
   const WitnessSummary& m = r.minimized;
-  j["minimize"] = {{"enabled", m.enabled},     {"witnesses", m.witnesses},
-                   {"verified", m.verified},   {"unverified", m.unverified},
+  j["minimize"] = {{"enabled", m.enabled},         {"witnesses", m.witnesses},
+                   {"verified", m.verified},       {"unverified", m.unverified},
                    {"not_reached", m.not_reached}, {"median_vertices", m.median_vertices},
                    {"median_bits", m.median_bits}};
   return j;
 }
 
 std::string report_table(const std::vector<Target>& targets, const CampaignResult& r) {
-  static constexpr const char* kShort[] = {"miscl", "f-bnd", "b-pol", "part", "water", "incon",
-                                           "a-flip", "bary", "inval", "crash", "tmout"};
+  static constexpr const char* kShort[] = {"miscl",  "f-bnd", "b-pol", "part",  "water", "incon",
+                                           "a-flip", "bary",  "inval", "crash", "tmout"};
   std::string out = fmt::format("{:<38} {:<23} {:>8} {:>7}", "implementation", "test", "cases", "mism");
   for (const char* c : kShort) out += fmt::format(" {:>6}", c);
   out += fmt::format(" {:>8}  {}\n", "first(s)", "mismatching degeneracies");
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const TargetStats& s = r.stats[t];
-    out += fmt::format("{:<38} {:<23} {:>8} {:>7}", targets[t].impl->name, name(targets[t].kind), s.cases, s.mismatches);
+    out +=
+        fmt::format("{:<38} {:<23} {:>8} {:>7}", targets[t].impl->name, name(targets[t].kind), s.cases, s.mismatches);
     for (std::size_t c = 0; c < std::size(kAllMismatches); ++c) out += fmt::format(" {:>6}", s.by_class[c]);
-    out += s.first_mismatch_seconds < 0 ? fmt::format(" {:>8}", "-") : fmt::format(" {:>8.3f}", s.first_mismatch_seconds);
+    out +=
+        s.first_mismatch_seconds < 0 ? fmt::format(" {:>8}", "-") : fmt::format(" {:>8.3f}", s.first_mismatch_seconds);
     std::string degs;
     for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d)
-      if (s.by_degeneracy[d]) degs += fmt::format("{}{}={}", degs.empty() ? "  " : " ", name(kAllDegeneracies[d]), s.by_degeneracy[d]);
+      if (s.by_degeneracy[d])
+        degs += fmt::format("{}{}={}", degs.empty() ? "  " : " ", name(kAllDegeneracies[d]), s.by_degeneracy[d]);
     out += degs + "\n";
   }
-  out += fmt::format("classes: miscl=misclassified f-bnd=false-boundary b-pol=boundary-policy part=partition "
-                     "water=watertight incon=inconsistent a-flip=affine-flip bary=barycentric-error "
-                     "inval=invalid-answer tmout=timeout\n");
+  out += fmt::format(
+      "classes: miscl=misclassified f-bnd=false-boundary b-pol=boundary-policy part=partition "
+      "water=watertight incon=inconsistent a-flip=affine-flip bary=barycentric-error "
+      "inval=invalid-answer tmout=timeout\n");
   out += fmt::format("oracle disagreements: {} (must be 0)\n", r.oracle_disagreements);
   return out;
 }
@@ -207,26 +226,30 @@ std::string affine_table(const std::vector<Target>& targets, const CampaignResul
   for (std::size_t t = 0; t < targets.size(); ++t) {
     if (targets[t].kind != Kind::affine_barycentric) continue;
     if (out.empty())
-      out = fmt::format("\n{:<34} {:<21} {:>7} {:>10} {:>10} {:>12} {:>8} {:>10} {:>11}\n", "affine pipeline", "transform family",
-                        "cases", "median ulp", "p99 ulp", "max ulp", "nan/deg", "flips:xf", "flips:test");
+      out = fmt::format("\n{:<34} {:<21} {:>7} {:>10} {:>10} {:>12} {:>8} {:>10} {:>11}\n", "affine pipeline",
+                        "transform family", "cases", "median ulp", "p99 ulp", "max ulp", "nan/deg", "flips:xf",
+                        "flips:test");
     for (std::size_t f = 0; f < kFamilySlots; ++f) {
       const FamilyStats& fs = r.stats[t].families[f];
       if (!fs.cases) continue;
       std::vector<double> u = fs.ulps;
       std::sort(u.begin(), u.end());  // before the arguments: their order of evaluation is unspecified
-      out += fmt::format("{:<34} {:<21} {:>7} {:>10.3g} {:>10.3g} {:>12.3g} {:>8} {:>10} {:>11}\n", targets[t].impl->name,
-                         family_name(f), fs.cases, quantile(u, 0.5), quantile(u, 0.99), u.empty() ? 0.0 : u.back(), fs.failed,
-                         fs.flips_transform, fs.flips_inside_test);
+      out += fmt::format("{:<34} {:<21} {:>7} {:>10.3g} {:>10.3g} {:>12.3g} {:>8} {:>10} {:>11}\n",
+                         targets[t].impl->name, family_name(f), fs.cases, quantile(u, 0.5), quantile(u, 0.99),
+                         u.empty() ? 0.0 : u.back(), fs.failed, fs.flips_transform, fs.flips_inside_test);
     }
   }
   std::string meshes;
   for (std::size_t t = 0; t < targets.size(); ++t)
     if (r.stats[t].transformed_corners)
-      meshes += fmt::format("{:<38} {:>8} {:>10}\n", targets[t].impl->name, r.stats[t].transformed_corners, r.stats[t].transformed_leaks);
+      meshes += fmt::format("{:<38} {:>8} {:>10}\n", targets[t].impl->name, r.stats[t].transformed_corners,
+                            r.stats[t].transformed_leaks);
   if (!meshes.empty())
     out += fmt::format("\n{:<38} {:>8} {:>10}\n", "transformed meshes: ray test", "corners", "watertight") + meshes;
   if (out.find("affine pipeline") != std::string::npos)
-    out += "flips:xf = the transform's rounding moved the point across an edge; flips:test = the inside test failed on its input\n";
+    out +=
+        "flips:xf = the transform's rounding moved the point across an edge; flips:test = the inside test failed on "
+        "its input\n";
   return out;
 }
 

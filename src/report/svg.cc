@@ -85,7 +85,8 @@ std::string triangle_panel(const Polygon3& tri, Point3 q, double x0, const std::
   project_polygon<double>(tri, axis, p);
   const Point2 f = drop_axis(q, axis);
   double lo_x = f.x, hi_x = f.x, lo_y = f.y, hi_y = f.y;
-  for (Point2 v : p) lo_x = std::min(lo_x, v.x), hi_x = std::max(hi_x, v.x), lo_y = std::min(lo_y, v.y), hi_y = std::max(hi_y, v.y);
+  for (Point2 v : p)
+    lo_x = std::min(lo_x, v.x), hi_x = std::max(hi_x, v.x), lo_y = std::min(lo_y, v.y), hi_y = std::max(hi_y, v.y);
   const double span = std::max({hi_x - lo_x, hi_y - lo_y, 1e-300});
   auto X = [&](double x) { return x0 + 20 + 360 * (x - lo_x) / span; };
   auto Y = [&](double y) { return 420 - 360 * (y - lo_y) / span; };
@@ -94,7 +95,8 @@ std::string triangle_panel(const Polygon3& tri, Point3 q, double x0, const std::
   std::string s = fmt::format(R"~(<polygon points="{}" fill="#cfe0f5" stroke="#1f3b73" stroke-width="1.5"/>)~", pts);
   for (std::size_t i = 0; i < 3; ++i)
     s += fmt::format(R"~(<text x="{:.3f}" y="{:.3f}">{}</text>)~", X(p[i].x) + 5, Y(p[i].y) - 5, "ABC"[i]);
-  s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="6" fill="none" stroke="{}" stroke-width="2.5"/>)~", X(f.x), Y(f.y), colour);
+  s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="6" fill="none" stroke="{}" stroke-width="2.5"/>)~", X(f.x),
+                   Y(f.y), colour);
   s += fmt::format(R"~(<text x="{}" y="36" font-size="13">{}</text>)~", x0 + 10, title);
   return s;
 }
@@ -125,12 +127,16 @@ std::string affine_svg(const Case& c, const SvgOptions& opt) {
   rounded.kind = Kind::affine_barycentric;
   rounded.polygon3 = image;
   rounded.query3 = q;
-  std::string s = R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="500" font-family="monospace" font-size="11"><rect width="860" height="500" fill="white"/>)~";
-  s += fmt::format(R"~(<text x="10" y="16" font-size="13">affine-barycentric: before and after f(p) = A p + d, rounded in double</text>)~");
+  std::string s =
+      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="500" font-family="monospace" font-size="11"><rect width="860" height="500" fill="white"/>)~";
+  s += fmt::format(
+      R"~(<text x="10" y="16" font-size="13">affine-barycentric: before and after f(p) = A p + d, rounded in double</text>)~");
   s += triangle_panel(c.polygon3, c.query3, 0, "before: exact " + location_name(truth, FillRule::evenodd), "#1f3b73");
-  s += triangle_panel(image, q, 430, "after (rounded): exact " + location_name(cgal_truth(rounded), FillRule::evenodd), colour);
+  s += triangle_panel(image, q, 430, "after (rounded): exact " + location_name(cgal_truth(rounded), FillRule::evenodd),
+                      colour);
   s += fmt::format(R"~(<text x="10" y="460">{}</text>)~", verdict);
-  s += fmt::format(R"~(<text x="10" y="478">P = ({}, {}, {})</text>)~", hexfloat(c.query3.x), hexfloat(c.query3.y), hexfloat(c.query3.z));
+  s += fmt::format(R"~(<text x="10" y="478">P = ({}, {}, {})</text>)~", hexfloat(c.query3.x), hexfloat(c.query3.y),
+                   hexfloat(c.query3.z));
   return s + "</svg>\n";
 }
 
@@ -157,8 +163,9 @@ std::string overview_panel(const Case& c, const Planar& p, const Truth& truth, c
   std::string s = fmt::format(
       R"~(<polygon points="{}" fill="#cfe0f5" fill-rule="evenodd" stroke="#1f3b73" stroke-width="1.5"/>)~", pts);
   for (std::size_t i = 0; i < p.poly.size(); ++i)
-    s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="3" fill="#1f3b73"/><text x="{:.3f}" y="{:.3f}">v{}</text>)~",
-                     X(p.poly[i].x), Y(p.poly[i].y), X(p.poly[i].x) + 5, Y(p.poly[i].y) - 5, i);
+    s +=
+        fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="3" fill="#1f3b73"/><text x="{:.3f}" y="{:.3f}">v{}</text>)~",
+                    X(p.poly[i].x), Y(p.poly[i].y), X(p.poly[i].x) + 5, Y(p.poly[i].y) - 5, i);
   s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="5" fill="none" stroke="#c0392b" stroke-width="2"/>)~",
                    X(p.focus.x), Y(p.focus.y));
   s += fmt::format(R"~(<text x="20" y="20" font-size="13">{}: exact {}{}</text>)~", name(c.kind),
@@ -246,10 +253,11 @@ std::string inset_panel(const Case& c, const Planar& p, const Box& b, const SvgO
   const Point2 grid_at = ray ? drop_axis(c.ray.origin, p.axis) : p.focus;
   const double ux = ulp_at(grid_at.x, std::max(std::fabs(b.lo_x), std::fabs(b.hi_x)) * 0x1p-52, in.in_float);
   const double uy = ulp_at(grid_at.y, std::max(std::fabs(b.lo_y), std::fabs(b.hi_y)) * 0x1p-52, in.in_float);
-  std::string s = fmt::format(R"~(<defs><clipPath id="inset"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath></defs>)~",
-                              in.x0, in.y0, in.box, in.box);
-  s += fmt::format(R"~(<rect x="{}" y="{}" width="{}" height="{}" fill="#fafafa" stroke="#999"/>)~", in.x0, in.y0, in.box,
-                   in.box);
+  std::string s =
+      fmt::format(R"~(<defs><clipPath id="inset"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath></defs>)~",
+                  in.x0, in.y0, in.box, in.box);
+  s += fmt::format(R"~(<rect x="{}" y="{}" width="{}" height="{}" fill="#fafafa" stroke="#999"/>)~", in.x0, in.y0,
+                   in.box, in.box);
   if (!ray) s += inset_edges(p, in);
   int wrong = 0;
   s += inset_dots(c, p, in, opt, &wrong);
@@ -258,7 +266,8 @@ std::string inset_panel(const Case& c, const Planar& p, const Box& b, const SvgO
       in.ix(-0.5), in.iy(0.5), in.cell, in.cell);
   s += fmt::format(R"~(<text x="{}" y="{}">{} around it, +-{} ulps: x ulp {}, y ulp {}</text>)~", in.x0, in.y0 - 28,
                    ray ? "ray origins" : (in.in_float ? "floats" : "doubles"), in.g, hexfloat(ux), hexfloat(uy));
-  s += fmt::format(R"~(<text x="{}" y="{}">blue: exact inside, black: boundary, white: outside</text>)~", in.x0, in.y0 - 14);
+  s += fmt::format(R"~(<text x="{}" y="{}">blue: exact inside, black: boundary, white: outside</text>)~", in.x0,
+                   in.y0 - 14);
   if (opt.impl)
     s += fmt::format(R"~(<text x="{}" y="{}" fill="#c0392b">red rings: {} wrong ({} of {})</text>)~", in.x0,
                      in.y0 + in.box + 18, opt.impl->name, wrong, (2 * in.g + 1) * (2 * in.g + 1));
@@ -272,7 +281,8 @@ std::string case_svg(const Case& c, const SvgOptions& opt) {
   const Truth truth = cgal_truth(c);
   const Planar p = planar(c, truth);
   const Box b = bounds(p);
-  std::string s = R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
+  std::string s =
+      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
   s += R"~(<rect width="860" height="520" fill="white"/>)~";
   s += overview_panel(c, p, truth, b);
   s += inset_panel(c, p, b, opt);

@@ -58,7 +58,8 @@ class Collector : public benchmark::ConsoleReporter {
 
 std::vector<Case> pregenerate(Kind kind, bool uniform) {
   std::vector<Case> cases;
-  for (std::uint64_t i = 0; i < kPregenerated; ++i) cases.push_back(generate(kind, 1, i, GenOptions{false, uniform}).value);
+  for (std::uint64_t i = 0; i < kPregenerated; ++i)
+    cases.push_back(generate(kind, 1, i, GenOptions{false, uniform}).value);
   return cases;
 }
 
@@ -73,7 +74,8 @@ void register_impl_alone(Kind kind, const Impl& impl, bool uniform) {
                                    benchmark::DoNotOptimize(a);
                                  }
                                  st.SetItemsProcessed(st.iterations());
-                               })->MinTime(0.3);
+                               })
+      ->MinTime(0.3);
 }
 
 /// Orientation queries: generic (uniform grid points) or degenerate (the
@@ -110,7 +112,8 @@ void register_orientations() {
     for (const auto& entry : engines) {
       const PredicateEngine engine = entry.first;  // a plain variable: lambdas capture it (clang 14)
       const char* ename = entry.second;
-      benchmark::RegisterBenchmark(fmt::format("orient2d/{}/{}", ename, mix).c_str(), [in2, engine](benchmark::State& st) {
+      benchmark::RegisterBenchmark(fmt::format("orient2d/{}/{}", ename, mix).c_str(), [in2,
+                                                                                       engine](benchmark::State& st) {
         std::size_t i = 0;
         for (auto _ : st) {
           const auto& q = (*in2)[i++ % in2->size()];
@@ -118,7 +121,8 @@ void register_orientations() {
         }
         st.SetItemsProcessed(st.iterations());
       })->MinTime(0.2);
-      benchmark::RegisterBenchmark(fmt::format("orient3d/{}/{}", ename, mix).c_str(), [in3, engine](benchmark::State& st) {
+      benchmark::RegisterBenchmark(fmt::format("orient3d/{}/{}", ename, mix).c_str(), [in3,
+                                                                                       engine](benchmark::State& st) {
         std::size_t i = 0;
         for (auto _ : st) {
           const auto& q = (*in3)[i++ % in3->size()];
@@ -216,15 +220,20 @@ int main(int argc, char** argv) {
       const double alone = collector.items_per_second[fmt::format("impl/{}/{}", name(kind), mix)];
       const CampaignRate c = time_campaign(t, 0, 1, uniform, 1.0);
       const double ratio = alone > 0 ? c.target_cases_per_second / alone : 0;
-      fmt::print("{:<26} {:<11} {:>14.0f} {:>14.0f} {:>8.4f}\n", name(kind), mix, alone, c.target_cases_per_second, ratio);
-      out["campaign_vs_impl"].push_back({{"kind", name(kind)}, {"impl", impl_name}, {"mix", mix},
+      fmt::print("{:<26} {:<11} {:>14.0f} {:>14.0f} {:>8.4f}\n", name(kind), mix, alone, c.target_cases_per_second,
+                 ratio);
+      out["campaign_vs_impl"].push_back({{"kind", name(kind)},
+                                         {"impl", impl_name},
+                                         {"mix", mix},
                                          {"impl_alone_per_second", alone},
-                                         {"campaign_per_second", c.target_cases_per_second}, {"ratio", ratio}});
+                                         {"campaign_per_second", c.target_cases_per_second},
+                                         {"ratio", ratio}});
     }
   }
 
   fmt::print("\n== campaign with every double-input target of a kind (as audit runs it), 1 thread ==\n");
-  fmt::print("{:<26} {:<11} {:>8} {:>14} {:>14} {:>8}\n", "kind", "mix", "targets", "impls alone/s", "campaign/s", "ratio");
+  fmt::print("{:<26} {:<11} {:>8} {:>14} {:>14} {:>8}\n", "kind", "mix", "targets", "impls alone/s", "campaign/s",
+             "ratio");
   for (const auto& subject : kSubjects) {
     const Kind kind = subject.first;
     const std::vector<Target> targets = select_targets({"*/double", "*/double/fma"}, {kind});
@@ -238,9 +247,12 @@ int main(int argc, char** argv) {
       const std::string mix = uniform ? "generic" : "degenerate";
       fmt::print("{:<26} {:<11} {:>8} {:>14.0f} {:>14.0f} {:>8.4f}\n", name(kind), mix, targets.size(),
                  1 / seconds_per_case, campaign_cases, ratio);
-      out["campaign_all_targets_vs_impls"].push_back({{"kind", name(kind)}, {"mix", mix}, {"targets", targets.size()},
+      out["campaign_all_targets_vs_impls"].push_back({{"kind", name(kind)},
+                                                      {"mix", mix},
+                                                      {"targets", targets.size()},
                                                       {"impls_alone_cases_per_second", 1 / seconds_per_case},
-                                                      {"campaign_cases_per_second", campaign_cases}, {"ratio", ratio}});
+                                                      {"campaign_cases_per_second", campaign_cases},
+                                                      {"ratio", ratio}});
     }
   }
 
@@ -260,8 +272,8 @@ int main(int argc, char** argv) {
   const std::vector<Target> all = select_targets({}, {});
   const auto [one, many] = best_of_interleaved(all, 1, all, cores, 2.0);
   const double scaling = one > 0 ? many / one : 0;
-  fmt::print("1 thread {:.0f}/s, {} threads {:.0f}/s (best of 3 interleaved runs each): scaling {:.2f}x\n", one,
-             cores, many, scaling);
+  fmt::print("1 thread {:.0f}/s, {} threads {:.0f}/s (best of 3 interleaved runs each): scaling {:.2f}x\n", one, cores,
+             many, scaling);
   out["threads"] = {{"one", one}, {"all", many}, {"cores", cores}, {"scaling", scaling}};
 
   fmt::print("\n== plugin (isolated child) against built-in, crossing test, point-in-polygon, {} threads ==\n", cores);
@@ -269,9 +281,11 @@ int main(int argc, char** argv) {
   const std::string spec = plugins + "/libexample_point_crossing.so:crossing_test";
   std::string why;
   if (probe_plugin(spec, Kind::point_in_polygon, &why)) {
-    const Impl& plugin = register_implementation(make_plugin_impl(spec, Kind::point_in_polygon, Policy::half_open, FillRule::evenodd));
-    const auto [p, b] = best_of_interleaved({{&plugin, Kind::point_in_polygon}}, cores,
-                                            select_targets({"crossing-parity/double"}, {Kind::point_in_polygon}), cores, 2.0);
+    const Impl& plugin =
+        register_implementation(make_plugin_impl(spec, Kind::point_in_polygon, Policy::half_open, FillRule::evenodd));
+    const auto [p, b] =
+        best_of_interleaved({{&plugin, Kind::point_in_polygon}}, cores,
+                            select_targets({"crossing-parity/double"}, {Kind::point_in_polygon}), cores, 2.0);
     const double ratio = b > 0 ? p / b : 0;
     fmt::print("plugin {:.0f}/s, built-in {:.0f}/s (best of 3 interleaved runs each): ratio {:.2f}\n", p, b, ratio);
     out["plugin_vs_builtin"] = {{"plugin", p}, {"builtin", b}, {"ratio", ratio}};
@@ -288,7 +302,8 @@ int main(int argc, char** argv) {
     const TargetStats &a = targeted.result.stats[t], &b = uniform.result.stats[t];
     std::string line;
     for (std::size_t c = 0; c < std::size(kAllMismatches); ++c) {
-      const bool ta = a.first_index_by_class[c] != TargetStats::kNever, ub = b.first_index_by_class[c] != TargetStats::kNever;
+      const bool ta = a.first_index_by_class[c] != TargetStats::kNever,
+                 ub = b.first_index_by_class[c] != TargetStats::kNever;
       if (!ta && !ub) continue;
       found_t += ta, found_u += ub;
       auto when = [](const TargetStats& s, std::size_t k) {
@@ -297,11 +312,11 @@ int main(int argc, char** argv) {
                    : fmt::format("#{} {:.3f}s", s.first_index_by_class[k], s.first_seconds_by_class[k]);
       };
       line += fmt::format(" {}: {} / {};", name(kAllMismatches[c]), when(a, c), when(b, c));
-      out["first_detection"][fmt::format("{} {}", all[t].impl->name, name(all[t].kind))][std::string(name(kAllMismatches[c]))] = {
-          {"targeted_case_index", ta ? json(a.first_index_by_class[c]) : json(nullptr)},
-          {"targeted_seconds", ta ? json(a.first_seconds_by_class[c]) : json(nullptr)},
-          {"uniform_case_index", ub ? json(b.first_index_by_class[c]) : json(nullptr)},
-          {"uniform_seconds", ub ? json(b.first_seconds_by_class[c]) : json(nullptr)}};
+      out["first_detection"][fmt::format("{} {}", all[t].impl->name, name(all[t].kind))][std::string(
+          name(kAllMismatches[c]))] = {{"targeted_case_index", ta ? json(a.first_index_by_class[c]) : json(nullptr)},
+                                       {"targeted_seconds", ta ? json(a.first_seconds_by_class[c]) : json(nullptr)},
+                                       {"uniform_case_index", ub ? json(b.first_index_by_class[c]) : json(nullptr)},
+                                       {"uniform_seconds", ub ? json(b.first_seconds_by_class[c]) : json(nullptr)}};
     }
     if (!line.empty()) fmt::print("{} {}:{}\n", all[t].impl->name, name(all[t].kind), line);
   }

@@ -22,7 +22,8 @@ struct Run {
   std::vector<nlohmann::json> records;
 };
 
-Run run(const std::vector<Target>& targets, std::uint32_t shard, std::uint32_t shards, int jobs, std::uint64_t cases = 1000) {
+Run run(const std::vector<Target>& targets, std::uint32_t shard, std::uint32_t shards, int jobs,
+        std::uint64_t cases = 1000) {
   CampaignOptions opt;
   opt.seed = 11;
   opt.cases = cases;
@@ -30,10 +31,13 @@ Run run(const std::vector<Target>& targets, std::uint32_t shard, std::uint32_t s
   opt.shard = shard;
   opt.shards = shards;
   Run r;
-  r.result = run_campaign(targets, opt, [&](const Finding& f, const Target& t) {
-    r.findings.insert({f.index, std::string(name(f.source))});
-    r.records.push_back(finding_record(f, t));
-  }, nullptr);
+  r.result = run_campaign(
+      targets, opt,
+      [&](const Finding& f, const Target& t) {
+        r.findings.insert({f.index, std::string(name(f.source))});
+        r.records.push_back(finding_record(f, t));
+      },
+      nullptr);
   return r;
 }
 
@@ -62,11 +66,13 @@ BOOST_AUTO_TEST_CASE(same_seed_same_findings) {
   const std::vector<Target> targets = select_targets({"*/double"}, {Kind::point_in_triangle});
   const Run a = run(targets, 0, 1, 2, 512), b = run(targets, 0, 1, 1, 512);
   BOOST_TEST((a.findings == b.findings));
-  for (std::size_t t = 0; t < targets.size(); ++t) BOOST_TEST(a.result.stats[t].mismatches == b.result.stats[t].mismatches);
+  for (std::size_t t = 0; t < targets.size(); ++t)
+    BOOST_TEST(a.result.stats[t].mismatches == b.result.stats[t].mismatches);
 }
 
 BOOST_AUTO_TEST_CASE(log_records_and_report_have_the_fixed_fields) {
-  const std::vector<Target> targets{{&crossing(), Kind::point_in_polygon}, {find_impl("woop-watertight/float"), Kind::ray_triangle}};
+  const std::vector<Target> targets{{&crossing(), Kind::point_in_polygon},
+                                    {find_impl("woop-watertight/float"), Kind::ray_triangle}};
   const Run r = run(targets, 0, 1, 2);
   BOOST_TEST_REQUIRE(!r.records.empty());
   for (const auto& rec : r.records) {

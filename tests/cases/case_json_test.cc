@@ -32,9 +32,24 @@ std::string point_case(const std::string& polygon, const std::string& query) {
 BOOST_AUTO_TEST_SUITE(cases)
 
 BOOST_AUTO_TEST_CASE(hexfloat_round_trips_every_class_of_double) {
-  const double values[] = {0.0, -0.0, 0x1p-1074, -0x1p-1074, 0x0.fffffffffffffp-1022, DBL_MIN, DBL_MAX,
-                           -DBL_MAX, 1.0, std::nextafter(1.0, 2.0), std::nextafter(1.0, 0.0), 0.1, -3.75,
-                           0x1.8p+1, 1e300, 1e-300, FLT_MAX, FLT_MIN};
+  const double values[] = {0.0,
+                           -0.0,
+                           0x1p-1074,
+                           -0x1p-1074,
+                           0x0.fffffffffffffp-1022,
+                           DBL_MIN,
+                           DBL_MAX,
+                           -DBL_MAX,
+                           1.0,
+                           std::nextafter(1.0, 2.0),
+                           std::nextafter(1.0, 0.0),
+                           0.1,
+                           -3.75,
+                           0x1.8p+1,
+                           1e300,
+                           1e-300,
+                           FLT_MAX,
+                           FLT_MIN};
   for (double v : values) {
     double back = 1;
     std::string err;
@@ -69,10 +84,8 @@ BOOST_AUTO_TEST_CASE(decimal_and_numbers_are_accepted) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_input_names_file_line_and_field) {
-  BOOST_TEST(read_error(point_case(kSquare, R"(["nan",1])")) ==
-             "case.json:1: field 'query[0]': 'nan' is not a number");
-  BOOST_TEST(read_error(point_case(kSquare, R"(["inf",1])")) ==
-             "case.json:1: field 'query[0]': 'inf' is not a number");
+  BOOST_TEST(read_error(point_case(kSquare, R"(["nan",1])")) == "case.json:1: field 'query[0]': 'nan' is not a number");
+  BOOST_TEST(read_error(point_case(kSquare, R"(["inf",1])")) == "case.json:1: field 'query[0]': 'inf' is not a number");
   BOOST_TEST(read_error(point_case(kSquare, R"(["1e999",1])")) ==
              "case.json:1: field 'query[0]': '1e999' overflows to infinity, not a valid coordinate");
   BOOST_TEST(read_error(point_case(kSquare, R"(["0x1p+0abc",1])")) ==
@@ -101,8 +114,10 @@ BOOST_AUTO_TEST_CASE(bad_input_names_file_line_and_field) {
              "case.json:1: field 'query[0]': integer 9007199254740993 is not exactly representable as a double");
   BOOST_TEST(read_error(R"({"kind":"ray-triangle","triangle":[[0,0,0],[1,0,0],[0,1,0]],"ray":{"origin":[0,0,1]}})") ==
              "case.json:1: field 'ray.direction': missing");
-  BOOST_TEST(read_error(R"({"kind":"affine-barycentric","triangle":[[0,0,0],[1,0,0],[0,1,0]],"query":[0,0,0],"transform":[[1,0,0,0]]})") ==
-             "case.json:1: field 'transform': expected 3 rows of 4 numbers ([A | d])");
+  BOOST_TEST(
+      read_error(
+          R"({"kind":"affine-barycentric","triangle":[[0,0,0],[1,0,0],[0,1,0]],"query":[0,0,0],"transform":[[1,0,0,0]]})") ==
+      "case.json:1: field 'transform': expected 3 rows of 4 numbers ([A | d])");
   BOOST_TEST(read_error("[1,2,3]") == "case.json:1: field '(case)': expected an object, got array");
 }
 

@@ -48,11 +48,10 @@ BOOST_AUTO_TEST_CASE(exact_classes_are_confirmed_by_the_oracle) {
     const Truth t = cgal_truth(g.value);
     for (const Claim& c : point_claims)
       if (has(g.classes, c.made))
-        BOOST_TEST(has(t.degeneracy, c.confirmed), name(c.made) << " at index " << i << ": "
-                                                                 << case_to_json(g.value).dump());
+        BOOST_TEST(has(t.degeneracy, c.confirmed), name(c.made)
+                                                       << " at index " << i << ": " << case_to_json(g.value).dump());
     // a query on an edge is on that edge or, where edges meet, on a vertex
-    if (has(g.classes, CaseClass::exact_edge))
-      BOOST_TEST((t.boundary != Boundary::none), "exact-edge at index " << i);
+    if (has(g.classes, CaseClass::exact_edge)) BOOST_TEST((t.boundary != Boundary::none), "exact-edge at index " << i);
   }
   for (std::uint64_t i = 0; i < 4000; ++i) {
     const Generated g = generate(Kind::ray_polygon, kSeed, i);
@@ -60,14 +59,11 @@ BOOST_AUTO_TEST_CASE(exact_classes_are_confirmed_by_the_oracle) {
     if (has(t.degeneracy, Degeneracy::degenerate_polygon)) continue;
     auto ctx = [&] { return case_to_json(g.value).dump(); };
     if (has(g.classes, CaseClass::in_plane)) BOOST_TEST(t.meet == PlaneMeet::in_plane, ctx());
-    if (has(g.classes, CaseClass::origin_on_plane))
-      BOOST_TEST(t.meet == PlaneMeet::origin_on_plane, ctx());
+    if (has(g.classes, CaseClass::origin_on_plane)) BOOST_TEST(t.meet == PlaneMeet::origin_on_plane, ctx());
     if (has(g.classes, CaseClass::behind)) BOOST_TEST(t.meet == PlaneMeet::behind, ctx());
     // ray-vertex and ray-edge are claimed only when the ray meets the target exactly
-    if (has(g.classes, CaseClass::ray_vertex))
-      BOOST_TEST(has(t.degeneracy, Degeneracy::on_vertex), ctx());
-    if (has(g.classes, CaseClass::ray_edge))
-      BOOST_TEST(t.boundary != Boundary::none, ctx());
+    if (has(g.classes, CaseClass::ray_vertex)) BOOST_TEST(has(t.degeneracy, Degeneracy::on_vertex), ctx());
+    if (has(g.classes, CaseClass::ray_edge)) BOOST_TEST(t.boundary != Boundary::none, ctx());
   }
 }
 
@@ -77,8 +73,7 @@ BOOST_AUTO_TEST_CASE(every_class_appears_early) {
   for (Kind k : kAllKinds)
     for (bool f : {false, true})
       for (std::uint64_t i = 0; i < 2000; ++i)
-        for (const std::string& c : case_class_names(generate(k, kSeed, i, GenOptions{f}).classes))
-          ++seen[c];
+        for (const std::string& c : case_class_names(generate(k, kSeed, i, GenOptions{f}).classes)) ++seen[c];
   for (int b = 0; b < kCaseClassCount; ++b) {
     const std::string n(name(CaseClass(std::uint64_t(1) << b)));
     BOOST_TEST(seen[n] > 0, "class " << n << " never generated");

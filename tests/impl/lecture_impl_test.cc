@@ -1,7 +1,7 @@
 // The lecture's tests in code: right on textbook cases, and each with a
 // documented failure beside its exact truth.
-#include <boost/test/unit_test.hpp>
 #include <fmt/format.h>
+#include <boost/test/unit_test.hpp>
 
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/check/compare.h"
@@ -38,12 +38,14 @@ const Impl& named_impl(const std::string& n) {
 BOOST_AUTO_TEST_SUITE(impl)
 
 BOOST_AUTO_TEST_CASE(every_lecture_test_in_every_lane) {
-  const char* algorithms[] = {"winding-angles-nonzero", "winding-angles-evenodd", "crossing-signed",
-                              "crossing-parity", "halfspace-convex", "barycentric-inside",
+  const char* algorithms[] = {"winding-angles-nonzero",    "winding-angles-evenodd",
+                              "crossing-signed",           "crossing-parity",
+                              "halfspace-convex",          "barycentric-inside",
                               "ray-plane+crossing-parity", "ray-plane+crossing-signed",
-                              "ray-plane+winding-angles", "ray-plane+winding-angles-3d",
-                              "ray-plane+halfspace", "ray-plane+barycentric-3d", "moller-trumbore",
-                              "woop-watertight", "barycentric-cramer", "affine+barycentric-3d"};
+                              "ray-plane+winding-angles",  "ray-plane+winding-angles-3d",
+                              "ray-plane+halfspace",       "ray-plane+barycentric-3d",
+                              "moller-trumbore",           "woop-watertight",
+                              "barycentric-cramer",        "affine+barycentric-3d"};
   for (const char* a : algorithms)
     for (const char* lane : {"float", "double", "double/fma"})
       BOOST_TEST(find_impl(std::string(a) + "/" + lane) != nullptr, a << "/" << lane);
@@ -56,7 +58,8 @@ BOOST_AUTO_TEST_CASE(textbook_cases) {
   Case tri_in = parse(R"({"kind":"point-in-triangle","triangle":[[0,0],[4,0],[0,4]],"query":[1,1]})");
   Case tri_out = tri_in;
   tri_out.query2 = {3, 3};
-  const Case ray_hit = parse(R"({"kind":"ray-triangle","triangle":[[0,0,0],[4,0,0],[0,4,1]],"ray":{"origin":[1,1,5],"direction":[0,0,-1]}})");
+  const Case ray_hit = parse(
+      R"({"kind":"ray-triangle","triangle":[[0,0,0],[4,0,0],[0,4,1]],"ray":{"origin":[1,1,5],"direction":[0,0,-1]}})");
   Case ray_miss = ray_hit;
   ray_miss.ray.origin = {3, 3, 5};
   Case ray_away = ray_hit;

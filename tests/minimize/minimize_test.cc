@@ -30,8 +30,8 @@ BOOST_AUTO_TEST_CASE(planted_vertex_bug_shrinks_to_its_minimum) {
   // a 9-vertex star with 17-digit coordinates, queried on vertex 4
   Case c;
   c.kind = Kind::point_in_polygon;
-  c.polygon2 = {{0.1, 0.2}, {3.3, 0.7}, {5.125, 2.2}, {4.7, 5.9}, {2.3, 7.1},
-                {0.75, 5.3}, {-1.9, 6.6}, {-2.4, 3.1}, {-1.1, 1.7}};
+  c.polygon2 = {{0.1, 0.2},  {3.3, 0.7},  {5.125, 2.2}, {4.7, 5.9}, {2.3, 7.1},
+                {0.75, 5.3}, {-1.9, 6.6}, {-2.4, 3.1},  {-1.1, 1.7}};
   c.query2 = c.polygon2[4];
   std::vector<MinimizeStep> steps;
   const Minimized m = minimize(planted, c, Mismatches(Mismatch::boundary_policy), MinimizeOptions{},

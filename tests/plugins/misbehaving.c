@@ -3,13 +3,13 @@
  * exactly on small inputs (PNPOLY with the boundary reported). */
 #include <stddef.h>
 
-static int on_vertex(const double *xy, size_t n, double qx, double qy) {
+static int on_vertex(const double* xy, size_t n, double qx, double qy) {
   for (size_t i = 0; i < n; ++i)
     if (xy[2 * i] == qx && xy[2 * i + 1] == qy) return 1;
   return 0;
 }
 
-static int pnpoly(const double *xy, size_t n, double qx, double qy) {
+static int pnpoly(const double* xy, size_t n, double qx, double qy) {
   int inside = 0;
   for (size_t i = 0, j = n - 1; i < n; j = i++) {
     const double xi = xy[2 * i], yi = xy[2 * i + 1], xj = xy[2 * j], yj = xy[2 * j + 1];
@@ -18,15 +18,15 @@ static int pnpoly(const double *xy, size_t n, double qx, double qy) {
   return inside;
 }
 
-int crash_on_vertex(const double *xy, size_t n, double qx, double qy) {
+int crash_on_vertex(const double* xy, size_t n, double qx, double qy) {
   if (on_vertex(xy, n, qx, qy)) {
-    volatile int *p = NULL;
+    volatile int* p = NULL;
     return *p;
   }
   return pnpoly(xy, n, qx, qy);
 }
 
-int hang_on_vertex(const double *xy, size_t n, double qx, double qy) {
+int hang_on_vertex(const double* xy, size_t n, double qx, double qy) {
   volatile int forever = 1;
   if (on_vertex(xy, n, qx, qy))
     while (forever) {
@@ -34,7 +34,7 @@ int hang_on_vertex(const double *xy, size_t n, double qx, double qy) {
   return pnpoly(xy, n, qx, qy);
 }
 
-int returns_seven(const double *xy, size_t n, double qx, double qy) {
+int returns_seven(const double* xy, size_t n, double qx, double qy) {
   (void)xy, (void)n, (void)qx, (void)qy;
   return 7;
 }

@@ -97,7 +97,8 @@ BOOST_AUTO_TEST_CASE(markdown_has_a_row_per_target) {
   const std::vector<Target> targets = select_targets({"woop-watertight/*"}, {});
   const std::string md = report_markdown(targets, audit(targets));
   for (const Target& t : targets)
-    BOOST_TEST(md.find("| " + t.impl->name + " | " + std::string(name(t.kind)) + " |") != std::string::npos, t.impl->name);
+    BOOST_TEST(md.find("| " + t.impl->name + " | " + std::string(name(t.kind)) + " |") != std::string::npos,
+               t.impl->name);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -1,8 +1,8 @@
 // Danger maps: the counts equal a direct exact computation done here.
 #include <cmath>
 
-#include <boost/test/unit_test.hpp>
 #include <gmpxx.h>
+#include <boost/test/unit_test.hpp>
 
 #include "polyaudit/oracle/oracle.h"
 #include "polyaudit/report/grid.h"
@@ -20,11 +20,15 @@ BOOST_AUTO_TEST_CASE(classroom_counts_match_a_direct_computation) {
     double px = 0.5;
     for (int i = 0; i < n; ++i, px = std::nextafter(px, 1.0)) {
       const double naive = (12 - px) * (24 - py) - (12 - py) * (24 - px);
-      const int exact = sgn(mpq_class(mpq_class(12) - px) * (mpq_class(24) - py) - (mpq_class(12) - py) * (mpq_class(24) - px));
+      const int exact =
+          sgn(mpq_class(mpq_class(12) - px) * (mpq_class(24) - py) - (mpq_class(12) - py) * (mpq_class(24) - px));
       const int got = naive > 0 ? 1 : (naive < 0 ? -1 : 0);
-      if (got == exact) ++correct;
-      else if (got == 0) ++false_zero;
-      else ++wrong;
+      if (got == exact)
+        ++correct;
+      else if (got == 0)
+        ++false_zero;
+      else
+        ++wrong;
     }
   }
   const DangerMap m = orientation_map(1, n);

@@ -26,16 +26,16 @@ struct Target {
 
 /// What a finding was answered on.
 enum class FindingSource {
-  generated_case,    ///< the generated case itself ("case")
-  rotate,            ///< its rotation, reversal or scale (`inconsistent`)
+  generated_case,  ///< the generated case itself ("case")
+  rotate,          ///< its rotation, reversal or scale (`inconsistent`)
   reverse,
   scale,
   fan,               ///< a cell of a fan around a shared point (partition, watertight)
   transformed_mesh,  ///< a face of a transformed closed mesh (watertight)
 };
-inline constexpr FindingSource kAllFindingSources[] = {FindingSource::generated_case, FindingSource::rotate,
-                                                       FindingSource::reverse,        FindingSource::scale,
-                                                       FindingSource::fan,            FindingSource::transformed_mesh};
+inline constexpr FindingSource kAllFindingSources[] = {
+    FindingSource::generated_case, FindingSource::rotate, FindingSource::reverse,
+    FindingSource::scale,          FindingSource::fan,    FindingSource::transformed_mesh};
 /// The name in JSON: "case", "rotate", "reverse", "scale", "fan", "transformed-mesh".
 std::string_view name(FindingSource s);
 /// The source a rewrite's inconsistency is found on.
@@ -43,18 +43,18 @@ FindingSource source_of(Rewrite r);
 
 /// A verified mismatch.
 struct Finding {
-  std::size_t target = 0;        ///< index into the campaign's targets
+  std::size_t target = 0;  ///< index into the campaign's targets
   std::uint64_t seed = 0, index = 0;
   FindingSource source = FindingSource::generated_case;
-  Case value;                    ///< the case that was answered wrongly
+  Case value;  ///< the case that was answered wrongly
   Truth truth;
   ImplAnswer got;
   Mismatches classes = 0;
   CaseClasses case_classes = 0;
-  int fan_claims = -1;           ///< for partition and watertight: cells that claimed it
-  std::vector<Case> fan_cells;   ///< for partition and watertight: every cell of the fan
-  double seconds = 0;            ///< since the campaign started
-  bool minimized = false;        ///< value is the minimizer's output, not the generated case
+  int fan_claims = -1;                  ///< for partition and watertight: cells that claimed it
+  std::vector<Case> fan_cells;          ///< for partition and watertight: every cell of the fan
+  double seconds = 0;                   ///< since the campaign started
+  bool minimized = false;               ///< value is the minimizer's output, not the generated case
   std::optional<FlipCause> flip_cause;  ///< affine-flip only
 };
 
@@ -62,8 +62,8 @@ struct Finding {
 struct FamilyStats {
   std::uint64_t cases = 0;
   std::uint64_t flips_transform = 0, flips_inside_test = 0;  ///< affine-flips by cause
-  std::uint64_t failed = 0;   ///< NaN or "degenerate" for a non-singular map
-  std::vector<double> ulps;   ///< the lambda error of every answered case, in ulps
+  std::uint64_t failed = 0;                                  ///< NaN or "degenerate" for a non-singular map
+  std::vector<double> ulps;                                  ///< the lambda error of every answered case, in ulps
 };
 /// kTransformFamilies, then every case of the target.
 inline constexpr std::size_t kFamilySlots = std::size(kTransformFamilies) + 1;
@@ -72,7 +72,7 @@ inline constexpr std::size_t kFamilySlots = std::size(kTransformFamilies) + 1;
 struct TargetStats {
   std::uint64_t cases = 0, mismatches = 0;
   std::uint64_t by_class[std::size(kAllMismatches)] = {};
-  std::uint64_t by_degeneracy[std::size(kAllDegeneracies)] = {};      ///< of mismatching cases
+  std::uint64_t by_degeneracy[std::size(kAllDegeneracies)] = {};  ///< of mismatching cases
   std::uint64_t cases_by_degeneracy[std::size(kAllDegeneracies)] = {};
   std::uint64_t cases_by_class[kCaseClassCount] = {};
   double first_mismatch_seconds = -1;
@@ -85,15 +85,15 @@ struct TargetStats {
     std::fill(std::begin(first_seconds_by_class), std::end(first_seconds_by_class), -1.0);
   }
   static constexpr std::uint64_t kNever = ~std::uint64_t(0);
-  std::vector<Finding> witnesses;  ///< the first finding of each class
-  std::array<FamilyStats, kFamilySlots> families;  ///< affine-barycentric targets only
+  std::vector<Finding> witnesses;                                ///< the first finding of each class
+  std::array<FamilyStats, kFamilySlots> families;                ///< affine-barycentric targets only
   std::uint64_t transformed_corners = 0, transformed_leaks = 0;  ///< ray tests on transformed meshes
 };
 
 struct CampaignOptions {
   std::uint64_t seed = 1;
-  double seconds = 30;           ///< wall-clock budget, when cases == 0
-  std::uint64_t cases = 0;       ///< cases per (kind, lane input) group; 0 = by time
+  double seconds = 30;      ///< wall-clock budget, when cases == 0
+  std::uint64_t cases = 0;  ///< cases per (kind, lane input) group; 0 = by time
   int jobs = 1;
   std::uint32_t shard = 0, shards = 1;  ///< this shard of the index space, K/N
   std::uint64_t first_block = 0;        ///< resume: blocks already done per group
@@ -124,18 +124,17 @@ struct WitnessSummary {
 };
 
 struct CampaignResult {
-  std::vector<TargetStats> stats;      ///< parallel to the targets
+  std::vector<TargetStats> stats;  ///< parallel to the targets
   WitnessSummary minimized;
   std::uint64_t oracle_disagreements = 0;
-  std::uint64_t blocks_done = 0;       ///< per group, for --resume
+  std::uint64_t blocks_done = 0;  ///< per group, for --resume
   double seconds = 0;
   bool interrupted = false;
 };
 
 /// The targets of every available registered implementation (built-in or
 /// plugin) on each of its kinds, filtered by name globs and kinds.
-std::vector<Target> select_targets(const std::vector<std::string>& impl_globs,
-                                    const std::vector<Kind>& kinds);
+std::vector<Target> select_targets(const std::vector<std::string>& impl_globs, const std::vector<Kind>& kinds);
 
 /// Runs the campaign. Deterministic in its findings for a given case count.
 CampaignResult run_campaign(const std::vector<Target>& targets, const CampaignOptions& opt,

@@ -16,7 +16,7 @@ nlohmann::json case_to_json(const Case& c);
 
 /// Parses one case object. On failure returns false and sets *err to
 /// "field '<path>': <problem>". A log record's "case" member is accepted too.
-bool case_from_json(const nlohmann::json& j, Case* out, std::string* err);
+bool case_from_json(const nlohmann::json& in, Case* out, std::string* err);
 
 /// A case read from a file, with the line its record starts on.
 struct LocatedCase {
@@ -29,7 +29,6 @@ struct LocatedCase {
 bool read_case_file(const std::string& path, std::vector<LocatedCase>* out, std::string* err);
 
 /// Same as read_case_file, on text already in memory; `path` only names it.
-bool parse_case_text(const std::string& text, const std::string& path,
-                     std::vector<LocatedCase>* out, std::string* err);
+bool parse_case_text(const std::string& text, const std::string& path, std::vector<LocatedCase>* out, std::string* err);
 
 }  // namespace polyaudit

@@ -53,8 +53,8 @@ struct JsonReadOptions {
 /// fails and the first line is a complete value, JSON Lines (blank lines
 /// skipped; a blank text has no records). False and *err
 /// "<path>:<line>: ..." on the first bad record.
-bool parse_json_records(const std::string& text, const std::string& path, const JsonReadOptions& opt,
-                        JsonRecords* out, std::string* err);
+bool parse_json_records(const std::string& text, const std::string& path, const JsonReadOptions& opt, JsonRecords* out,
+                        std::string* err);
 
 /// The notice for a dropped partial line, "<path>:<line>: ...", or "" for none.
 std::string partial_line_notice(const std::string& path, const JsonRecords& r);

@@ -28,10 +28,9 @@ enum class Mismatch : std::uint32_t {
 using Mismatches = std::uint32_t;
 
 inline constexpr Mismatch kAllMismatches[] = {
-    Mismatch::misclassified, Mismatch::false_boundary, Mismatch::boundary_policy,
-    Mismatch::partition,     Mismatch::watertight,     Mismatch::inconsistent,
-    Mismatch::affine_flip,   Mismatch::barycentric_error, Mismatch::invalid_answer,
-    Mismatch::crash,         Mismatch::timeout};
+    Mismatch::misclassified,  Mismatch::false_boundary, Mismatch::boundary_policy, Mismatch::partition,
+    Mismatch::watertight,     Mismatch::inconsistent,   Mismatch::affine_flip,     Mismatch::barycentric_error,
+    Mismatch::invalid_answer, Mismatch::crash,          Mismatch::timeout};
 
 std::string_view name(Mismatch m);
 std::vector<std::string> mismatch_names(Mismatches set);
@@ -64,7 +63,6 @@ std::string_view name(FlipCause c);
 FlipCause flip_cause(const Impl& impl, const Case& c, const Truth& truth);
 
 /// The lambda error in ulps as defined in CompareOptions (inf if got is degenerate or NaN).
-double barycentric_error_ulps(const std::array<mpq_class, 3>& exact,
-                              const BarycentricAnswer& got, Lane lane);
+double barycentric_error_ulps(const std::array<mpq_class, 3>& exact, const BarycentricAnswer& got, Lane lane);
 
 }  // namespace polyaudit

@@ -26,16 +26,15 @@ bool rewrite_case(const Case& c, Rewrite r, std::uint64_t salt, Case* out);
 /// A rewrite under which an implementation changed its answer.
 struct Inconsistency {
   Rewrite rewrite;
-  Case value;     ///< the rewritten case
-  Truth truth;    ///< its exact truth (the same answer as the original's)
-  ImplAnswer got; ///< the implementation's answer to it
+  Case value;      ///< the rewritten case
+  Truth truth;     ///< its exact truth (the same answer as the original's)
+  ImplAnswer got;  ///< the implementation's answer to it
 };
 
 /// Runs each rewrite of c (salted) that must not change impl's answer and
 /// returns those that did. A rewrite that changed the exact answer itself is
 /// a bug in the rewrites: it is counted in *broken and not returned.
 std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c, const Truth& truth,
-                                                const ImplAnswer& got, std::uint64_t salt, Scratch& s,
-                                                int* broken);
+                                                const ImplAnswer& got, std::uint64_t salt, Scratch& s, int* broken);
 
 }  // namespace polyaudit

@@ -45,7 +45,7 @@ std::vector<std::string> corpus_files(const std::string& path);
 
 /// One recorded value that the current build answers differently.
 struct Difference {
-  std::string field;     ///< "expected.evenodd" or "answers.<implementation>"
+  std::string field;  ///< "expected.evenodd" or "answers.<implementation>"
   std::string recorded;
   std::string received;
 };

@@ -12,7 +12,6 @@ namespace polyaudit {
 /// Every finding in `path`, in file order. A log's partial last line (a
 /// killed writer's) is left out and described in *notice. False and *err
 /// naming the file, line and field on bad input.
-bool read_findings(const std::string& path, std::vector<RecordedFinding>* out, std::string* notice,
-                   std::string* err);
+bool read_findings(const std::string& path, std::vector<RecordedFinding>* out, std::string* notice, std::string* err);
 
 }  // namespace polyaudit

@@ -10,28 +10,28 @@ namespace polyaudit {
 
 enum class CaseClass : std::uint64_t {
   // where the query is
-  exact_vertex = 1ull << 0,        ///< query exactly on a vertex
-  exact_edge = 1ull << 1,          ///< query exactly on an edge (dyadic point of it)
-  through_vertex = 1ull << 2,      ///< query's horizontal line through a vertex
-  tangent_vertex = 1ull << 3,      ///< ... through a local y-extremum vertex
-  near_hit = 1ull << 4,            ///< an exact configuration nudged by 1..256 ulps
-  generic = 1ull << 5,             ///< a random grid point, no built-in degeneracy
+  exact_vertex = 1ull << 0,    ///< query exactly on a vertex
+  exact_edge = 1ull << 1,      ///< query exactly on an edge (dyadic point of it)
+  through_vertex = 1ull << 2,  ///< query's horizontal line through a vertex
+  tangent_vertex = 1ull << 3,  ///< ... through a local y-extremum vertex
+  near_hit = 1ull << 4,        ///< an exact configuration nudged by 1..256 ulps
+  generic = 1ull << 5,         ///< a random grid point, no built-in degeneracy
   // the polygon
   convex = 1ull << 6,
   star_shaped = 1ull << 7,
-  non_simple = 1ull << 8,          ///< star polygon {n/k}: regions of winding >= 2
-  repeated_vertex = 1ull << 9,     ///< zero-length edges
-  collinear_run = 1ull << 10,      ///< three or more collinear consecutive vertices
+  non_simple = 1ull << 8,       ///< star polygon {n/k}: regions of winding >= 2
+  repeated_vertex = 1ull << 9,  ///< zero-length edges
+  collinear_run = 1ull << 10,   ///< three or more collinear consecutive vertices
   zero_area = 1ull << 11,
   clockwise = 1ull << 12,
-  large_n = 1ull << 13,            ///< 64 vertices or more
+  large_n = 1ull << 13,  ///< 64 vertices or more
   // magnitudes (exact power-of-two maps, so degeneracies survive)
-  huge = 1ull << 14,               ///< coordinates >= 2^40
-  tiny = 1ull << 15,               ///< coordinates <= 2^-500
+  huge = 1ull << 14,  ///< coordinates >= 2^40
+  tiny = 1ull << 15,  ///< coordinates <= 2^-500
   subnormal = 1ull << 16,
-  signed_zero = 1ull << 17,        ///< some zero coordinates are -0.0
-  far_small_extent = 1ull << 18,   ///< |x| in 1e6..1e15, extent < 1
-  mixed_exponent = 1ull << 19,     ///< x and y scaled by different powers of two
+  signed_zero = 1ull << 17,       ///< some zero coordinates are -0.0
+  far_small_extent = 1ull << 18,  ///< |x| in 1e6..1e15, extent < 1
+  mixed_exponent = 1ull << 19,    ///< x and y scaled by different powers of two
   // rays
   ray_edge = 1ull << 20,           ///< the ray passes exactly through an edge
   ray_vertex = 1ull << 21,         ///< the ray passes exactly through a vertex
@@ -41,26 +41,30 @@ enum class CaseClass : std::uint64_t {
   origin_near_plane = 1ull << 25,  ///< origin within ulps of the plane
   front_facing = 1ull << 26,
   back_facing = 1ull << 27,
-  behind = 1ull << 28,             ///< the plane is behind the origin
+  behind = 1ull << 28,  ///< the plane is behind the origin
   // lanes and transforms
-  float_representable = 1ull << 29,  ///< every input is a float (float lanes)
-  degenerate_transform = 1ull << 30, ///< singular or near-singular affine map
+  float_representable = 1ull << 29,   ///< every input is a float (float lanes)
+  degenerate_transform = 1ull << 30,  ///< singular or near-singular affine map
   // transform families (affine-barycentric; a composition has several)
   rotation_rational = 1ull << 31,  ///< from a Pythagorean triple (rounded once to double)
   rotation_angle = 1ull << 32,     ///< from an angle (cos and sin rounded once)
   scale = 1ull << 33,              ///< powers of two, mirrors, integer factors
   shear = 1ull << 34,
-  translation = 1ull << 35,        ///< small or huge (2^40)
-  composition = 1ull << 36,        ///< two or three maps multiplied in double
+  translation = 1ull << 35,  ///< small or huge (2^40)
+  composition = 1ull << 36,  ///< two or three maps multiplied in double
 };
 using CaseClasses = std::uint64_t;
 
 inline constexpr int kCaseClassCount = 37;
 
 /// The transform-family classes, in bit order.
-inline constexpr CaseClass kTransformFamilies[] = {
-    CaseClass::rotation_rational, CaseClass::rotation_angle, CaseClass::scale, CaseClass::shear,
-    CaseClass::translation,       CaseClass::composition,    CaseClass::degenerate_transform};
+inline constexpr CaseClass kTransformFamilies[] = {CaseClass::rotation_rational,
+                                                   CaseClass::rotation_angle,
+                                                   CaseClass::scale,
+                                                   CaseClass::shear,
+                                                   CaseClass::translation,
+                                                   CaseClass::composition,
+                                                   CaseClass::degenerate_transform};
 
 std::string_view name(CaseClass c);
 /// The names of the classes in `set`, in bit order.

@@ -38,12 +38,12 @@ namespace polyaudit {
 /// neighbourhood of the query is covered, so exactly one cell owns it under
 /// a half-open rule, and a ray through it must hit some triangle.
 struct Fan {
-  std::vector<Polygon2> cells2;   ///< the fan in the plane (point kinds)
-  std::vector<Polygon3> cells3;   ///< the same fan embedded in 3D (ray kinds)
-  Point2 query;                   ///< on the shared vertex or a shared edge
-  Ray3 ray;                       ///< through the embedded query, not parallel
-  bool at_vertex = false;         ///< query on the centre vertex (else on a spoke)
-  bool transformed = false;       ///< a mesh corner under a rounded affine transform
+  std::vector<Polygon2> cells2;  ///< the fan in the plane (point kinds)
+  std::vector<Polygon3> cells3;  ///< the same fan embedded in 3D (ray kinds)
+  Point2 query;                  ///< on the shared vertex or a shared edge
+  Ray3 ray;                      ///< through the embedded query, not parallel
+  bool at_vertex = false;        ///< query on the centre vertex (else on a spoke)
+  bool transformed = false;      ///< a mesh corner under a rounded affine transform
 };
 
 /// Fan `index` of campaign `seed`; float_inputs keeps every value a float.

@@ -19,13 +19,9 @@ class Rng {
     return z ^ (z >> 31);
   }
   /// Uniform-enough integer in [0, n), n > 0 (bias below 2^-40 for n < 2^24).
-  std::uint64_t below(std::uint64_t n) {
-    return std::uint64_t((static_cast<unsigned __int128>(next()) * n) >> 64);
-  }
+  std::uint64_t below(std::uint64_t n) { return std::uint64_t((static_cast<unsigned __int128>(next()) * n) >> 64); }
   /// Integer in [lo, hi].
-  std::int64_t range(std::int64_t lo, std::int64_t hi) {
-    return lo + std::int64_t(below(std::uint64_t(hi - lo) + 1));
-  }
+  std::int64_t range(std::int64_t lo, std::int64_t hi) { return lo + std::int64_t(below(std::uint64_t(hi - lo) + 1)); }
   /// True with probability num/den.
   bool chance(std::uint64_t num, std::uint64_t den) { return below(den) < num; }
 

@@ -29,12 +29,12 @@ enum class Kind {
   affine_barycentric,
 };
 
-inline constexpr Kind kAllKinds[] = {Kind::point_in_polygon,   Kind::point_in_convex_polygon,
-                                     Kind::point_in_triangle,  Kind::ray_triangle,
-                                     Kind::ray_polygon,        Kind::barycentric,
+inline constexpr Kind kAllKinds[] = {Kind::point_in_polygon,  Kind::point_in_convex_polygon,
+                                     Kind::point_in_triangle, Kind::ray_triangle,
+                                     Kind::ray_polygon,       Kind::barycentric,
                                      Kind::affine_barycentric};
-inline constexpr Policy kAllPolicies[] = {Policy::closed, Policy::open, Policy::half_open,
-                                          Policy::reports_boundary, Policy::any};
+inline constexpr Policy kAllPolicies[] = {Policy::closed, Policy::open, Policy::half_open, Policy::reports_boundary,
+                                          Policy::any};
 
 std::string_view name(Policy p);
 std::string_view name(FillRule f);
@@ -46,8 +46,7 @@ std::optional<Kind> parse_kind(std::string_view s);
 
 /// True for the kinds whose query is a 2D point and whose answer is a Side.
 constexpr bool is_point_kind(Kind k) {
-  return k == Kind::point_in_polygon || k == Kind::point_in_convex_polygon ||
-         k == Kind::point_in_triangle;
+  return k == Kind::point_in_polygon || k == Kind::point_in_convex_polygon || k == Kind::point_in_triangle;
 }
 /// True for the kinds whose query is a ray and whose answer is a Hit.
 constexpr bool is_ray_kind(Kind k) { return k == Kind::ray_triangle || k == Kind::ray_polygon; }

@@ -37,17 +37,40 @@ struct Affine3 {
 };
 
 // Vector arithmetic, rounded per operation in T (no contraction outside the FMA lane).
-template <class T> Vec2<T> operator-(Vec2<T> a, Vec2<T> b) { return {a.x - b.x, a.y - b.y}; }
-template <class T> Vec3<T> operator-(Vec3<T> a, Vec3<T> b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-template <class T> Vec3<T> operator+(Vec3<T> a, Vec3<T> b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-template <class T> Vec3<T> operator*(T s, Vec3<T> a) { return {s * a.x, s * a.y, s * a.z}; }
-template <class T> T dot(Vec3<T> a, Vec3<T> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-template <class T> T cross(Vec2<T> a, Vec2<T> b) { return a.x * b.y - a.y * b.x; }
-template <class T> Vec3<T> cross(Vec3<T> a, Vec3<T> b) {
+template <class T>
+Vec2<T> operator-(Vec2<T> a, Vec2<T> b) {
+  return {a.x - b.x, a.y - b.y};
+}
+template <class T>
+Vec3<T> operator-(Vec3<T> a, Vec3<T> b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class T>
+Vec3<T> operator+(Vec3<T> a, Vec3<T> b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T>
+Vec3<T> operator*(T s, Vec3<T> a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+template <class T>
+T dot(Vec3<T> a, Vec3<T> b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class T>
+T cross(Vec2<T> a, Vec2<T> b) {
+  return a.x * b.y - a.y * b.x;
+}
+template <class T>
+Vec3<T> cross(Vec3<T> a, Vec3<T> b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-template <class T> bool operator==(Vec2<T> a, Vec2<T> b) { return a.x == b.x && a.y == b.y; }
-template <class T> bool operator==(Vec3<T> a, Vec3<T> b) {
+template <class T>
+bool operator==(Vec2<T> a, Vec2<T> b) {
+  return a.x == b.x && a.y == b.y;
+}
+template <class T>
+bool operator==(Vec3<T> a, Vec3<T> b) {
   return a.x == b.x && a.y == b.y && a.z == b.z;
 }
 
@@ -59,7 +82,13 @@ inline bool exact_sum(double a, double b) {
 }
 
 /// Converts a double-stored point to lane scalar T (rounding to nearest for float).
-template <class T> Vec2<T> to_lane(Point2 p) { return {T(p.x), T(p.y)}; }
-template <class T> Vec3<T> to_lane(Point3 p) { return {T(p.x), T(p.y), T(p.z)}; }
+template <class T>
+Vec2<T> to_lane(Point2 p) {
+  return {T(p.x), T(p.y)};
+}
+template <class T>
+Vec3<T> to_lane(Point3 p) {
+  return {T(p.x), T(p.y), T(p.z)};
+}
 
 }  // namespace polyaudit

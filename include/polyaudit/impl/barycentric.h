@@ -19,20 +19,17 @@ inline namespace POLYAUDIT_FP_LANE {
 /// Barycentric coordinates of p in triangle (a, b, c) by Cramer's rule, with
 /// twice the signed areas (the 1/2 cancels). nullopt when D(ABC) rounds to 0.
 template <class T>
-std::optional<std::array<T, 3>> barycentric_coordinates(Vec2<T> a, Vec2<T> b, Vec2<T> c,
-                                                        Vec2<T> p) {
+std::optional<std::array<T, 3>> barycentric_coordinates(Vec2<T> a, Vec2<T> b, Vec2<T> c, Vec2<T> p) {
   const T abc = cross(b - a, c - a);
   if (abc == 0) return std::nullopt;
-  return std::array<T, 3>{cross(b - p, c - p) / abc, cross(p - a, c - a) / abc,
-                          cross(b - a, p - a) / abc};
+  return std::array<T, 3>{cross(b - p, c - p) / abc, cross(p - a, c - a) / abc, cross(b - a, p - a) / abc};
 }
 
 /// Barycentric coordinates in 3D, areas signed by the triangle normal
 /// n = (b - a) x (c - a): lambda_1 = n . ((b - p) x (c - p)) / (n . n), etc.
 /// For p off the plane these are the coordinates of its orthogonal projection.
 template <class T>
-std::optional<std::array<T, 3>> barycentric_coordinates_3d(Vec3<T> a, Vec3<T> b, Vec3<T> c,
-                                                           Vec3<T> p) {
+std::optional<std::array<T, 3>> barycentric_coordinates_3d(Vec3<T> a, Vec3<T> b, Vec3<T> c, Vec3<T> p) {
   const Vec3<T> n = cross(b - a, c - a);
   const T nn = dot(n, n);
   if (nn == 0) return std::nullopt;

@@ -30,9 +30,7 @@ class ExternalCaller {
   virtual ImplAnswer call(const Impl& impl, const Case& c) = 0;
   /// Answers these cases ahead, in as few round trips as possible; a later
   /// call() on a bitwise-equal case returns the stored answer. Optional.
-  virtual void prefetch(const Impl& impl, const std::vector<Case>& cases) {
-    (void)impl, (void)cases;
-  }
+  virtual void prefetch(const Impl& impl, const std::vector<Case>& cases) { (void)impl, (void)cases; }
 };
 
 /// Makes an ExternalCaller for each Scratch; set once by the driver when a plugin is loaded.
@@ -76,8 +74,7 @@ struct ImplAnswer {
 using PointTestFn = Side (*)(const Polygon2& poly, Point2 q, Scratch& s);
 using RayTestFn = RayAnswer (*)(const Polygon3& poly, const Ray3& ray, Scratch& s);
 using BarycentricFn = BarycentricAnswer (*)(const Polygon2& tri, Point2 p, Scratch& s);
-using AffineBarycentricFn = BarycentricAnswer (*)(const Polygon3& tri, Point3 p,
-                                                  const Affine3& f, Scratch& s);
+using AffineBarycentricFn = BarycentricAnswer (*)(const Polygon3& tri, Point3 p, const Affine3& f, Scratch& s);
 /// The transform stage of an affine pipeline alone, in the lane's arithmetic.
 using AffineTransformFn = Point3 (*)(const Affine3& f, Point3 p);
 

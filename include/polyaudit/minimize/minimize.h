@@ -29,7 +29,7 @@ CaseSize case_size(const Case& c, Degeneracies degeneracy);
 bool simpler(const CaseSize& a, const CaseSize& b);
 
 struct MinimizeOptions {
-  double seconds = 2;                ///< wall-clock bound per finding
+  double seconds = 2;  ///< wall-clock bound per finding
   /// No step after this moment, whatever `seconds` allows (the run's budget)
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   std::uint64_t max_evaluations = 20000;  ///< deterministic bound per finding
@@ -46,10 +46,10 @@ struct MinimizeStep {
 struct Minimized {
   Case value;
   Truth truth;
-  Mismatches classes = 0;     ///< the classes the minimized case shows (a superset of the target)
+  Mismatches classes = 0;  ///< the classes the minimized case shows (a superset of the target)
   std::vector<MinimizeStep> steps;
   std::uint64_t evaluations = 0;
-  bool verified = false;      ///< the second oracle agrees on the minimized case
+  bool verified = false;  ///< the second oracle agrees on the minimized case
 };
 
 /// Minimizes c for impl, keeping every class in `target`. Deterministic
@@ -58,4 +58,3 @@ Minimized minimize(const Impl& impl, const Case& c, Mismatches target, const Min
                    const std::function<void(const MinimizeStep&)>& on_step = nullptr);
 
 }  // namespace polyaudit
-

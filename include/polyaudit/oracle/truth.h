@@ -18,25 +18,25 @@ namespace polyaudit {
 
 /// Degeneracy classes the oracle names for an input (bit flags).
 enum class Degeneracy : std::uint32_t {
-  on_edge = 1u << 0,              ///< query (or ray hit point) on an edge's interior
-  on_vertex = 1u << 1,            ///< query (or ray hit point) on a vertex
-  ray_through_vertex = 1u << 2,   ///< the query's horizontal line passes through a vertex
-  zero_length_edge = 1u << 3,     ///< two consecutive vertices are equal
-  collinear_edges = 1u << 4,      ///< three consecutive distinct vertices are collinear
-  degenerate_polygon = 1u << 5,   ///< all vertices on one line: zero area, empty interior
-  self_intersecting = 1u << 6,    ///< two edges meet other than at a shared vertex
-  ray_parallel = 1u << 7,         ///< n . d = 0 with the origin off the plane
-  ray_in_plane = 1u << 8,         ///< n . d = 0 with the origin in the plane
-  origin_on_plane = 1u << 9,      ///< the ray's origin lies in the plane (t = 0)
-  non_planar = 1u << 10,          ///< a 3D polygon's vertices are not coplanar
+  on_edge = 1u << 0,             ///< query (or ray hit point) on an edge's interior
+  on_vertex = 1u << 1,           ///< query (or ray hit point) on a vertex
+  ray_through_vertex = 1u << 2,  ///< the query's horizontal line passes through a vertex
+  zero_length_edge = 1u << 3,    ///< two consecutive vertices are equal
+  collinear_edges = 1u << 4,     ///< three consecutive distinct vertices are collinear
+  degenerate_polygon = 1u << 5,  ///< all vertices on one line: zero area, empty interior
+  self_intersecting = 1u << 6,   ///< two edges meet other than at a shared vertex
+  ray_parallel = 1u << 7,        ///< n . d = 0 with the origin off the plane
+  ray_in_plane = 1u << 8,        ///< n . d = 0 with the origin in the plane
+  origin_on_plane = 1u << 9,     ///< the ray's origin lies in the plane (t = 0)
+  non_planar = 1u << 10,         ///< a 3D polygon's vertices are not coplanar
 };
 using Degeneracies = std::uint32_t;
 
 inline constexpr Degeneracy kAllDegeneracies[] = {
-    Degeneracy::on_edge,          Degeneracy::on_vertex,          Degeneracy::ray_through_vertex,
-    Degeneracy::zero_length_edge, Degeneracy::collinear_edges,    Degeneracy::degenerate_polygon,
-    Degeneracy::self_intersecting, Degeneracy::ray_parallel,      Degeneracy::ray_in_plane,
-    Degeneracy::origin_on_plane,  Degeneracy::non_planar};
+    Degeneracy::on_edge,           Degeneracy::on_vertex,       Degeneracy::ray_through_vertex,
+    Degeneracy::zero_length_edge,  Degeneracy::collinear_edges, Degeneracy::degenerate_polygon,
+    Degeneracy::self_intersecting, Degeneracy::ray_parallel,    Degeneracy::ray_in_plane,
+    Degeneracy::origin_on_plane,   Degeneracy::non_planar};
 
 std::string_view name(Degeneracy d);
 constexpr bool has(Degeneracies set, Degeneracy d) { return (set & std::uint32_t(d)) != 0; }
@@ -57,9 +57,9 @@ struct Truth {
 
   // Point kinds, and the hit point of ray kinds
   Boundary boundary = Boundary::none;
-  int index = -1;               ///< vertex or edge index (edge i joins v_i and v_{i+1})
-  long winding = 0;             ///< winding number (0 on the boundary)
-  long half_open_winding = 0;   ///< PNPOLY's tie rule evaluated exactly (point kinds)
+  int index = -1;              ///< vertex or edge index (edge i joins v_i and v_{i+1})
+  long winding = 0;            ///< winding number (0 on the boundary)
+  long half_open_winding = 0;  ///< PNPOLY's tie rule evaluated exactly (point kinds)
 
   // Ray kinds
   PlaneMeet meet = PlaneMeet::undefined;  ///< undefined: the plane itself is (degenerate-polygon)

@@ -33,23 +33,23 @@ struct RunRequest {
   double minimize_seconds = 2;  ///< bound per witness, within the run's budget
   std::string log;              ///< JSONL log; empty: none
   bool log_each_signature_once = false;
-  std::string checkpoint;       ///< empty: none (fuzz writes one)
+  std::string checkpoint;  ///< empty: none (fuzz writes one)
   bool resume = false;
   OutputPaths outputs;
 };
 
 /// What the caller hears while the run goes on.
 struct RunEvents {
-  FindingSink on_finding;                            ///< every verified finding, serialized
-  ProgressSink on_progress;                          ///< about every 0.2 s
+  FindingSink on_finding;                             ///< every verified finding, serialized
+  ProgressSink on_progress;                           ///< about every 0.2 s
   std::function<void(const std::string&)> on_notice;  ///< e.g. a partial log line dropped on resume
 };
 
 enum class RunStatus {
-  ok,                    ///< ran; see the result for mismatches
-  input_error,           ///< bad request or input (the error names it); nothing written
-  output_error,          ///< a log, checkpoint or report could not be written
-  oracle_disagreement,   ///< the two exact oracles differ: an internal error
+  ok,                   ///< ran; see the result for mismatches
+  input_error,          ///< bad request or input (the error names it); nothing written
+  output_error,         ///< a log, checkpoint or report could not be written
+  oracle_disagreement,  ///< the two exact oracles differ: an internal error
 };
 
 struct RunOutcome {
@@ -63,6 +63,6 @@ struct RunOutcome {
 inline constexpr double kMinimizeShare = 0.1;
 
 /// Runs the whole pipeline for `request`.
-RunOutcome run_audit(const RunRequest& request, const RunEvents& events);
+RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev);
 
 }  // namespace polyaudit

@@ -17,7 +17,7 @@ struct RecordedFinding {
   std::string impl;        ///< empty for a plain case
   Mismatches classes = 0;  ///< empty for a plain case
   std::string token;
-  std::string where;       ///< "<path>:<line>"
+  std::string where;  ///< "<path>:<line>"
 };
 
 /// Parses mismatch class names; false and *err on an unknown one.

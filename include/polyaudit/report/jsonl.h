@@ -41,8 +41,7 @@ bool parse_jsonl(const std::string& text, const std::string& path, JsonRecords* 
 
 /// The 'signature' field of every record, in order; false and *err naming the
 /// line of a record without one.
-bool record_signatures(const std::string& path, const JsonRecords& c, std::vector<std::string>* out,
-                       std::string* err);
+bool record_signatures(const std::string& path, const JsonRecords& c, std::vector<std::string>* out, std::string* err);
 
 /// Cuts the partial last line off the file so that appending stays valid.
 bool drop_partial_line(const std::string& path, const JsonRecords& c, std::string* err);

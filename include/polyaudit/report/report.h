@@ -32,8 +32,7 @@ std::string replay_token(const Finding& f, const Target& target);
 nlohmann::json finding_record(const Finding& f, const Target& target);
 
 /// The JSON report (fields fixed by the spec, plus case and degeneracy tables).
-nlohmann::json report_json(const std::vector<Target>& targets, const CampaignResult& r,
-                           const CampaignOptions& opt);
+nlohmann::json report_json(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt);
 
 /// The robustness table printed by `polyaudit audit`.
 std::string report_table(const std::vector<Target>& targets, const CampaignResult& r);
