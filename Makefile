@@ -2,14 +2,17 @@
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 PKGS  := cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libboost-test-dev \
-         libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev
+         libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev python3 python3-jsonschema
+# CI builds set WERROR=ON: every warning is an error.
+WERROR ?= OFF
 SUDO  := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 ASAN_BUILD ?= build-asan
+TSAN_BUILD ?= build-tsan
 FUZZ_SECONDS ?= 20
 SANITIZE := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 
-.PHONY: deps configure build audit test test-asan fuzz-check fuzz-check-afl bench clean
+.PHONY: deps configure build audit test test-asan test-tsan fuzz-check fuzz-check-afl bench tidy format-check docs clean
 
 # Installs the Debian packages of $(1) that are missing (apt-get update first).
 define install_missing
@@ -25,7 +28,7 @@ deps:
 	$(call install_missing,$(PKGS))
 
 configure: deps
-	@[ -f $(BUILD)/CMakeCache.txt ] || cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	@[ -f $(BUILD)/CMakeCache.txt ] || cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPOLYAUDIT_WERROR=$(WERROR)
 
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
@@ -39,12 +42,44 @@ test: build
 
 # The whole Boost.Test suite under AddressSanitizer and UBSan, in its own build directory.
 test-asan: deps
-	@[ -f $(ASAN_BUILD)/CMakeCache.txt ] || cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	@[ -f $(ASAN_BUILD)/CMakeCache.txt ] || cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYAUDIT_WERROR=$(WERROR) \
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE)" -DCMAKE_C_FLAGS="$(SANITIZE)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" -DCMAKE_MODULE_LINKER_FLAGS="$(SANITIZE)"
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target polyaudit_tests
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  $(ASAN_BUILD)/tests/polyaudit_tests
+
+# The threaded parts under ThreadSanitizer, in their own build directory: the
+# campaign and minimizer suites, and the plugin and durability end-to-end
+# tests (their campaigns run over threads, with plugin children).
+TSAN := -fsanitize=thread -fno-omit-frame-pointer
+TSAN_TARGETS := polyaudit polyaudit_tests test_misbehaving custom_audit \
+                example_point_crossing example_ray_moller example_bary_cramer
+test-tsan: deps
+	@[ -f $(TSAN_BUILD)/CMakeCache.txt ] || cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYAUDIT_WERROR=$(WERROR) \
+	  -DCMAKE_CXX_FLAGS="$(TSAN)" -DCMAKE_C_FLAGS="$(TSAN)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$(TSAN)" -DCMAKE_MODULE_LINKER_FLAGS="$(TSAN)"
+	cmake --build $(TSAN_BUILD) -j $(JOBS) --target $(TSAN_TARGETS)
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(TSAN_BUILD)/tests/polyaudit_tests --run_test=campaign,minimizer
+	TSAN_OPTIONS=halt_on_error=1 tests/cli/plugin_test.sh $(TSAN_BUILD)/polyaudit $(TSAN_BUILD)/examples \
+	  $(TSAN_BUILD)/tests/libtest_misbehaving.so $(TSAN_BUILD)/examples/custom_audit
+	TSAN_OPTIONS=halt_on_error=1 tests/cli/durability_test.sh $(TSAN_BUILD)/polyaudit
+
+# Static analysis of src/ with the project's .clang-tidy (any finding fails).
+tidy: configure
+	$(call install_missing,clang-tidy-14)
+	run-clang-tidy-14 -p $(BUILD) -quiet -j $(JOBS) "$(CURDIR)/src/.*\.cc"
+
+# The house format: fails on any file clang-format would change.
+FORMAT_FILES = $(shell git ls-files '*.cc' '*.h' '*.c')
+format-check:
+	$(call install_missing,clang-format-14)
+	clang-format-14 --dry-run --Werror $(FORMAT_FILES)
+
+# Regenerates docs/witnesses/, docs/maps/ and the README's measured figures
+# from one script. Not run by CI: the figures depend on the machine.
+docs: build
+	./docs/regenerate.sh $(BUILD)
 
 # Builds the fuzz targets through .clusterfuzzlite/build.sh and runs each for
 # FUZZ_SECONDS (default 20): with clang's libFuzzer (needs clang and
@@ -67,4 +102,4 @@ bench: deps
 	./$(BUILD)/polyaudit_bench --json $(BUILD)/bench.json
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)

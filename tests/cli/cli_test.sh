@@ -76,5 +76,14 @@ expect merge 0 'merge: [0-9]+ records, [0-9]+ distinct signatures' -- "$PA" merg
 printf '{"a":1}\n' > nosig.jsonl
 expect merge-bad 2 "nosig.jsonl:1: field 'signature'" -- "$PA" merge nosig.jsonl --out x.jsonl
 
+# --seconds bounds the whole run, minimization and reports included: a 4 s
+# audit of every built-in (about 200 witnesses to minimize) ends within 4 s
+# plus a generous 3 s for start-up and the machine's load
+start=$(date +%s.%N)
+expect budget-run 1 'polyaudit: minimized' -- "$PA" audit --seconds 4 --quiet --report budget.json
+elapsed=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
+if awk -v e="$elapsed" 'BEGIN { exit !(e < 7) }'; then pass=$((pass + 1)); else
+  echo "FAIL budget: audit --seconds 4 took $elapsed s"; failures=$((failures + 1)); fi
+
 echo "cli: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]
