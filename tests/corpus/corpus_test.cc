@@ -57,17 +57,19 @@ BOOST_AUTO_TEST_CASE(entries_round_trip_and_replay_clean) {
 
 BOOST_AUTO_TEST_CASE(bad_entries_name_file_and_field) {
   const std::string c = case_to_json(square_query()).dump();
-  BOOST_TEST(error_of("{") .rfind("corpus_test_entry.json:1: invalid JSON", 0) == 0);
+  BOOST_TEST(error_of("{").rfind("corpus_test_entry.json:1: invalid JSON", 0) == 0);
   BOOST_TEST(error_of("[]") == "corpus_test_entry.json:1: field '(entry)': expected an object, got array");
   BOOST_TEST(error_of(R"({"case":)" + c + R"(,"expected":{},"answers":{}})") ==
              "corpus_test_entry.json:1: field 'signature': missing");
   BOOST_TEST(error_of(R"({"signature":"ab","case":)" + c + R"(,"expected":{},"answers":{}})") ==
              "corpus_test_entry.json:1: field 'expected': expected an object with 'evenodd' and 'nonzero'");
-  BOOST_TEST(error_of(R"({"signature":"ab","case":)" + c + R"(,"expected":{"evenodd":{},"nonzero":{}},"answers":{"x":1}})") ==
-             "corpus_test_entry.json:1: field 'answers.x': expected an answer object");
+  BOOST_TEST(
+      error_of(R"({"signature":"ab","case":)" + c + R"(,"expected":{"evenodd":{},"nonzero":{}},"answers":{"x":1}})") ==
+      "corpus_test_entry.json:1: field 'answers.x': expected an answer object");
   BOOST_TEST(error_of(R"({"signature":"ab","case":{"kind":"point-in-polygon"},"expected":{},"answers":{}})") ==
              "corpus_test_entry.json:1: field 'case': field 'polygon': missing");
-  BOOST_TEST(error_of(R"({"signature":"ab","kind":"ray-polygon","case":)" + c + R"(,"expected":{"evenodd":{},"nonzero":{}},"answers":{}})") ==
+  BOOST_TEST(error_of(R"({"signature":"ab","kind":"ray-polygon","case":)" + c +
+                      R"(,"expected":{"evenodd":{},"nonzero":{}},"answers":{}})") ==
              "corpus_test_entry.json:1: field 'kind': does not match the case's kind");
 }
 
