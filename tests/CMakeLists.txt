@@ -38,6 +38,7 @@ add_test(NAME plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_test.sh $<T
 add_test(NAME fuzz_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_replay_test.sh $<TARGET_FILE:polyaudit>
          ${CMAKE_BINARY_DIR}/fuzz ${PROJECT_SOURCE_DIR}/tests/corpus)
 add_test(NAME hostile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_test.sh $<TARGET_FILE:polyaudit>)
+add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py)
 add_test(NAME schemas COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.sh $<TARGET_FILE:polyaudit>
          ${CMAKE_BINARY_DIR}/examples ${PROJECT_SOURCE_DIR}/tests/corpus)
 add_test(NAME durability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/durability_test.sh $<TARGET_FILE:polyaudit>)

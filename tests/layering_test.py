@@ -1,0 +1,46 @@
+#!/usr/bin/python3
+"""The tree's one-way imports, checked: each stage of src/ and
+include/polyaudit/ includes only the stages before it (ARCHITECTURE.md),
+nothing outside src/cli includes a cli header, and only src/oracle includes
+CGAL. Exits 1 naming each file that breaks a rule."""
+import pathlib
+import re
+import sys
+
+ORDER = ["io", "geom", "cases", "generate", "impl", "oracle", "plugin_host", "check", "campaign", "report",
+         "minimize", "corpus", "pipeline", "cli"]
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def area_of(path):
+    parts = path.relative_to(ROOT).parts
+    if parts[0] == "include":
+        return None if parts[2] == "plugin.h" else parts[2]  # plugin.h: the C ABI, includes nothing of ours
+    return parts[1]
+
+
+def main():
+    bad = []
+    files = [p for p in (ROOT / "src").rglob("*") if p.suffix in (".cc", ".h")]
+    files += list((ROOT / "include" / "polyaudit").rglob("*.h"))
+    for path in files:
+        area = area_of(path)
+        if area is None or path.name == "build_info.h.in":
+            continue
+        text = path.read_text()
+        rank = ORDER.index(area)
+        for used in re.findall(r'#include "polyaudit/([a-z_]+)/', text):
+            if ORDER.index(used) > rank:
+                bad.append(f"{path.relative_to(ROOT)}: stage '{area}' includes the later stage '{used}'")
+        if area != "cli" and re.search(r'#include "(commands|campaign_cli)\.h"', text):
+            bad.append(f"{path.relative_to(ROOT)}: includes a cli header outside src/cli")
+        if area != "oracle" and "#include <CGAL/" in text:
+            bad.append(f"{path.relative_to(ROOT)}: includes CGAL outside src/oracle")
+    for b in bad:
+        print(b)
+    print(f"layering: {len(files)} files, {len(bad)} violations")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
