@@ -182,12 +182,13 @@ BarycentricAnswer affine_barycentric_entry(const Polygon3& tri, Point3 p, const 
 namespace polyaudit::impl {
 inline namespace POLYAUDIT_FP_LANE {
 
-/// Appends every algorithm in lane `lane`, run in scalar T.
-template <class T>
-void add_lane(std::vector<Impl>& out, Lane lane, bool available) {
-  constexpr Kind kAnyPolygon[] = {Kind::point_in_polygon, Kind::point_in_convex_polygon, Kind::point_in_triangle};
-  constexpr Kind kConvex[] = {Kind::point_in_convex_polygon, Kind::point_in_triangle};
-  auto add = [&](std::string algorithm, std::string summary, std::vector<Kind> kinds, Policy p, FillRule f) -> Impl& {
+/// The implementations of one lane, appended in a stable order.
+struct LaneTable {
+  std::vector<Impl>& out;
+  Lane lane;
+  bool available;
+
+  Impl& add(std::string algorithm, std::string summary, std::vector<Kind> kinds, Policy p, FillRule f) const {
     Impl& i = out.emplace_back();
     i.name = algorithm + "/" + std::string(name(lane));
     i.algorithm = std::move(algorithm);
@@ -198,68 +199,87 @@ void add_lane(std::vector<Impl>& out, Lane lane, bool available) {
     i.lane = lane;
     i.available = available;
     return i;
-  };
-  const std::vector<Kind> any_polygon(std::begin(kAnyPolygon), std::end(kAnyPolygon));
-  const std::vector<Kind> convex(std::begin(kConvex), std::end(kConvex));
+  }
+};
+
+/// The lecture's 2D point-in-polygon tests.
+template <class T>
+void add_point_tests(const LaneTable& t) {
+  const std::vector<Kind> any_polygon{Kind::point_in_polygon, Kind::point_in_convex_polygon, Kind::point_in_triangle};
+  const std::vector<Kind> convex{Kind::point_in_convex_polygon, Kind::point_in_triangle};
+  t.add("winding-angles-nonzero", "winding number by summed atan2 angles, nonzero rule", any_polygon, Policy::any,
+        FillRule::nonzero)
+      .point = point_entry<T, winding_nonzero<T>>;
+  t.add("winding-angles-evenodd", "winding number by summed atan2 angles, even-odd rule", any_polygon, Policy::any,
+        FillRule::evenodd)
+      .point = point_entry<T, winding_evenodd<T>>;
+  t.add("crossing-signed", "infinite ray test, +1/-1 per crossing (PNPOLY tie rule), nonzero rule", any_polygon,
+        Policy::half_open, FillRule::nonzero)
+      .point = point_entry<T, crossing_nonzero<T>>;
+  t.add("crossing-parity", "infinite ray test, crossing parity (PNPOLY), even-odd rule", any_polygon, Policy::half_open,
+        FillRule::evenodd)
+      .point = point_entry<T, crossing_evenodd<T>>;
+  t.add("halfspace-convex", "half-space test for convex polygons, either orientation", convex, Policy::closed,
+        FillRule::evenodd)
+      .point = point_entry<T, halfspace<T>>;
+  t.add("barycentric-inside", "barycentric coordinates by Cramer's rule, inside iff all >= 0",
+        {Kind::point_in_triangle}, Policy::closed, FillRule::evenodd)
+      .point = point_entry<T, barycentric_side<T>>;
+}
+
+/// The lecture's 3D pipeline (ray/plane, then projection and a 2D test), and
+/// the two ray/triangle anchors.
+template <class T>
+void add_ray_tests(const LaneTable& t) {
   const std::vector<Kind> ray_any{Kind::ray_polygon, Kind::ray_triangle};
   const std::vector<Kind> ray_tri{Kind::ray_triangle};
-
-  // The lecture's 2D point-in-polygon tests
-  add("winding-angles-nonzero", "winding number by summed atan2 angles, nonzero rule", any_polygon, Policy::any,
-      FillRule::nonzero)
-      .point = point_entry<T, winding_nonzero<T>>;
-  add("winding-angles-evenodd", "winding number by summed atan2 angles, even-odd rule", any_polygon, Policy::any,
-      FillRule::evenodd)
-      .point = point_entry<T, winding_evenodd<T>>;
-  add("crossing-signed", "infinite ray test, +1/-1 per crossing (PNPOLY tie rule), nonzero rule", any_polygon,
-      Policy::half_open, FillRule::nonzero)
-      .point = point_entry<T, crossing_nonzero<T>>;
-  add("crossing-parity", "infinite ray test, crossing parity (PNPOLY), even-odd rule", any_polygon, Policy::half_open,
-      FillRule::evenodd)
-      .point = point_entry<T, crossing_evenodd<T>>;
-  add("halfspace-convex", "half-space test for convex polygons, either orientation", convex, Policy::closed,
-      FillRule::evenodd)
-      .point = point_entry<T, halfspace<T>>;
-  add("barycentric-inside", "barycentric coordinates by Cramer's rule, inside iff all >= 0", {Kind::point_in_triangle},
-      Policy::closed, FillRule::evenodd)
-      .point = point_entry<T, barycentric_side<T>>;
-
-  // The lecture's 3D pipeline: ray/plane, then projection and a 2D test
-  add("ray-plane+crossing-parity", "ray/plane, drop dominant axis, crossing parity", ray_any, Policy::half_open,
-      FillRule::evenodd)
+  t.add("ray-plane+crossing-parity", "ray/plane, drop dominant axis, crossing parity", ray_any, Policy::half_open,
+        FillRule::evenodd)
       .ray = ray_via_projection<T, crossing_evenodd<T>>;
-  add("ray-plane+crossing-signed", "ray/plane, drop dominant axis, signed crossings", ray_any, Policy::half_open,
-      FillRule::nonzero)
+  t.add("ray-plane+crossing-signed", "ray/plane, drop dominant axis, signed crossings", ray_any, Policy::half_open,
+        FillRule::nonzero)
       .ray = ray_via_projection<T, crossing_nonzero<T>>;
-  add("ray-plane+winding-angles", "ray/plane, drop dominant axis, 2D winding angles", ray_any, Policy::any,
-      FillRule::nonzero)
+  t.add("ray-plane+winding-angles", "ray/plane, drop dominant axis, 2D winding angles", ray_any, Policy::any,
+        FillRule::nonzero)
       .ray = ray_via_projection<T, winding_nonzero<T>>;
-  add("ray-plane+winding-angles-3d", "ray/plane, 3D winding angles signed by the normal", ray_any, Policy::any,
-      FillRule::nonzero)
+  t.add("ray-plane+winding-angles-3d", "ray/plane, 3D winding angles signed by the normal", ray_any, Policy::any,
+        FillRule::nonzero)
       .ray = ray_winding_3d<T>;
-  add("ray-plane+halfspace", "ray/plane, drop dominant axis, half-space test", ray_tri, Policy::closed,
-      FillRule::evenodd)
+  t.add("ray-plane+halfspace", "ray/plane, drop dominant axis, half-space test", ray_tri, Policy::closed,
+        FillRule::evenodd)
       .ray = ray_via_projection<T, halfspace<T>>;
-  add("ray-plane+barycentric-3d", "ray/plane, 3D barycentric coordinates signed by the normal", ray_tri, Policy::closed,
-      FillRule::evenodd)
+  t.add("ray-plane+barycentric-3d", "ray/plane, 3D barycentric coordinates signed by the normal", ray_tri,
+        Policy::closed, FillRule::evenodd)
       .ray = ray_barycentric_3d<T>;
 
   // The two ray/triangle anchors
-  add("moller-trumbore", "Moller & Trumbore 1997, non-culling, det == 0 as parallel test", ray_tri, Policy::closed,
-      FillRule::evenodd)
+  t.add("moller-trumbore", "Moller & Trumbore 1997, non-culling, det == 0 as parallel test", ray_tri, Policy::closed,
+        FillRule::evenodd)
       .ray = triangle_ray_entry<T, moller_trumbore<T>>;
-  add("woop-watertight", "Woop, Benthin & Wald 2013 watertight test, non-culling", ray_tri, Policy::closed,
-      FillRule::evenodd)
+  t.add("woop-watertight", "Woop, Benthin & Wald 2013 watertight test, non-culling", ray_tri, Policy::closed,
+        FillRule::evenodd)
       .ray = triangle_ray_entry<T, woop_watertight<T>>;
+}
 
-  // Barycentric coordinates, plain and after an affine transform
-  add("barycentric-cramer", "barycentric coordinates by Cramer's rule (signed areas)", {Kind::barycentric},
-      Policy::closed, FillRule::evenodd)
+/// Barycentric coordinates, plain and after an affine transform.
+template <class T>
+void add_barycentric_tests(const LaneTable& t) {
+  t.add("barycentric-cramer", "barycentric coordinates by Cramer's rule (signed areas)", {Kind::barycentric},
+        Policy::closed, FillRule::evenodd)
       .barycentric = barycentric_entry<T>;
-  Impl& affine = add("affine+barycentric-3d", "transform triangle and point, then 3D barycentric coordinates",
-                     {Kind::affine_barycentric}, Policy::closed, FillRule::evenodd);
+  Impl& affine = t.add("affine+barycentric-3d", "transform triangle and point, then 3D barycentric coordinates",
+                       {Kind::affine_barycentric}, Policy::closed, FillRule::evenodd);
   affine.affine_barycentric = affine_barycentric_entry<T>;
   affine.affine_transform = affine_transform_entry<T>;
+}
+
+/// Appends every algorithm in lane `lane`, run in scalar T.
+template <class T>
+void add_lane(std::vector<Impl>& out, Lane lane, bool available) {
+  const LaneTable table{out, lane, available};
+  add_point_tests<T>(table);
+  add_ray_tests<T>(table);
+  add_barycentric_tests<T>(table);
 }
 
 }  // namespace POLYAUDIT_FP_LANE

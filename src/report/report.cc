@@ -124,6 +124,62 @@ json finding_record(const Finding& f, const Target& target) {
   return j;
 }
 
+namespace {
+
+/// A target's first detection of each class: the lowest case index and the earliest time.
+json first_detection_json(const TargetStats& s) {
+  json first = json::object();
+  for (std::size_t c = 0; c < std::size(kAllMismatches); ++c)
+    if (s.first_index_by_class[c] != TargetStats::kNever)
+      first[std::string(name(kAllMismatches[c]))] = {{"case_index", s.first_index_by_class[c]},
+                                                     {"seconds", s.first_seconds_by_class[c]}};
+  return first;
+}
+
+json witnesses_json(const Target& target, const TargetStats& s) {
+  json w = json::array();
+  for (const Finding& f : s.witnesses)
+    w.push_back({{"class", mismatch_names(f.classes)},
+                 {"degeneracy", degeneracy_names(f.truth.degeneracy)},
+                 {"token", replay_token(f, target)},
+                 {"source", std::string(name(f.source))},
+                 {"minimized", f.minimized},
+                 {"signature", finding_signature(f, target)},
+                 {"case", case_to_json(f.value)},
+                 {"expected", expected_to_json(*target.impl, f.truth)},
+                 {"got", answer_to_json(target.kind, f.got)}});
+  return w;
+}
+
+/// One entry of the report's "results": a target's counts, first detections and witnesses.
+json result_json(const Target& target, const TargetStats& s, double seconds) {
+  const Impl& impl = *target.impl;
+  json e;
+  e["impl"] = impl.name;
+  e["lane"] = std::string(name(impl.lane));
+  e["test"] = std::string(name(target.kind));
+  e["policy"] = std::string(name(impl.policy));
+  e["fill_rule"] = std::string(name(impl.fill_rule));
+  e["cases"] = s.cases;
+  e["seconds"] = seconds;
+  e["mismatches"] = s.mismatches;
+  const auto degeneracy_name = [](std::size_t i) { return name(kAllDegeneracies[i]); };
+  e["by_class"] = counts(s.by_class, std::size(kAllMismatches), [](std::size_t i) { return name(kAllMismatches[i]); });
+  e["by_degeneracy"] = counts(s.by_degeneracy, std::size(kAllDegeneracies), degeneracy_name);
+  e["cases_by_degeneracy"] = counts(s.cases_by_degeneracy, std::size(kAllDegeneracies), degeneracy_name);
+  e["cases_by_class"] =
+      counts(s.cases_by_class, kCaseClassCount, [](std::size_t i) { return name(CaseClass(std::uint64_t(1) << i)); });
+  if (target.kind == Kind::affine_barycentric) e["affine"] = family_json(s);
+  if (s.transformed_corners)
+    e["transformed_meshes"] = {{"corners_checked", s.transformed_corners}, {"watertight", s.transformed_leaks}};
+  e["first_mismatch_seconds"] = s.first_mismatch_seconds < 0 ? json(nullptr) : json(s.first_mismatch_seconds);
+  e["first_detection"] = first_detection_json(s);
+  e["witnesses"] = witnesses_json(target, s);
+  return e;
+}
+
+}  // namespace
+
 json report_json(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt) {
   json j;
   j["tool"] = "polyaudit";
@@ -141,50 +197,7 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
   j["oracle_disagreements"] = r.oracle_disagreements;
   j["max_ulps"] = opt.compare.max_ulps;
   json results = json::array();
-  for (std::size_t t = 0; t < targets.size(); ++t) {
-    const Impl& impl = *targets[t].impl;
-    const TargetStats& s = r.stats[t];
-    json e;
-    e["impl"] = impl.name;
-    e["lane"] = std::string(name(impl.lane));
-    e["test"] = std::string(name(targets[t].kind));
-    e["policy"] = std::string(name(impl.policy));
-    e["fill_rule"] = std::string(name(impl.fill_rule));
-    e["cases"] = s.cases;
-    e["seconds"] = r.seconds;
-    e["mismatches"] = s.mismatches;
-    e["by_class"] =
-        counts(s.by_class, std::size(kAllMismatches), [](std::size_t i) { return name(kAllMismatches[i]); });
-    e["by_degeneracy"] =
-        counts(s.by_degeneracy, std::size(kAllDegeneracies), [](std::size_t i) { return name(kAllDegeneracies[i]); });
-    e["cases_by_degeneracy"] = counts(s.cases_by_degeneracy, std::size(kAllDegeneracies),
-                                      [](std::size_t i) { return name(kAllDegeneracies[i]); });
-    e["cases_by_class"] =
-        counts(s.cases_by_class, kCaseClassCount, [](std::size_t i) { return name(CaseClass(std::uint64_t(1) << i)); });
-    if (targets[t].kind == Kind::affine_barycentric) e["affine"] = family_json(s);
-    if (s.transformed_corners)
-      e["transformed_meshes"] = {{"corners_checked", s.transformed_corners}, {"watertight", s.transformed_leaks}};
-    e["first_mismatch_seconds"] = s.first_mismatch_seconds < 0 ? json(nullptr) : json(s.first_mismatch_seconds);
-    json first = json::object();
-    for (std::size_t c = 0; c < std::size(kAllMismatches); ++c)
-      if (s.first_index_by_class[c] != TargetStats::kNever)
-        first[std::string(name(kAllMismatches[c]))] = {{"case_index", s.first_index_by_class[c]},
-                                                       {"seconds", s.first_seconds_by_class[c]}};
-    e["first_detection"] = first;
-    json w = json::array();
-    for (const Finding& f : s.witnesses)
-      w.push_back({{"class", mismatch_names(f.classes)},
-                   {"degeneracy", degeneracy_names(f.truth.degeneracy)},
-                   {"token", replay_token(f, targets[t])},
-                   {"source", std::string(name(f.source))},
-                   {"minimized", f.minimized},
-                   {"signature", finding_signature(f, targets[t])},
-                   {"case", case_to_json(f.value)},
-                   {"expected", expected_to_json(impl, f.truth)},
-                   {"got", answer_to_json(targets[t].kind, f.got)}});
-    e["witnesses"] = w;
-    results.push_back(e);
-  }
+  for (std::size_t t = 0; t < targets.size(); ++t) results.push_back(result_json(targets[t], r.stats[t], r.seconds));
   j["results"] = results;
   const WitnessSummary& m = r.minimized;
   j["minimize"] = {{"enabled", m.enabled},         {"witnesses", m.witnesses},
