@@ -63,7 +63,7 @@ test-tsan: deps
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(TSAN_BUILD)/tests/polyaudit_tests --run_test=campaign,minimizer
 	TSAN_OPTIONS=halt_on_error=1 tests/cli/plugin_test.sh $(TSAN_BUILD)/polyaudit $(TSAN_BUILD)/examples \
 	  $(TSAN_BUILD)/tests/libtest_misbehaving.so $(TSAN_BUILD)/examples/custom_audit
-	TSAN_OPTIONS=halt_on_error=1 tests/cli/durability_test.sh $(TSAN_BUILD)/polyaudit
+	TSAN_OPTIONS=halt_on_error=1 DURABILITY_CASES=3000 tests/cli/durability_test.sh $(TSAN_BUILD)/polyaudit
 
 # Static analysis of src/ with the project's .clang-tidy (any finding fails).
 tidy: configure

@@ -10,7 +10,8 @@ set -u
 . "$(dirname "$0")/lib.sh"
 PA="$(abs "$1")"
 enter_workdir
-CAMPAIGN=(fuzz --cases 14000 --seed 5 --jobs 2 --no-minimize --quiet)
+# DURABILITY_CASES: fewer under a sanitizer, whose slowness leaves as much time between kills
+CAMPAIGN=(fuzz --cases "${DURABILITY_CASES:-14000}" --seed 5 --jobs 2 --no-minimize --quiet)
 signatures() { grep -o '"signature":"[0-9a-f]*"' "$1" | sort; }
 
 "$PA" "${CAMPAIGN[@]}" --log reference.jsonl --checkpoint reference.json > /dev/null
