@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <filesystem>
 #include <thread>
 
 #include <fmt/format.h>
@@ -58,6 +59,13 @@ bool make_request(const CampaignFlags& f, bool is_fuzz, RunRequest* rq, std::str
   return true;
 }
 
+/// True when a plugin wrote to its stdout or stderr (its capture file is not empty).
+bool printed_output(const Impl& impl) {
+  std::error_code ec;  // no capture file: the plugin printed nothing
+  const auto size = impl.plugin_output.empty() ? 0 : std::filesystem::file_size(impl.plugin_output, ec);
+  return !ec && size > 0;
+}
+
 /// The minimized witnesses, a line each, then the tables and the summary lines.
 void print_summary(const CampaignFlags& f, const RunOutcome& out) {
   const std::vector<Target>& targets = out.targets;
@@ -71,6 +79,9 @@ void print_summary(const CampaignFlags& f, const RunOutcome& out) {
                    size.max_bits, w.minimized ? "" : " (as found)");
       }
   if (!f.quiet) fmt::print("{}{}", report_table(targets, r), affine_table(targets, r));
+  for (const Target& t : targets)
+    if (printed_output(*t.impl))
+      fmt::print("polyaudit: {} printed output, captured in {}\n", t.impl->name, t.impl->plugin_output);
   std::uint64_t total = 0, cases = 0;
   for (const TargetStats& s : r.stats) total += s.mismatches, cases += s.cases;
   fmt::print("polyaudit: {} cases, {} mismatches, {} targets, {:.1f} s{}\n", cases, total, targets.size(), r.seconds,

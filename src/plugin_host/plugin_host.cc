@@ -4,14 +4,17 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <fcntl.h>
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <unordered_map>
@@ -28,6 +31,16 @@ namespace {
 
 std::string g_server;
 int g_timeout_ms = 1000;
+
+// The child's requests and replies travel on descriptors of their own, so
+// that whatever a plugin does with 0, 1 and 2 (prints, raw writes, closing
+// them) never touches the protocol. Its stdout and stderr go to its capture
+// file, never parsed; stdin is /dev/null.
+constexpr int kRequestFd = 3;
+constexpr int kReplyFd = 4;
+/// The most a plugin's captured output grows to (RLIMIT_FSIZE in the child;
+/// writes past it fail, they do not kill the child).
+constexpr rlim_t kCaptureBytes = rlim_t(1) << 20;
 
 // --- the wire: one request, one reply, native byte order (same machine) -----
 
@@ -92,22 +105,36 @@ Hit hit_of(int r) {
   return static_cast<Hit>(100 + r);
 }
 
+/// fd moved above the protocol's descriptors, so that dup2 onto 3 and 4 in
+/// the child never overwrites the other pipe end.
+int above_protocol_fds(int fd) {
+  if (fd > kReplyFd) return fd;
+  const int moved = ::fcntl(fd, F_DUPFD_CLOEXEC, kReplyFd + 1);
+  ::close(fd);
+  return moved;
+}
+
 /// One child process serving one plugin.
 class Child {
  public:
   ~Child() { stop(); }
 
   /// Starts the server; false and *err (the child's own words) on failure.
-  bool start(const std::string& spec, Kind kind, std::string* err) {
+  bool start(const std::string& spec, Kind kind, const std::string& capture, std::string* err) {
     int to_child[2], from_child[2];
     if (::pipe2(to_child, O_CLOEXEC) != 0 || ::pipe2(from_child, O_CLOEXEC) != 0) {
       *err = fmt::format("pipe: {}", std::strerror(errno));
       return false;
     }
+    for (int* fd : {&to_child[0], &to_child[1], &from_child[0], &from_child[1]}) *fd = above_protocol_fds(*fd);
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_adddup2(&fa, to_child[0], 0);
-    posix_spawn_file_actions_adddup2(&fa, from_child[1], 1);
+    posix_spawn_file_actions_adddup2(&fa, to_child[0], kRequestFd);
+    posix_spawn_file_actions_adddup2(&fa, from_child[1], kReplyFd);
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 1, capture.empty() ? "/dev/null" : capture.c_str(),
+                                     O_WRONLY | O_CREAT | O_APPEND, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
     const std::string k(name(kind));
     std::vector<std::string> args{g_server, "serve-plugin", spec, k};
     std::vector<char*> argv;
@@ -329,7 +356,7 @@ class ProcessCaller : public ExternalCaller {
   };
   static bool start(const Impl& impl, Plugin& p, Kind kind) {
     std::string err;
-    return p.child.running() || p.child.start(impl.plugin, kind, &err);
+    return p.child.running() || p.child.start(impl.plugin, kind, impl.plugin_output, &err);
   }
   std::map<std::string, Plugin> plugins_;
 };
@@ -352,7 +379,7 @@ class InputBuffer {
     while (n > 0) {
       if (pos_ == end_) {
         ssize_t r;
-        do r = ::read(0, buf_, sizeof buf_);
+        do r = ::read(kRequestFd, buf_, sizeof buf_);
         while (r < 0 && errno == EINTR);
         if (r <= 0) return false;
         pos_ = 0, end_ = std::size_t(r);
@@ -371,9 +398,21 @@ class InputBuffer {
 
 void handshake(std::int32_t status, const std::string& msg) {
   const std::int32_t len = std::int32_t(msg.size());
-  write_all(1, &status, sizeof status);
-  write_all(1, &len, sizeof len);
-  write_all(1, msg.data(), msg.size());
+  write_all(kReplyFd, &status, sizeof status);
+  write_all(kReplyFd, &len, sizeof len);
+  write_all(kReplyFd, msg.data(), msg.size());
+}
+
+/// Where a plugin's stdout and stderr go: $POLYAUDIT_PLUGIN_OUTPUT_DIR, else
+/// $TMPDIR, else /tmp; one file per plugin and run.
+std::string output_capture_path(const std::string& impl_name) {
+  const char* dir = std::getenv("POLYAUDIT_PLUGIN_OUTPUT_DIR");
+  if (!dir || !*dir) dir = std::getenv("TMPDIR");
+  if (!dir || !*dir) dir = "/tmp";
+  std::string stem = impl_name;
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return fmt::format("{}/polyaudit-{}-{}.out", dir, ::getpid(), stem);
 }
 
 }  // namespace
@@ -392,13 +431,14 @@ Impl make_plugin_impl(const std::string& spec, Kind kind, Policy policy, FillRul
   i.fill_rule = fill;
   i.lane = Lane::float64;
   i.plugin = spec;
+  i.plugin_output = output_capture_path(i.name);
   if (kind == Kind::affine_barycentric) i.affine_transform = transform_in_double;  // for flip provenance
   return i;
 }
 
 bool probe_plugin(const std::string& spec, Kind kind, std::string* err) {
   Child c;
-  return c.start(spec, kind == Kind::affine_barycentric ? Kind::barycentric : kind, err);
+  return c.start(spec, kind == Kind::affine_barycentric ? Kind::barycentric : kind, "", err);
 }
 
 void enable_plugins(const std::string& server, int timeout_ms) {
@@ -410,6 +450,11 @@ void enable_plugins(const std::string& server, int timeout_ms) {
 }
 
 int serve_plugin(const std::string& spec, Kind kind) {
+  // The captured output is bounded: past the limit a write fails with EFBIG
+  // instead of raising SIGXFSZ
+  ::signal(SIGXFSZ, SIG_IGN);
+  const rlimit capture{kCaptureBytes, kCaptureBytes};
+  ::setrlimit(RLIMIT_FSIZE, &capture);
   const auto [path, symbol] = split_spec(spec);
   if (symbol.empty()) {
     handshake(1, fmt::format("'{}': expected PATH.so:SYMBOL", spec));
@@ -442,7 +487,7 @@ int serve_plugin(const std::string& spec, Kind kind) {
     } else {
       r.ret = reinterpret_cast<polyaudit_barycentric_fn>(fn)(d.data(), d[6], d[7], r.values);
     }
-    if (!write_all(1, &r, sizeof r)) return 0;
+    if (!write_all(kReplyFd, &r, sizeof r)) return 0;
   }
 }
 

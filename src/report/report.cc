@@ -160,6 +160,7 @@ json result_json(const Target& target, const TargetStats& s, double seconds) {
   e["test"] = std::string(name(target.kind));
   e["policy"] = std::string(name(impl.policy));
   e["fill_rule"] = std::string(name(impl.fill_rule));
+  if (!impl.plugin_output.empty()) e["plugin_output"] = impl.plugin_output;
   e["cases"] = s.cases;
   e["seconds"] = seconds;
   e["mismatches"] = s.mismatches;

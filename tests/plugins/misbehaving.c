@@ -38,3 +38,35 @@ int returns_seven(const double* xy, size_t n, double qx, double qy) {
   (void)xy, (void)n, (void)qx, (void)qy;
   return 7;
 }
+
+/* Ordinary plugin behaviour that must not break isolation: each answers
+ * exactly as PNPOLY (pnpoly_quiet, the reference) and, on every call, prints
+ * a debug line, writes raw bytes to descriptor 1, writes to stderr, or
+ * (on its first call) closes descriptors 0, 1 and 2. */
+#include <stdio.h>
+#include <unistd.h>
+
+int pnpoly_quiet(const double* xy, size_t n, double qx, double qy) { return pnpoly(xy, n, qx, qy); }
+
+int prints_to_stdout(const double* xy, size_t n, double qx, double qy) {
+  printf("debug: n=%zu q=(%a, %a)\n", n, qx, qy);
+  fflush(stdout);
+  return pnpoly(xy, n, qx, qy);
+}
+
+int writes_fd1(const double* xy, size_t n, double qx, double qy) {
+  static const unsigned char noise[16] = {1, 0, 0, 0, 2, 0, 0, 0, 0xff, 0xfe, 7, 7, 7, 7, 0, 1};
+  if (write(1, noise, sizeof noise) < 0) return 9;
+  return pnpoly(xy, n, qx, qy);
+}
+
+int writes_stderr(const double* xy, size_t n, double qx, double qy) {
+  fprintf(stderr, "warning: called with %zu vertices\n", n);
+  return pnpoly(xy, n, qx, qy);
+}
+
+int closes_fds(const double* xy, size_t n, double qx, double qy) {
+  static int closed = 0;
+  if (!closed) close(0), close(1), close(2), closed = 1;
+  return pnpoly(xy, n, qx, qy);
+}

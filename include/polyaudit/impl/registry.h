@@ -87,8 +87,9 @@ struct Impl {
   Policy policy = Policy::any;
   FillRule fill_rule = FillRule::evenodd;
   Lane lane = Lane::float64;
-  bool available = true;  ///< false for the FMA lane on a CPU without FMA
-  std::string plugin;     ///< "PATH:SYMBOL" for a plugin, run by Scratch::external
+  bool available = true;      ///< false for the FMA lane on a CPU without FMA
+  std::string plugin;         ///< "PATH:SYMBOL" for a plugin, run by Scratch::external
+  std::string plugin_output;  ///< a plugin's captured stdout and stderr (bounded, never parsed)
   PointTestFn point = nullptr;
   RayTestFn ray = nullptr;
   BarycentricFn barycentric = nullptr;
