@@ -112,7 +112,8 @@ RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
   std::string err;
   if (!register_plugins(rq, &err)) return fail(RunStatus::input_error, err);
   std::vector<std::string> globs = rq.impl_globs;
-  if (!rq.plugins.specs.empty() && globs.empty()) globs.push_back("plugin:*");
+  // Plugins are audited with the --impl selection, never instead of it
+  if (!rq.plugins.specs.empty()) globs.push_back("plugin:*");
   RunOutcome out;
   out.targets = select_targets(globs, rq.kind ? std::vector<Kind>{*rq.kind} : std::vector<Kind>{});
   if (out.targets.empty())

@@ -169,6 +169,8 @@ class Child {
   }
 
   bool running() const { return pid_ > 0; }
+  /// The wait status of the last child that crashed (-1: unknown).
+  int exit_status() const { return exit_status_; }
 
   /// Sends one case; the outcome says whether it answered.
   Outcome ask(const Case& c, Reply* reply) {
@@ -248,7 +250,19 @@ class Child {
     return Outcome::answered;
   }
 
+  /// The child stopped answering: its wait status, once it has exited (a
+  /// child that closed its pipe but lives on is killed after 200 ms).
   Outcome died() {
+    exit_status_ = -1;
+    for (int waited_ms = 0; pid_ > 0 && waited_ms < 200; waited_ms += 5) {
+      int status = 0;
+      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        exit_status_ = status;
+        pid_ = -1;
+        break;
+      }
+      ::usleep(5000);
+    }
     stop();
     return Outcome::crashed;
   }
@@ -265,6 +279,7 @@ class Child {
     pid_ = -1;
   }
   pid_t pid_ = -1;
+  int exit_status_ = -1;
   int in_ = -1, out_ = -1;
   std::vector<char> rx_;  ///< received bytes not yet taken as a reply
 };
@@ -289,9 +304,10 @@ Case as_barycentric_call(const Case& c) {
 }
 
 /// The answer of a reply, for a case of `kind`.
-ImplAnswer answer_of(Kind kind, Outcome outcome, const Reply& r) {
+ImplAnswer answer_of(Kind kind, Outcome outcome, const Reply& r, int exit_status) {
   ImplAnswer a;
   a.outcome = outcome;
+  if (outcome == Outcome::crashed) a.exit_status = exit_status;
   if (outcome != Outcome::answered) return a;
   if (is_point_kind(kind)) {
     a.side = side_of(r.ret);
@@ -331,7 +347,7 @@ class ProcessCaller : public ExternalCaller {
     Reply r{};
     Outcome o = Outcome::crashed;
     if (start(impl, p, c.kind)) o = p.child.ask(c, &r);
-    return answer_of(c.kind, o, r);
+    return answer_of(c.kind, o, r, p.child.exit_status());
   }
 
   void prefetch(const Impl& impl, const std::vector<Case>& given) override {
@@ -345,8 +361,8 @@ class ProcessCaller : public ExternalCaller {
     std::vector<Reply> replies;
     const std::vector<Outcome> outcomes = p.child.ask_batch(cases, &replies);
     for (std::size_t k = 0; k < outcomes.size(); ++k)
-      p.prefetched.emplace(case_hash(cases[k]),
-                           std::make_pair(cases[k], answer_of(cases[k].kind, outcomes[k], replies[k])));
+      p.prefetched.emplace(case_hash(cases[k]), std::make_pair(cases[k], answer_of(cases[k].kind, outcomes[k],
+                                                                                   replies[k], p.child.exit_status())));
   }
 
  private:

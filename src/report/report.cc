@@ -1,5 +1,7 @@
 #include "polyaudit/report/report.h"
 
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -63,7 +65,20 @@ std::uint64_t fnv1a(const std::string& s) {
 
 std::string content_hash(const std::string& text) { return fmt::format("{:016x}", fnv1a(text)); }
 
+std::string crash_reason(int wait_status) {
+  if (wait_status < 0) return "the plugin's process stopped answering";
+  if (WIFSIGNALED(wait_status)) {
+    const int sig = WTERMSIG(wait_status);
+    const char* abbrev = sigabbrev_np(sig);
+    return fmt::format("killed by signal {} (SIG{}: {})", sig, abbrev ? abbrev : "?", strsignal(sig));
+  }
+  if (WIFEXITED(wait_status)) return fmt::format("exited with status {}", WEXITSTATUS(wait_status));
+  return fmt::format("wait status {}", wait_status);
+}
+
 json answer_to_json(Kind kind, const ImplAnswer& a) {
+  if (a.outcome == Outcome::crashed) return {{"outcome", "crash"}, {"reason", crash_reason(a.exit_status)}};
+  if (a.outcome == Outcome::timed_out) return {{"outcome", "timeout"}};
   if (is_point_kind(kind)) return {{"side", std::string(name(a.side))}};
   if (is_ray_kind(kind)) {
     json j{{"hit", std::string(name(a.ray.hit))}};

@@ -32,6 +32,11 @@ expect crash 1 '^mismatch: crash plugin:crash_on_vertex' -- "$PA" audit --plugin
   --policy reports-boundary --cases 256 --log crash.jsonl --report crash.json
 check crash-case-on-vertex grep -q '"classes":\["crash"\].*"degeneracy":\["on-vertex"' crash.jsonl
 check crash-report-complete grep -q '"cases": 256' crash.json
+# Every crash record says what happened: the signal, or the exit status
+check crash-reason-signal grep -Eq '"got":\{"outcome":"crash","reason":"killed by signal [0-9]+ \(SIG[A-Z]+' crash.jsonl
+expect exit-crash 1 '^mismatch: crash plugin:exits_on_vertex' -- "$PA" audit --plugin "$BAD:exits_on_vertex" \
+  --test point-in-triangle --policy reports-boundary --cases 256 --log exit.jsonl
+check crash-reason-exit grep -q '"got":{"outcome":"crash","reason":"exited with status 0"}' exit.jsonl
 # Plugins answer whole blocks per round trip: a crash or hang must still be pinned on its own case, never a neighbour
 only_on_vertex() { ! grep "\"classes\":\[\"$1\"\]" "$2" | grep -vq '"degeneracy":\[[^]]*"on-vertex"'; }
 check crash-only-on-vertex only_on_vertex crash crash.jsonl
@@ -65,6 +70,10 @@ check capture-bounded [ "$(du -cb captured/*prints_to_stdout*.out | tail -1 | cu
 expect noisy-timed 1 'plugin:prints_to_stdout' -- timeout 30 "$PA" audit --plugin "$BAD:prints_to_stdout" \
   --test point-in-polygon --seconds 2
 unset POLYAUDIT_PLUGIN_OUTPUT_DIR
+
+# --impl and --plugin combine: both are audited, never one silently
+expect impl-and-plugin 1 'polyaudit: [0-9]+ cases, [0-9]+ mismatches, 2 targets' -- "$PA" audit --impl crossing-parity/double \
+  --plugin "$BAD:pnpoly_quiet" --test point-in-polygon --policy half-open --cases 256 --quiet
 
 # Clear errors, exit 2
 expect missing-library 2 'cannot load library: .*nope.so' -- "$PA" audit --plugin ./nope.so:f --test point-in-polygon

@@ -70,3 +70,11 @@ int closes_fds(const double* xy, size_t n, double qx, double qy) {
   if (!closed) close(0), close(1), close(2), closed = 1;
   return pnpoly(xy, n, qx, qy);
 }
+
+#include <stdlib.h>
+
+/* Calls exit(0) when the query is on a vertex: a crash whose reason is the exit status. */
+int exits_on_vertex(const double* xy, size_t n, double qx, double qy) {
+  if (on_vertex(xy, n, qx, qy)) exit(0);
+  return pnpoly(xy, n, qx, qy);
+}

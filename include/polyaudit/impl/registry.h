@@ -66,6 +66,7 @@ enum class Outcome { answered, crashed, timed_out };
 /// An implementation's answer to a case; only the member of the case's kind is set.
 struct ImplAnswer {
   Outcome outcome = Outcome::answered;
+  int exit_status = -1;  ///< crashed plugins: the child's wait status (-1: unknown)
   Side side = Side::outside;
   RayAnswer ray;
   BarycentricAnswer bary;

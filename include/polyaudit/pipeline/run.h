@@ -23,8 +23,10 @@ struct PluginRequest {
 };
 
 struct RunRequest {
-  std::vector<std::string> impl_globs;  ///< none: every implementation (plugins alone when there are plugins)
-  std::optional<Kind> kind;             ///< none: every kind
+  /// none: every implementation (the plugins alone when there are plugins);
+  /// the plugins are always audited beside the implementations selected
+  std::vector<std::string> impl_globs;
+  std::optional<Kind> kind;  ///< none: every kind
   PluginRequest plugins;
   /// seconds bounds the whole run: the campaign stops early enough for the
   /// minimizer to finish by then (unless cases > 0, which runs to the count).

@@ -11,7 +11,12 @@
 
 namespace polyaudit {
 
-/// The answer an implementation gave, as JSON (doubles as hexfloats).
+/// What a crashed plugin's wait status says: "killed by signal 11 (SIGSEGV:
+/// Segmentation fault)", "exited with status 0", or that it stopped answering.
+std::string crash_reason(int wait_status);
+
+/// The answer an implementation gave, as JSON (doubles as hexfloats); a crash
+/// or timeout as {"outcome": ..., "reason": ...}.
 nlohmann::json answer_to_json(Kind kind, const ImplAnswer& a);
 
 /// What the truth requires of `impl`: the exact location plus the policy.
