@@ -10,7 +10,11 @@ SUDO  := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 ASAN_BUILD ?= build-asan
 TSAN_BUILD ?= build-tsan
 FUZZ_SECONDS ?= 20
-SANITIZE := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+# GCC warns maybe-uninitialized falsely inside <regex> and <functional> under
+# ASan (its manual says sanitizers cause such false positives): a warning
+# there, not an error; every other warning stays an error.
+SANITIZE := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined \
+            -Wno-error=maybe-uninitialized
 
 .PHONY: deps configure build audit test test-asan test-tsan fuzz-check fuzz-check-afl bench tidy format-check docs clean
 
