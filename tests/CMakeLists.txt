@@ -48,7 +48,7 @@ add_test(NAME durability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/durability_test
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(polyaudit_bench EXCLUDE_FROM_ALL bench/bench.cc)
-  target_link_libraries(polyaudit_bench PRIVATE pa_campaign pa_plugin_host benchmark::benchmark)
+  target_link_libraries(polyaudit_bench PRIVATE pa_pipeline benchmark::benchmark)
   target_compile_definitions(polyaudit_bench PRIVATE POLYAUDIT_EXE="$<TARGET_FILE:polyaudit>"
                              POLYAUDIT_PLUGIN_DIR="${CMAKE_BINARY_DIR}/examples")
   add_dependencies(polyaudit_bench polyaudit example_point_crossing)

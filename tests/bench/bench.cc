@@ -23,6 +23,7 @@
 #include "polyaudit/campaign/campaign.h"
 #include "polyaudit/generate/rng.h"
 #include "polyaudit/oracle/predicates.h"
+#include "polyaudit/pipeline/run.h"
 #include "polyaudit/plugin_host/plugin_host.h"
 
 using namespace polyaudit;
@@ -292,6 +293,29 @@ int main(int argc, char** argv) {
   } else {
     fmt::print("plugin not measured: {}\n", why);
   }
+
+  // --seconds bounds the whole run: campaign, minimizer and outputs, as `audit` runs them
+  fmt::print("\n== whole runs against their budget (every built-in, {} threads) ==\n", cores);
+  nlohmann::json budget = nlohmann::json::array();
+  for (const double seconds : {5.0, 10.0}) {
+    RunRequest rq;
+    rq.impl_globs = {"*/float", "*/double", "*/double/fma"};
+    rq.campaign.seconds = seconds;
+    rq.campaign.jobs = cores;
+    const auto start = std::chrono::steady_clock::now();
+    const RunOutcome run = run_audit(rq, RunEvents{});
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const WitnessSummary& m = run.result.minimized;
+    fmt::print("--seconds {:.0f}: whole run {:.2f} s (ratio {:.3f}), campaign {:.2f} s, {} of {} witnesses minimized\n",
+               seconds, wall, wall / seconds, run.result.seconds, m.verified, m.witnesses);
+    budget.push_back({{"seconds", seconds},
+                      {"wall", wall},
+                      {"ratio", wall / seconds},
+                      {"campaign", run.result.seconds},
+                      {"witnesses", m.witnesses},
+                      {"minimized", m.verified}});
+  }
+  out["budget"] = budget;
 
   fmt::print("\n== time to first detection, {} s each, {} threads: targeted generators against uniform ==\n",
              detect_seconds, cores);
