@@ -65,7 +65,7 @@ test-tsan: deps
 	  -DCMAKE_EXE_LINKER_FLAGS="$(TSAN)" -DCMAKE_MODULE_LINKER_FLAGS="$(TSAN)"
 	cmake --build $(TSAN_BUILD) -j $(JOBS) --target $(TSAN_TARGETS)
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(TSAN_BUILD)/tests/polyaudit_tests --run_test=campaign,minimizer
-	TSAN_OPTIONS=halt_on_error=1 tests/cli/plugin_test.sh $(TSAN_BUILD)/polyaudit $(TSAN_BUILD)/examples \
+	TSAN_OPTIONS=halt_on_error=1 CRASH_REASON='exited with status 66' tests/cli/plugin_test.sh $(TSAN_BUILD)/polyaudit $(TSAN_BUILD)/examples \
 	  $(TSAN_BUILD)/tests/libtest_misbehaving.so $(TSAN_BUILD)/examples/custom_audit
 	TSAN_OPTIONS=halt_on_error=1 DURABILITY_CASES=3000 tests/cli/durability_test.sh $(TSAN_BUILD)/polyaudit
 

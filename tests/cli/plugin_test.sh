@@ -32,8 +32,11 @@ expect crash 1 '^mismatch: crash plugin:crash_on_vertex' -- "$PA" audit --plugin
   --policy reports-boundary --cases 256 --log crash.jsonl --report crash.json
 check crash-case-on-vertex grep -q '"classes":\["crash"\].*"degeneracy":\["on-vertex"' crash.jsonl
 check crash-report-complete grep -q '"cases": 256' crash.json
-# Every crash record says what happened: the signal, or the exit status
-check crash-reason-signal grep -Eq '"got":\{"outcome":"crash","reason":"killed by signal [0-9]+ \(SIG[A-Z]+' crash.jsonl
+# Every crash record says what happened: the signal, or the exit status.
+# (Under a sanitizer its runtime catches the SIGSEGV and exits with status
+# 66: make test-tsan sets CRASH_REASON to say so.)
+CRASH_REASON="${CRASH_REASON:-killed by signal 11 \(SIGSEGV: }"
+check crash-reason-signal grep -Eq "\"got\":\\{\"outcome\":\"crash\",\"reason\":\"$CRASH_REASON" crash.jsonl
 expect exit-crash 1 '^mismatch: crash plugin:exits_on_vertex' -- "$PA" audit --plugin "$BAD:exits_on_vertex" \
   --test point-in-triangle --policy reports-boundary --cases 256 --log exit.jsonl
 check crash-reason-exit grep -q '"got":{"outcome":"crash","reason":"exited with status 0"}' exit.jsonl
