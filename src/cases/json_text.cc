@@ -100,32 +100,40 @@ bool parse_lines(const std::string& text, const std::string& path, const JsonRea
   return true;
 }
 
-}  // namespace
+/// How one document parsed: a duplicated key is well-formed JSON, so it is
+/// never a reason to try JSON Lines instead.
+enum class DocumentParse { ok, invalid, duplicate_key };
 
-bool parse_json_document(const std::string& text, const std::string& path, json* out, std::string* err) {
+DocumentParse parse_document(const std::string& text, const std::string& path, json* out, std::string* err) {
   if (text.size() > kMaxFileBytes) {
     *err = fmt::format("{}:1: file larger than {} MiB", path, kMaxFileBytes >> 20);
-    return false;
+    return DocumentParse::invalid;
   }
   if (is_blank(text)) {
     *err = fmt::format("{}:1: no case in file", path);
-    return false;
+    return DocumentParse::invalid;
   }
   std::string duplicate;
   try {
     *out = parse_strict(text, &duplicate);
   } catch (const json::parse_error& e) {
     *err = fmt::format("{}:{}: invalid JSON: {}", path, line_of(text, e.byte == 0 ? 0 : e.byte - 1), e.what());
-    return false;
+    return DocumentParse::invalid;
   } catch (const json::exception& e) {  // e.g. a number that overflows a double
     *err = fmt::format("{}:1: invalid JSON: {}", path, e.what());
-    return false;
+    return DocumentParse::invalid;
   }
   if (!duplicate.empty()) {
     *err = fmt::format("{}:1: field '{}': duplicated key", path, duplicate);
-    return false;
+    return DocumentParse::duplicate_key;
   }
-  return true;
+  return DocumentParse::ok;
+}
+
+}  // namespace
+
+bool parse_json_document(const std::string& text, const std::string& path, json* out, std::string* err) {
+  return parse_document(text, path, out, err) == DocumentParse::ok;
 }
 
 bool parse_json_records(const std::string& text, const std::string& path, const JsonReadOptions& opt, JsonRecords* out,
@@ -140,7 +148,8 @@ bool parse_json_records(const std::string& text, const std::string& path, const 
   // complete on its own line, JSON Lines.
   json whole;
   std::string document_error;
-  if (parse_json_document(text, path, &whole, &document_error)) {
+  const DocumentParse parsed = parse_document(text, path, &whole, &document_error);
+  if (parsed == DocumentParse::ok) {
     out->records.push_back({first_line(text), std::move(whole)});
     out->complete_bytes = text.size();
     return true;
@@ -151,7 +160,7 @@ bool parse_json_records(const std::string& text, const std::string& path, const 
     first_line_complete = first_nl != std::string::npos && json::accept(text.substr(0, first_nl));
   } catch (const json::exception&) {
   }
-  if (!first_line_complete || document_error.find("duplicated key") != std::string::npos) {
+  if (!first_line_complete || parsed == DocumentParse::duplicate_key) {
     *err = document_error;
     return false;
   }
