@@ -88,12 +88,16 @@ target_link_libraries(pa_generate PUBLIC pa_cases)
 
 # Stage 2: users' implementations through the C plugin ABI, in child processes.
 add_library(pa_plugin_host STATIC
-  src/plugin_host/plugin_host.cc)
+  src/plugin_host/plugin_host.cc
+  src/plugin_host/child.cc
+  src/plugin_host/serve.cc
+  src/plugin_host/wire.cc)
 target_link_libraries(pa_plugin_host PUBLIC pa_impl ${CMAKE_DL_LIBS})
 
 # Stage 3: the comparator and the multi-answer checks (no CGAL).
 add_library(pa_check STATIC
   src/check/compare.cc
+  src/check/domain.cc
   src/check/classify.cc
   src/check/metamorphic.cc
   src/check/partition.cc)
@@ -133,6 +137,7 @@ target_link_libraries(pa_corpus PUBLIC pa_report pa_minimize)
 
 # The whole run of audit and fuzz: every stage in order, within one budget.
 add_library(pa_pipeline STATIC
+  src/pipeline/plugins.cc
   src/pipeline/run.cc)
 target_link_libraries(pa_pipeline PUBLIC pa_minimize pa_report pa_plugin_host)
 
@@ -147,6 +152,7 @@ add_library(pa_cli STATIC
   src/cli/cmd_corpus.cc
   src/cli/cmd_show.cc
   src/cli/cmd_serve_plugin.cc
+  src/cli/plugin_flags.cc
   src/cli/cmd_grid.cc
   src/cli/cmd_merge.cc)
 target_include_directories(pa_cli PUBLIC src/cli)

@@ -1,9 +1,29 @@
-/* polyaudit's C plugin ABI: audit your own inside tests without a polyaudit
- * header. Build a shared library exporting one of these functions, then:
- *   polyaudit audit --plugin ./libmine.so:my_symbol --test KIND [--policy P]
- *                   [--fill-rule R] [--max-ulps K]
- * Every call runs in a child process, so a crash or a hang is reported as a
- * finding (classes `crash`, `timeout`) instead of ending the audit. */
+/* polyaudit's C plugin ABI, version 2: audit your own inside tests. Build a
+ * shared library exporting a function of one of the signatures below and,
+ * beside it, a descriptor that states its contract:
+ *
+ *   #include <polyaudit/plugin.h>
+ *   int my_inside(const float *xy, size_t n, float qx, float qy) { ... }
+ *   const struct polyaudit_info my_inside_polyaudit = {
+ *       .abi_version = POLYAUDIT_ABI_VERSION, .name = "my-inside",
+ *       .kind = "point-in-polygon", .scalar = "float", .policy = "half-open"};
+ *
+ *   polyaudit audit --plugin ./libmine.so:my_inside
+ *
+ * A library with several functions may export one table instead,
+ * `const struct polyaudit_info polyaudit_plugins[]`, each entry with its
+ * `fn`, ended by an entry whose name is NULL; `--plugin ./libmine.so` (no
+ * symbol) then audits every entry. Without a descriptor, say the contract on
+ * the command line: `--plugin PATH:SYMBOL[=NAME] --test KIND [--scalar ...]`.
+ * Command-line conventions (--policy, --fill-rule, --t-min, ...) override a
+ * descriptor's; its kind and scalar are facts of the signature and a
+ * contradicting --test or --scalar is an error.
+ *
+ * Every call runs in an isolated child process: a crash, a hang or an
+ * exhausted memory limit is a finding, not the end of the audit.
+ *
+ * Stability: fields are only ever appended, and abi_version says which
+ * exist. Zero or NULL in any field after `kind` means "the default". */
 #ifndef POLYAUDIT_PLUGIN_H
 #define POLYAUDIT_PLUGIN_H
 
@@ -13,19 +33,55 @@
 extern "C" {
 #endif
 
+#define POLYAUDIT_ABI_VERSION 2
+
 /* point-in-polygon, point-in-convex-polygon, point-in-triangle.
  * xy holds n vertices as x0,y0,x1,y1,...
  * Returns 0 outside, 1 inside, 2 on the boundary. */
-typedef int (*polyaudit_point_fn)(const double* xy, size_t n, double qx, double qy);
+typedef int (*polyaudit_point_fn)(const double *xy, size_t n, double qx, double qy);
+typedef int (*polyaudit_point_f32_fn)(const float *xy, size_t n, float qx, float qy);
 
 /* ray-triangle, ray-polygon. xyz holds n vertices as x0,y0,z0,...; the ray is
- * origin + t * dir, t >= 0. Returns 0 miss, 1 hit, 2 hit on the boundary
- * (edge, vertex, or t = 0), and writes t on a hit. */
-typedef int (*polyaudit_ray_fn)(const double* xyz, size_t n, const double origin[3], const double dir[3], double* t);
+ * origin + t * dir for t in the declared range (see t_min below).
+ * Returns 0 miss, 1 hit, 2 hit on an edge or a vertex, and writes t on a hit. */
+typedef int (*polyaudit_ray_fn)(const double *xyz, size_t n, const double origin[3], const double dir[3], double *t);
+typedef int (*polyaudit_ray_f32_fn)(const float *xyz, size_t n, const float origin[3], const float dir[3], float *t);
 
 /* barycentric. tri holds x0,y0,x1,y1,x2,y2. Returns 0 and writes lambda, or
- * nonzero for "degenerate triangle". */
+ * nonzero for "degenerate triangle" (the contract for a zero-area triangle:
+ * any lambda given for one is an invalid answer). */
 typedef int (*polyaudit_barycentric_fn)(const double tri[6], double px, double py, double lambda[3]);
+typedef int (*polyaudit_barycentric_f32_fn)(const float tri[6], float px, float py, float lambda[3]);
+
+/* Any of the above, as stored in a table entry. */
+typedef void (*polyaudit_any_fn)(void);
+
+struct polyaudit_info {
+  int abi_version;  /* POLYAUDIT_ABI_VERSION */
+  const char *name; /* stable name for reports and the corpus: [A-Za-z0-9._-]+ */
+  polyaudit_any_fn fn; /* table entries: the function; NULL beside a symbol `f` (f is used) */
+  const char *kind; /* "point-in-polygon", "point-in-convex-polygon", "point-in-triangle",
+                       "ray-triangle", "ray-polygon", "barycentric", "affine-barycentric" */
+  const char *scalar;    /* "double" (default) or "float": which signature fn has */
+  const char *policy;    /* boundary convention: "closed" (default), "open", "half-open",
+                            "reports-boundary", "any" */
+  const char *fill_rule; /* point-in-polygon and ray-polygon: "evenodd" (default) or "nonzero" */
+  /* Rays: the hits counted are those with t_min < t <= t_max (t_min <= t when
+   * t_min_inclusive). Defaults: t_min = 0 exclusive, as renderers do; t_max =
+   * 0 means no upper bound (+infinity). */
+  double t_min;
+  int t_min_inclusive;
+  double t_max;
+  /* The inputs the function is documented for, comma-separated; cases outside
+   * are not generated for it (the report counts them). NULL: every input.
+   *   simple         no self-intersection and no repeated vertex
+   *   convex         convex, in either orientation (implies simple)
+   *   nondegenerate  non-zero area (triangles: not collinear)
+   *   finite         every coordinate finite
+   *   magnitude=A..B every non-zero coordinate has A <= |x| <= B, where A and
+   *                  B are numbers or powers of two written 2^E (2^-60..2^60) */
+  const char *domain;
+};
 
 #ifdef __cplusplus
 }

@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include "polyaudit/check/domain.h"
 #include "polyaudit/check/metamorphic.h"
 #include "polyaudit/check/partition.h"
 #include "polyaudit/generate/generators.h"
@@ -119,11 +120,15 @@ class Campaign {
       const std::uint64_t block = local * shards + opt_.shard;
       if (opt_.cases != 0 && block * kBlockSize >= opt_.cases) break;
       prefetch_plugins(w, g, block);
-      for (std::uint64_t i = block * kBlockSize; i < (block + 1) * kBlockSize; ++i) {
+      // A timed run stops within a case of its budget (a slow plugin's block
+      // would overrun it); a block cut short is not committed, so --resume redoes it
+      bool whole = true;
+      for (std::uint64_t i = block * kBlockSize; i < (block + 1) * kBlockSize && whole; ++i) {
         if (opt_.cases != 0 && i >= opt_.cases) break;
-        run_case(w, g, i);
+        if (opt_.cases == 0 && out_of_budget()) whole = false;
+        if (whole) run_case(w, g, i);
       }
-      finish_ticket(ticket);
+      if (whole) finish_ticket(ticket);
       // Shared counters once per block: a per-case atomic would bounce its cache line between threads
       cases_done_ += w.cases_since_progress;
       w.cases_since_progress = 0;
@@ -156,8 +161,18 @@ class Campaign {
             for (Rewrite r : kAllRewrites)
               if (rewrite_case(c, r, i, &rewritten)) cases.push_back(rewritten);
         }
-      w.scratch.external->prefetch(impl, cases);
+      // Outside its contract a case is never sent: a plugin's preconditions may crash it
+      std::vector<Case> asked;
+      for (const Case& c : cases)
+        if (in_contract(impl, c)) asked.push_back(c);
+      w.scratch.external->prefetch(impl, asked, deadline());
     }
+  }
+
+  /// When a timed run's budget ends (never, for a run to a case count).
+  Clock::time_point deadline() const {
+    if (opt_.cases != 0) return Clock::time_point::max();
+    return start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.seconds));
   }
 
   void run_case(Worker& w, const Group& g, std::uint64_t i) {
@@ -171,6 +186,10 @@ class Campaign {
     for (std::size_t t : g.targets) {
       const Impl& impl = *targets_[t].impl;
       TargetStats& st = w.stats[t];
+      if (!in_contract(impl, gen.value)) {
+        ++st.domain_skipped;
+        continue;
+      }
       ++st.cases;
       ++w.cases_since_progress;
       for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d)
@@ -335,7 +354,7 @@ class Campaign {
     for (std::size_t t = 0; t < targets_.size(); ++t) {
       const TargetStats& a = w.stats[t];
       TargetStats& b = r.stats[t];
-      b.cases += a.cases, b.mismatches += a.mismatches;
+      b.cases += a.cases, b.mismatches += a.mismatches, b.domain_skipped += a.domain_skipped;
       for (std::size_t c = 0; c < std::size(kAllMismatches); ++c) {
         b.by_class[c] += a.by_class[c];
         if (a.first_index_by_class[c] != TargetStats::kNever)

@@ -1,5 +1,6 @@
 #include "polyaudit/check/classify.h"
 
+#include "polyaudit/check/domain.h"
 #include "polyaudit/check/metamorphic.h"
 #include "polyaudit/oracle/oracle.h"
 
@@ -7,7 +8,8 @@ namespace polyaudit {
 
 Mismatches classify_case(const Impl& impl, const Case& c, const CompareOptions& opt, Scratch& s, Truth* truth) {
   *truth = cgal_truth(c);
-  if (!truth->internal_error.empty()) return 0;
+  // Outside the contract nothing is asked, so nothing can be wrong
+  if (!truth->internal_error.empty() || !in_contract(impl, c)) return 0;
   const ImplAnswer got = run_impl(impl, c, s);
   Mismatches m = compare(impl, c, *truth, got, opt);
   // A few salts: rotations by several offsets, scales by several powers of two

@@ -21,8 +21,8 @@ Side side_of_lambda(const std::array<double, 3>& l) {
 double lane_ulp(double x, Lane lane) {
   const int digits = lane == Lane::float32 ? 24 : 53;
   const int min_exp = lane == Lane::float32 ? -126 : -1022;
-  int e = 0;
-  std::frexp(std::fabs(x), &e);  // |x| in [2^(e-1), 2^e)
+  int e = min_exp + 1;            // 0: the subnormal spacing
+  if (x != 0) std::frexp(std::fabs(x), &e);  // |x| in [2^(e-1), 2^e)
   return std::ldexp(1.0, std::max(e - 1, min_exp) - digits + 1);
 }
 
@@ -33,6 +33,35 @@ Mismatches compare_side(Policy policy, Side expected, Side got) {
 }
 
 Side as_side(Hit h) { return h == Hit::hit ? Side::inside : (h == Hit::boundary ? Side::boundary : Side::outside); }
+
+/// A ray answer against the truth: the range decides first (t = min by
+/// min_inclusive, where "boundary" is also accepted), then the edge policy,
+/// then the returned t.
+Mismatches compare_ray(const Impl& impl, const Truth& truth, const RayAnswer& got, const CompareOptions& opt) {
+  if (int(got.hit) < 0 || int(got.hit) > 2) return bit(Mismatch::invalid_answer);
+  if (got.hit != Hit::miss && !std::isfinite(got.t)) return bit(Mismatch::invalid_answer);
+  // A ray in the plane, or a zero-area or non-planar polygon: any valid answer
+  if (truth.meet == PlaneMeet::in_plane || truth.meet == PlaneMeet::undefined ||
+      has(truth.degeneracy, Degeneracy::degenerate_polygon))
+    return 0;
+  const bool meets = truth.meet == PlaneMeet::crosses || truth.meet == PlaneMeet::origin_on_plane;
+  const RangePlace place = meets ? range_place(truth, impl.t_range) : RangePlace::below;
+  const bool at_min = place == RangePlace::at_min;
+  if (place == RangePlace::below || place == RangePlace::above || (at_min && !impl.t_range.min_inclusive)) {
+    if (got.hit == Hit::miss) return 0;
+    return bit(meets && (at_min || exact_side(truth, impl.fill_rule) != Side::outside) && place != RangePlace::below
+                   ? Mismatch::boundary_policy
+                   : Mismatch::misclassified);
+  }
+  const Side spatial = exact_side(truth, impl.fill_rule);
+  const Side answered = as_side(got.hit);
+  Mismatches m = 0;
+  if (!(at_min && spatial == Side::inside && answered == Side::boundary))
+    m = compare_side(impl.policy, spatial, answered);
+  if (got.hit != Hit::miss && spatial != Side::outside && t_error_ulps(truth.t, got.t, impl.lane) > opt.max_t_ulps)
+    m |= bit(Mismatch::t_error);
+  return m;
+}
 
 Mismatches compare_lambda(const Impl& impl, const Truth& truth, const BarycentricAnswer& got,
                           const std::array<mpq_class, 3>& exact, bool after_affine, const CompareOptions& opt) {
@@ -83,6 +112,7 @@ std::string_view name(Mismatch m) {
     case Mismatch::affine_flip: return "affine-flip";
     case Mismatch::barycentric_error: return "barycentric-error";
     case Mismatch::invalid_answer: return "invalid-answer";
+    case Mismatch::t_error: return "t-error";
     case Mismatch::crash: return "crash";
     case Mismatch::timeout: return "timeout";
   }
@@ -122,6 +152,12 @@ double barycentric_error_ulps(const std::array<mpq_class, 3>& exact, const Baryc
   return worst;
 }
 
+double t_error_ulps(const mpq_class& exact, double got, Lane lane) {
+  if (!std::isfinite(got)) return std::numeric_limits<double>::infinity();
+  const mpq_class err = abs(mpq_class(got) - exact);  // exactly, then rounded once
+  return err.get_d() / lane_ulp(exact.get_d(), lane);
+}
+
 Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
                    const CompareOptions& opt) {
   if (got.outcome == Outcome::crashed) return bit(Mismatch::crash);
@@ -130,20 +166,12 @@ Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const Im
     if (int(got.side) < 0 || int(got.side) > 2) return bit(Mismatch::invalid_answer);
     return compare_side(impl.policy, exact_side(truth, impl.fill_rule), got.side);
   }
-  if (is_ray_kind(c.kind)) {
-    if (int(got.ray.hit) < 0 || int(got.ray.hit) > 2) return bit(Mismatch::invalid_answer);
-    // A ray in the plane, or a zero-area or non-planar polygon: any valid answer
-    if (truth.meet == PlaneMeet::in_plane || truth.meet == PlaneMeet::undefined ||
-        has(truth.degeneracy, Degeneracy::degenerate_polygon))
-      return 0;
-    return compare_side(impl.policy, as_side(exact_hit(truth, impl.fill_rule)), as_side(got.ray.hit));
-  }
-  if (c.kind == Kind::barycentric) {
-    if (truth.triangle_degenerate) return 0;  // lambda does not exist: any answer
-    return compare_lambda(impl, truth, got.bary, truth.lambda, false, opt);
-  }
+  if (is_ray_kind(c.kind)) return compare_ray(impl, truth, got.ray, opt);
+  // A zero-area triangle has no lambda: the contract is to answer "degenerate"
+  if (truth.triangle_degenerate) return got.bary.degenerate ? 0 : bit(Mismatch::invalid_answer);
+  if (c.kind == Kind::barycentric) return compare_lambda(impl, truth, got.bary, truth.lambda, false, opt);
   // affine-barycentric: against the lambda of the untransformed input
-  if (truth.triangle_degenerate || truth.image_degenerate || has(truth.degeneracy, Degeneracy::non_planar)) return 0;
+  if (truth.image_degenerate || has(truth.degeneracy, Degeneracy::non_planar)) return 0;
   return compare_lambda(impl, truth, got.bary, truth.lambda, true, opt);
 }
 

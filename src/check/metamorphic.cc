@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "polyaudit/check/domain.h"
 #include "polyaudit/oracle/oracle.h"
 
 namespace polyaudit {
@@ -67,14 +68,14 @@ std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c,
               has(truth.degeneracy, Degeneracy::degenerate_polygon)))
     return out;
   const auto exact = [&](const Truth& t) {
-    return ray ? int(exact_hit(t, impl.fill_rule)) : int(exact_side(t, impl.fill_rule));
+    return ray ? int(exact_hit(t, impl.fill_rule, impl.t_range)) : int(exact_side(t, impl.fill_rule));
   };
   const bool on_boundary =
-      ray ? exact_hit(truth, impl.fill_rule) == Hit::boundary : exact_side(truth, impl.fill_rule) == Side::boundary;
+      ray ? exact_hit(truth, impl.fill_rule, impl.t_range) == Hit::boundary : exact_side(truth, impl.fill_rule) == Side::boundary;
   if (on_boundary && impl.policy == Policy::any) return out;
   for (Rewrite r : kAllRewrites) {
     Case rc;
-    if (!rewrite_case(c, r, salt, &rc)) continue;
+    if (!rewrite_case(c, r, salt, &rc) || !in_contract(impl, rc)) continue;
     const ImplAnswer again = run_impl(impl, rc, s);
     if (ray ? again.ray.hit == got.ray.hit : again.side == got.side) continue;
     Truth rt = cgal_truth(rc);

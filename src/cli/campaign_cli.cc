@@ -29,24 +29,22 @@ bool parse_shard(const std::string& s, std::uint32_t* k, std::uint32_t* n) {
 /// The request of parsed flags; false and *err on a flag that does not parse.
 bool make_request(const CampaignFlags& f, bool is_fuzz, RunRequest* rq, std::string* err) {
   if (!f.test.empty() && !(rq->kind = parse_kind(f.test))) *err = fmt::format("--test: unknown kind '{}'", f.test);
-  const auto policy = parse_policy(f.policy);
-  const auto fill = parse_fill_rule(f.fill_rule);
-  if (!f.plugins.empty() && !policy)
-    *err = fmt::format("--plugin: --policy: unknown policy '{}'", f.policy);
-  else if (!f.plugins.empty() && !fill)
-    *err = fmt::format("--plugin: --fill-rule: unknown fill rule '{}'", f.fill_rule);
   CampaignOptions& opt = rq->campaign;
   if (!parse_shard(f.shard, &opt.shard, &opt.shards))
     *err = fmt::format("--shard: expected K/N with 0 <= K < N, got '{}'", f.shard);
-  if (!err->empty()) return false;
+  // A threshold for answers the kind does not give is a mistake, not a no-op
+  if (rq->kind && f.max_t_ulps >= 0 && !is_ray_kind(*rq->kind))
+    *err = fmt::format("--max-t-ulps applies to ray kinds, not to '{}'", f.test);
+  if (rq->kind && f.max_ulps >= 0 && !is_barycentric_kind(*rq->kind))
+    *err = fmt::format("--max-ulps applies to barycentric kinds, not to '{}'", f.test);
+  if (!err->empty() || !make_plugin_request(f.plugin, rq->kind, &rq->plugins, err)) return false;
   rq->impl_globs = f.impls;
-  rq->plugins = PluginRequest{f.plugins, policy.value_or(Policy::closed), fill.value_or(FillRule::evenodd),
-                              f.timeout_ms, self_executable()};
   opt.seed = f.seed;
   opt.seconds = f.seconds;
   opt.cases = f.cases;
   opt.jobs = f.jobs > 0 ? f.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
-  opt.compare.max_ulps = f.max_ulps;
+  if (f.max_ulps >= 0) opt.compare.max_ulps = f.max_ulps;
+  if (f.max_t_ulps >= 0) opt.compare.max_t_ulps = f.max_t_ulps;
   opt.uniform_inputs = f.uniform;
   opt.stop = &g_stop;
   rq->minimize = !f.no_minimize;
@@ -112,11 +110,7 @@ std::string self_executable() {
 
 void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_option("--impl", f.impls, "implementation name or glob (repeatable)");
-  sub->add_option("--plugin", f.plugins, "audit your own function: PATH.so:SYMBOL (with --test; repeatable)");
-  sub->add_option("--policy", f.policy,
-                  "a plugin's boundary convention: closed, open, half-open, reports-boundary, any");
-  sub->add_option("--fill-rule", f.fill_rule, "a plugin's fill rule: evenodd or nonzero");
-  sub->add_option("--timeout-ms", f.timeout_ms, "a plugin call slower than this is a `timeout`");
+  add_plugin_options(sub, f.plugin);
   sub->add_option("--test", f.test, "test kind, e.g. point-in-polygon");
   sub->add_option("--seed", f.seed, "campaign seed");
   sub->add_option("--seconds", f.seconds,
@@ -125,7 +119,11 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_option("--cases", f.cases, "cases per kind (overrides --seconds; deterministic)")
       ->check(CLI::Range(std::uint64_t(0), std::uint64_t(1) << 48));
   sub->add_option("--jobs", f.jobs, "threads (default: all cores)")->check(CLI::Range(0, 1024));
-  sub->add_option("--max-ulps", f.max_ulps, "barycentric-error threshold in ulps");
+  sub->add_option("--max-ulps", f.max_ulps, "barycentric-error threshold in ulps (default 8)")
+      ->check(CLI::Range(0.0, 1e300));
+  sub->add_option("--max-t-ulps", f.max_t_ulps,
+                  "t-error threshold in ulps of the exact t, in the implementation's scalar (default 8)")
+      ->check(CLI::Range(0.0, 1e300));
   sub->add_option("--report", f.report, "write the JSON report to FILE");
   sub->add_option("--log", f.log, "append every mismatch to FILE (JSON Lines)");
   sub->add_option("--markdown", f.markdown, "write a Markdown summary (for a pull-request comment)");

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "plugin_flags.h"
 #include "polyaudit/campaign/campaign.h"
 
 namespace polyaudit::cli {
@@ -16,15 +17,13 @@ struct CampaignFlags {
   double seconds = 30;
   std::uint64_t cases = 0;
   int jobs = 0;
-  double max_ulps = 8;
+  double max_ulps = -1;  ///< -1: not given (8)
   std::string report, log, markdown, sarif, junit;
   bool progress = true, no_progress = false, quiet = false, verbose = false;
   bool no_minimize = false, uniform = false;
   double minimize_seconds = 2;
-  // users' plugins
-  std::vector<std::string> plugins;
-  std::string policy = "closed", fill_rule = "evenodd";
-  int timeout_ms = 1000;
+  double max_t_ulps = -1;  ///< -1: not given (8)
+  PluginFlags plugin;  ///< users' plugins
   // fuzz only
   std::string shard = "0/1";
   std::string checkpoint;

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "plugin_flags.h"
 #include "polyaudit/corpus/maintain.h"
 
 namespace polyaudit::cli {
@@ -13,6 +14,7 @@ struct CorpusFlags {
   bool no_minimize = false;
   double seconds = 2;
   std::string seeds_out;
+  PluginFlags plugin;
 };
 
 /// The exit code of a corpus operation, its error printed.
@@ -65,14 +67,17 @@ std::function<ExitCode()> setup_corpus(CLI::App* sub) {
   add->add_option("--dir", f->dir, "corpus directory");
   add->add_flag("--no-minimize", f->no_minimize, "record the cases as found");
   add->add_option("--minimize-seconds", f->seconds, "minimizer bound per finding");
+  add_plugin_options(add, f->plugin);
   CLI::App* update = sub->add_subcommand("update", "re-record every entry after a deliberate change; print the diff");
   update->add_option("--dir", f->dir, "corpus directory");
+  add_plugin_options(update, f->plugin);
   CLI::App* seeds =
       sub->add_subcommand("seeds", "write fuzzer seed corpora (one folder per fuzz target) from the corpus");
   seeds->add_option("--dir", f->dir, "corpus directory");
   seeds->add_option("--out", f->seeds_out, "folder for the seeds")->required();
   return [f, add, seeds] {
     if (seeds->parsed()) return run_seeds(*f);
+    if (!load_plugins(f->plugin)) return ExitCode::usage_or_input_error;
     if (add->parsed()) return run_add(*f);
     return run_update(*f);
   };
@@ -80,8 +85,11 @@ std::function<ExitCode()> setup_corpus(CLI::App* sub) {
 
 std::function<ExitCode()> setup_replay(CLI::App* sub) {
   auto target = std::make_shared<std::string>();
+  auto plugin = std::make_shared<PluginFlags>();
   sub->add_option("path", *target, "a corpus file or directory")->required();
-  return [target] {
+  add_plugin_options(sub, *plugin);
+  return [target, plugin] {
+    if (!load_plugins(*plugin)) return ExitCode::usage_or_input_error;
     const auto files = corpus_files(*target);
     if (files.empty()) {
       fmt::print(stderr, "polyaudit: {}: no corpus files\n", *target);

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "plugin_flags.h"
+#include "polyaudit/check/domain.h"
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/cases/hexfloat.h"
 #include "polyaudit/impl/registry.h"
@@ -27,8 +29,11 @@ std::string answer_text(const Impl& impl, Kind kind, const ImplAnswer& a) {
 
 std::function<ExitCode()> setup_eval(CLI::App* sub) {
   auto files = std::make_shared<std::vector<std::string>>();
+  auto plugin = std::make_shared<PluginFlags>();
   sub->add_option("files", *files, "case files (JSON or JSON Lines)")->required();
-  return [files] {
+  add_plugin_options(sub, *plugin);
+  return [files, plugin] {
+    if (!load_plugins(*plugin)) return ExitCode::usage_or_input_error;
     ExitCode rc = ExitCode::ok;
     Scratch scratch;
     for (const std::string& path : *files) {
@@ -51,7 +56,7 @@ std::function<ExitCode()> setup_eval(CLI::App* sub) {
           rc = ExitCode::internal_error;
         }
         for (const Impl& impl : registered_impls())
-          if (impl.available && applies(impl, lc.value.kind))
+          if (impl.available && in_contract(impl, lc.value))
             fmt::print("  {:<38} {}\n", impl.name, answer_text(impl, lc.value.kind, run_impl(impl, lc.value, scratch)));
       }
     }

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "plugin_flags.h"
 #include "polyaudit/io/text_file.h"
 #include "polyaudit/report/grid.h"
 #include "polyaudit/report/report.h"
@@ -88,7 +89,9 @@ std::function<ExitCode()> setup_grid(CLI::App* sub) {
   sub->add_option("--svg", f->svg, "write SVG");
   sub->add_flag("--all", f->all, "every classroom configuration and every implementation near an edge and a vertex");
   sub->add_option("--dir", f->dir, "with --all: the folder for the maps");
-  return [f] { return run_grid(*f); };
+  auto plugin = std::make_shared<PluginFlags>();
+  add_plugin_options(sub, *plugin);
+  return [f, plugin] { return load_plugins(*plugin) ? run_grid(*f) : ExitCode::usage_or_input_error; };
 }
 
 }  // namespace polyaudit::cli

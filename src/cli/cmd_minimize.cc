@@ -2,7 +2,9 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "plugin_flags.h"
 #include "polyaudit/cases/case_json.h"
+#include "polyaudit/check/domain.h"
 #include "polyaudit/corpus/finding_input.h"
 #include "polyaudit/minimize/minimize.h"
 
@@ -12,28 +14,34 @@ std::function<ExitCode()> setup_minimize(CLI::App* sub) {
   struct Flags {
     std::string file, impl;
     double seconds = 2;
-    double max_ulps = 8;
+    double max_ulps = 8, max_t_ulps = 8;
+    PluginFlags plugin;
   };
   auto f = std::make_shared<Flags>();
   sub->add_option("file", f->file, "a case file, a JSONL log or a JSON report")->required();
   sub->add_option("--impl", f->impl, "implementation to minimize against (default: the record's)");
   sub->add_option("--minimize-seconds", f->seconds, "bound per finding");
   sub->add_option("--max-ulps", f->max_ulps, "barycentric-error threshold in ulps");
+  sub->add_option("--max-t-ulps", f->max_t_ulps, "t-error threshold in ulps of the exact t");
+  add_plugin_options(sub, f->plugin);
   return [f] {
+    if (!load_plugins(f->plugin)) return ExitCode::usage_or_input_error;
     std::vector<RecordedFinding> input;
     std::string err;
     if (!load_findings(f->file, &input)) return ExitCode::usage_or_input_error;
     MinimizeOptions opt;
     opt.seconds = f->seconds;
     opt.compare.max_ulps = f->max_ulps;
+    opt.compare.max_t_ulps = f->max_t_ulps;
     ExitCode rc = ExitCode::ok;
     for (const RecordedFinding& in : input) {
       const std::string impl_name = f->impl.empty() ? in.impl : f->impl;
       const Impl* impl = find_impl(impl_name);
-      if (!impl || !applies(*impl, in.value.kind)) {
+      if (!impl || !in_contract(*impl, in.value)) {
         fmt::print(
             stderr, "polyaudit: {}: {} (use --impl NAME; see `polyaudit list`)\n", in.where,
-            impl_name.empty() ? "no implementation named" : "no implementation '" + impl_name + "' for this kind");
+            impl_name.empty() ? "no implementation named"
+                               : "no implementation '" + impl_name + "' for this case (its kind, domain or scalar)");
         return ExitCode::usage_or_input_error;
       }
       Scratch s;

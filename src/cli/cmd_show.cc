@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "plugin_flags.h"
 #include "polyaudit/corpus/finding_input.h"
 #include "polyaudit/io/text_file.h"
 #include "polyaudit/report/report.h"
@@ -14,6 +15,7 @@ std::function<ExitCode()> setup_show(CLI::App* sub) {
     std::string file, svg, impl;
     int half_width = 8;
     int index = 0;
+    PluginFlags plugin;
   };
   auto f = std::make_shared<Flags>();
   sub->add_option("file", f->file, "a case file, corpus entry or log")->required();
@@ -21,7 +23,9 @@ std::function<ExitCode()> setup_show(CLI::App* sub) {
   sub->add_option("--impl", f->impl, "ring the doubles this implementation answers wrongly (default: the finding's)");
   sub->add_option("--ulps", f->half_width, "inset half-width in ulps");
   sub->add_option("--record", f->index, "which record of a log (0-based)");
+  add_plugin_options(sub, f->plugin);
   return [f] {
+    if (!load_plugins(f->plugin)) return ExitCode::usage_or_input_error;
     std::vector<RecordedFinding> input;
     std::string err;
     if (!load_findings(f->file, &input)) return ExitCode::usage_or_input_error;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "polyaudit/cases/case_json.h"
+#include "polyaudit/check/domain.h"
 #include "polyaudit/impl/registry.h"
 #include "polyaudit/io/text_file.h"
 #include "polyaudit/oracle/oracle.h"
@@ -24,12 +25,14 @@ json record_expected(const Case& c) {
   return {{"evenodd", truth_to_json(t, FillRule::evenodd)}, {"nonzero", truth_to_json(t, FillRule::nonzero)}};
 }
 
-json record_answers(const Case& c) {
-  json a = json::object();
+void record_answers(const Case& c, json* answers, json* contracts) {
+  *answers = json::object(), *contracts = json::object();
   Scratch s;
-  for (const Impl& impl : registered_impls())
-    if (impl.available && applies(impl, c.kind)) a[impl.name] = answer_to_json(c.kind, run_impl(impl, c, s));
-  return a;
+  for (const Impl& impl : registered_impls()) {
+    if (!impl.available || !in_contract(impl, c)) continue;
+    (*answers)[impl.name] = answer_to_json(c.kind, run_impl(impl, c, s));
+    if (!impl.plugin.empty()) (*contracts)[impl.name] = contract_json(impl);
+  }
 }
 
 CorpusEntry make_entry(const Case& c, json found_by, std::string signature) {
@@ -38,14 +41,16 @@ CorpusEntry make_entry(const Case& c, json found_by, std::string signature) {
   e.found_by = found_by.is_null() ? json::object() : std::move(found_by);
   e.signature = signature.empty() ? content_hash(case_to_json(c).dump()) : std::move(signature);
   e.expected = record_expected(c);
-  e.answers = record_answers(c);
+  record_answers(c, &e.answers, &e.contracts);
   return e;
 }
 
 json entry_to_json(const CorpusEntry& e) {
-  return {{"signature", e.signature}, {"kind", std::string(name(e.value.kind))},
-          {"found_by", e.found_by},   {"case", case_to_json(e.value)},
-          {"expected", e.expected},   {"answers", e.answers}};
+  json j{{"signature", e.signature}, {"kind", std::string(name(e.value.kind))},
+         {"found_by", e.found_by},   {"case", case_to_json(e.value)},
+         {"expected", e.expected},   {"answers", e.answers}};
+  if (!e.contracts.empty()) j["contracts"] = e.contracts;
+  return j;
 }
 
 bool entry_from_json(const json& j, CorpusEntry* out, std::string* err) {
@@ -66,12 +71,15 @@ bool entry_from_json(const json& j, CorpusEntry* out, std::string* err) {
     return fail("answers", fmt::format("expected an object, got {}", j["answers"].type_name()));
   for (auto it = j["answers"].begin(); it != j["answers"].end(); ++it)
     if (!it->is_object()) return fail("answers." + it.key(), "expected an answer object");
+  if (j.contains("contracts") && !j["contracts"].is_object())
+    return fail("contracts", fmt::format("expected an object, got {}", j["contracts"].type_name()));
   if (j.contains("kind") && j["kind"] != std::string(name(out->value.kind)))
     return fail("kind", "does not match the case's kind");
   out->signature = j["signature"].get<std::string>();
   out->found_by = j.value("found_by", json::object());
   out->expected = j["expected"];
   out->answers = j["answers"];
+  out->contracts = j.value("contracts", json::object());
   return true;
 }
 
@@ -130,6 +138,10 @@ std::vector<Difference> replay_entry(const CorpusEntry& e) {
       continue;
     }
     if (!impl->available) continue;
+    if (e.contracts.contains(it.key()) && e.contracts[it.key()] != contract_json(*impl)) {
+      out.push_back({"contracts." + it.key(), e.contracts[it.key()].dump(), contract_json(*impl).dump()});
+      continue;
+    }
     const json got = answer_to_json(e.value.kind, run_impl(*impl, e.value, s));
     if (got != *it) out.push_back({"answers." + it.key(), it->dump(), got.dump()});
   }

@@ -34,8 +34,8 @@ CorpusStatus entry_for_finding(const RecordedFinding& in, const EntryOptions& op
   }
   const Impl* impl = find_impl(in.impl);
   if (!impl || !applies(*impl, in.value.kind)) {
-    *err = fmt::format("{}: field 'implementation': no implementation '{}' for kind '{}'", in.where, in.impl,
-                       name(in.value.kind));
+    *err = fmt::format("{}: field 'implementation': no implementation '{}' for kind '{}'{}", in.where, in.impl,
+                       name(in.value.kind), in.impl.rfind("plugin:", 0) == 0 ? " (give the plugin with --plugin)" : "");
     return CorpusStatus::input_error;
   }
   Finding f;
@@ -93,8 +93,15 @@ CorpusStatus update_corpus(const std::string& dir, std::vector<UpdatedEntry>* ou
     if (!read_entry_file(path, &e, err)) return CorpusStatus::input_error;
     std::vector<Difference> diff = replay_entry(e);
     if (diff.empty()) continue;
+    // Re-recording without a recorded plugin would drop its answers silently
+    for (auto it = e.answers.begin(); it != e.answers.end(); ++it)
+      if (!find_impl(it.key())) {
+        *err = fmt::format("{}: field 'answers.{}': no such implementation{}; nothing was re-recorded from here on",
+                           path, it.key(), it.key().rfind("plugin:", 0) == 0 ? " (give the plugin with --plugin)" : "");
+        return CorpusStatus::input_error;
+      }
     e.expected = record_expected(e.value);
-    e.answers = record_answers(e.value);
+    record_answers(e.value, &e.answers, &e.contracts);
     if (!write_file_atomically(path, entry_to_json(e).dump(1) + "\n", err)) return CorpusStatus::write_error;
     out->push_back({path, std::move(diff)});
   }

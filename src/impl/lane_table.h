@@ -197,6 +197,8 @@ struct LaneTable {
     i.policy = p;
     i.fill_rule = f;
     i.lane = lane;
+    // Every built-in ray test rejects only t < 0: t = 0 is a hit (see each header)
+    i.t_range = RayRange{0, true};
     i.available = available;
     return i;
   }

@@ -3,6 +3,8 @@
 
 #include "polyaudit/oracle/truth.h"
 
+#include <cmath>
+
 namespace polyaudit {
 namespace {
 
@@ -49,11 +51,21 @@ Side exact_side(const Truth& t, FillRule rule) {
   return covered(t.winding, rule) ? Side::inside : Side::outside;
 }
 
-Hit exact_hit(const Truth& t, FillRule rule) {
+RangePlace range_place(const Truth& t, const RayRange& range) {
+  const mpq_class lo(range.min);
+  if (t.t < lo) return RangePlace::below;
+  if (t.t == lo) return RangePlace::at_min;
+  if (std::isfinite(range.max) && t.t > mpq_class(range.max)) return RangePlace::above;
+  return RangePlace::within;
+}
+
+Hit exact_hit(const Truth& t, FillRule rule, const RayRange& range) {
   if (t.meet != PlaneMeet::crosses && t.meet != PlaneMeet::origin_on_plane) return Hit::miss;
+  const RangePlace place = range_place(t, range);
+  if (place == RangePlace::below || place == RangePlace::above) return Hit::miss;
   const Side s = exact_side(t, rule);
   if (s == Side::outside) return Hit::miss;
-  if (s == Side::boundary || t.meet == PlaneMeet::origin_on_plane) return Hit::boundary;
+  if (s == Side::boundary || place == RangePlace::at_min) return Hit::boundary;
   return Hit::hit;
 }
 

@@ -9,7 +9,6 @@
 
 #include "polyaudit/campaign/checkpoint.h"
 #include "polyaudit/minimize/witnesses.h"
-#include "polyaudit/plugin_host/plugin_host.h"
 #include "polyaudit/report/jsonl.h"
 #include "polyaudit/report/report.h"
 
@@ -17,29 +16,6 @@ namespace polyaudit {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// Validates and registers the plugins; false and *err on the first bad one.
-bool register_plugins(const RunRequest& rq, std::string* err) {
-  const PluginRequest& p = rq.plugins;
-  if (p.specs.empty()) return true;
-  if (p.timeout_ms <= 0)
-    *err = "--plugin: --timeout-ms must be positive";
-  else if (!rq.kind)
-    *err = "--plugin: --test KIND is required with a plugin";
-  else if (!plugin_kind_supported(*rq.kind))
-    *err = fmt::format("--plugin: kind '{}' has no plugin signature (see include/polyaudit/plugin.h)", name(*rq.kind));
-  if (!err->empty()) return false;
-  enable_plugins(p.server, p.timeout_ms);
-  for (const std::string& spec : p.specs) {
-    std::string why;
-    if (!probe_plugin(spec, *rq.kind, &why)) {
-      *err = fmt::format("--plugin {}: {}", spec, why);
-      return false;
-    }
-    register_implementation(make_plugin_impl(spec, *rq.kind, p.policy, p.fill_rule));
-  }
-  return true;
-}
 
 /// Before a resumed run appends to its log: the signatures already there (so
 /// that blocks re-run after the checkpoint log nothing twice), and the partial
@@ -110,7 +86,8 @@ RunOutcome fail(RunStatus status, std::string error) {
 RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
   const Clock::time_point start = Clock::now();
   std::string err;
-  if (!register_plugins(rq, &err)) return fail(RunStatus::input_error, err);
+  std::vector<const Impl*> plugins;
+  if (!register_plugins(rq.plugins, &plugins, &err)) return fail(RunStatus::input_error, err);
   std::vector<std::string> globs = rq.impl_globs;
   // Plugins are audited with the --impl selection, never instead of it
   if (!rq.plugins.specs.empty()) globs.push_back("plugin:*");

@@ -91,7 +91,7 @@ std::pair<Side, Side> sides(const Impl& impl, const Case& c, Scratch& s) {
     auto as_side = [](Hit h) {
       return h == Hit::hit ? Side::inside : (h == Hit::boundary ? Side::boundary : Side::outside);
     };
-    return {as_side(exact_hit(t, impl.fill_rule)), as_side(a.ray.hit)};
+    return {as_side(exact_hit(t, impl.fill_rule, impl.t_range)), as_side(a.ray.hit)};
   }
   const auto& l = a.bary.lambda;
   const Side got = a.bary.degenerate || l[0] < 0 || l[1] < 0 || l[2] < 0 ? Side::outside

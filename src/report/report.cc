@@ -176,6 +176,8 @@ json result_json(const Target& target, const TargetStats& s, double seconds) {
   e["policy"] = std::string(name(impl.policy));
   e["fill_rule"] = std::string(name(impl.fill_rule));
   if (!impl.plugin_output.empty()) e["plugin_output"] = impl.plugin_output;
+  if (is_ray_kind(target.kind)) e["t_range"] = ray_range_json(impl.t_range);
+  if (!impl.domain.everything()) e["domain"] = {{"declared", impl.domain.text}, {"skipped", s.domain_skipped}};
   e["cases"] = s.cases;
   e["seconds"] = seconds;
   e["mismatches"] = s.mismatches;
@@ -196,6 +198,23 @@ json result_json(const Target& target, const TargetStats& s, double seconds) {
 
 }  // namespace
 
+json ray_range_json(const RayRange& r) {
+  return {{"min", hexfloat(r.min)},
+          {"min_inclusive", r.min_inclusive},
+          {"max", std::isfinite(r.max) ? hexfloat(r.max) : std::string("inf")}};
+}
+
+json contract_json(const Impl& impl) {
+  const Kind kind = impl.kinds.front();
+  json j{{"kind", std::string(name(kind))},
+         {"scalar", impl.lane == Lane::float32 ? "float" : "double"},
+         {"policy", std::string(name(impl.policy))}};
+  if (uses_fill_rule(kind)) j["fill_rule"] = std::string(name(impl.fill_rule));
+  if (is_ray_kind(kind)) j["t_range"] = ray_range_json(impl.t_range);
+  if (!impl.domain.everything()) j["domain"] = impl.domain.text;
+  return j;
+}
+
 json report_json(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt) {
   json j;
   j["tool"] = "polyaudit";
@@ -212,6 +231,7 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
   j["interrupted"] = r.interrupted;
   j["oracle_disagreements"] = r.oracle_disagreements;
   j["max_ulps"] = opt.compare.max_ulps;
+  j["max_t_ulps"] = opt.compare.max_t_ulps;
   json results = json::array();
   for (std::size_t t = 0; t < targets.size(); ++t) results.push_back(result_json(targets[t], r.stats[t], r.seconds));
   j["results"] = results;
@@ -225,7 +245,7 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
 
 std::string report_table(const std::vector<Target>& targets, const CampaignResult& r) {
   static constexpr const char* kShort[] = {"miscl",  "f-bnd", "b-pol", "part",  "water", "incon",
-                                           "a-flip", "bary",  "inval", "crash", "tmout"};
+                                           "a-flip", "bary",  "inval", "crash", "tmout", "t-err"};
   std::string out = fmt::format("{:<38} {:<23} {:>8} {:>7}", "implementation", "test", "cases", "mism");
   for (const char* c : kShort) out += fmt::format(" {:>6}", c);
   out += fmt::format(" {:>8}  {}\n", "first(s)", "mismatching degeneracies");
@@ -245,7 +265,7 @@ std::string report_table(const std::vector<Target>& targets, const CampaignResul
   out += fmt::format(
       "classes: miscl=misclassified f-bnd=false-boundary b-pol=boundary-policy part=partition "
       "water=watertight incon=inconsistent a-flip=affine-flip bary=barycentric-error "
-      "inval=invalid-answer tmout=timeout\n");
+      "inval=invalid-answer tmout=timeout t-err=t-error\n");
   out += fmt::format("oracle disagreements: {} (must be 0)\n", r.oracle_disagreements);
   return out;
 }

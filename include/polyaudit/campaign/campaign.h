@@ -71,6 +71,7 @@ inline constexpr std::size_t kFamilySlots = std::size(kTransformFamilies) + 1;
 /// Counts for one target.
 struct TargetStats {
   std::uint64_t cases = 0, mismatches = 0;
+  std::uint64_t domain_skipped = 0;  ///< generated cases outside the implementation's declared domain
   std::uint64_t by_class[std::size(kAllMismatches)] = {};
   std::uint64_t by_degeneracy[std::size(kAllDegeneracies)] = {};  ///< of mismatching cases
   std::uint64_t cases_by_degeneracy[std::size(kAllDegeneracies)] = {};

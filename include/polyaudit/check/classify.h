@@ -6,7 +6,8 @@
 
 namespace polyaudit {
 
-/// The per-case classes of impl on c; *truth receives the exact truth.
+/// The per-case classes of impl on c (none outside its contract, see
+/// domain.h); *truth receives the exact truth.
 Mismatches classify_case(const Impl& impl, const Case& c, const CompareOptions& opt, Scratch& s, Truth* truth);
 
 }  // namespace polyaudit

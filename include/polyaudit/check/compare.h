@@ -24,13 +24,14 @@ enum class Mismatch : std::uint32_t {
   invalid_answer = 1u << 8,     ///< a value outside the answer set, or a NaN lambda
   crash = 1u << 9,
   timeout = 1u << 10,
+  t_error = 1u << 11,  ///< a hit's t off the exact t by more than the declared ulp bound
 };
 using Mismatches = std::uint32_t;
 
 inline constexpr Mismatch kAllMismatches[] = {
     Mismatch::misclassified,  Mismatch::false_boundary, Mismatch::boundary_policy, Mismatch::partition,
     Mismatch::watertight,     Mismatch::inconsistent,   Mismatch::affine_flip,     Mismatch::barycentric_error,
-    Mismatch::invalid_answer, Mismatch::crash,          Mismatch::timeout};
+    Mismatch::invalid_answer, Mismatch::crash,          Mismatch::timeout,         Mismatch::t_error};
 
 std::string_view name(Mismatch m);
 std::vector<std::string> mismatch_names(Mismatches set);
@@ -41,6 +42,8 @@ struct CompareOptions {
   /// max_k |lambda'_k - lambda_k| / ulp(max_k |lambda_k|), ulp in the lane's
   /// precision: a normwise error, since the lambdas sum to 1.
   double max_ulps = 8;
+  /// t-error threshold: |t' - t| / ulp(t), ulp of the exact t in the lane's precision.
+  double max_t_ulps = 8;
 };
 
 /// True when the boundary answer `got` is allowed under `policy`
@@ -61,6 +64,9 @@ std::string_view name(FlipCause c);
 /// The cause of an affine-flip of impl on c (impl.affine_transform is the
 /// pipeline's first stage; without one the inside test is blamed).
 FlipCause flip_cause(const Impl& impl, const Case& c, const Truth& truth);
+
+/// A hit's t error in ulps of the exact t, in the lane's precision (inf for a non-finite t).
+double t_error_ulps(const mpq_class& exact, double got, Lane lane);
 
 /// The lambda error in ulps as defined in CompareOptions (inf if got is degenerate or NaN).
 double barycentric_error_ulps(const std::array<mpq_class, 3>& exact, const BarycentricAnswer& got, Lane lane);

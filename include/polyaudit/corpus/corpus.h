@@ -18,12 +18,16 @@ struct CorpusEntry {
   nlohmann::json found_by;  ///< implementation, classes, token of the finding (or {})
   nlohmann::json expected;  ///< {"evenodd": truth, "nonzero": truth} as truth_to_json
   nlohmann::json answers;   ///< {implementation name: answer_to_json}
+  /// {plugin name: contract_json}: a plugin is recorded by its name and its
+  /// contract, never by a path; replay finds it among the --plugin ones
+  nlohmann::json contracts = nlohmann::json::object();
 };
 
 /// The exact truth of c under both fill rules, as recorded in the corpus.
 nlohmann::json record_expected(const Case& c);
-/// The answer of every available built-in that applies to c.
-nlohmann::json record_answers(const Case& c);
+/// The answer of every available implementation (built-in or plugin) whose
+/// contract covers c, and the contracts of the plugins among them.
+void record_answers(const Case& c, nlohmann::json* answers, nlohmann::json* contracts);
 
 /// A fresh entry for c: expected and answers recorded now. An empty
 /// signature is replaced by a hash of the case alone.
@@ -51,7 +55,8 @@ struct Difference {
 };
 
 /// Re-runs the oracles and every recorded implementation. An implementation
-/// that no longer exists is a difference; one unavailable on this CPU (the
+/// that no longer exists (a plugin not given with --plugin), or a plugin
+/// whose contract changed, is a difference; one unavailable on this CPU (the
 /// FMA lane without FMA) is skipped.
 std::vector<Difference> replay_entry(const CorpusEntry& e);
 

@@ -1,7 +1,9 @@
 #pragma once
 // What an implementation promises and what it is asked: boundary
 // conventions, fill rules and the test kinds.
+#include <limits>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace polyaudit {
@@ -44,11 +46,44 @@ std::optional<Policy> parse_policy(std::string_view s);
 std::optional<FillRule> parse_fill_rule(std::string_view s);
 std::optional<Kind> parse_kind(std::string_view s);
 
+/// The ray parameters a ray test counts as hits: min < t <= max, or
+/// min <= t when min_inclusive. t = min follows min_inclusive, separately
+/// from the edge policy.
+struct RayRange {
+  double min = 0;
+  bool min_inclusive = false;
+  double max = std::numeric_limits<double>::infinity();
+  bool operator==(const RayRange&) const = default;
+};
+/// "t in (0, inf)", "t in [0, 1]": the range as written in reports.
+std::string describe(const RayRange& r);
+
+/// The inputs an implementation is documented for (plugin.h: `domain`).
+/// Cases outside it are not asked; the campaign counts them.
+struct Domain {
+  bool simple = false;         ///< no self-intersection, no repeated vertex
+  bool convex = false;         ///< convex in either orientation (implies simple)
+  bool nondegenerate = false;  ///< non-zero area
+  bool finite = false;         ///< every coordinate finite
+  double min_magnitude = 0;    ///< every non-zero coordinate has min <= |x| <= max
+  double max_magnitude = std::numeric_limits<double>::infinity();
+  std::string text;  ///< as declared, normalized; empty: every input
+  bool everything() const { return text.empty(); }
+  bool operator==(const Domain& o) const { return text == o.text; }
+};
+/// Parses "simple,convex,finite,magnitude=2^-60..2^60"; nullopt and *err
+/// (naming the item) when an item is unknown or malformed.
+std::optional<Domain> parse_domain(std::string_view s, std::string* err);
+
 /// True for the kinds whose query is a 2D point and whose answer is a Side.
 constexpr bool is_point_kind(Kind k) {
   return k == Kind::point_in_polygon || k == Kind::point_in_convex_polygon || k == Kind::point_in_triangle;
 }
 /// True for the kinds whose query is a ray and whose answer is a Hit.
 constexpr bool is_ray_kind(Kind k) { return k == Kind::ray_triangle || k == Kind::ray_polygon; }
+/// True for the kinds a fill rule changes the answer of (general polygons).
+constexpr bool uses_fill_rule(Kind k) { return k == Kind::point_in_polygon || k == Kind::ray_polygon; }
+/// True for the kinds whose answer is barycentric coordinates.
+constexpr bool is_barycentric_kind(Kind k) { return k == Kind::barycentric || k == Kind::affine_barycentric; }
 
 }  // namespace polyaudit

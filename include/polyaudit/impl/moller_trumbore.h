@@ -11,7 +11,8 @@ inline namespace POLYAUDIT_FP_LANE {
 
 /// Ray/triangle intersection by solving o + t d = (1-u-v) v0 + u v1 + v v2 with
 /// Cramer's rule in scalar triple products. Returns t on a hit.
-/// Boundary convention: closed (u, v >= 0, u + v <= 1, t >= 0 accepted).
+/// Boundary convention: closed (u, v >= 0, u + v <= 1).
+/// t convention: t >= 0 is a hit, t = 0 included (t range [0, inf)).
 /// The paper rejects |det| < EPSILON = 1e-6, a tolerance with no derivation and
 /// no scale; here the parallel test is det == 0, to show what rounding alone does.
 template <class T>

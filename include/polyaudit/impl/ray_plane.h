@@ -35,7 +35,8 @@ struct PlaneHit {
 
 /// Ray/plane intersection exactly as the lecture writes it: the ray meets the
 /// plane iff n . d != 0; then t = (k - n . p0) / (n . d) and p = p0 + t d.
-/// nullopt when parallel or when t < 0 (behind the origin; t = 0 is a hit).
+/// nullopt when parallel or when t < 0 (behind the origin).
+/// t convention of every test built on it: t = 0 is a hit (t range [0, inf)).
 template <class T>
 std::optional<PlaneHit<T>> ray_plane_intersect(const Plane<T>& pl, Vec3<T> p0, Vec3<T> d) {
   const T nd = dot(pl.n, d);

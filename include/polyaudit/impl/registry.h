@@ -2,6 +2,7 @@
 // The table of built-in implementations under test: one row per (algorithm,
 // lane), each with the kinds it answers, its declared policy and fill rule.
 #include <array>
+#include <chrono>
 #include <deque>
 #include <memory>
 #include <string>
@@ -28,9 +29,13 @@ class ExternalCaller {
  public:
   virtual ~ExternalCaller() = default;
   virtual ImplAnswer call(const Impl& impl, const Case& c) = 0;
-  /// Answers these cases ahead, in as few round trips as possible; a later
-  /// call() on a bitwise-equal case returns the stored answer. Optional.
-  virtual void prefetch(const Impl& impl, const std::vector<Case>& cases) { (void)impl, (void)cases; }
+  /// Answers these cases ahead, in as few round trips as possible, until
+  /// `deadline`; a later call() on a bitwise-equal case returns the stored
+  /// answer. Optional.
+  virtual void prefetch(const Impl& impl, const std::vector<Case>& cases,
+                        std::chrono::steady_clock::time_point deadline) {
+    (void)impl, (void)cases, (void)deadline;
+  }
 };
 
 /// Makes an ExternalCaller for each Scratch; set once by the driver when a plugin is loaded.
@@ -88,8 +93,11 @@ struct Impl {
   Policy policy = Policy::any;
   FillRule fill_rule = FillRule::evenodd;
   Lane lane = Lane::float64;
+  RayRange t_range;  ///< ray kinds: the t counted as hits (the default is a renderer's, t > 0)
+  Domain domain;     ///< the inputs it is documented for; cases outside are not asked
   bool available = true;      ///< false for the FMA lane on a CPU without FMA
-  std::string plugin;         ///< "PATH:SYMBOL" for a plugin, run by Scratch::external
+  std::string plugin;         ///< a plugin's library path; run by Scratch::external
+  std::string plugin_entry;   ///< its symbol, or "polyaudit_plugins[K]"
   std::string plugin_output;  ///< a plugin's captured stdout and stderr (bounded, never parsed)
   PointTestFn point = nullptr;
   RayTestFn ray = nullptr;

@@ -19,6 +19,7 @@ T axis_value(Vec3<T> v, int k) {
 /// The watertight test: translate to the ray origin, permute so the ray's
 /// largest |component| is z, shear so the ray is +z, then take the 2D edge
 /// functions U, V, W. Returns t on a hit.
+/// t convention: t = 0 is a hit (t range [0, inf)), as the sign test below says.
 /// Boundary convention: closed (an edge function of 0 counts as a hit), so a
 /// ray through a shared edge hits both triangles: watertight, not half-open.
 /// As in the paper, a float edge function of exactly 0 is recomputed in double.

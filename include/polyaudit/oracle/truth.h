@@ -84,9 +84,16 @@ constexpr bool covered(long winding, FillRule rule) {
 /// The exact Side of a point kind: boundary, or inside/outside under `rule`.
 Side exact_side(const Truth& t, FillRule rule);
 
-/// The exact Hit of a ray kind under `rule`: boundary for edge, vertex and t = 0 hits.
+/// Where the exact t lies in a ray test's declared range.
+enum class RangePlace { below, at_min, within, above };
+/// The place of t's exact t in `range` (meaningful when the ray meets the plane at t >= 0).
+RangePlace range_place(const Truth& t, const RayRange& range);
+
+/// The exact Hit of a ray kind under `rule` and `range`: miss outside the
+/// range; boundary for edge and vertex hits and for t = range.min (whichever
+/// way min_inclusive says: an ambiguous point of the answer either way).
 /// Parallel, in-plane, behind and degenerate planes are misses.
-Hit exact_hit(const Truth& t, FillRule rule);
+Hit exact_hit(const Truth& t, FillRule rule, const RayRange& range = RayRange{0, true});
 
 /// The answer's name: "inside", "on-edge(2)", "hit-vertex(0)", "behind", "parallel", ...
 std::string location_name(const Truth& t, FillRule rule);

@@ -9,18 +9,10 @@
 #include <vector>
 
 #include "polyaudit/campaign/campaign.h"
+#include "polyaudit/pipeline/plugins.h"
 #include "polyaudit/report/outputs.h"
 
 namespace polyaudit {
-
-/// Users' implementations through the plugin ABI, all of one kind.
-struct PluginRequest {
-  std::vector<std::string> specs;  ///< "PATH.so:SYMBOL"
-  Policy policy = Policy::closed;
-  FillRule fill_rule = FillRule::evenodd;
-  int timeout_ms = 1000;
-  std::string server;  ///< the executable that serves plugin calls (this binary)
-};
 
 struct RunRequest {
   /// none: every implementation (the plugins alone when there are plugins);

@@ -1,29 +1,67 @@
 #pragma once
-// Users' implementations through the C ABI of polyaudit/plugin.h, run in an
-// isolated child process (a small fork server, restarted after a crash, as
+// Users' implementations through the C ABI of polyaudit/plugin.h, run in
+// isolated child processes (a small fork server, restarted after a crash, as
 // libFuzzer's -fork does): a crash becomes `crash`, a hang `timeout`.
+// polyaudit itself never loads a plugin library: even its descriptors are
+// read by a child.
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "polyaudit/impl/registry.h"
 
 namespace polyaudit {
 
-/// True for the kinds a plugin signature exists for.
-bool plugin_kind_supported(Kind k);
+/// A `--plugin PATH[:SYMBOL][=NAME]` argument.
+struct PluginSpec {
+  std::string path;    ///< the shared library
+  std::string symbol;  ///< empty: every entry of its `polyaudit_plugins` table
+  std::string name;    ///< empty: the descriptor's name, else the symbol
+};
+/// Parses a --plugin argument; false and *err when PATH or NAME is malformed.
+bool parse_plugin_spec(const std::string& text, PluginSpec* out, std::string* err);
 
-/// An Impl for plugin "PATH:SYMBOL" answering `kind` under the declared convention.
-Impl make_plugin_impl(const std::string& spec, Kind kind, Policy policy, FillRule fill);
+/// What a library says about one of its functions: a descriptor's fields as
+/// declared (empty or nullopt: not declared, or no descriptor at all).
+struct PluginEntry {
+  std::string path;
+  std::string entry;  ///< the symbol, or "polyaudit_plugins[K]"
+  bool has_descriptor = false;
+  int abi_version = 0;
+  std::string name, kind, scalar, policy, fill_rule, domain;
+  std::optional<double> t_min, t_max;
+  bool t_min_inclusive = false;
+};
 
-/// Starts the plugin once and checks that the library and symbol load.
-/// On failure *err says what: a missing library, a missing symbol.
-bool probe_plugin(const std::string& spec, Kind kind, std::string* err);
+/// Reads the entries of a plugin in a child process (a missing library or
+/// symbol, a bad table: false and *err).
+bool describe_plugin(const PluginSpec& spec, std::vector<PluginEntry>* out, std::string* err);
 
-/// Makes every Scratch able to run plugins; `server` is the executable that
-/// serves plugin calls (`<server> serve-plugin ...`), normally this binary.
-void enable_plugins(const std::string& server, int timeout_ms);
+/// The contract an entry is audited under, after the command line's overrides.
+struct PluginContract {
+  Kind kind = Kind::point_in_polygon;
+  bool single = false;  ///< the float signature
+  Policy policy = Policy::closed;
+  FillRule fill_rule = FillRule::evenodd;
+  RayRange t_range;
+  Domain domain;
+};
 
-/// The child's side: load the plugin and answer requests on stdin/stdout
-/// until stdin closes. Returns the process exit status.
-int serve_plugin(const std::string& spec, Kind kind);
+/// An Impl named "plugin:NAME" answering through `entry` under `contract`.
+Impl make_plugin_impl(const PluginEntry& entry, const std::string& name, const PluginContract& contract);
+
+/// Asks a few trivial cases of the Impl's kind; false and *err when an answer
+/// is out of range (the symbol may not have the kind's signature) or the
+/// child crashes or hangs on them.
+bool check_signature(const Impl& impl, std::string* err);
+
+/// Makes every Scratch able to run plugins. `server` is the executable that
+/// serves plugin calls (`<server> serve-plugin ...`, normally this binary);
+/// memory_mb > 0 limits each child's address space (RLIMIT_AS).
+void enable_plugins(const std::string& server, int timeout_ms, long memory_mb);
+
+/// The child's side (`serve-plugin describe PATH SYMBOL` or `serve-plugin
+/// serve PATH ENTRY KIND SCALAR MEMORY_MB`). Returns the exit status.
+int serve_plugin(const std::vector<std::string>& args);
 
 }  // namespace polyaudit

@@ -22,6 +22,12 @@ nlohmann::json answer_to_json(Kind kind, const ImplAnswer& a);
 /// What the truth requires of `impl`: the exact location plus the policy.
 nlohmann::json expected_to_json(const Impl& impl, const Truth& t);
 
+/// A ray test's declared t range, bounds as hexfloats ("inf": no upper bound).
+nlohmann::json ray_range_json(const RayRange& r);
+/// An implementation's contract: kind, scalar, policy, and where they apply
+/// fill rule, t range and domain. A corpus records it beside a plugin's name.
+nlohmann::json contract_json(const Impl& impl);
+
 /// A 64-bit FNV-1a hash of text, as 16 hex digits.
 std::string content_hash(const std::string& text);
 

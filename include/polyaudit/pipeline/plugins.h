@@ -1,0 +1,36 @@
+#pragma once
+// Users' plugins for every command: read each library's descriptors (in a
+// child), settle each function's contract (the descriptor's, overridden by
+// the command line), check its signature on trivial cases and register it.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "polyaudit/geom/contract.h"
+#include "polyaudit/impl/registry.h"
+
+namespace polyaudit {
+
+/// The command line's say on plugins. A set field overrides every
+/// descriptor's convention; kind and scalar are facts of a signature, so a
+/// descriptor that contradicts them is an error.
+struct PluginRequest {
+  std::vector<std::string> specs;  ///< "PATH[:SYMBOL][=NAME]"
+  std::optional<Kind> kind;        ///< --test
+  std::optional<bool> single;      ///< --scalar: float (true) or double
+  std::optional<Policy> policy;
+  std::optional<FillRule> fill_rule;
+  std::optional<double> t_min, t_max;
+  std::optional<bool> t_min_inclusive;
+  std::optional<std::string> domain;
+  int timeout_ms = 1000;
+  long memory_mb = 0;  ///< > 0: RLIMIT_AS of each plugin child, in MiB
+  std::string server;  ///< the executable that serves plugin calls (this binary)
+};
+
+/// Registers every function the specs name; false and *err (the spec, the
+/// field, the problem) on the first that cannot be audited as asked. The
+/// registered implementations are appended to *out.
+bool register_plugins(const PluginRequest& rq, std::vector<const Impl*>* out, std::string* err);
+
+}  // namespace polyaudit

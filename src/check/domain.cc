@@ -1,0 +1,130 @@
+#include "polyaudit/check/domain.h"
+
+#include <cmath>
+
+#include "polyaudit/geom/project.h"
+#include "polyaudit/oracle/predicates.h"
+
+namespace polyaudit {
+namespace {
+
+/// The polygon in 2D: as given, or projected along its dominant normal axis.
+Polygon2 plane_polygon(const Case& c) {
+  if (is_planar_kind(c.kind)) return c.polygon2;
+  Polygon2 out;
+  if (c.polygon3.size() >= 3) project_polygon<double>(c.polygon3, polygon_axis<double>(c.polygon3), out);
+  return out;
+}
+
+int sign(Orientation o) { return int(o); }
+
+/// True when the closed segments ab and cd share a point.
+bool segments_meet(Point2 a, Point2 b, Point2 c, Point2 d) {
+  const int o1 = sign(exact_orientation(a, b, c)), o2 = sign(exact_orientation(a, b, d));
+  const int o3 = sign(exact_orientation(c, d, a)), o4 = sign(exact_orientation(c, d, b));
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  auto within = [](Point2 p, Point2 q, Point2 r) {  // r on segment pq, given collinear
+    return std::fmin(p.x, q.x) <= r.x && r.x <= std::fmax(p.x, q.x) && std::fmin(p.y, q.y) <= r.y &&
+           r.y <= std::fmax(p.y, q.y);
+  };
+  return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) || (o3 == 0 && within(c, d, a)) ||
+         (o4 == 0 && within(c, d, b));
+}
+
+/// For p, q, r on one line: true when q and r lie on the same side of p
+/// (signs of differences are exact in floating point).
+bool same_way(Point2 p, Point2 q, Point2 r) {
+  auto sgn = [](double a, double b) { return (a > b) - (a < b); };
+  const int qx = sgn(q.x, p.x), rx = sgn(r.x, p.x);
+  if (qx != 0 || rx != 0) return qx == rx;
+  return sgn(q.y, p.y) == sgn(r.y, p.y);
+}
+
+/// No repeated vertex, and edges meet only where consecutive edges share their vertex.
+bool simple(const Polygon2& p) {
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (p[i].x == p[j].x && p[i].y == p[j].y) return false;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
+      const Point2 a = p[i], b = p[(i + 1) % n], c = p[j], d = p[(j + 1) % n];
+      if (!adjacent) {
+        if (segments_meet(a, b, c, d)) return false;
+        continue;
+      }
+      // Consecutive edges overlap when they fold back along one line
+      const Point2 shared = j == i + 1 ? b : a, before = j == i + 1 ? a : b, after = j == i + 1 ? d : c;
+      if (exact_orientation(before, shared, after) == Orientation::zero && same_way(shared, before, after))
+        return false;
+    }
+  return true;
+}
+
+/// Simple, and every turn the same way (or straight).
+bool convex(const Polygon2& p) {
+  if (!simple(p)) return false;
+  int turn = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int s = sign(exact_orientation(p[i], p[(i + 1) % p.size()], p[(i + 2) % p.size()]));
+    if (s != 0 && turn != 0 && s != turn) return false;
+    if (s != 0) turn = s;
+  }
+  return true;
+}
+
+/// Some three vertices are not collinear.
+bool nondegenerate(const Polygon2& p) {
+  for (std::size_t i = 2; i < p.size(); ++i)
+    for (std::size_t j = 1; j < i; ++j)
+      if (exact_orientation(p[0], p[j], p[i]) != Orientation::zero) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<double> case_coordinates(const Case& c) {
+  std::vector<double> v;
+  if (is_planar_kind(c.kind)) {
+    for (Point2 p : c.polygon2) v.insert(v.end(), {p.x, p.y});
+    v.insert(v.end(), {c.query2.x, c.query2.y});
+    return v;
+  }
+  for (Point3 p : c.polygon3) v.insert(v.end(), {p.x, p.y, p.z});
+  if (is_ray_kind(c.kind))
+    v.insert(v.end(),
+             {c.ray.origin.x, c.ray.origin.y, c.ray.origin.z, c.ray.direction.x, c.ray.direction.y, c.ray.direction.z});
+  else
+    v.insert(v.end(), {c.query3.x, c.query3.y, c.query3.z});
+  return v;
+}
+
+bool float_exact(const Case& c) {
+  for (double v : case_coordinates(c))
+    if (std::isfinite(v) && double(float(v)) != v) return false;
+  if (c.kind == Kind::affine_barycentric)
+    for (const auto& row : c.transform.m)
+      for (double v : row)
+        if (double(float(v)) != v) return false;
+  return true;
+}
+
+bool in_domain(const Domain& d, const Case& c) {
+  if (d.everything()) return true;
+  for (double v : case_coordinates(c)) {
+    if (d.finite && !std::isfinite(v)) return false;
+    if (v != 0 && (std::fabs(v) < d.min_magnitude || std::fabs(v) > d.max_magnitude)) return false;
+  }
+  if (!d.simple && !d.convex && !d.nondegenerate) return true;
+  const Polygon2 p = plane_polygon(c);
+  if (d.nondegenerate && !nondegenerate(p)) return false;
+  return d.convex ? convex(p) : (!d.simple || simple(p));
+}
+
+bool in_contract(const Impl& impl, const Case& c) {
+  if (!applies(impl, c.kind) || !in_domain(impl.domain, c)) return false;
+  return impl.plugin.empty() || impl.lane != Lane::float32 || float_exact(c);
+}
+
+}  // namespace polyaudit

@@ -1,0 +1,90 @@
+#include "plugin_flags.h"
+
+#include <fmt/format.h>
+
+#include "campaign_cli.h"
+#include "polyaudit/cases/hexfloat.h"
+
+namespace polyaudit::cli {
+namespace {
+
+/// A flag's text as the parsed value, or nullopt when the flag was not given.
+template <class T, class Parse>
+bool parse_flag(const std::string& text, const char* flag, Parse parse, std::optional<T>* out, std::string* err) {
+  if (text.empty()) return true;
+  *out = parse(text);
+  if (!*out) *err = fmt::format("{}: cannot read '{}'", flag, text);
+  return err->empty();
+}
+
+std::optional<double> number(const std::string& s) {
+  if (s == "inf") return INFINITY;
+  double v = 0;
+  std::string why;
+  return parse_double(s, &v, &why) ? std::optional(v) : std::nullopt;
+}
+
+std::optional<bool> scalar(const std::string& s) {
+  if (s == "float") return true;
+  if (s == "double") return false;
+  return std::nullopt;
+}
+
+}  // namespace
+
+void add_plugin_options(CLI::App* sub, PluginFlags& f) {
+  sub->add_option("--plugin", f.specs,
+                  "audit your own function: PATH.so[:SYMBOL][=NAME] (no SYMBOL: every entry of the library's "
+                  "polyaudit_plugins table; repeatable)");
+  sub->add_option("--scalar", f.scalar, "a plugin's signature without a descriptor: double (default) or float");
+  sub->add_option("--policy", f.policy,
+                  "a plugin's boundary convention (overrides its descriptor): closed, open, half-open, "
+                  "reports-boundary, any");
+  sub->add_option("--fill-rule", f.fill_rule,
+                  "a plugin's fill rule (point-in-polygon, ray-polygon; overrides its descriptor): evenodd, nonzero");
+  sub->add_option("--t-min", f.t_min, "a ray plugin's smallest t (overrides its descriptor; default 0)");
+  sub->add_flag("--t-min-inclusive", f.t_min_inclusive, "a ray plugin counts t = t-min as a hit");
+  sub->add_flag("--t-min-exclusive", f.t_min_exclusive, "a ray plugin rejects t = t-min (the default)");
+  sub->add_option("--t-max", f.t_max, "a ray plugin's largest t (overrides its descriptor; default inf)");
+  sub->add_option("--domain", f.domain,
+                  "the inputs a plugin is documented for, e.g. simple,finite,magnitude=2^-60..2^60 (any: every "
+                  "input; overrides its descriptor)");
+  sub->add_option("--timeout-ms", f.timeout_ms, "a plugin call slower than this is a `timeout`");
+  sub->add_option("--plugin-memory", f.memory_mb,
+                  "limit each plugin child's address space to MB MiB (RLIMIT_AS); going over it is a crash");
+}
+
+bool make_plugin_request(const PluginFlags& f, std::optional<Kind> kind, PluginRequest* rq, std::string* err) {
+  rq->specs = f.specs;
+  rq->kind = kind;
+  rq->timeout_ms = f.timeout_ms;
+  rq->memory_mb = f.memory_mb;
+  rq->server = self_executable();
+  if (f.t_min_inclusive && f.t_min_exclusive) *err = "--t-min-inclusive and --t-min-exclusive contradict";
+  if (f.t_min_inclusive || f.t_min_exclusive) rq->t_min_inclusive = f.t_min_inclusive;
+  if (!f.domain.empty()) rq->domain = f.domain == "any" ? "" : f.domain;
+  if (!err->empty() || !parse_flag(f.scalar, "--scalar", scalar, &rq->single, err) ||
+      !parse_flag(f.policy, "--policy", parse_policy, &rq->policy, err) ||
+      !parse_flag(f.fill_rule, "--fill-rule", parse_fill_rule, &rq->fill_rule, err) ||
+      !parse_flag(f.t_min, "--t-min", number, &rq->t_min, err) ||
+      !parse_flag(f.t_max, "--t-max", number, &rq->t_max, err))
+    return false;
+  const bool conventions = rq->single || rq->policy || rq->fill_rule || rq->t_min || rq->t_max ||
+                           rq->t_min_inclusive || rq->domain || f.memory_mb;
+  if (conventions && f.specs.empty()) *err = "--scalar, --policy, --fill-rule, --t-*, --domain and --plugin-memory "
+                                             "describe a plugin: give --plugin too";
+  return err->empty();
+}
+
+bool load_plugins(const PluginFlags& f, std::optional<Kind> kind) {
+  PluginRequest rq;
+  std::string err;
+  std::vector<const Impl*> loaded;
+  if (!make_plugin_request(f, kind, &rq, &err) || !register_plugins(rq, &loaded, &err)) {
+    fmt::print(stderr, "polyaudit: {}\n", err);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace polyaudit::cli

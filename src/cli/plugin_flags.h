@@ -1,0 +1,33 @@
+#pragma once
+// The --plugin options, the same on every command that runs implementations
+// (audit, fuzz, eval, show, minimize, corpus, replay, grid).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "polyaudit/pipeline/plugins.h"
+
+namespace polyaudit::cli {
+
+struct PluginFlags {
+  std::vector<std::string> specs;
+  std::string scalar, policy, fill_rule, t_min, t_max, domain;
+  bool t_min_inclusive = false, t_min_exclusive = false;
+  int timeout_ms = 1000;
+  long memory_mb = 0;
+};
+
+/// Registers the plugin options on `sub`.
+void add_plugin_options(CLI::App* sub, PluginFlags& f);
+
+/// The request of parsed flags for kind `kind` (--test; none: as each
+/// descriptor says); false and *err on a flag that does not parse.
+bool make_plugin_request(const PluginFlags& f, std::optional<Kind> kind, PluginRequest* out, std::string* err);
+
+/// For the commands that are not campaigns: registers the plugins the flags
+/// name. On a problem, prints it and returns false (exit 2).
+bool load_plugins(const PluginFlags& f, std::optional<Kind> kind = std::nullopt);
+
+}  // namespace polyaudit::cli

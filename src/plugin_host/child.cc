@@ -1,0 +1,180 @@
+#include "child.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
+#include <fmt/format.h>
+
+namespace polyaudit::plugin_wire {
+namespace {
+
+/// fd moved above the protocol's descriptors, so that dup2 onto 3 and 4 in
+/// the child never overwrites the other pipe end.
+int above_protocol_fds(int fd) {
+  if (fd > kReplyFd) return fd;
+  const int moved = ::fcntl(fd, F_DUPFD_CLOEXEC, kReplyFd + 1);
+  ::close(fd);
+  return moved;
+}
+
+}  // namespace
+
+bool Child::start(const std::string& server, const std::vector<std::string>& args, const std::string& capture,
+                  std::string* message, std::string* err) {
+  int to_child[2], from_child[2];
+  if (::pipe2(to_child, O_CLOEXEC) != 0 || ::pipe2(from_child, O_CLOEXEC) != 0) {
+    *err = fmt::format("pipe: {}", std::strerror(errno));
+    return false;
+  }
+  for (int* fd : {&to_child[0], &to_child[1], &from_child[0], &from_child[1]}) *fd = above_protocol_fds(*fd);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, to_child[0], kRequestFd);
+  posix_spawn_file_actions_adddup2(&fa, from_child[1], kReplyFd);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, capture.empty() ? "/dev/null" : capture.c_str(),
+                                   O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  std::vector<std::string> all{server, "serve-plugin"};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  argv.reserve(all.size() + 1);
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const int rc = ::posix_spawn(&pid_, server.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  ::close(to_child[0]);
+  ::close(from_child[1]);
+  in_ = to_child[1], out_ = from_child[0];
+  if (rc != 0) {
+    *err = fmt::format("cannot start {}: {}", server, std::strerror(rc));
+    pid_ = -1;
+    stop();
+    return false;
+  }
+  // Handshake: status, then a message
+  std::int32_t status = -1, len = 0;
+  if (!read_all(out_, &status, sizeof status) || !read_all(out_, &len, sizeof len) || len < 0 || len > kMaxMessage) {
+    *err = "the plugin server died while loading the plugin";
+    stop();
+    return false;
+  }
+  std::string msg(std::size_t(len), '\0');
+  if (!read_all(out_, msg.data(), msg.size())) {
+    *err = "the plugin server died while loading the plugin";
+    stop();
+    return false;
+  }
+  if (status != 0) {
+    *err = msg;
+    stop();
+    return false;
+  }
+  if (message) *message = std::move(msg);
+  return true;
+}
+
+Outcome Child::ask(const Case& c, int timeout_ms, Reply* reply) {
+  std::vector<char> request;
+  append_request(c, &request);
+  if (!write_all(in_, request.data(), request.size())) return died();
+  return receive(reply, timeout_ms);
+}
+
+std::vector<Outcome> Child::ask_batch(const std::vector<Case>& cases, int timeout_ms,
+                                      std::chrono::steady_clock::time_point deadline, std::vector<Reply>* replies) {
+  std::vector<Outcome> out;
+  std::vector<char> request;
+  for (std::size_t first = 0; first < cases.size();) {
+    request.clear();
+    std::size_t last = first;
+    while (last < cases.size()) {
+      const std::size_t before = request.size();
+      append_request(cases[last], &request);
+      if (request.size() > kBatchBytes) {
+        request.resize(before);
+        break;
+      }
+      ++last;
+    }
+    // A case too big for a batch, or a child already gone: call() asks on its own
+    if (last == first || !write_all(in_, request.data(), request.size())) return out;
+    for (std::size_t k = first; k < last; ++k) {
+      if (std::chrono::steady_clock::now() >= deadline) {
+        stop();  // replies still on their way would answer the next request
+        return out;
+      }
+      replies->emplace_back();
+      out.push_back(receive(&replies->back(), timeout_ms, last - k - 1));
+      if (out.back() != Outcome::answered) return out;
+    }
+    first = last;
+  }
+  return out;
+}
+
+/// The next reply, within the timeout. `expected` more replies are on
+/// their way, so one read may take them all (they are kept in rx_).
+Outcome Child::receive(Reply* reply, int timeout_ms, std::size_t expected) {
+  const std::size_t want = sizeof *reply * (1 + expected);
+  while (rx_.size() < sizeof *reply) {
+    pollfd p{out_, POLLIN, 0};
+    int ready;
+    do ready = ::poll(&p, 1, timeout_ms);
+    while (ready < 0 && errno == EINTR);
+    if (ready == 0) {
+      ::kill(pid_, SIGKILL);
+      stop();
+      return Outcome::timed_out;
+    }
+    char buf[64 * sizeof(Reply)];
+    ssize_t r;
+    do r = ::read(out_, buf, std::min(sizeof buf, want - rx_.size()));
+    while (r < 0 && errno == EINTR);
+    if (r <= 0) return died();
+    rx_.insert(rx_.end(), buf, buf + r);
+  }
+  std::memcpy(reply, rx_.data(), sizeof *reply);
+  rx_.erase(rx_.begin(), rx_.begin() + sizeof *reply);
+  return Outcome::answered;
+}
+
+/// The child stopped answering: its wait status, once it has exited (a
+/// child that closed its pipe but lives on is killed after 200 ms).
+Outcome Child::died() {
+  exit_status_ = -1;
+  for (int waited_ms = 0; pid_ > 0 && waited_ms < 200; waited_ms += 5) {
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      exit_status_ = status;
+      pid_ = -1;
+      break;
+    }
+    ::usleep(5000);
+  }
+  stop();
+  return Outcome::crashed;
+}
+
+void Child::stop() {
+  if (in_ >= 0) ::close(in_);
+  if (out_ >= 0) ::close(out_);
+  in_ = out_ = -1;
+  rx_.clear();
+  if (pid_ > 0) {
+    int status = 0;
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, &status, 0);
+  }
+  pid_ = -1;
+}
+
+}  // namespace polyaudit::plugin_wire

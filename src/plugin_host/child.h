@@ -1,0 +1,54 @@
+#pragma once
+// Private to src/plugin_host: one child process serving one plugin (a small
+// fork server, restarted after a crash, as libFuzzer's -fork does).
+#include <sys/types.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "polyaudit/impl/registry.h"
+#include "wire.h"
+
+namespace polyaudit::plugin_wire {
+
+class Child {
+ public:
+  ~Child() { stop(); }
+
+  /// Starts `<server> serve-plugin ARGS...`, its stdout and stderr appended
+  /// to `capture` (none: /dev/null), and reads its handshake. False and *err
+  /// (the child's own words) on failure; *message is the handshake's message.
+  bool start(const std::string& server, const std::vector<std::string>& args, const std::string& capture,
+             std::string* message, std::string* err);
+
+  bool running() const { return pid_ > 0; }
+  /// The wait status of the last child that crashed (-1: unknown).
+  int exit_status() const { return exit_status_; }
+
+  /// Sends one case; the outcome says whether it answered within timeout_ms.
+  Outcome ask(const Case& c, int timeout_ms, Reply* reply);
+
+  /// Sends several requests in writes of at most kBatchBytes (less than a
+  /// pipe's capacity, so a write cannot block on a hung child), then reads
+  /// the replies one by one, each within the timeout. Returns the outcomes of
+  /// a prefix of the cases, up to and including the first that did not answer
+  /// (the child answers in order, so that one crashed or hung on it). Past
+  /// `deadline` it stops asking, and stops the child so no reply is left over.
+  std::vector<Outcome> ask_batch(const std::vector<Case>& cases, int timeout_ms,
+                                 std::chrono::steady_clock::time_point deadline, std::vector<Reply>* replies);
+
+  void stop();
+
+ private:
+  static constexpr std::size_t kBatchBytes = 32 * 1024;
+  Outcome receive(Reply* reply, int timeout_ms, std::size_t expected = 0);
+  Outcome died();
+
+  pid_t pid_ = -1;
+  int exit_status_ = -1;
+  int in_ = -1, out_ = -1;
+  std::vector<char> rx_;  ///< received bytes not yet taken as a reply
+};
+
+}  // namespace polyaudit::plugin_wire

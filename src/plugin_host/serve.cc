@@ -1,0 +1,221 @@
+// The child's side of plugin isolation: load the library, describe its
+// entries, or answer requests on descriptor 3 with replies on 4 until the
+// parent closes the pipe.
+#include <dlfcn.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "polyaudit/cases/hexfloat.h"
+#include "polyaudit/plugin.h"
+#include "polyaudit/plugin_host/plugin_host.h"
+#include "wire.h"
+
+namespace polyaudit {
+namespace {
+
+using namespace plugin_wire;
+using nlohmann::json;
+
+constexpr const char* kTable = "polyaudit_plugins";
+constexpr std::size_t kMaxTableEntries = 1024;
+/// The most a plugin's captured output grows to (RLIMIT_FSIZE in the child;
+/// writes past it fail, they do not kill the child).
+constexpr rlim_t kCaptureBytes = rlim_t(1) << 20;
+
+/// "polyaudit_plugins[K]" -> K; -1 for a plain symbol.
+long table_index(const std::string& entry) {
+  const std::string prefix = std::string(kTable) + "[";
+  if (entry.rfind(prefix, 0) != 0 || entry.back() != ']') return -1;
+  return std::strtol(entry.c_str() + prefix.size(), nullptr, 10);
+}
+
+json bound_json(double v) { return std::isfinite(v) ? json(hexfloat(v)) : json(v > 0 ? "inf" : "nan"); }
+
+/// A descriptor as JSON, fields that are NULL left out.
+json info_json(const polyaudit_info& info) {
+  json j{{"abi_version", info.abi_version}};
+  auto text = [&](const char* key, const char* value) {
+    if (value) j[key] = value;
+  };
+  text("name", info.name);
+  text("kind", info.kind);
+  text("scalar", info.scalar);
+  text("policy", info.policy);
+  text("fill_rule", info.fill_rule);
+  text("domain", info.domain);
+  j["t_min"] = bound_json(info.t_min);
+  j["t_min_inclusive"] = info.t_min_inclusive != 0;
+  j["t_max"] = bound_json(info.t_max);
+  return j;
+}
+
+/// The library's entries: the symbol (with its `_polyaudit` descriptor, if
+/// any), or every entry of its table.
+bool describe(void* lib, const std::string& path, const std::string& symbol, json* out, std::string* err) {
+  *out = json::array();
+  if (!symbol.empty()) {
+    if (!::dlsym(lib, symbol.c_str())) {
+      *err = fmt::format("no symbol '{}' in {}", symbol, path);
+      return false;
+    }
+    json e{{"entry", symbol}};
+    if (const void* info = ::dlsym(lib, (symbol + "_polyaudit").c_str()))
+      e["descriptor"] = info_json(*static_cast<const polyaudit_info*>(info));
+    out->push_back(e);
+    return true;
+  }
+  const auto* table = static_cast<const polyaudit_info*>(::dlsym(lib, kTable));
+  if (!table) {
+    *err = fmt::format("{} has no table '{}': name a function, as {}:SYMBOL", path, kTable, path);
+    return false;
+  }
+  for (std::size_t k = 0; table[k].name; ++k) {
+    if (k == kMaxTableEntries) {
+      *err = fmt::format("{}: table '{}' has more than {} entries (is it ended by an entry whose name is NULL?)", path,
+                         kTable, kMaxTableEntries);
+      return false;
+    }
+    if (!table[k].fn) {
+      *err = fmt::format("{}: {}[{}] ('{}') has no fn", path, kTable, k, table[k].name);
+      return false;
+    }
+    out->push_back({{"entry", fmt::format("{}[{}]", kTable, k)}, {"descriptor", info_json(table[k])}});
+  }
+  return true;
+}
+
+/// Buffered reads of the requests: a batch in a few system calls. (Replies
+/// are written one by one, so that a hang or a crash is always attributed to
+/// the case being answered.)
+class InputBuffer {
+ public:
+  bool read(void* data, std::size_t n) {
+    char* p = static_cast<char*>(data);
+    while (n > 0) {
+      if (pos_ == end_) {
+        ssize_t r;
+        do r = ::read(kRequestFd, buf_, sizeof buf_);
+        while (r < 0 && errno == EINTR);
+        if (r <= 0) return false;
+        pos_ = 0, end_ = std::size_t(r);
+      }
+      const std::size_t k = std::min(n, end_ - pos_);
+      std::memcpy(p, buf_ + pos_, k);
+      p += k, n -= k, pos_ += k;
+    }
+    return true;
+  }
+
+ private:
+  char buf_[64 * 1024];
+  std::size_t pos_ = 0, end_ = 0;
+};
+
+/// One call of a double signature.
+Reply call_double(void* fn, Kind kind, std::vector<double>& d, std::size_t n) {
+  Reply r{};
+  if (is_point_kind(kind))
+    r.ret = reinterpret_cast<polyaudit_point_fn>(fn)(d.data(), n, d[2 * n], d[2 * n + 1]);
+  else if (is_ray_kind(kind))
+    r.ret = reinterpret_cast<polyaudit_ray_fn>(fn)(d.data(), n, &d[3 * n], &d[3 * n + 3], &r.values[0]);
+  else
+    r.ret = reinterpret_cast<polyaudit_barycentric_fn>(fn)(d.data(), d[6], d[7], r.values);
+  return r;
+}
+
+/// One call of a float signature: the cases are float-exact, so the
+/// conversion is exact; the float answers convert back exactly.
+Reply call_float(void* fn, Kind kind, const std::vector<double>& d, std::vector<float>& f, std::size_t n) {
+  f.assign(d.begin(), d.end());
+  Reply r{};
+  float v[3] = {0, 0, 0};
+  if (is_point_kind(kind))
+    r.ret = reinterpret_cast<polyaudit_point_f32_fn>(fn)(f.data(), n, f[2 * n], f[2 * n + 1]);
+  else if (is_ray_kind(kind))
+    r.ret = reinterpret_cast<polyaudit_ray_f32_fn>(fn)(f.data(), n, &f[3 * n], &f[3 * n + 3], &v[0]);
+  else
+    r.ret = reinterpret_cast<polyaudit_barycentric_f32_fn>(fn)(f.data(), f[6], f[7], v);
+  for (int k = 0; k < 3; ++k) r.values[k] = v[k];
+  return r;
+}
+
+int serve(void* fn, Kind kind, bool single) {
+  std::vector<double> d;
+  std::vector<float> f;
+  InputBuffer in;
+  for (;;) {
+    std::uint32_t header[2];
+    if (!in.read(header, sizeof header)) return 0;  // the parent closed the pipe
+    d.resize(header[1]);
+    if (!in.read(d.data(), d.size() * sizeof(double))) return 0;
+    const Reply r = single ? call_float(fn, kind, d, f, header[0]) : call_double(fn, kind, d, header[0]);
+    if (!write_all(kReplyFd, &r, sizeof r)) return 0;
+  }
+}
+
+/// Bounds the child: its captured output, and its address space when asked.
+void limit_child(long memory_mb) {
+  // Past the output limit a write fails with EFBIG instead of raising SIGXFSZ
+  ::signal(SIGXFSZ, SIG_IGN);
+  const rlimit capture{kCaptureBytes, kCaptureBytes};
+  ::setrlimit(RLIMIT_FSIZE, &capture);
+  if (memory_mb > 0) {
+    const rlim_t bytes = rlim_t(memory_mb) << 20;
+    const rlimit as{bytes, bytes};
+    ::setrlimit(RLIMIT_AS, &as);
+  }
+}
+
+}  // namespace
+
+int serve_plugin(const std::vector<std::string>& args) {
+  const bool describing = args.size() == 3 && args[0] == "describe";
+  if (!describing && !(args.size() == 6 && args[0] == "serve")) {
+    handshake(1, "serve-plugin: expected 'describe PATH SYMBOL' or 'serve PATH ENTRY KIND SCALAR MEMORY_MB'");
+    return 2;
+  }
+  const std::string& path = args[1];
+  if (!describing) limit_child(std::strtol(args[5].c_str(), nullptr, 10));
+  void* lib = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!lib) {
+    handshake(1, fmt::format("cannot load library: {}", ::dlerror()));
+    return 2;
+  }
+  std::string err;
+  if (describing) {
+    json entries;
+    if (!describe(lib, path, args[2] == "-" ? "" : args[2], &entries, &err)) {
+      handshake(1, err);
+      return 2;
+    }
+    handshake(0, entries.dump());
+    return 0;
+  }
+  const std::string& entry = args[2];
+  const auto kind = parse_kind(args[3]);
+  const long index = table_index(entry);
+  void* fn = nullptr;
+  if (index >= 0) {
+    const auto* table = static_cast<const polyaudit_info*>(::dlsym(lib, kTable));
+    if (table) fn = reinterpret_cast<void*>(table[index].fn);
+  } else {
+    fn = ::dlsym(lib, entry.c_str());
+  }
+  if (!fn || !kind) {
+    handshake(1, fmt::format("no function '{}' in {}", entry, path));
+    return 2;
+  }
+  handshake(0, "");
+  return serve(fn, *kind, args[4] == "float");
+}
+
+}  // namespace polyaudit

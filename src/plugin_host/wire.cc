@@ -1,0 +1,62 @@
+#include "wire.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+
+namespace polyaudit::plugin_wire {
+
+bool write_all(int fd, const void* data, std::size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w, n -= std::size_t(w);
+  }
+  return true;
+}
+
+bool read_all(int fd, void* data, std::size_t n) {
+  char* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t r = ::read(fd, p, n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    p += r, n -= std::size_t(r);
+  }
+  return true;
+}
+
+std::vector<double> encode(const Case& c) {
+  std::vector<double> d;
+  if (is_ray_kind(c.kind)) {
+    for (Point3 p : c.polygon3) d.insert(d.end(), {p.x, p.y, p.z});
+    d.insert(d.end(),
+             {c.ray.origin.x, c.ray.origin.y, c.ray.origin.z, c.ray.direction.x, c.ray.direction.y, c.ray.direction.z});
+  } else {
+    for (Point2 p : c.polygon2) d.insert(d.end(), {p.x, p.y});
+    d.insert(d.end(), {c.query2.x, c.query2.y});
+  }
+  return d;
+}
+
+std::size_t vertices(const Case& c) { return is_ray_kind(c.kind) ? c.polygon3.size() : c.polygon2.size(); }
+
+void append_request(const Case& c, std::vector<char>* out) {
+  const std::vector<double> data = encode(c);
+  const std::uint32_t header[2] = {std::uint32_t(vertices(c)), std::uint32_t(data.size())};
+  const char* h = reinterpret_cast<const char*>(header);
+  const char* d = reinterpret_cast<const char*>(data.data());
+  out->insert(out->end(), h, h + sizeof header);
+  out->insert(out->end(), d, d + data.size() * sizeof(double));
+}
+
+void handshake(std::int32_t status, const std::string& msg) {
+  const std::int32_t len = std::int32_t(msg.size());
+  write_all(kReplyFd, &status, sizeof status);
+  write_all(kReplyFd, &len, sizeof len);
+  write_all(kReplyFd, msg.data(), msg.size());
+}
+
+}  // namespace polyaudit::plugin_wire

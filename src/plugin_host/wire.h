@@ -1,0 +1,41 @@
+#pragma once
+// Private to src/plugin_host: the wire between polyaudit and a plugin's child
+// process. One request, one reply, native byte order (same machine), on
+// descriptors of their own (3: requests, 4: replies), so that whatever a
+// plugin does with 0, 1 and 2 never touches the protocol.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "polyaudit/cases/case.h"
+
+namespace polyaudit::plugin_wire {
+
+inline constexpr int kRequestFd = 3;
+inline constexpr int kReplyFd = 4;
+/// The longest handshake message (a library's descriptors as JSON).
+inline constexpr std::int32_t kMaxMessage = 1 << 20;
+
+/// A request is a header {vertex count, number of doubles}, then the doubles
+/// (polygon, then query point or ray origin and direction); the reply is:
+struct Reply {
+  std::int32_t ret;
+  double values[3];  ///< t for rays, lambda for barycentric
+};
+
+bool write_all(int fd, const void* data, std::size_t n);
+bool read_all(int fd, void* data, std::size_t n);
+
+/// Every double of a case's request, in the order of the signature.
+std::vector<double> encode(const Case& c);
+/// The vertex count of a case's polygon.
+std::size_t vertices(const Case& c);
+/// Appends a case's request (header and doubles) to *out.
+void append_request(const Case& c, std::vector<char>* out);
+
+/// The child's first words: status 0 and a message (the descriptors, when
+/// describing), or nonzero and what went wrong.
+void handshake(std::int32_t status, const std::string& msg);
+
+}  // namespace polyaudit::plugin_wire
