@@ -57,16 +57,17 @@ test-asan: deps
 # campaign and minimizer suites, and the plugin and durability end-to-end
 # tests (their campaigns run over threads, with plugin children).
 TSAN := -fsanitize=thread -fno-omit-frame-pointer
-TSAN_TARGETS := polyaudit polyaudit_tests test_misbehaving custom_audit \
-                example_point_crossing example_ray_moller example_bary_cramer
+TSAN_TARGETS := polyaudit polyaudit_tests test_misbehaving test_contracts custom_audit \
+                example_point_crossing example_ray_moller example_bary_cramer example_mine
 test-tsan: deps
 	@[ -f $(TSAN_BUILD)/CMakeCache.txt ] || cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYAUDIT_WERROR=$(WERROR) \
 	  -DCMAKE_CXX_FLAGS="$(TSAN)" -DCMAKE_C_FLAGS="$(TSAN)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(TSAN)" -DCMAKE_MODULE_LINKER_FLAGS="$(TSAN)"
 	cmake --build $(TSAN_BUILD) -j $(JOBS) --target $(TSAN_TARGETS)
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(TSAN_BUILD)/tests/polyaudit_tests --run_test=campaign,minimizer
-	TSAN_OPTIONS=halt_on_error=1 CRASH_REASON='exited with status 66' tests/cli/plugin_test.sh $(TSAN_BUILD)/polyaudit $(TSAN_BUILD)/examples \
-	  $(TSAN_BUILD)/tests/libtest_misbehaving.so $(TSAN_BUILD)/examples/custom_audit
+	TSAN_OPTIONS=halt_on_error=1 CRASH_REASON='exited with status 66' SANITIZED=1 tests/cli/plugin_test.sh \
+	  $(TSAN_BUILD)/polyaudit $(TSAN_BUILD)/examples $(TSAN_BUILD)/tests/libtest_misbehaving.so \
+	  $(TSAN_BUILD)/examples/custom_audit $(TSAN_BUILD)/tests/libtest_contracts.so
 	TSAN_OPTIONS=halt_on_error=1 DURABILITY_CASES=3000 tests/cli/durability_test.sh $(TSAN_BUILD)/polyaudit
 
 # Static analysis of src/ with the project's .clang-tidy (any finding fails).

@@ -30,17 +30,25 @@ endforeach()
 # Plugins that crash, hang or answer out of range, for the isolation tests
 add_library(test_misbehaving MODULE plugins/misbehaving.c)
 set_target_properties(test_misbehaving PROPERTIES PREFIX "lib")
+# Plugins with descriptors and a table (ABI version 2)
+add_library(test_contracts MODULE plugins/contracts.c)
+set_target_properties(test_contracts PROPERTIES PREFIX "lib")
+target_include_directories(test_contracts PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(test_contracts PRIVATE m)
 
 # End-to-end: the binary's exit codes, messages and files
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:polyaudit>)
 add_test(NAME plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_test.sh $<TARGET_FILE:polyaudit>
-         ${CMAKE_BINARY_DIR}/examples $<TARGET_FILE:test_misbehaving> $<TARGET_FILE:custom_audit>)
+         ${CMAKE_BINARY_DIR}/examples $<TARGET_FILE:test_misbehaving> $<TARGET_FILE:custom_audit>
+         $<TARGET_FILE:test_contracts>)
 add_test(NAME fuzz_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_replay_test.sh $<TARGET_FILE:polyaudit>
          ${CMAKE_BINARY_DIR}/fuzz ${PROJECT_SOURCE_DIR}/tests/corpus)
 add_test(NAME hostile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_test.sh $<TARGET_FILE:polyaudit>)
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py)
 add_test(NAME schemas COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.sh $<TARGET_FILE:polyaudit>
          ${CMAKE_BINARY_DIR}/examples ${PROJECT_SOURCE_DIR}/tests/corpus)
+add_test(NAME regression_helper COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/regression_helper_test.sh $<TARGET_FILE:polyaudit>
+         ${PROJECT_SOURCE_DIR})
 add_test(NAME durability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/durability_test.sh $<TARGET_FILE:polyaudit>)
 
 # The benchmark (make bench): built on request only. Speed is measured here,

@@ -110,7 +110,7 @@ std::string self_executable() {
 
 void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_option("--impl", f.impls, "implementation name or glob (repeatable)");
-  add_plugin_options(sub, f.plugin);
+  add_plugin_options(sub, f.plugin, false);
   sub->add_option("--test", f.test, "test kind, e.g. point-in-polygon");
   sub->add_option("--seed", f.seed, "campaign seed");
   sub->add_option("--seconds", f.seconds,

@@ -67,10 +67,10 @@ std::function<ExitCode()> setup_corpus(CLI::App* sub) {
   add->add_option("--dir", f->dir, "corpus directory");
   add->add_flag("--no-minimize", f->no_minimize, "record the cases as found");
   add->add_option("--minimize-seconds", f->seconds, "minimizer bound per finding");
-  add_plugin_options(add, f->plugin);
+  add_plugin_options(add, f->plugin, true);
   CLI::App* update = sub->add_subcommand("update", "re-record every entry after a deliberate change; print the diff");
   update->add_option("--dir", f->dir, "corpus directory");
-  add_plugin_options(update, f->plugin);
+  add_plugin_options(update, f->plugin, true);
   CLI::App* seeds =
       sub->add_subcommand("seeds", "write fuzzer seed corpora (one folder per fuzz target) from the corpus");
   seeds->add_option("--dir", f->dir, "corpus directory");
@@ -87,7 +87,7 @@ std::function<ExitCode()> setup_replay(CLI::App* sub) {
   auto target = std::make_shared<std::string>();
   auto plugin = std::make_shared<PluginFlags>();
   sub->add_option("path", *target, "a corpus file or directory")->required();
-  add_plugin_options(sub, *plugin);
+  add_plugin_options(sub, *plugin, true);
   return [target, plugin] {
     if (!load_plugins(*plugin)) return ExitCode::usage_or_input_error;
     const auto files = corpus_files(*target);

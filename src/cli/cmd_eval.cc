@@ -31,7 +31,7 @@ std::function<ExitCode()> setup_eval(CLI::App* sub) {
   auto files = std::make_shared<std::vector<std::string>>();
   auto plugin = std::make_shared<PluginFlags>();
   sub->add_option("files", *files, "case files (JSON or JSON Lines)")->required();
-  add_plugin_options(sub, *plugin);
+  add_plugin_options(sub, *plugin, true);
   return [files, plugin] {
     if (!load_plugins(*plugin)) return ExitCode::usage_or_input_error;
     ExitCode rc = ExitCode::ok;

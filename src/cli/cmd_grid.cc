@@ -90,7 +90,7 @@ std::function<ExitCode()> setup_grid(CLI::App* sub) {
   sub->add_flag("--all", f->all, "every classroom configuration and every implementation near an edge and a vertex");
   sub->add_option("--dir", f->dir, "with --all: the folder for the maps");
   auto plugin = std::make_shared<PluginFlags>();
-  add_plugin_options(sub, *plugin);
+  add_plugin_options(sub, *plugin, true);
   return [f, plugin] { return load_plugins(*plugin) ? run_grid(*f) : ExitCode::usage_or_input_error; };
 }
 

@@ -23,7 +23,7 @@ std::function<ExitCode()> setup_minimize(CLI::App* sub) {
   sub->add_option("--minimize-seconds", f->seconds, "bound per finding");
   sub->add_option("--max-ulps", f->max_ulps, "barycentric-error threshold in ulps");
   sub->add_option("--max-t-ulps", f->max_t_ulps, "t-error threshold in ulps of the exact t");
-  add_plugin_options(sub, f->plugin);
+  add_plugin_options(sub, f->plugin, true);
   return [f] {
     if (!load_plugins(f->plugin)) return ExitCode::usage_or_input_error;
     std::vector<RecordedFinding> input;

@@ -23,7 +23,7 @@ std::function<ExitCode()> setup_show(CLI::App* sub) {
   sub->add_option("--impl", f->impl, "ring the doubles this implementation answers wrongly (default: the finding's)");
   sub->add_option("--ulps", f->half_width, "inset half-width in ulps");
   sub->add_option("--record", f->index, "which record of a log (0-based)");
-  add_plugin_options(sub, f->plugin);
+  add_plugin_options(sub, f->plugin, true);
   return [f] {
     if (!load_plugins(f->plugin)) return ExitCode::usage_or_input_error;
     std::vector<RecordedFinding> input;

@@ -32,10 +32,12 @@ std::optional<bool> scalar(const std::string& s) {
 
 }  // namespace
 
-void add_plugin_options(CLI::App* sub, PluginFlags& f) {
+void add_plugin_options(CLI::App* sub, PluginFlags& f, bool with_test) {
   sub->add_option("--plugin", f.specs,
                   "audit your own function: PATH.so[:SYMBOL][=NAME] (no SYMBOL: every entry of the library's "
-                  "polyaudit_plugins table; repeatable)");
+                  "polyaudit_plugins table; repeatable)")
+      ->allow_extra_args(false);  // one value per --plugin: a positional after it is not a plugin
+  if (with_test) sub->add_option("--test", f.test, "the kind of a plugin without a descriptor");
   sub->add_option("--scalar", f.scalar, "a plugin's signature without a descriptor: double (default) or float");
   sub->add_option("--policy", f.policy,
                   "a plugin's boundary convention (overrides its descriptor): closed, open, half-open, "
@@ -76,11 +78,13 @@ bool make_plugin_request(const PluginFlags& f, std::optional<Kind> kind, PluginR
   return err->empty();
 }
 
-bool load_plugins(const PluginFlags& f, std::optional<Kind> kind) {
+bool load_plugins(const PluginFlags& f) {
   PluginRequest rq;
   std::string err;
+  std::optional<Kind> kind;
+  if (!f.test.empty() && !(kind = parse_kind(f.test))) err = fmt::format("--test: unknown kind '{}'", f.test);
   std::vector<const Impl*> loaded;
-  if (!make_plugin_request(f, kind, &rq, &err) || !register_plugins(rq, &loaded, &err)) {
+  if (!err.empty() || !make_plugin_request(f, kind, &rq, &err) || !register_plugins(rq, &loaded, &err)) {
     fmt::print(stderr, "polyaudit: {}\n", err);
     return false;
   }

@@ -13,14 +13,16 @@ namespace polyaudit::cli {
 
 struct PluginFlags {
   std::vector<std::string> specs;
+  std::string test;  ///< --test, on the commands that are not campaigns (those have their own)
   std::string scalar, policy, fill_rule, t_min, t_max, domain;
   bool t_min_inclusive = false, t_min_exclusive = false;
   int timeout_ms = 1000;
   long memory_mb = 0;
 };
 
-/// Registers the plugin options on `sub`.
-void add_plugin_options(CLI::App* sub, PluginFlags& f);
+/// Registers the plugin options on `sub`, with --test for the commands that
+/// have none of their own.
+void add_plugin_options(CLI::App* sub, PluginFlags& f, bool with_test);
 
 /// The request of parsed flags for kind `kind` (--test; none: as each
 /// descriptor says); false and *err on a flag that does not parse.
@@ -28,6 +30,6 @@ bool make_plugin_request(const PluginFlags& f, std::optional<Kind> kind, PluginR
 
 /// For the commands that are not campaigns: registers the plugins the flags
 /// name. On a problem, prints it and returns false (exit 2).
-bool load_plugins(const PluginFlags& f, std::optional<Kind> kind = std::nullopt);
+bool load_plugins(const PluginFlags& f);
 
 }  // namespace polyaudit::cli

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -208,10 +209,11 @@ PluginEntry entry_of(const std::string& path, const json& e) {
   return out;
 }
 
-/// Trivial, float-exact cases of a kind, far from every boundary.
+/// Trivial, float-exact cases of a kind, far from every boundary: a point
+/// inside (at (1, 1), t = 2 for rays, lambda = (1/2, 1/4, 1/4)), then one outside.
 std::vector<Case> trivial_cases(Kind kind) {
   std::vector<Case> out;
-  for (const double q : {1.0, 9.0}) {  // inside, then outside
+  for (const double q : {1.0, 9.0}) {
     Case c;
     c.kind = kind;
     if (is_ray_kind(kind)) {
@@ -229,17 +231,25 @@ std::vector<Case> trivial_cases(Kind kind) {
   return out;
 }
 
-/// Why a trivial answer cannot come from the kind's signature ("" if it can).
-std::string out_of_range(Kind kind, const ImplAnswer& a) {
+/// Why a trivial answer cannot come from the kind's signature ("" if it
+/// can): out of range, or wrong where no rounding can make it wrong.
+std::string implausible(Kind kind, bool inside, const ImplAnswer& a) {
   if (a.outcome != Outcome::answered) return a.outcome == Outcome::crashed ? "it crashed" : "it timed out";
-  if (is_point_kind(kind) && (int(a.side) < 0 || int(a.side) > 2)) return fmt::format("it returned {}", int(a.side) - 100);
-  if (is_ray_kind(kind)) {
+  if (is_point_kind(kind)) {
+    if (int(a.side) < 0 || int(a.side) > 2) return fmt::format("it returned {}", int(a.side) - 100);
+    if (a.side != (inside ? Side::inside : Side::outside))
+      return fmt::format("it answered {}, where the answer is {}", name(a.side), inside ? "inside" : "outside");
+  } else if (is_ray_kind(kind)) {
     if (int(a.ray.hit) < 0 || int(a.ray.hit) > 2) return fmt::format("it returned {}", int(a.ray.hit) - 100);
-    if (a.ray.hit != Hit::miss && !std::isfinite(a.ray.t)) return "it hit with a non-finite t";
+    if ((a.ray.hit != Hit::miss) != inside || (inside && !(std::fabs(a.ray.t - 2) < 1e-3)))
+      return fmt::format("it answered {} (t = {}), where the answer is {}", name(a.ray.hit), a.ray.t,
+                         inside ? "a hit at t = 2" : "a miss");
+  } else {
+    const std::array<double, 3> exact = inside ? std::array{0.5, 0.25, 0.25} : std::array{-1.5, 2.25, 0.25};
+    for (int k = 0; k < 3; ++k)
+      if (a.bary.degenerate || !(std::fabs(a.bary.lambda[k] - exact[k]) < 1e-3))
+        return fmt::format("its lambda is not ({}, {}, {})", exact[0], exact[1], exact[2]);
   }
-  if (is_barycentric_kind(kind) && !a.bary.degenerate)
-    for (double l : a.bary.lambda)
-      if (!std::isfinite(l) || std::fabs(l) > 2) return "its lambda is not that of a point of the triangle";
   return "";
 }
 
@@ -302,8 +312,13 @@ Impl make_plugin_impl(const PluginEntry& entry, const std::string& name, const P
 bool check_signature(const Impl& impl, std::string* err) {
   ProcessCaller caller;
   const Kind kind = impl.kinds.front();
+  // The trivial cases are simple, convex and finite, with coordinates of magnitude 1 to 9: only a
+  // declared magnitude range can exclude them
+  const bool asked = impl.domain.min_magnitude <= 1 && impl.domain.max_magnitude >= 9;
+  bool inside = true;
   for (const Case& c : trivial_cases(kind)) {
-    const std::string why = out_of_range(kind, caller.call(impl, c));
+    const std::string why = asked ? implausible(kind, inside, caller.call(impl, c)) : "";
+    inside = false;
     if (why.empty()) continue;
     *err = fmt::format(
         "{} ({}:{}): on a trivial {} case {}. Does the function have the {} signature of "

@@ -48,6 +48,7 @@ BOOST_AUTO_TEST_CASE(exact_implementations_have_no_mismatch) {
   point.point = exact_point;
   Impl ray = make_impl("exact-ray", {Kind::ray_triangle, Kind::ray_polygon}, Policy::reports_boundary);
   ray.ray = exact_ray;
+  ray.t_range = RayRange{0, true};  // exact_hit's default range: t = 0 is a hit
   Impl bary = make_impl("exact-lambda", {Kind::barycentric}, Policy::closed);
   bary.barycentric = exact_lambda;
   Impl affine = make_impl("exact-affine", {Kind::affine_barycentric}, Policy::closed);

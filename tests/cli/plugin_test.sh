@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # End-to-end plugin audits: the example plugins, isolation of crashes and
 # hangs, clear errors, the report formats, and a custom audit binary.
-# Usage: plugin_test.sh POLYAUDIT EXAMPLES_DIR MISBEHAVING_SO CUSTOM_AUDIT
+# Usage: plugin_test.sh POLYAUDIT EXAMPLES_DIR MISBEHAVING_SO CUSTOM_AUDIT CONTRACTS_SO
 set -u
 . "$(dirname "$0")/lib.sh"
-PA="$(abs "$1")"; EX="$(cd "$2" && pwd)"; BAD="$(abs "$3")"; CUSTOM="$(abs "$4")"
+PA="$(abs "$1")"; EX="$(cd "$2" && pwd)"; BAD="$(abs "$3")"; CUSTOM="$(abs "$4")"; GOOD="$(abs "$5")"
 enter_workdir
 check() {  # check NAME COMMAND...: passes when the command succeeds
   if "${@:2}" > /dev/null 2>&1; then pass=$((pass + 1)); else echo "FAIL $1"; failures=$((failures + 1)); fi
@@ -47,7 +47,30 @@ expect timeout 1 '^mismatch: timeout plugin:hang_on_vertex' -- "$PA" audit --plu
   --policy reports-boundary --cases 64 --timeout-ms 50 --minimize-seconds 0.5 --log hang.jsonl
 check timeout-only-on-vertex only_on_vertex timeout hang.jsonl
 check timeout-logged grep -q '"classes":\["timeout"\]' hang.jsonl
-expect invalid 1 'invalid-answer plugin:returns_seven' -- "$PA" audit --plugin "$BAD:returns_seven" --test point-in-polygon --cases 64
+# Out-of-range answers on the trivial cases: the symbol is not of the kind's signature, exit 2
+expect out-of-range 2 'on a trivial point-in-polygon case it returned 7\. Does the function have the point-in-polygon signature' \
+  -- "$PA" audit --plugin "$BAD:returns_seven" --test point-in-polygon --cases 64
+expect point-fn-as-ray 2 'on a trivial ray-triangle case it answered .*Does the function have the ray-triangle signature' \
+  -- "$PA" audit --plugin "$BAD:pnpoly_quiet" --test ray-triangle --cases 64
+
+# More faults, each a crash whose record says what happened
+fault() {  # fault NAME SYMBOL REASON_REGEX CASES [FLAGS...]
+  expect "fault-$1" 1 "^mismatch: crash plugin:$2" -- "$PA" audit --plugin "$BAD:$2" --test point-in-triangle \
+    --policy reports-boundary --cases "$4" --log "$1.jsonl" "${@:5}"
+  check "fault-$1-reason" grep -Eq "\"outcome\":\"crash\",\"reason\":\"$3" "$1.jsonl"
+}
+if [ -z "${SANITIZED:-}" ]; then  # a sanitizer's runtime turns these signals into its own exit status
+  fault abort aborts_on_vertex 'killed by signal 6 \(SIGABRT' 256
+  fault stack overflows_stack_on_vertex 'killed by signal 11 \(SIGSEGV' 256
+  fault sigterm raises_sigterm_on_vertex 'killed by signal 15 \(SIGTERM' 256
+  # A leak of 1 MiB per call under --plugin-memory 128: a crash, restarted, recorded with its reason
+  fault leak leaks 'killed by signal 11 \(SIGSEGV' 2048 --plugin-memory 128
+fi
+# A slow plugin (20 ms a call): the run ends within its budget plus one --timeout-ms
+start=$(date +%s.%N)
+expect slow 0 'plugin:sleeps' -- "$PA" audit --plugin "$BAD:sleeps" --test point-in-polygon --policy half-open \
+  --seconds 2 --timeout-ms 1000 --jobs 2
+check slow-in-budget python3 -c "import sys; sys.exit(not ($(date +%s.%N) - $start < 2 + 1 + 1.5))"
 
 # Ordinary plugin behaviour does not break isolation: a plugin that prints on
 # every call, writes raw bytes to descriptor 1, writes to stderr or closes
@@ -82,8 +105,19 @@ expect impl-and-plugin 1 'polyaudit: [0-9]+ cases, [0-9]+ mismatches, 2 targets'
 expect missing-library 2 'cannot load library: .*nope.so' -- "$PA" audit --plugin ./nope.so:f --test point-in-polygon
 expect missing-symbol 2 "no symbol 'not_there'" -- "$PA" audit --plugin "$BAD:not_there" --test point-in-polygon
 expect wrong-kind 2 "unknown kind 'point-in-sphere'" -- "$PA" audit --plugin "$BAD:crash_on_vertex" --test point-in-sphere
-expect no-kind 2 '--test KIND is required' -- "$PA" audit --plugin "$BAD:crash_on_vertex"
-expect bad-policy 2 "unknown policy 'sideways'" -- "$PA" audit --plugin "$BAD:crash_on_vertex" --test point-in-polygon --policy sideways
+expect no-kind 2 'no descriptor gives its kind: say it with --test KIND' -- "$PA" audit --plugin "$BAD:crash_on_vertex"
+expect bad-policy 2 "--policy: cannot read 'sideways'" -- "$PA" audit --plugin "$BAD:crash_on_vertex" --test point-in-polygon --policy sideways
+
+# Options that do not apply to the kind are errors
+expect fill-rule-on-ray 2 "a fill rule applies to point-in-polygon and ray-polygon, not to 'ray-triangle'" -- \
+  "$PA" audit --plugin "$EX/libexample_ray_moller.so:moller_trumbore" --test ray-triangle --fill-rule nonzero --cases 64
+expect t-min-on-point 2 "a t range applies to ray kinds only" -- \
+  "$PA" audit --plugin "$BAD:pnpoly_quiet" --test point-in-polygon --t-min 1 --cases 64
+expect max-t-ulps-on-point 2 "--max-t-ulps applies to ray kinds" -- \
+  "$PA" audit --plugin "$BAD:pnpoly_quiet" --test point-in-polygon --max-t-ulps 4 --cases 64
+expect bad-domain 2 "domain item 'round'" -- "$PA" audit --plugin "$BAD:pnpoly_quiet" --test point-in-polygon --domain round
+
+. "$(dirname "$0")/plugin_contract_test.sh"
 
 # A custom audit binary with its own registered implementation
 expect custom-binary 1 'mine/halfspace-eps +point-in-triangle' -- "$CUSTOM" audit --impl 'mine/*' --cases 512

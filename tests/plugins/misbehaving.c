@@ -78,3 +78,44 @@ int exits_on_vertex(const double* xy, size_t n, double qx, double qy) {
   if (on_vertex(xy, n, qx, qy)) exit(0);
   return pnpoly(xy, n, qx, qy);
 }
+
+/* More faults, each on a vertex query only, so that the trivial cases of the
+ * signature check pass: abort(), a stack overflow, SIGTERM; and two that
+ * misbehave on every call: a leak of 1 MiB per call, a sleep of 20 ms. */
+#include <signal.h>
+#include <string.h>
+
+int aborts_on_vertex(const double* xy, size_t n, double qx, double qy) {
+  if (on_vertex(xy, n, qx, qy)) abort();
+  return pnpoly(xy, n, qx, qy);
+}
+
+static volatile int g_deeper = 1;
+static int recurse(int depth) {
+  volatile char frame[4096];
+  frame[0] = (char)depth;
+  return (g_deeper ? recurse(depth + 1) : 0) + frame[0];
+}
+
+int overflows_stack_on_vertex(const double* xy, size_t n, double qx, double qy) {
+  if (on_vertex(xy, n, qx, qy)) return recurse(0);
+  return pnpoly(xy, n, qx, qy);
+}
+
+int raises_sigterm_on_vertex(const double* xy, size_t n, double qx, double qy) {
+  if (on_vertex(xy, n, qx, qy)) raise(SIGTERM);
+  return pnpoly(xy, n, qx, qy);
+}
+
+char* volatile g_leaked; /* escapes, so the compiler keeps every allocation */
+int leaks(const double* xy, size_t n, double qx, double qy) {
+  char* block = malloc(1 << 20);
+  memset(block, 1, 1 << 20); /* NULL once the memory limit is reached: SIGSEGV */
+  g_leaked = block;
+  return pnpoly(xy, n, qx, qy);
+}
+
+int sleeps(const double* xy, size_t n, double qx, double qy) {
+  usleep(20000);
+  return pnpoly(xy, n, qx, qy);
+}

@@ -1,0 +1,33 @@
+# polyaudit's regression corpus in your own ctest run:
+#
+#   list(APPEND CMAKE_MODULE_PATH /path/to/polyaudit/cmake)  # or the installed lib/cmake/polyaudit
+#   include(PolyauditRegression)
+#   polyaudit_add_regression(NAME mine-corpus CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus PLUGINS $<TARGET_FILE:mine>)
+#
+# The test runs `polyaudit replay CORPUS --plugin P...`: it fails (exit 1)
+# when an answer of a plugin changed, naming each case, and when the corpus
+# names a plugin that is not given. Optional: TEST KIND (for plugins without
+# a descriptor), POLYAUDIT EXE (default: POLYAUDIT_EXECUTABLE, else the
+# polyaudit on the PATH). PLUGINS take polyaudit's --plugin syntax,
+# PATH[:SYMBOL][=NAME], and generator expressions.
+function(polyaudit_add_regression)
+  cmake_parse_arguments(PA "" "NAME;CORPUS;TEST;POLYAUDIT" "PLUGINS" ${ARGN})
+  if(NOT PA_NAME OR NOT PA_CORPUS)
+    message(FATAL_ERROR "polyaudit_add_regression: NAME and CORPUS are required")
+  endif()
+  if(NOT PA_POLYAUDIT)
+    if(POLYAUDIT_EXECUTABLE)
+      set(PA_POLYAUDIT "${POLYAUDIT_EXECUTABLE}")
+    else()
+      find_program(PA_POLYAUDIT polyaudit REQUIRED)
+    endif()
+  endif()
+  set(args replay "${PA_CORPUS}")
+  foreach(plugin IN LISTS PA_PLUGINS)
+    list(APPEND args --plugin "${plugin}")
+  endforeach()
+  if(PA_TEST)
+    list(APPEND args --test "${PA_TEST}")
+  endif()
+  add_test(NAME ${PA_NAME} COMMAND "${PA_POLYAUDIT}" ${args})
+endfunction()

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The README's CI recipe, verbatim but for the paths, on the example of
+# examples/regression: build the plugin with its own CMake, audit it, put the
+# witnesses into a corpus, replay them through ctest by the CMake helper;
+# then a changed plugin makes that ctest fail, naming the cases.
+# Usage: regression_helper_test.sh POLYAUDIT SOURCE_DIR
+set -u
+. "$(dirname "$0")/lib.sh"
+PA="$(abs "$1")"; SRC="$(cd "$2" && pwd)"
+enter_workdir
+cp -r "$SRC/examples/regression" regression
+check() {
+  if "${@:2}" > /dev/null 2>&1; then pass=$((pass + 1)); else echo "FAIL $1"; failures=$((failures + 1)); fi
+}
+check configure cmake -S regression -B build/regression -DPOLYAUDIT_DIR="$SRC" -DPOLYAUDIT_EXECUTABLE="$PA"
+check build cmake --build build/regression
+expect audit 1 'polyaudit: [0-9]+ cases, [0-9]+ mismatches, 2 targets' -- \
+  "$PA" audit --plugin build/regression/libmine.so --seconds 4 --report mine.json
+expect corpus-add 0 'corpus: [1-9][0-9]* added' -- \
+  "$PA" corpus add mine.json --dir regression/corpus --plugin build/regression/libmine.so
+expect ctest-passes 0 '100% tests passed' -- ctest --test-dir build/regression --output-on-failure
+check rebuild-changed cmake -S regression -B build/changed -DPOLYAUDIT_DIR="$SRC" -DPOLYAUDIT_EXECUTABLE="$PA" -DMINE_CHANGED=ON
+check build-changed cmake --build build/changed
+# The changed build's replay names each changed case (the corpus is the same folder)
+expect ctest-fails 8 'replay: .*/regression/corpus/point-in-triangle/[0-9a-f]+\.json: answers\.plugin:edge-closed: expected' -- \
+  ctest --test-dir build/changed --output-on-failure
+echo "regression helper: $pass passed, $failures failed"
+[ "$failures" -eq 0 ]
