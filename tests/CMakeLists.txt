@@ -10,6 +10,7 @@ add_executable(polyaudit_tests
   oracle/static_filter_test.cc
   impl/lecture_impl_test.cc
   check/compare_test.cc
+  check/contract_test.cc
   campaign/campaign_test.cc
   corpus/corpus_regression_test.cc
   corpus/corpus_test.cc

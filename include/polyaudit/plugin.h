@@ -38,14 +38,14 @@ extern "C" {
 /* point-in-polygon, point-in-convex-polygon, point-in-triangle.
  * xy holds n vertices as x0,y0,x1,y1,...
  * Returns 0 outside, 1 inside, 2 on the boundary. */
-typedef int (*polyaudit_point_fn)(const double *xy, size_t n, double qx, double qy);
-typedef int (*polyaudit_point_f32_fn)(const float *xy, size_t n, float qx, float qy);
+typedef int (*polyaudit_point_fn)(const double* xy, size_t n, double qx, double qy);
+typedef int (*polyaudit_point_f32_fn)(const float* xy, size_t n, float qx, float qy);
 
 /* ray-triangle, ray-polygon. xyz holds n vertices as x0,y0,z0,...; the ray is
  * origin + t * dir for t in the declared range (see t_min below).
  * Returns 0 miss, 1 hit, 2 hit on an edge or a vertex, and writes t on a hit. */
-typedef int (*polyaudit_ray_fn)(const double *xyz, size_t n, const double origin[3], const double dir[3], double *t);
-typedef int (*polyaudit_ray_f32_fn)(const float *xyz, size_t n, const float origin[3], const float dir[3], float *t);
+typedef int (*polyaudit_ray_fn)(const double* xyz, size_t n, const double origin[3], const double dir[3], double* t);
+typedef int (*polyaudit_ray_f32_fn)(const float* xyz, size_t n, const float origin[3], const float dir[3], float* t);
 
 /* barycentric. tri holds x0,y0,x1,y1,x2,y2. Returns 0 and writes lambda, or
  * nonzero for "degenerate triangle" (the contract for a zero-area triangle:
@@ -57,15 +57,15 @@ typedef int (*polyaudit_barycentric_f32_fn)(const float tri[6], float px, float 
 typedef void (*polyaudit_any_fn)(void);
 
 struct polyaudit_info {
-  int abi_version;  /* POLYAUDIT_ABI_VERSION */
-  const char *name; /* stable name for reports and the corpus: [A-Za-z0-9._-]+ */
-  polyaudit_any_fn fn; /* table entries: the function; NULL beside a symbol `f` (f is used) */
-  const char *kind; /* "point-in-polygon", "point-in-convex-polygon", "point-in-triangle",
-                       "ray-triangle", "ray-polygon", "barycentric", "affine-barycentric" */
-  const char *scalar;    /* "double" (default) or "float": which signature fn has */
-  const char *policy;    /* boundary convention: "closed" (default), "open", "half-open",
+  int abi_version;       /* POLYAUDIT_ABI_VERSION */
+  const char* name;      /* stable name for reports and the corpus: [A-Za-z0-9._-]+ */
+  polyaudit_any_fn fn;   /* table entries: the function; NULL beside a symbol `f` (f is used) */
+  const char* kind;      /* "point-in-polygon", "point-in-convex-polygon", "point-in-triangle",
+                            "ray-triangle", "ray-polygon", "barycentric", "affine-barycentric" */
+  const char* scalar;    /* "double" (default) or "float": which signature fn has */
+  const char* policy;    /* boundary convention: "closed" (default), "open", "half-open",
                             "reports-boundary", "any" */
-  const char *fill_rule; /* point-in-polygon and ray-polygon: "evenodd" (default) or "nonzero" */
+  const char* fill_rule; /* point-in-polygon and ray-polygon: "evenodd" (default) or "nonzero" */
   /* Rays: the hits counted are those with t_min < t <= t_max (t_min <= t when
    * t_min_inclusive). Defaults: t_min = 0 exclusive, as renderers do; t_max =
    * 0 means no upper bound (+infinity). */
@@ -80,7 +80,7 @@ struct polyaudit_info {
    *   finite         every coordinate finite
    *   magnitude=A..B every non-zero coordinate has A <= |x| <= B, where A and
    *                  B are numbers or powers of two written 2^E (2^-60..2^60) */
-  const char *domain;
+  const char* domain;
 };
 
 #ifdef __cplusplus

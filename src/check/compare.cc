@@ -21,7 +21,7 @@ Side side_of_lambda(const std::array<double, 3>& l) {
 double lane_ulp(double x, Lane lane) {
   const int digits = lane == Lane::float32 ? 24 : 53;
   const int min_exp = lane == Lane::float32 ? -126 : -1022;
-  int e = min_exp + 1;            // 0: the subnormal spacing
+  int e = min_exp + 1;                       // 0: the subnormal spacing
   if (x != 0) std::frexp(std::fabs(x), &e);  // |x| in [2^(e-1), 2^e)
   return std::ldexp(1.0, std::max(e - 1, min_exp) - digits + 1);
 }
@@ -48,10 +48,9 @@ Mismatches compare_ray(const Impl& impl, const Truth& truth, const RayAnswer& go
   const RangePlace place = meets ? range_place(truth, impl.t_range) : RangePlace::below;
   const bool at_min = place == RangePlace::at_min;
   if (place == RangePlace::below || place == RangePlace::above || (at_min && !impl.t_range.min_inclusive)) {
+    // Outside the declared range every answer but a miss is wrong; t = t_min itself is a boundary case
     if (got.hit == Hit::miss) return 0;
-    return bit(meets && (at_min || exact_side(truth, impl.fill_rule) != Side::outside) && place != RangePlace::below
-                   ? Mismatch::boundary_policy
-                   : Mismatch::misclassified);
+    return bit(at_min ? Mismatch::boundary_policy : Mismatch::misclassified);
   }
   const Side spatial = exact_side(truth, impl.fill_rule);
   const Side answered = as_side(got.hit);

@@ -70,8 +70,8 @@ std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c,
   const auto exact = [&](const Truth& t) {
     return ray ? int(exact_hit(t, impl.fill_rule, impl.t_range)) : int(exact_side(t, impl.fill_rule));
   };
-  const bool on_boundary =
-      ray ? exact_hit(truth, impl.fill_rule, impl.t_range) == Hit::boundary : exact_side(truth, impl.fill_rule) == Side::boundary;
+  const bool on_boundary = ray ? exact_hit(truth, impl.fill_rule, impl.t_range) == Hit::boundary
+                               : exact_side(truth, impl.fill_rule) == Side::boundary;
   if (on_boundary && impl.policy == Policy::any) return out;
   for (Rewrite r : kAllRewrites) {
     Case rc;

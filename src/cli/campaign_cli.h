@@ -23,7 +23,7 @@ struct CampaignFlags {
   bool no_minimize = false, uniform = false;
   double minimize_seconds = 2;
   double max_t_ulps = -1;  ///< -1: not given (8)
-  PluginFlags plugin;  ///< users' plugins
+  PluginFlags plugin;      ///< users' plugins
   // fuzz only
   std::string shard = "0/1";
   std::string checkpoint;

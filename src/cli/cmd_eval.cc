@@ -4,9 +4,9 @@
 
 #include "commands.h"
 #include "plugin_flags.h"
-#include "polyaudit/check/domain.h"
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/cases/hexfloat.h"
+#include "polyaudit/check/domain.h"
 #include "polyaudit/impl/registry.h"
 #include "polyaudit/oracle/oracle.h"
 

@@ -38,10 +38,10 @@ std::function<ExitCode()> setup_minimize(CLI::App* sub) {
       const std::string impl_name = f->impl.empty() ? in.impl : f->impl;
       const Impl* impl = find_impl(impl_name);
       if (!impl || !in_contract(*impl, in.value)) {
-        fmt::print(
-            stderr, "polyaudit: {}: {} (use --impl NAME; see `polyaudit list`)\n", in.where,
-            impl_name.empty() ? "no implementation named"
-                               : "no implementation '" + impl_name + "' for this case (its kind, domain or scalar)");
+        fmt::print(stderr, "polyaudit: {}: {} (use --impl NAME; see `polyaudit list`)\n", in.where,
+                   impl_name.empty()
+                       ? "no implementation named"
+                       : "no implementation '" + impl_name + "' for this case (its kind, domain or scalar)");
         return ExitCode::usage_or_input_error;
       }
       Scratch s;

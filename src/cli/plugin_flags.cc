@@ -71,10 +71,12 @@ bool make_plugin_request(const PluginFlags& f, std::optional<Kind> kind, PluginR
       !parse_flag(f.t_min, "--t-min", number, &rq->t_min, err) ||
       !parse_flag(f.t_max, "--t-max", number, &rq->t_max, err))
     return false;
-  const bool conventions = rq->single || rq->policy || rq->fill_rule || rq->t_min || rq->t_max ||
-                           rq->t_min_inclusive || rq->domain || f.memory_mb;
-  if (conventions && f.specs.empty()) *err = "--scalar, --policy, --fill-rule, --t-*, --domain and --plugin-memory "
-                                             "describe a plugin: give --plugin too";
+  const bool conventions = rq->single || rq->policy || rq->fill_rule || rq->t_min || rq->t_max || rq->t_min_inclusive ||
+                           rq->domain || f.memory_mb;
+  if (conventions && f.specs.empty())
+    *err =
+        "--scalar, --policy, --fill-rule, --t-*, --domain and --plugin-memory "
+        "describe a plugin: give --plugin too";
   return err->empty();
 }
 

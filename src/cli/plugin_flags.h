@@ -26,7 +26,7 @@ void add_plugin_options(CLI::App* sub, PluginFlags& f, bool with_test);
 
 /// The request of parsed flags for kind `kind` (--test; none: as each
 /// descriptor says); false and *err on a flag that does not parse.
-bool make_plugin_request(const PluginFlags& f, std::optional<Kind> kind, PluginRequest* out, std::string* err);
+bool make_plugin_request(const PluginFlags& f, std::optional<Kind> kind, PluginRequest* rq, std::string* err);
 
 /// For the commands that are not campaigns: registers the plugins the flags
 /// name. On a problem, prints it and returns false (exit 2).

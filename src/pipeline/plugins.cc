@@ -38,8 +38,7 @@ bool settle_signature(const PluginRequest& rq, const PluginEntry& e, PluginContr
     return *err = fmt::format("descriptor field 'kind': unknown kind '{}'", e.kind), false;
   if (kind && rq.kind && *kind != *rq.kind)
     return *err = fmt::format("its descriptor says kind '{}', --test says '{}'", e.kind, name(*rq.kind)), false;
-  if (!kind && !(kind = rq.kind))
-    return *err = "no descriptor gives its kind: say it with --test KIND", false;
+  if (!kind && !(kind = rq.kind)) return *err = "no descriptor gives its kind: say it with --test KIND", false;
   c->kind = *kind;
   std::optional<bool> single;
   if (!e.scalar.empty() && !(single = parse_scalar(e.scalar)))
@@ -110,8 +109,7 @@ bool register_plugins(const PluginRequest& rq, std::vector<const Impl*>* out, st
     if (!parse_plugin_spec(text, &spec, err)) return false;
     if (!describe_plugin(spec, &entries, &why)) return *err = fmt::format("--plugin {}: {}", text, why), false;
     if (!spec.name.empty() && entries.size() > 1)
-      return *err = fmt::format("--plugin {}: =NAME names one function; the table has {}", text, entries.size()),
-             false;
+      return *err = fmt::format("--plugin {}: =NAME names one function; the table has {}", text, entries.size()), false;
     for (const PluginEntry& e : entries) {
       PluginContract contract;
       const std::string label = fmt::format("--plugin {} ({})", text, e.entry);

@@ -138,8 +138,7 @@ class ProcessCaller : public ExternalCaller {
     if (given.empty()) return;
     std::vector<Case> cases;
     cases.reserve(given.size());
-    for (const Case& g : given)
-      cases.push_back(g.kind == Kind::affine_barycentric ? as_barycentric_call(impl, g) : g);
+    for (const Case& g : given) cases.push_back(g.kind == Kind::affine_barycentric ? as_barycentric_call(impl, g) : g);
     if (!start(impl, p, cases[0].kind)) return;  // each call() reports the crash itself
     std::vector<Reply> replies;
     const std::vector<Outcome> outcomes = p.child.ask_batch(cases, g_timeout_ms, deadline, &replies);
@@ -200,8 +199,12 @@ PluginEntry entry_of(const std::string& path, const json& e) {
   const json& d = e["descriptor"];
   out.has_descriptor = true;
   out.abi_version = d.value("abi_version", 0);
-  for (auto [key, field] : {std::pair{"name", &out.name}, {"kind", &out.kind}, {"scalar", &out.scalar},
-                            {"policy", &out.policy}, {"fill_rule", &out.fill_rule}, {"domain", &out.domain}})
+  for (auto [key, field] : {std::pair{"name", &out.name},
+                            {"kind", &out.kind},
+                            {"scalar", &out.scalar},
+                            {"policy", &out.policy},
+                            {"fill_rule", &out.fill_rule},
+                            {"domain", &out.domain}})
     *field = d.value(key, "");
   out.t_min = bound_of(d.value("t_min", json()));
   out.t_max = bound_of(d.value("t_max", json()));
@@ -279,7 +282,8 @@ bool parse_plugin_spec(const std::string& text, PluginSpec* out, std::string* er
 bool describe_plugin(const PluginSpec& spec, std::vector<PluginEntry>* out, std::string* err) {
   Child c;
   std::string message;
-  if (!c.start(g_server, {"describe", spec.path, spec.symbol.empty() ? "-" : spec.symbol}, "", &message, err)) return false;
+  if (!c.start(g_server, {"describe", spec.path, spec.symbol.empty() ? "-" : spec.symbol}, "", &message, err))
+    return false;
   const json entries = json::parse(message, nullptr, false);
   if (!entries.is_array()) {
     *err = "the plugin server's description is not JSON";  // an internal error, never the user's

@@ -93,8 +93,8 @@ struct Impl {
   Policy policy = Policy::any;
   FillRule fill_rule = FillRule::evenodd;
   Lane lane = Lane::float64;
-  RayRange t_range;  ///< ray kinds: the t counted as hits (the default is a renderer's, t > 0)
-  Domain domain;     ///< the inputs it is documented for; cases outside are not asked
+  RayRange t_range;           ///< ray kinds: the t counted as hits (the default is a renderer's, t > 0)
+  Domain domain;              ///< the inputs it is documented for; cases outside are not asked
   bool available = true;      ///< false for the FMA lane on a CPU without FMA
   std::string plugin;         ///< a plugin's library path; run by Scratch::external
   std::string plugin_entry;   ///< its symbol, or "polyaudit_plugins[K]"
