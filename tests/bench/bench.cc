@@ -24,7 +24,7 @@
 #include "polyaudit/generate/rng.h"
 #include "polyaudit/oracle/predicates.h"
 #include "polyaudit/pipeline/run.h"
-#include "polyaudit/plugin_host/plugin_host.h"
+#include "polyaudit/pipeline/plugins.h"
 
 using namespace polyaudit;
 using nlohmann::json;
@@ -278,12 +278,15 @@ int main(int argc, char** argv) {
   out["threads"] = {{"one", one}, {"all", many}, {"cores", cores}, {"scaling", scaling}};
 
   fmt::print("\n== plugin (isolated child) against built-in, crossing test, point-in-polygon, {} threads ==\n", cores);
-  enable_plugins(exe, 1000);
-  const std::string spec = plugins + "/libexample_point_crossing.so:crossing_test";
+  PluginRequest request;
+  request.specs = {plugins + "/libexample_point_crossing.so:crossing_test"};
+  request.kind = Kind::point_in_polygon;
+  request.policy = Policy::half_open;
+  request.server = exe;
+  std::vector<const Impl*> loaded;
   std::string why;
-  if (probe_plugin(spec, Kind::point_in_polygon, &why)) {
-    const Impl& plugin =
-        register_implementation(make_plugin_impl(spec, Kind::point_in_polygon, Policy::half_open, FillRule::evenodd));
+  if (register_plugins(request, &loaded, &why)) {
+    const Impl& plugin = *loaded.front();
     const auto [p, b] =
         best_of_interleaved({{&plugin, Kind::point_in_polygon}}, cores,
                             select_targets({"crossing-parity/double"}, {Kind::point_in_polygon}), cores, 2.0);
