@@ -24,7 +24,7 @@ ROWS = [
     ("affine+barycentric-3d/double", "affine-barycentric"),
 ]
 CLASSES = ["misclassified", "false-boundary", "boundary-policy", "watertight", "inconsistent", "affine-flip",
-           "barycentric-error", "invalid-answer"]
+           "barycentric-error", "invalid-answer", "t-error"]
 
 
 def spaced(n):
@@ -45,8 +45,8 @@ def audit_block(report):
         f"bits). Counts are mismatches per class out of about {spaced(per_row)} cases per row.",
         "",
         "| implementation | test | cases | misclassified | false-bnd | bnd-policy | watertight | inconsistent | "
-        "affine-flip | bary-error | invalid |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "affine-flip | bary-error | invalid | t-error |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for impl, test in ROWS:
         row = next((r for r in results if r["impl"] == impl and r["test"] == test), None)
