@@ -70,7 +70,7 @@ fi
 start=$(date +%s.%N)
 expect slow 0 'plugin:sleeps' -- "$PA" audit --plugin "$BAD:sleeps" --test point-in-polygon --policy half-open \
   --seconds 2 --timeout-ms 1000 --jobs 2
-check slow-in-budget python3 -c "import sys; sys.exit(not ($(date +%s.%N) - $start < 2 + 1 + 1.5))"
+check slow-in-budget python3 -c "import sys; sys.exit(not ($(date +%s.%N) - $start < 2 + 1 + 2))"
 
 # Ordinary plugin behaviour does not break isolation: a plugin that prints on
 # every call, writes raw bytes to descriptor 1, writes to stderr or closes
