@@ -23,8 +23,8 @@
 #include "polyaudit/campaign/campaign.h"
 #include "polyaudit/generate/rng.h"
 #include "polyaudit/oracle/predicates.h"
-#include "polyaudit/pipeline/run.h"
 #include "polyaudit/pipeline/plugins.h"
+#include "polyaudit/pipeline/run.h"
 
 using namespace polyaudit;
 using nlohmann::json;
