@@ -3,7 +3,8 @@
 # hangs, clear errors, the report formats, and a custom audit binary.
 # Usage: plugin_test.sh POLYAUDIT EXAMPLES_DIR MISBEHAVING_SO CUSTOM_AUDIT CONTRACTS_SO
 set -u
-. "$(dirname "$0")/lib.sh"
+HERE="$(cd "$(dirname "$0")" && pwd)"  # before enter_workdir: $0 may be relative
+. "$HERE/lib.sh"
 PA="$(abs "$1")"; EX="$(cd "$2" && pwd)"; BAD="$(abs "$3")"; CUSTOM="$(abs "$4")"; GOOD="$(abs "$5")"
 enter_workdir
 check() {  # check NAME COMMAND...: passes when the command succeeds
@@ -117,7 +118,7 @@ expect max-t-ulps-on-point 2 "--max-t-ulps applies to ray kinds" -- \
   "$PA" audit --plugin "$BAD:pnpoly_quiet" --test point-in-polygon --max-t-ulps 4 --cases 64
 expect bad-domain 2 "domain item 'round'" -- "$PA" audit --plugin "$BAD:pnpoly_quiet" --test point-in-polygon --domain round
 
-. "$(dirname "$0")/plugin_contract_test.sh"
+. "$HERE/plugin_contract_test.sh"
 
 # A custom audit binary with its own registered implementation
 expect custom-binary 1 'mine/halfspace-eps +point-in-triangle' -- "$CUSTOM" audit --impl 'mine/*' --cases 512
