@@ -19,6 +19,22 @@ bool same(const std::vector<P>& a, const std::vector<P>& b) {
 
 }  // namespace
 
+std::vector<double> case_coordinates(const Case& c) {
+  std::vector<double> v;
+  if (is_planar_kind(c.kind)) {
+    for (Point2 p : c.polygon2) v.insert(v.end(), {p.x, p.y});
+    v.insert(v.end(), {c.query2.x, c.query2.y});
+    return v;
+  }
+  for (Point3 p : c.polygon3) v.insert(v.end(), {p.x, p.y, p.z});
+  if (is_ray_kind(c.kind))
+    v.insert(v.end(),
+             {c.ray.origin.x, c.ray.origin.y, c.ray.origin.z, c.ray.direction.x, c.ray.direction.y, c.ray.direction.z});
+  else
+    v.insert(v.end(), {c.query3.x, c.query3.y, c.query3.z});
+  return v;
+}
+
 bool bitwise_equal(const Case& a, const Case& b) {
   if (a.kind != b.kind) return false;
   if (is_planar_kind(a.kind)) return same(a.polygon2, b.polygon2) && same(a.query2, b.query2);

@@ -24,12 +24,6 @@ std::optional<double> number(const std::string& s) {
   return parse_double(s, &v, &why) ? std::optional(v) : std::nullopt;
 }
 
-std::optional<bool> scalar(const std::string& s) {
-  if (s == "float") return true;
-  if (s == "double") return false;
-  return std::nullopt;
-}
-
 }  // namespace
 
 void add_plugin_options(CLI::App* sub, PluginFlags& f, bool with_test) {
@@ -65,7 +59,7 @@ bool make_plugin_request(const PluginFlags& f, std::optional<Kind> kind, PluginR
   if (f.t_min_inclusive && f.t_min_exclusive) *err = "--t-min-inclusive and --t-min-exclusive contradict";
   if (f.t_min_inclusive || f.t_min_exclusive) rq->t_min_inclusive = f.t_min_inclusive;
   if (!f.domain.empty()) rq->domain = f.domain == "any" ? "" : f.domain;
-  if (!err->empty() || !parse_flag(f.scalar, "--scalar", scalar, &rq->single, err) ||
+  if (!err->empty() || !parse_flag(f.scalar, "--scalar", parse_scalar, &rq->single, err) ||
       !parse_flag(f.policy, "--policy", parse_policy, &rq->policy, err) ||
       !parse_flag(f.fill_rule, "--fill-rule", parse_fill_rule, &rq->fill_rule, err) ||
       !parse_flag(f.t_min, "--t-min", number, &rq->t_min, err) ||

@@ -25,12 +25,6 @@ bool settle(const std::optional<T>& flag, const std::string& declared, T fallbac
   return true;
 }
 
-std::optional<bool> parse_scalar(std::string_view s) {
-  if (s == "float") return true;
-  if (s == "double") return false;
-  return std::nullopt;
-}
-
 /// Kind and scalar: the descriptor's facts, which --test and --scalar may only repeat.
 bool settle_signature(const PluginRequest& rq, const PluginEntry& e, PluginContract* c, std::string* err) {
   std::optional<Kind> kind;
@@ -96,6 +90,12 @@ std::string entry_name(const PluginSpec& spec, const PluginEntry& e) {
 }
 
 }  // namespace
+
+std::optional<bool> parse_scalar(std::string_view s) {
+  if (s == "float") return true;
+  if (s == "double") return false;
+  return std::nullopt;
+}
 
 bool register_plugins(const PluginRequest& rq, std::vector<const Impl*>* out, std::string* err) {
   if (rq.specs.empty()) return true;

@@ -100,7 +100,7 @@ std::uint64_t case_hash(const Case& c) {
     std::memcpy(&bits, &v, sizeof bits);
     for (int i = 0; i < 8; ++i) h = (h ^ ((bits >> (8 * i)) & 0xff)) * 0x100000001b3ull;
   };
-  for (const double v : encode(c)) mix(v);
+  for (const double v : case_coordinates(c)) mix(v);
   return h;
 }
 

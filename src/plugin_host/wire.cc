@@ -28,23 +28,10 @@ bool read_all(int fd, void* data, std::size_t n) {
   return true;
 }
 
-std::vector<double> encode(const Case& c) {
-  std::vector<double> d;
-  if (is_ray_kind(c.kind)) {
-    for (Point3 p : c.polygon3) d.insert(d.end(), {p.x, p.y, p.z});
-    d.insert(d.end(),
-             {c.ray.origin.x, c.ray.origin.y, c.ray.origin.z, c.ray.direction.x, c.ray.direction.y, c.ray.direction.z});
-  } else {
-    for (Point2 p : c.polygon2) d.insert(d.end(), {p.x, p.y});
-    d.insert(d.end(), {c.query2.x, c.query2.y});
-  }
-  return d;
-}
-
 std::size_t vertices(const Case& c) { return is_ray_kind(c.kind) ? c.polygon3.size() : c.polygon2.size(); }
 
 void append_request(const Case& c, std::vector<char>* out) {
-  const std::vector<double> data = encode(c);
+  const std::vector<double> data = case_coordinates(c);
   const std::uint32_t header[2] = {std::uint32_t(vertices(c)), std::uint32_t(data.size())};
   const char* h = reinterpret_cast<const char*>(header);
   const char* d = reinterpret_cast<const char*>(data.data());

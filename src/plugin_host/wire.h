@@ -18,7 +18,7 @@ inline constexpr int kReplyFd = 4;
 inline constexpr std::int32_t kMaxMessage = 1 << 20;
 
 /// A request is a header {vertex count, number of doubles}, then the doubles
-/// (polygon, then query point or ray origin and direction); the reply is:
+/// of case_coordinates (the order of the signature); the reply is:
 struct Reply {
   std::int32_t ret;
   double values[3];  ///< t for rays, lambda for barycentric
@@ -27,8 +27,6 @@ struct Reply {
 bool write_all(int fd, const void* data, std::size_t n);
 bool read_all(int fd, void* data, std::size_t n);
 
-/// Every double of a case's request, in the order of the signature.
-std::vector<double> encode(const Case& c);
 /// The vertex count of a case's polygon.
 std::size_t vertices(const Case& c);
 /// Appends a case's request (header and doubles) to *out.

@@ -44,7 +44,7 @@ std::string witness_text(const Finding& w, const Target& t) {
 }  // namespace
 
 std::string implementation_source(const Impl& impl) {
-  if (!impl.plugin.empty()) return impl.plugin.substr(0, impl.plugin.rfind(':'));
+  if (!impl.plugin.empty()) return impl.plugin;  // the library's path
   const std::string& a = impl.algorithm;
   auto starts = [&](const char* p) { return a.rfind(p, 0) == 0; };
   if (starts("ray-plane+")) return "include/polyaudit/impl/ray_plane.h";

@@ -61,27 +61,27 @@ check domain-skips py 'import json,sys; r=json.load(open("domain.json"))["result
 check domain-nothing-outside sh -c '! grep -q self-intersecting domain.jsonl'
 
 # t-error: the same hits and misses, a t scaled by 1 + 2^-12
-for fn in moller_exact_t moller_scaled_t; do
+for fn in moller_trumbore moller_scaled_t; do  # the example's t, and the same code with its t scaled
   "$PA" audit --plugin "$GOOD:$fn" --test ray-triangle --t-min-inclusive --cases 4096 --report "$fn.json" > /dev/null 2>&1
 done
 t_errors() { py 'import json,sys; print(json.load(open(sys.argv[1]))["results"][0]["by_class"].get("t-error",0))' "$1"; }
 check t-error-caught [ "$(t_errors moller_scaled_t.json)" -gt 1000 ]
-check t-error-from-scaling [ $(( $(t_errors moller_exact_t.json) * 20 )) -lt "$(t_errors moller_scaled_t.json)" ]
-check t-range-in-report grep -q '"min_inclusive": true' moller_exact_t.json
+check t-error-from-scaling [ $(( $(t_errors moller_trumbore.json) * 20 )) -lt "$(t_errors moller_scaled_t.json)" ]
+check t-range-in-report grep -q '"min_inclusive": true' moller_trumbore.json
 # t = 0 follows t_min_inclusive: a renderer's default (0, inf) rejects a hit at t = 0
-"$PA" audit --plugin "$GOOD:moller_exact_t" --test ray-triangle --cases 4096 --log t0.jsonl > /dev/null 2>&1
+"$PA" audit --plugin "$GOOD:moller_trumbore" --test ray-triangle --cases 4096 --log t0.jsonl > /dev/null 2>&1
 check t-min-exclusive grep -q '"classes":\["boundary-policy"\].*origin-on-plane' t0.jsonl
 
 # The CI path: eval, show, minimize, corpus add, replay, all with --plugin
 check eval-plugin sh -c "\"$PA\" eval --plugin \"$MINE:pnpoly_f32\" f32.jsonl | grep -q 'plugin:pnpoly-f32'"
 check show-plugin "$PA" show --plugin "$MINE:pnpoly_f32" f32.jsonl --svg f32.svg
 check minimize-plugin sh -c "head -1 f32.jsonl > one.jsonl && \"$PA\" minimize --plugin \"$MINE:pnpoly_f32\" one.jsonl | grep -q '^minimized:'"
-"$PA" audit --plugin "$GOOD:moller_exact_t=mt" --test ray-triangle --cases 1024 --report mt.json > /dev/null 2>&1
-check corpus-add-plugin "$PA" corpus add mt.json --dir mycorpus --plugin "$GOOD:moller_exact_t=mt" --test ray-triangle
+"$PA" audit --plugin "$GOOD:moller_trumbore=mt" --test ray-triangle --cases 1024 --report mt.json > /dev/null 2>&1
+check corpus-add-plugin "$PA" corpus add mt.json --dir mycorpus --plugin "$GOOD:moller_trumbore=mt" --test ray-triangle
 check corpus-no-path sh -c "! grep -rq '$GOOD' mycorpus && grep -rq '\"plugin:mt\"' mycorpus"
 check corpus-contract grep -rq '"contracts"' mycorpus
-expect replay-plugin 0 'replay: [1-9][0-9]* entries, 0 differ' -- "$PA" replay mycorpus --plugin "$GOOD:moller_exact_t=mt" --test ray-triangle
+expect replay-plugin 0 'replay: [1-9][0-9]* entries, 0 differ' -- "$PA" replay mycorpus --plugin "$GOOD:moller_trumbore=mt" --test ray-triangle
 expect replay-without-plugin 1 'answers.plugin:mt: .*no such implementation' -- "$PA" replay mycorpus
 expect replay-changed 1 'replay: .*answers.plugin:mt: expected' -- "$PA" replay mycorpus --plugin "$GOOD:moller_scaled_t=mt" --test ray-triangle
-expect replay-contract-changed 1 'contracts.plugin:mt' -- "$PA" replay mycorpus --plugin "$GOOD:moller_exact_t=mt" --test ray-triangle \
+expect replay-contract-changed 1 'contracts.plugin:mt' -- "$PA" replay mycorpus --plugin "$GOOD:moller_trumbore=mt" --test ray-triangle \
   --t-min-inclusive

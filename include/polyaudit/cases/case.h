@@ -1,5 +1,7 @@
 #pragma once
 // A Case is a test kind plus its inputs, in doubles, exactly as replayed.
+#include <vector>
+
 #include "polyaudit/geom/answer.h"
 #include "polyaudit/geom/contract.h"
 #include "polyaudit/geom/types.h"
@@ -27,6 +29,10 @@ constexpr bool is_triangle_kind(Kind k) {
 }
 /// True when the kind stores its polygon and query in 2D.
 constexpr bool is_planar_kind(Kind k) { return is_point_kind(k) || k == Kind::barycentric; }
+
+/// Every coordinate of the case, in a fixed order: the polygon, then the
+/// query point or the ray's origin and direction (not an affine transform).
+std::vector<double> case_coordinates(const Case& c);
 
 /// Bitwise equality (distinguishes -0.0 from +0.0), used by round-trip checks.
 bool bitwise_equal(const Case& a, const Case& b);

@@ -10,9 +10,6 @@
 
 namespace polyaudit {
 
-/// Every coordinate of the case, in a fixed order (polygon, then query or ray).
-std::vector<double> case_coordinates(const Case& c);
-
 /// True when every coordinate of c is exactly a float.
 bool float_exact(const Case& c);
 

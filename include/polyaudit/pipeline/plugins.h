@@ -4,6 +4,7 @@
 // the command line), check its signature on trivial cases and register it.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "polyaudit/geom/contract.h"
@@ -27,6 +28,9 @@ struct PluginRequest {
   long memory_mb = 0;  ///< > 0: RLIMIT_AS of each plugin child, in MiB
   std::string server;  ///< the executable that serves plugin calls (this binary)
 };
+
+/// "float" -> true, "double" -> false (a plugin's scalar), else nullopt.
+std::optional<bool> parse_scalar(std::string_view s);
 
 /// Registers every function the specs name; false and *err (the spec, the
 /// field, the problem) on the first that cannot be audited as asked. The
