@@ -82,6 +82,7 @@ add_library(pa_generate STATIC
   src/generate/case_class.cc
   src/generate/shapes.cc
   src/generate/generators.cc
+  src/generate/cells.cc
   src/generate/uniform.cc
   src/generate/byte_decoder.cc)
 target_link_libraries(pa_generate PUBLIC pa_cases)
@@ -100,7 +101,7 @@ add_library(pa_check STATIC
   src/check/domain.cc
   src/check/classify.cc
   src/check/metamorphic.cc
-  src/check/partition.cc)
+  src/check/cells.cc)
 target_link_libraries(pa_check PUBLIC pa_impl pa_oracle pa_generate)
 
 # Stage 4: campaigns over threads.

@@ -23,8 +23,8 @@ ROWS = [
     ("barycentric-cramer/double", "barycentric"),
     ("affine+barycentric-3d/double", "affine-barycentric"),
 ]
-CLASSES = ["misclassified", "false-boundary", "boundary-policy", "watertight", "inconsistent", "affine-flip",
-           "barycentric-error", "invalid-answer", "t-error"]
+CLASSES = ["misclassified", "false-boundary", "boundary-policy", "partition", "watertight", "inconsistent",
+           "affine-flip", "barycentric-error", "invalid-answer", "t-error"]
 
 
 def spaced(n):
@@ -42,18 +42,20 @@ def audit_block(report):
         f"(implementation, kind) targets, {spaced(mismatches)} mismatches, {report['oracle_disagreements']} oracle",
         f"disagreements, {m['verified']} of {m['witnesses']} witnesses minimized (median {m['median_vertices']:g} "
         f"vertices, {m['median_bits']:g} significant",
-        f"bits). Counts are mismatches per class out of about {spaced(per_row)} cases per row.",
+        f"bits). Counts are mismatches per class out of about {spaced(per_row)} cases per row; – marks a class",
+        "that cannot arise for that row (partition and watertight are checked on the cells cases: fans, subdivisions,",
+        "mesh corners).",
         "",
-        "| implementation | test | cases | misclassified | false-bnd | bnd-policy | watertight | inconsistent | "
-        "affine-flip | bary-error | invalid | t-error |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "| implementation | test | cases | misclassified | false-bnd | bnd-policy | partition | watertight | "
+        "inconsistent | affine-flip | bary-error | invalid | t-error |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for impl, test in ROWS:
         row = next((r for r in results if r["impl"] == impl and r["test"] == test), None)
         if row is None:
             continue
         label = impl if impl.endswith("/fma") else impl.removesuffix("/double")
-        counts = [str(row["by_class"].get(c, "")) for c in CLASSES]
+        counts = ["–" if c in row["not_applicable"] else str(row["by_class"].get(c, 0)) for c in CLASSES]
         lines.append(f"| {label} | {test} | {row['cases']} | " + " | ".join(counts) + " |")
     return "\n".join(lines)
 

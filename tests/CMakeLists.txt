@@ -11,6 +11,7 @@ add_executable(polyaudit_tests
   impl/lecture_impl_test.cc
   check/compare_test.cc
   check/contract_test.cc
+  check/cells_test.cc
   campaign/campaign_test.cc
   corpus/corpus_regression_test.cc
   corpus/corpus_test.cc
@@ -32,7 +33,7 @@ endforeach()
 add_library(test_misbehaving MODULE plugins/misbehaving.c)
 set_target_properties(test_misbehaving PROPERTIES PREFIX "lib")
 # Plugins with descriptors and a table (ABI version 2)
-add_library(test_contracts MODULE plugins/contracts.c ${PROJECT_SOURCE_DIR}/examples/plugins/ray_moller.c)
+add_library(test_contracts MODULE plugins/contracts.c plugins/cells.c ${PROJECT_SOURCE_DIR}/examples/plugins/ray_moller.c)
 set_target_properties(test_contracts PROPERTIES PREFIX "lib")
 target_include_directories(test_contracts PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(test_contracts PRIVATE m)

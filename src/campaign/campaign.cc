@@ -10,7 +10,7 @@
 
 #include "polyaudit/check/domain.h"
 #include "polyaudit/check/metamorphic.h"
-#include "polyaudit/check/partition.h"
+#include "polyaudit/check/cells.h"
 #include "polyaudit/generate/generators.h"
 #include "polyaudit/oracle/oracle.h"
 
@@ -36,9 +36,9 @@ struct Observation {
   const Truth* truth = nullptr;
   ImplAnswer got;
   Mismatches classes = 0;
-  int fan_claims = -1;          ///< fans only: how many cells claimed the point
-  std::vector<Case> fan_cells;  ///< fans only
   std::optional<FlipCause> flip_cause;
+  const CellsVerdict* cells = nullptr;      ///< cells cases only: every cell's answer
+  const CellsTruth* cells_truth = nullptr;  ///< ... and exact truth (both oracles agreed)
 };
 
 /// Everything one worker thread owns.
@@ -142,6 +142,8 @@ class Campaign {
 
   /// Every fourth case is also asked under its metamorphic rewrites (salted by its index).
   static bool checks_rewrites(std::uint64_t i) { return i % 4 == 0; }
+  /// Every eighth index also gives a cells case (fan, subdivision, mesh corner).
+  static bool checks_cells(std::uint64_t i) { return i % 8 == 0; }
 
   /// Out-of-process targets answer a whole block (its cases and their
   /// rewrites) in a few round trips instead of one per case.
@@ -160,6 +162,10 @@ class Campaign {
           if (checks_rewrites(i))
             for (Rewrite r : kAllRewrites)
               if (rewrite_case(c, r, i, &rewritten)) cases.push_back(rewritten);
+          if (checks_cells(i) && !opt_.uniform_inputs && has_cells_checks(g.kind)) {
+            const Case cells = generate_cells(g.kind, opt_.seed, i, g.float_inputs).value;
+            for (std::size_t k = 0; k < cells.cells.size(); ++k) cases.push_back(cell_case(cells, k));
+          }
         }
       // Outside its contract a case is never sent: a plugin's preconditions may crash it
       std::vector<Case> asked;
@@ -202,12 +208,11 @@ class Campaign {
       if (g.kind == Kind::affine_barycentric) cause = record_drift(st, impl, gen, truth, got, m);
       if (m)
         report(w,
-               Observation{t, i, FindingSource::generated_case, gen.classes, &gen.value, &truth, got, m, -1, {}, cause},
+               Observation{t, i, FindingSource::generated_case, gen.classes, &gen.value, &truth, got, m, cause},
                &verified);
       if (checks_rewrites(i)) check_rewrites(w, t, i, gen, truth, got);
     }
-    if (i % 8 == 0 && !opt_.uniform_inputs && (g.kind == Kind::point_in_polygon || g.kind == Kind::ray_triangle))
-      check_fan(w, g, i);
+    if (checks_cells(i) && !opt_.uniform_inputs && has_cells_checks(g.kind)) check_cells_case(w, g, i);
   }
 
   /// Adds one affine case to its families' drift and flip tables; returns the flip's cause.
@@ -242,51 +247,43 @@ class Campaign {
                             &x.truth,
                             x.got,
                             Mismatches(Mismatch::inconsistent),
-                            -1,
-                            {},
                             std::nullopt});
     w.disagreements += broken;
   }
 
-  void check_fan(Worker& w, const Group& g, std::uint64_t i) {
-    const bool rays = is_ray_kind(g.kind);
-    // Rays alternate between flat fans and corners of closed meshes
-    const Fan fan = rays && i % 16 == 8 ? generate_mesh_corner(opt_.seed, i, g.float_inputs)
-                                        : generate_fan(opt_.seed, i, g.float_inputs);
-    bool premise_checked = false;
-    Premise premise = Premise::fails;
+  /// One cells case, judged for every target under its own policy. The
+  /// premise is decided by the primary oracle; a finding is reported only
+  /// once the second oracle agrees on every cell.
+  void check_cells_case(Worker& w, const Group& g, std::uint64_t i) {
+    const GeneratedCells gen = generate_cells(g.kind, opt_.seed, i, g.float_inputs);
+    std::optional<CellsTruth> truth;
+    int confirmed = -1;
     for (std::size_t t : g.targets) {
       const Impl& impl = *targets_[t].impl;
-      const FanVerdict v = rays ? check_watertight(impl, fan, w.scratch) : check_partition(impl, fan, w.scratch);
-      const bool counted = fan.transformed && v.applicable;
-      if (counted) ++w.stats[t].transformed_corners;
+      if (!in_contract(impl, gen.value)) continue;
+      if (!truth) truth = cells_truth(gen.value, false);
+      if (truth->premise == Premise::oracles_disagree) {
+        ++w.disagreements;
+        return;
+      }
+      const CellsVerdict v = check_cells(impl, gen.value, *truth, w.scratch);
+      if (!v.judged) continue;
+      TargetStats& st = w.stats[t];
+      ++st.cells_checked;
+      if (gen.transformed) ++st.transformed_corners;
       if (!v.mismatch) continue;
-      if (!premise_checked) premise = fan_premise(fan, rays), premise_checked = true;
-      if (premise == Premise::oracles_disagree) ++w.disagreements;
-      if (premise != Premise::holds) {
-        if (counted) --w.stats[t].transformed_corners;  // not a shared point after all: not a check
-        continue;
+      if (confirmed < 0) {
+        confirmed = cells_truth(gen.value, true).premise == Premise::holds;
+        if (!confirmed) ++w.disagreements;
       }
-      if (counted) ++w.stats[t].transformed_leaks;
-      // The witness is the fan's first cell, with the claim count beside it
-      Case c;
-      c.kind = rays ? Kind::ray_triangle : Kind::point_in_triangle;
-      if (rays)
-        c.polygon3 = fan.cells3[0], c.ray = fan.ray;
-      else
-        c.polygon2 = fan.cells2[0], c.query2 = fan.query;
-      const Truth ft = cgal_truth(c);
-      std::vector<Case> cells;
-      for (std::size_t k = 0; k < (rays ? fan.cells3.size() : fan.cells2.size()); ++k) {
-        Case cell = c;
-        if (rays)
-          cell.polygon3 = fan.cells3[k];
-        else
-          cell.polygon2 = fan.cells2[k];
-        cells.push_back(cell);
-      }
-      report(w, Observation{t, i, fan.transformed ? FindingSource::transformed_mesh : FindingSource::fan, 0, &c, &ft,
-                            run_impl(impl, c, w.scratch), v.mismatch, v.claims, std::move(cells), std::nullopt});
+      if (!confirmed) continue;
+      if (gen.transformed) ++st.transformed_leaks;
+      const std::size_t k = first_touched_cell(truth->cells);
+      Observation o{t, i, gen.transformed ? FindingSource::transformed_mesh : FindingSource::cells, gen.classes,
+                    &gen.value, &truth->cells[k], v.answers[k], v.mismatch, std::nullopt};
+      o.cells = &v;
+      o.cells_truth = &*truth;
+      report(w, o);
     }
   }
 
@@ -294,8 +291,8 @@ class Campaign {
   /// caches that oracle's verdict on the case for the other targets (-1: not asked yet).
   void report(Worker& w, Observation o, int* verified = nullptr) {
     // No false reports: the second oracle must agree before anything is said
-    // (a fan's premise was already checked by both)
-    if (o.fan_claims < 0) {
+    // (a cells case's premise was already checked by both)
+    if (!o.cells) {
       int local = -1;
       int& v = verified ? *verified : local;
       if (v < 0) v = truth_difference(*o.truth, gmp_truth(*o.value)).empty();
@@ -311,8 +308,11 @@ class Campaign {
     Finding f;
     f.target = t, f.seed = opt_.seed, f.index = i, f.source = o.source;
     f.value = *o.value, f.truth = truth, f.got = o.got, f.classes = m, f.case_classes = o.case_classes;
-    f.fan_claims = o.fan_claims;
-    f.fan_cells = std::move(o.fan_cells);
+    if (o.cells) {
+      f.cell_answers = o.cells->answers;
+      f.cell_truths = o.cells_truth->cells;
+      f.claims = o.cells->claims;
+    }
     f.flip_cause = o.flip_cause;
     f.seconds = elapsed();
     TargetStats& st = w.stats[t];
@@ -369,6 +369,7 @@ class Campaign {
           (b.first_mismatch_seconds < 0 || a.first_mismatch_seconds < b.first_mismatch_seconds))
         b.first_mismatch_seconds = a.first_mismatch_seconds;
       for (const Finding& f : a.witnesses) keep_witness(b, f);
+      b.cells_checked += a.cells_checked;
       b.transformed_corners += a.transformed_corners, b.transformed_leaks += a.transformed_leaks;
       for (std::size_t k = 0; k < kFamilySlots; ++k) {
         const FamilyStats& x = a.families[k];
@@ -404,7 +405,7 @@ std::string_view name(FindingSource s) {
     case FindingSource::rotate: return "rotate";
     case FindingSource::reverse: return "reverse";
     case FindingSource::scale: return "scale";
-    case FindingSource::fan: return "fan";
+    case FindingSource::cells: return "cells";
     case FindingSource::transformed_mesh: return "transformed-mesh";
   }
   return "?";

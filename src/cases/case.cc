@@ -19,8 +19,20 @@ bool same(const std::vector<P>& a, const std::vector<P>& b) {
 
 }  // namespace
 
+Case cell_case(const Case& c, std::size_t k) {
+  Case cell = c.cells[k];
+  cell.kind = c.kind;
+  cell.query2 = c.query2;
+  cell.ray = c.ray;
+  return cell;
+}
+
 std::vector<double> case_coordinates(const Case& c) {
   std::vector<double> v;
+  for (const Case& cell : c.cells) {
+    for (Point2 p : cell.polygon2) v.insert(v.end(), {p.x, p.y});
+    for (Point3 p : cell.polygon3) v.insert(v.end(), {p.x, p.y, p.z});
+  }
   if (is_planar_kind(c.kind)) {
     for (Point2 p : c.polygon2) v.insert(v.end(), {p.x, p.y});
     v.insert(v.end(), {c.query2.x, c.query2.y});
@@ -36,7 +48,10 @@ std::vector<double> case_coordinates(const Case& c) {
 }
 
 bool bitwise_equal(const Case& a, const Case& b) {
-  if (a.kind != b.kind) return false;
+  if (a.kind != b.kind || a.cells.size() != b.cells.size()) return false;
+  for (std::size_t k = 0; k < a.cells.size(); ++k)
+    if (!same(a.cells[k].polygon2, b.cells[k].polygon2) || !same(a.cells[k].polygon3, b.cells[k].polygon3))
+      return false;
   if (is_planar_kind(a.kind)) return same(a.polygon2, b.polygon2) && same(a.query2, b.query2);
   if (!same(a.polygon3, b.polygon3)) return false;
   if (is_ray_kind(a.kind)) return same(a.ray.origin, b.ray.origin) && same(a.ray.direction, b.ray.direction);

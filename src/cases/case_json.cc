@@ -95,7 +95,11 @@ struct Reader {
   bool polygon(const json& obj, Kind kind, std::vector<P>* out, F read_point) const {
     const std::string field = polygon_field(kind);
     const json* j = member(obj, field);
-    if (!j) return false;
+    return j && vertices(*j, field, kind, out, read_point);
+  }
+  template <class P, class F>
+  bool vertices(const json& vs, const std::string& field, Kind kind, std::vector<P>* out, F read_point) const {
+    const json* j = &vs;
     if (!j->is_array()) return fail(field, fmt::format("expected an array of vertices, got {}", j->type_name()));
     if (is_triangle_kind(kind) && j->size() != 3)
       return fail(field, fmt::format("a triangle must have exactly 3 vertices, got {}", j->size()));
@@ -117,9 +121,24 @@ struct Reader {
   }
 };
 
-std::set<std::string> allowed_fields(Kind k) {
+/// A cells case's "cells": an array of at least two polygons of the kind.
+template <class P, class F>
+bool read_cells(const Reader& r, const json& obj, Case* c, std::vector<P> Case::* poly, F read_point) {
+  const json& cells = obj["cells"];
+  if (!cells.is_array()) return r.fail("cells", fmt::format("expected an array of cells, got {}", cells.type_name()));
+  if (cells.size() < 2) return r.fail("cells", fmt::format("need at least 2 cells, got {}", cells.size()));
+  if (cells.size() > 4096) return r.fail("cells", fmt::format("{} cells: more than the limit of 4096", cells.size()));
+  c->cells.resize(cells.size());
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    c->cells[k].kind = c->kind;
+    if (!r.vertices(cells[k], fmt::format("cells[{}]", k), c->kind, &(c->cells[k].*poly), read_point)) return false;
+  }
+  return true;
+}
+
+std::set<std::string> allowed_fields(Kind k, bool cells) {
   std::set<std::string> f{"kind", "note"};
-  f.insert(polygon_field(k));
+  f.insert(cells ? "cells" : polygon_field(k));
   if (is_ray_kind(k))
     f.insert("ray");
   else
@@ -134,6 +153,16 @@ nlohmann::json case_to_json(const Case& c) {
   json j;
   j["kind"] = std::string(name(c.kind));
   const char* poly = polygon_field(c.kind);
+  if (is_cells_case(c)) {
+    json cells = json::array();
+    for (const Case& cell : c.cells) cells.push_back(is_planar_kind(c.kind) ? points(cell.polygon2) : points(cell.polygon3));
+    j["cells"] = cells;
+    if (is_planar_kind(c.kind))
+      j["query"] = point(c.query2);
+    else
+      j["ray"] = {{"origin", point(c.ray.origin)}, {"direction", point(c.ray.direction)}};
+    return j;
+  }
   if (is_planar_kind(c.kind)) {
     j[poly] = points(c.polygon2);
     j["query"] = point(c.query2);
@@ -164,15 +193,21 @@ bool case_from_json(const nlohmann::json& in, Case* out, std::string* err) {
   if (!k) return r.fail("kind", fmt::format("unknown kind '{}'", kind->get<std::string>()));
   Case c;
   c.kind = *k;
-  const auto allowed = allowed_fields(c.kind);
+  const bool cells = j.contains("cells");
+  if (cells && !has_cells_checks(c.kind))
+    return r.fail("cells", fmt::format("kind '{}' has no cells cases", name(c.kind)));
+  const auto allowed = allowed_fields(c.kind, cells);
   for (auto it = j.begin(); it != j.end(); ++it)
     if (!allowed.count(it.key())) return r.fail(it.key(), fmt::format("unknown field for kind '{}'", name(c.kind)));
+  if (cells && !(is_planar_kind(c.kind) ? read_cells(r, j, &c, &Case::polygon2, &Reader::point2)
+                                        : read_cells(r, j, &c, &Case::polygon3, &Reader::point3)))
+    return false;
   if (is_planar_kind(c.kind)) {
-    if (!r.polygon(j, c.kind, &c.polygon2, &Reader::point2)) return false;
+    if (!cells && !r.polygon(j, c.kind, &c.polygon2, &Reader::point2)) return false;
     const json* q = r.member(j, "query");
     if (!q || !r.point2(*q, "query", &c.query2)) return false;
   } else {
-    if (!r.polygon(j, c.kind, &c.polygon3, &Reader::point3)) return false;
+    if (!cells && !r.polygon(j, c.kind, &c.polygon3, &Reader::point3)) return false;
     if (is_ray_kind(c.kind)) {
       const json* ray = r.member(j, "ray");
       if (!ray) return false;

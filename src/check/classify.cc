@@ -1,12 +1,28 @@
 #include "polyaudit/check/classify.h"
 
+#include "polyaudit/check/cells.h"
 #include "polyaudit/check/domain.h"
 #include "polyaudit/check/metamorphic.h"
 #include "polyaudit/oracle/oracle.h"
 
 namespace polyaudit {
 
+namespace {
+
+/// A cells case's class: its check, with the premise proven by both oracles;
+/// *truth receives the first cell the point touches.
+Mismatches classify_cells(const Impl& impl, const Case& c, Scratch& s, Truth* truth) {
+  const CellsTruth ct = cells_truth(c, true);
+  if (ct.cells.empty()) return 0;
+  *truth = ct.cells[first_touched_cell(ct.cells)];
+  if (ct.premise != Premise::holds || !in_contract(impl, c)) return 0;
+  return check_cells(impl, c, ct, s).mismatch;
+}
+
+}  // namespace
+
 Mismatches classify_case(const Impl& impl, const Case& c, const CompareOptions& opt, Scratch& s, Truth* truth) {
+  if (is_cells_case(c)) return classify_cells(impl, c, s, truth);
   *truth = cgal_truth(c);
   // Outside the contract nothing is asked, so nothing can be wrong
   if (!truth->internal_error.empty() || !in_contract(impl, c)) return 0;

@@ -100,6 +100,20 @@ FlipCause flip_cause(const Impl& impl, const Case& c, const Truth& truth) {
                                                                                         : FlipCause::transform_rounding;
 }
 
+bool class_applies(const Impl& impl, Kind k, Mismatch m) {
+  switch (m) {
+    case Mismatch::boundary_policy: return impl.policy != Policy::any || is_ray_kind(k);
+    case Mismatch::partition: return is_point_kind(k);
+    case Mismatch::watertight: return is_ray_kind(k);
+    case Mismatch::affine_flip: return k == Kind::affine_barycentric;
+    case Mismatch::barycentric_error: return is_barycentric_kind(k);
+    case Mismatch::t_error: return is_ray_kind(k);
+    case Mismatch::crash:
+    case Mismatch::timeout: return !impl.plugin.empty();
+    default: return true;
+  }
+}
+
 std::string_view name(Mismatch m) {
   switch (m) {
     case Mismatch::misclassified: return "misclassified";

@@ -40,8 +40,9 @@ bool same_way(Point2 p, Point2 q, Point2 r) {
   return sgn(q.y, p.y) == sgn(r.y, p.y);
 }
 
-/// No repeated vertex, and edges meet only where consecutive edges share their vertex.
-bool simple(const Polygon2& p) {
+}  // namespace
+
+bool simple_polygon(const Polygon2& p) {
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
@@ -62,9 +63,11 @@ bool simple(const Polygon2& p) {
   return true;
 }
 
+namespace {
+
 /// Simple, and every turn the same way (or straight).
 bool convex(const Polygon2& p) {
-  if (!simple(p)) return false;
+  if (!simple_polygon(p)) return false;
   int turn = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const int s = sign(exact_orientation(p[i], p[(i + 1) % p.size()], p[(i + 2) % p.size()]));
@@ -103,10 +106,15 @@ bool in_domain(const Domain& d, const Case& c) {
   if (!d.simple && !d.convex && !d.nondegenerate) return true;
   const Polygon2 p = plane_polygon(c);
   if (d.nondegenerate && !nondegenerate(p)) return false;
-  return d.convex ? convex(p) : (!d.simple || simple(p));
+  return d.convex ? convex(p) : (!d.simple || simple_polygon(p));
 }
 
 bool in_contract(const Impl& impl, const Case& c) {
+  if (is_cells_case(c)) {
+    for (std::size_t k = 0; k < c.cells.size(); ++k)
+      if (!in_contract(impl, cell_case(c, k))) return false;
+    return true;
+  }
   if (!applies(impl, c.kind) || !in_domain(impl.domain, c)) return false;
   return impl.plugin.empty() || impl.lane != Lane::float32 || float_exact(c);
 }

@@ -1,11 +1,13 @@
 // polyaudit eval FILE...: the exact truth of each case, from both oracles,
 // and the answer of every built-in implementation that applies to it.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "commands.h"
 #include "plugin_flags.h"
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/cases/hexfloat.h"
+#include "polyaudit/check/cells.h"
 #include "polyaudit/check/domain.h"
 #include "polyaudit/impl/registry.h"
 #include "polyaudit/oracle/oracle.h"
@@ -23,6 +25,32 @@ std::string answer_text(const Impl& impl, Kind kind, const ImplAnswer& a) {
   if (a.bary.degenerate) return "degenerate";
   return fmt::format("lambda=[{}, {}, {}]", hexfloat(a.bary.lambda[0]), hexfloat(a.bary.lambda[1]),
                      hexfloat(a.bary.lambda[2]));
+}
+
+/// A cells case: each cell's exact truth, then every implementation's answer
+/// per cell and what its policy makes of them together.
+ExitCode eval_cells(const std::string& where, const Case& c, Scratch& scratch) {
+  const CellsTruth truth = cells_truth(c, true);
+  for (std::size_t k = 0; k < truth.cells.size(); ++k)
+    fmt::print("  cells[{}] exact: {}\n", k, location_name(truth.cells[k], FillRule::evenodd));
+  if (truth.premise == Premise::oracles_disagree) {
+    fmt::print(stderr, "polyaudit: ORACLE DISAGREEMENT at {}: {}\n", where, oracles_difference(c));
+    return ExitCode::internal_error;
+  }
+  fmt::print("  premise: {}\n", truth.premise == Premise::fails ? "fails (no check applies)"
+                                 : truth.shared                 ? "the point is shared by two or more cells"
+                                                                : "the point is inside exactly one cell");
+  for (const Impl& impl : registered_impls()) {
+    if (!impl.available || !in_contract(impl, c)) continue;
+    const CellsVerdict v = check_cells(impl, c, truth, scratch);
+    std::vector<std::string> answers;
+    for (std::size_t k = 0; k < c.cells.size(); ++k)
+      answers.push_back(answer_text(impl, c.kind, k < v.answers.size() ? v.answers[k] : run_impl(impl, cell_case(c, k), scratch)));
+    const std::string verdict = !v.judged ? "no promise" : v.mismatch ? fmt::format("{} ({} claims)", fmt::join(mismatch_names(v.mismatch), ","), v.claims)
+                                                                       : fmt::format("ok ({} claims)", v.claims);
+    fmt::print("  {:<38} [{}] {}\n", impl.name, fmt::join(answers, ", "), verdict);
+  }
+  return ExitCode::ok;
 }
 
 }  // namespace
@@ -44,6 +72,12 @@ std::function<ExitCode()> setup_eval(CLI::App* sub) {
         return ExitCode::usage_or_input_error;
       }
       for (const LocatedCase& lc : cases) {
+        if (is_cells_case(lc.value)) {
+          fmt::print("{}:{}: {}\n", path, lc.line, case_to_json(lc.value).dump());
+          const ExitCode cells_rc = eval_cells(fmt::format("{}:{}", path, lc.line), lc.value, scratch);
+          if (cells_rc != ExitCode::ok) rc = cells_rc;
+          continue;
+        }
         const Truth truth = cgal_truth(lc.value);
         const Truth second = gmp_truth(lc.value);
         fmt::print("{}:{}: {}\n", path, lc.line, case_to_json(lc.value).dump());

@@ -18,11 +18,28 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+/// impl's answer to c as recorded: a cells case's is every cell's, in order.
+json recorded_answer(const Impl& impl, const Case& c, Scratch& s) {
+  if (!is_cells_case(c)) return answer_to_json(c.kind, run_impl(impl, c, s));
+  json cells = json::array();
+  for (std::size_t k = 0; k < c.cells.size(); ++k) cells.push_back(answer_to_json(c.kind, run_impl(impl, cell_case(c, k), s)));
+  return cells;
+}
+
 }  // namespace
 
 json record_expected(const Case& c) {
-  const Truth t = cgal_truth(c);
-  return {{"evenodd", truth_to_json(t, FillRule::evenodd)}, {"nonzero", truth_to_json(t, FillRule::nonzero)}};
+  json out;
+  for (FillRule rule : {FillRule::evenodd, FillRule::nonzero}) {
+    json& j = out[std::string(name(rule))];
+    if (!is_cells_case(c)) {
+      j = truth_to_json(cgal_truth(c), rule);
+      continue;
+    }
+    j = json::array();
+    for (std::size_t k = 0; k < c.cells.size(); ++k) j.push_back(truth_to_json(cgal_truth(cell_case(c, k)), rule));
+  }
+  return out;
 }
 
 void record_answers(const Case& c, json* answers, json* contracts) {
@@ -30,7 +47,7 @@ void record_answers(const Case& c, json* answers, json* contracts) {
   Scratch s;
   for (const Impl& impl : registered_impls()) {
     if (!impl.available || !in_contract(impl, c)) continue;
-    (*answers)[impl.name] = answer_to_json(c.kind, run_impl(impl, c, s));
+    (*answers)[impl.name] = recorded_answer(impl, c, s);
     if (!impl.plugin.empty()) (*contracts)[impl.name] = contract_json(impl);
   }
 }
@@ -69,8 +86,13 @@ bool entry_from_json(const json& j, CorpusEntry* out, std::string* err) {
     return fail("expected", "expected an object with 'evenodd' and 'nonzero'");
   if (!j["answers"].is_object())
     return fail("answers", fmt::format("expected an object, got {}", j["answers"].type_name()));
+  // A cells case records every cell's answer, in order
+  const bool cells = is_cells_case(out->value);
   for (auto it = j["answers"].begin(); it != j["answers"].end(); ++it)
-    if (!it->is_object()) return fail("answers." + it.key(), "expected an answer object");
+    if (cells ? !(it->is_array() && it->size() == out->value.cells.size()) : !it->is_object())
+      return fail("answers." + it.key(), cells ? fmt::format("expected an array of {} answers, one per cell",
+                                                             out->value.cells.size())
+                                               : std::string("expected an answer object"));
   if (j.contains("contracts") && !j["contracts"].is_object())
     return fail("contracts", fmt::format("expected an object, got {}", j["contracts"].type_name()));
   if (j.contains("kind") && j["kind"] != std::string(name(out->value.kind)))
@@ -127,8 +149,7 @@ std::vector<Difference> replay_entry(const CorpusEntry& e) {
   for (const char* rule : {"evenodd", "nonzero"})
     if (e.expected[rule] != expected[rule])
       out.push_back({fmt::format("expected.{}", rule), e.expected[rule].dump(), expected[rule].dump()});
-  const Truth second = gmp_truth(e.value);
-  const std::string diff = truth_difference(cgal_truth(e.value), second);
+  const std::string diff = oracles_difference(e.value);
   if (!diff.empty()) out.push_back({"oracles", "agreement", diff});
   Scratch s;
   for (auto it = e.answers.begin(); it != e.answers.end(); ++it) {
@@ -142,7 +163,7 @@ std::vector<Difference> replay_entry(const CorpusEntry& e) {
       out.push_back({"contracts." + it.key(), e.contracts[it.key()].dump(), contract_json(*impl).dump()});
       continue;
     }
-    const json got = answer_to_json(e.value.kind, run_impl(*impl, e.value, s));
+    const json got = recorded_answer(*impl, e.value, s);
     if (got != *it) out.push_back({"answers." + it.key(), it->dump(), got.dump()});
   }
   return out;

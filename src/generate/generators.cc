@@ -11,7 +11,11 @@
 namespace polyaudit {
 namespace {
 
+using gen::Embedding;
+using gen::make_embedding;
+using gen::make_transform;
 using gen::Magnitude;
+using gen::random_direction;
 
 /// Tags magnitudes from the final values themselves.
 void tag_magnitudes(const std::vector<double>& coords, bool float_inputs, CaseClasses& classes) {
@@ -76,24 +80,9 @@ Generated planar_case(Kind kind, Rng& rng, const GenOptions& opt) {
 
 // --- 3D embedding of a 2D shape ------------------------------------------------
 
-/// An exact integer map (x, y) -> M (x, y) + c of rank 2.
-struct Embedding {
-  double m[3][2];
-  double c[3];
-  Point3 operator()(Point2 p) const {
-    return {m[0][0] * p.x + m[0][1] * p.y + c[0], m[1][0] * p.x + m[1][1] * p.y + c[1],
-            m[2][0] * p.x + m[2][1] * p.y + c[2]};
-  }
-  Point3 direction(double u, double v) const {
-    return {m[0][0] * u + m[0][1] * v, m[1][0] * u + m[1][1] * v, m[2][0] * u + m[2][1] * v};
-  }
-  Point3 normal() const {
-    const Vec3<double> a{m[0][0], m[1][0], m[2][0]}, b{m[0][1], m[1][1], m[2][1]};
-    return cross(a, b);
-  }
-};
+}  // namespace
 
-Embedding make_embedding(Rng& rng) {
+gen::Embedding gen::make_embedding(Rng& rng) {
   Embedding e{};
   for (double& c : e.c) c = double(rng.range(-8, 8));
   const std::uint64_t mode = rng.below(4);
@@ -112,12 +101,14 @@ Embedding make_embedding(Rng& rng) {
   return e;
 }
 
-Point3 random_direction(Rng& rng, Point3 n) {
+Point3 gen::random_direction(Rng& rng, Point3 n) {
   Point3 d;
   do d = {double(rng.range(-8, 8)), double(rng.range(-8, 8)), double(rng.range(-8, 8))};
   while (dot(d, n) == 0);
   return d;
 }
+
+namespace {
 
 // --- ray kinds --------------------------------------------------------------------
 
@@ -206,7 +197,9 @@ Generated ray_case(Kind kind, Rng& rng, const GenOptions& opt) {
 
 // --- affine-barycentric ---------------------------------------------------------------
 
-Affine3 make_transform(Rng& rng, bool float_inputs, CaseClasses& classes) {
+}  // namespace
+
+Affine3 gen::make_transform(Rng& rng, bool float_inputs, CaseClasses& classes) {
   // cos and sin of 1, 10, 30, 45, 60, 89 and 137.5 degrees, rounded once (Python's math)
   static constexpr double kAngles[][2] = {
       {0x1.ffec097f5af8ap-1, 0x1.1df0b2b89dd1ep-6}, {0x1.f838b8c811c17p-1, 0x1.63a1a7e0b7389p-3},
@@ -266,6 +259,8 @@ Affine3 make_transform(Rng& rng, bool float_inputs, CaseClasses& classes) {
   return f;
 }
 
+namespace {
+
 Generated affine_case(Rng& rng, const GenOptions& opt) {
   Generated g;
   g.value.kind = Kind::affine_barycentric;
@@ -297,249 +292,6 @@ Generated affine_case(Rng& rng, const GenOptions& opt) {
 }
 
 }  // namespace
-
-Fan generate_fan(std::uint64_t seed, std::uint64_t index, bool float_inputs) {
-  Rng rng(seed ^ 0xfa4f4f4full, index);
-  // Spokes around the origin, sorted by exact angle, each gap below a half turn
-  const std::int64_t r = std::int64_t(1) << (2 + rng.below(float_inputs ? 8 : 12));
-  std::vector<Point2> spokes;
-  for (bool ok = false; !ok;) {
-    spokes.clear();
-    const std::size_t k = 3 + rng.below(6);
-    while (spokes.size() < k) {
-      const Point2 p{double(rng.range(-r, r)), double(rng.range(-r, r))};
-      if (!(p == Point2{0, 0})) spokes.push_back(p);
-    }
-    auto upper = [](Point2 p) { return p.y > 0 || (p.y == 0 && p.x > 0); };
-    std::sort(spokes.begin(), spokes.end(), [&](Point2 a, Point2 b) {
-      if (upper(a) != upper(b)) return upper(a);
-      return cross(a, b) > 0;  // exact: integers below 2^13
-    });
-    ok = true;
-    for (std::size_t i = 0; i < k; ++i) ok &= cross(spokes[i], spokes[(i + 1) % k]) > 0;
-  }
-  const Point2 centre{double(rng.range(-r, r)), double(rng.range(-r, r))};
-  const int e = int(rng.range(float_inputs ? -20 : -30, float_inputs ? 20 : 30));
-  auto place = [&](Point2 p) { return Point2{std::ldexp(p.x, e), std::ldexp(p.y, e)}; };
-  Fan fan;
-  const std::size_t k = spokes.size();
-  for (std::size_t i = 0; i < k; ++i) {
-    Polygon2 cell{centre,
-                  {centre.x + spokes[i].x, centre.y + spokes[i].y},
-                  {centre.x + spokes[(i + 1) % k].x, centre.y + spokes[(i + 1) % k].y}};
-    for (Point2& p : cell) p = place(p);
-    if (rng.chance(1, 2)) std::rotate(cell.begin(), cell.begin() + 1, cell.end());
-    fan.cells2.push_back(cell);
-  }
-  fan.at_vertex = rng.chance(1, 3);
-  Point2 q = centre;
-  if (!fan.at_vertex) {  // a dyadic point of spoke i
-    const Point2 s = spokes[rng.below(k)];
-    const int m = 1 + int(rng.below(4));
-    const double j = double(rng.range(1, (1 << m) - 1)) / double(1 << m);
-    q = {centre.x + s.x * j, centre.y + s.y * j};
-  }
-  fan.query = place(q);
-  // The same fan in 3D, with a ray through the query
-  Embedding emb = make_embedding(rng);
-  emb.c[0] = emb.c[1] = emb.c[2] = 0;  // keeps every coordinate a short integer multiple of 2^e
-  for (const Polygon2& c : fan.cells2) {
-    Polygon3 c3;
-    for (Point2 p : c) c3.push_back(emb(p));
-    fan.cells3.push_back(c3);
-  }
-  const Point3 target = emb(fan.query), d = random_direction(rng, emb.normal());
-  const Point3 scaled_d{std::ldexp(d.x, e), std::ldexp(d.y, e), std::ldexp(d.z, e)};
-  fan.ray = {target - double(rng.range(1, 4)) * scaled_d, scaled_d};
-  return fan;
-}
-
-namespace {
-
-/// f(p) in double, each row rounded left to right: the transformed mesh is
-/// the mesh of these rounded vertices.
-Point3 apply_rounded(const Affine3& f, Point3 p) {
-  double r[3];
-  for (int i = 0; i < 3; ++i) r[i] = f.m[i][0] * p.x + f.m[i][1] * p.y + f.m[i][2] * p.z + f.m[i][3];
-  return {r[0], r[1], r[2]};
-}
-
-/// The corner under a non-singular transform family: vertices rounded in
-/// double, the target recomputed exactly on the rounded mesh (the vertex, or
-/// the exact midpoint of the rounded edge), and an origin on the ray through
-/// it found exactly. False when no exact ray was found.
-bool transform_corner(Rng& rng, const std::vector<Point3>& v, const std::vector<std::array<int, 3>>& around,
-                      bool at_vertex, Point3 target, Point3 d, Fan& fan) {
-  CaseClasses families = 0;
-  Affine3 f;
-  for (int tries = 0; tries < 8; ++tries) {
-    families = 0;
-    f = make_transform(rng, false, families);
-    if (!has(families, CaseClass::degenerate_transform)) break;
-  }
-  if (has(families, CaseClass::degenerate_transform)) return false;
-  // The target on the rounded mesh: a vertex maps to a vertex; an edge point
-  // becomes the midpoint of the rounded edge when that is exact
-  Point3 t2{};
-  bool found = false;
-  for (std::size_t k = 0; k < v.size() && !found; ++k)
-    if (v[k] == target) t2 = apply_rounded(f, v[k]), found = true;
-  if (!found && !at_vertex) {
-    for (std::size_t a = 0; a < v.size() && !found; ++a)
-      for (std::size_t b = 0; b < v.size() && !found; ++b)
-        if (a != b && v[a] + v[b] == 2.0 * target) {
-          const Point3 pa = apply_rounded(f, v[a]), pb = apply_rounded(f, v[b]);
-          if (exact_sum(pa.x, pb.x) && exact_sum(pa.y, pb.y) && exact_sum(pa.z, pb.z))
-            t2 = 0.5 * (pa + pb), found = true;
-        }
-  }
-  if (!found) return false;
-  Affine3 linear = f;
-  for (auto& row : linear.m) row[3] = 0;
-  const Point3 d2 = apply_rounded(linear, d);
-  // An origin exactly on the ray: target - 2^-k d, exact in every coordinate
-  for (int k = 0; k <= 80; ++k) {
-    const Point3 step{std::ldexp(d2.x, -k), std::ldexp(d2.y, -k), std::ldexp(d2.z, -k)};
-    if (exact_sum(t2.x, -step.x) && exact_sum(t2.y, -step.y) && exact_sum(t2.z, -step.z)) {
-      for (const auto& face : around)
-        fan.cells3.push_back(
-            {apply_rounded(f, v[face[0]]), apply_rounded(f, v[face[1]]), apply_rounded(f, v[face[2]])});
-      fan.ray = {t2 - step, d2};
-      fan.transformed = true;
-      return true;
-    }
-  }
-  return false;
-}
-
-}  // namespace
-
-namespace {
-
-using Tri = std::array<int, 3>;
-
-/// A closed triangle mesh of small integer vertices.
-struct Mesh {
-  std::vector<Point3> v;
-  std::vector<Tri> faces;
-};
-
-/// An octahedron of radius 16 with each face split in four, the new vertices
-/// pushed out to the sphere and rounded to integers.
-Mesh subdivided_sphere() {
-  Mesh m;
-  m.v = {{16, 0, 0}, {-16, 0, 0}, {0, 16, 0}, {0, -16, 0}, {0, 0, 16}, {0, 0, -16}};
-  const std::vector<Tri> octa = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
-                                 {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  std::map<std::pair<int, int>, int> mid;
-  auto midpoint = [&](int a, int b) {
-    const auto key = std::minmax(a, b);
-    if (auto it = mid.find(key); it != mid.end()) return it->second;
-    const Point3 c = 0.5 * (m.v[a] + m.v[b]);
-    const double len = std::sqrt(dot(c, c));  // rounded to integers below: exact from here on
-    m.v.push_back({std::round(16 * c.x / len), std::round(16 * c.y / len), std::round(16 * c.z / len)});
-    return mid[key] = int(m.v.size()) - 1;
-  };
-  for (const Tri& f : octa) {
-    const int ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
-    m.faces.insert(m.faces.end(), {{f[0], ab, ca}, {ab, f[1], bc}, {ca, bc, f[2]}, {ab, bc, ca}});
-  }
-  return m;
-}
-
-/// A tetrahedron, an octahedron, a cube or a subdivided sphere.
-Mesh closed_mesh(Rng& rng) {
-  Mesh m;
-  switch (rng.below(4)) {
-    case 3: return subdivided_sphere();
-    case 0:
-      m.v = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 0, 4}};
-      m.faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
-      return m;
-    case 1:
-      m.v = {{2, 0, 0}, {-2, 0, 0}, {0, 2, 0}, {0, -2, 0}, {0, 0, 2}, {0, 0, -2}};
-      m.faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-      return m;
-    default:
-      for (int i = 0; i < 8; ++i) m.v.push_back({double(i & 1) * 4, double(i >> 1 & 1) * 4, double(i >> 2 & 1) * 4});
-      m.faces = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-      return m;
-  }
-}
-
-/// Maps the mesh by an exact integer matrix with det != 0 (everything stays
-/// small integers and eighths) and orients every face outward; returns the
-/// power-of-two scale exponent to apply last.
-int map_exactly(Rng& rng, Mesh& m, bool float_inputs) {
-  Vec3<double> cols[3];
-  do {
-    for (auto& c : cols) c = {double(rng.range(-2, 2)), double(rng.range(-2, 2)), double(rng.range(-2, 2))};
-  } while (dot(cols[0], cross(cols[1], cols[2])) == 0);
-  const int ex = int(rng.range(float_inputs ? -20 : -40, float_inputs ? 20 : 40));
-  for (Point3& p : m.v) p = p.x * cols[0] + p.y * cols[1] + p.z * cols[2];
-  // Outward normals: the solid's centroid is on the inner side of every face
-  Point3 centre{0, 0, 0};
-  for (Point3 p : m.v) centre = centre + p;  // exact: small integers times 2^ex
-  for (Tri& f : m.faces) {
-    const Point3 n = cross(m.v[f[1]] - m.v[f[0]], m.v[f[2]] - m.v[f[0]]);
-    if (dot(n, double(m.v.size()) * m.v[f[0]] - centre) < 0) std::swap(f[1], f[2]);
-  }
-  return ex;
-}
-
-/// The target: a vertex, or a dyadic point of an edge; *around receives the faces sharing it.
-Point3 pick_target(Rng& rng, const Mesh& m, bool at_vertex, std::vector<Tri>* around) {
-  if (at_vertex) {
-    const int k = int(rng.below(m.v.size()));
-    for (const Tri& f : m.faces)
-      if (f[0] == k || f[1] == k || f[2] == k) around->push_back(f);
-    return m.v[k];
-  }
-  const Tri& f = m.faces[rng.below(m.faces.size())];
-  const int j = int(rng.below(3)), a = f[j], b = f[(j + 1) % 3];
-  for (const Tri& g : m.faces) {
-    const int shared = (g[0] == a || g[1] == a || g[2] == a) + (g[0] == b || g[1] == b || g[2] == b);
-    if (shared == 2) around->push_back(g);
-  }
-  const double s = double(rng.range(1, 7)) / 8;
-  return m.v[a] + s * (m.v[b] - m.v[a]);
-}
-
-/// A small integer direction into the solid across every face around the target.
-Point3 entering_direction(Rng& rng, const Mesh& m, const std::vector<Tri>& around) {
-  std::vector<Point3> normals;
-  normals.reserve(around.size());
-  for (const Tri& f : around) normals.push_back(cross(m.v[f[1]] - m.v[f[0]], m.v[f[2]] - m.v[f[0]]));
-  for (int tries = 0; tries < 256; ++tries) {
-    const Point3 c{double(rng.range(-8, 8)), double(rng.range(-8, 8)), double(rng.range(-8, 8))};
-    bool enters = true;
-    for (Point3 n : normals) enters &= dot(c, n) < 0;
-    if (enters) return c;
-  }
-  Point3 d{0, 0, 0};  // fall back to minus the sum of the normals
-  for (Point3 n : normals) d = d - n;
-  return d;
-}
-
-}  // namespace
-
-Fan generate_mesh_corner(std::uint64_t seed, std::uint64_t index, bool float_inputs) {
-  Rng rng(seed ^ 0x3e5c0de1ull, index);
-  Mesh m = closed_mesh(rng);
-  const int ex = map_exactly(rng, m, float_inputs);
-  Fan fan;
-  fan.at_vertex = rng.chance(1, 2);
-  std::vector<Tri> around;
-  const Point3 target = pick_target(rng, m, fan.at_vertex, &around);
-  const Point3 d = entering_direction(rng, m, around);
-  auto scale = [&](Point3 p) { return Point3{std::ldexp(p.x, ex), std::ldexp(p.y, ex), std::ldexp(p.z, ex)}; };
-  if (!float_inputs && rng.chance(1, 2) && transform_corner(rng, m.v, around, fan.at_vertex, target, d, fan))
-    return fan;
-  for (const Tri& f : around) fan.cells3.push_back({scale(m.v[f[0]]), scale(m.v[f[1]]), scale(m.v[f[2]])});
-  fan.ray = {scale(target - double(rng.range(1, 4)) * d), scale(d)};
-  return fan;
-}
 
 Generated generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt) {
   Rng rng(seed ^ (std::uint64_t(kind) << 56) ^ (opt.float_inputs ? 0x5bd1e995ull << 32 : 0), index);

@@ -59,4 +59,32 @@ double nudge(Rng& rng, double v, bool float_inputs);
 /// Replaces some +0.0 by -0.0; returns true when one was replaced.
 bool sign_zeros(Rng& rng, double& v);
 
+/// An exact integer map (x, y) -> M (x, y) + c of rank 2.
+struct Embedding {
+  double m[3][2];
+  double c[3];
+  Point3 operator()(Point2 p) const {
+    return {m[0][0] * p.x + m[0][1] * p.y + c[0], m[1][0] * p.x + m[1][1] * p.y + c[1],
+            m[2][0] * p.x + m[2][1] * p.y + c[2]};
+  }
+  Point3 direction(double u, double v) const {
+    return {m[0][0] * u + m[0][1] * v, m[1][0] * u + m[1][1] * v, m[2][0] * u + m[2][1] * v};
+  }
+  Point3 normal() const {
+    const Vec3<double> a{m[0][0], m[1][0], m[2][0]}, b{m[0][1], m[1][1], m[2][1]};
+    return cross(a, b);
+  }
+};
+
+
+/// A random rank-2 integer embedding (an axis plane, a graph plane or a general one).
+Embedding make_embedding(Rng& rng);
+
+/// A small integer direction d with d . n != 0.
+Point3 random_direction(Rng& rng, Point3 n);
+
+/// A composition of one to three affine families (rotations, scales, shears,
+/// translations, singular maps), rounded in double; *classes gets the families.
+Affine3 make_transform(Rng& rng, bool float_inputs, CaseClasses& classes);
+
 }  // namespace polyaudit::gen

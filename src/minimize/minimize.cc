@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "polyaudit/check/cells.h"
 #include "polyaudit/check/classify.h"
 #include "polyaudit/check/metamorphic.h"
 #include "polyaudit/oracle/oracle.h"
@@ -30,6 +31,10 @@ struct Coordinates {
 
 Coordinates coordinates(Case& c) {
   Coordinates k;
+  for (Case& cell : c.cells) {
+    for (Point2& p : cell.polygon2) k.positions.insert(k.positions.end(), {&p.x, &p.y});
+    for (Point3& p : cell.polygon3) k.positions.insert(k.positions.end(), {&p.x, &p.y, &p.z});
+  }
   if (is_planar_kind(c.kind)) {
     for (Point2& p : c.polygon2) k.positions.insert(k.positions.end(), {&p.x, &p.y});
     k.positions.insert(k.positions.end(), {&c.query2.x, &c.query2.y});
@@ -47,7 +52,11 @@ Coordinates coordinates(Case& c) {
   return k;
 }
 
-std::size_t vertex_count(const Case& c) { return is_planar_kind(c.kind) ? c.polygon2.size() : c.polygon3.size(); }
+std::size_t vertex_count(const Case& c) {
+  std::size_t n = is_planar_kind(c.kind) ? c.polygon2.size() : c.polygon3.size();
+  for (const Case& cell : c.cells) n += vertex_count(cell);
+  return n;
+}
 
 /// Simpler values than v, simplest first: 0, v in fewer bits, nearby small integers.
 std::vector<double> simpler_values(double v, const std::vector<double>& others) {
@@ -88,6 +97,7 @@ class Search {
   Minimized run() {
     for (bool progress = true; progress && !exhausted();) {
       progress = false;
+      progress |= drop_cells();
       progress |= drop_vertices();
       progress |= snap_coordinates();
       progress |= snap_shared_values();
@@ -96,7 +106,8 @@ class Search {
       progress |= simplify_transform();
     }
     out_.evaluations = evaluations_;
-    out_.verified = truth_difference(out_.truth, gmp_truth(out_.value)).empty();
+    out_.verified = is_cells_case(out_.value) ? cells_truth(out_.value, true).premise == Premise::holds
+                                              : truth_difference(out_.truth, gmp_truth(out_.value)).empty();
     return out_;
   }
 
@@ -121,9 +132,21 @@ class Search {
     return true;
   }
 
+  /// A cells case: each cell that the finding does not need, keeping two.
+  bool drop_cells() {
+    bool any = false;
+    for (std::size_t k = out_.value.cells.size(); k-- > 0 && out_.value.cells.size() > 2 && !exhausted();) {
+      Case c = out_.value;
+      c.cells.erase(c.cells.begin() + std::ptrdiff_t(k));
+      any |= accept(c, "drop_cells");
+    }
+    return any;
+  }
+
   /// ddmin over the vertex list, keeping at least 3 (triangles keep exactly 3).
+  /// A cells case keeps its cells whole (their shared edges must match).
   bool drop_vertices() {
-    if (is_triangle_kind(out_.value.kind)) return false;
+    if (is_triangle_kind(out_.value.kind) || is_cells_case(out_.value)) return false;
     bool any = false;
     for (std::size_t chunk = vertex_count(out_.value) / 2; chunk >= 1 && !exhausted(); chunk /= 2)
       for (std::size_t start = 0; start + chunk <= vertex_count(out_.value) && !exhausted();) {

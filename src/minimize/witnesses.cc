@@ -4,6 +4,9 @@
 #include <atomic>
 #include <thread>
 
+#include "polyaudit/check/cells.h"
+#include "polyaudit/oracle/oracle.h"
+
 namespace polyaudit {
 namespace {
 
@@ -41,7 +44,7 @@ void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& resu
   std::vector<std::pair<std::size_t, Finding*>> work;
   for (std::size_t t = 0; t < result.stats.size(); ++t)
     for (Finding& f : result.stats[t].witnesses)
-      if (f.fan_claims < 0) work.push_back({t, &f});
+      work.push_back({t, &f});
   std::atomic<std::size_t> next{0}, unverified{0};
   auto worker = [&] {
     Scratch s;
@@ -55,8 +58,18 @@ void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& resu
       }
       f.value = m.value;
       f.truth = m.truth;
-      f.got = run_impl(impl, m.value, s);
       f.minimized = true;
+      if (!is_cells_case(m.value)) {
+        f.got = run_impl(impl, m.value, s);
+        continue;
+      }
+      // A cells witness: every cell's answer and truth again, on the minimized cells
+      const CellsTruth ct = cells_truth(m.value, true);
+      const CellsVerdict v = check_cells(impl, m.value, ct, s);
+      const std::size_t first = first_touched_cell(ct.cells);
+      f.cell_truths = ct.cells, f.cell_answers = v.answers, f.claims = v.claims;
+      f.truth = ct.cells[first];
+      if (first < v.answers.size()) f.got = v.answers[first];
     }
   };
   std::vector<std::thread> threads;

@@ -278,6 +278,11 @@ Truth affine_truth(const Case& c) {
 }  // namespace
 
 Truth cgal_truth(const Case& c) {
+  if (is_cells_case(c)) {
+    std::vector<Truth> cells;
+    for (std::size_t k = 0; k < c.cells.size(); ++k) cells.push_back(cgal_truth(cell_case(c, k)));
+    return cells[first_touched_cell(cells)];
+  }
   if (is_point_kind(c.kind)) return point_truth(c);
   if (is_ray_kind(c.kind)) return ray_truth(c);
   if (c.kind == Kind::barycentric) return barycentric_truth(c);

@@ -8,6 +8,7 @@
 #include <climits>
 #include <cmath>
 
+#include <fmt/format.h>
 #include <gmpxx.h>
 
 #include "polyaudit/oracle/oracle.h"
@@ -316,10 +317,34 @@ Truth affine_truth(const Case& c) {
 }  // namespace
 
 Truth gmp_truth(const Case& c) {
+  if (is_cells_case(c)) {
+    std::vector<Truth> cells;
+    for (std::size_t k = 0; k < c.cells.size(); ++k) cells.push_back(gmp_truth(cell_case(c, k)));
+    return cells[first_touched_cell(cells)];
+  }
   if (is_point_kind(c.kind)) return point_truth(c);
   if (is_ray_kind(c.kind)) return ray_truth(c);
   if (c.kind == Kind::barycentric) return barycentric_truth(c);
   return affine_truth(c);
+}
+
+std::size_t first_touched_cell(const std::vector<Truth>& cells) {
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    if (cells[k].boundary != Boundary::none || covered(cells[k].winding, FillRule::evenodd)) return k;
+  return 0;
+}
+
+std::string oracles_difference(const Case& c) {
+  if (is_cells_case(c)) {
+    for (std::size_t k = 0; k < c.cells.size(); ++k) {
+      const std::string d = oracles_difference(cell_case(c, k));
+      if (!d.empty()) return fmt::format("cells[{}]: {}", k, d);
+    }
+    return "";
+  }
+  const Truth a = cgal_truth(c);
+  if (!a.internal_error.empty()) return a.internal_error;
+  return truth_difference(a, gmp_truth(c));
 }
 
 }  // namespace polyaudit

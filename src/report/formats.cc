@@ -6,6 +6,7 @@
 
 #include "polyaudit/build_info.h"
 #include "polyaudit/cases/case_json.h"
+#include "polyaudit/check/cells.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit {
@@ -66,7 +67,7 @@ std::string report_markdown(const std::vector<Target>& targets, const CampaignRe
     const TargetStats& s = r.stats[t];
     std::string classes;
     for (std::size_t c = 0; c < std::size(kAllMismatches); ++c)
-      if (s.by_class[c])
+      if (s.by_class[c] || cells_class(targets[t].kind) == Mismatches(kAllMismatches[c]))  // a cells check shows its 0
         classes += fmt::format("{}{} {}", classes.empty() ? "" : ", ", name(kAllMismatches[c]), s.by_class[c]);
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", targets[t].impl->name, name(targets[t].kind),
                       name(targets[t].impl->policy), s.cases, s.mismatches, classes.empty() ? "–" : classes,

@@ -110,6 +110,18 @@ std::string replay_token(const Finding& f, const Target& target) {
                      target.impl->lane == Lane::float32 ? ":float" : "");
 }
 
+namespace {
+
+/// A cells finding's every cell: its claims, exact answers and answers, in cell order.
+json cells_json(const Impl& impl, Kind kind, const Finding& f) {
+  json expected = json::array(), got = json::array();
+  for (const Truth& t : f.cell_truths) expected.push_back(expected_to_json(impl, t));
+  for (const ImplAnswer& a : f.cell_answers) got.push_back(answer_to_json(kind, a));
+  return {{"claims", f.claims}, {"expected", expected}, {"got", got}};
+}
+
+}  // namespace
+
 json finding_record(const Finding& f, const Target& target) {
   const Impl& impl = *target.impl;
   json j;
@@ -127,12 +139,7 @@ json finding_record(const Finding& f, const Target& target) {
   j["case_classes"] = case_class_names(f.case_classes);
   j["source"] = std::string(name(f.source));
   if (f.flip_cause) j["flip_cause"] = std::string(name(*f.flip_cause));
-  if (f.fan_claims >= 0) {
-    j["fan_claims"] = f.fan_claims;
-    json cells = json::array();
-    for (const Case& c : f.fan_cells) cells.push_back(case_to_json(c));
-    j["fan_cells"] = cells;
-  }
+  if (f.claims >= 0) j["cells"] = cells_json(impl, target.kind, f);
   j["case"] = case_to_json(f.value);
   j["expected"] = expected_to_json(impl, f.truth);
   j["got"] = answer_to_json(target.kind, f.got);
@@ -163,6 +170,8 @@ json witnesses_json(const Target& target, const TargetStats& s) {
                  {"case", case_to_json(f.value)},
                  {"expected", expected_to_json(*target.impl, f.truth)},
                  {"got", answer_to_json(target.kind, f.got)}});
+  for (std::size_t k = 0; k < s.witnesses.size(); ++k)
+    if (s.witnesses[k].claims >= 0) w[k]["cells"] = cells_json(*target.impl, target.kind, s.witnesses[k]);
   return w;
 }
 
@@ -188,6 +197,11 @@ json result_json(const Target& target, const TargetStats& s, double seconds) {
   e["cases_by_class"] =
       counts(s.cases_by_class, kCaseClassCount, [](std::size_t i) { return name(CaseClass(std::uint64_t(1) << i)); });
   if (target.kind == Kind::affine_barycentric) e["affine"] = family_json(s);
+  json cannot = json::array();
+  for (Mismatch m : kAllMismatches)
+    if (!class_applies(impl, target.kind, m)) cannot.push_back(std::string(name(m)));
+  e["not_applicable"] = cannot;
+  if (has_cells_checks(target.kind)) e["cells_checked"] = s.cells_checked;
   if (s.transformed_corners)
     e["transformed_meshes"] = {{"corners_checked", s.transformed_corners}, {"watertight", s.transformed_leaks}};
   e["first_mismatch_seconds"] = s.first_mismatch_seconds < 0 ? json(nullptr) : json(s.first_mismatch_seconds);
@@ -253,7 +267,9 @@ std::string report_table(const std::vector<Target>& targets, const CampaignResul
     const TargetStats& s = r.stats[t];
     out +=
         fmt::format("{:<38} {:<23} {:>8} {:>7}", targets[t].impl->name, name(targets[t].kind), s.cases, s.mismatches);
-    for (std::size_t c = 0; c < std::size(kAllMismatches); ++c) out += fmt::format(" {:>6}", s.by_class[c]);
+    for (std::size_t c = 0; c < std::size(kAllMismatches); ++c)
+      out += class_applies(*targets[t].impl, targets[t].kind, kAllMismatches[c]) ? fmt::format(" {:>6}", s.by_class[c])
+                                                                                : fmt::format(" {:>6}", "–");
     out +=
         s.first_mismatch_seconds < 0 ? fmt::format(" {:>8}", "-") : fmt::format(" {:>8.3f}", s.first_mismatch_seconds);
     std::string degs;
@@ -265,7 +281,7 @@ std::string report_table(const std::vector<Target>& targets, const CampaignResul
   out += fmt::format(
       "classes: miscl=misclassified f-bnd=false-boundary b-pol=boundary-policy part=partition "
       "water=watertight incon=inconsistent a-flip=affine-flip bary=barycentric-error "
-      "inval=invalid-answer tmout=timeout t-err=t-error\n");
+      "inval=invalid-answer tmout=timeout t-err=t-error; – = cannot arise for this implementation and test\n");
   out += fmt::format("oracle disagreements: {} (must be 0)\n", r.oracle_disagreements);
   return out;
 }

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "polyaudit/cases/hexfloat.h"
+#include "polyaudit/check/cells.h"
 #include "polyaudit/geom/affine.h"
 #include "polyaudit/geom/project.h"
 #include "polyaudit/oracle/oracle.h"
@@ -274,9 +275,69 @@ std::string inset_panel(const Case& c, const Planar& p, const Box& b, const SvgO
   return s;
 }
 
+/// A cells case: every cell (rays: projected along one axis), filled by
+/// whether the implementation claims the point in it (or, without one, by
+/// whether the point is on its boundary), each labelled with its answer.
+std::string cells_svg(const Case& c, const SvgOptions& opt) {
+  const CellsTruth truth = cells_truth(c, false);
+  std::vector<Planar> views;
+  for (std::size_t k = 0; k < c.cells.size(); ++k) views.push_back(planar(cell_case(c, k), truth.cells[k]));
+  if (is_ray_kind(c.kind))  // one projection for all: the first cell's
+    for (std::size_t k = 0; k < views.size(); ++k) {
+      project_polygon<double>(c.cells[k].polygon3, views[0].axis, views[k].poly);
+      views[k].focus = views[0].focus, views[k].axis = views[0].axis;
+    }
+  Box b = bounds(views[0]);
+  for (const Planar& v : views) {
+    const Box o = bounds(v);
+    b = {std::min(b.lo_x, o.lo_x), std::max(b.hi_x, o.hi_x), std::min(b.lo_y, o.lo_y), std::max(b.hi_y, o.hi_y)};
+  }
+  const double span = std::max({b.hi_x - b.lo_x, b.hi_y - b.lo_y, 1e-300});
+  auto X = [&](double x) { return 40 + 440 * (x - b.lo_x) / span; };
+  auto Y = [&](double y) { return 490 - 440 * (y - b.lo_y) / span; };
+  Scratch scratch;
+  const CellsVerdict verdict = opt.impl ? check_cells(*opt.impl, c, truth, scratch) : CellsVerdict{};
+  std::string s = R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
+  s += R"~(<rect width="860" height="520" fill="white"/>)~";
+  std::string labels;
+  for (std::size_t k = 0; k < views.size(); ++k) {
+    std::string pts;
+    double cx = 0, cy = 0;
+    for (Point2 v : views[k].poly) pts += fmt::format("{:.3f},{:.3f} ", X(v.x), Y(v.y)), cx += v.x, cy += v.y;
+    cx /= double(views[k].poly.size()), cy /= double(views[k].poly.size());
+    const bool touches = truth.cells[k].boundary != Boundary::none;
+    std::string answer = location_name(truth.cells[k], FillRule::evenodd);
+    const char* fill = touches ? "#f5deb3" : "#eef2f7";
+    if (k < verdict.answers.size()) {
+      const ImplAnswer& a = verdict.answers[k];
+      const bool claimed = is_ray_kind(c.kind) ? a.ray.hit != Hit::miss : a.side != Side::outside;
+      fill = claimed ? "#b7e4c7" : "#eef2f7";
+      answer = std::string(is_ray_kind(c.kind) ? name(a.ray.hit) : name(a.side)) + " (exact " + answer + ")";
+    }
+    s += fmt::format(R"~(<polygon points="{}" fill="{}" stroke="#1f3b73" stroke-width="1.2"/>)~", pts, fill);
+    s += fmt::format(R"~(<text x="{:.3f}" y="{:.3f}" font-size="12">c{}</text>)~", X(cx) - 6, Y(cy) + 4, k);
+    labels += fmt::format(R"~(<text x="500" y="{}">c{}: {}</text>)~", 60 + 16 * k, k, answer);
+  }
+  const Point2 f = views[0].focus;
+  s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="6" fill="none" stroke="#c0392b" stroke-width="2"/>)~", X(f.x), Y(f.y));
+  const std::string premise = truth.premise != Premise::holds ? "premise fails"
+                              : truth.shared                  ? "point shared by the cells"
+                                                              : "point inside one cell";
+  std::string title = fmt::format("{} cells case, {} cells: {}", name(c.kind), c.cells.size(), premise);
+  if (opt.impl)
+    title += fmt::format("; {} {} ({} claim{})", opt.impl->name,
+                         !verdict.judged ? "promises nothing here" : verdict.mismatch ? fmt::format("breaks {}", name(Mismatch(verdict.mismatch))) : "keeps its promise",
+                         verdict.claims, verdict.claims == 1 ? "" : "s");
+  s += fmt::format(R"~(<text x="20" y="24" font-size="13">{}</text>)~", title);
+  s += labels;
+  s += fmt::format(R"~(<text x="500" y="478">point x = {}</text><text x="500" y="494">point y = {}</text>)~", hexfloat(f.x), hexfloat(f.y));
+  return s + "</svg>\n";
+}
+
 }  // namespace
 
 std::string case_svg(const Case& c, const SvgOptions& opt) {
+  if (is_cells_case(c)) return cells_svg(c, opt);
   if (c.kind == Kind::affine_barycentric) return affine_svg(c, opt);
   const Truth truth = cgal_truth(c);
   const Planar p = planar(c, truth);

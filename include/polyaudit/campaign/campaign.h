@@ -30,13 +30,13 @@ enum class FindingSource {
   rotate,          ///< its rotation, reversal or scale (`inconsistent`)
   reverse,
   scale,
-  fan,               ///< a cell of a fan around a shared point (partition, watertight)
-  transformed_mesh,  ///< a face of a transformed closed mesh (watertight)
+  cells,             ///< a cells case: a fan, subdivision or mesh corner (partition, watertight)
+  transformed_mesh,  ///< a cells case of a transformed closed mesh (watertight)
 };
 inline constexpr FindingSource kAllFindingSources[] = {
     FindingSource::generated_case, FindingSource::rotate, FindingSource::reverse,
-    FindingSource::scale,          FindingSource::fan,    FindingSource::transformed_mesh};
-/// The name in JSON: "case", "rotate", "reverse", "scale", "fan", "transformed-mesh".
+    FindingSource::scale,          FindingSource::cells,    FindingSource::transformed_mesh};
+/// The name in JSON: "case", "rotate", "reverse", "scale", "cells", "transformed-mesh".
 std::string_view name(FindingSource s);
 /// The source a rewrite's inconsistency is found on.
 FindingSource source_of(Rewrite r);
@@ -51,8 +51,12 @@ struct Finding {
   ImplAnswer got;
   Mismatches classes = 0;
   CaseClasses case_classes = 0;
-  int fan_claims = -1;                  ///< for partition and watertight: cells that claimed it
-  std::vector<Case> fan_cells;          ///< for partition and watertight: every cell of the fan
+  /// A cells case (partition, watertight): every cell's answer and exact
+  /// truth; then `truth` and `got` are those of the first cell the point
+  /// touches, and claims counts the cells that claimed it.
+  std::vector<ImplAnswer> cell_answers;
+  std::vector<Truth> cell_truths;
+  int claims = -1;
   double seconds = 0;                   ///< since the campaign started
   bool minimized = false;               ///< value is the minimizer's output, not the generated case
   std::optional<FlipCause> flip_cause;  ///< affine-flip only
@@ -88,6 +92,7 @@ struct TargetStats {
   static constexpr std::uint64_t kNever = ~std::uint64_t(0);
   std::vector<Finding> witnesses;                                ///< the first finding of each class
   std::array<FamilyStats, kFamilySlots> families;                ///< affine-barycentric targets only
+  std::uint64_t cells_checked = 0;  ///< cells cases the policy promised something on (partition, watertight)
   std::uint64_t transformed_corners = 0, transformed_leaks = 0;  ///< ray tests on transformed meshes
 };
 

@@ -12,6 +12,8 @@ namespace polyaudit {
 ///  - point kinds, barycentric: polygon2 (a triangle has 3 vertices), query2;
 ///  - ray kinds: polygon3, ray;
 ///  - affine-barycentric: polygon3 (3 vertices), query3, transform.
+/// A cells case (a fan or mesh, for partition and watertight) has `cells`
+/// instead of a polygon: every cell around the one query or ray it shares.
 struct Case {
   Kind kind = Kind::point_in_polygon;
   Polygon2 polygon2;
@@ -20,7 +22,16 @@ struct Case {
   Ray3 ray;
   Point3 query3;
   Affine3 transform;
+  /// A cells case: each cell's polygon (its query and ray are unused);
+  /// cell_case() makes cell k a case of its own.
+  std::vector<Case> cells;
 };
+
+/// True for a fan or mesh case.
+inline bool is_cells_case(const Case& c) { return !c.cells.empty(); }
+/// Cell k of a cells case, with the shared query or ray.
+Case cell_case(const Case& c, std::size_t k);
+
 
 /// True when the kind's polygon must have exactly three vertices.
 constexpr bool is_triangle_kind(Kind k) {
@@ -29,9 +40,12 @@ constexpr bool is_triangle_kind(Kind k) {
 }
 /// True when the kind stores its polygon and query in 2D.
 constexpr bool is_planar_kind(Kind k) { return is_point_kind(k) || k == Kind::barycentric; }
+/// The kinds a cells case exists for: the point kinds and the ray kinds.
+constexpr bool has_cells_checks(Kind k) { return is_point_kind(k) || is_ray_kind(k); }
 
-/// Every coordinate of the case, in a fixed order: the polygon, then the
-/// query point or the ray's origin and direction (not an affine transform).
+/// Every coordinate of the case, in a fixed order: the polygon (every cell's,
+/// in order), then the query point or the ray's origin and direction (not an
+/// affine transform).
 std::vector<double> case_coordinates(const Case& c);
 
 /// Bitwise equality (distinguishes -0.0 from +0.0), used by round-trip checks.

@@ -37,6 +37,11 @@ std::string_view name(Mismatch m);
 std::vector<std::string> mismatch_names(Mismatches set);
 constexpr bool has(Mismatches set, Mismatch m) { return (set & std::uint32_t(m)) != 0; }
 
+/// True when class m can arise for impl on kind k at all; the tables print
+/// "–" where it cannot (a t-error without a t, a crash of a built-in, a
+/// partition without cells, a boundary-policy without a policy).
+bool class_applies(const Impl& impl, Kind k, Mismatch m);
+
 struct CompareOptions {
   /// barycentric-error threshold. lambda error in ulps is
   /// max_k |lambda'_k - lambda_k| / ulp(max_k |lambda_k|), ulp in the lane's

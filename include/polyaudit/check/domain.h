@@ -10,6 +10,9 @@
 
 namespace polyaudit {
 
+/// No repeated vertex, and edges meet only where consecutive edges share their vertex (exact).
+bool simple_polygon(const Polygon2& p);
+
 /// True when every coordinate of c is exactly a float.
 bool float_exact(const Case& c);
 

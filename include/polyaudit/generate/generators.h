@@ -33,29 +33,26 @@ Generated generate(Kind kind, std::uint64_t seed, std::uint64_t index, const Gen
 
 namespace polyaudit {
 
-/// Cells sharing one exact point: a fan of triangles around a centre vertex,
-/// covering a full turn, with the query at the centre or on a spoke. Every
-/// neighbourhood of the query is covered, so exactly one cell owns it under
-/// a half-open rule, and a ray through it must hit some triangle.
-struct Fan {
-  std::vector<Polygon2> cells2;  ///< the fan in the plane (point kinds)
-  std::vector<Polygon3> cells3;  ///< the same fan embedded in 3D (ray kinds)
-  Point2 query;                  ///< on the shared vertex or a shared edge
-  Ray3 ray;                      ///< through the embedded query, not parallel
-  bool at_vertex = false;        ///< query on the centre vertex (else on a spoke)
-  bool transformed = false;      ///< a mesh corner under a rounded affine transform
+/// A generated cells case (Case::cells) and how it was built.
+struct GeneratedCells {
+  Case value;
+  CaseClasses classes = 0;   ///< where the point is: exact_vertex, exact_edge, near_hit, ray_vertex, ray_edge
+  bool transformed = false;  ///< a mesh corner under a rounded affine transform
 };
 
-/// Fan `index` of campaign `seed`; float_inputs keeps every value a float.
-Fan generate_fan(std::uint64_t seed, std::uint64_t index, bool float_inputs);
-
-/// A corner of a small closed mesh (tetrahedron, octahedron, triangulated
-/// cube, subdivided sphere, each under an exact integer map): the faces around one vertex, or
-/// the two faces of one edge, with a ray that enters the solid exactly
-/// through that vertex or a dyadic point of that edge. Only cells3 and ray
-/// are set: a watertight test must hit at least one of the faces. Half of
-/// them are transformed by a non-singular transform family, rounded in
-/// double, with the ray through the point computed exactly on the rounded mesh.
-Fan generate_mesh_corner(std::uint64_t seed, std::uint64_t index, bool float_inputs);
+/// Cells case `index` of campaign `seed` for a kind with has_cells_checks:
+///  - point kinds: planar subdivisions the kind can be asked about (fans of
+///    triangles, parallelograms or arrowheads around a vertex; sheared
+///    grids of quads and triangles; convex polygons split by straight or
+///    bent chords), every shared edge given once in each cell, with the
+///    query on a shared vertex or a dyadic point of a shared edge (inside
+///    the union), or a few ulps off it;
+///  - ray kinds: the same embedded in 3D with a ray through the shared
+///    point, or the faces around a vertex or edge of a closed mesh
+///    (triangle meshes; for ray-polygon also a cube of quads and pentagonal
+///    and hexagonal prisms) with a ray entering the solid exactly there.
+///    Half of the triangle corners are transformed by a non-singular family,
+///    rounded in double, with the ray through the point computed exactly.
+GeneratedCells generate_cells(Kind kind, std::uint64_t seed, std::uint64_t index, bool float_inputs);
 
 }  // namespace polyaudit

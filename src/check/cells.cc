@@ -1,0 +1,234 @@
+#include "polyaudit/check/cells.h"
+
+#include <algorithm>
+#include <tuple>
+
+#include "polyaudit/check/domain.h"
+#include "polyaudit/oracle/oracle.h"
+#include "polyaudit/oracle/predicates.h"
+
+namespace polyaudit {
+namespace {
+
+/// Vertices of cell k as points of the plane or of space, for edge matching.
+template <class P>
+const std::vector<P>& vertices(const Case& cell);
+template <>
+const std::vector<Point2>& vertices<Point2>(const Case& cell) {
+  return cell.polygon2;
+}
+template <>
+const std::vector<Point3>& vertices<Point3>(const Case& cell) {
+  return cell.polygon3;
+}
+
+/// True when some other cell has the edge b -> a (or a -> b: a mis-oriented twin still closes the seam).
+template <class P>
+bool edge_shared(const Case& c, std::size_t self, P a, P b) {
+  for (std::size_t k = 0; k < c.cells.size(); ++k) {
+    if (k == self) continue;
+    const std::vector<P>& v = vertices<P>(c.cells[k]);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const P& x = v[i];
+      const P& y = v[(i + 1) % v.size()];
+      if ((x == b && y == a) || (x == a && y == b)) return true;
+    }
+  }
+  return false;
+}
+
+/// The point lies on cell k's boundary at truth.index: every edge of every
+/// cell through it must be shared, or it is on the union's outer boundary.
+template <class P>
+bool inside_union(const Case& c, const std::vector<Truth>& truths) {
+  for (std::size_t k = 0; k < c.cells.size(); ++k) {
+    const Truth& t = truths[k];
+    if (t.boundary == Boundary::none) continue;
+    const std::vector<P>& v = vertices<P>(c.cells[k]);
+    const std::size_t n = v.size(), i = std::size_t(t.index);
+    if (t.boundary == Boundary::edge) {
+      if (!edge_shared(c, k, v[i], v[(i + 1) % n])) return false;
+    } else {
+      if (!edge_shared(c, k, v[i], v[(i + 1) % n]) || !edge_shared(c, k, v[(i + n - 1) % n], v[i])) return false;
+    }
+  }
+  return true;
+}
+
+/// Which way the direction d crosses a planar cell: at its lowest vertex in
+/// (x, y, z) order, a convex corner, unless its neighbours are collinear with it.
+Orientation crossing_sign(const Polygon3& cell, Point3 d) {
+  const auto lowest = std::min_element(cell.begin(), cell.end(), [](Point3 a, Point3 b) {
+    return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+  });
+  const std::size_t n = cell.size(), i = std::size_t(lowest - cell.begin());
+  return crossing_direction(cell[(i + n - 1) % n], cell[i], cell[(i + 1) % n], d);
+}
+
+// --- how many times the cells turn around a shared point ----------------------
+
+/// A point in exact rationals: the plane's, or space seen along the ray.
+struct Q2 {
+  mpq_class x, y;
+};
+Q2 minus(const Q2& a, const Q2& b) { return {a.x - b.x, a.y - b.y}; }
+int half(const Q2& v) { return v.y > 0 || (v.y == 0 && v.x > 0) ? 0 : 1; }  // [0, pi) or [pi, 2 pi)
+/// Angle order of two directions in [0, 2 pi), exactly.
+bool angle_less(const Q2& a, const Q2& b) {
+  if (half(a) != half(b)) return half(a) < half(b);
+  return a.x * b.y - a.y * b.x > 0;
+}
+
+/// A vector in exact rationals.
+struct Q3 {
+  mpq_class x, y, z;
+};
+Q3 cross(const Q3& a, const Q3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+mpq_class dot(const Q3& a, const Q3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Q3 exact(Point3 p) { return {p.x, p.y, p.z}; }
+
+/// The plane of a cells case: the plane itself, or space seen along the ray
+/// (coordinates on two exact axes u, w perpendicular to its direction).
+struct View {
+  bool rays = false;
+  Q3 u, w;
+  Q2 operator()(const Q3& p) const { return {dot(p, u), dot(p, w)}; }
+  std::vector<Q2> cell(const Case& cell) const {
+    std::vector<Q2> out;
+    if (!rays)
+      for (Point2 p : cell.polygon2) out.push_back({p.x, p.y});
+    else
+      for (Point3 p : cell.polygon3) out.push_back((*this)(exact(p)));
+    return out;
+  }
+};
+
+View view_of(const Case& c) {
+  View v;
+  v.rays = is_ray_kind(c.kind);
+  if (!v.rays) return v;
+  const Point3 d = c.ray.direction;
+  const double ax = std::fabs(d.x), ay = std::fabs(d.y), az = std::fabs(d.z);
+  const Q3 axis = ax <= ay && ax <= az ? Q3{1, 0, 0} : ay <= az ? Q3{0, 1, 0} : Q3{0, 0, 1};
+  v.u = cross(exact(d), axis);
+  v.w = cross(exact(d), v.u);
+  return v;
+}
+
+/// True when the cells around a shared point cover a neighbourhood of it
+/// exactly once: each cell's corner (or half plane, on an edge) there, taken
+/// anticlockwise from its interior side, and the angle 0 is in exactly one.
+/// In 3D the cells are seen along the ray. Degenerate corners fail.
+bool covers_once(const Case& c, const std::vector<Truth>& truths) {
+  const View view = view_of(c);
+  Q2 q{c.query2.x, c.query2.y};
+  int turns = 0;
+  for (std::size_t k = 0; k < c.cells.size(); ++k) {
+    const Truth& t = truths[k];
+    if (t.boundary == Boundary::none) continue;
+    const std::vector<Q2> v = view.cell(c.cells[k]);
+    if (view.rays) q = view(Q3{t.hit_point[0], t.hit_point[1], t.hit_point[2]});
+    const std::size_t n = v.size(), i = std::size_t(t.index);
+    // The cell's orientation, at its lowest vertex (a convex corner of a simple polygon)
+    std::size_t low = 0;
+    for (std::size_t j = 1; j < n; ++j)
+      if (v[j].x < v[low].x || (v[j].x == v[low].x && v[j].y < v[low].y)) low = j;
+    const Q2 pl = minus(v[(low + n - 1) % n], v[low]), nl = minus(v[(low + 1) % n], v[low]);
+    const mpq_class turn = nl.x * pl.y - nl.y * pl.x;  // > 0: anticlockwise
+    if (turn == 0) return false;
+    Q2 next = minus(v[(i + 1) % n], q), prev = minus(t.boundary == Boundary::edge ? v[i] : v[(i + n - 1) % n], q);
+    if (turn < 0) std::swap(next, prev);
+    // The interior corner runs anticlockwise from `next` to `prev`
+    if (angle_less(next, prev) == angle_less(prev, next)) return false;  // a corner of angle 0
+    const bool next_at_zero = next.y == 0 && next.x > 0, prev_at_zero = prev.y == 0 && prev.x > 0;
+    if (next_at_zero || (angle_less(prev, next) && !prev_at_zero)) ++turns;
+  }
+  return turns == 1;
+}
+
+bool claims(Kind kind, const ImplAnswer& a) {
+  return is_ray_kind(kind) ? a.ray.hit != Hit::miss : a.side != Side::outside;
+}
+
+}  // namespace
+
+Mismatches cells_class(Kind k) {
+  if (is_point_kind(k)) return Mismatches(Mismatch::partition);
+  if (is_ray_kind(k)) return Mismatches(Mismatch::watertight);
+  return 0;
+}
+
+CellsTruth cells_truth(const Case& c, bool second_oracle) {
+  CellsTruth out;
+  const bool rays = is_ray_kind(c.kind);
+  int sharing = 0, covering = 0;
+  for (std::size_t k = 0; k < c.cells.size(); ++k) {
+    const Case cell = cell_case(c, k);
+    out.cells.push_back(cgal_truth(cell));
+    const Truth& t = out.cells.back();
+    if (!t.internal_error.empty()) return out.premise = Premise::oracles_disagree, out;
+    if (second_oracle && !truth_difference(t, gmp_truth(cell)).empty()) return out.premise = Premise::oracles_disagree, out;
+    if (rays && t.meet != PlaneMeet::crosses) return out;
+    if (t.boundary != Boundary::none)
+      ++sharing;
+    else if (covered(t.winding, FillRule::evenodd))
+      ++covering;
+  }
+  if (rays) {
+    // The ray must cross the surface there, not graze a fold: every cell's
+    // plane crossed the same way (a flat fan always is)
+    const Orientation first = crossing_sign(c.cells[0].polygon3, c.ray.direction);
+    for (const Case& cell : c.cells)
+      if (first == Orientation::zero || crossing_sign(cell.polygon3, c.ray.direction) != first) return out;
+  }
+  if (covering == 1 && sharing == 0) {
+    out.premise = Premise::holds;
+  } else if (covering == 0 && sharing >= 2) {
+    out.shared = true;
+    const bool inner = rays ? inside_union<Point3>(c, out.cells) : inside_union<Point2>(c, out.cells);
+    bool simple = true;
+    if (!rays)
+      for (const Case& cell : c.cells) simple &= simple_polygon(cell.polygon2);
+    if (inner && simple && covers_once(c, out.cells)) out.premise = Premise::holds;
+  }
+  return out;
+}
+
+CellsVerdict check_cells(const Impl& impl, const Case& c, const CellsTruth& truth, Scratch& s) {
+  CellsVerdict v;
+  if (truth.premise != Premise::holds || !applies(impl, c.kind)) return v;
+  const bool rays = is_ray_kind(c.kind);
+  // A ray hit outside the implementation's t range promises nothing
+  if (rays && range_place(truth.cells[0], impl.t_range) != RangePlace::within) return v;
+  int boundary_answers_on_shared = 0, sharing = 0;
+  for (std::size_t k = 0; k < c.cells.size(); ++k) {
+    v.answers.push_back(run_impl(impl, cell_case(c, k), s));
+    const ImplAnswer& a = v.answers.back();
+    if (a.outcome != Outcome::answered) return v;  // a crash is the per-case check's finding
+    if (claims(c.kind, a)) ++v.claims;
+    if (truth.cells[k].boundary != Boundary::none) {
+      ++sharing;
+      if (a.side == Side::boundary) ++boundary_answers_on_shared;
+    }
+  }
+  bool ok = true;
+  if (!truth.shared) {
+    ok = v.claims == 1;
+  } else if (rays) {
+    if (impl.policy == Policy::open) return v;
+    ok = impl.policy == Policy::half_open ? v.claims == 1 : v.claims >= 1;
+  } else {
+    switch (impl.policy) {
+      case Policy::half_open: ok = v.claims == 1; break;
+      case Policy::closed: ok = v.claims >= 1; break;
+      case Policy::open: ok = v.claims == 0; break;
+      case Policy::reports_boundary: ok = boundary_answers_on_shared == sharing && v.claims == sharing; break;
+      case Policy::any: return v;
+    }
+  }
+  v.judged = true;
+  if (!ok) v.mismatch = cells_class(c.kind);
+  return v;
+}
+
+}  // namespace polyaudit

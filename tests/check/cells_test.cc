@@ -1,0 +1,109 @@
+// The cells checks: what each policy promises on a shared point, the premise
+// (both oracles, the union's interior, one turn around the point), and the
+// generated cells cases of every kind.
+#include <boost/test/unit_test.hpp>
+
+#include "check/test_impls.h"
+#include "polyaudit/cases/case_json.h"
+#include "polyaudit/check/cells.h"
+#include "polyaudit/generate/generators.h"
+#include "test_print.h"
+
+namespace polyaudit::testing {
+namespace {
+
+/// The unit square split along its diagonal, and a query on the diagonal.
+Case split_square(Point2 q) {
+  Case c;
+  c.kind = Kind::point_in_polygon;
+  c.cells.resize(2);
+  c.cells[0].polygon2 = {{0, 0}, {1, 0}, {1, 1}};
+  c.cells[1].polygon2 = {{0, 0}, {1, 1}, {0, 1}};
+  c.query2 = q;
+  return c;
+}
+
+Mismatches judge(PointTestFn fn, Policy policy, const Case& c) {
+  const Impl impl = [&] {
+    Impl i = make_impl("cells", {Kind::point_in_polygon}, policy);
+    i.point = fn;
+    return i;
+  }();
+  Scratch s;
+  const CellsVerdict v = check_cells(impl, c, cells_truth(c, true), s);
+  BOOST_TEST(v.judged);
+  return v.mismatch;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(check)
+
+BOOST_AUTO_TEST_CASE(each_policy_promises_its_own_claims_on_a_shared_point) {
+  const Case c = split_square({0.5, 0.5});
+  const CellsTruth t = cells_truth(c, true);
+  BOOST_TEST(int(t.premise) == int(Premise::holds));
+  BOOST_TEST(t.shared);
+  const Mismatches part = Mismatches(Mismatch::partition);
+  // Both cells claim it: right for closed, wrong for half-open and open
+  BOOST_TEST(judge(closed_point, Policy::closed, c) == 0u);
+  BOOST_TEST(judge(closed_point, Policy::half_open, c) == part);
+  BOOST_TEST(judge(closed_point, Policy::open, c) == part);
+  // Neither claims it: right for open only
+  BOOST_TEST(judge(open_point, Policy::open, c) == 0u);
+  BOOST_TEST(judge(open_point, Policy::closed, c) == part);
+  BOOST_TEST(judge(open_point, Policy::half_open, c) == part);
+  // Both say "boundary": reports-boundary's promise
+  BOOST_TEST(judge(exact_point, Policy::reports_boundary, c) == 0u);
+  BOOST_TEST(judge(closed_point, Policy::reports_boundary, c) == part);
+}
+
+BOOST_AUTO_TEST_CASE(a_point_inside_one_cell_must_be_claimed_once_under_every_policy) {
+  const Case c = split_square({0.75, 0.25});
+  const CellsTruth t = cells_truth(c, true);
+  BOOST_TEST(int(t.premise) == int(Premise::holds));
+  BOOST_TEST(!t.shared);
+  for (Policy p : {Policy::closed, Policy::open, Policy::half_open, Policy::any})
+    BOOST_TEST(judge(exact_point, p, c) == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(the_premise_needs_the_unions_interior_and_one_turn) {
+  // On the outer boundary (a corner and an edge of the square): no promise
+  BOOST_TEST(int(cells_truth(split_square({0, 0}), true).premise) == int(Premise::fails));
+  BOOST_TEST(int(cells_truth(split_square({0.5, 0}), true).premise) == int(Premise::fails));
+  // A cell collapsed to a segment covers nothing
+  Case flat = split_square({0.5, 0.5});
+  flat.cells[1].polygon2 = {{0, 0}, {1, 1}, {0.5, 0.5}};
+  BOOST_TEST(int(cells_truth(flat, true).premise) == int(Premise::fails));
+  // Two cells on the same side of the shared edge (an overlap, not a partition)
+  Case folded = split_square({0.5, 0.5});
+  folded.cells[1].polygon2 = {{0, 0}, {1, 1}, {1, 0.5}};
+  BOOST_TEST(int(cells_truth(folded, true).premise) == int(Premise::fails));
+}
+
+BOOST_AUTO_TEST_CASE(generated_cells_cases_hold_their_premise_and_round_trip) {
+  for (Kind k : kAllKinds) {
+    if (!has_cells_checks(k)) continue;
+    int holds = 0;
+    const int n = 300;
+    for (int i = 0; i < n; ++i) {
+      const GeneratedCells g = generate_cells(k, 7, std::uint64_t(i), i % 3 == 0);
+      BOOST_TEST_REQUIRE(g.value.cells.size() >= 2u);
+      const CellsTruth t = cells_truth(g.value, true);
+      BOOST_TEST(int(t.premise) != int(Premise::oracles_disagree));
+      holds += t.premise == Premise::holds;
+      // Exact queries are shared (a nudge along an edge may stay on it)
+      if (t.premise == Premise::holds && !has(g.classes, CaseClass::near_hit)) BOOST_TEST(t.shared);
+      Case back;
+      std::string err;
+      BOOST_TEST_REQUIRE(case_from_json(case_to_json(g.value), &back, &err), err);
+      BOOST_TEST(bitwise_equal(back, g.value));
+    }
+    BOOST_TEST_MESSAGE(name(k) << ": premise holds on " << holds << " of " << n);
+    BOOST_TEST(holds >= n * 9 / 10, name(k) << ": the premise holds on " << holds << " of " << n);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace polyaudit::testing
