@@ -119,6 +119,7 @@ expect max-t-ulps-on-point 2 "--max-t-ulps applies to ray kinds" -- \
 expect bad-domain 2 "domain item 'round'" -- "$PA" audit --plugin "$BAD:pnpoly_quiet" --test point-in-polygon --domain round
 
 . "$HERE/plugin_contract_test.sh"
+. "$HERE/plugin_cells_test.sh"
 
 # A custom audit binary with its own registered implementation
 expect custom-binary 1 'mine/halfspace-eps +point-in-triangle' -- "$CUSTOM" audit --impl 'mine/*' --cases 512
