@@ -83,6 +83,7 @@ add_library(pa_generate STATIC
   src/generate/shapes.cc
   src/generate/generators.cc
   src/generate/cells.cc
+  src/generate/multipolygon.cc
   src/generate/uniform.cc
   src/generate/byte_decoder.cc)
 target_link_libraries(pa_generate PUBLIC pa_cases)

@@ -14,7 +14,8 @@ cmake -S "$SOURCE_DIR" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_EXE_LINKER_FLAGS="-Wl,-rpath,'\$ORIGIN/lib'" \
   -DPOLYAUDIT_FUZZ_ENGINE="$LIB_FUZZING_ENGINE" -DPOLYAUDIT_BUILD_TESTS=OFF
 cmake --build "$BUILD_DIR" -j"$(nproc)" --target polyaudit \
-  fuzz_point_in_polygon fuzz_point_in_convex_polygon fuzz_point_in_triangle fuzz_ray_triangle \
+  fuzz_point_in_polygon fuzz_point_in_convex_polygon fuzz_point_in_triangle fuzz_point_in_multipolygon \
+  fuzz_ray_triangle \
   fuzz_ray_polygon fuzz_barycentric fuzz_affine_barycentric fuzz_case_parser
 
 mkdir -p "$OUT/lib"

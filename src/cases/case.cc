@@ -19,6 +19,43 @@ bool same(const std::vector<P>& a, const std::vector<P>& b) {
 
 }  // namespace
 
+std::size_t ring_count(const Case& c) {
+  if (c.kind != Kind::point_in_multipolygon) return 1;
+  return c.ring_start.empty() ? 0 : c.ring_start.size() - 1;  // a cells case's rings are its cells'
+}
+
+std::pair<std::size_t, std::size_t> ring_span(const Case& c, std::size_t k) {
+  if (c.kind == Kind::point_in_multipolygon) return {c.ring_start[k], c.ring_start[k + 1]};
+  return {0, is_planar_kind(c.kind) ? c.polygon2.size() : c.polygon3.size()};
+}
+
+namespace {
+std::pair<std::size_t, std::size_t> ring_of(const Case& c, std::size_t i) {
+  for (std::size_t k = 0; k + 1 < ring_count(c); ++k)
+    if (i < c.ring_start[k + 1]) return ring_span(c, k);
+  return ring_span(c, ring_count(c) - 1);
+}
+}  // namespace
+
+std::size_t ring_next(const Case& c, std::size_t i) {
+  const auto [first, last] = ring_of(c, i);
+  return i + 1 == last ? first : i + 1;
+}
+
+std::size_t ring_prev(const Case& c, std::size_t i) {
+  const auto [first, last] = ring_of(c, i);
+  return i == first ? last - 1 : i - 1;
+}
+
+Case ring_case(const Case& c, std::size_t k) {
+  Case r;
+  r.kind = Kind::point_in_polygon;
+  const auto [first, last] = ring_span(c, k);
+  r.polygon2.assign(c.polygon2.begin() + std::ptrdiff_t(first), c.polygon2.begin() + std::ptrdiff_t(last));
+  r.query2 = c.query2;
+  return r;
+}
+
 Case cell_case(const Case& c, std::size_t k) {
   Case cell = c.cells[k];
   cell.kind = c.kind;
@@ -48,9 +85,10 @@ std::vector<double> case_coordinates(const Case& c) {
 }
 
 bool bitwise_equal(const Case& a, const Case& b) {
-  if (a.kind != b.kind || a.cells.size() != b.cells.size()) return false;
+  if (a.kind != b.kind || a.cells.size() != b.cells.size() || a.ring_start != b.ring_start) return false;
   for (std::size_t k = 0; k < a.cells.size(); ++k)
-    if (!same(a.cells[k].polygon2, b.cells[k].polygon2) || !same(a.cells[k].polygon3, b.cells[k].polygon3))
+    if (!same(a.cells[k].polygon2, b.cells[k].polygon2) || !same(a.cells[k].polygon3, b.cells[k].polygon3) ||
+        a.cells[k].ring_start != b.cells[k].ring_start)
       return false;
   if (is_planar_kind(a.kind)) return same(a.polygon2, b.polygon2) && same(a.query2, b.query2);
   if (!same(a.polygon3, b.polygon3)) return false;

@@ -30,7 +30,25 @@ json points(const std::vector<P>& ps) {
   return a;
 }
 
-const char* polygon_field(Kind k) { return is_triangle_kind(k) ? "triangle" : "polygon"; }
+const char* polygon_field(Kind k) {
+  return k == Kind::point_in_multipolygon ? "rings" : is_triangle_kind(k) ? "triangle" : "polygon";
+}
+
+/// A multipolygon's rings: [[[x, y], ...], ...].
+json rings(const Case& c) {
+  json a = json::array();
+  for (std::size_t k = 0; k < ring_count(c); ++k) {
+    const auto [first, last] = ring_span(c, k);
+    a.push_back(points(Polygon2(c.polygon2.begin() + std::ptrdiff_t(first), c.polygon2.begin() + std::ptrdiff_t(last))));
+  }
+  return a;
+}
+
+/// The polygon of c as written: its vertices, or its rings.
+json shape(const Case& c) {
+  if (c.kind == Kind::point_in_multipolygon) return rings(c);
+  return is_planar_kind(c.kind) ? points(c.polygon2) : points(c.polygon3);
+}
 
 // --- reading -------------------------------------------------------------
 
@@ -111,6 +129,22 @@ struct Reader {
       if (!(this->*read_point)((*j)[i], fmt::format("{}[{}]", field, i), &(*out)[i])) return false;
     return true;
   }
+  /// A multipolygon's rings at j (the field's value), into c.
+  bool rings(const json& j, const std::string& field, Case* c) const {
+    if (!j.is_array()) return fail(field, fmt::format("expected an array of rings, got {}", j.type_name()));
+    if (j.empty()) return fail(field, "need at least 1 ring");
+    c->polygon2.clear();
+    c->ring_start = {0};
+    for (std::size_t k = 0; k < j.size(); ++k) {
+      Polygon2 ring;
+      if (!vertices(j[k], fmt::format("{}[{}]", field, k), Kind::point_in_polygon, &ring, &Reader::point2)) return false;
+      if (c->polygon2.size() + ring.size() > kMaxVertices)
+        return fail(field, fmt::format("more than the limit of {} vertices in all", kMaxVertices));
+      c->polygon2.insert(c->polygon2.end(), ring.begin(), ring.end());
+      c->ring_start.push_back(c->polygon2.size());
+    }
+    return true;
+  }
   const json* member(const json& obj, const std::string& key) const {
     auto it = obj.find(key);
     if (it == obj.end()) {
@@ -131,7 +165,10 @@ bool read_cells(const Reader& r, const json& obj, Case* c, std::vector<P> Case::
   c->cells.resize(cells.size());
   for (std::size_t k = 0; k < cells.size(); ++k) {
     c->cells[k].kind = c->kind;
-    if (!r.vertices(cells[k], fmt::format("cells[{}]", k), c->kind, &(c->cells[k].*poly), read_point)) return false;
+    const std::string field = fmt::format("cells[{}]", k);
+    if (c->kind == Kind::point_in_multipolygon ? !r.rings(cells[k], field, &c->cells[k])
+                                               : !r.vertices(cells[k], field, c->kind, &(c->cells[k].*poly), read_point))
+      return false;
   }
   return true;
 }
@@ -155,7 +192,7 @@ nlohmann::json case_to_json(const Case& c) {
   const char* poly = polygon_field(c.kind);
   if (is_cells_case(c)) {
     json cells = json::array();
-    for (const Case& cell : c.cells) cells.push_back(is_planar_kind(c.kind) ? points(cell.polygon2) : points(cell.polygon3));
+    for (const Case& cell : c.cells) cells.push_back(shape(cell));
     j["cells"] = cells;
     if (is_planar_kind(c.kind))
       j["query"] = point(c.query2);
@@ -164,7 +201,7 @@ nlohmann::json case_to_json(const Case& c) {
     return j;
   }
   if (is_planar_kind(c.kind)) {
-    j[poly] = points(c.polygon2);
+    j[poly] = shape(c);
     j["query"] = point(c.query2);
   } else if (is_ray_kind(c.kind)) {
     j[poly] = points(c.polygon3);
@@ -202,7 +239,12 @@ bool case_from_json(const nlohmann::json& in, Case* out, std::string* err) {
   if (cells && !(is_planar_kind(c.kind) ? read_cells(r, j, &c, &Case::polygon2, &Reader::point2)
                                         : read_cells(r, j, &c, &Case::polygon3, &Reader::point3)))
     return false;
-  if (is_planar_kind(c.kind)) {
+  if (c.kind == Kind::point_in_multipolygon && !cells) {
+    const json* rs = r.member(j, "rings");
+    if (!rs || !r.rings(*rs, "rings", &c)) return false;
+    const json* q = r.member(j, "query");
+    if (!q || !r.point2(*q, "query", &c.query2)) return false;
+  } else if (is_planar_kind(c.kind)) {
     if (!cells && !r.polygon(j, c.kind, &c.polygon2, &Reader::point2)) return false;
     const json* q = r.member(j, "query");
     if (!q || !r.point2(*q, "query", &c.query2)) return false;

@@ -27,10 +27,11 @@ template <class P>
 bool edge_shared(const Case& c, std::size_t self, P a, P b) {
   for (std::size_t k = 0; k < c.cells.size(); ++k) {
     if (k == self) continue;
-    const std::vector<P>& v = vertices<P>(c.cells[k]);
+    const Case& cell = c.cells[k];
+    const std::vector<P>& v = vertices<P>(cell);
     for (std::size_t i = 0; i < v.size(); ++i) {
       const P& x = v[i];
-      const P& y = v[(i + 1) % v.size()];
+      const P& y = v[ring_next(cell, i)];
       if ((x == b && y == a) || (x == a && y == b)) return true;
     }
   }
@@ -44,13 +45,11 @@ bool inside_union(const Case& c, const std::vector<Truth>& truths) {
   for (std::size_t k = 0; k < c.cells.size(); ++k) {
     const Truth& t = truths[k];
     if (t.boundary == Boundary::none) continue;
-    const std::vector<P>& v = vertices<P>(c.cells[k]);
-    const std::size_t n = v.size(), i = std::size_t(t.index);
-    if (t.boundary == Boundary::edge) {
-      if (!edge_shared(c, k, v[i], v[(i + 1) % n])) return false;
-    } else {
-      if (!edge_shared(c, k, v[i], v[(i + 1) % n]) || !edge_shared(c, k, v[(i + n - 1) % n], v[i])) return false;
-    }
+    const Case& cell = c.cells[k];
+    const std::vector<P>& v = vertices<P>(cell);
+    const std::size_t i = std::size_t(t.index), next = ring_next(cell, i), prev = ring_prev(cell, i);
+    if (!edge_shared(c, k, v[i], v[next])) return false;
+    if (t.boundary == Boundary::vertex && !edge_shared(c, k, v[prev], v[i])) return false;
   }
   return true;
 }
@@ -128,15 +127,19 @@ bool covers_once(const Case& c, const std::vector<Truth>& truths) {
     if (t.boundary == Boundary::none) continue;
     const std::vector<Q2> v = view.cell(c.cells[k]);
     if (view.rays) q = view(Q3{t.hit_point[0], t.hit_point[1], t.hit_point[2]});
-    const std::size_t n = v.size(), i = std::size_t(t.index);
-    // The cell's orientation, at its lowest vertex (a convex corner of a simple polygon)
-    std::size_t low = 0;
-    for (std::size_t j = 1; j < n; ++j)
+    const Case& cell = c.cells[k];
+    const std::size_t i = std::size_t(t.index);
+    // The cell's orientation: its first ring's, at its lowest vertex (a convex
+    // corner of a simple ring). Its interior is left of every edge of every
+    // ring when anticlockwise (GeoJSON's holes run clockwise), else right
+    const auto [first, last] = ring_span(cell, 0);
+    std::size_t low = first;
+    for (std::size_t j = first + 1; j < last; ++j)
       if (v[j].x < v[low].x || (v[j].x == v[low].x && v[j].y < v[low].y)) low = j;
-    const Q2 pl = minus(v[(low + n - 1) % n], v[low]), nl = minus(v[(low + 1) % n], v[low]);
+    const Q2 pl = minus(v[ring_prev(cell, low)], v[low]), nl = minus(v[ring_next(cell, low)], v[low]);
     const mpq_class turn = nl.x * pl.y - nl.y * pl.x;  // > 0: anticlockwise
     if (turn == 0) return false;
-    Q2 next = minus(v[(i + 1) % n], q), prev = minus(t.boundary == Boundary::edge ? v[i] : v[(i + n - 1) % n], q);
+    Q2 next = minus(v[ring_next(cell, i)], q), prev = minus(t.boundary == Boundary::edge ? v[i] : v[ring_prev(cell, i)], q);
     if (turn < 0) std::swap(next, prev);
     // The interior corner runs anticlockwise from `next` to `prev`
     if (angle_less(next, prev) == angle_less(prev, next)) return false;  // a corner of angle 0
@@ -188,7 +191,8 @@ CellsTruth cells_truth(const Case& c, bool second_oracle) {
     const bool inner = rays ? inside_union<Point3>(c, out.cells) : inside_union<Point2>(c, out.cells);
     bool simple = true;
     if (!rays)
-      for (const Case& cell : c.cells) simple &= simple_polygon(cell.polygon2);
+      for (const Case& cell : c.cells)
+        for (std::size_t r = 0; r < ring_count(cell); ++r) simple &= simple_polygon(ring_case(cell, r).polygon2);
     if (inner && simple && covers_once(c, out.cells)) out.premise = Premise::holds;
   }
   return out;

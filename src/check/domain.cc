@@ -99,6 +99,11 @@ bool float_exact(const Case& c) {
 
 bool in_domain(const Domain& d, const Case& c) {
   if (d.everything()) return true;
+  if (c.kind == Kind::point_in_multipolygon) {  // every ring, each judged as a polygon of its own
+    for (std::size_t k = 0; k < ring_count(c); ++k)
+      if (!in_domain(d, ring_case(c, k))) return false;
+    return true;
+  }
   for (double v : case_coordinates(c)) {
     if (d.finite && !std::isfinite(v)) return false;
     if (v != 0 && (std::fabs(v) < d.min_magnitude || std::fabs(v) > d.max_magnitude)) return false;

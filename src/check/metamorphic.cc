@@ -40,10 +40,18 @@ bool rewrite_case(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
   if (!is_point_kind(c.kind) && !is_ray_kind(c.kind)) return false;
   *out = c;
   if (r != Rewrite::scale) {
-    if (is_point_kind(c.kind))
+    if (c.kind == Kind::point_in_multipolygon) {  // each ring on its own (reversing all keeps both rules' answers)
+      for (std::size_t k = 0; k < ring_count(c); ++k) {
+        const auto [first, last] = ring_span(c, k);
+        Polygon2 ring(c.polygon2.begin() + std::ptrdiff_t(first), c.polygon2.begin() + std::ptrdiff_t(last));
+        rotate_reverse(ring, r, salt + k);
+        std::copy(ring.begin(), ring.end(), out->polygon2.begin() + std::ptrdiff_t(first));
+      }
+    } else if (is_point_kind(c.kind)) {
       rotate_reverse(out->polygon2, r, salt);
-    else
+    } else {
       rotate_reverse(out->polygon3, r, salt);
+    }
     return true;
   }
   const int k = int(1 + salt % 8) * (salt & 8 ? -1 : 1);

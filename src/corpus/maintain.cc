@@ -117,10 +117,16 @@ CorpusStatus write_fuzz_seeds(const std::string& dir, const std::string& out_dir
     std::error_code ec;
     fs::create_directories(kind_dir, ec);
     fs::create_directories(parser_dir, ec);
-    const auto bytes = encode_case(e.value);
-    if (!write_file_atomically((kind_dir / e.signature).string(), std::string(bytes.begin(), bytes.end()), err) ||
-        !write_file_atomically((parser_dir / e.signature).string(), case_to_json(e.value).dump(), err))
+    if (!write_file_atomically((parser_dir / e.signature).string(), case_to_json(e.value).dump(), err))
       return CorpusStatus::write_error;
+    // The kind's target takes one case: a cells case gives one seed per cell
+    const std::size_t seeds = is_cells_case(e.value) ? e.value.cells.size() : 1;
+    for (std::size_t k = 0; k < seeds; ++k) {
+      const auto bytes = encode_case(is_cells_case(e.value) ? cell_case(e.value, k) : e.value);
+      const std::string file = is_cells_case(e.value) ? fmt::format("{}-cell{}", e.signature, k) : e.signature;
+      if (!write_file_atomically((kind_dir / file).string(), std::string(bytes.begin(), bytes.end()), err))
+        return CorpusStatus::write_error;
+    }
     ++*written;
   }
   return CorpusStatus::ok;

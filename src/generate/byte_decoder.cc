@@ -52,12 +52,23 @@ Case decode_case(Kind kind, const std::uint8_t* data, std::size_t size) {
   Bytes in{data, size};
   Case c;
   c.kind = kind;
-  const std::size_t n = is_triangle_kind(kind) ? 3 : 3 + in.next() % 126;
   std::vector<double> v;
   auto next = [&] {
     v.push_back(decode_value(in, v));
     return v.back();
   };
+  if (kind == Kind::point_in_multipolygon) {  // a ring count, then each ring's vertex count and vertices
+    const std::size_t rings = 1 + in.next() % 8;
+    c.ring_start = {0};
+    for (std::size_t k = 0; k < rings; ++k) {
+      const std::size_t m = 3 + in.next() % 61;
+      for (std::size_t i = 0; i < m; ++i) c.polygon2.push_back({next(), next()});
+      c.ring_start.push_back(c.polygon2.size());
+    }
+    c.query2 = {next(), next()};
+    return c;
+  }
+  const std::size_t n = is_triangle_kind(kind) ? 3 : 3 + in.next() % 126;
   if (is_planar_kind(kind)) {
     for (std::size_t i = 0; i < n; ++i) c.polygon2.push_back({next(), next()});
     c.query2 = {next(), next()};
@@ -79,6 +90,16 @@ Case decode_case(Kind kind, const std::uint8_t* data, std::size_t size) {
 
 std::vector<std::uint8_t> encode_case(const Case& c) {
   std::vector<std::uint8_t> out;
+  if (c.kind == Kind::point_in_multipolygon) {
+    out.push_back(std::uint8_t(ring_count(c) - 1));
+    for (std::size_t k = 0; k < ring_count(c); ++k) {
+      const auto [first, last] = ring_span(c, k);
+      out.push_back(std::uint8_t(last - first - 3));
+      for (std::size_t i = first; i < last; ++i) encode_value(out, c.polygon2[i].x), encode_value(out, c.polygon2[i].y);
+    }
+    encode_value(out, c.query2.x), encode_value(out, c.query2.y);
+    return out;
+  }
   if (!is_triangle_kind(c.kind))
     out.push_back(std::uint8_t((is_planar_kind(c.kind) ? c.polygon2.size() : c.polygon3.size()) - 3));
   if (is_planar_kind(c.kind)) {

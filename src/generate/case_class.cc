@@ -41,6 +41,10 @@ std::string_view name(CaseClass c) {
     case CaseClass::shear: return "shear";
     case CaseClass::translation: return "translation";
     case CaseClass::composition: return "composition";
+    case CaseClass::hole_touching: return "hole-touching";
+    case CaseClass::hole_on_outer: return "hole-on-outer";
+    case CaseClass::island: return "island";
+    case CaseClass::zero_area_ring: return "zero-area-ring";
   }
   return "?";
 }

@@ -19,10 +19,12 @@ using gen::IPoint;
 
 // --- planar subdivisions on the integer grid ----------------------------------------
 
-/// Cells over integer vertices, each an anticlockwise list of vertex indices.
+/// Cells over integer vertices, each an anticlockwise list of vertex indices
+/// (with, for multipolygons, clockwise holes).
 struct Subdivision {
   std::vector<IPoint> v;
   std::vector<std::vector<int>> cells;
+  std::map<std::size_t, std::vector<std::vector<int>>> holes;  ///< by cell
   int add(IPoint p) {
     v.push_back(p);
     return int(v.size()) - 1;
@@ -151,8 +153,23 @@ Subdivision chord_split(Rng& rng, Chords how) {
   return s;
 }
 
+/// A rectangle with a rectangular hole, and the island that fills the hole:
+/// the hole's edges are shared by the two cells (multipolygons only).
+Subdivision hole_and_island(Rng& rng) {
+  Subdivision s;
+  const std::int64_t w = 4 * rng.range(2, 16), h = 4 * rng.range(2, 16);
+  const std::int64_t x0 = rng.range(1, w / 4), x1 = rng.range(w / 2, w - 1), y0 = rng.range(1, h / 4),
+                     y1 = rng.range(h / 2, h - 1);
+  s.cells.push_back({s.add({0, 0}), s.add({w, 0}), s.add({w, h}), s.add({0, h})});
+  const int a = s.add({x0, y0}), b = s.add({x1, y0}), c = s.add({x1, y1}), d = s.add({x0, y1});
+  s.holes[0] = {{a, d, c, b}};
+  s.cells.push_back({a, b, c, d});
+  return s;
+}
+
 /// A subdivision whose cells the kind can be asked about.
 Subdivision subdivision(Rng& rng, Kind kind) {
+  if (kind == Kind::point_in_multipolygon && rng.chance(1, 3)) return hole_and_island(rng);
   const std::int64_t r = std::int64_t(1) << (2 + rng.below(10));
   const bool triangles = kind == Kind::point_in_triangle || kind == Kind::ray_triangle;
   const bool convex = kind == Kind::point_in_convex_polygon;
@@ -171,8 +188,12 @@ Subdivision subdivision(Rng& rng, Kind kind) {
 /// Directed edges (a, b) of every cell.
 std::set<std::pair<int, int>> directed_edges(const Subdivision& s) {
   std::set<std::pair<int, int>> e;
-  for (const auto& cell : s.cells)
-    for (std::size_t i = 0; i < cell.size(); ++i) e.insert({cell[i], cell[(i + 1) % cell.size()]});
+  auto ring = [&](const std::vector<int>& r) {
+    for (std::size_t i = 0; i < r.size(); ++i) e.insert({r[i], r[(i + 1) % r.size()]});
+  };
+  for (const auto& cell : s.cells) ring(cell);
+  for (const auto& [k, rings] : s.holes)
+    for (const auto& r : rings) ring(r);
   return e;
 }
 
@@ -221,10 +242,18 @@ GeneratedCells planar_cells(Kind kind, Rng& rng, bool float_inputs) {
   const int e = int(rng.range(float_inputs ? -20 : -30, float_inputs ? 20 : 30));
   GeneratedCells g;
   g.value.kind = kind;
-  for (const auto& cell : s.cells) {
+  for (std::size_t k = 0; k < s.cells.size(); ++k) {
     Case c;
     c.kind = kind;
-    for (int k : cell) c.polygon2.push_back(scaled(double(s.v[k].first), double(s.v[k].second), e));
+    auto ring = [&](const std::vector<int>& r) {
+      for (int i : r) c.polygon2.push_back(scaled(double(s.v[i].first), double(s.v[i].second), e));
+      c.ring_start.push_back(c.polygon2.size());
+    };
+    c.ring_start = {0};
+    ring(s.cells[k]);
+    if (auto it = s.holes.find(k); it != s.holes.end())
+      for (const auto& r : it->second) ring(r);
+    if (kind != Kind::point_in_multipolygon) c.ring_start.clear();
     g.value.cells.push_back(c);
   }
   Point2 q = scaled(p.x, p.y, e);

@@ -58,9 +58,20 @@ Generated planar_case(Kind kind, Rng& rng, const GenOptions& opt) {
   const auto family = kind == Kind::point_in_polygon          ? gen::ShapeFamily::any
                       : kind == Kind::point_in_convex_polygon ? gen::ShapeFamily::convex
                                                               : gen::ShapeFamily::triangle;
-  gen::Shape shape = gen::make_shape(rng, family);
+  gen::Shape shape;
+  Polygon2 query_ring;  // the ring the query is placed on or near
+  if (kind == Kind::point_in_multipolygon) {
+    gen::MultipolygonShape m = gen::make_multipolygon(rng);
+    shape.poly = std::move(m.xy), shape.classes = m.classes, g.value.ring_start = std::move(m.ring_start);
+    const std::size_t k = rng.below(g.value.ring_start.size() - 1);
+    query_ring.assign(shape.poly.begin() + std::ptrdiff_t(g.value.ring_start[k]),
+                      shape.poly.begin() + std::ptrdiff_t(g.value.ring_start[k + 1]));
+  } else {
+    shape = gen::make_shape(rng, family);
+    query_ring = shape.poly;
+  }
   g.classes = shape.classes;
-  const gen::QueryPlan plan = gen::make_query(rng, shape.poly, g.classes);
+  const gen::QueryPlan plan = gen::make_query(rng, query_ring, g.classes);
   std::vector<double> coords;
   for (Point2 p : shape.poly) coords.push_back(p.x), coords.push_back(p.y);
   coords.push_back(plan.point.x), coords.push_back(plan.point.y);

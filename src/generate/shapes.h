@@ -30,6 +30,17 @@ struct Shape {
 
 Shape make_shape(Rng& rng, ShapeFamily family);
 
+/// A multipolygon on the integer grid (|coordinate| < 2^9): an outer ring
+/// and holes, islands, touching or shared edges, or a zero-area ring; ring k
+/// is xy[ring_start[k] .. ring_start[k+1]).
+struct MultipolygonShape {
+  Polygon2 xy;
+  std::vector<std::size_t> ring_start;
+  CaseClasses classes = 0;
+};
+
+MultipolygonShape make_multipolygon(Rng& rng);
+
 /// Where to put the query, and whether to nudge it afterwards.
 struct QueryPlan {
   Point2 point;        ///< exact, on the grid or a dyadic point of an edge

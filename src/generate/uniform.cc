@@ -63,6 +63,17 @@ Generated generate_uniform(Kind kind, Rng& rng, bool float_inputs) {
   if (is_planar_kind(kind)) {
     c.polygon2 = to_polygon(poly, g);
     c.query2 = q;
+    if (kind != Kind::point_in_multipolygon) return out;
+    // More random rings, in either orientation
+    c.ring_start = {0, c.polygon2.size()};
+    for (std::uint64_t k = rng.below(3); k-- > 0;) {
+      std::vector<IPoint> ring;
+      do ring = random_polygon(rng, g, 3 + rng.below(6), false);
+      while (ring.size() < 3);
+      if (rng.chance(1, 2)) std::reverse(ring.begin(), ring.end());
+      for (Point2 p : to_polygon(ring, g)) c.polygon2.push_back(p);
+      c.ring_start.push_back(c.polygon2.size());
+    }
     return out;
   }
   // In 3D: the plane z = a x + b y, exact on the grid

@@ -36,10 +36,11 @@ constexpr std::array<std::pair<FillRule, std::string_view>, 2> kFillNames{{
     {FillRule::evenodd, "evenodd"},
     {FillRule::nonzero, "nonzero"},
 }};
-constexpr std::array<std::pair<Kind, std::string_view>, 7> kKindNames{{
+constexpr std::array<std::pair<Kind, std::string_view>, std::size(kAllKinds)> kKindNames{{
     {Kind::point_in_polygon, "point-in-polygon"},
     {Kind::point_in_convex_polygon, "point-in-convex-polygon"},
     {Kind::point_in_triangle, "point-in-triangle"},
+    {Kind::point_in_multipolygon, "point-in-multipolygon"},
     {Kind::ray_triangle, "ray-triangle"},
     {Kind::ray_polygon, "ray-polygon"},
     {Kind::barycentric, "barycentric"},

@@ -99,6 +99,45 @@ Side point_entry(const Polygon2& poly, Point2 q, Scratch& s) {
   return Test(lane_polygon<T>(poly, s), to_lane<T>(q));
 }
 
+// --- the same tests over every ring of a multipolygon --------------------------
+
+/// Crossings over all rings: their parity (even-odd), or their signed sum
+/// (non-zero); or the winding numbers of all rings summed.
+template <class T>
+Side rings_crossing_evenodd(std::span<const Vec2<T>> p, const std::vector<std::size_t>& starts, Vec2<T> q) {
+  bool odd = false;
+  for (std::size_t k = 0; k + 1 < starts.size(); ++k) odd ^= crossing_number_parity(p.subspan(starts[k], starts[k + 1] - starts[k]), q);
+  return odd ? Side::inside : Side::outside;
+}
+template <class T>
+Side rings_crossing_nonzero(std::span<const Vec2<T>> p, const std::vector<std::size_t>& starts, Vec2<T> q) {
+  long sum = 0;
+  for (std::size_t k = 0; k + 1 < starts.size(); ++k) sum += crossing_number_signed(p.subspan(starts[k], starts[k + 1] - starts[k]), q);
+  return sum != 0 ? Side::inside : Side::outside;
+}
+template <class T>
+long rings_winding(std::span<const Vec2<T>> p, const std::vector<std::size_t>& starts, Vec2<T> q) {
+  long sum = 0;
+  for (std::size_t k = 0; k + 1 < starts.size(); ++k) sum += winding_number_angles(p.subspan(starts[k], starts[k + 1] - starts[k]), q);
+  return sum;
+}
+template <class T>
+Side rings_winding_nonzero(std::span<const Vec2<T>> p, const std::vector<std::size_t>& starts, Vec2<T> q) {
+  return rings_winding(p, starts, q) != 0 ? Side::inside : Side::outside;
+}
+template <class T>
+Side rings_winding_evenodd(std::span<const Vec2<T>> p, const std::vector<std::size_t>& starts, Vec2<T> q) {
+  return rings_winding(p, starts, q) % 2 != 0 ? Side::inside : Side::outside;
+}
+
+template <class T>
+using RingsTest = Side (*)(std::span<const Vec2<T>>, const std::vector<std::size_t>&, Vec2<T>);
+
+template <class T, RingsTest<T> Test>
+Side multipolygon_entry(const Polygon2& xy, const std::vector<std::size_t>& starts, Point2 q, Scratch& s) {
+  return Test(lane_polygon<T>(xy, s), starts, to_lane<T>(q));
+}
+
 // --- ray tests --------------------------------------------------------------
 
 /// Ray/plane intersection, projection by the dominant normal axis, then Test.
@@ -207,20 +246,22 @@ struct LaneTable {
 /// The lecture's 2D point-in-polygon tests.
 template <class T>
 void add_point_tests(const LaneTable& t) {
-  const std::vector<Kind> any_polygon{Kind::point_in_polygon, Kind::point_in_convex_polygon, Kind::point_in_triangle};
+  // The crossing and winding tests also answer multipolygons: over every ring
+  const std::vector<Kind> any_polygon{Kind::point_in_polygon, Kind::point_in_convex_polygon, Kind::point_in_triangle,
+                                      Kind::point_in_multipolygon};
   const std::vector<Kind> convex{Kind::point_in_convex_polygon, Kind::point_in_triangle};
-  t.add("winding-angles-nonzero", "winding number by summed atan2 angles, nonzero rule", any_polygon, Policy::any,
-        FillRule::nonzero)
-      .point = point_entry<T, winding_nonzero<T>>;
-  t.add("winding-angles-evenodd", "winding number by summed atan2 angles, even-odd rule", any_polygon, Policy::any,
-        FillRule::evenodd)
-      .point = point_entry<T, winding_evenodd<T>>;
-  t.add("crossing-signed", "infinite ray test, +1/-1 per crossing (PNPOLY tie rule), nonzero rule", any_polygon,
-        Policy::half_open, FillRule::nonzero)
-      .point = point_entry<T, crossing_nonzero<T>>;
-  t.add("crossing-parity", "infinite ray test, crossing parity (PNPOLY), even-odd rule", any_polygon, Policy::half_open,
-        FillRule::evenodd)
-      .point = point_entry<T, crossing_evenodd<T>>;
+  Impl* i = &t.add("winding-angles-nonzero", "winding number by summed atan2 angles (over all rings), nonzero rule",
+                   any_polygon, Policy::any, FillRule::nonzero);
+  i->point = point_entry<T, winding_nonzero<T>>, i->multipolygon = multipolygon_entry<T, rings_winding_nonzero<T>>;
+  i = &t.add("winding-angles-evenodd", "winding number by summed atan2 angles (over all rings), even-odd rule",
+             any_polygon, Policy::any, FillRule::evenodd);
+  i->point = point_entry<T, winding_evenodd<T>>, i->multipolygon = multipolygon_entry<T, rings_winding_evenodd<T>>;
+  i = &t.add("crossing-signed", "infinite ray test, +1/-1 per crossing of any ring (PNPOLY tie rule), nonzero rule",
+             any_polygon, Policy::half_open, FillRule::nonzero);
+  i->point = point_entry<T, crossing_nonzero<T>>, i->multipolygon = multipolygon_entry<T, rings_crossing_nonzero<T>>;
+  i = &t.add("crossing-parity", "infinite ray test, crossing parity over all rings (PNPOLY), even-odd rule",
+             any_polygon, Policy::half_open, FillRule::evenodd);
+  i->point = point_entry<T, crossing_evenodd<T>>, i->multipolygon = multipolygon_entry<T, rings_crossing_evenodd<T>>;
   t.add("halfspace-convex", "half-space test for convex polygons, either orientation", convex, Policy::closed,
         FillRule::evenodd)
       .point = point_entry<T, halfspace<T>>;

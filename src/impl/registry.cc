@@ -70,7 +70,9 @@ ImplAnswer run_impl(const Impl& impl, const Case& c, Scratch& s) {
     return none;
   }
   ImplAnswer a;
-  if (is_point_kind(c.kind))
+  if (c.kind == Kind::point_in_multipolygon)
+    a.side = impl.multipolygon(c.polygon2, c.ring_start, c.query2, s);
+  else if (is_point_kind(c.kind))
     a.side = impl.point(c.polygon2, c.query2, s);
   else if (is_ray_kind(c.kind))
     a.ray = impl.ray(c.polygon3, c.ray, s);

@@ -98,6 +98,7 @@ class Search {
     for (bool progress = true; progress && !exhausted();) {
       progress = false;
       progress |= drop_cells();
+      progress |= drop_rings();
       progress |= drop_vertices();
       progress |= snap_coordinates();
       progress |= snap_shared_values();
@@ -132,6 +133,38 @@ class Search {
     return true;
   }
 
+  /// A multipolygon: each ring the finding does not need, keeping one.
+  bool drop_rings() {
+    if (out_.value.kind != Kind::point_in_multipolygon || is_cells_case(out_.value)) return false;
+    bool any = false;
+    for (std::size_t k = ring_count(out_.value); k-- > 0 && ring_count(out_.value) > 1 && !exhausted();) {
+      if (k >= ring_count(out_.value)) continue;  // a later ring went first
+      Case c = out_.value;
+      const auto [first, last] = ring_span(c, k);
+      c.polygon2.erase(c.polygon2.begin() + std::ptrdiff_t(first), c.polygon2.begin() + std::ptrdiff_t(last));
+      c.ring_start.erase(c.ring_start.begin() + std::ptrdiff_t(k + 1));
+      for (std::size_t j = k + 1; j < c.ring_start.size(); ++j) c.ring_start[j] -= last - first;
+      any |= accept(c, "drop_rings");
+    }
+    return any;
+  }
+
+  /// Erases vertices [start, start + chunk); a multipolygon's chunk must lie
+  /// in one ring and leave it 3 vertices. False when it cannot.
+  static bool erase_vertices(Case& c, std::size_t start, std::size_t chunk) {
+    if (c.kind == Kind::point_in_multipolygon) {
+      std::size_t k = 0;
+      while (c.ring_start[k + 1] <= start) ++k;
+      if (start + chunk > c.ring_start[k + 1] || c.ring_start[k + 1] - c.ring_start[k] - chunk < 3) return false;
+      for (std::size_t j = k + 1; j < c.ring_start.size(); ++j) c.ring_start[j] -= chunk;
+    }
+    if (is_planar_kind(c.kind))
+      c.polygon2.erase(c.polygon2.begin() + std::ptrdiff_t(start), c.polygon2.begin() + std::ptrdiff_t(start + chunk));
+    else
+      c.polygon3.erase(c.polygon3.begin() + std::ptrdiff_t(start), c.polygon3.begin() + std::ptrdiff_t(start + chunk));
+    return true;
+  }
+
   /// A cells case: each cell that the finding does not need, keeping two.
   bool drop_cells() {
     bool any = false;
@@ -152,10 +185,10 @@ class Search {
       for (std::size_t start = 0; start + chunk <= vertex_count(out_.value) && !exhausted();) {
         if (vertex_count(out_.value) - chunk < 3) break;
         Case c = out_.value;
-        if (is_planar_kind(c.kind))
-          c.polygon2.erase(c.polygon2.begin() + start, c.polygon2.begin() + start + chunk);
-        else
-          c.polygon3.erase(c.polygon3.begin() + start, c.polygon3.begin() + start + chunk);
+        if (!erase_vertices(c, start, chunk)) {
+          start += chunk;
+          continue;
+        }
         if (accept(c, "drop_vertices"))
           any = true;
         else

@@ -6,7 +6,9 @@
 //    one end is strictly above q, +1 upward with q strictly left, -1 downward
 //    with q strictly right. Off the boundary this is the winding number.
 #include <CGAL/Barycentric_coordinates_2/triangle_coordinates_2.h>
+#include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Polygon_with_holes_2.h>
 
 #include "exact_kernel.h"
 #include "polyaudit/oracle/oracle.h"
@@ -134,6 +136,52 @@ Truth point_truth(const Case& c) {
                                                      : t.boundary == Boundary::none && t.winding == 0;
     if (!agree) t.internal_error = "cgal oracle: bounded_side_2 disagrees with winding";
   }
+  return t;
+}
+
+// --- point-in-multipolygon ------------------------------------------------------
+
+/// Every ring alone, then combined; where the rings form one CGAL
+/// Polygon_with_holes_2 (a simple anticlockwise outer ring, simple clockwise
+/// holes), its answer must agree: inside the outer ring and in no hole is
+/// winding 1, outside the outer ring and every hole is winding 0.
+Truth multipolygon_truth(const Case& c) {
+  std::vector<Truth> rings;
+  for (std::size_t k = 0; k < ring_count(c); ++k) rings.push_back(point_truth(ring_case(c, k)));
+  Truth t = combine_rings(c, rings);
+  if (!t.internal_error.empty()) return t;
+  using Polygon = CGAL::Polygon_2<Epick>;
+  auto ring = [&](std::size_t k) {
+    Polygon p;
+    const auto [first, last] = ring_span(c, k);
+    for (std::size_t i = first; i < last; ++i) p.push_back(epick(c.polygon2[i]));
+    return p;
+  };
+  const Degeneracies not_simple = Degeneracies(Degeneracy::self_intersecting) |
+                                  Degeneracies(Degeneracy::degenerate_polygon) |
+                                  Degeneracies(Degeneracy::zero_length_edge);
+  for (const Truth& r : rings)
+    if (r.degeneracy & not_simple) return t;  // Polygon_2's orientation and sides need simple rings
+  const Polygon outer = ring(0);
+  if (outer.orientation() != CGAL::COUNTERCLOCKWISE) return t;
+  CGAL::Polygon_with_holes_2<Epick> pwh(outer);
+  for (std::size_t k = 1; k < ring_count(c); ++k) {
+    Polygon hole = ring(k);
+    if (hole.orientation() != CGAL::CLOCKWISE) return t;
+    pwh.add_hole(std::move(hole));
+  }
+  const Epick::Point_2 q = epick(c.query2);
+  bool on_boundary = pwh.outer_boundary().bounded_side(q) == CGAL::ON_BOUNDARY, in_hole = false;
+  for (const Polygon& h : pwh.holes()) {
+    const CGAL::Bounded_side s = h.bounded_side(q);
+    on_boundary |= s == CGAL::ON_BOUNDARY;
+    in_hole |= s == CGAL::ON_BOUNDED_SIDE;
+  }
+  const bool in_outer = pwh.outer_boundary().bounded_side(q) == CGAL::ON_BOUNDED_SIDE;
+  bool agree = on_boundary == (t.boundary != Boundary::none);
+  if (!on_boundary && in_outer && !in_hole) agree &= t.winding == 1;
+  if (!on_boundary && !in_outer && !in_hole) agree &= t.winding == 0;
+  if (!agree) t.internal_error = "cgal oracle: Polygon_with_holes_2 disagrees with the rings' windings";
   return t;
 }
 
@@ -283,6 +331,7 @@ Truth cgal_truth(const Case& c) {
     for (std::size_t k = 0; k < c.cells.size(); ++k) cells.push_back(cgal_truth(cell_case(c, k)));
     return cells[first_touched_cell(cells)];
   }
+  if (c.kind == Kind::point_in_multipolygon) return multipolygon_truth(c);
   if (is_point_kind(c.kind)) return point_truth(c);
   if (is_ray_kind(c.kind)) return ray_truth(c);
   if (c.kind == Kind::barycentric) return barycentric_truth(c);

@@ -196,6 +196,13 @@ Truth point_truth(const Case& c) {
   return t;
 }
 
+/// Every ring alone, then combined.
+Truth multipolygon_truth(const Case& c) {
+  std::vector<Truth> rings;
+  for (std::size_t k = 0; k < ring_count(c); ++k) rings.push_back(point_truth(ring_case(c, k)));
+  return combine_rings(c, rings);
+}
+
 /// Keeps the two coordinates other than `axis`, in cyclic order.
 Q2 drop(const Q3& p, int axis) {
   if (axis == 0) return {p.y, p.z};
@@ -322,6 +329,7 @@ Truth gmp_truth(const Case& c) {
     for (std::size_t k = 0; k < c.cells.size(); ++k) cells.push_back(gmp_truth(cell_case(c, k)));
     return cells[first_touched_cell(cells)];
   }
+  if (c.kind == Kind::point_in_multipolygon) return multipolygon_truth(c);
   if (is_point_kind(c.kind)) return point_truth(c);
   if (is_ray_kind(c.kind)) return ray_truth(c);
   if (c.kind == Kind::barycentric) return barycentric_truth(c);

@@ -184,4 +184,26 @@ std::string truth_difference(const Truth& a, const Truth& b) {
   return d;
 }
 
+Truth combine_rings(const Case& c, const std::vector<Truth>& rings) {
+  Truth t;
+  t.kind = c.kind;
+  for (Boundary b : {Boundary::vertex, Boundary::edge})
+    for (std::size_t k = 0; k < rings.size() && t.boundary == Boundary::none; ++k)
+      if (rings[k].boundary == b) t.boundary = b, t.index = int(ring_span(c, k).first) + rings[k].index;
+  long winding = 0;
+  for (const Truth& r : rings) {
+    winding += r.winding;
+    t.half_open_winding += r.half_open_winding;
+    t.degeneracy |= r.degeneracy;
+    if (!r.internal_error.empty() && t.internal_error.empty()) t.internal_error = r.internal_error;
+  }
+  // A ring's truth has winding 0 on its own boundary: the sum is only the winding off every boundary
+  t.winding = t.boundary == Boundary::none ? winding : 0;
+  // The point's own class is the combined one: on an edge of one ring may be on a vertex of another
+  t.degeneracy &= ~(Degeneracies(Degeneracy::on_vertex) | Degeneracies(Degeneracy::on_edge));
+  if (t.boundary == Boundary::vertex) add(t.degeneracy, Degeneracy::on_vertex);
+  if (t.boundary == Boundary::edge) add(t.degeneracy, Degeneracy::on_edge);
+  return t;
+}
+
 }  // namespace polyaudit

@@ -27,12 +27,25 @@ int disagreements(Kind kind, std::uint64_t count, bool float_inputs) {
 
 BOOST_AUTO_TEST_SUITE(oracle)
 
-// 7 kinds x 14 000 double cases + 7 x 1 000 float cases = 105 000 cases.
+// 8 kinds x 14 000 double cases + 8 x 1 000 float cases = 120 000 cases.
 BOOST_AUTO_TEST_CASE(agree_on_generated_cases) {
   for (Kind k : kAllKinds) {
     BOOST_TEST(disagreements(k, 14000, false) == 0, "kind " << name(k));
     BOOST_TEST(disagreements(k, 1000, true) == 0, "kind " << name(k) << " (float inputs)");
   }
+}
+
+// Multipolygons (holes touching the outer ring, shared and collinear edges,
+// nested islands, zero-area rings, Polygon_with_holes_2 where it applies):
+// 50 000 more, and the uniform baseline's random rings.
+BOOST_AUTO_TEST_CASE(agree_on_multipolygons) {
+  BOOST_TEST(disagreements(Kind::point_in_multipolygon, 50000, false) == 0);
+  int bad = 0;
+  for (std::uint64_t i = 0; i < 5000; ++i) {
+    const Generated g = generate(Kind::point_in_multipolygon, 7, i, GenOptions{false, true});
+    bad += !oracles_difference(g.value).empty();
+  }
+  BOOST_TEST(bad == 0);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

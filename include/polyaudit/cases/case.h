@@ -1,5 +1,6 @@
 #pragma once
 // A Case is a test kind plus its inputs, in doubles, exactly as replayed.
+#include <utility>
 #include <vector>
 
 #include "polyaudit/geom/answer.h"
@@ -10,6 +11,12 @@ namespace polyaudit {
 
 /// One input to one test kind. Only the fields of `kind` are meaningful:
 ///  - point kinds, barycentric: polygon2 (a triangle has 3 vertices), query2;
+///  - point-in-multipolygon: polygon2 holds every ring's vertices, ring after
+///    ring; ring k is vertices ring_start[k] .. ring_start[k+1]-1 (rings + 1
+///    entries, as in the plugin ABI). Even-odd counts crossings over all
+///    rings; non-zero sums the winding numbers of all rings, so that rings
+///    oriented as in GeoJSON (RFC 7946: exteriors anticlockwise, holes
+///    clockwise) have winding 1 inside and 0 in holes;
 ///  - ray kinds: polygon3, ray;
 ///  - affine-barycentric: polygon3 (3 vertices), query3, transform.
 /// A cells case (a fan or mesh, for partition and watertight) has `cells`
@@ -22,10 +29,21 @@ struct Case {
   Ray3 ray;
   Point3 query3;
   Affine3 transform;
+  std::vector<std::size_t> ring_start;  ///< point-in-multipolygon only
   /// A cells case: each cell's polygon (its query and ray are unused);
   /// cell_case() makes cell k a case of its own.
   std::vector<Case> cells;
 };
+
+/// The rings of a polygon: a multipolygon's, or the one ring of any other kind.
+std::size_t ring_count(const Case& c);
+/// Ring k's vertices [first, last) in polygon2 (or polygon3).
+std::pair<std::size_t, std::size_t> ring_span(const Case& c, std::size_t k);
+/// The vertex after i in its ring (cyclically), and the one before.
+std::size_t ring_next(const Case& c, std::size_t i);
+std::size_t ring_prev(const Case& c, std::size_t i);
+/// Ring k of a multipolygon as a point-in-polygon case with the same query.
+Case ring_case(const Case& c, std::size_t k);
 
 /// True for a fan or mesh case.
 inline bool is_cells_case(const Case& c) { return !c.cells.empty(); }

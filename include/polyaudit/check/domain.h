@@ -17,7 +17,8 @@ bool simple_polygon(const Polygon2& p);
 bool float_exact(const Case& c);
 
 /// True when c satisfies every item of d (exact predicates; 3D polygons are
-/// judged in their projection along the dominant axis of their normal).
+/// judged in their projection along the dominant axis of their normal; a
+/// multipolygon's rings each on their own).
 bool in_domain(const Domain& d, const Case& c);
 
 /// True when impl is asked c: it answers c's kind, c is in its domain, and a

@@ -25,16 +25,17 @@ enum class Kind {
   point_in_polygon,
   point_in_convex_polygon,
   point_in_triangle,
+  point_in_multipolygon,  ///< several rings: outer rings, holes, islands (see case.h)
   ray_triangle,
   ray_polygon,
   barycentric,
   affine_barycentric,
 };
 
-inline constexpr Kind kAllKinds[] = {Kind::point_in_polygon,  Kind::point_in_convex_polygon,
-                                     Kind::point_in_triangle, Kind::ray_triangle,
-                                     Kind::ray_polygon,       Kind::barycentric,
-                                     Kind::affine_barycentric};
+inline constexpr Kind kAllKinds[] = {Kind::point_in_polygon,      Kind::point_in_convex_polygon,
+                                     Kind::point_in_triangle,     Kind::point_in_multipolygon,
+                                     Kind::ray_triangle,          Kind::ray_polygon,
+                                     Kind::barycentric,           Kind::affine_barycentric};
 inline constexpr Policy kAllPolicies[] = {Policy::closed, Policy::open, Policy::half_open, Policy::reports_boundary,
                                           Policy::any};
 
@@ -77,12 +78,15 @@ std::optional<Domain> parse_domain(std::string_view s, std::string* err);
 
 /// True for the kinds whose query is a 2D point and whose answer is a Side.
 constexpr bool is_point_kind(Kind k) {
-  return k == Kind::point_in_polygon || k == Kind::point_in_convex_polygon || k == Kind::point_in_triangle;
+  return k == Kind::point_in_polygon || k == Kind::point_in_convex_polygon || k == Kind::point_in_triangle ||
+         k == Kind::point_in_multipolygon;
 }
 /// True for the kinds whose query is a ray and whose answer is a Hit.
 constexpr bool is_ray_kind(Kind k) { return k == Kind::ray_triangle || k == Kind::ray_polygon; }
 /// True for the kinds a fill rule changes the answer of (general polygons).
-constexpr bool uses_fill_rule(Kind k) { return k == Kind::point_in_polygon || k == Kind::ray_polygon; }
+constexpr bool uses_fill_rule(Kind k) {
+  return k == Kind::point_in_polygon || k == Kind::ray_polygon || k == Kind::point_in_multipolygon;
+}
 /// True for the kinds whose answer is barycentric coordinates.
 constexpr bool is_barycentric_kind(Kind k) { return k == Kind::barycentric || k == Kind::affine_barycentric; }
 

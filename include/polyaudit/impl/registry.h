@@ -78,6 +78,9 @@ struct ImplAnswer {
 };
 
 using PointTestFn = Side (*)(const Polygon2& poly, Point2 q, Scratch& s);
+/// A multipolygon: every ring's vertices in xy, ring k from ring_start[k] to ring_start[k+1].
+using MultipolygonTestFn = Side (*)(const Polygon2& xy, const std::vector<std::size_t>& ring_start, Point2 q,
+                                    Scratch& s);
 using RayTestFn = RayAnswer (*)(const Polygon3& poly, const Ray3& ray, Scratch& s);
 using BarycentricFn = BarycentricAnswer (*)(const Polygon2& tri, Point2 p, Scratch& s);
 using AffineBarycentricFn = BarycentricAnswer (*)(const Polygon3& tri, Point3 p, const Affine3& f, Scratch& s);
@@ -100,6 +103,7 @@ struct Impl {
   std::string plugin_entry;   ///< its symbol, or "polyaudit_plugins[K]"
   std::string plugin_output;  ///< a plugin's captured stdout and stderr (bounded, never parsed)
   PointTestFn point = nullptr;
+  MultipolygonTestFn multipolygon = nullptr;
   RayTestFn ray = nullptr;
   BarycentricFn barycentric = nullptr;
   AffineBarycentricFn affine_barycentric = nullptr;

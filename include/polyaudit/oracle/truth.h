@@ -106,6 +106,13 @@ nlohmann::json truth_to_json(const Truth& t, FillRule rule);
 /// two zeros on the remaining vertex; winding is 1 strictly inside, else 0.
 void locate_by_lambda(Truth& t);
 
+/// A multipolygon's truth from its rings' truths (each ring alone, as a
+/// point-in-polygon case, in order): on the first ring's vertex that holds
+/// the query, else on the first edge (indices count over all rings); windings
+/// and half-open windings summed over the rings (0 on the boundary);
+/// degeneracy classes united.
+Truth combine_rings(const Case& c, const std::vector<Truth>& rings);
+
 /// Empty when the two oracles' truths agree in every field; else what differs.
 std::string truth_difference(const Truth& a, const Truth& b);
 
