@@ -164,10 +164,11 @@ add_executable(polyaudit src/cli/main.cc)
 target_link_libraries(polyaudit PRIVATE pa_cli)
 
 # Example plugins (the C ABI of include/polyaudit/plugin.h) and a custom audit binary
-foreach(example point_crossing ray_moller bary_cramer)
+foreach(example point_crossing ray_moller bary_cramer multipolygon)
   add_library(example_${example} MODULE examples/plugins/${example}.c)
   set_target_properties(example_${example} PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
   target_link_libraries(example_${example} PRIVATE m)
+  target_include_directories(example_${example} PRIVATE include)
 endforeach()
 # The README's worked example (examples/regression builds it with its own CMake too)
 add_library(example_mine MODULE examples/regression/mine.c)

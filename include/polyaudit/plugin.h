@@ -41,6 +41,18 @@ extern "C" {
 typedef int (*polyaudit_point_fn)(const double* xy, size_t n, double qx, double qy);
 typedef int (*polyaudit_point_f32_fn)(const float* xy, size_t n, float qx, float qy);
 
+/* point-in-multipolygon: outer rings, holes and islands. xy holds every
+ * ring's vertices, ring after ring; ring k is vertices ring_start[k] ..
+ * ring_start[k+1]-1, and ring_start has rings + 1 entries. Even-odd counts
+ * crossings over all rings; non-zero sums the winding numbers of all rings
+ * (with GeoJSON's orientation, RFC 7946: exteriors anticlockwise, holes
+ * clockwise, winding is 1 inside and 0 in holes). A point on any ring's edge
+ * is on the boundary. Returns 0 outside, 1 inside, 2 on the boundary. */
+typedef int (*polyaudit_multipolygon_fn)(const double* xy, const size_t* ring_start, size_t rings, double qx,
+                                         double qy);
+typedef int (*polyaudit_multipolygon_f32_fn)(const float* xy, const size_t* ring_start, size_t rings, float qx,
+                                             float qy);
+
 /* ray-triangle, ray-polygon. xyz holds n vertices as x0,y0,z0,...; the ray is
  * origin + t * dir for t in the declared range (see t_min below).
  * Returns 0 miss, 1 hit, 2 hit on an edge or a vertex, and writes t on a hit. */

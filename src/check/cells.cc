@@ -184,16 +184,17 @@ CellsTruth cells_truth(const Case& c, bool second_oracle) {
     for (const Case& cell : c.cells)
       if (first == Orientation::zero || crossing_sign(cell.polygon3, c.ray.direction) != first) return out;
   }
+  // Every cell a genuine region: no ring of zero area, repeated vertex or self-crossing
+  if (!rays)
+    for (const Case& cell : c.cells)
+      for (std::size_t r = 0; r < ring_count(cell); ++r)
+        if (!simple_polygon(ring_case(cell, r).polygon2)) return out;
   if (covering == 1 && sharing == 0) {
     out.premise = Premise::holds;
   } else if (covering == 0 && sharing >= 2) {
     out.shared = true;
     const bool inner = rays ? inside_union<Point3>(c, out.cells) : inside_union<Point2>(c, out.cells);
-    bool simple = true;
-    if (!rays)
-      for (const Case& cell : c.cells)
-        for (std::size_t r = 0; r < ring_count(cell); ++r) simple &= simple_polygon(ring_case(cell, r).polygon2);
-    if (inner && simple && covers_once(c, out.cells)) out.premise = Premise::holds;
+    if (inner && covers_once(c, out.cells)) out.premise = Premise::holds;
   }
   return out;
 }

@@ -225,6 +225,10 @@ std::vector<Case> trivial_cases(Kind kind) {
     } else if (kind == Kind::affine_barycentric) {
       c.polygon3 = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}};
       c.query3 = {q, 1, 0};
+    } else if (kind == Kind::point_in_multipolygon) {  // a square with a square hole: inside, then in the hole
+      c.polygon2 = {{0, 0}, {8, 0}, {8, 8}, {0, 8}, {2, 2}, {2, 6}, {6, 6}, {6, 2}};
+      c.ring_start = {0, 4, 8};
+      c.query2 = q == 1 ? Point2{1, 1} : Point2{4, 4};
     } else {
       c.polygon2 = {{0, 0}, {4, 0}, {0, 4}};
       c.query2 = {q, 1};

@@ -18,7 +18,8 @@ inline constexpr int kReplyFd = 4;
 inline constexpr std::int32_t kMaxMessage = 1 << 20;
 
 /// A request is a header {vertex count, number of doubles}, then the doubles
-/// of case_coordinates (the order of the signature); the reply is:
+/// of case_coordinates (the order of the signature) and, for a multipolygon,
+/// its ring_start (rings + 1 integers, exact as doubles); the reply is:
 struct Reply {
   std::int32_t ret;
   double values[3];  ///< t for rays, lambda for barycentric

@@ -18,7 +18,16 @@ namespace {
 struct Planar {
   Polygon2 poly;
   Point2 focus;
-  int axis = 2;  ///< rays: the dropped axis
+  int axis = 2;                        ///< rays: the dropped axis
+  std::vector<std::size_t> ring_start;  ///< a multipolygon's rings (empty: one ring)
+
+  /// The rings as [first, last) spans of poly.
+  std::vector<std::pair<std::size_t, std::size_t>> rings() const {
+    if (ring_start.size() < 2) return {{0, poly.size()}};
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    for (std::size_t k = 0; k + 1 < ring_start.size(); ++k) out.push_back({ring_start[k], ring_start[k + 1]});
+    return out;
+  }
 };
 
 Planar planar(const Case& c, const Truth& t) {
@@ -26,6 +35,7 @@ Planar planar(const Case& c, const Truth& t) {
   if (is_planar_kind(c.kind)) {
     p.poly = c.polygon2;
     p.focus = c.query2;
+    p.ring_start = c.ring_start;
     return p;
   }
   // Drop the dominant axis of the first non-degenerate normal
@@ -159,10 +169,12 @@ std::string overview_panel(const Case& c, const Planar& p, const Truth& truth, c
   const double span = std::max({b.hi_x - b.lo_x, b.hi_y - b.lo_y, 1e-300});
   auto X = [&](double x) { return 30 + 400 * (x - b.lo_x) / span; };
   auto Y = [&](double y) { return 450 - 400 * (y - b.lo_y) / span; };
-  std::string pts;
-  for (Point2 v : p.poly) pts += fmt::format("{:.3f},{:.3f} ", X(v.x), Y(v.y));
+  std::string path;  // every ring a subpath: holes show as holes under even-odd
+  for (const auto& [first, last] : p.rings())
+    for (std::size_t i = first; i < last; ++i)
+      path += fmt::format("{}{:.3f},{:.3f}{}", i == first ? "M" : "L", X(p.poly[i].x), Y(p.poly[i].y), i + 1 == last ? "Z " : " ");
   std::string s = fmt::format(
-      R"~(<polygon points="{}" fill="#cfe0f5" fill-rule="evenodd" stroke="#1f3b73" stroke-width="1.5"/>)~", pts);
+      R"~(<path d="{}" fill="#cfe0f5" fill-rule="evenodd" stroke="#1f3b73" stroke-width="1.5"/>)~", path);
   for (std::size_t i = 0; i < p.poly.size(); ++i)
     s +=
         fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="3" fill="#1f3b73"/><text x="{:.3f}" y="{:.3f}">v{}</text>)~",
@@ -199,8 +211,9 @@ std::string inset_edges(const Planar& p, const Inset& in) {
     return double(g + 2);
   };
   std::string s;
-  for (std::size_t k = 0; k < p.poly.size(); ++k) {
-    const Point2 a = p.poly[k], b = p.poly[(k + 1) % p.poly.size()];
+  for (const auto& [first, last] : p.rings())
+  for (std::size_t k = first; k < last; ++k) {
+    const Point2 a = p.poly[k], b = p.poly[k + 1 == last ? first : k + 1];
     if (a == b) continue;
     std::string line;
     if (a.x == b.x) {

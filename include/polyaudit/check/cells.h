@@ -22,10 +22,12 @@ struct CellsTruth {
 };
 
 /// The premise: every cell's truth is defined (rays cross every plane the
-/// same way), and the point is either shared (on the boundary of >= 2 cells,
-/// in no cell's interior, and on no edge that only one cell has) or in the
-/// interior of exactly one cell. With `second_oracle`, every cell's truth
-/// must also agree with the GMP oracle's.
+/// same way; planar cells have simple rings), and the point is either in the
+/// interior of exactly one cell, or shared: on the boundary of >= 2 cells, in
+/// no cell's interior, on no edge that only one cell has, and with the cells'
+/// corners there (seen along the ray, in 3D) turning around it exactly once.
+/// With `second_oracle`, every cell's truth must also agree with the GMP
+/// oracle's.
 CellsTruth cells_truth(const Case& c, bool second_oracle);
 
 /// The class a cells check reports for a kind: partition (point kinds) or
