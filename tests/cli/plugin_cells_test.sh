@@ -52,3 +52,24 @@ check cells-ray-polygon-leaks py 'import json,sys
 r=json.load(open("rp.json"))["results"][0]
 w=[w for w in r["witnesses"] if w["class"]==["watertight"]]
 sys.exit(not (r["by_class"]["watertight"] > 0 and w and len(w[0]["case"]["cells"]) >= 2))'
+
+# point-in-multipolygon plugins: the example (exterior minus holes) differs from the rings' sum on islands
+expect multipolygon-plugin 1 'plugin:exterior-minus-holes +point-in-multipolygon' -- "$PA" audit \
+  --plugin "$EX/libexample_multipolygon.so:exterior_minus_holes" --cases 8192 --report mp.json --log mp.jsonl
+check multipolygon-islands py 'import json,sys
+recs=[json.loads(l) for l in open("mp.jsonl")]
+sys.exit(not any("misclassified" in r["classes"] and "island" in r["case_classes"] for r in recs))'
+check multipolygon-rings-logged py 'import json,sys
+recs=[json.loads(l) for l in open("mp.jsonl")]
+sys.exit(not all("rings" in r["case"] or "cells" in r["case"] for r in recs))'
+check multipolygon-partition-applies result mp.json '"partition" not in r["not_applicable"] and r["cells_checked"] > 0'
+# A float multipolygon plugin: float-exact cases, rings and all
+expect multipolygon-f32 1 'plugin:multipolygon-parity-f32 +point-in-multipolygon' -- "$PA" audit \
+  --plugin "$GOOD:multipolygon_parity_f32" --cases 8192 --report mpf.json --log mpf.jsonl
+check multipolygon-f32-lane result mpf.json 'r["lane"] == "float" and r["fill_rule"] == "evenodd" and r["mismatches"] > 0'
+check multipolygon-f32-exact float_exact mpf.jsonl
+# Into the corpus and back, rings and all
+expect multipolygon-corpus 0 'corpus: [1-9][0-9]* added' -- "$PA" corpus add mp.json --dir mp-corpus \
+  --plugin "$EX/libexample_multipolygon.so:exterior_minus_holes"
+expect multipolygon-replay 0 'replay: [0-9]+ entries, 0 differ' -- "$PA" replay mp-corpus \
+  --plugin "$EX/libexample_multipolygon.so:exterior_minus_holes"

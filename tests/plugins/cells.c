@@ -83,3 +83,20 @@ const struct polyaudit_info ray_polygon_strict_polyaudit = {.abi_version = POLYA
                                                             .policy = "closed",
                                                             .t_min_inclusive = 1,
                                                             .domain = "convex"};
+
+/* Crossing parity over every ring of a multipolygon, in float (PNPOLY's rule: half-open). */
+int multipolygon_parity_f32(const float* xy, const size_t* ring_start, size_t rings, float qx, float qy) {
+  int inside = 0;
+  for (size_t k = 0; k < rings; ++k)
+    for (size_t i = ring_start[k], j = ring_start[k + 1] - 1; i < ring_start[k + 1]; j = i++) {
+      const float xi = xy[2 * i], yi = xy[2 * i + 1], xj = xy[2 * j], yj = xy[2 * j + 1];
+      if ((yi > qy) != (yj > qy) && qx < (xj - xi) * (qy - yi) / (yj - yi) + xi) inside = !inside;
+    }
+  return inside;
+}
+const struct polyaudit_info multipolygon_parity_f32_polyaudit = {.abi_version = POLYAUDIT_ABI_VERSION,
+                                                                 .name = "multipolygon-parity-f32",
+                                                                 .kind = "point-in-multipolygon",
+                                                                 .scalar = "float",
+                                                                 .policy = "half-open",
+                                                                 .fill_rule = "evenodd"};
