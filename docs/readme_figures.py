@@ -14,6 +14,8 @@ ROWS = [
     ("crossing-parity/double", "point-in-polygon"),
     ("halfspace-convex/double", "point-in-convex-polygon"),
     ("barycentric-inside/double", "point-in-triangle"),
+    ("crossing-parity/double", "point-in-multipolygon"),
+    ("winding-angles-nonzero/double", "point-in-multipolygon"),
     ("ray-plane+crossing-parity/double", "ray-polygon"),
     ("ray-plane+crossing-parity/double", "ray-triangle"),
     ("ray-plane+winding-angles/double", "ray-triangle"),

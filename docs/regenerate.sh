@@ -15,6 +15,11 @@ M=docs/maps
 "$PA" show $W/halfspace-ulp-grid.json --impl halfspace-convex/double --ulps 12 --svg $W/halfspace-ulp-grid.svg
 "$PA" show $W/moller-trumbore-edge.json --impl moller-trumbore/double --svg $W/moller-trumbore-edge.svg
 "$PA" show tests/corpus/affine-barycentric/d4611a71cde45428.json --impl affine+barycentric-3d/double --svg $W/affine-flip.svg
+"$PA" show $W/crossing-parity-multipolygon.json --impl crossing-parity/double --svg $W/crossing-parity-multipolygon.svg
+"$PA" show tests/corpus/point-in-multipolygon/c9435e0f5f2d17b0.json --impl crossing-parity/double \
+  --svg $W/crossing-parity-cells.svg
+"$PA" show tests/corpus/ray-polygon/63e9b7e39b881d26.json --impl ray-plane+crossing-parity/double \
+  --svg $W/ray-polygon-watertight.svg
 
 # Danger maps, with their counts for the README
 : > "$BUILD/docs-maps.txt"

@@ -22,7 +22,7 @@ const std::vector<Point3>& vertices<Point3>(const Case& cell) {
   return cell.polygon3;
 }
 
-/// True when some other cell has the edge b -> a (or a -> b: a mis-oriented twin still closes the seam).
+/// True when some other cell has the edge b -> a (its twin, reversed).
 template <class P>
 bool edge_shared(const Case& c, std::size_t self, P a, P b) {
   for (std::size_t k = 0; k < c.cells.size(); ++k) {
@@ -32,10 +32,32 @@ bool edge_shared(const Case& c, std::size_t self, P a, P b) {
     for (std::size_t i = 0; i < v.size(); ++i) {
       const P& x = v[i];
       const P& y = v[ring_next(cell, i)];
-      if ((x == b && y == a) || (x == a && y == b)) return true;
+      if (x == b && y == a) return true;
     }
   }
   return false;
+}
+
+/// True when the cells are consistently oriented pieces of one surface: no
+/// edge runs the same way in two cells (they would overlap there), and every
+/// cell has an edge that another cell runs the other way.
+template <class P>
+bool consistent_seams(const Case& c) {
+  std::vector<std::pair<P, P>> edges;
+  std::vector<std::size_t> owner;
+  for (std::size_t k = 0; k < c.cells.size(); ++k) {
+    const Case& cell = c.cells[k];
+    const std::vector<P>& v = vertices<P>(cell);
+    for (std::size_t i = 0; i < v.size(); ++i) edges.push_back({v[i], v[ring_next(cell, i)]}), owner.push_back(k);
+  }
+  std::vector<bool> seamed(c.cells.size(), false);
+  for (std::size_t e = 0; e < edges.size(); ++e)
+    for (std::size_t f = e + 1; f < edges.size(); ++f) {
+      if (owner[e] == owner[f]) continue;
+      if (edges[e] == edges[f]) return false;
+      if (edges[e].first == edges[f].second && edges[e].second == edges[f].first) seamed[owner[e]] = seamed[owner[f]] = true;
+    }
+  return std::find(seamed.begin(), seamed.end(), false) == seamed.end();
 }
 
 /// The point lies on cell k's boundary at truth.index: every edge of every
@@ -189,6 +211,7 @@ CellsTruth cells_truth(const Case& c, bool second_oracle) {
     for (const Case& cell : c.cells)
       for (std::size_t r = 0; r < ring_count(cell); ++r)
         if (!simple_polygon(ring_case(cell, r).polygon2)) return out;
+  if (!(rays ? consistent_seams<Point3>(c) : consistent_seams<Point2>(c))) return out;
   if (covering == 1 && sharing == 0) {
     out.premise = Premise::holds;
   } else if (covering == 0 && sharing >= 2) {

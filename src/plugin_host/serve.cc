@@ -124,6 +124,7 @@ class InputBuffer {
 const std::vector<std::size_t>& ring_starts(const std::vector<double>& d, std::size_t n) {
   static thread_local std::vector<std::size_t> starts;
   starts.assign(d.begin() + std::ptrdiff_t(2 * n + 2), d.end());
+  if (starts.empty()) starts.push_back(0);  // no rings at all
   return starts;
 }
 

@@ -63,6 +63,7 @@ Case base_case(Kind kind, bool near_vertex) {
   // The edge (-24,-24)-(24,24) through (0.5, 0.5), or the vertex (0.5, 0.5) of a skew triangle
   c.polygon2 = near_vertex ? Polygon2{{0.5, 0.5}, {12, 13}, {24, 7}} : Polygon2{{-24, -24}, {24, 24}, {24, -24}};
   c.query2 = {0.5, 0.5};
+  if (kind == Kind::point_in_multipolygon) c.ring_start = {0, 3};  // one ring
   if (kind == Kind::affine_barycentric) {
     for (Point2 p : c.polygon2) c.polygon3.push_back({p.x, p.y, 0});
     c.query3 = {0.5, 0.5, 0};

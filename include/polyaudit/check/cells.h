@@ -22,7 +22,9 @@ struct CellsTruth {
 };
 
 /// The premise: every cell's truth is defined (rays cross every plane the
-/// same way; planar cells have simple rings), and the point is either in the
+/// same way; planar cells have simple rings), the cells are consistently
+/// oriented pieces of one surface (every cell has a seam with another, each
+/// seam's edge given once each way, no edge twice the same way), and the point is either in the
 /// interior of exactly one cell, or shared: on the boundary of >= 2 cells, in
 /// no cell's interior, on no edge that only one cell has, and with the cells'
 /// corners there (seen along the ray, in 3D) turning around it exactly once.
