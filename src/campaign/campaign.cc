@@ -8,9 +8,9 @@
 #include <set>
 #include <thread>
 
+#include "polyaudit/check/cells.h"
 #include "polyaudit/check/domain.h"
 #include "polyaudit/check/metamorphic.h"
-#include "polyaudit/check/cells.h"
 #include "polyaudit/generate/generators.h"
 #include "polyaudit/oracle/oracle.h"
 
@@ -207,8 +207,7 @@ class Campaign {
       std::optional<FlipCause> cause;
       if (g.kind == Kind::affine_barycentric) cause = record_drift(st, impl, gen, truth, got, m);
       if (m)
-        report(w,
-               Observation{t, i, FindingSource::generated_case, gen.classes, &gen.value, &truth, got, m, cause},
+        report(w, Observation{t, i, FindingSource::generated_case, gen.classes, &gen.value, &truth, got, m, cause},
                &verified);
       if (checks_rewrites(i)) check_rewrites(w, t, i, gen, truth, got);
     }
@@ -239,15 +238,8 @@ class Campaign {
                       const ImplAnswer& got) {
     int broken = 0;
     for (const Inconsistency& x : find_inconsistencies(*targets_[t].impl, gen.value, truth, got, i, w.scratch, &broken))
-      report(w, Observation{t,
-                            i,
-                            source_of(x.rewrite),
-                            gen.classes,
-                            &x.value,
-                            &x.truth,
-                            x.got,
-                            Mismatches(Mismatch::inconsistent),
-                            std::nullopt});
+      report(w, Observation{t, i, source_of(x.rewrite), gen.classes, &x.value, &x.truth, x.got,
+                            Mismatches(Mismatch::inconsistent), std::nullopt});
     w.disagreements += broken;
   }
 
@@ -279,8 +271,15 @@ class Campaign {
       if (!confirmed) continue;
       if (gen.transformed) ++st.transformed_leaks;
       const std::size_t k = first_touched_cell(truth->cells);
-      Observation o{t, i, gen.transformed ? FindingSource::transformed_mesh : FindingSource::cells, gen.classes,
-                    &gen.value, &truth->cells[k], v.answers[k], v.mismatch, std::nullopt};
+      Observation o{t,
+                    i,
+                    gen.transformed ? FindingSource::transformed_mesh : FindingSource::cells,
+                    gen.classes,
+                    &gen.value,
+                    &truth->cells[k],
+                    v.answers[k],
+                    v.mismatch,
+                    std::nullopt};
       o.cells = &v;
       o.cells_truth = &*truth;
       report(w, o);

@@ -39,7 +39,8 @@ json rings(const Case& c) {
   json a = json::array();
   for (std::size_t k = 0; k < ring_count(c); ++k) {
     const auto [first, last] = ring_span(c, k);
-    a.push_back(points(Polygon2(c.polygon2.begin() + std::ptrdiff_t(first), c.polygon2.begin() + std::ptrdiff_t(last))));
+    a.push_back(
+        points(Polygon2(c.polygon2.begin() + std::ptrdiff_t(first), c.polygon2.begin() + std::ptrdiff_t(last))));
   }
   return a;
 }
@@ -137,7 +138,8 @@ struct Reader {
     c->ring_start = {0};
     for (std::size_t k = 0; k < j.size(); ++k) {
       Polygon2 ring;
-      if (!vertices(j[k], fmt::format("{}[{}]", field, k), Kind::point_in_polygon, &ring, &Reader::point2)) return false;
+      if (!vertices(j[k], fmt::format("{}[{}]", field, k), Kind::point_in_polygon, &ring, &Reader::point2))
+        return false;
       if (c->polygon2.size() + ring.size() > kMaxVertices)
         return fail(field, fmt::format("more than the limit of {} vertices in all", kMaxVertices));
       c->polygon2.insert(c->polygon2.end(), ring.begin(), ring.end());
@@ -157,7 +159,7 @@ struct Reader {
 
 /// A cells case's "cells": an array of at least two polygons of the kind.
 template <class P, class F>
-bool read_cells(const Reader& r, const json& obj, Case* c, std::vector<P> Case::* poly, F read_point) {
+bool read_cells(const Reader& r, const json& obj, Case* c, std::vector<P> Case::*poly, F read_point) {
   const json& cells = obj["cells"];
   if (!cells.is_array()) return r.fail("cells", fmt::format("expected an array of cells, got {}", cells.type_name()));
   if (cells.size() < 2) return r.fail("cells", fmt::format("need at least 2 cells, got {}", cells.size()));
@@ -166,8 +168,9 @@ bool read_cells(const Reader& r, const json& obj, Case* c, std::vector<P> Case::
   for (std::size_t k = 0; k < cells.size(); ++k) {
     c->cells[k].kind = c->kind;
     const std::string field = fmt::format("cells[{}]", k);
-    if (c->kind == Kind::point_in_multipolygon ? !r.rings(cells[k], field, &c->cells[k])
-                                               : !r.vertices(cells[k], field, c->kind, &(c->cells[k].*poly), read_point))
+    if (c->kind == Kind::point_in_multipolygon
+            ? !r.rings(cells[k], field, &c->cells[k])
+            : !r.vertices(cells[k], field, c->kind, &(c->cells[k].*poly), read_point))
       return false;
   }
   return true;

@@ -55,7 +55,8 @@ bool consistent_seams(const Case& c) {
     for (std::size_t f = e + 1; f < edges.size(); ++f) {
       if (owner[e] == owner[f]) continue;
       if (edges[e] == edges[f]) return false;
-      if (edges[e].first == edges[f].second && edges[e].second == edges[f].first) seamed[owner[e]] = seamed[owner[f]] = true;
+      if (edges[e].first == edges[f].second && edges[e].second == edges[f].first)
+        seamed[owner[e]] = seamed[owner[f]] = true;
     }
   return std::find(seamed.begin(), seamed.end(), false) == seamed.end();
 }
@@ -79,9 +80,8 @@ bool inside_union(const Case& c, const std::vector<Truth>& truths) {
 /// Which way the direction d crosses a planar cell: at its lowest vertex in
 /// (x, y, z) order, a convex corner, unless its neighbours are collinear with it.
 Orientation crossing_sign(const Polygon3& cell, Point3 d) {
-  const auto lowest = std::min_element(cell.begin(), cell.end(), [](Point3 a, Point3 b) {
-    return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
-  });
+  const auto lowest = std::min_element(
+      cell.begin(), cell.end(), [](Point3 a, Point3 b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); });
   const std::size_t n = cell.size(), i = std::size_t(lowest - cell.begin());
   return crossing_direction(cell[(i + n - 1) % n], cell[i], cell[(i + 1) % n], d);
 }
@@ -161,7 +161,8 @@ bool covers_once(const Case& c, const std::vector<Truth>& truths) {
     const Q2 pl = minus(v[ring_prev(cell, low)], v[low]), nl = minus(v[ring_next(cell, low)], v[low]);
     const mpq_class turn = nl.x * pl.y - nl.y * pl.x;  // > 0: anticlockwise
     if (turn == 0) return false;
-    Q2 next = minus(v[ring_next(cell, i)], q), prev = minus(t.boundary == Boundary::edge ? v[i] : v[ring_prev(cell, i)], q);
+    Q2 next = minus(v[ring_next(cell, i)], q),
+       prev = minus(t.boundary == Boundary::edge ? v[i] : v[ring_prev(cell, i)], q);
     if (turn < 0) std::swap(next, prev);
     // The interior corner runs anticlockwise from `next` to `prev`
     if (angle_less(next, prev) == angle_less(prev, next)) return false;  // a corner of angle 0
@@ -192,7 +193,8 @@ CellsTruth cells_truth(const Case& c, bool second_oracle) {
     out.cells.push_back(cgal_truth(cell));
     const Truth& t = out.cells.back();
     if (!t.internal_error.empty()) return out.premise = Premise::oracles_disagree, out;
-    if (second_oracle && !truth_difference(t, gmp_truth(cell)).empty()) return out.premise = Premise::oracles_disagree, out;
+    if (second_oracle && !truth_difference(t, gmp_truth(cell)).empty())
+      return out.premise = Premise::oracles_disagree, out;
     if (rays && t.meet != PlaneMeet::crosses) return out;
     if (t.boundary != Boundary::none)
       ++sharing;

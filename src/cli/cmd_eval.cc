@@ -38,16 +38,19 @@ ExitCode eval_cells(const std::string& where, const Case& c, Scratch& scratch) {
     return ExitCode::internal_error;
   }
   fmt::print("  premise: {}\n", truth.premise == Premise::fails ? "fails (no check applies)"
-                                 : truth.shared                 ? "the point is shared by two or more cells"
+                                : truth.shared                  ? "the point is shared by two or more cells"
                                                                 : "the point is inside exactly one cell");
   for (const Impl& impl : registered_impls()) {
     if (!impl.available || !in_contract(impl, c)) continue;
     const CellsVerdict v = check_cells(impl, c, truth, scratch);
     std::vector<std::string> answers;
     for (std::size_t k = 0; k < c.cells.size(); ++k)
-      answers.push_back(answer_text(impl, c.kind, k < v.answers.size() ? v.answers[k] : run_impl(impl, cell_case(c, k), scratch)));
-    const std::string verdict = !v.judged ? "no promise" : v.mismatch ? fmt::format("{} ({} claims)", fmt::join(mismatch_names(v.mismatch), ","), v.claims)
-                                                                       : fmt::format("ok ({} claims)", v.claims);
+      answers.push_back(
+          answer_text(impl, c.kind, k < v.answers.size() ? v.answers[k] : run_impl(impl, cell_case(c, k), scratch)));
+    const std::string verdict =
+        !v.judged    ? "no promise"
+        : v.mismatch ? fmt::format("{} ({} claims)", fmt::join(mismatch_names(v.mismatch), ","), v.claims)
+                     : fmt::format("ok ({} claims)", v.claims);
     fmt::print("  {:<38} [{}] {}\n", impl.name, fmt::join(answers, ", "), verdict);
   }
   return ExitCode::ok;

@@ -22,7 +22,8 @@ using nlohmann::json;
 json recorded_answer(const Impl& impl, const Case& c, Scratch& s) {
   if (!is_cells_case(c)) return answer_to_json(c.kind, run_impl(impl, c, s));
   json cells = json::array();
-  for (std::size_t k = 0; k < c.cells.size(); ++k) cells.push_back(answer_to_json(c.kind, run_impl(impl, cell_case(c, k), s)));
+  for (std::size_t k = 0; k < c.cells.size(); ++k)
+    cells.push_back(answer_to_json(c.kind, run_impl(impl, cell_case(c, k), s)));
   return cells;
 }
 
@@ -90,9 +91,9 @@ bool entry_from_json(const json& j, CorpusEntry* out, std::string* err) {
   const bool cells = is_cells_case(out->value);
   for (auto it = j["answers"].begin(); it != j["answers"].end(); ++it)
     if (cells ? !(it->is_array() && it->size() == out->value.cells.size()) : !it->is_object())
-      return fail("answers." + it.key(), cells ? fmt::format("expected an array of {} answers, one per cell",
-                                                             out->value.cells.size())
-                                               : std::string("expected an answer object"));
+      return fail("answers." + it.key(),
+                  cells ? fmt::format("expected an array of {} answers, one per cell", out->value.cells.size())
+                        : std::string("expected an answer object"));
   if (j.contains("contracts") && !j["contracts"].is_object())
     return fail("contracts", fmt::format("expected an object, got {}", j["contracts"].type_name()));
   if (j.contains("kind") && j["kind"] != std::string(name(out->value.kind)))

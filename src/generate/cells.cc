@@ -505,7 +505,8 @@ GeneratedCells mesh_corner(Kind kind, Rng& rng, bool float_inputs) {
   for (const Face& f : around) triangles &= f.size() == 3;
   if (!float_inputs && triangles && rng.chance(1, 2) && transform_corner(rng, m.v, around, at_vertex, target, d, g))
     return g;
-  for (const Face& f : around) g.value.cells.push_back(face_case(kind, m.v, f, [&](Point3 p) { return scaled(p, ex); }));
+  for (const Face& f : around)
+    g.value.cells.push_back(face_case(kind, m.v, f, [&](Point3 p) { return scaled(p, ex); }));
   g.value.ray = {scaled(target - double(rng.range(1, 4)) * d, ex), scaled(d, ex)};
   return g;
 }
@@ -514,7 +515,7 @@ GeneratedCells mesh_corner(Kind kind, Rng& rng, bool float_inputs) {
 
 GeneratedCells generate_cells(Kind kind, std::uint64_t seed, std::uint64_t index, bool float_inputs) {
   Rng rng(seed ^ 0xfa4f4f4full ^ (std::uint64_t(kind) << 48) ^ (float_inputs ? 0x5bd1e995ull << 16 : 0), index);
-  GeneratedCells g = !is_ray_kind(kind)     ? planar_cells(kind, rng, float_inputs)
+  GeneratedCells g = !is_ray_kind(kind) ? planar_cells(kind, rng, float_inputs)
                      : rng.chance(1, 2) ? embedded_cells(kind, rng, float_inputs)
                                         : mesh_corner(kind, rng, float_inputs);
   if (float_inputs) add(g.classes, CaseClass::float_representable);

@@ -12,9 +12,9 @@ namespace polyaudit {
 namespace {
 
 using gen::Embedding;
+using gen::Magnitude;
 using gen::make_embedding;
 using gen::make_transform;
-using gen::Magnitude;
 using gen::random_direction;
 
 /// Tags magnitudes from the final values themselves.

@@ -87,7 +87,6 @@ struct Embedding {
   }
 };
 
-
 /// A random rank-2 integer embedding (an axis plane, a graph plane or a general one).
 Embedding make_embedding(Rng& rng);
 

@@ -106,19 +106,22 @@ Side point_entry(const Polygon2& poly, Point2 q, Scratch& s) {
 template <class T>
 Side rings_crossing_evenodd(std::span<const Vec2<T>> p, const std::vector<std::size_t>& starts, Vec2<T> q) {
   bool odd = false;
-  for (std::size_t k = 0; k + 1 < starts.size(); ++k) odd ^= crossing_number_parity(p.subspan(starts[k], starts[k + 1] - starts[k]), q);
+  for (std::size_t k = 0; k + 1 < starts.size(); ++k)
+    odd ^= crossing_number_parity(p.subspan(starts[k], starts[k + 1] - starts[k]), q);
   return odd ? Side::inside : Side::outside;
 }
 template <class T>
 Side rings_crossing_nonzero(std::span<const Vec2<T>> p, const std::vector<std::size_t>& starts, Vec2<T> q) {
   long sum = 0;
-  for (std::size_t k = 0; k + 1 < starts.size(); ++k) sum += crossing_number_signed(p.subspan(starts[k], starts[k + 1] - starts[k]), q);
+  for (std::size_t k = 0; k + 1 < starts.size(); ++k)
+    sum += crossing_number_signed(p.subspan(starts[k], starts[k + 1] - starts[k]), q);
   return sum != 0 ? Side::inside : Side::outside;
 }
 template <class T>
 long rings_winding(std::span<const Vec2<T>> p, const std::vector<std::size_t>& starts, Vec2<T> q) {
   long sum = 0;
-  for (std::size_t k = 0; k + 1 < starts.size(); ++k) sum += winding_number_angles(p.subspan(starts[k], starts[k + 1] - starts[k]), q);
+  for (std::size_t k = 0; k + 1 < starts.size(); ++k)
+    sum += winding_number_angles(p.subspan(starts[k], starts[k + 1] - starts[k]), q);
   return sum;
 }
 template <class T>

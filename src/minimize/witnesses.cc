@@ -43,8 +43,7 @@ void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& resu
                         int jobs) {
   std::vector<std::pair<std::size_t, Finding*>> work;
   for (std::size_t t = 0; t < result.stats.size(); ++t)
-    for (Finding& f : result.stats[t].witnesses)
-      work.push_back({t, &f});
+    for (Finding& f : result.stats[t].witnesses) work.push_back({t, &f});
   std::atomic<std::size_t> next{0}, unverified{0};
   auto worker = [&] {
     Scratch s;

@@ -269,7 +269,7 @@ std::string report_table(const std::vector<Target>& targets, const CampaignResul
         fmt::format("{:<38} {:<23} {:>8} {:>7}", targets[t].impl->name, name(targets[t].kind), s.cases, s.mismatches);
     for (std::size_t c = 0; c < std::size(kAllMismatches); ++c)
       out += class_applies(*targets[t].impl, targets[t].kind, kAllMismatches[c]) ? fmt::format(" {:>6}", s.by_class[c])
-                                                                                : fmt::format(" {:>6}", "–");
+                                                                                 : fmt::format(" {:>6}", "–");
     out +=
         s.first_mismatch_seconds < 0 ? fmt::format(" {:>8}", "-") : fmt::format(" {:>8.3f}", s.first_mismatch_seconds);
     std::string degs;

@@ -18,7 +18,7 @@ namespace {
 struct Planar {
   Polygon2 poly;
   Point2 focus;
-  int axis = 2;                        ///< rays: the dropped axis
+  int axis = 2;                         ///< rays: the dropped axis
   std::vector<std::size_t> ring_start;  ///< a multipolygon's rings (empty: one ring)
 
   /// The rings as [first, last) spans of poly.
@@ -172,9 +172,10 @@ std::string overview_panel(const Case& c, const Planar& p, const Truth& truth, c
   std::string path;  // every ring a subpath: holes show as holes under even-odd
   for (const auto& [first, last] : p.rings())
     for (std::size_t i = first; i < last; ++i)
-      path += fmt::format("{}{:.3f},{:.3f}{}", i == first ? "M" : "L", X(p.poly[i].x), Y(p.poly[i].y), i + 1 == last ? "Z " : " ");
-  std::string s = fmt::format(
-      R"~(<path d="{}" fill="#cfe0f5" fill-rule="evenodd" stroke="#1f3b73" stroke-width="1.5"/>)~", path);
+      path += fmt::format("{}{:.3f},{:.3f}{}", i == first ? "M" : "L", X(p.poly[i].x), Y(p.poly[i].y),
+                          i + 1 == last ? "Z " : " ");
+  std::string s =
+      fmt::format(R"~(<path d="{}" fill="#cfe0f5" fill-rule="evenodd" stroke="#1f3b73" stroke-width="1.5"/>)~", path);
   for (std::size_t i = 0; i < p.poly.size(); ++i)
     s +=
         fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="3" fill="#1f3b73"/><text x="{:.3f}" y="{:.3f}">v{}</text>)~",
@@ -212,23 +213,23 @@ std::string inset_edges(const Planar& p, const Inset& in) {
   };
   std::string s;
   for (const auto& [first, last] : p.rings())
-  for (std::size_t k = first; k < last; ++k) {
-    const Point2 a = p.poly[k], b = p.poly[k + 1 == last ? first : k + 1];
-    if (a == b) continue;
-    std::string line;
-    if (a.x == b.x) {
-      const double col = index_of(xs, mpq_class(a.x));
-      line = fmt::format("{:.3f},{:.3f} {:.3f},{:.3f}", in.ix(col), in.iy(-g - 2), in.ix(col), in.iy(g + 2));
-    } else {
-      const mpq_class slope = (mpq_class(b.y) - a.y) / (mpq_class(b.x) - a.x);
-      for (std::size_t i = 0; i < xs.size(); ++i) {
-        const mpq_class y = mpq_class(a.y) + slope * (xs[i] - a.x);
-        line += fmt::format("{:.3f},{:.3f} ", in.ix(double(i) - g - 1), in.iy(index_of(ys, y)));
+    for (std::size_t k = first; k < last; ++k) {
+      const Point2 a = p.poly[k], b = p.poly[k + 1 == last ? first : k + 1];
+      if (a == b) continue;
+      std::string line;
+      if (a.x == b.x) {
+        const double col = index_of(xs, mpq_class(a.x));
+        line = fmt::format("{:.3f},{:.3f} {:.3f},{:.3f}", in.ix(col), in.iy(-g - 2), in.ix(col), in.iy(g + 2));
+      } else {
+        const mpq_class slope = (mpq_class(b.y) - a.y) / (mpq_class(b.x) - a.x);
+        for (std::size_t i = 0; i < xs.size(); ++i) {
+          const mpq_class y = mpq_class(a.y) + slope * (xs[i] - a.x);
+          line += fmt::format("{:.3f},{:.3f} ", in.ix(double(i) - g - 1), in.iy(index_of(ys, y)));
+        }
       }
+      s += fmt::format(
+          R"~(<polyline points="{}" fill="none" stroke="#1f3b73" stroke-width="1.5" clip-path="url(#inset)"/>)~", line);
     }
-    s += fmt::format(
-        R"~(<polyline points="{}" fill="none" stroke="#1f3b73" stroke-width="1.5" clip-path="url(#inset)"/>)~", line);
-  }
   return s;
 }
 
@@ -310,7 +311,8 @@ std::string cells_svg(const Case& c, const SvgOptions& opt) {
   auto Y = [&](double y) { return 490 - 440 * (y - b.lo_y) / span; };
   Scratch scratch;
   const CellsVerdict verdict = opt.impl ? check_cells(*opt.impl, c, truth, scratch) : CellsVerdict{};
-  std::string s = R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
+  std::string s =
+      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
   s += R"~(<rect width="860" height="520" fill="white"/>)~";
   std::string labels;
   for (std::size_t k = 0; k < views.size(); ++k) {
@@ -332,18 +334,22 @@ std::string cells_svg(const Case& c, const SvgOptions& opt) {
     labels += fmt::format(R"~(<text x="500" y="{}">c{}: {}</text>)~", 60 + 16 * k, k, answer);
   }
   const Point2 f = views[0].focus;
-  s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="6" fill="none" stroke="#c0392b" stroke-width="2"/>)~", X(f.x), Y(f.y));
+  s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="6" fill="none" stroke="#c0392b" stroke-width="2"/>)~", X(f.x),
+                   Y(f.y));
   const std::string premise = truth.premise != Premise::holds ? "premise fails"
                               : truth.shared                  ? "point shared by the cells"
                                                               : "point inside one cell";
   std::string title = fmt::format("{} cells case, {} cells: {}", name(c.kind), c.cells.size(), premise);
   if (opt.impl)
     title += fmt::format("; {} {} ({} claim{})", opt.impl->name,
-                         !verdict.judged ? "promises nothing here" : verdict.mismatch ? fmt::format("breaks {}", name(Mismatch(verdict.mismatch))) : "keeps its promise",
+                         !verdict.judged    ? "promises nothing here"
+                         : verdict.mismatch ? fmt::format("breaks {}", name(Mismatch(verdict.mismatch)))
+                                            : "keeps its promise",
                          verdict.claims, verdict.claims == 1 ? "" : "s");
   s += fmt::format(R"~(<text x="20" y="24" font-size="13">{}</text>)~", title);
   s += labels;
-  s += fmt::format(R"~(<text x="500" y="478">point x = {}</text><text x="500" y="494">point y = {}</text>)~", hexfloat(f.x), hexfloat(f.y));
+  s += fmt::format(R"~(<text x="500" y="478">point x = {}</text><text x="500" y="494">point y = {}</text>)~",
+                   hexfloat(f.x), hexfloat(f.y));
   return s + "</svg>\n";
 }
 

@@ -63,7 +63,8 @@ int ray_polygon_strict(const double* v, size_t n, const double o[3], const doubl
   const double tt = (nrm[0] * (v[0] - o[0]) + nrm[1] * (v[1] - o[1]) + nrm[2] * (v[2] - o[2])) / denom;
   if (!(tt >= 0)) return 0;
   const double p[3] = {o[0] + tt * d[0], o[1] + tt * d[1], o[2] + tt * d[2]};
-  const int drop = fabs(nrm[0]) > fabs(nrm[1]) ? (fabs(nrm[0]) > fabs(nrm[2]) ? 0 : 2) : (fabs(nrm[1]) > fabs(nrm[2]) ? 1 : 2);
+  const int drop =
+      fabs(nrm[0]) > fabs(nrm[1]) ? (fabs(nrm[0]) > fabs(nrm[2]) ? 0 : 2) : (fabs(nrm[1]) > fabs(nrm[2]) ? 1 : 2);
   const int i0 = (drop + 1) % 3, i1 = (drop + 2) % 3;
   int sign = 0;
   for (size_t k = 0; k < n; ++k) {

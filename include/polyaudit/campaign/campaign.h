@@ -33,9 +33,9 @@ enum class FindingSource {
   cells,             ///< a cells case: a fan, subdivision or mesh corner (partition, watertight)
   transformed_mesh,  ///< a cells case of a transformed closed mesh (watertight)
 };
-inline constexpr FindingSource kAllFindingSources[] = {
-    FindingSource::generated_case, FindingSource::rotate, FindingSource::reverse,
-    FindingSource::scale,          FindingSource::cells,    FindingSource::transformed_mesh};
+inline constexpr FindingSource kAllFindingSources[] = {FindingSource::generated_case, FindingSource::rotate,
+                                                       FindingSource::reverse,        FindingSource::scale,
+                                                       FindingSource::cells,          FindingSource::transformed_mesh};
 /// The name in JSON: "case", "rotate", "reverse", "scale", "cells", "transformed-mesh".
 std::string_view name(FindingSource s);
 /// The source a rewrite's inconsistency is found on.
@@ -90,8 +90,8 @@ struct TargetStats {
     std::fill(std::begin(first_seconds_by_class), std::end(first_seconds_by_class), -1.0);
   }
   static constexpr std::uint64_t kNever = ~std::uint64_t(0);
-  std::vector<Finding> witnesses;                                ///< the first finding of each class
-  std::array<FamilyStats, kFamilySlots> families;                ///< affine-barycentric targets only
+  std::vector<Finding> witnesses;                  ///< the first finding of each class
+  std::array<FamilyStats, kFamilySlots> families;  ///< affine-barycentric targets only
   std::uint64_t cells_checked = 0;  ///< cells cases the policy promised something on (partition, watertight)
   std::uint64_t transformed_corners = 0, transformed_leaks = 0;  ///< ray tests on transformed meshes
 };

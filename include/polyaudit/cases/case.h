@@ -50,7 +50,6 @@ inline bool is_cells_case(const Case& c) { return !c.cells.empty(); }
 /// Cell k of a cells case, with the shared query or ray.
 Case cell_case(const Case& c, std::size_t k);
 
-
 /// True when the kind's polygon must have exactly three vertices.
 constexpr bool is_triangle_kind(Kind k) {
   return k == Kind::point_in_triangle || k == Kind::ray_triangle || k == Kind::barycentric ||

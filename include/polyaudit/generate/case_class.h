@@ -53,10 +53,10 @@ enum class CaseClass : std::uint64_t {
   translation = 1ull << 35,  ///< small or huge (2^40)
   composition = 1ull << 36,  ///< two or three maps multiplied in double
   // multipolygons (point-in-multipolygon)
-  hole_touching = 1ull << 37,    ///< a hole touches the outer ring at a vertex
-  hole_on_outer = 1ull << 38,    ///< a hole edge collinear with an outer edge, or shared with it
-  island = 1ull << 39,           ///< a ring inside a hole (nested islands)
-  zero_area_ring = 1ull << 40,   ///< one ring has zero area (collinear or repeated vertices)
+  hole_touching = 1ull << 37,   ///< a hole touches the outer ring at a vertex
+  hole_on_outer = 1ull << 38,   ///< a hole edge collinear with an outer edge, or shared with it
+  island = 1ull << 39,          ///< a ring inside a hole (nested islands)
+  zero_area_ring = 1ull << 40,  ///< one ring has zero area (collinear or repeated vertices)
 };
 using CaseClasses = std::uint64_t;
 

@@ -32,10 +32,10 @@ enum class Kind {
   affine_barycentric,
 };
 
-inline constexpr Kind kAllKinds[] = {Kind::point_in_polygon,      Kind::point_in_convex_polygon,
-                                     Kind::point_in_triangle,     Kind::point_in_multipolygon,
-                                     Kind::ray_triangle,          Kind::ray_polygon,
-                                     Kind::barycentric,           Kind::affine_barycentric};
+inline constexpr Kind kAllKinds[] = {Kind::point_in_polygon,  Kind::point_in_convex_polygon,
+                                     Kind::point_in_triangle, Kind::point_in_multipolygon,
+                                     Kind::ray_triangle,      Kind::ray_polygon,
+                                     Kind::barycentric,       Kind::affine_barycentric};
 inline constexpr Policy kAllPolicies[] = {Policy::closed, Policy::open, Policy::half_open, Policy::reports_boundary,
                                           Policy::any};
 

@@ -6,8 +6,8 @@
 
 namespace polyaudit {
 
-/// Minimizes every per-case witness of a campaign in place (fan witnesses of
-/// partition and watertight are left as found), over `jobs` threads, and
+/// Minimizes every witness of a campaign in place (a cells witness over its
+/// cells, with every cell's answer and truth taken again), over `jobs` threads, and
 /// records the figures in result.minimized. A witness whose minimized form
 /// the second oracle does not confirm keeps its original case and counts as
 /// unverified; one not reached before opt.deadline is kept as found.
