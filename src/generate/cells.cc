@@ -65,6 +65,7 @@ Subdivision star(Rng& rng, std::int64_t r, StarCell shape) {
   const int centre = s.add(c);
   const std::int64_t reach = shape == StarCell::arrowhead ? 4 : 1;
   std::vector<int> ends;
+  ends.reserve(sp.size());
   for (IPoint p : sp) ends.push_back(s.add(c + times(reach, p)));
   const std::size_t k = sp.size();
   for (std::size_t i = 0; i < k; ++i) {
@@ -115,8 +116,8 @@ Subdivision chord_split(Rng& rng, Chords how) {
   std::vector<IPoint> hull;
   const std::int64_t r = std::int64_t(1) << (3 + rng.below(8));
   do {
-    std::vector<IPoint> pts;
-    for (int i = 0; i < 12; ++i) pts.push_back({rng.range(-r, r), rng.range(-r, r)});
+    std::vector<IPoint> pts(12);
+    for (IPoint& p : pts) p = {rng.range(-r, r), rng.range(-r, r)};
     hull = gen::convex_hull(pts);
   } while (hull.size() < 4);
   Subdivision s;

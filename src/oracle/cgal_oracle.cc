@@ -166,9 +166,9 @@ Truth multipolygon_truth(const Case& c) {
   if (outer.orientation() != CGAL::COUNTERCLOCKWISE) return t;
   CGAL::Polygon_with_holes_2<Epick> pwh(outer);
   for (std::size_t k = 1; k < ring_count(c); ++k) {
-    Polygon hole = ring(k);
+    const Polygon hole = ring(k);
     if (hole.orientation() != CGAL::CLOCKWISE) return t;
-    pwh.add_hole(std::move(hole));
+    pwh.add_hole(hole);
   }
   const Epick::Point_2 q = epick(c.query2);
   bool on_boundary = pwh.outer_boundary().bounded_side(q) == CGAL::ON_BOUNDARY, in_hole = false;

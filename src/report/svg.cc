@@ -327,7 +327,7 @@ std::string cells_svg(const Case& c, const SvgOptions& opt) {
       const ImplAnswer& a = verdict.answers[k];
       const bool claimed = is_ray_kind(c.kind) ? a.ray.hit != Hit::miss : a.side != Side::outside;
       fill = claimed ? "#b7e4c7" : "#eef2f7";
-      answer = std::string(is_ray_kind(c.kind) ? name(a.ray.hit) : name(a.side)) + " (exact " + answer + ")";
+      answer = fmt::format("{} (exact {})", is_ray_kind(c.kind) ? name(a.ray.hit) : name(a.side), answer);
     }
     s += fmt::format(R"~(<polygon points="{}" fill="{}" stroke="#1f3b73" stroke-width="1.2"/>)~", pts, fill);
     s += fmt::format(R"~(<text x="{:.3f}" y="{:.3f}" font-size="12">c{}</text>)~", X(cx) - 6, Y(cy) + 4, k);
