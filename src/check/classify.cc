@@ -9,10 +9,11 @@ namespace polyaudit {
 
 namespace {
 
-/// A cells case's class: its check, with the premise proven by both oracles;
-/// *truth receives the first cell the point touches.
+/// A cells case's class: its check, with the premise decided by the primary
+/// oracle (as for a single case; the minimizer's result and every report are
+/// confirmed by the second); *truth receives the first cell the point touches.
 Mismatches classify_cells(const Impl& impl, const Case& c, Scratch& s, Truth* truth) {
-  const CellsTruth ct = cells_truth(c, true);
+  const CellsTruth ct = cells_truth(c, false);
   if (ct.cells.empty()) return 0;
   *truth = ct.cells[first_touched_cell(ct.cells)];
   if (ct.premise != Premise::holds || !in_contract(impl, c)) return 0;

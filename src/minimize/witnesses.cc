@@ -44,6 +44,11 @@ void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& resu
   std::vector<std::pair<std::size_t, Finding*>> work;
   for (std::size_t t = 0; t < result.stats.size(); ++t)
     for (Finding& f : result.stats[t].witnesses) work.push_back({t, &f});
+  // Single cases first: a cells witness costs a truth per cell per step, so a
+  // short deadline reaches the many cheap ones before the few dear ones
+  std::stable_sort(work.begin(), work.end(), [](const auto& a, const auto& b) {
+    return !is_cells_case(a.second->value) && is_cells_case(b.second->value);
+  });
   std::atomic<std::size_t> next{0}, unverified{0};
   auto worker = [&] {
     Scratch s;
