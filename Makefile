@@ -58,7 +58,7 @@ test-asan: deps
 # tests (their campaigns run over threads, with plugin children).
 TSAN := -fsanitize=thread -fno-omit-frame-pointer
 TSAN_TARGETS := polyaudit polyaudit_tests test_misbehaving test_contracts custom_audit \
-                example_point_crossing example_ray_moller example_bary_cramer example_mine
+                example_point_crossing example_ray_moller example_bary_cramer example_multipolygon example_mine
 test-tsan: deps
 	@[ -f $(TSAN_BUILD)/CMakeCache.txt ] || cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYAUDIT_WERROR=$(WERROR) \
 	  -DCMAKE_CXX_FLAGS="$(TSAN)" -DCMAKE_C_FLAGS="$(TSAN)" \
