@@ -128,7 +128,8 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_option("--log", f.log, "append every mismatch to FILE (JSON Lines)");
   sub->add_option("--markdown", f.markdown, "write a Markdown summary (for a pull-request comment)");
   sub->add_option("--sarif", f.sarif, "write SARIF 2.1.0 (for code scanning)");
-  sub->add_option("--junit", f.junit, "write JUnit XML (a testcase per implementation x class)");
+  sub->add_option("--junit", f.junit,
+                  "write JUnit XML (a testcase per implementation x class; skipped where it cannot arise)");
   sub->add_flag("--progress", f.progress, "live progress line on stderr (when a terminal)");
   sub->add_flag("--no-progress", f.no_progress, "no progress line");
   sub->add_flag("--quiet", f.quiet, "print only the summary line");

@@ -113,11 +113,13 @@ std::string report_junit(const std::vector<Target>& targets, const CampaignResul
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const std::string suite = fmt::format("{} {}", targets[t].impl->name, name(targets[t].kind));
     std::string cases;
-    std::size_t suite_failures = 0;
+    std::size_t suite_failures = 0, suite_skipped = 0;
     for (std::size_t c = 0; c < std::size(kAllMismatches); ++c) {
       const Mismatch m = kAllMismatches[c];
       cases += fmt::format(R"(    <testcase classname="{}" name="{}">)", xml_escape(suite), name(m));
-      if (r.stats[t].by_class[c]) {
+      if (!class_applies(*targets[t].impl, targets[t].kind, m))
+        cases += R"(<skipped message="cannot arise for this implementation and test"/>)", ++suite_skipped;
+      else if (r.stats[t].by_class[c]) {
         ++suite_failures;
         std::string witness;
         for (const Finding& w : r.stats[t].witnesses)
@@ -128,8 +130,8 @@ std::string report_junit(const std::vector<Target>& targets, const CampaignResul
       cases += "</testcase>\n";
     }
     tests += std::size(kAllMismatches), failures += suite_failures;
-    body += fmt::format(R"(  <testsuite name="{}" tests="{}" failures="{}">)", xml_escape(suite),
-                        std::size(kAllMismatches), suite_failures) +
+    body += fmt::format(R"(  <testsuite name="{}" tests="{}" failures="{}" skipped="{}">)", xml_escape(suite),
+                        std::size(kAllMismatches), suite_failures, suite_skipped) +
             "\n" + cases + "  </testsuite>\n";
   }
   return fmt::format(R"(<?xml version="1.0" encoding="UTF-8"?>)") + "\n" +

@@ -89,6 +89,11 @@ BOOST_AUTO_TEST_CASE(junit_is_well_formed_with_a_testcase_per_class) {
       std::distance(std::sregex_iterator(xml.begin(), xml.end(), testcase), std::sregex_iterator());
   BOOST_TEST(cases == std::ptrdiff_t(targets.size() * std::size(kAllMismatches)));
   BOOST_TEST(xml.find("<failure message=") != std::string::npos);
+  // Classes that cannot arise are skipped, not passed: a built-in cannot crash, barycentric has no partition
+  const std::string cramer = R"(classname="barycentric-cramer/double barycentric" name=")";
+  for (const char* c : {"partition", "watertight", "crash", "t-error"})
+    BOOST_TEST(xml.find(cramer + c + R"("><skipped )") != std::string::npos, c);
+  BOOST_TEST(xml.find(cramer + R"(barycentric-error"><skipped )") == std::string::npos);
   std::string bad = "<a><b></a>";
   BOOST_TEST(!well_formed(bad, &why));  // the checker itself can fail
 }
