@@ -7,8 +7,10 @@ result() {  # result REPORT EXPR: evaluates EXPR on the report's first result (r
 }
 
 # A half-open point plugin that claims every vertex it is asked: each cell sharing one claims it
+# (a case count, not seconds: minimizing its witnesses then has its own bound, even under a sanitizer)
 expect cells-partition 1 'partition plugin:pnpoly-claims-vertices' -- "$PA" audit \
-  --plugin "$GOOD:pnpoly_claims_vertices" --seconds 4 --report part.json --log part.jsonl
+  --plugin "$GOOD:pnpoly_claims_vertices" --cases 4096 --report part.json --log part.jsonl
+check cells-partition-early result part.json 'r["first_detection"]["partition"]["case_index"] < 512'
 check cells-partition-found result part.json 'r["by_class"]["partition"] > 0 and r["cells_checked"] > 0'
 check cells-partition-na result part.json '"watertight" in r["not_applicable"] and "partition" not in r["not_applicable"]'
 # Its witness is the whole cells case, minimized, with every cell's answer and exact answer
