@@ -151,6 +151,13 @@ bool covers_once(const Case& c, const std::vector<Truth>& truths) {
     if (view.rays) q = view(Q3{t.hit_point[0], t.hit_point[1], t.hit_point[2]});
     const Case& cell = c.cells[k];
     const std::size_t i = std::size_t(t.index);
+    // One corner per cell: the point on exactly one edge, or on the two edges of one vertex
+    std::size_t edges_through = 0;
+    for (std::size_t j = 0; j < v.size(); ++j) {
+      const Q2 a = minus(v[j], q), b = minus(v[ring_next(cell, j)], q);
+      edges_through += a.x * b.y - a.y * b.x == 0 && a.x * b.x + a.y * b.y <= 0;
+    }
+    if (edges_through != (t.boundary == Boundary::edge ? 1u : 2u)) return false;
     // The cell's orientation: its first ring's, at its lowest vertex (a convex
     // corner of a simple ring). Its interior is left of every edge of every
     // ring when anticlockwise (GeoJSON's holes run clockwise), else right
