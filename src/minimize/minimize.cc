@@ -27,6 +27,9 @@ double round_to_bits(double v, int b) {
 /// directions (scaled on their own) and transform entries.
 struct Coordinates {
   std::vector<double*> positions, directions, transform;
+  /// A cells case's positions start with its cells' vertices; a vertex shared by
+  /// two cells moves only with its copies (snap_shared_values), never alone.
+  std::size_t cell_positions = 0;
 };
 
 Coordinates coordinates(Case& c) {
@@ -35,6 +38,7 @@ Coordinates coordinates(Case& c) {
     for (Point2& p : cell.polygon2) k.positions.insert(k.positions.end(), {&p.x, &p.y});
     for (Point3& p : cell.polygon3) k.positions.insert(k.positions.end(), {&p.x, &p.y, &p.z});
   }
+  k.cell_positions = k.positions.size();
   if (is_planar_kind(c.kind)) {
     for (Point2& p : c.polygon2) k.positions.insert(k.positions.end(), {&p.x, &p.y});
     k.positions.insert(k.positions.end(), {&c.query2.x, &c.query2.y});
@@ -200,8 +204,9 @@ class Search {
   /// Each coordinate to the simplest double that keeps the failure.
   bool snap_coordinates() {
     bool any = false;
-    const std::size_t n = coordinates(out_.value).positions.size() + coordinates(out_.value).directions.size();
-    for (std::size_t k = 0; k < n && !exhausted(); ++k) {
+    const Coordinates at = coordinates(out_.value);
+    const std::size_t n = at.positions.size() + at.directions.size();
+    for (std::size_t k = at.cell_positions; k < n && !exhausted(); ++k) {
       Case base = out_.value;
       Coordinates co = coordinates(base);
       std::vector<double*> all = co.positions;
@@ -254,8 +259,9 @@ class Search {
   /// Each coordinate a few ulps from a short value: halve the ulp distance.
   bool shrink_ulps() {
     bool any = false;
-    const std::size_t n = coordinates(out_.value).positions.size();
-    for (std::size_t k = 0; k < n && !exhausted(); ++k) {
+    const Coordinates at = coordinates(out_.value);
+    const std::size_t n = at.positions.size();
+    for (std::size_t k = at.cell_positions; k < n && !exhausted(); ++k) {
       const double v = *coordinates(out_.value).positions[k];
       const double anchor = round_to_bits(v, std::max(1, significant_bits(v) - 12));
       if (anchor == v || std::signbit(anchor) != std::signbit(v)) continue;
