@@ -21,13 +21,16 @@ struct CellsTruth {
   bool shared = false;
 };
 
-/// The premise: every cell's truth is defined (rays cross every plane the
-/// same way; planar cells have simple rings), the cells are consistently
-/// oriented pieces of one surface (every cell has a seam with another, each
-/// seam's edge given once each way, no edge twice the same way), and the point is either in the
-/// interior of exactly one cell, or shared: on the boundary of >= 2 cells, in
-/// no cell's interior, on no edge that only one cell has, and with the cells'
-/// corners there (seen along the ray, in 3D) turning around it exactly once.
+/// The premise:
+///  - every cell's truth is defined (a ray crosses every cell's plane, all
+///    the same way); planar cells have simple rings;
+///  - the cells are consistently oriented pieces of one surface: every cell
+///    has a seam with another, each seam's edge given once each way, no edge
+///    twice the same way;
+///  - the point is in the interior of exactly one cell, or shared: on the
+///    boundary of >= 2 cells and in no cell's interior, on no edge that only
+///    one cell has, each sharing cell with one corner there, and the corners
+///    turning around it exactly once (seen along the ray, in 3D).
 /// With `second_oracle`, every cell's truth must also agree with the GMP
 /// oracle's.
 CellsTruth cells_truth(const Case& c, bool second_oracle);
