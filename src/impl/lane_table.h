@@ -117,12 +117,13 @@ Side rings_crossing_nonzero(std::span<const Vec2<T>> p, const std::vector<std::s
     sum += crossing_number_signed(p.subspan(starts[k], starts[k + 1] - starts[k]), q);
   return sum != 0 ? Side::inside : Side::outside;
 }
+/// The sum wraps instead of overflowing: a NaN angle sum rounds to LONG_MIN.
 template <class T>
 long rings_winding(std::span<const Vec2<T>> p, const std::vector<std::size_t>& starts, Vec2<T> q) {
-  long sum = 0;
+  unsigned long sum = 0;
   for (std::size_t k = 0; k + 1 < starts.size(); ++k)
-    sum += winding_number_angles(p.subspan(starts[k], starts[k + 1] - starts[k]), q);
-  return sum;
+    sum += static_cast<unsigned long>(winding_number_angles(p.subspan(starts[k], starts[k + 1] - starts[k]), q));
+  return static_cast<long>(sum);
 }
 template <class T>
 Side rings_winding_nonzero(std::span<const Vec2<T>> p, const std::vector<std::size_t>& starts, Vec2<T> q) {
