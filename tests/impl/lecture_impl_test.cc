@@ -216,4 +216,23 @@ BOOST_AUTO_TEST_CASE(ulp_grid_near_an_edge) {
   BOOST_TEST_MESSAGE("ulp grid: " << wrong << " of " << points << " strict points misclassified, e.g. " << first);
 }
 
+// Two rings beyond float range: in the float lane every angle is NaN and each
+// ring's winding rounds to LONG_MIN; their sum must not overflow (UBSan in CI)
+BOOST_AUTO_TEST_CASE(multipolygon_winding_of_nan_rings_is_an_answer) {
+  Case c;
+  c.kind = Kind::point_in_multipolygon;
+  c.polygon2 = {{0, 0}, {1e300, 0}, {0, 1e300}, {0, 0}, {-1e300, 0}, {0, -1e300}};
+  c.ring_start = {0, 3, 6};
+  c.query2 = {1, 1};
+  Scratch s;
+  int asked = 0;
+  for (const Impl& impl : registered_impls())
+    if (impl.available && applies(impl, c.kind)) {
+      const Side side = run_impl(impl, c, s).side;
+      BOOST_TEST((side == Side::inside || side == Side::outside || side == Side::boundary), impl.name);
+      ++asked;
+    }
+  BOOST_TEST(asked >= 8);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
