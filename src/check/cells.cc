@@ -179,11 +179,11 @@ bool covers_once(const Case& c, const std::vector<Truth>& truths) {
   return turns == 1;
 }
 
+}  // namespace
+
 bool claims(Kind kind, const ImplAnswer& a) {
   return is_ray_kind(kind) ? a.ray.hit != Hit::miss : a.side != Side::outside;
 }
-
-}  // namespace
 
 Mismatches cells_class(Kind k) {
   if (is_point_kind(k)) return Mismatches(Mismatch::partition);

@@ -325,8 +325,7 @@ std::string cells_svg(const Case& c, const SvgOptions& opt) {
     const char* fill = touches ? "#f5deb3" : "#eef2f7";
     if (k < verdict.answers.size()) {
       const ImplAnswer& a = verdict.answers[k];
-      const bool claimed = is_ray_kind(c.kind) ? a.ray.hit != Hit::miss : a.side != Side::outside;
-      fill = claimed ? "#b7e4c7" : "#eef2f7";
+      fill = claims(c.kind, a) ? "#b7e4c7" : "#eef2f7";
       answer = fmt::format("{} (exact {})", is_ray_kind(c.kind) ? name(a.ray.hit) : name(a.side), answer);
     }
     s += fmt::format(R"~(<polygon points="{}" fill="{}" stroke="#1f3b73" stroke-width="1.2"/>)~", pts, fill);

@@ -35,6 +35,9 @@ struct CellsTruth {
 /// oracle's.
 CellsTruth cells_truth(const Case& c, bool second_oracle);
 
+/// True when an answer claims the point for its cell: inside or boundary, or a hit.
+bool claims(Kind kind, const ImplAnswer& a);
+
 /// The class a cells check reports for a kind: partition (point kinds) or
 /// watertight (ray kinds); 0 for kinds without cells.
 Mismatches cells_class(Kind k);
