@@ -102,12 +102,14 @@ add_library(pa_check STATIC
   src/check/domain.cc
   src/check/classify.cc
   src/check/metamorphic.cc
-  src/check/cells.cc)
+  src/check/cells.cc
+  src/check/bucket.cc)
 target_link_libraries(pa_check PUBLIC pa_impl pa_oracle pa_generate)
 
 # Stage 4: campaigns over threads.
 add_library(pa_campaign STATIC
   src/campaign/campaign.cc
+  src/campaign/buckets.cc
   src/campaign/checkpoint.cc)
 target_link_libraries(pa_campaign PUBLIC pa_check)
 find_package(Threads REQUIRED)
@@ -122,6 +124,7 @@ target_link_libraries(pa_minimize PUBLIC pa_campaign)
 # Stage 6: logs, reports and pictures.
 add_library(pa_report STATIC
   src/report/report.cc
+  src/report/buckets.cc
   src/report/jsonl.cc
   src/report/formats.cc
   src/report/grid.cc
@@ -140,7 +143,8 @@ target_link_libraries(pa_corpus PUBLIC pa_report pa_minimize)
 # The whole run of audit and fuzz: every stage in order, within one budget.
 add_library(pa_pipeline STATIC
   src/pipeline/plugins.cc
-  src/pipeline/run.cc)
+  src/pipeline/run.cc
+  src/pipeline/recorder.cc)
 target_link_libraries(pa_pipeline PUBLIC pa_minimize pa_report pa_plugin_host)
 
 # The command line, as a library so a custom audit binary can link it.

@@ -39,6 +39,8 @@ struct Observation {
   std::optional<FlipCause> flip_cause;
   const CellsVerdict* cells = nullptr;      ///< cells cases only: every cell's answer
   const CellsTruth* cells_truth = nullptr;  ///< ... and exact truth (both oracles agreed)
+  const Case* original = nullptr;           ///< an inconsistency: the case before the rewrite
+  const ImplAnswer* original_got = nullptr;  ///< ... and its answer
 };
 
 /// Everything one worker thread owns.
@@ -105,7 +107,7 @@ class Campaign {
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
   bool out_of_budget() const {
-    if (opt_.stop && opt_.stop->load()) return true;
+    if ((opt_.stop && opt_.stop->load()) || (opt_.abort && opt_.abort->load())) return true;
     return opt_.cases == 0 && elapsed() >= opt_.seconds;
   }
 
@@ -237,9 +239,12 @@ class Campaign {
   void check_rewrites(Worker& w, std::size_t t, std::uint64_t i, const Generated& gen, const Truth& truth,
                       const ImplAnswer& got) {
     int broken = 0;
-    for (const Inconsistency& x : find_inconsistencies(*targets_[t].impl, gen.value, truth, got, i, w.scratch, &broken))
-      report(w, Observation{t, i, source_of(x.rewrite), gen.classes, &x.value, &x.truth, x.got,
-                            Mismatches(Mismatch::inconsistent), std::nullopt});
+    for (const Inconsistency& x : find_inconsistencies(*targets_[t].impl, gen.value, truth, got, i, w.scratch, &broken)) {
+      Observation o{t, i, source_of(x.rewrite), gen.classes, &x.value, &x.truth, x.got,
+                    Mismatches(Mismatch::inconsistent), std::nullopt};
+      o.original = &gen.value, o.original_got = &got;
+      report(w, o);
+    }
     w.disagreements += broken;
   }
 
@@ -313,7 +318,12 @@ class Campaign {
       f.claims = o.cells->claims;
     }
     f.flip_cause = o.flip_cause;
+    if (o.original) f.original = *o.original, f.original_got = *o.original_got;
     f.seconds = elapsed();
+    const Target& target = targets_[t];
+    f.bucket_key = bucket_key(*target.impl, f.value, truth, m);
+    f.bucket = bucket_id(*target.impl, target.kind, f.bucket_key);
+    f.traits = case_traits(f.value, truth);
     TargetStats& st = w.stats[t];
     ++st.mismatches;
     ++mismatches_;
@@ -326,6 +336,7 @@ class Campaign {
       if (has(truth.degeneracy, kAllDegeneracies[d])) ++st.by_degeneracy[d];
     if (st.first_mismatch_seconds < 0 || f.seconds < st.first_mismatch_seconds) st.first_mismatch_seconds = f.seconds;
     keep_witness(st, f);
+    add_to_bucket(st.buckets[f.bucket], f);
     if (sink_) {
       std::lock_guard<std::mutex> lock(mu_);
       sink_(f, targets_[t]);
@@ -368,6 +379,7 @@ class Campaign {
           (b.first_mismatch_seconds < 0 || a.first_mismatch_seconds < b.first_mismatch_seconds))
         b.first_mismatch_seconds = a.first_mismatch_seconds;
       for (const Finding& f : a.witnesses) keep_witness(b, f);
+      for (const auto& [id, bucket] : a.buckets) merge_bucket(b.buckets[id], bucket);
       b.cells_checked += a.cells_checked;
       b.transformed_corners += a.transformed_corners, b.transformed_leaks += a.transformed_leaks;
       for (std::size_t k = 0; k < kFamilySlots; ++k) {

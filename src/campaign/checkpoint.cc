@@ -16,7 +16,7 @@ std::string shard_name(const CampaignOptions& opt) { return fmt::format("{}/{}",
 
 }  // namespace
 
-bool read_checkpoint(const std::string& path, const CampaignOptions& opt, std::uint64_t* blocks, std::string* err) {
+bool read_checkpoint(const std::string& path, const CampaignOptions& opt, CheckpointState* state, std::string* err) {
   if (::access(path.c_str(), F_OK) != 0) return true;  // nothing to resume yet
   std::string text;
   if (!read_text_file(path, &text, err)) return false;
@@ -37,13 +37,32 @@ bool read_checkpoint(const std::string& path, const CampaignOptions& opt, std::u
     *err = fmt::format("{}:1: field 'seed'/'shard'/'generator': checkpoint is for another campaign", path);
     return false;
   }
-  *blocks = j["blocks_done"].get<std::uint64_t>();
+  CheckpointState read;
+  read.blocks = j["blocks_done"].get<std::uint64_t>();
+  if (j.contains("bucket_counts")) {
+    if (!j["bucket_counts"].is_object()) {
+      *err = fmt::format("{}:1: field 'bucket_counts': not an object (corrupt checkpoint)", path);
+      return false;
+    }
+    for (const auto& [id, count] : j["bucket_counts"].items()) {
+      if (!count.is_number_unsigned()) {
+        *err = fmt::format("{}:1: field 'bucket_counts.{}': not a count (corrupt checkpoint)", path, id);
+        return false;
+      }
+      read.bucket_counts[id] = count.get<std::uint64_t>();
+    }
+  }
+  *state = std::move(read);
   return true;
 }
 
-bool write_checkpoint(const std::string& path, const CampaignOptions& opt, std::uint64_t blocks, std::string* err) {
-  const nlohmann::json cp{
-      {"seed", opt.seed}, {"shard", shard_name(opt)}, {"generator", generator_name(opt)}, {"blocks_done", blocks}};
+bool write_checkpoint(const std::string& path, const CampaignOptions& opt, const CheckpointState& state,
+                      std::string* err) {
+  const nlohmann::json cp{{"seed", opt.seed},
+                          {"shard", shard_name(opt)},
+                          {"generator", generator_name(opt)},
+                          {"blocks_done", state.blocks},
+                          {"bucket_counts", state.bucket_counts}};
   return write_file_atomically(path, cp.dump() + "\n", err);
 }
 

@@ -1,6 +1,7 @@
 #include "polyaudit/cases/case.h"
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 
 namespace polyaudit {
@@ -97,6 +98,14 @@ bool bitwise_equal(const Case& a, const Case& b) {
     for (int j = 0; j < 4; ++j)
       if (!same_bits(a.transform.m[i][j], b.transform.m[i][j])) return false;
   return same(a.query3, b.query3);
+}
+
+int significant_bits(double d) {
+  if (d == 0 || !std::isfinite(d)) return 0;
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(d);
+  std::uint64_t mant = bits & ((std::uint64_t(1) << 52) - 1);
+  if ((bits >> 52 & 0x7ff) != 0) mant |= std::uint64_t(1) << 52;
+  return 64 - std::countl_zero(mant) - std::countr_zero(mant);
 }
 
 }  // namespace polyaudit

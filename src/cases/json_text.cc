@@ -167,6 +167,10 @@ bool parse_json_records(const std::string& text, const std::string& path, const 
   return parse_lines(text, path, opt, out, err);
 }
 
+bool is_bucket_count_record(const nlohmann::json& record) {
+  return record.is_object() && record.contains("record") && record["record"] == "bucket-count";
+}
+
 std::string partial_line_notice(const std::string& path, const JsonRecords& r) {
   if (r.partial_bytes == 0) return "";
   return fmt::format("{}:{}: dropped a partial last record ({} bytes, no newline: its writer was killed mid-record)",

@@ -51,9 +51,12 @@ bool make_request(const CampaignFlags& f, bool is_fuzz, RunRequest* rq, std::str
   rq->minimize_seconds = f.minimize_seconds;
   rq->log = f.log;
   rq->log_each_signature_once = f.dedup;
+  rq->log_all = f.log_all;
+  rq->log_examples = f.log_examples;
+  rq->baseline = f.baseline;
   rq->checkpoint = is_fuzz ? f.checkpoint : "";
   rq->resume = f.resume;
-  rq->outputs = OutputPaths{f.report, f.markdown, f.sarif, f.junit};
+  rq->outputs = OutputPaths{f.report, f.markdown, f.sarif, f.junit, f.html};
   return true;
 }
 
@@ -64,10 +67,12 @@ bool printed_output(const Impl& impl) {
   return !ec && size > 0;
 }
 
-/// The minimized witnesses, a line each, then the tables and the summary lines.
+/// The buckets, the minimized witnesses a line each, then the tables and the summary lines.
 void print_summary(const CampaignFlags& f, const RunOutcome& out) {
   const std::vector<Target>& targets = out.targets;
   const CampaignResult& r = out.result;
+  const Baseline* baseline = out.baseline ? &*out.baseline : nullptr;
+  if (!f.quiet) fmt::print("{}", buckets_text(targets, r, baseline, f.verbose ? ~std::size_t(0) : 5));
   if (!f.quiet && !f.verbose)
     for (std::size_t t = 0; t < targets.size(); ++t)
       for (const Finding& w : r.stats[t].witnesses) {
@@ -82,8 +87,10 @@ void print_summary(const CampaignFlags& f, const RunOutcome& out) {
       fmt::print("polyaudit: {} printed output, captured in {}\n", t.impl->name, t.impl->plugin_output);
   std::uint64_t total = 0, cases = 0;
   for (const TargetStats& s : r.stats) total += s.mismatches, cases += s.cases;
-  fmt::print("polyaudit: {} cases, {} mismatches, {} targets, {:.1f} s{}\n", cases, total, targets.size(), r.seconds,
-             r.interrupted ? " (interrupted: partial report)" : "");
+  std::size_t buckets = 0;
+  for (const TargetStats& s : r.stats) buckets += s.buckets.size();
+  fmt::print("polyaudit: {} cases, {} mismatches in {} distinct buckets, {} targets, {:.1f} s{}\n", cases, total,
+             buckets, targets.size(), r.seconds, r.interrupted ? " (interrupted: partial report)" : "");
   const WitnessSummary& m = r.minimized;
   if (m.enabled && m.witnesses)
     fmt::print(
@@ -125,7 +132,14 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
                   "t-error threshold in ulps of the exact t, in the implementation's scalar (default 8)")
       ->check(CLI::Range(0.0, 1e300));
   sub->add_option("--report", f.report, "write the JSON report to FILE");
-  sub->add_option("--log", f.log, "append every mismatch to FILE (JSON Lines)");
+  sub->add_option("--log", f.log,
+                  "write mismatches to FILE (JSON Lines): a few examples per bucket, then every bucket's count");
+  sub->add_flag("--log-all", f.log_all, "log every mismatch, not a few per bucket");
+  sub->add_option("--log-examples", f.log_examples, "records kept per bucket in the log (default 8)")
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 20));
+  sub->add_option("--baseline", f.baseline,
+                  "an earlier --report: list new, unchanged and fixed buckets; exit 1 only for new ones");
+  sub->add_option("--html", f.html, "write one self-contained HTML report (buckets, witnesses, danger maps)");
   sub->add_option("--markdown", f.markdown, "write a Markdown summary (for a pull-request comment)");
   sub->add_option("--sarif", f.sarif, "write SARIF 2.1.0 (for code scanning)");
   sub->add_option("--junit", f.junit,
@@ -158,6 +172,8 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
   if (show_progress) ev.on_progress = [&rq](const Progress& p) { print_progress(p, rq.campaign); };
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
+  // Past a file-size limit a write fails (EFBIG) and the run stops cleanly, instead of dying silently
+  std::signal(SIGXFSZ, SIG_IGN);
   const RunOutcome out = run_audit(rq, ev);
   if (show_progress) fmt::print(stderr, "\n");
   if (out.status == RunStatus::input_error) {
@@ -173,6 +189,11 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
     fmt::print(stderr, "polyaudit: INTERNAL ERROR: {} oracle disagreements (the two exact oracles differ)\n",
                out.result.oracle_disagreements);
     return ExitCode::internal_error;
+  }
+  if (out.baseline) {
+    const std::size_t fresh = new_bucket_count(out.targets, out.result, &*out.baseline);
+    fmt::print("polyaudit: {} new bucket{} since the baseline {}\n", fresh, fresh == 1 ? "" : "s", f.baseline);
+    return fresh ? ExitCode::mismatches_found : ExitCode::ok;
   }
   for (const TargetStats& s : out.result.stats)
     if (s.mismatches) return ExitCode::mismatches_found;

@@ -18,7 +18,9 @@ struct CampaignFlags {
   std::uint64_t cases = 0;
   int jobs = 0;
   double max_ulps = -1;  ///< -1: not given (8)
-  std::string report, log, markdown, sarif, junit;
+  std::string report, log, markdown, sarif, junit, html, baseline;
+  bool log_all = false;
+  std::size_t log_examples = 8;
   bool progress = true, no_progress = false, quiet = false, verbose = false;
   bool no_minimize = false, uniform = false;
   double minimize_seconds = 2;

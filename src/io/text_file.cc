@@ -1,6 +1,7 @@
 #include "polyaudit/io/text_file.h"
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -42,6 +43,12 @@ bool write_file_atomically(const std::string& path, const std::string& text, std
     return false;
   }
   return true;
+}
+
+std::string content_hash(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
+  return fmt::format("{:016x}", h);
 }
 
 }  // namespace polyaudit

@@ -361,14 +361,6 @@ class Search {
 
 }  // namespace
 
-int significant_bits(double d) {
-  if (d == 0 || !std::isfinite(d)) return 0;
-  const std::uint64_t bits = std::bit_cast<std::uint64_t>(d);
-  std::uint64_t mant = bits & ((std::uint64_t(1) << 52) - 1);
-  if ((bits >> 52 & 0x7ff) != 0) mant |= std::uint64_t(1) << 52;
-  return 64 - std::countl_zero(mant) - std::countr_zero(mant);
-}
-
 CaseSize case_size(const Case& c, Degeneracies degeneracy) {
   CaseSize s;
   s.vertices = vertex_count(c);

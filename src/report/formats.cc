@@ -1,5 +1,6 @@
 #include "polyaudit/report/formats.h"
 
+#include <ctime>
 #include <set>
 
 #include <fmt/format.h>
@@ -7,6 +8,7 @@
 #include "polyaudit/build_info.h"
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/check/cells.h"
+#include "polyaudit/report/buckets.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit {
@@ -27,20 +29,45 @@ std::string xml_escape(const std::string& s) {
   return out;
 }
 
-/// The degeneracy part of a rule: the location class when there is one.
-std::string rule_degeneracy(Degeneracies d) {
-  for (Degeneracy x : {Degeneracy::on_vertex, Degeneracy::on_edge, Degeneracy::ray_through_vertex,
-                       Degeneracy::origin_on_plane, Degeneracy::ray_parallel, Degeneracy::degenerate_polygon,
-                       Degeneracy::self_intersecting, Degeneracy::zero_length_edge, Degeneracy::collinear_edges})
-    if (has(d, x)) return std::string(name(x));
-  return "generic";
-}
-
 std::string witness_text(const Finding& w, const Target& t) {
   return fmt::format("{} on {} ({}): exact {}, got {}; replay {}; case {}", fmt::join(mismatch_names(w.classes), ","),
                      name(t.kind), t.impl->name, location_name(w.truth, t.impl->fill_rule),
                      answer_to_json(t.kind, w.got).dump(), replay_token(w, t), case_to_json(w.value).dump());
 }
+
+/// A SARIF rule for a bucket: its classes and where the point lies.
+std::string rule_name(const BucketKey& k) {
+  return fmt::format("{}/{}", fmt::join(mismatch_names(k.classes), "+"), name(k.location));
+}
+std::string rule_name(const nlohmann::json& key) {
+  return fmt::format("{}/{}", fmt::join(key.value("classes", std::vector<std::string>{}), "+"),
+                     key.value("location", "strict"));
+}
+
+std::string utc_timestamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  return buf;
+}
+
+/// The suite's properties: the implementation's contract.
+std::string suite_properties(const Target& t) {
+  std::string out = "    <properties>\n";
+  const auto property = [&](const char* key, std::string_view value) {
+    out += fmt::format(R"(      <property name="{}" value="{}"/>)", key, xml_escape(std::string(value))) + "\n";
+  };
+  property("implementation", t.impl->name);
+  property("lane", name(t.impl->lane));
+  property("kind", name(t.kind));
+  property("policy", name(t.impl->policy));
+  return out + "    </properties>\n";
+}
+
+/// At most this many bucket rows in Markdown (a pull-request comment stays short).
+constexpr std::size_t kMarkdownBuckets = 50;
 
 }  // namespace
 
@@ -59,18 +86,46 @@ std::string implementation_source(const Impl& impl) {
   return impl.name;  // registered by a custom audit binary: its own name
 }
 
-std::string report_markdown(const std::vector<Target>& targets, const CampaignResult& r) {
-  std::string md =
-      "## polyaudit\n\n| implementation | test | policy | cases | mismatches | classes | first mismatch (s) |\n"
-      "|---|---|---|---:|---:|---|---:|\n";
+std::string report_markdown(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline) {
+  std::size_t distinct = 0;
+  for (const TargetStats& s : r.stats) distinct += s.buckets.size();
+  std::string md = "## polyaudit\n\n";
+  if (baseline)
+    md += fmt::format("**{} new buckets since baseline** ({} distinct buckets in all)\n\n",
+                      new_bucket_count(targets, r, baseline), distinct);
+  else
+    md += fmt::format("**{} distinct buckets**\n\n", distinct);
+  md += "| implementation | test | bucket | count | label | witness |" +
+        std::string(baseline ? " baseline |\n|---|---|---|---:|---|---|---|\n" : "\n|---|---|---|---:|---|---|\n");
+  std::size_t rows = 0, more = 0;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const BucketDiff d = diff_buckets(targets[t], r.stats[t], baseline);
+    for (const Bucket* b : buckets_by_count(r.stats[t].buckets)) {
+      if (rows++ >= kMarkdownBuckets) {
+        ++more;
+        continue;
+      }
+      md += fmt::format("| {} | {} | `{}` | {} | {} | `{}` |{}\n", targets[t].impl->name, name(targets[t].kind), b->id,
+                        b->count, bucket_label(b->key, b->always), replay_token(b->witness, targets[t]),
+                        baseline ? fmt::format(" {} |", baseline_state(baseline, d, b)) : "");
+    }
+    for (const nlohmann::json& gone : d.absent)
+      md += fmt::format("| {} | {} | `{}` | 0 | {} | – | fixed |\n", targets[t].impl->name, name(targets[t].kind),
+                        gone["id"].get<std::string>(), gone.value("label", ""));
+  }
+  if (more) md += fmt::format("\n{} more buckets in the JSON report.\n", more);
+  md +=
+      "\n### Classes\n\n| implementation | test | policy | cases | mismatches | buckets | classes | first mismatch (s) |\n"
+      "|---|---|---|---:|---:|---:|---|---:|\n";
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const TargetStats& s = r.stats[t];
     std::string classes;
     for (std::size_t c = 0; c < std::size(kAllMismatches); ++c)
       if (s.by_class[c] || cells_class(targets[t].kind) == Mismatches(kAllMismatches[c]))  // a cells check shows its 0
         classes += fmt::format("{}{} {}", classes.empty() ? "" : ", ", name(kAllMismatches[c]), s.by_class[c]);
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", targets[t].impl->name, name(targets[t].kind),
-                      name(targets[t].impl->policy), s.cases, s.mismatches, classes.empty() ? "–" : classes,
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", targets[t].impl->name, name(targets[t].kind),
+                      name(targets[t].impl->policy), s.cases, s.mismatches, s.buckets.size(),
+                      classes.empty() ? "–" : classes,
                       s.first_mismatch_seconds < 0 ? "–" : fmt::format("{:.3f}", s.first_mismatch_seconds));
   }
   md += fmt::format("\nOracle disagreements: {} (must be 0).\n\n### Witnesses\n\n", r.oracle_disagreements);
@@ -79,27 +134,39 @@ std::string report_markdown(const std::vector<Target>& targets, const CampaignRe
   return md;
 }
 
-nlohmann::json report_sarif(const std::vector<Target>& targets, const CampaignResult& r) {
+nlohmann::json report_sarif(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline) {
   using nlohmann::json;
   json rules = json::array(), results = json::array();
-  std::set<std::string> rule_ids, signatures;
-  for (std::size_t t = 0; t < targets.size(); ++t)
-    for (const Finding& w : r.stats[t].witnesses) {
-      const std::string sig = finding_signature(w, targets[t]);
-      if (!signatures.insert(sig).second) continue;
-      const std::string rule =
-          fmt::format("{}/{}", fmt::join(mismatch_names(w.classes), "+"), rule_degeneracy(w.truth.degeneracy));
-      if (rule_ids.insert(rule).second)
-        rules.push_back({{"id", rule}, {"shortDescription", {{"text", "floating-point inside test: " + rule}}}});
-      results.push_back(
-          {{"ruleId", rule},
-           {"level", "error"},
-           {"message", {{"text", witness_text(w, targets[t])}}},
-           {"locations", json::array({{{"physicalLocation",
-                                        {{"artifactLocation", {{"uri", implementation_source(*targets[t].impl)}}},
-                                         {"region", {{"startLine", 1}}}}}}})},
-           {"partialFingerprints", {{"polyauditSignature/v1", sig}}}});
+  std::set<std::string> rule_ids;
+  const auto add_result = [&](const Target& t, const std::string& rule, const std::string& text, const std::string& id,
+                              std::string_view state) {
+    if (rule_ids.insert(rule).second)
+      rules.push_back({{"id", rule}, {"shortDescription", {{"text", "floating-point inside test: " + rule}}}});
+    json res{{"ruleId", rule},
+             {"level", state == "absent" ? "none" : "error"},
+             {"message", {{"text", text}}},
+             {"locations", json::array({{{"physicalLocation",
+                                          {{"artifactLocation", {{"uri", implementation_source(*t.impl)}}},
+                                           {"region", {{"startLine", 1}}}}}}})},
+             {"partialFingerprints", {{"polyauditBucket/v1", id}}}};
+    if (state == "absent") res["kind"] = "pass";
+    if (baseline) res["baselineState"] = std::string(state);
+    results.push_back(res);
+  };
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const BucketDiff d = diff_buckets(targets[t], r.stats[t], baseline);
+    for (const Bucket* b : buckets_by_count(r.stats[t].buckets))
+      add_result(targets[t], rule_name(b->key),
+                 fmt::format("{} findings in bucket {} ({}); witness: {}", b->count, b->id, bucket_label(b->key, b->always),
+                             witness_text(b->witness, targets[t])),
+                 b->id, baseline_state(baseline, d, b));
+    for (const json& gone : d.absent) {
+      const std::string rule = gone.contains("key") ? rule_name(gone["key"]) : "unknown";
+      add_result(targets[t], rule,
+                 fmt::format("bucket {} ({}) is no longer found", gone["id"].get<std::string>(), gone.value("label", "")),
+                 gone["id"].get<std::string>(), "absent");
     }
+  }
   return {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
           {"version", "2.1.0"},
           {"runs",
@@ -107,36 +174,63 @@ nlohmann::json report_sarif(const std::vector<Target>& targets, const CampaignRe
                          {"results", results}}})}};
 }
 
-std::string report_junit(const std::vector<Target>& targets, const CampaignResult& r) {
+std::string report_junit(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline) {
   std::string body;
   std::size_t tests = 0, failures = 0;
+  const std::string timestamp = utc_timestamp();
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const std::string suite = fmt::format("{} {}", targets[t].impl->name, name(targets[t].kind));
+    const TargetStats& s = r.stats[t];
     std::string cases;
-    std::size_t suite_failures = 0, suite_skipped = 0;
+    std::size_t suite_tests = 0, suite_failures = 0, suite_skipped = 0;
+    const auto testcase = [&](const std::string& case_name, const std::string& inner) {
+      ++suite_tests;
+      cases += fmt::format(R"(    <testcase classname="{}" name="{}" time="0">{}</testcase>)", xml_escape(suite),
+                           xml_escape(case_name), inner) +
+               "\n";
+    };
     for (std::size_t c = 0; c < std::size(kAllMismatches); ++c) {
       const Mismatch m = kAllMismatches[c];
-      cases += fmt::format(R"(    <testcase classname="{}" name="{}">)", xml_escape(suite), name(m));
-      if (!class_applies(*targets[t].impl, targets[t].kind, m))
-        cases += R"(<skipped message="cannot arise for this implementation and test"/>)", ++suite_skipped;
-      else if (r.stats[t].by_class[c]) {
+      if (!class_applies(*targets[t].impl, targets[t].kind, m)) {
+        ++suite_skipped;
+        testcase(std::string(name(m)), R"(<skipped message="cannot arise for this implementation and test"/>)");
+      } else if (s.by_class[c] && !baseline) {
         ++suite_failures;
         std::string witness;
-        for (const Finding& w : r.stats[t].witnesses)
+        for (const Finding& w : s.witnesses)
           if (has(w.classes, m)) witness = witness_text(w, targets[t]);
-        cases += fmt::format(R"(<failure message="{} {} mismatches">{}</failure>)", r.stats[t].by_class[c], name(m),
-                             xml_escape(witness));
+        testcase(std::string(name(m)), fmt::format(R"(<failure message="{} {} mismatches" type="{}">{}</failure>)",
+                                                   s.by_class[c], name(m), name(m), xml_escape(witness)));
+      } else {
+        testcase(std::string(name(m)), "");  // with a baseline, the buckets below decide
       }
-      cases += "</testcase>\n";
     }
-    tests += std::size(kAllMismatches), failures += suite_failures;
-    body += fmt::format(R"(  <testsuite name="{}" tests="{}" failures="{}" skipped="{}">)", xml_escape(suite),
-                        std::size(kAllMismatches), suite_failures, suite_skipped) +
-            "\n" + cases + "  </testsuite>\n";
+    // A bucket fails unless the baseline knows it; a fixed one passes
+    const BucketDiff d = diff_buckets(targets[t], s, baseline);
+    for (const Bucket* b : buckets_by_count(s.buckets)) {
+      const std::string case_name = fmt::format("bucket {} {}", b->id, bucket_label(b->key, b->always));
+      if (baseline_state(baseline, d, b) == "unchanged") {
+        testcase(case_name, fmt::format("<system-out>{} findings, known in the baseline</system-out>", b->count));
+        continue;
+      }
+      ++suite_failures;
+      testcase(case_name, fmt::format(R"(<failure message="{} findings in a new bucket" type="{}">{}</failure>)",
+                                      b->count, fmt::join(mismatch_names(b->key.classes), "+"),
+                                      xml_escape(witness_text(b->witness, targets[t]))));
+    }
+    for (const nlohmann::json& gone : d.absent)
+      testcase(fmt::format("bucket {} {}", gone["id"].get<std::string>(), gone.value("label", "")),
+               "<system-out>fixed since the baseline</system-out>");
+    tests += suite_tests, failures += suite_failures;
+    body += fmt::format(
+                R"(  <testsuite name="{}" tests="{}" failures="{}" errors="0" skipped="{}" time="{:.3f}" timestamp="{}" hostname="localhost" id="{}" package="polyaudit">)",
+                xml_escape(suite), suite_tests, suite_failures, suite_skipped, r.seconds, timestamp, t) +
+            "\n" + suite_properties(targets[t]) + cases + "    <system-out/>\n    <system-err/>\n  </testsuite>\n";
   }
   return fmt::format(R"(<?xml version="1.0" encoding="UTF-8"?>)") + "\n" +
-         fmt::format(R"(<testsuites name="polyaudit" tests="{}" failures="{}">)", tests, failures) + "\n" + body +
-         "</testsuites>\n";
+         fmt::format(R"(<testsuites name="polyaudit" tests="{}" failures="{}" errors="0" time="{:.3f}">)", tests,
+                     failures, r.seconds) +
+         "\n" + body + "</testsuites>\n";
 }
 
 }  // namespace polyaudit

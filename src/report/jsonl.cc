@@ -1,5 +1,6 @@
 #include "polyaudit/report/jsonl.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -12,23 +13,42 @@
 namespace polyaudit {
 
 JsonlLog::~JsonlLog() {
-  if (file_) std::fclose(file_);
+  if (fd_ >= 0) ::close(fd_);
 }
 
 bool JsonlLog::open(const std::string& path, bool truncate, std::string* err) {
-  file_ = std::fopen(path.c_str(), truncate ? "w" : "a+");
-  if (!file_) {
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC | (truncate ? O_TRUNC : 0), 0644);
+  if (fd_ < 0) {
     *err = fmt::format("{}: cannot open for writing: {}", path, std::strerror(errno));
     return false;
   }
   // A last line without its newline (written by hand) must not swallow the next record
-  if (!truncate && std::fseek(file_, -1, SEEK_END) == 0 && std::fgetc(file_) != '\n') std::fputc('\n', file_);
-  return std::fflush(file_) == 0;
+  char last = '\n';
+  const off_t size = ::lseek(fd_, 0, SEEK_END);
+  if (size > 0 && ::pread(fd_, &last, 1, size - 1) == 1 && last != '\n' && ::write(fd_, "\n", 1) != 1) {
+    *err = fmt::format("{}: cannot write: {}", path, std::strerror(errno));
+    return false;
+  }
+  return true;
 }
 
 bool JsonlLog::write(const nlohmann::json& record) {
+  if (fd_ < 0 || !error_.empty()) return false;
   const std::string line = record.dump() + "\n";
-  return std::fwrite(line.data(), 1, line.size(), file_) == line.size() && std::fflush(file_) == 0;
+  const off_t before = ::lseek(fd_, 0, SEEK_END);
+  for (std::size_t done = 0; done < line.size();) {
+    const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      error_ = std::strerror(n < 0 ? errno : ENOSPC);
+      // A part of a record is cut off: the file keeps only whole records
+      if (before >= 0 && ::ftruncate(fd_, before) != 0) error_ += "; its last record is partial";
+      return false;
+    }
+    done += std::size_t(n);
+  }
+  ++records_;
+  return true;
 }
 
 bool read_jsonl(const std::string& path, JsonRecords* out, std::string* err) {
@@ -47,6 +67,7 @@ bool parse_jsonl(const std::string& text, const std::string& path, JsonRecords* 
 
 bool record_signatures(const std::string& path, const JsonRecords& c, std::vector<std::string>* out, std::string* err) {
   for (const JsonRecord& r : c.records) {
+    if (is_bucket_count_record(r.value)) continue;
     if (!r.value.contains("signature") || !r.value["signature"].is_string()) {
       *err = fmt::format("{}:{}: field 'signature': missing or not a string", path, r.line);
       return false;

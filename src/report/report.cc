@@ -13,6 +13,7 @@
 #include "polyaudit/build_info.h"
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/cases/hexfloat.h"
+#include "polyaudit/report/buckets.h"
 
 namespace polyaudit {
 namespace {
@@ -55,15 +56,7 @@ json family_json(const TargetStats& s) {
   return j;
 }
 
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ull;
-  return h;
-}
-
 }  // namespace
-
-std::string content_hash(const std::string& text) { return fmt::format("{:016x}", fnv1a(text)); }
 
 std::string crash_reason(int wait_status) {
   if (wait_status < 0) return "the plugin's process stopped answering";
@@ -138,11 +131,16 @@ json finding_record(const Finding& f, const Target& target) {
   j["degeneracy"] = degeneracy_names(f.truth.degeneracy);
   j["case_classes"] = case_class_names(f.case_classes);
   j["source"] = std::string(name(f.source));
+  j["bucket"] = f.bucket;
+  j["band"] = std::string(name(f.bucket_key.band));
+  j["traits"] = trait_names(f.traits);
   if (f.flip_cause) j["flip_cause"] = std::string(name(*f.flip_cause));
   if (f.claims >= 0) j["cells"] = cells_json(impl, target.kind, f);
   j["case"] = case_to_json(f.value);
   j["expected"] = expected_to_json(impl, f.truth);
   j["got"] = answer_to_json(target.kind, f.got);
+  // An inconsistency is two answers to two cases: the generated one and its rewrite
+  if (f.original) j["original"] = {{"case", case_to_json(*f.original)}, {"got", answer_to_json(target.kind, f.original_got)}};
   return j;
 }
 
@@ -176,7 +174,7 @@ json witnesses_json(const Target& target, const TargetStats& s) {
 }
 
 /// One entry of the report's "results": a target's counts, first detections and witnesses.
-json result_json(const Target& target, const TargetStats& s, double seconds) {
+json result_json(const Target& target, const TargetStats& s, double seconds, const Baseline* baseline) {
   const Impl& impl = *target.impl;
   json e;
   e["impl"] = impl.name;
@@ -190,6 +188,8 @@ json result_json(const Target& target, const TargetStats& s, double seconds) {
   e["cases"] = s.cases;
   e["seconds"] = seconds;
   e["mismatches"] = s.mismatches;
+  e["bucket_count"] = s.buckets.size();
+  e["buckets"] = buckets_json(target, s, baseline);
   const auto degeneracy_name = [](std::size_t i) { return name(kAllDegeneracies[i]); };
   e["by_class"] = counts(s.by_class, std::size(kAllMismatches), [](std::size_t i) { return name(kAllMismatches[i]); });
   e["by_degeneracy"] = counts(s.by_degeneracy, std::size(kAllDegeneracies), degeneracy_name);
@@ -229,7 +229,8 @@ json contract_json(const Impl& impl) {
   return j;
 }
 
-json report_json(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt) {
+json report_json(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt,
+                 const Baseline* baseline) {
   json j;
   j["tool"] = "polyaudit";
   j["version"] = build::version;
@@ -246,8 +247,14 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
   j["oracle_disagreements"] = r.oracle_disagreements;
   j["max_ulps"] = opt.compare.max_ulps;
   j["max_t_ulps"] = opt.compare.max_t_ulps;
+  std::size_t buckets = 0;
+  for (const TargetStats& s : r.stats) buckets += s.buckets.size();
+  j["buckets"] = {{"distinct", buckets}};
+  if (baseline)
+    j["buckets"].update({{"baseline", baseline->path}, {"new", new_bucket_count(targets, r, baseline)}});
   json results = json::array();
-  for (std::size_t t = 0; t < targets.size(); ++t) results.push_back(result_json(targets[t], r.stats[t], r.seconds));
+  for (std::size_t t = 0; t < targets.size(); ++t)
+    results.push_back(result_json(targets[t], r.stats[t], r.seconds, baseline));
   j["results"] = results;
   const WitnessSummary& m = r.minimized;
   j["minimize"] = {{"enabled", m.enabled},         {"witnesses", m.witnesses},

@@ -7,10 +7,12 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "polyaudit/check/bucket.h"
 #include "polyaudit/check/compare.h"
 #include "polyaudit/check/metamorphic.h"
 #include "polyaudit/generate/case_class.h"
@@ -57,6 +59,13 @@ struct Finding {
   std::vector<ImplAnswer> cell_answers;
   std::vector<Truth> cell_truths;
   int claims = -1;
+  /// An inconsistency: the generated case and its answer, before the rewrite
+  /// (value and got are the rewritten case's).
+  std::optional<Case> original;
+  ImplAnswer original_got;
+  BucketKey bucket_key;
+  std::string bucket;  ///< bucket_id of bucket_key
+  Traits traits = 0;   ///< of value
   double seconds = 0;                   ///< since the campaign started
   bool minimized = false;               ///< value is the minimizer's output, not the generated case
   std::optional<FlipCause> flip_cause;  ///< affine-flip only
@@ -71,6 +80,26 @@ struct FamilyStats {
 };
 /// kTransformFamilies, then every case of the target.
 inline constexpr std::size_t kFamilySlots = std::size(kTransformFamilies) + 1;
+
+/// A bucket's findings: how many, when first, and a few examples.
+struct Bucket {
+  std::string id;
+  BucketKey key;
+  Shared always;  ///< what every finding of it had
+  std::uint64_t count = 0, first_index = ~std::uint64_t(0);
+  double first_seconds = -1;
+  Finding witness;                ///< the smallest finding (case_weight, then index), minimized later
+  std::vector<Finding> examples;  ///< the lowest-index ones, up to kBucketExamples
+};
+inline constexpr std::size_t kBucketExamples = 3;
+/// Adds one finding to its bucket (or several buckets' findings, merged);
+/// deterministic whatever the order.
+void add_to_bucket(Bucket& b, const Finding& f);
+void merge_bucket(Bucket& into, const Bucket& from);
+/// What a finding shares with its bucket's others: degeneracy, traits, case classes.
+Shared shared_of(const Finding& f);
+/// The buckets of a target, largest first (then by id).
+std::vector<const Bucket*> buckets_by_count(const std::map<std::string, Bucket>& buckets);
 
 /// Counts for one target.
 struct TargetStats {
@@ -91,6 +120,7 @@ struct TargetStats {
   }
   static constexpr std::uint64_t kNever = ~std::uint64_t(0);
   std::vector<Finding> witnesses;                  ///< the first finding of each class
+  std::map<std::string, Bucket> buckets;           ///< by id
   std::array<FamilyStats, kFamilySlots> families;  ///< affine-barycentric targets only
   std::uint64_t cells_checked = 0;  ///< cells cases the policy promised something on (partition, watertight)
   std::uint64_t transformed_corners = 0, transformed_leaks = 0;  ///< ray tests on transformed meshes
@@ -105,7 +135,8 @@ struct CampaignOptions {
   std::uint64_t first_block = 0;        ///< resume: blocks already done per group
   bool uniform_inputs = false;          ///< the baseline generator (no fans or mesh corners)
   CompareOptions compare;
-  const std::atomic<bool>* stop = nullptr;  ///< set by Ctrl-C
+  const std::atomic<bool>* stop = nullptr;   ///< set by Ctrl-C
+  const std::atomic<bool>* abort = nullptr;  ///< set on a failed write: stop at once
 };
 
 /// Called for every verified finding, serialized (one at a time).

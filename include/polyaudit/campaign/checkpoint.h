@@ -2,19 +2,29 @@
 // The checkpoint of a long campaign: how many blocks per group are done, for
 // one seed, shard and generator. Written atomically; docs/schema/ defines it.
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "polyaudit/campaign/campaign.h"
 
 namespace polyaudit {
 
-/// The blocks per group recorded in the checkpoint at `path` for the
-/// campaign `opt`: *blocks is left unchanged when the file does not exist
-/// yet. False and *err ("<path>:1: field '...': ...") for a corrupt file or
-/// one written by another campaign (seed, shard or generator).
-bool read_checkpoint(const std::string& path, const CampaignOptions& opt, std::uint64_t* blocks, std::string* err);
+/// What a checkpoint records: the blocks done per group, and how many
+/// findings each bucket has in those blocks (so that a resumed run's counts
+/// stay exact: the blocks after it are run again).
+struct CheckpointState {
+  std::uint64_t blocks = 0;
+  std::map<std::string, std::uint64_t> bucket_counts;
+};
 
-/// Records `blocks` done per group, through a temporary file and a rename.
-bool write_checkpoint(const std::string& path, const CampaignOptions& opt, std::uint64_t blocks, std::string* err);
+/// The state recorded in the checkpoint at `path` for the campaign `opt`:
+/// *state is left unchanged when the file does not exist yet. False and *err
+/// ("<path>:1: field '...': ...") for a corrupt file or one written by
+/// another campaign (seed, shard or generator).
+bool read_checkpoint(const std::string& path, const CampaignOptions& opt, CheckpointState* state, std::string* err);
+
+/// Records `state`, through a temporary file and a rename.
+bool write_checkpoint(const std::string& path, const CampaignOptions& opt, const CheckpointState& state,
+                      std::string* err);
 
 }  // namespace polyaudit

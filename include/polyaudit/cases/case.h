@@ -65,6 +65,9 @@ constexpr bool has_cells_checks(Kind k) { return is_point_kind(k) || is_ray_kind
 /// affine transform).
 std::vector<double> case_coordinates(const Case& c);
 
+/// Significant bits of a double's mantissa (0 for zero, 1 for powers of two).
+int significant_bits(double d);
+
 /// Bitwise equality (distinguishes -0.0 from +0.0), used by round-trip checks.
 bool bitwise_equal(const Case& a, const Case& b);
 

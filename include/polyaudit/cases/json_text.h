@@ -41,6 +41,10 @@ struct JsonRecords {
   int partial_line = 0;
 };
 
+/// A log's bucket-count record ({"record": "bucket-count", ...}): the count
+/// of a bucket, not a finding; readers of findings and cases skip it.
+bool is_bucket_count_record(const nlohmann::json& record);
+
 struct JsonReadOptions {
   bool allow_partial_last_line = false;  ///< logs: a killed writer's last line is dropped
   bool lines_only = false;               ///< logs: never one document

@@ -14,4 +14,7 @@ bool read_text_file(const std::string& path, std::string* text, std::string* err
 /// ("<path>: cannot write: <reason>") on failure; the old file is then kept.
 bool write_file_atomically(const std::string& path, const std::string& text, std::string* err);
 
+/// A 64-bit FNV-1a hash of text, as 16 hex digits (signatures, bucket ids).
+std::string content_hash(const std::string& text);
+
 }  // namespace polyaudit

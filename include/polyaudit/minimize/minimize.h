@@ -12,9 +12,6 @@
 
 namespace polyaudit {
 
-/// Significant bits of a double's mantissa (0 for zero, 1 for powers of two).
-int significant_bits(double d);
-
 /// The size of a case: vertices, the largest significant-bit count of any
 /// coordinate (what `bits=` prints), and sums used to order candidates.
 struct CaseSize {

@@ -10,6 +10,7 @@
 
 #include "polyaudit/campaign/campaign.h"
 #include "polyaudit/pipeline/plugins.h"
+#include "polyaudit/report/buckets.h"
 #include "polyaudit/report/outputs.h"
 
 namespace polyaudit {
@@ -27,6 +28,9 @@ struct RunRequest {
   double minimize_seconds = 2;  ///< bound per witness, within the run's budget
   std::string log;              ///< JSONL log; empty: none
   bool log_each_signature_once = false;
+  bool log_all = false;           ///< every finding, not a few per bucket
+  std::size_t log_examples = 8;   ///< records kept per bucket (the first, smaller ones, a sample)
+  std::string baseline;           ///< an earlier JSON report: which buckets are new
   std::string checkpoint;  ///< empty: none (fuzz writes one)
   bool resume = false;
   OutputPaths outputs;
@@ -42,7 +46,7 @@ struct RunEvents {
 enum class RunStatus {
   ok,                   ///< ran; see the result for mismatches
   input_error,          ///< bad request or input (the error names it); nothing written
-  output_error,         ///< a log, checkpoint or report could not be written
+  output_error,         ///< a log, checkpoint or report could not be written (the error says what is safe)
   oracle_disagreement,  ///< the two exact oracles differ: an internal error
 };
 
@@ -51,6 +55,7 @@ struct RunOutcome {
   std::string error;
   std::vector<Target> targets;
   CampaignResult result;
+  std::optional<Baseline> baseline;  ///< read from RunRequest::baseline
 };
 
 /// The fraction of a timed run's budget kept for the minimizer.

@@ -9,16 +9,27 @@
 
 namespace polyaudit {
 
-/// A summary table, one row per implementation and kind, then the witnesses.
-std::string report_markdown(const std::vector<Target>& targets, const CampaignResult& r);
+struct Baseline;
 
-/// SARIF 2.1.0: one result per witness signature; ruleId "<class>/<degeneracy>";
-/// partialFingerprints carries the signature; the location is the plugin or
-/// the built-in's source header.
-nlohmann::json report_sarif(const std::vector<Target>& targets, const CampaignResult& r);
+/// Leads with "N distinct buckets" (with a baseline: "N new buckets since
+/// baseline"), a row per bucket, then a row per implementation and kind, then the witnesses.
+std::string report_markdown(const std::vector<Target>& targets, const CampaignResult& r,
+                            const Baseline* baseline = nullptr);
 
-/// JUnit XML: a testsuite per implementation and kind, a testcase per mismatch class.
-std::string report_junit(const std::vector<Target>& targets, const CampaignResult& r);
+/// SARIF 2.1.0: one result per bucket; ruleId "<classes>/<location>";
+/// partialFingerprints carries the bucket id; with a baseline, baselineState
+/// is new or unchanged, and a result of kind "pass" is absent for every
+/// baseline bucket no longer found. The location is the plugin or the
+/// built-in's source header.
+nlohmann::json report_sarif(const std::vector<Target>& targets, const CampaignResult& r,
+                            const Baseline* baseline = nullptr);
+
+/// JUnit XML (the attributes of Jenkins xUnit's junit-10.xsd): a testsuite
+/// per implementation and kind, with a testcase per mismatch class (skipped
+/// where it cannot arise; without a baseline, failed where found) and one per
+/// bucket (failed unless the baseline knows it; a fixed one passes).
+std::string report_junit(const std::vector<Target>& targets, const CampaignResult& r,
+                         const Baseline* baseline = nullptr);
 
 /// The source file a built-in's algorithm lives in (or the plugin library).
 std::string implementation_source(const Impl& impl);

@@ -2,6 +2,7 @@
 // The JSONL mismatch log: written one flushed record at a time, and read back
 // with the one damage a killed writer can leave, a partial last line,
 // detected and reported rather than parsed.
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -12,7 +13,9 @@
 
 namespace polyaudit {
 
-/// An append-only JSONL file, flushed after every record.
+/// An append-only JSONL file, each record written to the OS whole. A failed
+/// write (a full disk, a file-size limit) is cut off again, so the file
+/// always ends with a complete record; the log then refuses further writes.
 class JsonlLog {
  public:
   JsonlLog() = default;
@@ -21,12 +24,17 @@ class JsonlLog {
   ~JsonlLog();
   /// Opens `path` for appending (or truncated); false and *err on failure.
   bool open(const std::string& path, bool truncate, std::string* err);
-  bool is_open() const { return file_ != nullptr; }
-  /// Writes one line and flushes it to the OS; false on a write error.
+  bool is_open() const { return fd_ >= 0; }
+  /// Writes one line; false on a write error (then error() says why).
   bool write(const nlohmann::json& record);
+  /// Records this log has written in this run.
+  std::uint64_t records() const { return records_; }
+  const std::string& error() const { return error_; }
 
  private:
-  std::FILE* file_ = nullptr;
+  int fd_ = -1;
+  std::uint64_t records_ = 0;
+  std::string error_;
 };
 
 /// Reads a log: JSON Lines of objects, blank lines skipped. Every record
@@ -39,7 +47,7 @@ bool read_jsonl(const std::string& path, JsonRecords* out, std::string* err);
 /// The same on text already read; `path` names it in errors.
 bool parse_jsonl(const std::string& text, const std::string& path, JsonRecords* out, std::string* err);
 
-/// The 'signature' field of every record, in order; false and *err naming the
+/// The 'signature' field of every finding record (not the bucket counts), in order; false and *err naming the
 /// line of a record without one.
 bool record_signatures(const std::string& path, const JsonRecords& c, std::vector<std::string>* out, std::string* err);
 

@@ -14,12 +14,19 @@ struct OutputPaths {
   std::string markdown;  ///< a summary for a pull-request comment
   std::string sarif;     ///< SARIF 2.1.0 for code scanning
   std::string junit;     ///< JUnit XML for test dashboards
+  std::string html;      ///< one self-contained HTML page
 };
+
+/// Checks, before a campaign starts, that every output path can be written
+/// (its folder exists and is writable, and so is the file if it exists):
+/// false and *err ("--report: <path>: ...") for the first that cannot.
+bool check_output_paths(const std::vector<std::pair<std::string, std::string>>& flag_and_path, std::string* err);
 
 /// Writes every requested output of a finished campaign. False and *err
 /// (naming the file) at the first that cannot be written; those before it
 /// are complete.
+struct Baseline;
 bool write_outputs(const OutputPaths& paths, const std::vector<Target>& targets, const CampaignResult& r,
-                   const CampaignOptions& opt, std::string* err);
+                   const CampaignOptions& opt, const Baseline* baseline, std::string* err);
 
 }  // namespace polyaudit

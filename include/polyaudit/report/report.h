@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "polyaudit/campaign/campaign.h"
+#include "polyaudit/io/text_file.h"
 
 namespace polyaudit {
 
@@ -28,9 +29,6 @@ nlohmann::json ray_range_json(const RayRange& r);
 /// fill rule, t range and domain. A corpus records it beside a plugin's name.
 nlohmann::json contract_json(const Impl& impl);
 
-/// A 64-bit FNV-1a hash of text, as 16 hex digits.
-std::string content_hash(const std::string& text);
-
 /// The finding's deduplication signature: a hash of (implementation, lane,
 /// kind, classes, degeneracy, case bits), as 16 hex digits.
 std::string finding_signature(const Finding& f, const Target& target);
@@ -43,7 +41,10 @@ std::string replay_token(const Finding& f, const Target& target);
 nlohmann::json finding_record(const Finding& f, const Target& target);
 
 /// The JSON report (fields fixed by the spec, plus case and degeneracy tables).
-nlohmann::json report_json(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt);
+/// With a baseline, every bucket says whether it is new, and the baseline's buckets not found are listed as absent.
+struct Baseline;
+nlohmann::json report_json(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt,
+                           const Baseline* baseline = nullptr);
 
 /// The robustness table printed by `polyaudit audit`.
 std::string report_table(const std::vector<Target>& targets, const CampaignResult& r);

@@ -1,0 +1,53 @@
+#pragma once
+// The buckets of a campaign in every report: as JSON, as the console's lead,
+// and against a baseline (the JSON report of an earlier run), which says
+// which buckets are new, which unchanged, and which are gone.
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "polyaudit/campaign/campaign.h"
+
+namespace polyaudit {
+
+/// The buckets of an earlier JSON report, per target ("<impl>|<lane>|<test>").
+struct Baseline {
+  std::string path;
+  std::map<std::string, std::map<std::string, nlohmann::json>> buckets;  ///< target -> id -> its entry
+};
+
+/// Reads the buckets of a JSON report written by `audit --report`; false and
+/// *err ("<path>: results[3].buckets[0]: no 'id'") for a file that is not one.
+bool read_baseline(const std::string& path, Baseline* out, std::string* err);
+
+/// The key a baseline files a target's buckets under.
+std::string target_key(const Target& t);
+
+/// A target's buckets against a baseline (none: every bucket is new).
+struct BucketDiff {
+  std::vector<const Bucket*> fresh, unchanged;  ///< largest first
+  std::vector<nlohmann::json> absent;           ///< in the baseline, not found now: fixed, or not reached
+};
+BucketDiff diff_buckets(const Target& t, const TargetStats& s, const Baseline* baseline);
+
+/// How many buckets are new over every target.
+std::size_t new_bucket_count(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline);
+
+/// "new", "unchanged" (or "absent"), as SARIF's baselineState says it.
+std::string_view baseline_state(const Baseline* baseline, const BucketDiff& d, const Bucket* b);
+
+/// One bucket in a report: id, label, key, count, first index and time, the
+/// witness record and example records (finding_record), baseline state.
+nlohmann::json bucket_json(const Target& t, const Bucket& b, std::string_view state);
+
+/// A target's buckets, largest first, with the absent ones of the baseline.
+nlohmann::json buckets_json(const Target& t, const TargetStats& s, const Baseline* baseline);
+
+/// The console's lead: per target with findings, "N distinct buckets" and
+/// the largest few with their counts and witnesses.
+std::string buckets_text(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline,
+                         std::size_t per_target);
+
+}  // namespace polyaudit

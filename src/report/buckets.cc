@@ -1,0 +1,148 @@
+#include "polyaudit/report/buckets.h"
+
+#include <fmt/format.h>
+
+#include "polyaudit/io/text_file.h"
+#include "polyaudit/report/report.h"
+
+namespace polyaudit {
+
+using nlohmann::json;
+
+namespace {
+
+/// A witness's size as `mismatch:` lines print it: vertices, and the most significant bits of any coordinate.
+std::pair<std::size_t, int> witness_size(const Finding& f) {
+  int bits = 0;
+  for (double x : case_coordinates(f.value)) bits = std::max(bits, significant_bits(x));
+  return {case_weight(f.value).first, bits};
+}
+
+}  // namespace
+
+std::string target_key(const Target& t) {
+  return fmt::format("{}|{}|{}", t.impl->name, name(t.impl->lane), name(t.kind));
+}
+
+bool read_baseline(const std::string& path, Baseline* out, std::string* err) {
+  std::string text;
+  if (!read_text_file(path, &text, err)) return false;
+  const json j = json::parse(text, nullptr, false);
+  const auto bad = [&](const std::string& where, const std::string& what) {
+    *err = fmt::format("{}: {}: {} (expected a JSON report of `polyaudit audit --report`)", path, where, what);
+    return false;
+  };
+  if (!j.is_object() || !j.contains("results") || !j["results"].is_array()) return bad("results", "missing");
+  out->path = path;
+  for (std::size_t r = 0; r < j["results"].size(); ++r) {
+    const json& e = j["results"][r];
+    const std::string where = fmt::format("results[{}]", r);
+    for (const char* field : {"impl", "lane", "test"})
+      if (!e.is_object() || !e.contains(field) || !e[field].is_string())
+        return bad(where, fmt::format("no '{}'", field));
+    if (!e.contains("buckets") || !e["buckets"].is_array())
+      return bad(where, "no 'buckets' (a report written before buckets existed)");
+    auto& known = out->buckets[fmt::format("{}|{}|{}", e["impl"].get<std::string>(), e["lane"].get<std::string>(),
+                                           e["test"].get<std::string>())];
+    for (std::size_t b = 0; b < e["buckets"].size(); ++b) {
+      const json& bucket = e["buckets"][b];
+      if (!bucket.is_object() || !bucket.contains("id") || !bucket["id"].is_string())
+        return bad(fmt::format("{}.buckets[{}]", where, b), "no 'id'");
+      if (bucket.value("baseline", "") == "absent") continue;  // gone already in that run
+      known[bucket["id"].get<std::string>()] = bucket;
+    }
+  }
+  return true;
+}
+
+BucketDiff diff_buckets(const Target& t, const TargetStats& s, const Baseline* baseline) {
+  BucketDiff d;
+  const std::map<std::string, json>* known = nullptr;
+  if (baseline) {
+    const auto it = baseline->buckets.find(target_key(t));
+    if (it != baseline->buckets.end()) known = &it->second;
+  }
+  for (const Bucket* b : buckets_by_count(s.buckets))
+    (known && known->count(b->id) ? d.unchanged : d.fresh).push_back(b);
+  if (known)
+    for (const auto& [id, entry] : *known)
+      if (!s.buckets.count(id)) d.absent.push_back(entry);
+  return d;
+}
+
+std::size_t new_bucket_count(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline) {
+  std::size_t n = 0;
+  for (std::size_t t = 0; t < targets.size(); ++t) n += diff_buckets(targets[t], r.stats[t], baseline).fresh.size();
+  return n;
+}
+
+std::string_view baseline_state(const Baseline* baseline, const BucketDiff& d, const Bucket* b) {
+  if (!baseline) return "new";
+  for (const Bucket* u : d.unchanged)
+    if (u == b) return "unchanged";
+  return "new";
+}
+
+json bucket_json(const Target& t, const Bucket& b, std::string_view state) {
+  json witness = finding_record(b.witness, t);
+  witness["minimized"] = b.witness.minimized;
+  const auto [vertices, bits] = witness_size(b.witness);
+  witness["vertices"] = vertices;
+  witness["bits"] = bits;
+  json examples = json::array();
+  for (const Finding& f : b.examples) examples.push_back(finding_record(f, t));
+  return {{"id", b.id},
+          {"label", bucket_label(b.key, b.always)},
+          {"key", bucket_key_json(b.key)},
+          {"always", shared_json(b.always)},
+          {"count", b.count},
+          {"first_index", b.first_index},
+          {"first_seconds", b.first_seconds},
+          {"witness", witness},
+          {"examples", examples},
+          {"baseline", std::string(state)}};
+}
+
+json buckets_json(const Target& t, const TargetStats& s, const Baseline* baseline) {
+  const BucketDiff d = diff_buckets(t, s, baseline);
+  json out = json::array();
+  for (const Bucket* b : buckets_by_count(s.buckets)) out.push_back(bucket_json(t, *b, baseline_state(baseline, d, b)));
+  for (json absent : d.absent) {
+    absent["baseline"] = "absent";
+    out.push_back(std::move(absent));
+  }
+  return out;
+}
+
+std::string buckets_text(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline,
+                         std::size_t per_target) {
+  std::string out;
+  std::size_t total = 0;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const TargetStats& s = r.stats[t];
+    const BucketDiff d = diff_buckets(targets[t], s, baseline);
+    total += s.buckets.size();
+    if (s.buckets.empty() && d.absent.empty()) continue;
+    out += fmt::format("{} {} ({}): {} distinct bucket{}", targets[t].impl->name, name(targets[t].kind),
+                       name(targets[t].impl->lane), s.buckets.size(), s.buckets.size() == 1 ? "" : "s");
+    if (baseline)
+      out += fmt::format(" ({} new, {} unchanged, {} fixed since baseline)", d.fresh.size(), d.unchanged.size(),
+                         d.absent.size());
+    out += "\n";
+    std::size_t shown = 0;
+    for (const Bucket* b : buckets_by_count(s.buckets)) {
+      if (shown++ == per_target) {
+        out += fmt::format("  ... {} more in the report\n", s.buckets.size() - per_target);
+        break;
+      }
+      const auto [vertices, bits] = witness_size(b->witness);
+      out += fmt::format("  {}{} {:>8}  {}  witness {} vertices={} bits={}{}\n", b->id,
+                         baseline ? (baseline_state(baseline, d, b) == "new" ? " NEW" : "    ") : "", b->count,
+                         bucket_label(b->key, b->always), replay_token(b->witness, targets[t]), vertices, bits,
+                         b->witness.minimized ? "" : " (as found)");
+    }
+  }
+  return fmt::format("buckets: {} distinct over {} targets\n", total, targets.size()) + out;
+}
+
+}  // namespace polyaudit
