@@ -31,6 +31,7 @@ Shared shared_of(const Finding& f) { return {f.truth.degeneracy, f.traits, f.cas
 void add_to_bucket(Bucket& b, const Finding& f) {
   if (b.count == 0) b.id = f.bucket, b.key = f.bucket_key, b.witness = f, b.always = shared_of(f);
   b.always = common(b.always, shared_of(f));
+  b.prevalence.add(shared_of(f));
   ++b.count;
   b.first_index = std::min(b.first_index, f.index);
   if (b.first_seconds < 0 || f.seconds < b.first_seconds) b.first_seconds = f.seconds;
@@ -45,6 +46,7 @@ void merge_bucket(Bucket& into, const Bucket& from) {
     return;
   }
   into.always = common(into.always, from.always);
+  into.prevalence.add(from.prevalence);
   into.count += from.count;
   into.first_index = std::min(into.first_index, from.first_index);
   if (into.first_seconds < 0 || (from.first_seconds >= 0 && from.first_seconds < into.first_seconds))

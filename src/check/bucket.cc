@@ -121,7 +121,7 @@ Traits ray_traits(const Case& c, const Truth& truth) {
   const double nd = dot(n, d);
   if (truth.meet == PlaneMeet::crosses && nd > 0) t |= std::uint32_t(Trait::back_facing);
   const bool exactly_parallel = truth.meet == PlaneMeet::parallel || truth.meet == PlaneMeet::in_plane;
-  if (!exactly_parallel && std::fabs(nd) <= std::ldexp(std::sqrt(dot(n, n)) * std::sqrt(dot(d, d)), -30))
+  if (!exactly_parallel && std::fabs(nd) <= std::ldexp(std::sqrt(dot(n, n)) * std::sqrt(dot(d, d)), -20))
     t |= std::uint32_t(Trait::nearly_parallel);
   return t;
 }
@@ -237,21 +237,60 @@ Shared common(const Shared& a, const Shared& b) {
   return {a.degeneracy & b.degeneracy, a.traits & b.traits, a.case_classes & b.case_classes};
 }
 
-std::string bucket_label(const BucketKey& k, const Shared& always) {
+void Prevalence::add(const Shared& s) {
+  ++findings;
+  for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d) degeneracy[d] += has(s.degeneracy, kAllDegeneracies[d]);
+  for (std::size_t t = 0; t < std::size(kAllTraits); ++t) traits[t] += (s.traits & std::uint32_t(kAllTraits[t])) != 0;
+  for (int c = 0; c < 64; ++c) case_classes[c] += (s.case_classes >> c) & 1;
+}
+
+void Prevalence::add(const Prevalence& p) {
+  findings += p.findings;
+  for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d) degeneracy[d] += p.degeneracy[d];
+  for (std::size_t t = 0; t < std::size(kAllTraits); ++t) traits[t] += p.traits[t];
+  for (int c = 0; c < 64; ++c) case_classes[c] += p.case_classes[c];
+}
+
+Shared Prevalence::at_least(double share) const {
+  Shared s;
+  const auto enough = [&](std::uint64_t n) { return findings && double(n) >= share * double(findings); };
+  for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d)
+    if (enough(degeneracy[d])) s.degeneracy |= std::uint32_t(kAllDegeneracies[d]);
+  for (std::size_t t = 0; t < std::size(kAllTraits); ++t)
+    if (enough(traits[t])) s.traits |= std::uint32_t(kAllTraits[t]);
+  for (int c = 0; c < 64; ++c)
+    if (enough(case_classes[c])) s.case_classes |= std::uint64_t(1) << c;
+  return s;
+}
+
+namespace {
+
+/// The names of what `s` holds, without what the key already says and
+/// without what every float-lane case is (float-representable: not a trigger).
+std::vector<std::string> shared_names(const BucketKey& k, const Shared& s, const std::vector<std::string>& skip) {
+  std::vector<std::string> out;
+  const auto add = [&](const std::string& n) {
+    if (std::find(out.begin(), out.end(), n) == out.end() && std::find(skip.begin(), skip.end(), n) == skip.end() &&
+        n != name(k.band))
+      out.push_back(n);
+  };
+  for (const std::string& d : degeneracy_names(s.degeneracy & ~kLocationDegeneracies)) add(d);
+  for (const std::string& t : trait_names(s.traits)) add(t);
+  for (const std::string& c : case_class_names(s.case_classes & ~std::uint64_t(CaseClass::float_representable))) add(c);
+  return out;
+}
+
+}  // namespace
+
+std::string bucket_label(const BucketKey& k, const Shared& always, const Shared& mostly) {
   std::vector<std::string> parts = mismatch_names(k.classes);
   parts.emplace_back(name(k.location));
   parts.emplace_back(name(k.band));
-  std::vector<std::string> shared;
-  const auto add = [&](const std::string& n) {
-    if (std::find(shared.begin(), shared.end(), n) == shared.end() && n != name(k.band)) shared.push_back(n);
-  };
-  for (const std::string& d : degeneracy_names(always.degeneracy & ~kLocationDegeneracies)) add(d);
-  for (const std::string& t : trait_names(always.traits)) add(t);
-  // every float-lane case is float-representable: not a trigger
-  for (const std::string& c : case_class_names(always.case_classes & ~std::uint64_t(CaseClass::float_representable)))
-    add(c);
   std::string label = fmt::format("{}", fmt::join(parts, " "));
-  if (!shared.empty()) label += fmt::format("; always: {}", fmt::join(shared, " "));
+  const std::vector<std::string> all = shared_names(k, always, {});
+  const std::vector<std::string> most = shared_names(k, mostly, all);
+  if (!all.empty()) label += fmt::format("; always: {}", fmt::join(all, " "));
+  if (!most.empty()) label += fmt::format("; mostly: {}", fmt::join(most, " "));
   return label;
 }
 

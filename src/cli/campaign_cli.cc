@@ -26,12 +26,68 @@ bool parse_shard(const std::string& s, std::uint32_t* k, std::uint32_t* n) {
   return true;
 }
 
+/// A whole number from the environment variable `var`: false when unset, *err when not a number.
+bool env_count(const char* var, std::uint32_t* out, std::string* err) {
+  const char* v = std::getenv(var);
+  if (!v) return false;
+  unsigned n = 0;
+  char extra = 0;
+  if (std::sscanf(v, "%u%c", &n, &extra) != 1) *err = fmt::format("--shard auto: {}='{}' is not a whole number", var, v);
+  *out = n;
+  return true;
+}
+
+/// --shard auto[/N]: the array index of the scheduler running this process
+/// (POLYAUDIT_SHARD_INDEX set by a workflow, e.g. a GitHub Actions matrix;
+/// a Slurm job array; a Kubernetes Indexed Job), the count from /N or the
+/// environment. *from names where it came from.
+bool auto_shard(const std::string& s, std::uint32_t* k, std::uint32_t* n, std::string* from, std::string* err) {
+  std::uint32_t count = 0, first = 0;
+  bool have_count = false;
+  if (s != "auto") {
+    char extra = 0;
+    if (std::sscanf(s.c_str(), "auto/%u%c", &count, &extra) != 1 || count == 0) return false;
+    have_count = true;
+  }
+  const auto count_from = [&](const char* var) {
+    if (!have_count && env_count(var, &count, err)) have_count = true;
+  };
+  if (env_count("POLYAUDIT_SHARD_INDEX", k, err)) {
+    *from = "POLYAUDIT_SHARD_INDEX";
+    count_from("POLYAUDIT_SHARD_COUNT");
+  } else if (env_count("SLURM_ARRAY_TASK_ID", k, err)) {
+    *from = "Slurm job array (SLURM_ARRAY_TASK_ID)";
+    count_from("SLURM_ARRAY_TASK_COUNT");
+    if (env_count("SLURM_ARRAY_TASK_MIN", &first, err)) *k -= std::min(*k, first);  // arrays may start at 1
+  } else if (env_count("JOB_COMPLETION_INDEX", k, err)) {
+    *from = "Kubernetes Indexed Job (JOB_COMPLETION_INDEX)";
+    count_from("POLYAUDIT_SHARD_COUNT");
+  } else if (err->empty()) {
+    *err = "--shard auto: none of POLYAUDIT_SHARD_INDEX, SLURM_ARRAY_TASK_ID, JOB_COMPLETION_INDEX is set";
+  }
+  if (err->empty() && !have_count)
+    *err = fmt::format("--shard auto: the shard count is unknown (give --shard auto/N or set {})",
+                       *from == "POLYAUDIT_SHARD_INDEX" || from->find("Kubernetes") == 0 ? "POLYAUDIT_SHARD_COUNT"
+                                                                                          : "SLURM_ARRAY_TASK_COUNT");
+  if (err->empty() && *k >= count)
+    *err = fmt::format("--shard auto: index {} from {} is not below the count {}", *k, *from, count);
+  *n = count;
+  return err->empty();
+}
+
 /// The request of parsed flags; false and *err on a flag that does not parse.
 bool make_request(const CampaignFlags& f, bool is_fuzz, RunRequest* rq, std::string* err) {
   if (!f.test.empty() && !(rq->kind = parse_kind(f.test))) *err = fmt::format("--test: unknown kind '{}'", f.test);
   CampaignOptions& opt = rq->campaign;
-  if (!parse_shard(f.shard, &opt.shard, &opt.shards))
-    *err = fmt::format("--shard: expected K/N with 0 <= K < N, got '{}'", f.shard);
+  std::string from;
+  if (f.shard.rfind("auto", 0) == 0) {
+    if (auto_shard(f.shard, &opt.shard, &opt.shards, &from, err))
+      fmt::print(stderr, "polyaudit: shard {}/{} from {}\n", opt.shard, opt.shards, from);
+    else if (err->empty())
+      *err = fmt::format("--shard: expected auto or auto/N with N > 0, got '{}'", f.shard);
+  } else if (!parse_shard(f.shard, &opt.shard, &opt.shards)) {
+    *err = fmt::format("--shard: expected K/N with 0 <= K < N, or auto[/N], got '{}'", f.shard);
+  }
   // A threshold for answers the kind does not give is a mistake, not a no-op
   if (rq->kind && f.max_t_ulps >= 0 && !is_ray_kind(*rq->kind))
     *err = fmt::format("--max-t-ulps applies to ray kinds, not to '{}'", f.test);
@@ -91,12 +147,11 @@ void print_summary(const CampaignFlags& f, const RunOutcome& out) {
   for (const TargetStats& s : r.stats) buckets += s.buckets.size();
   fmt::print("polyaudit: {} cases, {} mismatches in {} distinct buckets, {} targets, {:.1f} s{}\n", cases, total,
              buckets, targets.size(), r.seconds, r.interrupted ? " (interrupted: partial report)" : "");
-  const WitnessSummary& m = r.minimized;
-  if (m.enabled && m.witnesses)
-    fmt::print(
-        "polyaudit: minimized {} of {} witnesses: median vertices={} bits={} ({} unconfirmed, kept as found){}\n",
-        m.verified, m.witnesses, m.median_vertices, m.median_bits, m.unverified,
-        m.not_reached ? fmt::format("; {} not reached within --seconds, kept as found", m.not_reached) : "");
+  for (const auto& [what, m] : {std::pair{"witnesses", &r.minimized}, std::pair{"bucket witnesses", &r.minimized_buckets}})
+    if (m->enabled && m->witnesses)
+      fmt::print("polyaudit: minimized {} of {} {}: median vertices={} bits={} ({} unconfirmed, kept as found){}\n",
+                 m->verified, m->witnesses, what, m->median_vertices, m->median_bits, m->unverified,
+                 m->not_reached ? fmt::format("; {} not reached within --seconds, kept as found", m->not_reached) : "");
 }
 
 /// A live progress line on stderr.

@@ -1,5 +1,8 @@
-// polyaudit merge LOG...: the logs of several machines or shards as one,
-// each finding signature once (the first seen).
+// polyaudit merge LOG...: the logs of several machines or shards as one.
+// Each finding signature is kept once; a bucket keeps at most --log-examples
+// findings; bucket counts add up over the logs (within one log, the last
+// count record of a bucket is its count: a resumed run writes cumulative ones).
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -8,44 +11,102 @@
 #include "commands.h"
 #include "polyaudit/io/text_file.h"
 #include "polyaudit/report/jsonl.h"
-#include "polyaudit/report/report.h"
 
 namespace polyaudit::cli {
+namespace {
+
+struct MergedBucket {
+  nlohmann::json header;  ///< the count record's implementation, lane, kind, label
+  std::uint64_t count = 0;
+  std::size_t examples = 0;
+};
+
+/// The merged buckets as a JSON summary, largest first.
+nlohmann::json bucket_summary(const std::map<std::string, MergedBucket>& buckets) {
+  std::vector<std::pair<std::string, const MergedBucket*>> order;
+  for (const auto& [id, b] : buckets) order.push_back({id, &b});
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.second->count > b.second->count; });
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [id, b] : order) {
+    nlohmann::json e = b->header;
+    e.erase("record");
+    e["bucket"] = id, e["count"] = b->count, e["examples"] = b->examples;
+    out.push_back(e);
+  }
+  return {{"buckets", out}};
+}
+
+}  // namespace
 
 std::function<ExitCode()> setup_merge(CLI::App* sub) {
   struct Flags {
     std::vector<std::string> logs;
-    std::string out;
+    std::string out, summary;
+    std::size_t examples = 8;
   };
   auto f = std::make_shared<Flags>();
   sub->add_option("logs", f->logs, "JSONL logs (from audit or fuzz --log)")->required();
   sub->add_option("--out", f->out, "the merged log (written atomically)")->required();
+  sub->add_option("--log-examples", f->examples, "findings kept per bucket (default 8)")
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 20));
+  sub->add_option("--summary", f->summary, "write the merged buckets as JSON, largest first");
   return [f] {
     std::set<std::string> seen;
+    std::map<std::string, MergedBucket> buckets;
     std::string merged;
-    std::size_t records = 0;
+    std::size_t records = 0, kept = 0;
     std::string err;
+    const auto input_error = [&](const std::string& e) {
+      fmt::print(stderr, "polyaudit: {}\n", e);
+      return ExitCode::usage_or_input_error;
+    };
     for (const std::string& path : f->logs) {
       JsonRecords log;
-      if (!read_jsonl(path, &log, &err)) {
-        fmt::print(stderr, "polyaudit: {}\n", err);
-        return ExitCode::usage_or_input_error;
-      }
+      if (!read_jsonl(path, &log, &err)) return input_error(err);
       if (log.partial_bytes) fmt::print(stderr, "polyaudit: {}\n", partial_line_notice(path, log));
-      std::vector<std::string> signatures;
-      if (!record_signatures(path, log, &signatures, &err)) {
-        fmt::print(stderr, "polyaudit: {}\n", err);
-        return ExitCode::usage_or_input_error;
+      std::map<std::string, nlohmann::json> last_count;  // this log's
+      for (const JsonRecord& r : log.records) {
+        const std::string where = fmt::format("{}:{}", path, r.line);
+        const bool count_record = is_bucket_count_record(r.value);
+        if (count_record && (!r.value.contains("bucket") || !r.value["bucket"].is_string() ||
+                             !r.value.contains("count") || !r.value["count"].is_number_unsigned()))
+          return input_error(where + ": field 'bucket'/'count': missing in a bucket-count record");
+        if (count_record) {
+          last_count[r.value["bucket"].get<std::string>()] = r.value;
+          continue;
+        }
+        if (!r.value.contains("signature") || !r.value["signature"].is_string())
+          return input_error(where + ": field 'signature': missing or not a string");
+        ++records;
+        if (!seen.insert(r.value["signature"].get<std::string>()).second) continue;
+        // A record of a log written before buckets has none: kept, in no bucket
+        if (r.value.contains("bucket") && r.value["bucket"].is_string()) {
+          MergedBucket& b = buckets[r.value["bucket"].get<std::string>()];
+          if (b.examples >= f->examples) continue;
+          ++b.examples;
+        }
+        merged += r.value.dump() + "\n";
+        ++kept;
       }
-      records += signatures.size();
-      for (std::size_t k = 0; k < signatures.size(); ++k)
-        if (seen.insert(signatures[k]).second) merged += log.records[k].value.dump() + "\n";
+      for (const auto& [id, record] : last_count) {
+        MergedBucket& b = buckets[id];
+        b.count += record["count"].get<std::uint64_t>();
+        if (b.header.is_null()) b.header = record;
+      }
     }
-    if (!write_file_atomically(f->out, merged, &err)) {
+    for (const auto& [id, b] : buckets) {
+      if (b.header.is_null()) continue;  // findings of a log killed before its counts: no count to add
+      nlohmann::json r = b.header;
+      r["bucket"] = id, r["count"] = b.count, r["examples"] = b.examples;
+      merged += r.dump() + "\n";
+    }
+    if (!write_file_atomically(f->out, merged, &err) ||
+        (!f->summary.empty() && !write_file_atomically(f->summary, bucket_summary(buckets).dump(1) + "\n", &err))) {
       fmt::print(stderr, "polyaudit: {}\n", err);
       return ExitCode::internal_error;
     }
-    fmt::print("merge: {} records, {} distinct signatures, written to {}\n", records, seen.size(), f->out);
+    fmt::print("merge: {} records, {} distinct signatures, {} kept in {} buckets, written to {}\n", records,
+               seen.size(), kept, buckets.size(), f->out);
     return ExitCode::ok;
   };
 }

@@ -128,6 +128,7 @@ class Search {
     if ((m & target_) != target_) return false;
     // The same failure, not another one: no degeneracy class the original lacks
     if ((t.degeneracy & ~original_degeneracy_) != 0) return false;
+    if (opt_.keep && !opt_.keep(c, t)) return false;
     const CaseSize s = case_size(c, t.degeneracy);
     if (!simpler(s, size_)) return false;
     out_.value = c, out_.truth = std::move(t), out_.classes = m, size_ = s;

@@ -49,15 +49,30 @@ void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& resu
   std::stable_sort(work.begin(), work.end(), [](const auto& a, const auto& b) {
     return !is_cells_case(a.second->value) && is_cells_case(b.second->value);
   });
-  std::atomic<std::size_t> next{0}, unverified{0};
+  // Then every bucket's witness, the largest buckets first, each kept in its bucket
+  const std::size_t class_witnesses = work.size();
+  std::vector<std::pair<std::size_t, Finding*>> buckets;
+  for (std::size_t t = 0; t < result.stats.size(); ++t)
+    for (auto& [id, b] : result.stats[t].buckets) buckets.push_back({t, &b.witness});
+  std::stable_sort(buckets.begin(), buckets.end(), [&](const auto& a, const auto& b) {
+    return result.stats[a.first].buckets.at(a.second->bucket).count >
+           result.stats[b.first].buckets.at(b.second->bucket).count;
+  });
+  work.insert(work.end(), buckets.begin(), buckets.end());
+  std::atomic<std::size_t> next{0}, unverified_classes{0}, unverified_buckets{0};
   auto worker = [&] {
     Scratch s;
     for (std::size_t k = next++; k < work.size() && std::chrono::steady_clock::now() < opt.deadline; k = next++) {
       Finding& f = *work[k].second;
       const Impl& impl = *targets[work[k].first].impl;
-      const Minimized m = minimize(impl, f.value, f.classes, opt);
+      MinimizeOptions bounded = opt;
+      if (k >= class_witnesses)
+        bounded.keep = [&impl, &f](const Case& c, const Truth& t) {
+          return bucket_key(impl, c, t, f.classes) == f.bucket_key;
+        };
+      const Minimized m = minimize(impl, f.value, f.classes, bounded);
       if (!m.verified) {
-        ++unverified;
+        ++(k < class_witnesses ? unverified_classes : unverified_buckets);
         continue;
       }
       f.value = m.value;
@@ -79,7 +94,8 @@ void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& resu
   std::vector<std::thread> threads;
   for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
-  result.minimized = summarize(work, unverified);
+  result.minimized = summarize({work.begin(), work.begin() + std::ptrdiff_t(class_witnesses)}, unverified_classes);
+  result.minimized_buckets = summarize({work.begin() + std::ptrdiff_t(class_witnesses), work.end()}, unverified_buckets);
 }
 
 }  // namespace polyaudit

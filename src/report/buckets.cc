@@ -92,9 +92,10 @@ json bucket_json(const Target& t, const Bucket& b, std::string_view state) {
   json examples = json::array();
   for (const Finding& f : b.examples) examples.push_back(finding_record(f, t));
   return {{"id", b.id},
-          {"label", bucket_label(b.key, b.always)},
+          {"label", b.label()},
           {"key", bucket_key_json(b.key)},
           {"always", shared_json(b.always)},
+          {"mostly", shared_json(b.prevalence.at_least(kMostlyShare))},
           {"count", b.count},
           {"first_index", b.first_index},
           {"first_seconds", b.first_seconds},
@@ -138,7 +139,7 @@ std::string buckets_text(const std::vector<Target>& targets, const CampaignResul
       const auto [vertices, bits] = witness_size(b->witness);
       out += fmt::format("  {}{} {:>8}  {}  witness {} vertices={} bits={}{}\n", b->id,
                          baseline ? (baseline_state(baseline, d, b) == "new" ? " NEW" : "    ") : "", b->count,
-                         bucket_label(b->key, b->always), replay_token(b->witness, targets[t]), vertices, bits,
+                         b->label(), replay_token(b->witness, targets[t]), vertices, bits,
                          b->witness.minimized ? "" : " (as found)");
     }
   }

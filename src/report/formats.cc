@@ -106,7 +106,7 @@ std::string report_markdown(const std::vector<Target>& targets, const CampaignRe
         continue;
       }
       md += fmt::format("| {} | {} | `{}` | {} | {} | `{}` |{}\n", targets[t].impl->name, name(targets[t].kind), b->id,
-                        b->count, bucket_label(b->key, b->always), replay_token(b->witness, targets[t]),
+                        b->count, b->label(), replay_token(b->witness, targets[t]),
                         baseline ? fmt::format(" {} |", baseline_state(baseline, d, b)) : "");
     }
     for (const nlohmann::json& gone : d.absent)
@@ -157,7 +157,7 @@ nlohmann::json report_sarif(const std::vector<Target>& targets, const CampaignRe
     const BucketDiff d = diff_buckets(targets[t], r.stats[t], baseline);
     for (const Bucket* b : buckets_by_count(r.stats[t].buckets))
       add_result(targets[t], rule_name(b->key),
-                 fmt::format("{} findings in bucket {} ({}); witness: {}", b->count, b->id, bucket_label(b->key, b->always),
+                 fmt::format("{} findings in bucket {} ({}); witness: {}", b->count, b->id, b->label(),
                              witness_text(b->witness, targets[t])),
                  b->id, baseline_state(baseline, d, b));
     for (const json& gone : d.absent) {
@@ -208,7 +208,7 @@ std::string report_junit(const std::vector<Target>& targets, const CampaignResul
     // A bucket fails unless the baseline knows it; a fixed one passes
     const BucketDiff d = diff_buckets(targets[t], s, baseline);
     for (const Bucket* b : buckets_by_count(s.buckets)) {
-      const std::string case_name = fmt::format("bucket {} {}", b->id, bucket_label(b->key, b->always));
+      const std::string case_name = fmt::format("bucket {} {}", b->id, b->label());
       if (baseline_state(baseline, d, b) == "unchanged") {
         testcase(case_name, fmt::format("<system-out>{} findings, known in the baseline</system-out>", b->count));
         continue;

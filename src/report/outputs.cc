@@ -11,6 +11,7 @@
 
 #include "polyaudit/io/text_file.h"
 #include "polyaudit/report/formats.h"
+#include "polyaudit/report/html.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit {
@@ -43,6 +44,7 @@ bool write_outputs(const OutputPaths& paths, const std::vector<Target>& targets,
       {&paths.markdown, [&] { return report_markdown(targets, r, baseline); }},
       {&paths.sarif, [&] { return report_sarif(targets, r, baseline).dump(1) + "\n"; }},
       {&paths.junit, [&] { return report_junit(targets, r, baseline); }},
+      {&paths.html, [&] { return report_html(targets, r, baseline); }},
   };
   for (const auto& [path, text] : outputs)
     if (!path->empty() && !write_file_atomically(*path, text(), err)) return false;

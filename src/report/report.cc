@@ -256,11 +256,14 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
   for (std::size_t t = 0; t < targets.size(); ++t)
     results.push_back(result_json(targets[t], r.stats[t], r.seconds, baseline));
   j["results"] = results;
-  const WitnessSummary& m = r.minimized;
-  j["minimize"] = {{"enabled", m.enabled},         {"witnesses", m.witnesses},
-                   {"verified", m.verified},       {"unverified", m.unverified},
-                   {"not_reached", m.not_reached}, {"median_vertices", m.median_vertices},
-                   {"median_bits", m.median_bits}};
+  const auto summary = [](const WitnessSummary& m) {
+    return json{{"enabled", m.enabled},         {"witnesses", m.witnesses},
+                {"verified", m.verified},       {"unverified", m.unverified},
+                {"not_reached", m.not_reached}, {"median_vertices", m.median_vertices},
+                {"median_bits", m.median_bits}};
+  };
+  j["minimize"] = summary(r.minimized);
+  j["minimize"]["buckets"] = summary(r.minimized_buckets);
   return j;
 }
 

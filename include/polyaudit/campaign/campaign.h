@@ -85,7 +85,9 @@ inline constexpr std::size_t kFamilySlots = std::size(kTransformFamilies) + 1;
 struct Bucket {
   std::string id;
   BucketKey key;
-  Shared always;  ///< what every finding of it had
+  Shared always;          ///< what every finding of it had
+  Prevalence prevalence;  ///< how many had each class and trait
+  std::string label() const { return bucket_label(key, always, prevalence.at_least(kMostlyShare)); }
   std::uint64_t count = 0, first_index = ~std::uint64_t(0);
   double first_seconds = -1;
   Finding witness;                ///< the smallest finding (case_weight, then index), minimized later
@@ -162,7 +164,8 @@ struct WitnessSummary {
 
 struct CampaignResult {
   std::vector<TargetStats> stats;  ///< parallel to the targets
-  WitnessSummary minimized;
+  WitnessSummary minimized;          ///< the first witness of each class
+  WitnessSummary minimized_buckets;  ///< every bucket's witness
   std::uint64_t oracle_disagreements = 0;
   std::uint64_t blocks_done = 0;  ///< per group, for --resume
   double seconds = 0;

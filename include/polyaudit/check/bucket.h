@@ -35,7 +35,7 @@ enum class Trait : std::uint32_t {
   mixed_exponent = 1u << 2,    ///< x and y magnitudes 2^32 or more apart (planar kinds)
   far_small_extent = 1u << 3,  ///< the largest coordinate >= 2^20 times the bounding box's extent
   large_n = 1u << 4,           ///< 64 vertices or more
-  nearly_parallel = 1u << 5,   ///< ray kinds: |n . d| <= 2^-30 |n| |d|, not exactly parallel
+  nearly_parallel = 1u << 5,   ///< ray kinds: |n . d| <= 2^-20 |n| |d|, not exactly parallel
   back_facing = 1u << 6,       ///< ray kinds: the ray meets the polygon's back (n . d > 0)
   behind = 1u << 7,            ///< ray kinds: the plane is behind the origin
 };
@@ -77,8 +77,23 @@ Shared common(const Shared& a, const Shared& b);
 /// name, lane and kind and of every part of the key, by name.
 std::string bucket_id(const Impl& impl, Kind kind, const BucketKey& key);
 
-/// A person's name for the bucket: "misclassified on-edge huge; always: clockwise collinear-edges".
-std::string bucket_label(const BucketKey& key, const Shared& always);
+/// How many findings of a bucket had each degeneracy class, trait and case class.
+struct Prevalence {
+  std::uint64_t findings = 0;
+  std::uint64_t degeneracy[std::size(kAllDegeneracies)] = {};
+  std::uint64_t traits[std::size(kAllTraits)] = {};
+  std::uint64_t case_classes[64] = {};
+  void add(const Shared& s);
+  void add(const Prevalence& p);
+  /// What at least `share` of the findings had.
+  Shared at_least(double share) const;
+};
+/// A bucket's "mostly": what 90% of its findings had.
+inline constexpr double kMostlyShare = 0.9;
+
+/// A person's name for the bucket: "misclassified on-edge huge; always:
+/// clockwise; mostly: collinear-edges" (mostly: in 90% of its findings, not all).
+std::string bucket_label(const BucketKey& key, const Shared& always, const Shared& mostly = {});
 
 /// The key as JSON: classes, location, band (names).
 nlohmann::json bucket_key_json(const BucketKey& key);

@@ -31,6 +31,9 @@ struct MinimizeOptions {
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   std::uint64_t max_evaluations = 20000;  ///< deterministic bound per finding
   CompareOptions compare;
+  /// When set, a step is taken only if this also holds of it: a bucket's
+  /// witness stays in its bucket (same location class and magnitude band).
+  std::function<bool(const Case&, const Truth&)> keep;
 };
 
 /// One accepted step: `minimize: <pass> vertices=N bits=B`.
