@@ -2,7 +2,8 @@
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 PKGS  := cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libboost-test-dev \
-         libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev python3 python3-jsonschema
+         libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev python3 python3-jsonschema python3-yaml \
+         chromium-headless-shell
 # CI builds set WERROR=ON: every warning is an error.
 WERROR ?= OFF
 SUDO  := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -39,7 +40,7 @@ build: configure
 
 # Exit 1 means "mismatches found", the expected result for the built-ins.
 audit: build
-	@./$(BUILD)/polyaudit audit; rc=$$?; [ $$rc -le 1 ] || exit $$rc
+	@./$(BUILD)/polyaudit audit --html $(BUILD)/audit.html; rc=$$?; [ $$rc -le 1 ] || exit $$rc
 
 test: build
 	cd $(BUILD) && ctest --no-tests=error --output-on-failure -j $(JOBS)

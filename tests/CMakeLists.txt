@@ -52,6 +52,10 @@ add_test(NAME schemas COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.sh $<T
 add_test(NAME regression_helper COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/regression_helper_test.sh $<TARGET_FILE:polyaudit>
          ${PROJECT_SOURCE_DIR})
 add_test(NAME durability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/durability_test.sh $<TARGET_FILE:polyaudit>)
+add_test(NAME html_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/html_browser_test.sh $<TARGET_FILE:polyaudit>
+         $<TARGET_FILE:test_contracts>)
+add_test(NAME buckets COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/buckets_test.sh $<TARGET_FILE:polyaudit>
+         $<TARGET_FILE:test_contracts> ${CMAKE_BINARY_DIR}/examples ${PROJECT_SOURCE_DIR})
 
 # The benchmark (make bench): built on request only. Speed is measured here,
 # as ratios within one run, never asserted in a test.

@@ -245,6 +245,7 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
                out.result.oracle_disagreements);
     return ExitCode::internal_error;
   }
+  if (!f.html.empty()) fmt::print("polyaudit: wrote HTML report {}\n", f.html);
   if (out.baseline) {
     const std::size_t fresh = new_bucket_count(out.targets, out.result, &*out.baseline);
     fmt::print("polyaudit: {} new bucket{} since the baseline {}\n", fresh, fresh == 1 ? "" : "s", f.baseline);

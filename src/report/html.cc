@@ -35,6 +35,10 @@ section.target{margin:1.5em 0;border-top:2px solid #888}details svg{max-width:10
 
 // Filter by implementation and class, sort a bucket table by a column's header.
 constexpr const char* kScript = R"(
+window.addEventListener('error',function(e){
+  var p=document.getElementById('script-errors'); if(!p) return;
+  p.textContent+=e.message+'\n'; p.dataset.errors=String(Number(p.dataset.errors)+1); p.style.display='';
+});
 function applyFilter(){
   var impl=document.getElementById('impl').value, cls=document.getElementById('cls').value;
   document.querySelectorAll('section.target').forEach(function(s){
@@ -55,9 +59,15 @@ function sortBy(th){
   rows.forEach(function(r){table.tBodies[0].appendChild(r);});
 }
 document.addEventListener('DOMContentLoaded',function(){
+  // A link may carry the filter: report.html#impl=NAME&class=CLASS
+  var q=new URLSearchParams(location.hash.slice(1));
+  if(q.get('impl')) document.getElementById('impl').value=q.get('impl');
+  if(q.get('class')) document.getElementById('cls').value=q.get('class');
+  applyFilter();
   document.getElementById('impl').addEventListener('change',applyFilter);
   document.getElementById('cls').addEventListener('change',applyFilter);
   document.querySelectorAll('th').forEach(function(th){th.addEventListener('click',function(){sortBy(th);});});
+  document.body.dataset.ready='1';
 });
 )";
 
@@ -103,7 +113,7 @@ std::string report_html(const std::vector<Target>& targets, const CampaignResult
   }
   const bool every_picture = total <= kHtmlAllPictures;
   std::string body = fmt::format(
-      "<h1>polyaudit report</h1>\n<p id=\"summary\">polyaudit {}: {} cases, {} mismatches in <b>{} distinct "
+      "<pre id=\"script-errors\" data-errors=\"0\" style=\"display:none\"></pre>\n<h1>polyaudit report</h1>\n<p id=\"summary\">polyaudit {}: {} cases, {} mismatches in <b>{} distinct "
       "buckets</b>{}, {} targets, {:.1f} s; oracle disagreements: {}.</p>\n",
       build::version, cases, mismatches, total,
       baseline ? fmt::format(", <b class=\"new\">{} new since the baseline</b>", new_bucket_count(targets, r, baseline))

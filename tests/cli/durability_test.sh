@@ -4,14 +4,15 @@
 # only complete records (at most a partial last line, which the next resume
 # detects, reports and cuts), and the checkpoint must be intact. At the end
 # the log must hold exactly the findings of an uninterrupted run: none lost,
-# none twice.
+# none twice (--log-all), and every bucket's count must be that of the
+# uninterrupted run (the checkpoint carries the counts of the blocks it covers).
 # Usage: durability_test.sh PATH/TO/polyaudit
 set -u
 . "$(dirname "$0")/lib.sh"
 PA="$(abs "$1")"
 enter_workdir
 # DURABILITY_CASES: fewer under a sanitizer, whose slowness leaves as much time between kills
-CAMPAIGN=(fuzz --cases "${DURABILITY_CASES:-14000}" --seed 5 --jobs 2 --no-minimize --quiet)
+CAMPAIGN=(fuzz --cases "${DURABILITY_CASES:-14000}" --seed 5 --jobs 2 --no-minimize --quiet --log-all)
 signatures() { grep -o '"signature":"[0-9a-f]*"' "$1" | sort; }
 
 "$PA" "${CAMPAIGN[@]}" --log reference.jsonl --checkpoint reference.json > /dev/null
@@ -61,6 +62,21 @@ extra=$(comm -13 <(sort -u reference.sigs) <(sort -u killed.sigs) | wc -l)
 twice=$(uniq -d killed.sigs | wc -l)
 if [ -s reference.sigs ] && [ "$lost" -eq 0 ] && [ "$extra" -eq 0 ] && [ "$twice" -eq 0 ]; then pass=$((pass + 1)); else
   echo "FAIL durability: after $kills kills: $lost findings lost, $extra not in the reference, $twice logged twice"
+  failures=$((failures + 1))
+fi
+# Every bucket's last count record: the same counts as the uninterrupted run
+bucket_counts() { python3 -c '
+import json, sys
+last = {}
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    if r.get("record") == "bucket-count": last[r["bucket"]] = r["count"]
+for b in sorted(last): print(b, last[b])' "$1"; }
+bucket_counts reference.jsonl > reference.counts
+bucket_counts killed.jsonl > killed.counts
+if [ -s reference.counts ] && cmp -s reference.counts killed.counts; then pass=$((pass + 1)); else
+  echo "FAIL durability: bucket counts after $kills kills differ from the uninterrupted run:"
+  diff reference.counts killed.counts | head -5
   failures=$((failures + 1))
 fi
 echo "durability: $kills kills, $(wc -l < killed.sigs) findings; $pass passed, $failures failed"
