@@ -10,6 +10,20 @@
 #include "polyaudit/report/report.h"
 
 namespace polyaudit {
+namespace {
+
+/// What a bucket's count record says besides the count, from one of its finding records.
+nlohmann::json header_of(const nlohmann::json& record) {
+  std::vector<std::string> label = record.value("classes", std::vector<std::string>{});
+  label.push_back(record.value("location", "?"));
+  label.push_back(record.value("band", "?"));
+  return {{"implementation", record.value("implementation", "")},
+          {"lane", record.value("lane", "")},
+          {"kind", record.value("kind", "")},
+          {"bucket_label", fmt::format("{}", fmt::join(label, " "))}};
+}
+
+}  // namespace
 
 Recorder::Recorder(const RunRequest& rq, const CampaignOptions& opt, CheckpointState resumed)
     : rq_(rq), opt_(opt), checkpointed_(resumed.blocks), known_committed_(resumed.blocks) {
@@ -33,6 +47,7 @@ bool Recorder::open(const RunEvents& ev, std::string* err) {
       if (!r.value.contains("bucket") || !r.value["bucket"].is_string()) continue;
       Logged& b = buckets_[r.value["bucket"].get<std::string>()];
       ++b.examples;
+      if (b.header.is_null()) b.header = header_of(r.value);
       Case c;
       std::string why;
       if (r.value.contains("case") && case_from_json(r.value["case"], &c, &why))
@@ -64,11 +79,7 @@ void Recorder::on_finding(const Finding& f, const Target& t, const RunEvents& ev
   if (failed_) return;  // stopping: nothing after the failure is recorded
   Logged& b = buckets_[f.bucket];
   ++b.seen;
-  if (b.header.is_null())
-    b.header = {{"implementation", t.impl->name},
-                {"lane", std::string(name(t.impl->lane))},
-                {"kind", std::string(name(t.kind))},
-                {"bucket_label", bucket_label(f.bucket_key, {})}};
+  if (b.header.is_null()) b.header = header_of(finding_record(f, t));
   pending_[local_block(f)].push_back(f.bucket);
   if (ev.on_finding) ev.on_finding(f, t);
   if (!log_.is_open() || !keeps(b, f)) return;

@@ -132,6 +132,7 @@ json finding_record(const Finding& f, const Target& target) {
   j["case_classes"] = case_class_names(f.case_classes);
   j["source"] = std::string(name(f.source));
   j["bucket"] = f.bucket;
+  j["location"] = std::string(name(f.bucket_key.location));
   j["band"] = std::string(name(f.bucket_key.band));
   j["traits"] = trait_names(f.traits);
   if (f.flip_cause) j["flip_cause"] = std::string(name(*f.flip_cause));

@@ -72,7 +72,8 @@ expect show-bad-impl 2 "--impl: no implementation 'nope'" -- "$PA" show edge.jso
 "$PA" fuzz --impl crossing-parity/double --cases 1024 --shard 0/2 --log shard0.jsonl --checkpoint cp0.json --no-minimize > /dev/null
 "$PA" fuzz --impl crossing-parity/double --cases 1024 --shard 1/2 --log shard1.jsonl --checkpoint cp1.json --no-minimize > /dev/null
 expect merge 0 'merge: [0-9]+ records, [0-9]+ distinct signatures' -- "$PA" merge shard0.jsonl shard1.jsonl shard0.jsonl --out merged.jsonl
-[ "$(wc -l < merged.jsonl)" -eq "$(cat shard0.jsonl shard1.jsonl | wc -l)" ] && pass=$((pass + 1)) || { echo "FAIL merge count"; failures=$((failures + 1)); }
+findings() { grep -vc '"record":"bucket-count"' "$@" | awk -F: '{ n += $NF } END { print n }'; }
+[ "$(findings merged.jsonl)" -eq "$(findings shard0.jsonl shard1.jsonl)" ] && pass=$((pass + 1)) || { echo "FAIL merge count"; failures=$((failures + 1)); }
 printf '{"a":1}\n' > nosig.jsonl
 expect merge-bad 2 "nosig.jsonl:1: field 'signature'" -- "$PA" merge nosig.jsonl --out x.jsonl
 

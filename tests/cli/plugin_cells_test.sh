@@ -59,10 +59,10 @@ sys.exit(not (r["by_class"]["watertight"] > 0 and w and len(w[0]["case"]["cells"
 expect multipolygon-plugin 1 'plugin:exterior-minus-holes +point-in-multipolygon' -- "$PA" audit \
   --plugin "$EX/libexample_multipolygon.so:exterior_minus_holes" --cases 8192 --report mp.json --log mp.jsonl
 check multipolygon-islands py 'import json,sys
-recs=[json.loads(l) for l in open("mp.jsonl")]
+recs=[r for r in map(json.loads, open("mp.jsonl")) if r.get("record") != "bucket-count"]
 sys.exit(not any("misclassified" in r["classes"] and "island" in r["case_classes"] for r in recs))'
 check multipolygon-rings-logged py 'import json,sys
-recs=[json.loads(l) for l in open("mp.jsonl")]
+recs=[r for r in map(json.loads, open("mp.jsonl")) if r.get("record") != "bucket-count"]
 sys.exit(not all("rings" in r["case"] or "cells" in r["case"] for r in recs))'
 check multipolygon-partition-applies result mp.json '"partition" not in r["not_applicable"] and r["cells_checked"] > 0'
 # A float multipolygon plugin: float-exact cases, rings and all

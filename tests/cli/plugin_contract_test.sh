@@ -20,7 +20,9 @@ def nums(v):
         for x in v.values(): yield from nums(x)
 def cases(path):
     if path.endswith(".jsonl"):
-        for line in open(path): yield json.loads(line)["case"]
+        for line in open(path):
+            r = json.loads(line)
+            if r.get("record") != "bucket-count": yield r["case"]
     else:
         for r in json.load(open(path))["results"]:
             for w in r["witnesses"]: yield w["case"]
@@ -31,7 +33,7 @@ check float-witnesses-exact float_exact f32.json
 check float-log-exact float_exact f32.jsonl
 
 # A table of two entries with different conventions, audited in one run
-expect table 1 'polyaudit: [0-9]+ cases, [0-9]+ mismatches, 2 targets' -- "$PA" audit --plugin "$MINE" --cases 1024 \
+expect table 1 'polyaudit: [0-9]+ cases, [0-9]+ mismatches in [0-9]+ distinct buckets, 2 targets' -- "$PA" audit --plugin "$MINE" --cases 1024 \
   --report table.json --quiet
 check table-conventions py 'import json,sys
 r={x["impl"]:x for x in json.load(open("table.json"))["results"]}

@@ -99,7 +99,7 @@ expect noisy-timed 1 'plugin:prints_to_stdout' -- timeout 30 "$PA" audit --plugi
 unset POLYAUDIT_PLUGIN_OUTPUT_DIR
 
 # --impl and --plugin combine: both are audited, never one silently
-expect impl-and-plugin 1 'polyaudit: [0-9]+ cases, [0-9]+ mismatches, 2 targets' -- "$PA" audit --impl crossing-parity/double \
+expect impl-and-plugin 1 'polyaudit: [0-9]+ cases, [0-9]+ mismatches in [0-9]+ distinct buckets, 2 targets' -- "$PA" audit --impl crossing-parity/double \
   --plugin "$BAD:pnpoly_quiet" --test point-in-polygon --policy half-open --cases 256 --quiet
 
 # Clear errors, exit 2

@@ -14,7 +14,7 @@ check() {
 }
 check configure cmake -S regression -B build/regression -DPOLYAUDIT_DIR="$SRC" -DPOLYAUDIT_EXECUTABLE="$PA"
 check build cmake --build build/regression
-expect audit 1 'polyaudit: [0-9]+ cases, [0-9]+ mismatches, 2 targets' -- \
+expect audit 1 'polyaudit: [0-9]+ cases, [0-9]+ mismatches in [0-9]+ distinct buckets, 2 targets' -- \
   "$PA" audit --plugin build/regression/libmine.so --seconds 10 --report mine.json
 expect corpus-add 0 'corpus: [1-9][0-9]* added' -- \
   "$PA" corpus add mine.json --dir regression/corpus --plugin build/regression/libmine.so

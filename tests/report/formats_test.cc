@@ -73,12 +73,16 @@ BOOST_AUTO_TEST_CASE(sarif_has_the_2_1_0_structure) {
     const auto& loc = res["locations"][0]["physicalLocation"];
     BOOST_TEST(loc["artifactLocation"]["uri"].is_string());
     BOOST_TEST(loc["region"]["startLine"].get<int>() >= 1);
-    const std::string sig = res["partialFingerprints"]["polyauditSignature/v1"].get<std::string>();
-    BOOST_TEST(fingerprints.insert(sig).second, "one result per signature");
+    const std::string id = res["partialFingerprints"]["polyauditBucket/v1"].get<std::string>();
+    BOOST_TEST(fingerprints.insert(id).second, "one result per bucket");
+    BOOST_TEST(!res.contains("baselineState"));  // only against a baseline
   }
+  std::size_t buckets = 0;
+  for (const TargetStats& st : r.stats) buckets += st.buckets.size();
+  BOOST_TEST(fingerprints.size() == buckets);
 }
 
-BOOST_AUTO_TEST_CASE(junit_is_well_formed_with_a_testcase_per_class) {
+BOOST_AUTO_TEST_CASE(junit_is_well_formed_with_a_testcase_per_class_and_bucket) {
   const std::vector<Target> targets = select_targets({"barycentric-cramer/double", "halfspace-convex/double"}, {});
   const CampaignResult r = audit(targets);
   const std::string xml = report_junit(targets, r);
@@ -87,13 +91,20 @@ BOOST_AUTO_TEST_CASE(junit_is_well_formed_with_a_testcase_per_class) {
   const std::regex testcase("<testcase ");
   const std::ptrdiff_t cases =
       std::distance(std::sregex_iterator(xml.begin(), xml.end(), testcase), std::sregex_iterator());
-  BOOST_TEST(cases == std::ptrdiff_t(targets.size() * std::size(kAllMismatches)));
+  std::size_t buckets = 0;
+  for (const TargetStats& st : r.stats) buckets += st.buckets.size();
+  BOOST_TEST(buckets > 0u);
+  BOOST_TEST(cases == std::ptrdiff_t(targets.size() * std::size(kAllMismatches) + buckets));
+  // junit-10.xsd requires errors on every testsuite
+  const std::regex suite(R"(<testsuite name="[^"]+" tests="\d+" failures="\d+" errors="0" skipped="\d+" time=)");
+  BOOST_TEST(std::distance(std::sregex_iterator(xml.begin(), xml.end(), suite), std::sregex_iterator()) ==
+             std::ptrdiff_t(targets.size()));
   BOOST_TEST(xml.find("<failure message=") != std::string::npos);
   // Classes that cannot arise are skipped, not passed: a built-in cannot crash, barycentric has no partition
   const std::string cramer = R"(classname="barycentric-cramer/double barycentric" name=")";
   for (const char* c : {"partition", "watertight", "crash", "t-error"})
-    BOOST_TEST(xml.find(cramer + c + R"("><skipped )") != std::string::npos, c);
-  BOOST_TEST(xml.find(cramer + R"(barycentric-error"><skipped )") == std::string::npos);
+    BOOST_TEST(xml.find(cramer + c + R"(" time="0"><skipped )") != std::string::npos, c);
+  BOOST_TEST(xml.find(cramer + R"(barycentric-error" time="0"><skipped )") == std::string::npos);
   std::string bad = "<a><b></a>";
   BOOST_TEST(!well_formed(bad, &why));  // the checker itself can fail
 }
