@@ -57,6 +57,7 @@ void merge_bucket(Bucket& into, const Bucket& from) {
 
 std::vector<const Bucket*> buckets_by_count(const std::map<std::string, Bucket>& buckets) {
   std::vector<const Bucket*> out;
+  out.reserve(buckets.size());
   for (const auto& [id, b] : buckets) out.push_back(&b);
   std::stable_sort(out.begin(), out.end(), [](const Bucket* a, const Bucket* b) { return a->count > b->count; });
   return out;

@@ -37,9 +37,9 @@ struct Observation {
   ImplAnswer got;
   Mismatches classes = 0;
   std::optional<FlipCause> flip_cause;
-  const CellsVerdict* cells = nullptr;      ///< cells cases only: every cell's answer
-  const CellsTruth* cells_truth = nullptr;  ///< ... and exact truth (both oracles agreed)
-  const Case* original = nullptr;           ///< an inconsistency: the case before the rewrite
+  const CellsVerdict* cells = nullptr;       ///< cells cases only: every cell's answer
+  const CellsTruth* cells_truth = nullptr;   ///< ... and exact truth (both oracles agreed)
+  const Case* original = nullptr;            ///< an inconsistency: the case before the rewrite
   const ImplAnswer* original_got = nullptr;  ///< ... and its answer
 };
 
@@ -239,9 +239,17 @@ class Campaign {
   void check_rewrites(Worker& w, std::size_t t, std::uint64_t i, const Generated& gen, const Truth& truth,
                       const ImplAnswer& got) {
     int broken = 0;
-    for (const Inconsistency& x : find_inconsistencies(*targets_[t].impl, gen.value, truth, got, i, w.scratch, &broken)) {
-      Observation o{t, i, source_of(x.rewrite), gen.classes, &x.value, &x.truth, x.got,
-                    Mismatches(Mismatch::inconsistent), std::nullopt};
+    for (const Inconsistency& x :
+         find_inconsistencies(*targets_[t].impl, gen.value, truth, got, i, w.scratch, &broken)) {
+      Observation o{t,
+                    i,
+                    source_of(x.rewrite),
+                    gen.classes,
+                    &x.value,
+                    &x.truth,
+                    x.got,
+                    Mismatches(Mismatch::inconsistent),
+                    std::nullopt};
       o.original = &gen.value, o.original_got = &got;
       report(w, o);
     }

@@ -133,8 +133,12 @@ Traits common_traits(const Case& c, const std::vector<double>& xs) {
     if (x == 0 && std::signbit(x)) t |= std::uint32_t(Trait::signed_zero);
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY}, largest = 0;
   const auto extend = [&](int k, double v) { lo[k] = std::min(lo[k], v), hi[k] = std::max(hi[k], v); };
-  const auto add2 = [&](Point2 p) { extend(0, p.x), extend(1, p.y), largest = std::max({largest, std::fabs(p.x), std::fabs(p.y)}); };
-  const auto add3 = [&](Point3 p) { extend(0, p.x), extend(1, p.y), extend(2, p.z), largest = std::max(largest, max_norm(p)); };
+  const auto add2 = [&](Point2 p) {
+    extend(0, p.x), extend(1, p.y), largest = std::max({largest, std::fabs(p.x), std::fabs(p.y)});
+  };
+  const auto add3 = [&](Point3 p) {
+    extend(0, p.x), extend(1, p.y), extend(2, p.z), largest = std::max(largest, max_norm(p));
+  };
   std::size_t vertices = c.polygon2.size() + c.polygon3.size();
   for (Point2 p : c.polygon2) add2(p);
   for (Point3 p : c.polygon3) add3(p);
@@ -177,7 +181,8 @@ std::vector<std::string> names_of(std::uint32_t set, const E (&all)[N]) {
 }
 
 /// on-edge and on-vertex: the location class already says them.
-constexpr Degeneracies kLocationDegeneracies = std::uint32_t(Degeneracy::on_edge) | std::uint32_t(Degeneracy::on_vertex);
+constexpr Degeneracies kLocationDegeneracies =
+    std::uint32_t(Degeneracy::on_edge) | std::uint32_t(Degeneracy::on_vertex);
 
 }  // namespace
 

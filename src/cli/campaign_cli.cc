@@ -32,7 +32,8 @@ bool env_count(const char* var, std::uint32_t* out, std::string* err) {
   if (!v) return false;
   unsigned n = 0;
   char extra = 0;
-  if (std::sscanf(v, "%u%c", &n, &extra) != 1) *err = fmt::format("--shard auto: {}='{}' is not a whole number", var, v);
+  if (std::sscanf(v, "%u%c", &n, &extra) != 1)
+    *err = fmt::format("--shard auto: {}='{}' is not a whole number", var, v);
   *out = n;
   return true;
 }
@@ -68,7 +69,7 @@ bool auto_shard(const std::string& s, std::uint32_t* k, std::uint32_t* n, std::s
   if (err->empty() && !have_count)
     *err = fmt::format("--shard auto: the shard count is unknown (give --shard auto/N or set {})",
                        *from == "POLYAUDIT_SHARD_INDEX" || from->find("Kubernetes") == 0 ? "POLYAUDIT_SHARD_COUNT"
-                                                                                          : "SLURM_ARRAY_TASK_COUNT");
+                                                                                         : "SLURM_ARRAY_TASK_COUNT");
   if (err->empty() && *k >= count)
     *err = fmt::format("--shard auto: index {} from {} is not below the count {}", *k, *from, count);
   *n = count;
@@ -147,7 +148,8 @@ void print_summary(const CampaignFlags& f, const RunOutcome& out) {
   for (const TargetStats& s : r.stats) buckets += s.buckets.size();
   fmt::print("polyaudit: {} cases, {} mismatches in {} distinct buckets, {} targets, {:.1f} s{}\n", cases, total,
              buckets, targets.size(), r.seconds, r.interrupted ? " (interrupted: partial report)" : "");
-  for (const auto& [what, m] : {std::pair{"witnesses", &r.minimized}, std::pair{"bucket witnesses", &r.minimized_buckets}})
+  for (const auto& [what, m] :
+       {std::pair{"witnesses", &r.minimized}, std::pair{"bucket witnesses", &r.minimized_buckets}})
     if (m->enabled && m->witnesses)
       fmt::print("polyaudit: minimized {} of {} {}: median vertices={} bits={} ({} unconfirmed, kept as found){}\n",
                  m->verified, m->witnesses, what, m->median_vertices, m->median_bits, m->unverified,

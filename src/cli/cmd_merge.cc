@@ -24,8 +24,10 @@ struct MergedBucket {
 /// The merged buckets as a JSON summary, largest first.
 nlohmann::json bucket_summary(const std::map<std::string, MergedBucket>& buckets) {
   std::vector<std::pair<std::string, const MergedBucket*>> order;
-  for (const auto& [id, b] : buckets) order.push_back({id, &b});
-  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.second->count > b.second->count; });
+  order.reserve(buckets.size());
+  for (const auto& [id, b] : buckets) order.emplace_back(id, &b);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& a, const auto& b) { return a.second->count > b.second->count; });
   nlohmann::json out = nlohmann::json::array();
   for (const auto& [id, b] : order) {
     nlohmann::json e = b->header;
@@ -34,6 +36,55 @@ nlohmann::json bucket_summary(const std::map<std::string, MergedBucket>& buckets
     out.push_back(e);
   }
   return {{"buckets", out}};
+}
+
+/// What the merge holds so far.
+struct Merge {
+  std::size_t examples = 8;  ///< per bucket
+  std::set<std::string> seen;
+  std::map<std::string, MergedBucket> buckets;
+  std::string text;
+  std::size_t records = 0, kept = 0;
+};
+
+/// Adds one log: its findings (each signature once, up to m.examples per
+/// bucket) and its buckets' last counts. False and *err naming the line.
+bool add_log(const std::string& path, Merge& m, std::string* err) {
+  JsonRecords log;
+  if (!read_jsonl(path, &log, err)) return false;
+  if (log.partial_bytes) fmt::print(stderr, "polyaudit: {}\n", partial_line_notice(path, log));
+  std::map<std::string, nlohmann::json> last_count;  // this log's
+  for (const JsonRecord& r : log.records) {
+    const auto bad = [&](const char* what) {
+      *err = fmt::format("{}:{}: {}", path, r.line, what);
+      return false;
+    };
+    if (is_bucket_count_record(r.value)) {
+      if (!r.value.contains("bucket") || !r.value["bucket"].is_string() || !r.value.contains("count") ||
+          !r.value["count"].is_number_unsigned())
+        return bad("field 'bucket'/'count': missing in a bucket-count record");
+      last_count[r.value["bucket"].get<std::string>()] = r.value;
+      continue;
+    }
+    if (!r.value.contains("signature") || !r.value["signature"].is_string())
+      return bad("field 'signature': missing or not a string");
+    ++m.records;
+    if (!m.seen.insert(r.value["signature"].get<std::string>()).second) continue;
+    // A record of a log written before buckets has none: kept, in no bucket
+    if (r.value.contains("bucket") && r.value["bucket"].is_string()) {
+      MergedBucket& b = m.buckets[r.value["bucket"].get<std::string>()];
+      if (b.examples >= m.examples) continue;
+      ++b.examples;
+    }
+    m.text += r.value.dump() + "\n";
+    ++m.kept;
+  }
+  for (const auto& [id, record] : last_count) {
+    MergedBucket& b = m.buckets[id];
+    b.count += record["count"].get<std::uint64_t>();
+    if (b.header.is_null()) b.header = record;
+  }
+  return true;
 }
 
 }  // namespace
@@ -51,62 +102,27 @@ std::function<ExitCode()> setup_merge(CLI::App* sub) {
       ->check(CLI::Range(std::size_t(1), std::size_t(1) << 20));
   sub->add_option("--summary", f->summary, "write the merged buckets as JSON, largest first");
   return [f] {
-    std::set<std::string> seen;
-    std::map<std::string, MergedBucket> buckets;
-    std::string merged;
-    std::size_t records = 0, kept = 0;
+    Merge m;
+    m.examples = f->examples;
     std::string err;
-    const auto input_error = [&](const std::string& e) {
-      fmt::print(stderr, "polyaudit: {}\n", e);
-      return ExitCode::usage_or_input_error;
-    };
-    for (const std::string& path : f->logs) {
-      JsonRecords log;
-      if (!read_jsonl(path, &log, &err)) return input_error(err);
-      if (log.partial_bytes) fmt::print(stderr, "polyaudit: {}\n", partial_line_notice(path, log));
-      std::map<std::string, nlohmann::json> last_count;  // this log's
-      for (const JsonRecord& r : log.records) {
-        const std::string where = fmt::format("{}:{}", path, r.line);
-        const bool count_record = is_bucket_count_record(r.value);
-        if (count_record && (!r.value.contains("bucket") || !r.value["bucket"].is_string() ||
-                             !r.value.contains("count") || !r.value["count"].is_number_unsigned()))
-          return input_error(where + ": field 'bucket'/'count': missing in a bucket-count record");
-        if (count_record) {
-          last_count[r.value["bucket"].get<std::string>()] = r.value;
-          continue;
-        }
-        if (!r.value.contains("signature") || !r.value["signature"].is_string())
-          return input_error(where + ": field 'signature': missing or not a string");
-        ++records;
-        if (!seen.insert(r.value["signature"].get<std::string>()).second) continue;
-        // A record of a log written before buckets has none: kept, in no bucket
-        if (r.value.contains("bucket") && r.value["bucket"].is_string()) {
-          MergedBucket& b = buckets[r.value["bucket"].get<std::string>()];
-          if (b.examples >= f->examples) continue;
-          ++b.examples;
-        }
-        merged += r.value.dump() + "\n";
-        ++kept;
+    for (const std::string& path : f->logs)
+      if (!add_log(path, m, &err)) {
+        fmt::print(stderr, "polyaudit: {}\n", err);
+        return ExitCode::usage_or_input_error;
       }
-      for (const auto& [id, record] : last_count) {
-        MergedBucket& b = buckets[id];
-        b.count += record["count"].get<std::uint64_t>();
-        if (b.header.is_null()) b.header = record;
-      }
-    }
-    for (const auto& [id, b] : buckets) {
+    for (const auto& [id, b] : m.buckets) {
       if (b.header.is_null()) continue;  // findings of a log killed before its counts: no count to add
       nlohmann::json r = b.header;
       r["bucket"] = id, r["count"] = b.count, r["examples"] = b.examples;
-      merged += r.dump() + "\n";
+      m.text += r.dump() + "\n";
     }
-    if (!write_file_atomically(f->out, merged, &err) ||
-        (!f->summary.empty() && !write_file_atomically(f->summary, bucket_summary(buckets).dump(1) + "\n", &err))) {
+    if (!write_file_atomically(f->out, m.text, &err) ||
+        (!f->summary.empty() && !write_file_atomically(f->summary, bucket_summary(m.buckets).dump(1) + "\n", &err))) {
       fmt::print(stderr, "polyaudit: {}\n", err);
       return ExitCode::internal_error;
     }
-    fmt::print("merge: {} records, {} distinct signatures, {} kept in {} buckets, written to {}\n", records,
-               seen.size(), kept, buckets.size(), f->out);
+    fmt::print("merge: {} records, {} distinct signatures, {} kept in {} buckets, written to {}\n", m.records,
+               m.seen.size(), m.kept, m.buckets.size(), f->out);
     return ExitCode::ok;
   };
 }

@@ -95,7 +95,8 @@ void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& resu
   for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
   result.minimized = summarize({work.begin(), work.begin() + std::ptrdiff_t(class_witnesses)}, unverified_classes);
-  result.minimized_buckets = summarize({work.begin() + std::ptrdiff_t(class_witnesses), work.end()}, unverified_buckets);
+  result.minimized_buckets =
+      summarize({work.begin() + std::ptrdiff_t(class_witnesses), work.end()}, unverified_buckets);
 }
 
 }  // namespace polyaudit

@@ -25,7 +25,7 @@ nlohmann::json header_of(const nlohmann::json& record) {
 
 }  // namespace
 
-Recorder::Recorder(const RunRequest& rq, const CampaignOptions& opt, CheckpointState resumed)
+Recorder::Recorder(const RunRequest& rq, const CampaignOptions& opt, const CheckpointState& resumed)
     : rq_(rq), opt_(opt), checkpointed_(resumed.blocks), known_committed_(resumed.blocks) {
   for (const auto& [id, count] : resumed.bucket_counts) buckets_[id].seen = buckets_[id].committed = count;
 }
@@ -138,8 +138,7 @@ void Recorder::finish(std::uint64_t blocks_done) {
 void Recorder::fail(const std::string& file, const std::string& why) {
   if (failed_.exchange(true)) return;
   std::string safe;
-  if (!rq_.log.empty())
-    safe += fmt::format("{} holds {} complete records", rq_.log, resumed_records_ + log_.records());
+  if (!rq_.log.empty()) safe += fmt::format("{} holds {} complete records", rq_.log, resumed_records_ + log_.records());
   if (!rq_.checkpoint.empty()) {
     if (!safe.empty()) safe += "; ";
     safe += checkpointed_ ? fmt::format("{} covers {} blocks per group, every finding of them in the log",

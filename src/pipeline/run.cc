@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "polyaudit/pipeline/recorder.h"
 #include "polyaudit/minimize/witnesses.h"
+#include "polyaudit/pipeline/recorder.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit {

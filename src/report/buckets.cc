@@ -137,10 +137,10 @@ std::string buckets_text(const std::vector<Target>& targets, const CampaignResul
         break;
       }
       const auto [vertices, bits] = witness_size(b->witness);
-      out += fmt::format("  {}{} {:>8}  {}  witness {} vertices={} bits={}{}\n", b->id,
-                         baseline ? (baseline_state(baseline, d, b) == "new" ? " NEW" : "    ") : "", b->count,
-                         b->label(), replay_token(b->witness, targets[t]), vertices, bits,
-                         b->witness.minimized ? "" : " (as found)");
+      out +=
+          fmt::format("  {}{} {:>8}  {}  witness {} vertices={} bits={}{}\n", b->id,
+                      baseline ? (baseline_state(baseline, d, b) == "new" ? " NEW" : "    ") : "", b->count, b->label(),
+                      replay_token(b->witness, targets[t]), vertices, bits, b->witness.minimized ? "" : " (as found)");
     }
   }
   return fmt::format("buckets: {} distinct over {} targets\n", total, targets.size()) + out;

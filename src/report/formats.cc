@@ -115,7 +115,8 @@ std::string report_markdown(const std::vector<Target>& targets, const CampaignRe
   }
   if (more) md += fmt::format("\n{} more buckets in the JSON report.\n", more);
   md +=
-      "\n### Classes\n\n| implementation | test | policy | cases | mismatches | buckets | classes | first mismatch (s) |\n"
+      "\n### Classes\n\n| implementation | test | policy | cases | mismatches | buckets | classes | first mismatch (s) "
+      "|\n"
       "|---|---|---|---:|---:|---:|---|---:|\n";
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const TargetStats& s = r.stats[t];
@@ -162,9 +163,10 @@ nlohmann::json report_sarif(const std::vector<Target>& targets, const CampaignRe
                  b->id, baseline_state(baseline, d, b));
     for (const json& gone : d.absent) {
       const std::string rule = gone.contains("key") ? rule_name(gone["key"]) : "unknown";
-      add_result(targets[t], rule,
-                 fmt::format("bucket {} ({}) is no longer found", gone["id"].get<std::string>(), gone.value("label", "")),
-                 gone["id"].get<std::string>(), "absent");
+      add_result(
+          targets[t], rule,
+          fmt::format("bucket {} ({}) is no longer found", gone["id"].get<std::string>(), gone.value("label", "")),
+          gone["id"].get<std::string>(), "absent");
     }
   }
   return {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
@@ -222,10 +224,11 @@ std::string report_junit(const std::vector<Target>& targets, const CampaignResul
       testcase(fmt::format("bucket {} {}", gone["id"].get<std::string>(), gone.value("label", "")),
                "<system-out>fixed since the baseline</system-out>");
     tests += suite_tests, failures += suite_failures;
-    body += fmt::format(
-                R"(  <testsuite name="{}" tests="{}" failures="{}" errors="0" skipped="{}" time="{:.3f}" timestamp="{}" hostname="localhost" id="{}" package="polyaudit">)",
-                xml_escape(suite), suite_tests, suite_failures, suite_skipped, r.seconds, timestamp, t) +
-            "\n" + suite_properties(targets[t]) + cases + "    <system-out/>\n    <system-err/>\n  </testsuite>\n";
+    body +=
+        fmt::format(
+            R"(  <testsuite name="{}" tests="{}" failures="{}" errors="0" skipped="{}" time="{:.3f}" timestamp="{}" hostname="localhost" id="{}" package="polyaudit">)",
+            xml_escape(suite), suite_tests, suite_failures, suite_skipped, r.seconds, timestamp, t) +
+        "\n" + suite_properties(targets[t]) + cases + "    <system-out/>\n    <system-err/>\n  </testsuite>\n";
   }
   return fmt::format(R"(<?xml version="1.0" encoding="UTF-8"?>)") + "\n" +
          fmt::format(R"(<testsuites name="polyaudit" tests="{}" failures="{}" errors="0" time="{:.3f}">)", tests,

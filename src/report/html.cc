@@ -89,8 +89,8 @@ std::string bucket_row(const Target& t, const Bucket& b, std::string_view state,
   return fmt::format(
       R"(<tr class="bucket" data-classes="{}"><td><code>{}</code></td><td class="n">{}</td><td>{}</td><td class="n">{}</td><td class="{}">{}</td><td>{}</td></tr>)"
       "\n",
-      escape(fmt::format("{}", fmt::join(mismatch_names(b.key.classes), " "))), b.id, b.count,
-      escape(b.label()), b.first_index, state == "new" ? "new" : "", state, witness);
+      escape(fmt::format("{}", fmt::join(mismatch_names(b.key.classes), " "))), b.id, b.count, escape(b.label()),
+      b.first_index, state == "new" ? "new" : "", state, witness);
 }
 
 std::string danger_maps(const Impl& impl) {
@@ -113,16 +113,18 @@ std::string report_html(const std::vector<Target>& targets, const CampaignResult
   }
   const bool every_picture = total <= kHtmlAllPictures;
   std::string body = fmt::format(
-      "<pre id=\"script-errors\" data-errors=\"0\" style=\"display:none\"></pre>\n<h1>polyaudit report</h1>\n<p id=\"summary\">polyaudit {}: {} cases, {} mismatches in <b>{} distinct "
+      "<pre id=\"script-errors\" data-errors=\"0\" style=\"display:none\"></pre>\n<h1>polyaudit report</h1>\n<p "
+      "id=\"summary\">polyaudit {}: {} cases, {} mismatches in <b>{} distinct "
       "buckets</b>{}, {} targets, {:.1f} s; oracle disagreements: {}.</p>\n",
       build::version, cases, mismatches, total,
       baseline ? fmt::format(", <b class=\"new\">{} new since the baseline</b>", new_bucket_count(targets, r, baseline))
                : "",
       targets.size(), r.seconds, r.oracle_disagreements);
   if (!every_picture)
-    body += fmt::format("<p>{} buckets: witnesses are drawn for the largest {} of each target (`polyaudit show` draws "
-                        "any other).</p>\n",
-                        total, kHtmlPicturesPerTarget);
+    body += fmt::format(
+        "<p>{} buckets: witnesses are drawn for the largest {} of each target (`polyaudit show` draws "
+        "any other).</p>\n",
+        total, kHtmlPicturesPerTarget);
   body += fmt::format(
       "<p>Implementation <select id=\"impl\">{}</select> class <select id=\"cls\">{}</select> (click a column "
       "header to sort)</p>\n",
@@ -141,7 +143,8 @@ std::string report_html(const std::vector<Target>& targets, const CampaignResult
         "data-num=\"1\">first case</th><th>baseline</th><th>witness</th></tr></thead><tbody>\n";
     std::size_t drawn = 0;
     for (const Bucket* b : buckets_by_count(s.buckets))
-      body += bucket_row(tg, *b, baseline ? baseline_state(baseline, d, b) : "", every_picture || drawn++ < kHtmlPicturesPerTarget);
+      body += bucket_row(tg, *b, baseline ? baseline_state(baseline, d, b) : "",
+                         every_picture || drawn++ < kHtmlPicturesPerTarget);
     for (const nlohmann::json& gone : d.absent)
       body += fmt::format(
           R"(<tr class="bucket" data-classes=""><td><code>{}</code></td><td class="n">0</td><td>{}</td><td class="n"></td><td>fixed</td><td></td></tr>)"
@@ -153,7 +156,8 @@ std::string report_html(const std::vector<Target>& targets, const CampaignResult
     body += "</section>\n";
   }
   const std::string affine = affine_table(targets, r);
-  if (!affine.empty()) body += "<section id=\"affine\"><h2>Affine pipelines</h2><pre>" + escape(affine) + "</pre></section>\n";
+  if (!affine.empty())
+    body += "<section id=\"affine\"><h2>Affine pipelines</h2><pre>" + escape(affine) + "</pre></section>\n";
   return fmt::format(
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>polyaudit report</title>\n"
       "<style>{}</style>\n<script>{}</script></head>\n<body>\n{}</body></html>\n",

@@ -27,7 +27,8 @@ bool check_output_paths(const std::vector<std::pair<std::string, std::string>>& 
       why = "its folder does not exist";
     else if (std::filesystem::is_directory(p, ec))
       why = "is a folder";
-    else if (std::filesystem::exists(p, ec) ? ::access(path.c_str(), W_OK) != 0 : ::access(dir.c_str(), W_OK | X_OK) != 0)
+    else if (std::filesystem::exists(p, ec) ? ::access(path.c_str(), W_OK) != 0
+                                            : ::access(dir.c_str(), W_OK | X_OK) != 0)
       why = std::strerror(errno);
     if (why) {
       *err = fmt::format("{}: {}: cannot be written: {}", flag, path, why);

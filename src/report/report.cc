@@ -141,7 +141,8 @@ json finding_record(const Finding& f, const Target& target) {
   j["expected"] = expected_to_json(impl, f.truth);
   j["got"] = answer_to_json(target.kind, f.got);
   // An inconsistency is two answers to two cases: the generated one and its rewrite
-  if (f.original) j["original"] = {{"case", case_to_json(*f.original)}, {"got", answer_to_json(target.kind, f.original_got)}};
+  if (f.original)
+    j["original"] = {{"case", case_to_json(*f.original)}, {"got", answer_to_json(target.kind, f.original_got)}};
   return j;
 }
 
@@ -251,16 +252,14 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
   std::size_t buckets = 0;
   for (const TargetStats& s : r.stats) buckets += s.buckets.size();
   j["buckets"] = {{"distinct", buckets}};
-  if (baseline)
-    j["buckets"].update({{"baseline", baseline->path}, {"new", new_bucket_count(targets, r, baseline)}});
+  if (baseline) j["buckets"].update({{"baseline", baseline->path}, {"new", new_bucket_count(targets, r, baseline)}});
   json results = json::array();
   for (std::size_t t = 0; t < targets.size(); ++t)
     results.push_back(result_json(targets[t], r.stats[t], r.seconds, baseline));
   j["results"] = results;
   const auto summary = [](const WitnessSummary& m) {
-    return json{{"enabled", m.enabled},         {"witnesses", m.witnesses},
-                {"verified", m.verified},       {"unverified", m.unverified},
-                {"not_reached", m.not_reached}, {"median_vertices", m.median_vertices},
+    return json{{"enabled", m.enabled},        {"witnesses", m.witnesses},     {"verified", m.verified},
+                {"unverified", m.unverified},  {"not_reached", m.not_reached}, {"median_vertices", m.median_vertices},
                 {"median_bits", m.median_bits}};
   };
   j["minimize"] = summary(r.minimized);

@@ -64,8 +64,8 @@ struct Finding {
   std::optional<Case> original;
   ImplAnswer original_got;
   BucketKey bucket_key;
-  std::string bucket;  ///< bucket_id of bucket_key
-  Traits traits = 0;   ///< of value
+  std::string bucket;                   ///< bucket_id of bucket_key
+  Traits traits = 0;                    ///< of value
   double seconds = 0;                   ///< since the campaign started
   bool minimized = false;               ///< value is the minimizer's output, not the generated case
   std::optional<FlipCause> flip_cause;  ///< affine-flip only
@@ -163,7 +163,7 @@ struct WitnessSummary {
 };
 
 struct CampaignResult {
-  std::vector<TargetStats> stats;  ///< parallel to the targets
+  std::vector<TargetStats> stats;    ///< parallel to the targets
   WitnessSummary minimized;          ///< the first witness of each class
   WitnessSummary minimized_buckets;  ///< every bucket's witness
   std::uint64_t oracle_disagreements = 0;

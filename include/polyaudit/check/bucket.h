@@ -40,9 +40,9 @@ enum class Trait : std::uint32_t {
   behind = 1u << 7,            ///< ray kinds: the plane is behind the origin
 };
 using Traits = std::uint32_t;
-inline constexpr Trait kAllTraits[] = {Trait::clockwise, Trait::signed_zero,     Trait::mixed_exponent,
-                                       Trait::far_small_extent, Trait::large_n, Trait::nearly_parallel,
-                                       Trait::back_facing, Trait::behind};
+inline constexpr Trait kAllTraits[] = {Trait::clockwise,        Trait::signed_zero, Trait::mixed_exponent,
+                                       Trait::far_small_extent, Trait::large_n,     Trait::nearly_parallel,
+                                       Trait::back_facing,      Trait::behind};
 
 std::string_view name(LocationClass l);
 std::string_view name(MagnitudeBand b);

@@ -19,7 +19,7 @@ namespace polyaudit {
 class Recorder {
  public:
   /// `resumed`: the checkpoint a --resume run starts from (empty otherwise).
-  Recorder(const RunRequest& rq, const CampaignOptions& opt, CheckpointState resumed);
+  Recorder(const RunRequest& rq, const CampaignOptions& opt, const CheckpointState& resumed);
 
   /// Opens the log; on --resume, reads it back first (what is logged per
   /// bucket, every signature) and cuts a killed run's partial last record.
@@ -38,7 +38,7 @@ class Recorder {
   const std::string& error() const { return error_; }
 
  private:
-  struct Logged {  ///< a bucket as the log and checkpoint see it
+  struct Logged {                 ///< a bucket as the log and checkpoint see it
     std::uint64_t seen = 0;       ///< findings so far, the checkpoint's included (for sampling)
     std::uint64_t committed = 0;  ///< findings in checkpointed blocks
     std::size_t examples = 0;     ///< records in the log

@@ -28,10 +28,10 @@ struct RunRequest {
   double minimize_seconds = 2;  ///< bound per witness, within the run's budget
   std::string log;              ///< JSONL log; empty: none
   bool log_each_signature_once = false;
-  bool log_all = false;           ///< every finding, not a few per bucket
-  std::size_t log_examples = 8;   ///< records kept per bucket (the first, smaller ones, a sample)
-  std::string baseline;           ///< an earlier JSON report: which buckets are new
-  std::string checkpoint;  ///< empty: none (fuzz writes one)
+  bool log_all = false;          ///< every finding, not a few per bucket
+  std::size_t log_examples = 8;  ///< records kept per bucket (the first, smaller ones, a sample)
+  std::string baseline;          ///< an earlier JSON report: which buckets are new
+  std::string checkpoint;        ///< empty: none (fuzz writes one)
   bool resume = false;
   OutputPaths outputs;
 };
