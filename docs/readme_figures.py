@@ -41,16 +41,17 @@ def audit_block(report):
     per_row = round(sum(r["cases"] for r in results) / max(1, len(results)))
     lines = [
         f"`make audit` ({report['seconds']:.0f} s of campaign, seed {report['seed']}) on this machine: {spaced(cases)} cases over {len(results)}",
-        f"(implementation, kind) targets, {spaced(mismatches)} mismatches, {report['oracle_disagreements']} oracle",
+        f"(implementation, kind) targets, {spaced(mismatches)} mismatches in {spaced(report['buckets']['distinct'])} "
+        f"distinct buckets, {report['oracle_disagreements']} oracle",
         f"disagreements, {m['verified']} of {m['witnesses']} witnesses minimized (median {m['median_vertices']:g} "
         f"vertices, {m['median_bits']:g} significant",
         f"bits). Counts are mismatches per class out of about {spaced(per_row)} cases per row; – marks a class",
         "that cannot arise for that row (partition and watertight are checked on the cells cases: fans, subdivisions,",
         "mesh corners).",
         "",
-        "| implementation | test | cases | misclassified | false-bnd | bnd-policy | partition | watertight | "
+        "| implementation | test | cases | buckets | misclassified | false-bnd | bnd-policy | partition | watertight | "
         "inconsistent | affine-flip | bary-error | invalid | t-error |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for impl, test in ROWS:
         row = next((r for r in results if r["impl"] == impl and r["test"] == test), None)
@@ -58,7 +59,7 @@ def audit_block(report):
             continue
         label = impl if impl.endswith("/fma") else impl.removesuffix("/double")
         counts = ["–" if c in row["not_applicable"] else str(row["by_class"].get(c, 0)) for c in CLASSES]
-        lines.append(f"| {label} | {test} | {row['cases']} | " + " | ".join(counts) + " |")
+        lines.append(f"| {label} | {test} | {row['cases']} | {row['bucket_count']} | " + " | ".join(counts) + " |")
     return "\n".join(lines)
 
 

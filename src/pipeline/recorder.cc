@@ -76,6 +76,7 @@ std::uint64_t Recorder::local_block(const Finding& f) const {
 }
 
 void Recorder::on_finding(const Finding& f, const Target& t, const RunEvents& ev) {
+  std::lock_guard<std::mutex> lock(mu_);
   if (failed_) return;  // stopping: nothing after the failure is recorded
   Logged& b = buckets_[f.bucket];
   ++b.seen;
@@ -99,6 +100,7 @@ void Recorder::fold_pending(std::uint64_t committed_blocks) {
 }
 
 void Recorder::on_progress(const Progress& p) {
+  std::lock_guard<std::mutex> lock(mu_);
   if (failed_) return;
   known_committed_ = std::max(known_committed_, p.blocks_committed);
   fold_pending(known_committed_);
@@ -118,6 +120,7 @@ void Recorder::write_checkpoint_at(std::uint64_t blocks) {
 }
 
 void Recorder::finish(std::uint64_t blocks_done) {
+  std::lock_guard<std::mutex> lock(mu_);
   if (failed_) return;
   if (!rq_.checkpoint.empty())
     write_checkpoint_at(blocks_done);

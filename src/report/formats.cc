@@ -14,20 +14,6 @@
 namespace polyaudit {
 namespace {
 
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string witness_text(const Finding& w, const Target& t) {
   return fmt::format("{} on {} ({}): exact {}, got {}; replay {}; case {}", fmt::join(mismatch_names(w.classes), ","),
@@ -70,6 +56,21 @@ std::string suite_properties(const Target& t) {
 constexpr std::size_t kMarkdownBuckets = 50;
 
 }  // namespace
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
 
 std::string implementation_source(const Impl& impl) {
   if (!impl.plugin.empty()) return impl.plugin;  // the library's path

@@ -6,6 +6,7 @@
 
 #include "polyaudit/build_info.h"
 #include "polyaudit/report/buckets.h"
+#include "polyaudit/report/formats.h"
 #include "polyaudit/report/grid.h"
 #include "polyaudit/report/report.h"
 #include "polyaudit/report/svg.h"
@@ -13,17 +14,7 @@
 namespace polyaudit {
 namespace {
 
-std::string escape(std::string_view s) {
-  std::string out;
-  for (char c : s) switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  return out;
-}
+std::string escape(std::string_view s) { return xml_escape(std::string(s)); }
 
 constexpr const char* kStyle = R"(
 body{font:14px/1.4 system-ui,sans-serif;margin:1.5em;color:#222}

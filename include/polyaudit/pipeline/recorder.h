@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <map>
+#include <mutex>
 #include <set>
 #include <string>
 #include <vector>
@@ -25,7 +26,8 @@ class Recorder {
   /// bucket, every signature) and cuts a killed run's partial last record.
   bool open(const RunEvents& ev, std::string* err);
 
-  /// Counts a verified finding and logs it if its bucket keeps it.
+  /// Counts a verified finding and logs it if its bucket keeps it (called
+  /// from the campaign's threads, one at a time, while on_progress may run).
   void on_finding(const Finding& f, const Target& t, const RunEvents& ev);
   /// A checkpoint about every half second, of blocks whose findings are all recorded.
   void on_progress(const Progress& p);
@@ -51,6 +53,7 @@ class Recorder {
   void write_checkpoint_at(std::uint64_t blocks);
   void fail(const std::string& file, const std::string& why);
 
+  std::mutex mu_;  ///< on_finding (a worker) against on_progress (the polling thread)
   const RunRequest& rq_;
   const CampaignOptions& opt_;
   JsonlLog log_;

@@ -31,6 +31,9 @@ nlohmann::json report_sarif(const std::vector<Target>& targets, const CampaignRe
 std::string report_junit(const std::vector<Target>& targets, const CampaignResult& r,
                          const Baseline* baseline = nullptr);
 
+/// Text escaped for XML and HTML attributes and text (& < > " ').
+std::string xml_escape(const std::string& s);
+
 /// The source file a built-in's algorithm lives in (or the plugin library).
 std::string implementation_source(const Impl& impl);
 
