@@ -12,6 +12,7 @@ add_executable(polyaudit_tests
   check/compare_test.cc
   check/contract_test.cc
   check/cells_test.cc
+  check/bucket_test.cc
   campaign/campaign_test.cc
   corpus/corpus_regression_test.cc
   corpus/corpus_test.cc

@@ -2,6 +2,7 @@
 // Lets Boost.Test print polyaudit's enums in failure messages.
 #include <ostream>
 
+#include "polyaudit/check/bucket.h"
 #include "polyaudit/geom/answer.h"
 #include "polyaudit/geom/contract.h"
 #include "polyaudit/oracle/truth.h"
@@ -17,4 +18,7 @@ inline std::ostream& operator<<(std::ostream& o, PlaneMeet m) {
   static const char* const kNames[] = {"crosses", "parallel", "in-plane", "behind", "origin-on-plane", "undefined"};
   return o << kNames[int(m)];
 }
+inline std::ostream& operator<<(std::ostream& o, LocationClass l) { return o << name(l); }
+inline std::ostream& operator<<(std::ostream& o, MagnitudeBand b) { return o << name(b); }
+inline std::ostream& operator<<(std::ostream& o, const BucketKey& k) { return o << bucket_label(k, {}); }
 }  // namespace polyaudit
