@@ -14,7 +14,6 @@
 namespace polyaudit {
 namespace {
 
-
 std::string witness_text(const Finding& w, const Target& t) {
   return fmt::format("{} on {} ({}): exact {}, got {}; replay {}; case {}", fmt::join(mismatch_names(w.classes), ","),
                      name(t.kind), t.impl->name, location_name(w.truth, t.impl->fill_rule),
