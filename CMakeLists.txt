@@ -72,6 +72,7 @@ set_source_files_properties(src/impl/lane_fma.cc PROPERTIES
 add_library(pa_oracle STATIC
   src/oracle/truth.cc
   src/oracle/cgal_oracle.cc
+  src/oracle/lazy_truth.cc
   src/oracle/gmp_oracle.cc
   src/oracle/predicates.cc)
 target_link_libraries(pa_oracle PUBLIC pa_cases ${GMPXX_LIB} ${GMP_LIB})

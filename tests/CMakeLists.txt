@@ -2,6 +2,7 @@
 add_executable(polyaudit_tests
   main_test.cc
   oracle/oracle_agreement_test.cc
+  oracle/lazy_truth_test.cc
   generate/generators_test.cc
   generate/byte_decoder_test.cc
   cases/case_json_test.cc

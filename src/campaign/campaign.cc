@@ -12,6 +12,7 @@
 #include "polyaudit/check/domain.h"
 #include "polyaudit/check/metamorphic.h"
 #include "polyaudit/generate/generators.h"
+#include "polyaudit/oracle/lazy_truth.h"
 #include "polyaudit/oracle/oracle.h"
 
 namespace polyaudit {
@@ -46,6 +47,7 @@ struct Observation {
 /// Everything one worker thread owns.
 struct Worker {
   Scratch scratch;
+  LazyTruth truth;  ///< of the case at hand, reused from case to case
   std::vector<TargetStats> stats;
   std::uint64_t disagreements = 0;
   std::uint64_t cases_since_progress = 0;  ///< target-cases not yet added to the shared count
@@ -127,7 +129,8 @@ class Campaign {
       bool whole = true;
       for (std::uint64_t i = block * kBlockSize; i < (block + 1) * kBlockSize && whole; ++i) {
         if (opt_.cases != 0 && i >= opt_.cases) break;
-        if (opt_.cases == 0 && out_of_budget()) whole = false;
+        // the clock every 16 built-in cases: reading it per case cost a few percent
+        if (opt_.cases == 0 && (i % 16 == 0 || w.scratch.external) && out_of_budget()) whole = false;
         if (whole) run_case(w, g, i);
       }
       if (whole) finish_ticket(ticket);
@@ -183,13 +186,22 @@ class Campaign {
     return start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.seconds));
   }
 
+  /// The full truth of the worker's case, or nullptr (counted) when the
+  /// primary oracle's own cross-check failed on it.
+  static const Truth* usable_full(Worker& w) {
+    const Truth& full = w.truth.full();
+    if (full.internal_error.empty()) return &full;
+    ++w.disagreements;
+    return nullptr;
+  }
+
   void run_case(Worker& w, const Group& g, std::uint64_t i) {
     const Generated gen = generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs, opt_.uniform_inputs});
-    const Truth truth = cgal_truth(gen.value);
-    if (!truth.internal_error.empty()) {
-      ++w.disagreements;
-      return;
-    }
+    LazyTruth& truth = w.truth;
+    truth.reset(gen.value);
+    // The degeneracy table counts a sample of the cases: the lazy truth has no classes
+    const bool sampled = i % kDegeneracySample == 0;
+    if (sampled && !usable_full(w)) return;
     int verified = -1;  // the second oracle's verdict on this case, once for all targets
     for (std::size_t t : g.targets) {
       const Impl& impl = *targets_[t].impl;
@@ -200,47 +212,72 @@ class Campaign {
       }
       ++st.cases;
       ++w.cases_since_progress;
-      for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d)
-        if (has(truth.degeneracy, kAllDegeneracies[d])) ++st.cases_by_degeneracy[d];
+      if (sampled) {
+        ++st.degeneracy_sampled;
+        for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d)
+          if (has(truth.full().degeneracy, kAllDegeneracies[d])) ++st.cases_by_degeneracy[d];
+      }
       for (int c = 0; c < kCaseClassCount; ++c)
         if (gen.classes & (std::uint64_t(1) << c)) ++st.cases_by_class[c];
       const ImplAnswer got = run_impl(impl, gen.value, w.scratch);
-      const Mismatches m = compare(impl, gen.value, truth, got, opt_.compare);
+      // The lazy truth first; the full one where its bounds cannot decide
+      std::optional<Mismatches> m;
+      if (const QuickTruth* quick = truth.quick()) m = compare_quick(impl, gen.value, *quick, got, opt_.compare);
+      if (!m) {
+        const Truth* full = usable_full(w);
+        if (!full) return;
+        m = compare(impl, gen.value, *full, got, opt_.compare);
+      }
       std::optional<FlipCause> cause;
-      if (g.kind == Kind::affine_barycentric) cause = record_drift(st, impl, gen, truth, got, m);
-      if (m)
-        report(w, Observation{t, i, FindingSource::generated_case, gen.classes, &gen.value, &truth, got, m, cause},
+      if (g.kind == Kind::affine_barycentric && !record_drift(st, impl, gen, w, got, *m, &cause)) return;
+      if (*m) {
+        const Truth* full = usable_full(w);
+        if (!full) return;
+        report(w, Observation{t, i, FindingSource::generated_case, gen.classes, &gen.value, full, got, *m, cause},
                &verified);
-      if (checks_rewrites(i)) check_rewrites(w, t, i, gen, truth, got);
+      }
+      if (checks_rewrites(i)) check_rewrites(w, t, i, gen, got);
     }
     if (checks_cells(i) && !opt_.uniform_inputs && has_cells_checks(g.kind)) check_cells_case(w, g, i);
   }
 
-  /// Adds one affine case to its families' drift and flip tables; returns the flip's cause.
-  static std::optional<FlipCause> record_drift(TargetStats& st, const Impl& impl, const Generated& gen,
-                                               const Truth& truth, const ImplAnswer& got, Mismatches m) {
-    if (truth.triangle_degenerate || truth.image_degenerate) return std::nullopt;
-    const double err = barycentric_error_ulps(truth.lambda, got.bary, impl.lane);
+  /// Adds one affine case to its families' drift and flip tables and sets
+  /// the flip's cause; false when the full truth it needed was unusable.
+  static bool record_drift(TargetStats& st, const Impl& impl, const Generated& gen, Worker& w, const ImplAnswer& got,
+                           Mismatches m, std::optional<FlipCause>* cause_out) {
+    const QuickTruth* quick = w.truth.quick();
+    std::optional<double> err;
+    if (quick) {
+      if (quick->location.triangle_degenerate || quick->location.image_degenerate) return true;
+      err = quick_barycentric_error_ulps(*quick, got.bary, impl.lane);
+    }
     const bool flip = has(m, Mismatch::affine_flip);
-    const FlipCause cause = flip ? flip_cause(impl, gen.value, truth) : FlipCause::inside_test;
+    const Truth* full = nullptr;
+    if (!err || flip) {
+      full = usable_full(w);
+      if (!full) return false;
+      if (full->triangle_degenerate || full->image_degenerate) return true;
+      if (!err) err = barycentric_error_ulps(full->lambda, got.bary, impl.lane);
+    }
+    const FlipCause cause = flip ? flip_cause(impl, gen.value, *full) : FlipCause::inside_test;
     for (std::size_t f = 0; f < kFamilySlots; ++f) {
       if (f < std::size(kTransformFamilies) && !has(gen.classes, kTransformFamilies[f])) continue;
       FamilyStats& fs = st.families[f];
       ++fs.cases;
-      if (std::isfinite(err))
-        fs.ulps.push_back(err);
+      if (std::isfinite(*err))
+        fs.ulps.add(*err);
       else
         ++fs.failed;
       if (flip) ++(cause == FlipCause::transform_rounding ? fs.flips_transform : fs.flips_inside_test);
     }
-    return flip ? std::optional(cause) : std::nullopt;
+    if (flip) *cause_out = cause;
+    return true;
   }
 
-  void check_rewrites(Worker& w, std::size_t t, std::uint64_t i, const Generated& gen, const Truth& truth,
-                      const ImplAnswer& got) {
+  void check_rewrites(Worker& w, std::size_t t, std::uint64_t i, const Generated& gen, const ImplAnswer& got) {
     int broken = 0;
     for (const Inconsistency& x :
-         find_inconsistencies(*targets_[t].impl, gen.value, truth, got, i, w.scratch, &broken)) {
+         find_inconsistencies(*targets_[t].impl, gen.value, w.truth, got, i, w.scratch, &broken)) {
       Observation o{t,
                     i,
                     source_of(x.rewrite),
@@ -395,7 +432,7 @@ class Campaign {
         FamilyStats& y = b.families[k];
         y.cases += x.cases, y.flips_transform += x.flips_transform, y.flips_inside_test += x.flips_inside_test;
         y.failed += x.failed;
-        y.ulps.insert(y.ulps.end(), x.ulps.begin(), x.ulps.end());
+        y.ulps.merge(x.ulps);
       }
     }
   }

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "polyaudit/oracle/oracle.h"
+#include <optional>
 
 namespace polyaudit {
 namespace {
@@ -34,10 +35,96 @@ Mismatches compare_side(Policy policy, Side expected, Side got) {
 
 Side as_side(Hit h) { return h == Hit::hit ? Side::inside : (h == Hit::boundary ? Side::boundary : Side::outside); }
 
+/// The comparator's questions about the exact rationals (t, lambda), asked
+/// of the full truth (always answered) or of the lazy truth's bounds
+/// (nullopt when they cannot tell). One comparison algorithm serves both.
+struct ExactNumbers {
+  const Truth& truth;
+  std::optional<RangePlace> place(const RayRange& r) const { return range_place(truth, r); }
+  std::optional<bool> t_exceeds(double got, Lane lane, double max) const {
+    return t_error_ulps(truth.t, got, lane) > max;
+  }
+  std::optional<bool> lambda_exceeds(const BarycentricAnswer& got, Lane lane, double max) const {
+    return barycentric_error_ulps(truth.lambda, got, lane) > max;
+  }
+  /// lambda rounded to the lane's precision has a zero and no negative
+  std::optional<bool> rounds_to_boundary(Lane lane) const {
+    std::array<double, 3> rounded;
+    for (int k = 0; k < 3; ++k)
+      rounded[k] = lane == Lane::float32 ? double(float(truth.lambda[k].get_d())) : truth.lambda[k].get_d();
+    return side_of_lambda(rounded) == Side::boundary;
+  }
+};
+
+/// An error e in [lo, hi] (computed bounds, each within one rounding)
+/// against max * unit: whether e / unit > max, or nullopt too near to tell.
+std::optional<bool> exceeds(double lo, double hi, double unit, double max) {
+  if (!(max > 0x1p-900 && max < 0x1p900) || !(unit > 0) || !std::isfinite(unit)) return std::nullopt;
+  constexpr double kSlack = 0x1p-40;  // far above the roundings of the bounds and of get_d
+  if (std::isfinite(hi) && hi / unit <= max * (1 - kSlack)) return false;
+  if (std::isfinite(lo) && lo >= 0x1p-1000 && lo / unit >= max * (1 + kSlack)) return true;
+  return std::nullopt;
+}
+
+/// Bounds on |got - x| for x in b.
+std::pair<double, double> distance(double got, const Bound& b) {
+  const double a = std::fabs(got - b.lo), c = std::fabs(got - b.hi);
+  if (got >= b.lo && got <= b.hi) return {0, std::max(a, c)};
+  return {std::min(a, c), std::max(a, c)};
+}
+
+/// The one spacing of the lane at every |x| in b, or 0 when b spans binades (or 0).
+double common_ulp(double lo, double hi, Lane lane) {
+  if ((lo < 0) != (hi < 0) || lo == 0 || hi == 0 || !std::isfinite(lo) || !std::isfinite(hi)) return 0;
+  const double u = lane_ulp(lo, lane);
+  return lane_ulp(hi, lane) == u ? u : 0;
+}
+
+struct BoundedNumbers {
+  const QuickTruth& q;
+  std::optional<RangePlace> place(const RayRange& r) const {
+    const double lo = q.t.lo, hi = q.t.hi;
+    if (hi < r.min) return RangePlace::below;
+    if (lo == r.min && hi == r.min) return RangePlace::at_min;
+    if (!(lo > r.min)) return std::nullopt;
+    if (!std::isfinite(r.max) || hi <= r.max) return RangePlace::within;
+    if (lo > r.max) return RangePlace::above;
+    return std::nullopt;
+  }
+  std::optional<bool> t_exceeds(double got, Lane lane, double max) const {
+    if (!std::isfinite(got)) return true;
+    const auto [lo, hi] = distance(got, q.t);
+    return exceeds(lo, hi, common_ulp(q.t.lo, q.t.hi, lane), max);
+  }
+  std::optional<bool> lambda_exceeds(const BarycentricAnswer& got, Lane lane, double max) const {
+    double smin = 0, smax = 0;  // bounds on max_k |lambda_k|
+    for (const Bound& b : q.lambda) {
+      const double low = (b.lo > 0 || b.hi < 0) ? std::min(std::fabs(b.lo), std::fabs(b.hi)) : 0;
+      smin = std::max(smin, low), smax = std::max({smax, std::fabs(b.lo), std::fabs(b.hi)});
+    }
+    const double unit = common_ulp(smin, smax, lane);
+    double worst_lo = 0, worst_hi = 0;
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(got.lambda[k])) return true;
+      const auto [lo, hi] = distance(got.lambda[k], q.lambda[k]);
+      worst_lo = std::max(worst_lo, lo), worst_hi = std::max(worst_hi, hi);
+    }
+    return exceeds(worst_lo, worst_hi, unit, max);
+  }
+  /// Rounded lambda has a zero only where lambda is within the lanes' underflow
+  std::optional<bool> rounds_to_boundary(Lane) const {
+    for (const Bound& b : q.lambda)
+      if (!(b.lo > 0x1p-140 || b.hi < -0x1p-140)) return std::nullopt;
+    return false;
+  }
+};
+
 /// A ray answer against the truth: the range decides first (t = min by
 /// min_inclusive, where "boundary" is also accepted), then the edge policy,
 /// then the returned t.
-Mismatches compare_ray(const Impl& impl, const Truth& truth, const RayAnswer& got, const CompareOptions& opt) {
+template <class Numbers>
+std::optional<Mismatches> compare_ray(const Impl& impl, const Truth& truth, const Numbers& num, const RayAnswer& got,
+                                      const CompareOptions& opt) {
   if (int(got.hit) < 0 || int(got.hit) > 2) return bit(Mismatch::invalid_answer);
   if (got.hit != Hit::miss && !std::isfinite(got.t)) return bit(Mismatch::invalid_answer);
   // A ray in the plane, or a zero-area or non-planar polygon: any valid answer
@@ -45,7 +132,8 @@ Mismatches compare_ray(const Impl& impl, const Truth& truth, const RayAnswer& go
       has(truth.degeneracy, Degeneracy::degenerate_polygon))
     return 0;
   const bool meets = truth.meet == PlaneMeet::crosses || truth.meet == PlaneMeet::origin_on_plane;
-  const RangePlace place = meets ? range_place(truth, impl.t_range) : RangePlace::below;
+  const std::optional<RangePlace> place = meets ? num.place(impl.t_range) : RangePlace::below;
+  if (!place) return std::nullopt;
   const bool at_min = place == RangePlace::at_min;
   if (place == RangePlace::below || place == RangePlace::above || (at_min && !impl.t_range.min_inclusive)) {
     // Outside the declared range every answer but a miss is wrong; t = t_min itself is a boundary case
@@ -57,13 +145,17 @@ Mismatches compare_ray(const Impl& impl, const Truth& truth, const RayAnswer& go
   Mismatches m = 0;
   if (!(at_min && spatial == Side::inside && answered == Side::boundary))
     m = compare_side(impl.policy, spatial, answered);
-  if (got.hit != Hit::miss && spatial != Side::outside && t_error_ulps(truth.t, got.t, impl.lane) > opt.max_t_ulps)
-    m |= bit(Mismatch::t_error);
+  if (got.hit != Hit::miss && spatial != Side::outside) {
+    const std::optional<bool> t_wrong = num.t_exceeds(got.t, impl.lane, opt.max_t_ulps);
+    if (!t_wrong) return std::nullopt;
+    if (*t_wrong) m |= bit(Mismatch::t_error);
+  }
   return m;
 }
 
-Mismatches compare_lambda(const Impl& impl, const Truth& truth, const BarycentricAnswer& got,
-                          const std::array<mpq_class, 3>& exact, bool after_affine, const CompareOptions& opt) {
+template <class Numbers>
+std::optional<Mismatches> compare_lambda(const Impl& impl, const Truth& truth, const Numbers& num,
+                                         const BarycentricAnswer& got, bool after_affine, const CompareOptions& opt) {
   // "degenerate" for a triangle that is not: lambda is infinitely wrong
   if (got.degenerate) return bit(Mismatch::barycentric_error);
   for (double l : got.lambda)
@@ -71,17 +163,37 @@ Mismatches compare_lambda(const Impl& impl, const Truth& truth, const Barycentri
   Mismatches m = 0;
   const Side expected = exact_side(truth, FillRule::evenodd);
   const Side implied = side_of_lambda(got.lambda);
+  Mismatches sides = compare_side(impl.policy, expected, implied);
   // A lambda below the lane's smallest subnormal rounds to 0 even when exact:
   // answering 0 there is the best a lambda can do, so it is no false boundary.
-  std::array<double, 3> rounded;
-  for (int k = 0; k < 3; ++k)
-    rounded[k] = impl.lane == Lane::float32 ? double(float(exact[k].get_d())) : exact[k].get_d();
-  const bool zero_by_rounding = expected != Side::boundary && side_of_lambda(rounded) == Side::boundary;
-  Mismatches sides = 0;
-  if (!(zero_by_rounding && implied == Side::boundary)) sides = compare_side(impl.policy, expected, implied);
+  if (sides && expected != Side::boundary && implied == Side::boundary) {
+    const std::optional<bool> zero_by_rounding = num.rounds_to_boundary(impl.lane);
+    if (!zero_by_rounding) return std::nullopt;
+    if (*zero_by_rounding) sides = 0;
+  }
   if (sides) m |= after_affine ? bit(Mismatch::affine_flip) : sides;
-  if (barycentric_error_ulps(exact, got, impl.lane) > opt.max_ulps) m |= bit(Mismatch::barycentric_error);
+  const std::optional<bool> far = num.lambda_exceeds(got, impl.lane, opt.max_ulps);
+  if (!far) return std::nullopt;
+  if (*far) m |= bit(Mismatch::barycentric_error);
   return m;
+}
+
+template <class Numbers>
+std::optional<Mismatches> compare_with(const Impl& impl, const Case& c, const Truth& truth, const Numbers& num,
+                                       const ImplAnswer& got, const CompareOptions& opt) {
+  if (got.outcome == Outcome::crashed) return bit(Mismatch::crash);
+  if (got.outcome == Outcome::timed_out) return bit(Mismatch::timeout);
+  if (is_point_kind(c.kind)) {
+    if (int(got.side) < 0 || int(got.side) > 2) return bit(Mismatch::invalid_answer);
+    return compare_side(impl.policy, exact_side(truth, impl.fill_rule), got.side);
+  }
+  if (is_ray_kind(c.kind)) return compare_ray(impl, truth, num, got.ray, opt);
+  // A zero-area triangle has no lambda: the contract is to answer "degenerate"
+  if (truth.triangle_degenerate) return got.bary.degenerate ? 0 : bit(Mismatch::invalid_answer);
+  if (c.kind == Kind::barycentric) return compare_lambda(impl, truth, num, got.bary, false, opt);
+  // affine-barycentric: against the lambda of the untransformed input
+  if (truth.image_degenerate || has(truth.degeneracy, Degeneracy::non_planar)) return 0;
+  return compare_lambda(impl, truth, num, got.bary, true, opt);
 }
 
 }  // namespace
@@ -173,19 +285,32 @@ double t_error_ulps(const mpq_class& exact, double got, Lane lane) {
 
 Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
                    const CompareOptions& opt) {
-  if (got.outcome == Outcome::crashed) return bit(Mismatch::crash);
-  if (got.outcome == Outcome::timed_out) return bit(Mismatch::timeout);
-  if (is_point_kind(c.kind)) {
-    if (int(got.side) < 0 || int(got.side) > 2) return bit(Mismatch::invalid_answer);
-    return compare_side(impl.policy, exact_side(truth, impl.fill_rule), got.side);
+  return *compare_with(impl, c, truth, ExactNumbers{truth}, got, opt);
+}
+
+std::optional<Mismatches> compare_quick(const Impl& impl, const Case& c, const QuickTruth& quick,
+                                        const ImplAnswer& got, const CompareOptions& opt) {
+  return compare_with(impl, c, quick.location, BoundedNumbers{quick}, got, opt);
+}
+
+std::optional<double> quick_barycentric_error_ulps(const QuickTruth& quick, const BarycentricAnswer& got, Lane lane) {
+  if (got.degenerate) return std::numeric_limits<double>::infinity();
+  double smin = 0, smax = 0;
+  for (const Bound& b : quick.lambda) {
+    const double low = (b.lo > 0 || b.hi < 0) ? std::min(std::fabs(b.lo), std::fabs(b.hi)) : 0;
+    smin = std::max(smin, low), smax = std::max({smax, std::fabs(b.lo), std::fabs(b.hi)});
   }
-  if (is_ray_kind(c.kind)) return compare_ray(impl, truth, got.ray, opt);
-  // A zero-area triangle has no lambda: the contract is to answer "degenerate"
-  if (truth.triangle_degenerate) return got.bary.degenerate ? 0 : bit(Mismatch::invalid_answer);
-  if (c.kind == Kind::barycentric) return compare_lambda(impl, truth, got.bary, truth.lambda, false, opt);
-  // affine-barycentric: against the lambda of the untransformed input
-  if (truth.image_degenerate || has(truth.degeneracy, Degeneracy::non_planar)) return 0;
-  return compare_lambda(impl, truth, got.bary, truth.lambda, true, opt);
+  const double unit = common_ulp(smin, smax, lane);
+  if (unit == 0) return std::nullopt;
+  double lo = 0, hi = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(got.lambda[k])) return std::numeric_limits<double>::infinity();
+    const auto [a, b] = distance(got.lambda[k], quick.lambda[k]);
+    lo = std::max(lo, a), hi = std::max(hi, b);
+  }
+  // The statistic to 2^-20 ulp (a finding's error is exact: it takes the full truth)
+  if ((hi - lo) / unit > 0x1p-20) return std::nullopt;
+  return hi / unit;
 }
 
 }  // namespace polyaudit

@@ -66,28 +66,32 @@ bool rewrite_case(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
   return ok;
 }
 
-std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c, const Truth& truth,
+std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c, LazyTruth& truth,
                                                 const ImplAnswer& got, std::uint64_t salt, Scratch& s, int* broken) {
   std::vector<Inconsistency> out;
   const bool ray = is_ray_kind(c.kind);
   if (!ray && !is_point_kind(c.kind)) return out;
-  // Rays in the plane and degenerate polygons accept any answer: nothing to compare
-  if (ray && (truth.meet == PlaneMeet::in_plane || truth.meet == PlaneMeet::undefined ||
-              has(truth.degeneracy, Degeneracy::degenerate_polygon)))
-    return out;
   const auto exact = [&](const Truth& t) {
     return ray ? int(exact_hit(t, impl.fill_rule, impl.t_range)) : int(exact_side(t, impl.fill_rule));
   };
-  const bool on_boundary = ray ? exact_hit(truth, impl.fill_rule, impl.t_range) == Hit::boundary
-                               : exact_side(truth, impl.fill_rule) == Side::boundary;
-  if (on_boundary && impl.policy == Policy::any) return out;
+  // Rays in the plane and degenerate polygons accept any answer, and so do
+  // boundary points under policy any: nothing to compare there
+  const auto comparable = [&](const Truth& t) {
+    if (ray && (t.meet == PlaneMeet::in_plane || t.meet == PlaneMeet::undefined ||
+                has(t.degeneracy, Degeneracy::degenerate_polygon)))
+      return false;
+    const bool on_boundary = ray ? exact_hit(t, impl.fill_rule, impl.t_range) == Hit::boundary
+                                 : exact_side(t, impl.fill_rule) == Side::boundary;
+    return !(on_boundary && impl.policy == Policy::any);
+  };
   for (Rewrite r : kAllRewrites) {
     Case rc;
     if (!rewrite_case(c, r, salt, &rc) || !in_contract(impl, rc)) continue;
     const ImplAnswer again = run_impl(impl, rc, s);
     if (ray ? again.ray.hit == got.ray.hit : again.side == got.side) continue;
+    if (!comparable(truth.full())) return out;
     Truth rt = cgal_truth(rc);
-    if (exact(rt) != exact(truth)) {
+    if (exact(rt) != exact(truth.full())) {
       ++*broken;
       continue;
     }

@@ -6,6 +6,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
 #include "exact_kernel.h"
+#include "static_filter.h"
 
 namespace polyaudit {
 namespace {
@@ -23,7 +24,11 @@ Orientation sign_of(const T& v) {
 
 Orientation orientation(PredicateEngine e, Point2 p, Point2 q, Point2 r) {
   switch (e) {
-    case PredicateEngine::filtered: return from(oracle::orient(oracle::epick(p), oracle::epick(q), oracle::epick(r)));
+    case PredicateEngine::filtered: {
+      const oracle::FilteredSign f = oracle::filtered_orientation(p, q, r);
+      if (f != oracle::FilteredSign::zero_or_uncertain) return from(f);
+      return from(CGAL::orientation(oracle::epick(p), oracle::epick(q), oracle::epick(r)));
+    }
     case PredicateEngine::epick: return from(CGAL::orientation(oracle::epick(p), oracle::epick(q), oracle::epick(r)));
     case PredicateEngine::epeck:
       return from(CGAL::orientation(Epeck::Point_2(p.x, p.y), Epeck::Point_2(q.x, q.y), Epeck::Point_2(r.x, r.y)));
@@ -39,8 +44,11 @@ Orientation orientation(PredicateEngine e, Point2 p, Point2 q, Point2 r) {
 
 Orientation orientation(PredicateEngine e, Point3 p, Point3 q, Point3 r, Point3 s) {
   switch (e) {
-    case PredicateEngine::filtered:
-      return from(oracle::orient(oracle::epick(p), oracle::epick(q), oracle::epick(r), oracle::epick(s)));
+    case PredicateEngine::filtered: {
+      const oracle::FilteredSign f = oracle::filtered_orientation(p, q, r, s);
+      if (f != oracle::FilteredSign::zero_or_uncertain) return from(f);
+      return from(CGAL::orientation(oracle::epick(p), oracle::epick(q), oracle::epick(r), oracle::epick(s)));
+    }
     case PredicateEngine::epick:
       return from(CGAL::orientation(oracle::epick(p), oracle::epick(q), oracle::epick(r), oracle::epick(s)));
     case PredicateEngine::epeck:
@@ -62,9 +70,9 @@ Orientation orientation(PredicateEngine e, Point3 p, Point3 q, Point3 r, Point3 
   return Orientation::zero;
 }
 
-Orientation exact_orientation(Point2 p, Point2 q, Point2 r) { return orientation(PredicateEngine::filtered, p, q, r); }
+Orientation exact_orientation(Point2 p, Point2 q, Point2 r) { return orientation(PredicateEngine::epick, p, q, r); }
 Orientation exact_orientation(Point3 p, Point3 q, Point3 r, Point3 s) {
-  return orientation(PredicateEngine::filtered, p, q, r, s);
+  return orientation(PredicateEngine::epick, p, q, r, s);
 }
 
 Orientation crossing_direction(Point3 a, Point3 b, Point3 c, Point3 d) {

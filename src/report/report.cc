@@ -27,13 +27,6 @@ json counts(const std::uint64_t* values, std::size_t n, auto name_of) {
   return j;
 }
 
-/// The q-quantile of v (sorted in place); 0 for none.
-double quantile(std::vector<double>& v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, std::size_t(std::lround(q * double(v.size() - 1))))];
-}
-
 std::string family_name(std::size_t f) {
   return f < std::size(kTransformFamilies) ? std::string(name(kTransformFamilies[f])) : "all";
 }
@@ -41,14 +34,12 @@ std::string family_name(std::size_t f) {
 json family_json(const TargetStats& s) {
   json j = json::object();
   for (std::size_t f = 0; f < kFamilySlots; ++f) {
-    std::vector<double> u = s.families[f].ulps;
-    std::sort(u.begin(), u.end());
     const FamilyStats& fs = s.families[f];
     if (!fs.cases) continue;
     j[family_name(f)] = {{"cases", fs.cases},
-                         {"median_ulps", quantile(u, 0.5)},
-                         {"p99_ulps", quantile(u, 0.99)},
-                         {"max_ulps", u.empty() ? 0.0 : u.back()},
+                         {"median_ulps", fs.ulps.quantile(0.5)},
+                         {"p99_ulps", fs.ulps.quantile(0.99)},
+                         {"max_ulps", fs.ulps.max()},
                          {"nan_or_degenerate", fs.failed},
                          {"flips_transform_rounding", fs.flips_transform},
                          {"flips_inside_test", fs.flips_inside_test}};
@@ -196,6 +187,7 @@ json result_json(const Target& target, const TargetStats& s, double seconds, con
   e["by_class"] = counts(s.by_class, std::size(kAllMismatches), [](std::size_t i) { return name(kAllMismatches[i]); });
   e["by_degeneracy"] = counts(s.by_degeneracy, std::size(kAllDegeneracies), degeneracy_name);
   e["cases_by_degeneracy"] = counts(s.cases_by_degeneracy, std::size(kAllDegeneracies), degeneracy_name);
+  e["degeneracy_sample"] = {{"every", kDegeneracySample}, {"cases", s.degeneracy_sampled}};
   e["cases_by_class"] =
       counts(s.cases_by_class, kCaseClassCount, [](std::size_t i) { return name(CaseClass(std::uint64_t(1) << i)); });
   if (target.kind == Kind::affine_barycentric) e["affine"] = family_json(s);
@@ -307,11 +299,9 @@ std::string affine_table(const std::vector<Target>& targets, const CampaignResul
     for (std::size_t f = 0; f < kFamilySlots; ++f) {
       const FamilyStats& fs = r.stats[t].families[f];
       if (!fs.cases) continue;
-      std::vector<double> u = fs.ulps;
-      std::sort(u.begin(), u.end());  // before the arguments: their order of evaluation is unspecified
       out += fmt::format("{:<34} {:<21} {:>7} {:>10.3g} {:>10.3g} {:>12.3g} {:>8} {:>10} {:>11}\n",
-                         targets[t].impl->name, family_name(f), fs.cases, quantile(u, 0.5), quantile(u, 0.99),
-                         u.empty() ? 0.0 : u.back(), fs.failed, fs.flips_transform, fs.flips_inside_test);
+                         targets[t].impl->name, family_name(f), fs.cases, fs.ulps.quantile(0.5),
+                         fs.ulps.quantile(0.99), fs.ulps.max(), fs.failed, fs.flips_transform, fs.flips_inside_test);
     }
   }
   std::string meshes;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "polyaudit/campaign/ulp_histogram.h"
 #include "polyaudit/check/bucket.h"
 #include "polyaudit/check/compare.h"
 #include "polyaudit/check/metamorphic.h"
@@ -76,7 +77,7 @@ struct FamilyStats {
   std::uint64_t cases = 0;
   std::uint64_t flips_transform = 0, flips_inside_test = 0;  ///< affine-flips by cause
   std::uint64_t failed = 0;                                  ///< NaN or "degenerate" for a non-singular map
-  std::vector<double> ulps;                                  ///< the lambda error of every answered case, in ulps
+  UlpHistogram ulps;                                         ///< the lambda error of every answered case, in ulps
 };
 /// kTransformFamilies, then every case of the target.
 inline constexpr std::size_t kFamilySlots = std::size(kTransformFamilies) + 1;
@@ -104,12 +105,18 @@ Shared shared_of(const Finding& f);
 std::vector<const Bucket*> buckets_by_count(const std::map<std::string, Bucket>& buckets);
 
 /// Counts for one target.
+/// Every how many case indices the full truth is taken for the degeneracy table.
+inline constexpr std::uint64_t kDegeneracySample = 16;
+
 struct TargetStats {
   std::uint64_t cases = 0, mismatches = 0;
   std::uint64_t domain_skipped = 0;  ///< generated cases outside the implementation's declared domain
   std::uint64_t by_class[std::size(kAllMismatches)] = {};
   std::uint64_t by_degeneracy[std::size(kAllDegeneracies)] = {};  ///< of mismatching cases
+  /// Degeneracy classes of a sample of the cases: every kDegeneracySample-th
+  /// index (the lazy truth does not compute them); degeneracy_sampled counts it.
   std::uint64_t cases_by_degeneracy[std::size(kAllDegeneracies)] = {};
+  std::uint64_t degeneracy_sampled = 0;
   std::uint64_t cases_by_class[kCaseClassCount] = {};
   double first_mismatch_seconds = -1;
   /// Time to first detection of each class: the lowest case index that shows

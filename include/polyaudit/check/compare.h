@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "polyaudit/impl/registry.h"
+#include "polyaudit/oracle/lazy_truth.h"
 #include "polyaudit/oracle/truth.h"
 
 namespace polyaudit {
@@ -59,6 +60,15 @@ bool boundary_answer_allowed(Policy policy, Side got);
 /// partition, watertight and inconsistent need several answers (see check/).
 Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
                    const CompareOptions& opt);
+
+/// compare() on the lazy truth: the same classes wherever its bounds decide
+/// them, nullopt where they cannot (the caller then compares with the full truth).
+std::optional<Mismatches> compare_quick(const Impl& impl, const Case& c, const QuickTruth& quick,
+                                        const ImplAnswer& got, const CompareOptions& opt);
+
+/// barycentric_error_ulps from the lazy truth's bounds, to 2^-20 ulp (the
+/// drift tables' statistic); nullopt when the bounds are wider than that.
+std::optional<double> quick_barycentric_error_ulps(const QuickTruth& quick, const BarycentricAnswer& got, Lane lane);
 
 /// Why an affine-flip happened: the transform's rounding moved the point
 /// across an edge (the exact test on the rounded image already disagrees

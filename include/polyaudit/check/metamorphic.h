@@ -8,6 +8,7 @@
 
 #include "polyaudit/cases/case.h"
 #include "polyaudit/impl/registry.h"
+#include "polyaudit/oracle/lazy_truth.h"
 #include "polyaudit/oracle/truth.h"
 
 namespace polyaudit {
@@ -34,7 +35,8 @@ struct Inconsistency {
 /// Runs each rewrite of c (salted) that must not change impl's answer and
 /// returns those that did. A rewrite that changed the exact answer itself is
 /// a bug in the rewrites: it is counted in *broken and not returned.
-std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c, const Truth& truth,
+/// The truth of c is asked of `truth` only when an answer changed.
+std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c, LazyTruth& truth,
                                                 const ImplAnswer& got, std::uint64_t salt, Scratch& s, int* broken);
 
 }  // namespace polyaudit

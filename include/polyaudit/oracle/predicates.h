@@ -1,7 +1,8 @@
 #pragma once
 // THE exact orientation predicates, for every stage that needs one outside
 // the oracles (danger maps, fan premises), on several engines for the
-// filter's guard test and the benchmark. The oracles use the filtered one.
+// filter's guard test and the benchmark. The oracles use Epick's: the
+// benchmark measures it faster than the stage-A filter in front of it.
 #include "polyaudit/geom/types.h"
 
 namespace polyaudit {
@@ -21,7 +22,7 @@ Orientation orientation(PredicateEngine e, Point2 p, Point2 q, Point2 r);
 /// The sign of det[q - p, r - p, s - p].
 Orientation orientation(PredicateEngine e, Point3 p, Point3 q, Point3 r, Point3 s);
 
-/// Exact orientations, through the filter (the engine the oracles use).
+/// Exact orientations, by Epick (the engine the oracles use).
 Orientation exact_orientation(Point2 p, Point2 q, Point2 r);
 Orientation exact_orientation(Point3 p, Point3 q, Point3 r, Point3 s);
 

@@ -1,0 +1,365 @@
+// The lazy truth (lazy_truth.h): CGAL's filtered exact predicates on the
+// input doubles for every sign, and CGAL's interval arithmetic for the
+// bounds on constructed values (the ray's t and hit point, lambda). Its tie
+// rules are those of cgal_oracle.cc, so that where it decides it is that
+// oracle's answer. Epick's predicates assume round-to-nearest: they run
+// outside the Protect_FPU_rounding blocks, in which only intervals are used.
+#include "polyaudit/oracle/lazy_truth.h"
+
+#include <CGAL/Interval_nt.h>
+
+#include <cmath>
+#include <limits>
+
+#include "exact_kernel.h"
+#include "polyaudit/oracle/oracle.h"
+
+namespace polyaudit {
+namespace {
+
+using oracle::Epick;
+using oracle::epick;
+using I = CGAL::Interval_nt<false>;  // needs the rounding mode set upward (Protect_FPU_rounding)
+using Rounding = CGAL::Protect_FPU_rounding<true>;
+
+struct I3 {
+  I x, y, z;
+};
+I3 minus(const I3& a, const I3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+I3 cross(const I3& a, const I3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+I dot(const I3& a, const I3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+I3 interval(Point3 p) { return {I(p.x), I(p.y), I(p.z)}; }
+/// An interval's ends; a NaN end (of inf - inf) widens it to everything.
+Bound bound(const I& i) {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {std::isnan(i.inf()) ? -inf : i.inf(), std::isnan(i.sup()) ? inf : i.sup()};
+}
+/// The sign of an interval's value, or 0 when it holds 0 (zero or uncertain).
+int certain_sign(const I& i) { return i.inf() > 0 ? 1 : (i.sup() < 0 ? -1 : 0); }
+
+void mark_boundary(Truth& t) {
+  if (t.boundary == Boundary::vertex) add(t.degeneracy, Degeneracy::on_vertex);
+  if (t.boundary == Boundary::edge) add(t.degeneracy, Degeneracy::on_edge);
+}
+
+// --- point kinds: exact location by Epick, ring by ring ------------------------
+
+/// One ring's location of q, as cgal_oracle.cc's locate_2d (vertex before
+/// edge, lowest index first; PNPOLY's half-open crossing rule for winding).
+struct RingLocation {
+  Boundary boundary = Boundary::none;
+  int index = -1;
+  long half_open = 0;
+};
+
+/// In one pass over the edges: an orientation only for an edge whose
+/// closed bounding box holds q (collinear and inside the box is on the
+/// segment) or that crosses q's horizontal line (the half-open rule).
+template <class At>
+RingLocation locate_ring(std::size_t n, At at, const Epick::Point_2& q) {
+  RingLocation r;
+  int vertex = -1, edge = -1;
+  Epick::Point_2 a = at(0);
+  bool a_above = a.y() > q.y();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Epick::Point_2 b = at(i + 1 == n ? 0 : i + 1);
+    const bool b_above = b.y() > q.y();
+    if (vertex < 0 && a == q) vertex = int(i);
+    const bool in_box = std::min(a.x(), b.x()) <= q.x() && q.x() <= std::max(a.x(), b.x()) &&
+                        std::min(a.y(), b.y()) <= q.y() && q.y() <= std::max(a.y(), b.y());
+    CGAL::Orientation o = CGAL::COLLINEAR;
+    const bool crosses = a_above != b_above;
+    if (in_box || crosses) o = CGAL::orientation(a, b, q);
+    if (edge < 0 && in_box && a != b && o == CGAL::COLLINEAR) edge = int(i);
+    if (crosses && !a_above && o == CGAL::LEFT_TURN) ++r.half_open;
+    if (crosses && a_above && o == CGAL::RIGHT_TURN) --r.half_open;
+    a = b, a_above = b_above;
+  }
+  if (vertex >= 0) r.boundary = Boundary::vertex, r.index = vertex;
+  if (vertex < 0 && edge >= 0) r.boundary = Boundary::edge, r.index = edge;
+  return r;
+}
+
+/// Every ring, combined as combine_rings does: the first ring's vertex that
+/// holds q, else the first edge; windings summed.
+void point_quick(const Case& c, Truth& t) {
+  const Epick::Point_2 q = epick(c.query2);
+  long winding = 0;
+  Boundary found = Boundary::none;
+  for (std::size_t k = 0; k < ring_count(c); ++k) {
+    const auto [first, last] = ring_span(c, k);
+    const RingLocation r =
+        locate_ring(last - first, [&](std::size_t i) { return epick(c.polygon2[first + i]); }, q);
+    t.half_open_winding += r.half_open;
+    if (r.boundary == Boundary::none) winding += r.half_open;
+    const bool better = r.boundary == Boundary::vertex ? found != Boundary::vertex : found == Boundary::none;
+    if (r.boundary != Boundary::none && better) found = r.boundary, t.index = int(first) + r.index;
+  }
+  t.boundary = found;
+  t.winding = found == Boundary::none ? winding : 0;
+  mark_boundary(t);
+}
+
+// --- ray kinds -------------------------------------------------------------------
+
+/// Coordinates of p with `axis` dropped, as cgal_oracle.cc's drop_axis.
+template <class T>
+std::array<T, 2> drop(T x, T y, T z, int axis) {
+  if (axis == 0) return {y, z};
+  if (axis == 1) return {z, x};
+  return {x, y};
+}
+
+/// The axis whose normal component is certainly largest in magnitude by
+/// its lower bound (any axis with a nonzero component projects the plane
+/// one to one); -1 when no component is certainly nonzero.
+int projection_axis(const I3& n) {
+  int axis = -1;
+  double best = 0;
+  const I comps[3] = {n.x, n.y, n.z};
+  for (int k = 0; k < 3; ++k) {
+    const double low = certain_sign(comps[k]) == 0 ? 0 : std::min(std::fabs(comps[k].inf()), std::fabs(comps[k].sup()));
+    if (low > best) best = low, axis = k;
+  }
+  return axis;
+}
+
+/// The hit point's location in the projected polygon from intervals: false
+/// when it is not certainly off every vertex, edge line and vertex height.
+bool locate_interval_hit(const Polygon3& poly, int axis, const std::array<I, 2>& h, Truth& t) {
+  const std::size_t n = poly.size();
+  long w = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point3 pa = poly[i], pb = poly[(i + 1) % n];
+    const auto a = drop(pa.x, pa.y, pa.z, axis), b = drop(pb.x, pb.y, pb.z, axis);
+    const int ay = certain_sign(I(a[1]) - h[1]), by = certain_sign(I(b[1]) - h[1]);
+    const int o = certain_sign((I(b[0]) - I(a[0])) * (h[1] - I(a[1])) - (I(b[1]) - I(a[1])) * (h[0] - I(a[0])));
+    if (ay == 0 || by == 0 || o == 0) return false;  // near a vertex's height or an edge's line
+    const bool a_above = ay > 0, b_above = by > 0;
+    if (a_above == b_above) continue;
+    if (!a_above && o > 0) ++w;
+    if (a_above && o < 0) --w;
+  }
+  t.boundary = Boundary::none, t.index = -1, t.winding = w;
+  return true;
+}
+
+bool ray_quick(const Case& c, QuickTruth& q) {
+  Truth& t = q.location;
+  const Polygon3& poly = c.polygon3;
+  const std::size_t n = poly.size();
+  std::size_t a = 0, b = 0;
+  for (std::size_t i = 1; i < n && a == 0; ++i)
+    if (poly[i] != poly[0]) a = i;
+  for (std::size_t i = a + 1; a != 0 && i < n && b == 0; ++i)
+    if (!CGAL::collinear(epick(poly[0]), epick(poly[a]), epick(poly[i]))) b = i;
+  if (b == 0) {
+    add(t.degeneracy, Degeneracy::degenerate_polygon);
+    t.meet = PlaneMeet::undefined;
+    return true;
+  }
+  for (Point3 v : poly)
+    if (CGAL::orientation(epick(poly[0]), epick(poly[a]), epick(poly[b]), epick(v)) != CGAL::COPLANAR) {
+      add(t.degeneracy, Degeneracy::non_planar);
+      t.meet = PlaneMeet::undefined;
+      return true;
+    }
+  // sign(n . (o - v0)) with n = (a - v0) x (b - v0): the sign of -num, exactly
+  const int origin_side = int(CGAL::orientation(epick(poly[0]), epick(poly[a]), epick(poly[b]), epick(c.ray.origin)));
+  Rounding rounding;
+  const I3 v0 = interval(poly[0]), o = interval(c.ray.origin), d = interval(c.ray.direction);
+  const I3 nrm = cross(minus(interval(poly[a]), v0), minus(interval(poly[b]), v0));
+  const I nd = dot(nrm, d);
+  const int nd_sign = certain_sign(nd);
+  const int axis = projection_axis(nrm);
+  if (nd_sign == 0 || axis < 0) return false;  // parallel or nearly: the full truth decides
+  const int t_sign = -origin_side * nd_sign;
+  if (t_sign == 0) {  // the origin is in the plane: t = 0 and the hit point is the origin itself
+    t.meet = PlaneMeet::origin_on_plane;
+    q.t = {0, 0};
+    return false;  // located exactly below, outside the rounding block
+  }
+  const I tt = dot(nrm, minus(v0, o)) / nd;
+  q.t = bound(tt);
+  if (t_sign < 0) {
+    t.meet = PlaneMeet::behind;
+    return true;
+  }
+  t.meet = PlaneMeet::crosses;
+  const I3 hit{o.x + tt * d.x, o.y + tt * d.y, o.z + tt * d.z};
+  return locate_interval_hit(poly, axis, drop(hit.x, hit.y, hit.z, axis), t);
+}
+
+/// A ray whose origin is in the plane: its hit point is the origin, located
+/// exactly in the projection along any axis the plane is not parallel to.
+bool origin_on_plane_quick(const Case& c, QuickTruth& q) {
+  const Polygon3& poly = c.polygon3;
+  int axis = -1;
+  for (int k = 2; k >= 0 && axis < 0; --k) {  // an axis whose projection keeps the polygon's area
+    const auto p0 = drop(poly[0].x, poly[0].y, poly[0].z, k);
+    for (std::size_t i = 1; i + 1 < poly.size() && axis < 0; ++i) {
+      const auto p1 = drop(poly[i].x, poly[i].y, poly[i].z, k), p2 = drop(poly[i + 1].x, poly[i + 1].y, poly[i + 1].z, k);
+      if (CGAL::orientation(Epick::Point_2(p0[0], p0[1]), Epick::Point_2(p1[0], p1[1]), Epick::Point_2(p2[0], p2[1])) !=
+          CGAL::COLLINEAR)
+        axis = k;
+    }
+  }
+  if (axis < 0) return false;
+  const auto h = drop(c.ray.origin.x, c.ray.origin.y, c.ray.origin.z, axis);
+  const RingLocation r = locate_ring(
+      poly.size(),
+      [&](std::size_t i) {
+        const auto p = drop(poly[i].x, poly[i].y, poly[i].z, axis);
+        return Epick::Point_2(p[0], p[1]);
+      },
+      Epick::Point_2(h[0], h[1]));
+  Truth& t = q.location;
+  t.boundary = r.boundary, t.index = r.index;
+  t.winding = r.boundary == Boundary::none ? r.half_open : 0;
+  add(t.degeneracy, Degeneracy::origin_on_plane);
+  mark_boundary(t);
+  return true;
+}
+
+// --- barycentric kinds ------------------------------------------------------------
+
+/// Boundary, index and winding from the exact signs of lambda (as locate_by_lambda).
+void locate_by_signs(const std::array<int, 3>& s, Truth& t) {
+  int zeros = 0, negative = 0, zero_at = -1, nonzero_at = -1;
+  for (int k = 0; k < 3; ++k) {
+    if (s[k] == 0 && zero_at < 0) zero_at = k;
+    if (s[k] != 0) nonzero_at = k;
+    zeros += s[k] == 0, negative += s[k] < 0;
+  }
+  if (negative > 0) return;
+  if (zeros == 0) t.winding = 1;
+  if (zeros == 1) t.boundary = Boundary::edge, t.index = (zero_at + 1) % 3;
+  if (zeros == 2) t.boundary = Boundary::vertex, t.index = nonzero_at;
+  mark_boundary(t);
+}
+
+int sign(CGAL::Orientation o) { return int(o); }
+
+void barycentric_quick(const Case& c, QuickTruth& q) {
+  Truth& t = q.location;
+  const auto& v = c.polygon2;
+  const Epick::Point_2 a = epick(v[0]), b = epick(v[1]), cc = epick(v[2]), p = epick(c.query2);
+  const int area = sign(CGAL::orientation(a, b, cc));
+  if (area == 0) {
+    t.triangle_degenerate = true;
+    add(t.degeneracy, Degeneracy::degenerate_polygon);
+    return;
+  }
+  locate_by_signs({sign(CGAL::orientation(p, b, cc)) * area, sign(CGAL::orientation(a, p, cc)) * area,
+                   sign(CGAL::orientation(a, b, p)) * area},
+                  t);
+  Rounding rounding;
+  auto det = [](Point2 x, Point2 y, Point2 z) {
+    return (I(y.x) - I(x.x)) * (I(z.y) - I(x.y)) - (I(y.y) - I(x.y)) * (I(z.x) - I(x.x));
+  };
+  const I whole = det(v[0], v[1], v[2]);
+  q.lambda = {bound(det(c.query2, v[1], v[2]) / whole), bound(det(v[0], c.query2, v[2]) / whole),
+              bound(det(v[0], v[1], c.query2) / whole)};
+}
+
+/// lambda of the 3D triangle's projection as cgal_oracle.cc's lambda_3d, in intervals.
+std::array<I, 3> lambda_3d(const I3& a, const I3& b, const I3& c, const I3& p) {
+  const I3 n = cross(minus(b, a), minus(c, a));
+  const I nn = dot(n, n);
+  return {dot(n, cross(minus(b, p), minus(c, p))) / nn, dot(n, cross(minus(p, a), minus(c, a))) / nn,
+          dot(n, cross(minus(b, a), minus(p, a))) / nn};
+}
+
+/// The signs of a coplanar point's lambda: orientations in a projection that keeps the triangle's area.
+bool coplanar_signs(const Polygon3& tri, Point3 p, std::array<int, 3>& s) {
+  for (int k = 2; k >= 0; --k) {
+    auto at = [&](Point3 x) {
+      const auto d = drop(x.x, x.y, x.z, k);
+      return Epick::Point_2(d[0], d[1]);
+    };
+    const Epick::Point_2 a = at(tri[0]), b = at(tri[1]), c = at(tri[2]), q = at(p);
+    const int area = sign(CGAL::orientation(a, b, c));
+    if (area == 0) continue;
+    s = {sign(CGAL::orientation(q, b, c)) * area, sign(CGAL::orientation(a, q, c)) * area,
+         sign(CGAL::orientation(a, b, q)) * area};
+    return true;
+  }
+  return false;
+}
+
+bool affine_quick(const Case& c, QuickTruth& q) {
+  Truth& t = q.location;
+  const Polygon3& tri = c.polygon3;
+  if (CGAL::collinear(epick(tri[0]), epick(tri[1]), epick(tri[2]))) {
+    t.triangle_degenerate = true;
+    add(t.degeneracy, Degeneracy::degenerate_polygon);
+    return true;
+  }
+  const bool planar =
+      CGAL::orientation(epick(tri[0]), epick(tri[1]), epick(tri[2]), epick(c.query3)) == CGAL::COPLANAR;
+  if (!planar) add(t.degeneracy, Degeneracy::non_planar);
+  // det of the linear part, as the orientation of its rows seen from the origin
+  const auto& m = c.transform.m;
+  t.image_degenerate = CGAL::orientation(Epick::Point_3(0, 0, 0), Epick::Point_3(m[0][0], m[0][1], m[0][2]),
+                                         Epick::Point_3(m[1][0], m[1][1], m[1][2]),
+                                         Epick::Point_3(m[2][0], m[2][1], m[2][2])) == CGAL::COPLANAR;
+  std::array<int, 3> s{};
+  if (planar && !coplanar_signs(tri, c.query3, s)) return false;
+  Rounding rounding;
+  const std::array<I, 3> l = lambda_3d(interval(tri[0]), interval(tri[1]), interval(tri[2]), interval(c.query3));
+  q.lambda = {bound(l[0]), bound(l[1]), bound(l[2])};
+  if (!planar) {  // lambda of the projection: its signs only as far as the intervals tell
+    for (int k = 0; k < 3; ++k) s[k] = certain_sign(l[k]);
+    if (s[0] == 0 || s[1] == 0 || s[2] == 0) return false;
+  }
+  locate_by_signs(s, t);
+  return true;
+}
+
+void reset(QuickTruth& q, Kind kind) {
+  Truth& t = q.location;
+  t.kind = kind, t.degeneracy = 0, t.boundary = Boundary::none, t.index = -1, t.winding = 0;
+  t.half_open_winding = 0, t.meet = PlaneMeet::undefined, t.triangle_degenerate = false, t.image_degenerate = false;
+  q.t = {}, q.lambda = {};
+  q.decided = false;
+}
+
+}  // namespace
+
+void quick_truth(const Case& c, QuickTruth* out) {
+  QuickTruth& q = *out;
+  reset(q, c.kind);
+  if (is_cells_case(c)) return;
+  if (is_point_kind(c.kind)) {
+    point_quick(c, q.location);
+    q.decided = true;
+  } else if (is_ray_kind(c.kind)) {
+    q.decided = ray_quick(c, q);
+    if (q.location.meet == PlaneMeet::origin_on_plane) q.decided = origin_on_plane_quick(c, q);
+  } else if (c.kind == Kind::barycentric) {
+    barycentric_quick(c, q);
+    q.decided = true;
+  } else {
+    q.decided = affine_quick(c, q);
+  }
+}
+
+void LazyTruth::reset(const Case& c, const Truth* known) {
+  case_ = &c;
+  known_ = known;
+  quick_ready_ = false;
+  full_ready_ = false;
+}
+
+const QuickTruth* LazyTruth::quick() {
+  if (!quick_ready_) quick_truth(*case_, &quick_), quick_ready_ = true;
+  return quick_.decided ? &quick_ : nullptr;
+}
+
+const Truth& LazyTruth::full() {
+  if (known_) return *known_;
+  if (!full_ready_) full_ = cgal_truth(*case_), full_ready_ = true;
+  return full_;
+}
+
+}  // namespace polyaudit
