@@ -420,6 +420,7 @@ class Campaign {
         b.cases_by_degeneracy[d] += a.cases_by_degeneracy[d];
       }
       for (int c = 0; c < kCaseClassCount; ++c) b.cases_by_class[c] += a.cases_by_class[c];
+      b.degeneracy_sampled += a.degeneracy_sampled;
       if (a.first_mismatch_seconds >= 0 &&
           (b.first_mismatch_seconds < 0 || a.first_mismatch_seconds < b.first_mismatch_seconds))
         b.first_mismatch_seconds = a.first_mismatch_seconds;

@@ -1,5 +1,6 @@
 #include "polyaudit/check/compare.h"
 
+#include <cfloat>
 #include <cmath>
 #include <limits>
 
@@ -56,54 +57,79 @@ struct ExactNumbers {
   }
 };
 
-/// An error e in [lo, hi] (computed bounds, each within one rounding)
+using Wide = long double;
+
+/// An error e in [lo, hi] (computed bounds, each within a few roundings)
 /// against max * unit: whether e / unit > max, or nullopt too near to tell.
-std::optional<bool> exceeds(double lo, double hi, double unit, double max) {
+std::optional<bool> exceeds(Wide lo, Wide hi, double unit, double max) {
   if (!(max > 0x1p-900 && max < 0x1p900) || !(unit > 0) || !std::isfinite(unit)) return std::nullopt;
-  constexpr double kSlack = 0x1p-40;  // far above the roundings of the bounds and of get_d
-  if (std::isfinite(hi) && hi / unit <= max * (1 - kSlack)) return false;
-  if (std::isfinite(lo) && lo >= 0x1p-1000 && lo / unit >= max * (1 + kSlack)) return true;
+  constexpr Wide kSlack = 0x1p-40L;  // far above the roundings of the bounds and of get_d
+  if (std::isfinite(hi) && hi / unit <= Wide(max) * (1 - kSlack)) return false;
+  if (std::isfinite(lo) && lo >= 0x1p-1000L && lo / unit >= Wide(max) * (1 + kSlack)) return true;
   return std::nullopt;
 }
 
 /// Bounds on |got - x| for x in b.
-std::pair<double, double> distance(double got, const Bound& b) {
-  const double a = std::fabs(got - b.lo), c = std::fabs(got - b.hi);
-  if (got >= b.lo && got <= b.hi) return {0, std::max(a, c)};
+std::pair<Wide, Wide> distance(double got, const Bound& b) {
+  const Wide g = got, a = std::fabs(g - b.lo), c = std::fabs(g - b.hi);
+  if (g >= b.lo && g <= b.hi) return {0, std::max(a, c)};
   return {std::min(a, c), std::max(a, c)};
 }
 
-/// The one spacing of the lane at every |x| in b, or 0 when b spans binades (or 0).
-double common_ulp(double lo, double hi, Lane lane) {
-  if ((lo < 0) != (hi < 0) || lo == 0 || hi == 0 || !std::isfinite(lo) || !std::isfinite(hi)) return 0;
-  const double u = lane_ulp(lo, lane);
-  return lane_ulp(hi, lane) == u ? u : 0;
+/// x rounded toward zero to a double: never across a power of two away from zero.
+double toward_zero(Wide x) {
+  double d = double(x);
+  if (std::fabs(Wide(d)) > std::fabs(x)) d = std::nextafter(d, 0.0);
+  return d;
+}
+
+/// The one spacing of the lane at every |x| in [lo, hi], as get_d (which
+/// truncates) gives it, or 0 when [lo, hi] spans binades (or 0, or
+/// overflows). `open`: |x| is strictly below the larger end.
+double common_ulp(Wide lo, Wide hi, Lane lane, bool open = false) {
+  if (!(std::fabs(lo) <= Wide(DBL_MAX) && std::fabs(hi) <= Wide(DBL_MAX))) return 0;
+  double a = toward_zero(lo), b = toward_zero(hi);
+  if ((a < 0) != (b < 0) || a == 0 || b == 0) return 0;
+  double& larger = std::fabs(a) > std::fabs(b) ? a : b;
+  if (open) larger = std::nextafter(larger, 0.0);
+  const double u = lane_ulp(a, lane);
+  return lane_ulp(b, lane) == u ? u : 0;
+}
+double common_ulp(const Bound& b, Lane lane) { return common_ulp(b.lo, b.hi, lane, b.open); }
+
+/// The spacing of the lane at max_k |lambda_k|, or 0 when the bounds cannot tell.
+double largest_ulp(const std::array<Bound, 3>& lambda, Lane lane) {
+  Wide smin = 0, smax = 0;
+  bool open = true;  // the largest end is strict when every bound reaching it is
+  for (const Bound& b : lambda) {
+    const Wide low = (b.lo > 0 || b.hi < 0) ? std::min(std::fabs(b.lo), std::fabs(b.hi)) : 0;
+    const Wide high = std::max(std::fabs(b.lo), std::fabs(b.hi));
+    smin = std::max(smin, low);
+    if (high > smax) smax = high, open = b.open;
+    else if (high == smax) open = open && b.open;
+  }
+  return common_ulp(smin, smax, lane, open);
 }
 
 struct BoundedNumbers {
   const QuickTruth& q;
   std::optional<RangePlace> place(const RayRange& r) const {
-    const double lo = q.t.lo, hi = q.t.hi;
-    if (hi < r.min) return RangePlace::below;
-    if (lo == r.min && hi == r.min) return RangePlace::at_min;
-    if (!(lo > r.min)) return std::nullopt;
-    if (!std::isfinite(r.max) || hi <= r.max) return RangePlace::within;
-    if (lo > r.max) return RangePlace::above;
+    const Wide lo = q.t.lo, hi = q.t.hi, min = r.min;
+    if (hi < min) return RangePlace::below;
+    if (lo == min && hi == min) return RangePlace::at_min;
+    if (!(lo > min)) return std::nullopt;
+    if (!std::isfinite(r.max) || hi <= Wide(r.max)) return RangePlace::within;
+    if (lo > Wide(r.max)) return RangePlace::above;
     return std::nullopt;
   }
   std::optional<bool> t_exceeds(double got, Lane lane, double max) const {
     if (!std::isfinite(got)) return true;
     const auto [lo, hi] = distance(got, q.t);
-    return exceeds(lo, hi, common_ulp(q.t.lo, q.t.hi, lane), max);
+    return exceeds(lo, hi, common_ulp(q.t, lane), max);
   }
   std::optional<bool> lambda_exceeds(const BarycentricAnswer& got, Lane lane, double max) const {
-    double smin = 0, smax = 0;  // bounds on max_k |lambda_k|
-    for (const Bound& b : q.lambda) {
-      const double low = (b.lo > 0 || b.hi < 0) ? std::min(std::fabs(b.lo), std::fabs(b.hi)) : 0;
-      smin = std::max(smin, low), smax = std::max({smax, std::fabs(b.lo), std::fabs(b.hi)});
-    }
-    const double unit = common_ulp(smin, smax, lane);
-    double worst_lo = 0, worst_hi = 0;
+    const double unit = largest_ulp(q.lambda, lane);
+    Wide worst_lo = 0, worst_hi = 0;
     for (int k = 0; k < 3; ++k) {
       if (!std::isfinite(got.lambda[k])) return true;
       const auto [lo, hi] = distance(got.lambda[k], q.lambda[k]);
@@ -114,7 +140,7 @@ struct BoundedNumbers {
   /// Rounded lambda has a zero only where lambda is within the lanes' underflow
   std::optional<bool> rounds_to_boundary(Lane) const {
     for (const Bound& b : q.lambda)
-      if (!(b.lo > 0x1p-140 || b.hi < -0x1p-140)) return std::nullopt;
+      if (!(b.lo > 0x1p-140L || b.hi < -0x1p-140L)) return std::nullopt;
     return false;
   }
 };
@@ -295,22 +321,17 @@ std::optional<Mismatches> compare_quick(const Impl& impl, const Case& c, const Q
 
 std::optional<double> quick_barycentric_error_ulps(const QuickTruth& quick, const BarycentricAnswer& got, Lane lane) {
   if (got.degenerate) return std::numeric_limits<double>::infinity();
-  double smin = 0, smax = 0;
-  for (const Bound& b : quick.lambda) {
-    const double low = (b.lo > 0 || b.hi < 0) ? std::min(std::fabs(b.lo), std::fabs(b.hi)) : 0;
-    smin = std::max(smin, low), smax = std::max({smax, std::fabs(b.lo), std::fabs(b.hi)});
-  }
-  const double unit = common_ulp(smin, smax, lane);
+  const double unit = largest_ulp(quick.lambda, lane);
   if (unit == 0) return std::nullopt;
-  double lo = 0, hi = 0;
+  Wide lo = 0, hi = 0;
   for (int k = 0; k < 3; ++k) {
     if (!std::isfinite(got.lambda[k])) return std::numeric_limits<double>::infinity();
     const auto [a, b] = distance(got.lambda[k], quick.lambda[k]);
     lo = std::max(lo, a), hi = std::max(hi, b);
   }
-  // The statistic to 2^-20 ulp (a finding's error is exact: it takes the full truth)
-  if ((hi - lo) / unit > 0x1p-20) return std::nullopt;
-  return hi / unit;
+  // The statistic to 1/256 ulp (a finding's error is exact: it takes the full truth)
+  if ((hi - lo) / unit > 0x1p-8L) return std::nullopt;
+  return double(hi / unit);
 }
 
 }  // namespace polyaudit

@@ -213,8 +213,8 @@ Truth ray_truth(const Case& c) {
     t.meet = PlaneMeet::undefined;
     return t;
   }
-  for (const auto& v : poly)
-    if (orient(poly[0], poly[a], poly[b], v) != CGAL::COPLANAR) {
+  for (std::size_t i = 1; i < n; ++i)  // the plane's own vertices are in it: their exact zeros cost
+    if (i != a && i != b && poly[i] != poly[0] && orient(poly[0], poly[a], poly[b], poly[i]) != CGAL::COPLANAR) {
       add(t.degeneracy, Degeneracy::non_planar);
       t.meet = PlaneMeet::undefined;
       return t;

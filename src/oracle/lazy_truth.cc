@@ -8,7 +8,9 @@
 
 #include <CGAL/Interval_nt.h>
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "exact_kernel.h"
@@ -40,6 +42,118 @@ int certain_sign(const I& i) { return i.inf() > 0 ? 1 : (i.sup() < 0 ? -1 : 0); 
 void mark_boundary(Truth& t) {
   if (t.boundary == Boundary::vertex) add(t.degeneracy, Degeneracy::on_vertex);
   if (t.boundary == Boundary::edge) add(t.degeneracy, Degeneracy::on_edge);
+}
+
+// --- exact integers: a case's doubles on one power-of-two grid ---------------
+
+using i128 = __int128;
+
+int sign(i128 v) { return (v > 0) - (v < 0); }
+
+/// The exponent of x's lowest set bit (x finite and nonzero).
+int lowest_bit(double x) {
+  int e = 0;
+  const double f = std::frexp(std::fabs(x), &e);  // f in [0.5, 1): 53 bits as an integer
+  return e - 53 + __builtin_ctzll(std::uint64_t(std::ldexp(f, 53)));
+}
+
+/// The finest grid of some doubles: the lowest set bit over all of them (0 if all are 0).
+struct GridShift {
+  int shift = INT_MAX;
+  void add(double v) {
+    if (v != 0 && std::isfinite(v)) shift = std::min(shift, lowest_bit(v));
+  }
+  void add(Point3 p) { add(p.x), add(p.y), add(p.z); }
+  int value() const { return shift == INT_MAX ? 0 : shift; }
+};
+
+struct V3 {
+  i128 x = 0, y = 0, z = 0;
+  bool operator==(const V3& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+
+/// Exact integer arithmetic that notes an overflow instead of wrapping: the
+/// caller asks ok() at the end and falls back when any step overflowed.
+class Exact {
+ public:
+  bool ok() const { return ok_; }
+  /// x / 2^shift: an integer when shift is at most x's lowest bit; below 2^100 or not ok.
+  i128 of(double x, int shift) {
+    if (x == 0) return 0;
+    const double s = std::ldexp(x, -shift);
+    if (!(std::fabs(s) < 0x1p100)) return fail();
+    return i128(s);
+  }
+  V3 of(Point3 p, int shift) { return {of(p.x, shift), of(p.y, shift), of(p.z, shift)}; }
+  i128 mul(i128 a, i128 b) {
+    i128 r = 0;
+    if (__builtin_mul_overflow(a, b, &r)) return fail();
+    return r;
+  }
+  i128 add(i128 a, i128 b) {
+    i128 r = 0;
+    if (__builtin_add_overflow(a, b, &r)) return fail();
+    return r;
+  }
+  i128 sub(i128 a, i128 b) {
+    i128 r = 0;
+    if (__builtin_sub_overflow(a, b, &r)) return fail();
+    return r;
+  }
+  V3 sub(const V3& a, const V3& b) { return {sub(a.x, b.x), sub(a.y, b.y), sub(a.z, b.z)}; }
+  /// a x b, component k alone (0, 1, 2)
+  i128 cross(const V3& a, const V3& b, int k) {
+    if (k == 0) return sub(mul(a.y, b.z), mul(a.z, b.y));
+    if (k == 1) return sub(mul(a.z, b.x), mul(a.x, b.z));
+    return sub(mul(a.x, b.y), mul(a.y, b.x));
+  }
+  V3 cross(const V3& a, const V3& b) { return {cross(a, b, 0), cross(a, b, 1), cross(a, b, 2)}; }
+  i128 dot(const V3& a, const V3& b) { return add(add(mul(a.x, b.x), mul(a.y, b.y)), mul(a.z, b.z)); }
+
+ private:
+  i128 fail() {
+    ok_ = false;
+    return 0;
+  }
+  bool ok_ = true;
+};
+
+/// The sign of a / b - 2^e for a, b > 0, exactly (a shift that would
+/// overflow puts its side beyond the other: both are below 2^127).
+int compare_with_power(i128 a, i128 b, int e) {
+  i128 scaled = 0;
+  if (e >= 0) {  // a against b 2^e
+    if (e > 126 || __builtin_mul_overflow(b, i128(1) << e, &scaled)) return -1;
+    return sign(a - scaled);
+  }
+  if (-e > 126 || __builtin_mul_overflow(a, i128(1) << -e, &scaled)) return 1;  // a 2^-e against b
+  return sign(scaled - b);
+}
+
+/// num / den (den != 0) to 2^-60 relative: each conversion to long double
+/// and the division round once, to 2^-64 each. A power of two inside the
+/// bounds is placed exactly, so that the bounds share the quotient's binade
+/// (an exact 1 or 1/2, frequent in generated cases, is then exact).
+Bound quotient(i128 num, i128 den) {
+  constexpr i128 kMin = i128(1) << 126;
+  if (num == 0) return {0, 0};
+  if (num <= -kMin || den <= -kMin) return {-HUGE_VALL, HUGE_VALL};  // |x| below 2^126 for the negations
+  const bool negative = (num < 0) != (den < 0);
+  const i128 an = num < 0 ? -num : num, ad = den < 0 ? -den : den;
+  const long double q = static_cast<long double>(an) / static_cast<long double>(ad);
+  long double lo = q * (1 - 0x1p-60L), hi = q * (1 + 0x1p-60L);
+  bool open = false;
+  int k = 0;
+  std::frexp(q, &k);  // q in [2^(k-1), 2^k)
+  for (int e : {k - 1, k}) {
+    const long double power = std::ldexp(1.0L, e);
+    if (power < lo || power > hi) continue;
+    const int side = compare_with_power(an, ad, e);
+    if (side == 0) lo = hi = power;
+    if (side > 0) lo = power;
+    if (side < 0) hi = power, open = true;
+  }
+  return negative ? Bound{-hi, -lo, open} : Bound{lo, hi, open};
 }
 
 // --- point kinds: exact location by Epick, ring by ring ------------------------
@@ -144,6 +258,84 @@ bool locate_interval_hit(const Polygon3& poly, int axis, const std::array<I, 2>&
   return true;
 }
 
+/// The largest polygon the integer path takes (its points live on the stack).
+constexpr std::size_t kExactVertices = 64;
+
+/// Where the ray meets the polygon, in exact integers: points relative to
+/// the origin on the grid of their finest coordinate, the direction on its
+/// own. With P_i = v_i - o and D the direction:
+///  - the plane's normal N = (P_a - P_0) x (P_b - P_0), N . D = 0 for a ray
+///    parallel to it, sign(t) = sign(N . P_0) sign(N . D);
+///  - the hit point is v_i when P_i x D = 0, and on the line of edge (i, j)
+///    when det[P_i, P_j, D] = 0; between its ends when (D x P)_m changes
+///    sign from P_i to P_j, for an axis m along which it varies;
+///  - det[P_i, P_j, D] is sign(N . D) times the orientation of (v_i, v_j,
+///    hit) in the plane, so PNPOLY's rule counts crossings of the line
+///    {(D x P)_k = 0} through the hit point, which gives +-winding.
+/// False when a product would overflow 127 bits: the intervals decide then.
+bool ray_exact(const Case& c, std::size_t a, std::size_t b, QuickTruth& q) {
+  const Polygon3& poly = c.polygon3;
+  const std::size_t n = poly.size();
+  if (n > kExactVertices) return false;
+  GridShift gp, gd;
+  for (Point3 p : poly) gp.add(p);
+  gp.add(c.ray.origin), gd.add(c.ray.direction);
+  Exact e;
+  const V3 o = e.of(c.ray.origin, gp.value()), d = e.of(c.ray.direction, gd.value());
+  std::array<V3, kExactVertices> p;
+  for (std::size_t i = 0; i < n; ++i) p[i] = e.sub(e.of(poly[i], gp.value()), o);
+  const V3 nrm = e.cross(e.sub(p[a], p[0]), e.sub(p[b], p[0]));
+  bool planar = true;
+  for (std::size_t i = 1; i < n; ++i) planar = planar && (i == a || i == b || e.dot(nrm, e.sub(p[i], p[0])) == 0);
+  const i128 nd = e.dot(nrm, d), num = e.dot(nrm, p[0]);
+  // the line {(D x P)_k = 0} for an axis k the direction is not along
+  const int k = (d.y != 0 || d.z != 0) ? 0 : 1;
+  int vertex = -1, edge = -1;
+  long w = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const V3 &pi = p[i], &pj = p[i + 1 == n ? 0 : i + 1];
+    if (vertex < 0 && e.cross(pi, d) == V3{}) vertex = int(i);
+    const int s = sign(e.dot(pi, e.cross(pj, d)));
+    if (edge < 0 && s == 0 && !(pi == pj)) {
+      const V3 along = e.cross(d, e.sub(pj, pi));
+      const int m = along.x != 0 ? 0 : (along.y != 0 ? 1 : 2);
+      if (sign(e.cross(d, pi, m)) * sign(e.cross(d, pj, m)) <= 0) edge = int(i);
+    }
+    const bool i_above = e.cross(d, pi, k) > 0, j_above = e.cross(d, pj, k) > 0;
+    if (i_above == j_above) continue;
+    const int o_side = s * sign(nd);
+    if (!i_above && o_side > 0) ++w;
+    if (i_above && o_side < 0) --w;
+  }
+  if (!e.ok()) return false;
+  Truth& t = q.location;
+  if (!planar) {
+    add(t.degeneracy, Degeneracy::non_planar);
+    t.meet = PlaneMeet::undefined;
+    return true;
+  }
+  if (nd == 0) {
+    t.meet = num == 0 ? PlaneMeet::in_plane : PlaneMeet::parallel;
+    return true;
+  }
+  const int t_sign = sign(num) * sign(nd);
+  if (t_sign == 0) {
+    t.meet = PlaneMeet::origin_on_plane;
+    q.t = {0, 0};
+    return true;
+  }
+  // num is on the points' grid cubed, nd on its square times the direction's
+  q.t = quotient(num, nd);
+  q.t = {std::ldexp(q.t.lo, gp.value() - gd.value()), std::ldexp(q.t.hi, gp.value() - gd.value())};
+  t.meet = t_sign < 0 ? PlaneMeet::behind : PlaneMeet::crosses;
+  if (t_sign < 0) return true;
+  if (vertex >= 0) t.boundary = Boundary::vertex, t.index = vertex;
+  if (vertex < 0 && edge >= 0) t.boundary = Boundary::edge, t.index = edge;
+  t.winding = t.boundary == Boundary::none ? w : 0;
+  mark_boundary(t);
+  return true;
+}
+
 bool ray_quick(const Case& c, QuickTruth& q) {
   Truth& t = q.location;
   const Polygon3& poly = c.polygon3;
@@ -158,8 +350,11 @@ bool ray_quick(const Case& c, QuickTruth& q) {
     t.meet = PlaneMeet::undefined;
     return true;
   }
-  for (Point3 v : poly)
-    if (CGAL::orientation(epick(poly[0]), epick(poly[a]), epick(poly[b]), epick(v)) != CGAL::COPLANAR) {
+  if (ray_exact(c, a, b, q)) return q.location.meet != PlaneMeet::origin_on_plane;
+  // The plane's own three vertices are in it: an exact zero costs Epick its exact fallback
+  for (std::size_t i = 1; i < n; ++i)
+    if (i != a && i != b && poly[i] != poly[0] &&
+        CGAL::orientation(epick(poly[0]), epick(poly[a]), epick(poly[b]), epick(poly[i])) != CGAL::COPLANAR) {
       add(t.degeneracy, Degeneracy::non_planar);
       t.meet = PlaneMeet::undefined;
       return true;
@@ -240,6 +435,23 @@ void locate_by_signs(const std::array<int, 3>& s, Truth& t) {
 
 int sign(CGAL::Orientation o) { return int(o); }
 
+/// lambda_k = N_k / D in exact integers (the triangle and the point on the
+/// grid of their finest coordinate), each bounded to 2^-60; false when a
+/// product would overflow.
+bool barycentric_exact(const Case& c, QuickTruth& q) {
+  GridShift g;
+  for (Point2 v : c.polygon2) g.add(Point3{v.x, v.y, 0});
+  g.add(Point3{c.query2.x, c.query2.y, 0});
+  Exact e;
+  auto at = [&](Point2 v) { return V3{e.of(v.x, g.value()), e.of(v.y, g.value()), 0}; };
+  const V3 a = at(c.polygon2[0]), b = at(c.polygon2[1]), cc = at(c.polygon2[2]), p = at(c.query2);
+  auto det = [&](const V3& x, const V3& y, const V3& z) { return e.cross(e.sub(y, x), e.sub(z, x), 2); };
+  const i128 whole = det(a, b, cc), n0 = det(p, b, cc), n1 = det(a, p, cc), n2 = det(a, b, p);
+  if (!e.ok() || whole == 0) return false;
+  q.lambda = {quotient(n0, whole), quotient(n1, whole), quotient(n2, whole)};
+  return true;
+}
+
 void barycentric_quick(const Case& c, QuickTruth& q) {
   Truth& t = q.location;
   const auto& v = c.polygon2;
@@ -253,6 +465,7 @@ void barycentric_quick(const Case& c, QuickTruth& q) {
   locate_by_signs({sign(CGAL::orientation(p, b, cc)) * area, sign(CGAL::orientation(a, p, cc)) * area,
                    sign(CGAL::orientation(a, b, p)) * area},
                   t);
+  if (barycentric_exact(c, q)) return;
   Rounding rounding;
   auto det = [](Point2 x, Point2 y, Point2 z) {
     return (I(y.x) - I(x.x)) * (I(z.y) - I(x.y)) - (I(y.y) - I(x.y)) * (I(z.x) - I(x.x));

@@ -8,10 +8,21 @@
 //     CGAL Epick, Epeck and plain GMP rationals;
 //  3. thread scaling, 1 thread against all;
 //  4. a plugin audit (isolated child process) against the same algorithm built in;
-//  5. time to first detection of each class per built-in, targeted against uniform.
-// Usage: polyaudit_bench [--json FILE] [--polyaudit EXE] [--plugins DIR] [--seconds S]
+//  5. time to first detection of each class per built-in, targeted against uniform;
+//  6. heap allocations per case (a counting operator new), and the peak RSS
+//     of a `polyaudit fuzz` campaign of --rss-seconds (default 600), sampled
+//     every second.
+// At the end, every ratio of issue 16 beside its target, met or missed.
+// Usage: polyaudit_bench [--json FILE] [--polyaudit EXE] [--plugins DIR] [--seconds S] [--rss-seconds S]
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 #include <fstream>
 #include <map>
 #include <thread>
@@ -26,8 +37,27 @@
 #include "polyaudit/pipeline/plugins.h"
 #include "polyaudit/pipeline/run.h"
 
+#include <optional>
+
 using namespace polyaudit;
 using nlohmann::json;
+
+// Every heap allocation of the process, counted (relaxed: a count, not an
+// order). GCC 12 takes the replaced operators' free() for a mismatch.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+namespace {
+std::atomic<std::uint64_t> g_allocations{0};
+}
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -183,6 +213,79 @@ std::pair<double, double> best_of_interleaved(const std::vector<Target>& a, int 
   return {ra, rb};
 }
 
+/// A ratio beside its target (issue 16), kept for the closing table.
+struct Goal {
+  std::string what;
+  double figure, target;
+};
+std::vector<Goal> g_goals;
+json goal(const std::string& what, double figure, double target) {
+  g_goals.push_back({what, figure, target});
+  return {{"target", target}, {"met", figure >= target}};
+}
+
+/// The target of a one-target row (none for degenerate mixes and barycentric kinds).
+std::optional<double> one_target_goal(Kind k, bool uniform) {
+  if (!uniform || is_barycentric_kind(k)) return std::nullopt;
+  return is_ray_kind(k) ? 0.03 : 0.1;
+}
+/// The target of an all-targets row.
+double all_targets_goal(Kind k, bool uniform) {
+  if (is_barycentric_kind(k) || !uniform) return 0.1;
+  return is_ray_kind(k) ? 0.3 : 0.5;
+}
+
+/// Heap allocations per target-case of a one-thread campaign of `cases` cases.
+double allocations_per_case(const std::vector<Target>& targets, bool uniform, std::uint64_t cases) {
+  CampaignOptions opt;
+  opt.seed = 1, opt.cases = cases, opt.jobs = 1, opt.uniform_inputs = uniform;
+  const std::uint64_t before = g_allocations.load();
+  const CampaignResult r = run_campaign(targets, opt, nullptr, nullptr);
+  const std::uint64_t after = g_allocations.load();
+  std::uint64_t n = 0;
+  for (const TargetStats& st : r.stats) n += st.cases;
+  return n ? double(after - before) / double(n) : 0;
+}
+
+/// Resident set size of a process in MiB, from /proc (0 once it has gone).
+double rss_mb(pid_t pid) {
+  std::ifstream in(fmt::format("/proc/{}/status", pid));
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0;
+}
+
+/// Runs `polyaudit fuzz` on every built-in for `seconds`, with its log and
+/// checkpoint in a temporary folder, sampling its RSS every second.
+json fuzz_rss(const std::string& exe, double seconds) {
+  char dir[] = "/tmp/polyaudit-bench-XXXXXX";
+  if (!mkdtemp(dir)) return {{"error", "no temporary folder"}};
+  const std::string log = std::string(dir) + "/fuzz.jsonl", checkpoint = std::string(dir) + "/fuzz.checkpoint";
+  const std::string secs = fmt::format("{}", seconds);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl(exe.c_str(), exe.c_str(), "fuzz", "--seconds", secs.c_str(), "--log", log.c_str(), "--checkpoint",
+          checkpoint.c_str(), "--quiet", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  double peak = 0, peak_first_minute = 0;
+  json samples = json::array();
+  const auto start = std::chrono::steady_clock::now();
+  for (int status = 0; waitpid(pid, &status, WNOHANG) == 0;) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double r = rss_mb(pid);
+    peak = std::max(peak, r);
+    if (t <= 60) peak_first_minute = peak;
+    if (samples.size() < 2000 && int(t) % 30 == 0) samples.push_back({{"seconds", int(t)}, {"rss_mb", r}});
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+  std::remove(log.c_str()), std::remove(checkpoint.c_str()), rmdir(dir);
+  const double growth = peak_first_minute > 0 ? peak / peak_first_minute : 0;
+  return {{"seconds", seconds},    {"peak_rss_mb", peak},      {"peak_first_minute_mb", peak_first_minute},
+          {"growth_after_first_minute", growth}, {"samples", samples}};
+}
+
 std::string arg(int argc, char** argv, const char* flag, std::string fallback) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], flag) == 0) return argv[i + 1];
@@ -196,6 +299,7 @@ int main(int argc, char** argv) {
   const std::string exe = arg(argc, argv, "--polyaudit", POLYAUDIT_EXE);
   const std::string plugins = arg(argc, argv, "--plugins", POLYAUDIT_PLUGIN_DIR);
   const double detect_seconds = std::stod(arg(argc, argv, "--seconds", "10"));
+  const double rss_seconds = std::stod(arg(argc, argv, "--rss-seconds", "600"));
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
   json out;
   out["machine"] = {{"cores", cores}};
@@ -223,12 +327,15 @@ int main(int argc, char** argv) {
       const double ratio = alone > 0 ? c.target_cases_per_second / alone : 0;
       fmt::print("{:<26} {:<11} {:>14.0f} {:>14.0f} {:>8.4f}\n", name(kind), mix, alone, c.target_cases_per_second,
                  ratio);
-      out["campaign_vs_impl"].push_back({{"kind", name(kind)},
-                                         {"impl", impl_name},
-                                         {"mix", mix},
-                                         {"impl_alone_per_second", alone},
-                                         {"campaign_per_second", c.target_cases_per_second},
-                                         {"ratio", ratio}});
+      json row = {{"kind", name(kind)},
+                  {"impl", impl_name},
+                  {"mix", mix},
+                  {"impl_alone_per_second", alone},
+                  {"campaign_per_second", c.target_cases_per_second},
+                  {"ratio", ratio}};
+      if (const auto g = one_target_goal(kind, uniform))
+        row.update(goal(fmt::format("one target, {} {}", name(kind), mix), ratio, *g));
+      out["campaign_vs_impl"].push_back(row);
     }
   }
 
@@ -248,12 +355,14 @@ int main(int argc, char** argv) {
       const std::string mix = uniform ? "generic" : "degenerate";
       fmt::print("{:<26} {:<11} {:>8} {:>14.0f} {:>14.0f} {:>8.4f}\n", name(kind), mix, targets.size(),
                  1 / seconds_per_case, campaign_cases, ratio);
-      out["campaign_all_targets_vs_impls"].push_back({{"kind", name(kind)},
-                                                      {"mix", mix},
-                                                      {"targets", targets.size()},
-                                                      {"impls_alone_cases_per_second", 1 / seconds_per_case},
-                                                      {"campaign_cases_per_second", campaign_cases},
-                                                      {"ratio", ratio}});
+      json row = {{"kind", name(kind)},
+                  {"mix", mix},
+                  {"targets", targets.size()},
+                  {"impls_alone_cases_per_second", 1 / seconds_per_case},
+                  {"campaign_cases_per_second", campaign_cases},
+                  {"ratio", ratio}};
+      row.update(goal(fmt::format("all targets, {} {}", name(kind), mix), ratio, all_targets_goal(kind, uniform)));
+      out["campaign_all_targets_vs_impls"].push_back(row);
     }
   }
 
@@ -276,6 +385,7 @@ int main(int argc, char** argv) {
   fmt::print("1 thread {:.0f}/s, {} threads {:.0f}/s (best of 3 interleaved runs each): scaling {:.2f}x\n", one, cores,
              many, scaling);
   out["threads"] = {{"one", one}, {"all", many}, {"cores", cores}, {"scaling", scaling}};
+  out["threads"].update(goal(fmt::format("threads, {} against 1", cores), scaling, 1.8));
 
   fmt::print("\n== plugin (isolated child) against built-in, crossing test, point-in-polygon, {} threads ==\n", cores);
   PluginRequest request;
@@ -293,6 +403,7 @@ int main(int argc, char** argv) {
     const double ratio = b > 0 ? p / b : 0;
     fmt::print("plugin {:.0f}/s, built-in {:.0f}/s (best of 3 interleaved runs each): ratio {:.2f}\n", p, b, ratio);
     out["plugin_vs_builtin"] = {{"plugin", p}, {"builtin", b}, {"ratio", ratio}};
+    out["plugin_vs_builtin"].update(goal("plugin against built-in", ratio, 0.7));
   } else {
     fmt::print("plugin not measured: {}\n", why);
   }
@@ -349,6 +460,40 @@ int main(int argc, char** argv) {
   }
   fmt::print("(implementation, class) pairs found: targeted {}, uniform {}\n", found_t, found_u);
   out["first_detection_pairs"] = {{"targeted", found_t}, {"uniform", found_u}};
+
+  fmt::print("\n== heap allocations per target-case (one target, 1 thread, 20000 cases) ==\n");
+  for (auto [kind, impl_name] : kSubjects) {
+    const std::vector<Target> t = select_targets({impl_name}, {kind});
+    for (bool generic : {true, false}) {
+      const double a = allocations_per_case(t, generic, 20000);
+      const char* mix = generic ? "generic" : "degenerate";
+      fmt::print("{:<26} {:<11} {:>8.2f}\n", name(kind), mix, a);
+      out["allocations_per_case"].push_back({{"kind", name(kind)}, {"mix", mix}, {"allocations", a}});
+    }
+  }
+
+  if (rss_seconds > 0) {
+    fmt::print("\n== peak RSS of `polyaudit fuzz --seconds {}` (every built-in, bounded logs) ==\n", rss_seconds);
+    const json rss = fuzz_rss(exe, rss_seconds);
+    out["peak_rss_mb"] = rss;
+    if (rss.contains("peak_rss_mb")) {
+      const double peak = rss["peak_rss_mb"], first = rss["peak_first_minute_mb"];
+      fmt::print("peak {:.1f} MiB, {:.1f} MiB within the first minute: growth {:.2f}x after it\n", peak, first,
+                 rss["growth_after_first_minute"].get<double>());
+      g_goals.push_back({"peak RSS below 500 MiB (500 / peak)", 500 / std::max(peak, 1e-9), 1});
+      g_goals.push_back({"RSS flat after the first minute (1.1 x first / peak)", 1.1 * first / std::max(peak, 1e-9), 1});
+    }
+  }
+
+  fmt::print("\n== the targets of issue 16 ==\n");
+  std::size_t met = 0;
+  for (const Goal& g : g_goals) {
+    fmt::print("{:<58} {:>9.4f}  target {:>6.3f}  {}\n", g.what, g.figure, g.target,
+               g.figure >= g.target ? "met" : "MISSED");
+    met += g.figure >= g.target;
+  }
+  fmt::print("{} of {} met\n", met, g_goals.size());
+  out["targets_met"] = {{"met", met}, {"of", g_goals.size()}};
 
   std::ofstream(json_path) << out.dump(1) << "\n";
   fmt::print("\nwritten to {}\n", json_path);

@@ -33,8 +33,14 @@ Degeneracies promised(Kind k) {
   return place | Degeneracies(Degeneracy::degenerate_polygon) | Degeneracies(Degeneracy::non_planar);
 }
 
+/// A long double exactly: its 64-bit significand is a double and a remainder of at most 11 bits.
+mpq_class exactly(long double v) {
+  const double head = double(v);
+  return mpq_class(head) + mpq_class(double(v - head));
+}
+
 bool holds(const Bound& b, const mpq_class& x) {
-  return (b.lo == -HUGE_VAL || mpq_class(b.lo) <= x) && (b.hi == HUGE_VAL || x <= mpq_class(b.hi));
+  return (std::isinf(b.lo) || exactly(b.lo) <= x) && (std::isinf(b.hi) || x <= exactly(b.hi));
 }
 
 /// What differs between a decided lazy truth and the full truth ("" if nothing).

@@ -66,8 +66,9 @@ Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const Im
 std::optional<Mismatches> compare_quick(const Impl& impl, const Case& c, const QuickTruth& quick,
                                         const ImplAnswer& got, const CompareOptions& opt);
 
-/// barycentric_error_ulps from the lazy truth's bounds, to 2^-20 ulp (the
-/// drift tables' statistic); nullopt when the bounds are wider than that.
+/// barycentric_error_ulps from the lazy truth's bounds, to 1/256 ulp (the
+/// drift tables' statistic, whose quantiles are binned to 4.4 % anyway);
+/// nullopt when the bounds are wider than that.
 std::optional<double> quick_barycentric_error_ulps(const QuickTruth& quick, const BarycentricAnswer& got, Lane lane);
 
 /// Why an affine-flip happened: the transform's rounding moved the point

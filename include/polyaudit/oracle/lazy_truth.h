@@ -12,9 +12,13 @@
 
 namespace polyaudit {
 
-/// Bounds on an exact rational: lo <= x <= hi.
+/// Bounds on an exact rational: lo <= x <= hi, in long double (x87's 64-bit
+/// significand) so that a quotient of exact integers is bounded to 2^-60.
 struct Bound {
-  double lo = 0, hi = 0;
+  long double lo = 0, hi = 0;
+  /// |x| is strictly below the larger of |lo| and |hi| (a power of two the
+  /// value lies within 2^-64 under: the binade is the one below it).
+  bool open = false;
 };
 
 /// The lazy truth of one case (not of a cells case).
