@@ -47,7 +47,8 @@ struct Observation {
 /// Everything one worker thread owns.
 struct Worker {
   Scratch scratch;
-  LazyTruth truth;  ///< of the case at hand, reused from case to case
+  Generated generated;  ///< the case at hand, its storage reused from case to case
+  LazyTruth truth;      ///< its truth, likewise
   std::vector<TargetStats> stats;
   std::uint64_t disagreements = 0;
   std::uint64_t cases_since_progress = 0;  ///< target-cases not yet added to the shared count
@@ -196,7 +197,8 @@ class Campaign {
   }
 
   void run_case(Worker& w, const Group& g, std::uint64_t i) {
-    const Generated gen = generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs, opt_.uniform_inputs});
+    Generated& gen = w.generated;
+    generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs, opt_.uniform_inputs}, &gen);
     LazyTruth& truth = w.truth;
     truth.reset(gen.value);
     // The degeneracy table counts a sample of the cases: the lazy truth has no classes

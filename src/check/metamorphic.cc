@@ -84,8 +84,8 @@ std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c,
                                  : exact_side(t, impl.fill_rule) == Side::boundary;
     return !(on_boundary && impl.policy == Policy::any);
   };
+  thread_local Case rc;  // reused: a rewrite is asked of most cases, an inconsistency is rare
   for (Rewrite r : kAllRewrites) {
-    Case rc;
     if (!rewrite_case(c, r, salt, &rc) || !in_contract(impl, rc)) continue;
     const ImplAnswer again = run_impl(impl, rc, s);
     if (ray ? again.ray.hit == got.ray.hit : again.side == got.side) continue;
@@ -95,7 +95,7 @@ std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c,
       ++*broken;
       continue;
     }
-    out.push_back({r, std::move(rc), std::move(rt), again});
+    out.push_back({r, rc, std::move(rt), again});
   }
   return out;
 }

@@ -45,15 +45,15 @@ void finish(Rng& rng, Generated& g, bool float_inputs) {
   bool zeros = false;
   if (rng.chance(1, 4)) for_each_coord(g.value, [&](double& v) { zeros |= gen::sign_zeros(rng, v); });
   if (zeros) add(g.classes, CaseClass::signed_zero);
-  std::vector<double> all;
+  thread_local std::vector<double> all;  // reused from case to case
+  all.clear();
   for_each_coord(g.value, [&](double& v) { all.push_back(v); });
   tag_magnitudes(all, float_inputs, g.classes);
 }
 
 // --- 2D kinds -----------------------------------------------------------------
 
-Generated planar_case(Kind kind, Rng& rng, const GenOptions& opt) {
-  Generated g;
+void planar_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
   g.value.kind = kind;
   const auto family = kind == Kind::point_in_polygon          ? gen::ShapeFamily::any
                       : kind == Kind::point_in_convex_polygon ? gen::ShapeFamily::convex
@@ -86,7 +86,6 @@ Generated planar_case(Kind kind, Rng& rng, const GenOptions& opt) {
   }
   g.value.query2 = q;
   finish(rng, g, opt.float_inputs);
-  return g;
 }
 
 // --- 3D embedding of a 2D shape ------------------------------------------------
@@ -167,8 +166,7 @@ RayPlacement place_ray(Rng& rng, const Embedding& e, const gen::QueryPlan& plan,
   return RayPlacement{o, d, nudge_dir, nudge_origin, exact_hit};
 }
 
-Generated ray_case(Kind kind, Rng& rng, const GenOptions& opt) {
-  Generated g;
+void ray_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
   g.value.kind = kind;
   gen::Shape shape =
       gen::make_shape(rng, kind == Kind::ray_triangle ? gen::ShapeFamily::triangle : gen::ShapeFamily::any);
@@ -203,7 +201,6 @@ Generated ray_case(Kind kind, Rng& rng, const GenOptions& opt) {
   if (nudge_dir) nudge_some(g.value.ray.direction);
   if (nudge_origin) nudge_some(g.value.ray.origin);
   finish(rng, g, opt.float_inputs);
-  return g;
 }
 
 // --- affine-barycentric ---------------------------------------------------------------
@@ -272,8 +269,7 @@ Affine3 gen::make_transform(Rng& rng, bool float_inputs, CaseClasses& classes) {
 
 namespace {
 
-Generated affine_case(Rng& rng, const GenOptions& opt) {
-  Generated g;
+void affine_case(Rng& rng, const GenOptions& opt, Generated& g) {
   g.value.kind = Kind::affine_barycentric;
   gen::Shape shape = gen::make_shape(rng, gen::ShapeFamily::triangle);
   g.classes = shape.classes & ~(std::uint64_t(CaseClass::clockwise));
@@ -299,27 +295,37 @@ Generated affine_case(Rng& rng, const GenOptions& opt) {
     for (double v : row)
       if (!std::isfinite(v)) g.value.transform = Affine3{};  // a composition overflowed: identity
   finish(rng, g, opt.float_inputs);
-  return g;
 }
 
 }  // namespace
 
-Generated generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt) {
+void generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt, Generated* out) {
   Rng rng(seed ^ (std::uint64_t(kind) << 56) ^ (opt.float_inputs ? 0x5bd1e995ull << 32 : 0), index);
+  Generated& g = *out;
   auto build = [&] {
-    if (opt.uniform) return generate_uniform(kind, rng, opt.float_inputs);
-    if (is_ray_kind(kind)) return ray_case(kind, rng, opt);
-    if (kind == Kind::affine_barycentric) return affine_case(rng, opt);
-    return planar_case(kind, rng, opt);
+    // Every field starts afresh; the vectors keep their storage
+    Case& c = g.value;
+    c.polygon2.clear(), c.polygon3.clear(), c.ring_start.clear(), c.cells.clear();
+    c.query2 = {}, c.ray = {}, c.query3 = {}, c.transform = {};
+    g.classes = 0;
+    if (opt.uniform) return generate_uniform(kind, rng, opt.float_inputs, g);
+    if (is_ray_kind(kind)) return ray_case(kind, rng, opt, g);
+    if (kind == Kind::affine_barycentric) return affine_case(rng, opt, g);
+    return planar_case(kind, rng, opt, g);
   };
-  Generated g = build();
+  build();
   // Float lanes: redraw (deterministically) until every input is a float
   for (int tries = 0; opt.float_inputs && tries < 64; ++tries) {
     bool floats = true;
     for_each_coord(g.value, [&](double& v) { floats &= double(float(v)) == v; });
     if (floats) break;
-    g = build();
+    build();
   }
+}
+
+Generated generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt) {
+  Generated g;
+  generate(kind, seed, index, opt, &g);
   return g;
 }
 

@@ -28,63 +28,62 @@ using gen::IPoint;
 
 /// n random points, sorted by exact angle around the origin (a polygon that
 /// may self-intersect when the origin is outside their hull), or their convex hull.
-std::vector<IPoint> random_polygon(Rng& rng, const Grid& g, std::size_t n, bool convex) {
-  std::vector<IPoint> p(n);
+void random_polygon(Rng& rng, const Grid& g, std::size_t n, bool convex, std::vector<IPoint>& p) {
+  p.resize(n);
   for (IPoint& v : p) v = {g.k(rng), g.k(rng)};
-  if (convex) return gen::convex_hull(p);  // retried by the caller when fewer than 3 remain
+  if (convex) {
+    p = gen::convex_hull(p);  // retried by the caller when fewer than 3 remain
+    return;
+  }
   auto upper = [](IPoint v) { return v.second > 0 || (v.second == 0 && v.first > 0); };
   std::sort(p.begin(), p.end(), [&](IPoint a, IPoint b) {
     if (upper(a) != upper(b)) return upper(a);
     return gen::icross({0, 0}, a, b) > 0;
   });
-  return p;
 }
 
-Polygon2 to_polygon(const std::vector<IPoint>& p, const Grid& g) {
-  Polygon2 out;
+/// Appends p's points to out, on the grid.
+void append_polygon(const std::vector<IPoint>& p, const Grid& g, Polygon2& out) {
   for (IPoint v : p) out.push_back({g.of(v.first), g.of(v.second)});
-  return out;
 }
 
 }  // namespace
 
-Generated generate_uniform(Kind kind, Rng& rng, bool float_inputs) {
+void generate_uniform(Kind kind, Rng& rng, bool float_inputs, Generated& out) {
   const Grid g(float_inputs ? 20 : 29);
-  Generated out;
   out.classes = std::uint64_t(CaseClass::generic);
   Case& c = out.value;
   c.kind = kind;
   const bool convex = kind == Kind::point_in_convex_polygon;
   const std::size_t n = is_triangle_kind(kind) ? 3 : 3 + rng.below(10);
-  std::vector<IPoint> poly;
-  do poly = random_polygon(rng, g, convex ? n + 3 : n, convex);
+  thread_local std::vector<IPoint> poly, ring;  // reused from case to case
+  do random_polygon(rng, g, convex ? n + 3 : n, convex, poly);
   while (poly.size() < 3);
   const Point2 q{g.of(g.k(rng)), g.of(g.k(rng))};
   if (is_planar_kind(kind)) {
-    c.polygon2 = to_polygon(poly, g);
+    append_polygon(poly, g, c.polygon2);
     c.query2 = q;
-    if (kind != Kind::point_in_multipolygon) return out;
+    if (kind != Kind::point_in_multipolygon) return;
     // More random rings, in either orientation
-    c.ring_start = {0, c.polygon2.size()};
+    c.ring_start.assign({0, c.polygon2.size()});
     for (std::uint64_t k = rng.below(3); k-- > 0;) {
-      std::vector<IPoint> ring;
-      do ring = random_polygon(rng, g, 3 + rng.below(6), false);
+      do random_polygon(rng, g, 3 + rng.below(6), false, ring);
       while (ring.size() < 3);
       if (rng.chance(1, 2)) std::reverse(ring.begin(), ring.end());
-      for (Point2 p : to_polygon(ring, g)) c.polygon2.push_back(p);
+      append_polygon(ring, g, c.polygon2);
       c.ring_start.push_back(c.polygon2.size());
     }
-    return out;
+    return;
   }
   // In 3D: the plane z = a x + b y, exact on the grid
   const double a = double(rng.range(-3, 3)), b = double(rng.range(-3, 3));
   auto lift = [&](Point2 p) { return Point3{p.x, p.y, a * p.x + b * p.y}; };
-  for (Point2 p : to_polygon(poly, g)) c.polygon3.push_back(lift(p));
+  for (IPoint v : poly) c.polygon3.push_back(lift({g.of(v.first), g.of(v.second)}));
   if (kind == Kind::affine_barycentric) {
     c.query3 = lift(q);
     for (auto& row : c.transform.m)
       for (double& v : row) v = g.of(g.k(rng));
-    return out;
+    return;
   }
   // A ray from a random origin towards a random point of the polygon's box
   const Point3 o{2 * g.of(g.k(rng)), 2 * g.of(g.k(rng)), 2 * g.of(g.k(rng))};
@@ -92,7 +91,6 @@ Generated generate_uniform(Kind kind, Rng& rng, bool float_inputs) {
   Point3 d = target - o;
   if (float_inputs) d = {double(float(d.x)), double(float(d.y)), double(float(d.z))};
   c.ray = {o, d};
-  return out;
 }
 
 }  // namespace polyaudit

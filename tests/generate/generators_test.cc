@@ -36,6 +36,20 @@ BOOST_AUTO_TEST_CASE(same_seed_and_index_give_the_same_bits) {
                             generate(Kind::point_in_polygon, kSeed, 1).value));
 }
 
+// The campaign generates into one reused Generated: nothing of the previous
+// case may leak into the next, whatever kinds and generators alternate.
+BOOST_AUTO_TEST_CASE(generating_into_a_reused_case_gives_the_same_bits) {
+  Generated reused;
+  for (std::uint64_t i = 0; i < 400; ++i)
+    for (Kind k : kAllKinds) {
+      const GenOptions opt{i % 3 == 1, i % 3 == 2};
+      generate(k, kSeed, i, opt, &reused);
+      const Generated fresh = generate(k, kSeed, i, opt);
+      BOOST_TEST(bitwise_equal(reused.value, fresh.value), name(k) << " " << i);
+      BOOST_TEST(reused.classes == fresh.classes);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(exact_classes_are_confirmed_by_the_oracle) {
   const Claim point_claims[] = {{CaseClass::exact_vertex, Degeneracy::on_vertex},
                                 {CaseClass::through_vertex, Degeneracy::ray_through_vertex},

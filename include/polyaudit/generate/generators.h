@@ -23,11 +23,14 @@ struct Generated {
 };
 
 class Rng;
-/// One case of the uniform baseline (used by generate when opt.uniform).
-Generated generate_uniform(Kind kind, Rng& rng, bool float_inputs);
+/// One case of the uniform baseline (used by generate when opt.uniform), into
+/// *out, whose fields generate() has reset.
+void generate_uniform(Kind kind, Rng& rng, bool float_inputs, Generated& out);
 
 /// Case `index` of the campaign `seed` for `kind`.
 Generated generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt = {});
+/// The same case into *out, reusing its storage (the campaign's hot loop).
+void generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt, Generated* out);
 
 }  // namespace polyaudit
 
