@@ -296,16 +296,16 @@ class Campaign {
   }
 
   /// One cells case, judged for every target under its own policy. The
-  /// premise is decided by the primary oracle; a finding is reported only
-  /// once the second oracle agrees on every cell.
+  /// premise is decided on the cells' exact locations (the lazy truth's for
+  /// point cells); a finding is reported only once both oracles' full
+  /// truths give the same premise, and with those truths.
   void check_cells_case(Worker& w, const Group& g, std::uint64_t i) {
     const GeneratedCells gen = generate_cells(g.kind, opt_.seed, i, g.float_inputs);
-    std::optional<CellsTruth> truth;
-    int confirmed = -1;
+    std::optional<CellsTruth> truth, confirmed;
     for (std::size_t t : g.targets) {
       const Impl& impl = *targets_[t].impl;
       if (!in_contract(impl, gen.value)) continue;
-      if (!truth) truth = cells_truth(gen.value, false);
+      if (!truth) truth = cells_truth(gen.value, CellsOracles::lazy);
       if (truth->premise == Premise::oracles_disagree) {
         ++w.disagreements;
         return;
@@ -316,24 +316,24 @@ class Campaign {
       ++st.cells_checked;
       if (gen.transformed) ++st.transformed_corners;
       if (!v.mismatch) continue;
-      if (confirmed < 0) {
-        confirmed = cells_truth(gen.value, true).premise == Premise::holds;
-        if (!confirmed) ++w.disagreements;
+      if (!confirmed) {
+        confirmed = cells_truth(gen.value, CellsOracles::both);
+        if (confirmed->premise != Premise::holds) ++w.disagreements;
       }
-      if (!confirmed) continue;
+      if (confirmed->premise != Premise::holds) continue;
       if (gen.transformed) ++st.transformed_leaks;
-      const std::size_t k = first_touched_cell(truth->cells);
+      const std::size_t k = first_touched_cell(confirmed->cells);
       Observation o{t,
                     i,
                     gen.transformed ? FindingSource::transformed_mesh : FindingSource::cells,
                     gen.classes,
                     &gen.value,
-                    &truth->cells[k],
+                    &confirmed->cells[k],
                     v.answers[k],
                     v.mismatch,
                     std::nullopt};
       o.cells = &v;
-      o.cells_truth = &*truth;
+      o.cells_truth = &*confirmed;
       report(w, o);
     }
   }

@@ -4,6 +4,7 @@
 #include <tuple>
 
 #include "polyaudit/check/domain.h"
+#include "polyaudit/oracle/lazy_truth.h"
 #include "polyaudit/oracle/oracle.h"
 #include "polyaudit/oracle/predicates.h"
 
@@ -191,16 +192,20 @@ Mismatches cells_class(Kind k) {
   return 0;
 }
 
-CellsTruth cells_truth(const Case& c, bool second_oracle) {
+CellsTruth cells_truth(const Case& c, CellsOracles oracles) {
   CellsTruth out;
   const bool rays = is_ray_kind(c.kind);
   int sharing = 0, covering = 0;
+  QuickTruth quick;
   for (std::size_t k = 0; k < c.cells.size(); ++k) {
     const Case cell = cell_case(c, k);
-    out.cells.push_back(cgal_truth(cell));
+    if (oracles == CellsOracles::lazy && !rays && (quick_truth(cell, &quick), quick.decided))
+      out.cells.push_back(quick.location);
+    else
+      out.cells.push_back(cgal_truth(cell));
     const Truth& t = out.cells.back();
     if (!t.internal_error.empty()) return out.premise = Premise::oracles_disagree, out;
-    if (second_oracle && !truth_difference(t, gmp_truth(cell)).empty())
+    if (oracles == CellsOracles::both && !truth_difference(t, gmp_truth(cell)).empty())
       return out.premise = Premise::oracles_disagree, out;
     if (rays && t.meet != PlaneMeet::crosses) return out;
     if (t.boundary != Boundary::none)

@@ -13,7 +13,7 @@ namespace {
 /// oracle (as for a single case; the minimizer's result and every report are
 /// confirmed by the second); *truth receives the first cell the point touches.
 Mismatches classify_cells(const Impl& impl, const Case& c, Scratch& s, Truth* truth) {
-  const CellsTruth ct = cells_truth(c, false);
+  const CellsTruth ct = cells_truth(c, CellsOracles::primary);
   if (ct.cells.empty()) return 0;
   *truth = ct.cells[first_touched_cell(ct.cells)];
   if (ct.premise != Premise::holds || !in_contract(impl, c)) return 0;

@@ -30,7 +30,7 @@ std::string answer_text(const Impl& impl, Kind kind, const ImplAnswer& a) {
 /// A cells case: each cell's exact truth, then every implementation's answer
 /// per cell and what its policy makes of them together.
 ExitCode eval_cells(const std::string& where, const Case& c, Scratch& scratch) {
-  const CellsTruth truth = cells_truth(c, true);
+  const CellsTruth truth = cells_truth(c, CellsOracles::both);
   for (std::size_t k = 0; k < truth.cells.size(); ++k)
     fmt::print("  cells[{}] exact: {}\n", k, location_name(truth.cells[k], FillRule::evenodd));
   if (truth.premise == Premise::oracles_disagree) {

@@ -111,7 +111,7 @@ class Search {
       progress |= simplify_transform();
     }
     out_.evaluations = evaluations_;
-    out_.verified = is_cells_case(out_.value) ? cells_truth(out_.value, true).premise == Premise::holds
+    out_.verified = is_cells_case(out_.value) ? cells_truth(out_.value, CellsOracles::both).premise == Premise::holds
                                               : truth_difference(out_.truth, gmp_truth(out_.value)).empty();
     return out_;
   }

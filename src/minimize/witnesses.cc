@@ -83,7 +83,7 @@ void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& resu
         continue;
       }
       // A cells witness: every cell's answer and truth again, on the minimized cells
-      const CellsTruth ct = cells_truth(m.value, true);
+      const CellsTruth ct = cells_truth(m.value, CellsOracles::both);
       const CellsVerdict v = check_cells(impl, m.value, ct, s);
       const std::size_t first = first_touched_cell(ct.cells);
       f.cell_truths = ct.cells, f.cell_answers = v.answers, f.claims = v.claims;

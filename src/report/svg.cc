@@ -293,7 +293,7 @@ std::string inset_panel(const Case& c, const Planar& p, const Box& b, const SvgO
 /// whether the implementation claims the point in it (or, without one, by
 /// whether the point is on its boundary), each labelled with its answer.
 std::string cells_svg(const Case& c, const SvgOptions& opt) {
-  const CellsTruth truth = cells_truth(c, false);
+  const CellsTruth truth = cells_truth(c, CellsOracles::primary);
   std::vector<Planar> views;
   for (std::size_t k = 0; k < c.cells.size(); ++k) views.push_back(planar(cell_case(c, k), truth.cells[k]));
   if (is_ray_kind(c.kind))  // one projection for all: the first cell's

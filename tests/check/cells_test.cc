@@ -30,7 +30,7 @@ Mismatches judge(PointTestFn fn, Policy policy, const Case& c) {
     return i;
   }();
   Scratch s;
-  const CellsVerdict v = check_cells(impl, c, cells_truth(c, true), s);
+  const CellsVerdict v = check_cells(impl, c, cells_truth(c, CellsOracles::both), s);
   BOOST_TEST(v.judged);
   return v.mismatch;
 }
@@ -41,7 +41,7 @@ BOOST_AUTO_TEST_SUITE(check)
 
 BOOST_AUTO_TEST_CASE(each_policy_promises_its_own_claims_on_a_shared_point) {
   const Case c = split_square({0.5, 0.5});
-  const CellsTruth t = cells_truth(c, true);
+  const CellsTruth t = cells_truth(c, CellsOracles::both);
   BOOST_TEST(int(t.premise) == int(Premise::holds));
   BOOST_TEST(t.shared);
   const Mismatches part = Mismatches(Mismatch::partition);
@@ -60,7 +60,7 @@ BOOST_AUTO_TEST_CASE(each_policy_promises_its_own_claims_on_a_shared_point) {
 
 BOOST_AUTO_TEST_CASE(a_point_inside_one_cell_must_be_claimed_once_under_every_policy) {
   const Case c = split_square({0.75, 0.25});
-  const CellsTruth t = cells_truth(c, true);
+  const CellsTruth t = cells_truth(c, CellsOracles::both);
   BOOST_TEST(int(t.premise) == int(Premise::holds));
   BOOST_TEST(!t.shared);
   for (Policy p : {Policy::closed, Policy::open, Policy::half_open, Policy::any})
@@ -69,16 +69,16 @@ BOOST_AUTO_TEST_CASE(a_point_inside_one_cell_must_be_claimed_once_under_every_po
 
 BOOST_AUTO_TEST_CASE(the_premise_needs_the_unions_interior_and_one_turn) {
   // On the outer boundary (a corner and an edge of the square): no promise
-  BOOST_TEST(int(cells_truth(split_square({0, 0}), true).premise) == int(Premise::fails));
-  BOOST_TEST(int(cells_truth(split_square({0.5, 0}), true).premise) == int(Premise::fails));
+  BOOST_TEST(int(cells_truth(split_square({0, 0}), CellsOracles::both).premise) == int(Premise::fails));
+  BOOST_TEST(int(cells_truth(split_square({0.5, 0}), CellsOracles::both).premise) == int(Premise::fails));
   // A cell collapsed to a segment covers nothing
   Case flat = split_square({0.5, 0.5});
   flat.cells[1].polygon2 = {{0, 0}, {1, 1}, {0.5, 0.5}};
-  BOOST_TEST(int(cells_truth(flat, true).premise) == int(Premise::fails));
+  BOOST_TEST(int(cells_truth(flat, CellsOracles::both).premise) == int(Premise::fails));
   // Two cells on the same side of the shared edge (an overlap, not a partition)
   Case folded = split_square({0.5, 0.5});
   folded.cells[1].polygon2 = {{0, 0}, {1, 1}, {1, 0.5}};
-  BOOST_TEST(int(cells_truth(folded, true).premise) == int(Premise::fails));
+  BOOST_TEST(int(cells_truth(folded, CellsOracles::both).premise) == int(Premise::fails));
 }
 
 BOOST_AUTO_TEST_CASE(generated_cells_cases_hold_their_premise_and_round_trip) {
@@ -89,7 +89,7 @@ BOOST_AUTO_TEST_CASE(generated_cells_cases_hold_their_premise_and_round_trip) {
     for (int i = 0; i < n; ++i) {
       const GeneratedCells g = generate_cells(k, 7, std::uint64_t(i), i % 3 == 0);
       BOOST_TEST_REQUIRE(g.value.cells.size() >= 2u);
-      const CellsTruth t = cells_truth(g.value, true);
+      const CellsTruth t = cells_truth(g.value, CellsOracles::both);
       BOOST_TEST(int(t.premise) != int(Premise::oracles_disagree));
       holds += t.premise == Premise::holds;
       // Exact queries are shared (a nudge along an edge may stay on it)
@@ -101,6 +101,26 @@ BOOST_AUTO_TEST_CASE(generated_cells_cases_hold_their_premise_and_round_trip) {
     }
     BOOST_TEST_MESSAGE(name(k) << ": premise holds on " << holds << " of " << n);
     BOOST_TEST(holds >= n * 9 / 10, name(k) << ": the premise holds on " << holds << " of " << n);
+  }
+}
+
+// The campaign decides a premise on the lazy truths' locations: the same
+// premise, sharing and cell locations as on both oracles' full truths.
+BOOST_AUTO_TEST_CASE(the_lazy_premise_is_the_full_one) {
+  for (Kind k : kAllKinds) {
+    if (!has_cells_checks(k)) continue;
+    for (std::uint64_t i = 0; i < 3000; ++i) {
+      const GeneratedCells g = generate_cells(k, 11, i, i % 3 == 0);
+      const CellsTruth lazy = cells_truth(g.value, CellsOracles::lazy), full = cells_truth(g.value, CellsOracles::both);
+      BOOST_TEST(int(lazy.premise) == int(full.premise), name(k) << " " << i);
+      BOOST_TEST(lazy.shared == full.shared);
+      BOOST_TEST_REQUIRE(lazy.cells.size() == full.cells.size());
+      for (std::size_t c = 0; c < lazy.cells.size(); ++c) {
+        BOOST_TEST(int(lazy.cells[c].boundary) == int(full.cells[c].boundary));
+        BOOST_TEST(lazy.cells[c].index == full.cells[c].index);
+        BOOST_TEST(lazy.cells[c].winding == full.cells[c].winding);
+      }
+    }
   }
 }
 

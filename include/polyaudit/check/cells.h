@@ -31,9 +31,13 @@ struct CellsTruth {
 ///    boundary of >= 2 cells and in no cell's interior, on no edge that only
 ///    one cell has, each sharing cell with one corner there, and the corners
 ///    turning around it exactly once (seen along the ray, in 3D).
-/// With `second_oracle`, every cell's truth must also agree with the GMP
-/// oracle's.
-CellsTruth cells_truth(const Case& c, bool second_oracle);
+/// Which truths of the cells the premise is decided on.
+enum class CellsOracles {
+  lazy,     ///< point cells: the lazy truth's exact locations (no rationals, no classes); ray cells: primary
+  primary,  ///< the primary oracle's full truths
+  both,     ///< the primary's, each also agreeing with the GMP oracle's
+};
+CellsTruth cells_truth(const Case& c, CellsOracles oracles);
 
 /// True when an answer claims the point for its cell: inside or boundary, or a hit.
 bool claims(Kind kind, const ImplAnswer& a);
