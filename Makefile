@@ -52,7 +52,10 @@ test-asan: deps
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" -DCMAKE_MODULE_LINKER_FLAGS="$(SANITIZE)"
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target polyaudit_tests
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	  $(ASAN_BUILD)/tests/polyaudit_tests
+	  POLYAUDIT_AGREEMENT_CASES=40000 $(ASAN_BUILD)/tests/polyaudit_tests
+
+# (Under the sanitizers the lazy-against-full agreement test runs 40 000 cases
+# per kind instead of 10^6: ten times slower, and `make test` runs the full count.)
 
 # The threaded parts under ThreadSanitizer, in their own build directory: the
 # campaign and minimizer suites, and the plugin and durability end-to-end

@@ -59,7 +59,7 @@ void planar_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
                       : kind == Kind::point_in_convex_polygon ? gen::ShapeFamily::convex
                                                               : gen::ShapeFamily::triangle;
   gen::Shape shape;
-  Polygon2 query_ring;  // the ring the query is placed on or near
+  thread_local Polygon2 query_ring;  // a multipolygon's ring the query is placed on or near (reused)
   if (kind == Kind::point_in_multipolygon) {
     gen::MultipolygonShape m = gen::make_multipolygon(rng);
     shape.poly = std::move(m.xy), shape.classes = m.classes, g.value.ring_start = std::move(m.ring_start);
@@ -68,11 +68,12 @@ void planar_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
                       shape.poly.begin() + std::ptrdiff_t(g.value.ring_start[k + 1]));
   } else {
     shape = gen::make_shape(rng, family);
-    query_ring = shape.poly;
   }
   g.classes = shape.classes;
-  const gen::QueryPlan plan = gen::make_query(rng, query_ring, g.classes);
-  std::vector<double> coords;
+  const gen::QueryPlan plan =
+      gen::make_query(rng, kind == Kind::point_in_multipolygon ? query_ring : shape.poly, g.classes);
+  thread_local std::vector<double> coords;  // reused from case to case
+  coords.clear();
   for (Point2 p : shape.poly) coords.push_back(p.x), coords.push_back(p.y);
   coords.push_back(plan.point.x), coords.push_back(plan.point.y);
   const Magnitude m = gen::make_magnitude(rng, &coords, 2, opt.float_inputs, g.classes);
@@ -179,9 +180,10 @@ void ray_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
   const bool nudge_dir = ray.nudge_dir, nudge_origin = ray.nudge_origin;
 
   // The magnitude map x -> 2^e x + T, applied to points; directions only scale
-  std::vector<Point3> pts;
+  thread_local std::vector<Point3> pts;  // reused from case to case
+  thread_local std::vector<double> coords;
+  pts.clear(), coords.clear();
   for (Point2 p : shape.poly) pts.push_back(e(p));
-  std::vector<double> coords;
   for (Point3 p : pts) coords.insert(coords.end(), {p.x, p.y, p.z});
   coords.insert(coords.end(), {o.x, o.y, o.z});
   Magnitude m = gen::make_magnitude(rng, &coords, 3, opt.float_inputs, g.classes);

@@ -92,16 +92,22 @@ ImplAnswer answer_of(Kind kind, Outcome outcome, const Reply& r, int exit_status
   return a;
 }
 
-/// A 64-bit FNV-1a hash of a case's bits, for the prefetched answers.
+/// A 64-bit hash of a case's bits, for the prefetched answers: FNV-1a over
+/// whole 64-bit words, then a final avalanche (no allocation: called per case).
 std::uint64_t case_hash(const Case& c) {
   std::uint64_t h = 0xcbf29ce484222325ull ^ std::uint64_t(c.kind);
   auto mix = [&h](double v) {
     std::uint64_t bits;
     std::memcpy(&bits, &v, sizeof bits);
-    for (int i = 0; i < 8; ++i) h = (h ^ ((bits >> (8 * i)) & 0xff)) * 0x100000001b3ull;
+    h = (h ^ bits) * 0x100000001b3ull;
+    h ^= h >> 29;
   };
-  for (const double v : case_coordinates(c)) mix(v);
-  return h;
+  for (Point2 p : c.polygon2) mix(p.x), mix(p.y);
+  for (Point3 p : c.polygon3) mix(p.x), mix(p.y), mix(p.z);
+  for (double v : {c.query2.x, c.query2.y, c.query3.x, c.query3.y, c.query3.z, c.ray.origin.x, c.ray.origin.y,
+                   c.ray.origin.z, c.ray.direction.x, c.ray.direction.y, c.ray.direction.z})
+    mix(v);
+  return h ^ (h >> 32);
 }
 
 /// The child's arguments for serving an Impl.
@@ -120,11 +126,14 @@ class ProcessCaller : public ExternalCaller {
  public:
   ImplAnswer call(const Impl& impl, const Case& given) override {
     // Under affine maps a barycentric plugin answers the transformed, projected triangle
-    const Case c = given.kind == Kind::affine_barycentric ? as_barycentric_call(impl, given) : given;
-    Plugin& p = plugins_[impl.name];
+    Case projected;
+    const bool affine = given.kind == Kind::affine_barycentric;
+    if (affine) projected = as_barycentric_call(impl, given);
+    const Case& c = affine ? projected : given;
+    Plugin& p = plugin(impl);
     const auto range = p.prefetched.equal_range(case_hash(c));
     for (auto it = range.first; it != range.second; ++it)
-      if (bitwise_equal(it->second.first, c)) return it->second.second;
+      if (bitwise_equal(p.cases[it->second], c)) return p.answers[it->second];
     Reply r{};
     Outcome o = Outcome::crashed;
     if (start(impl, p, c.kind)) o = p.child.ask(c, g_timeout_ms, &r);
@@ -133,30 +142,41 @@ class ProcessCaller : public ExternalCaller {
 
   void prefetch(const Impl& impl, const std::vector<Case>& given,
                 std::chrono::steady_clock::time_point deadline) override {
-    Plugin& p = plugins_[impl.name];
-    p.prefetched.clear();
+    Plugin& p = plugin(impl);
+    p.prefetched.clear();  // the containers keep their storage from block to block
     if (given.empty()) return;
-    std::vector<Case> cases;
-    cases.reserve(given.size());
-    for (const Case& g : given) cases.push_back(g.kind == Kind::affine_barycentric ? as_barycentric_call(impl, g) : g);
-    if (!start(impl, p, cases[0].kind)) return;  // each call() reports the crash itself
-    std::vector<Reply> replies;
-    const std::vector<Outcome> outcomes = p.child.ask_batch(cases, g_timeout_ms, deadline, &replies);
-    for (std::size_t k = 0; k < outcomes.size(); ++k)
-      p.prefetched.emplace(case_hash(cases[k]), std::make_pair(cases[k], answer_of(cases[k].kind, outcomes[k],
-                                                                                   replies[k], p.child.exit_status())));
+    p.cases.resize(given.size());
+    for (std::size_t k = 0; k < given.size(); ++k)
+      p.cases[k] = given[k].kind == Kind::affine_barycentric ? as_barycentric_call(impl, given[k]) : given[k];
+    p.answers.clear(), p.replies.clear();
+    if (!start(impl, p, p.cases[0].kind)) return;  // each call() reports the crash itself
+    const std::vector<Outcome> outcomes = p.child.ask_batch(p.cases, g_timeout_ms, deadline, &p.replies);
+    for (std::size_t k = 0; k < outcomes.size(); ++k) {
+      p.answers.push_back(answer_of(p.cases[k].kind, outcomes[k], p.replies[k], p.child.exit_status()));
+      p.prefetched.emplace(case_hash(p.cases[k]), k);
+    }
   }
 
  private:
   struct Plugin {
     Child child;
-    std::unordered_multimap<std::uint64_t, std::pair<Case, ImplAnswer>> prefetched;
+    std::vector<Case> cases;  ///< the last prefetched batch, its answers, and where each case is
+    std::vector<Reply> replies;
+    std::vector<ImplAnswer> answers;
+    std::unordered_multimap<std::uint64_t, std::size_t> prefetched;
   };
+  /// impl's child and batch; the last one asked is remembered (one lookup per block, not per case).
+  Plugin& plugin(const Impl& impl) {
+    if (last_impl_ != &impl) last_impl_ = &impl, last_ = &plugins_[impl.name];
+    return *last_;
+  }
   static bool start(const Impl& impl, Plugin& p, Kind kind) {
     std::string err;
     return p.child.running() || p.child.start(g_server, serve_args(impl, kind), impl.plugin_output, nullptr, &err);
   }
-  std::map<std::string, Plugin> plugins_;
+  std::map<std::string, Plugin> plugins_;  ///< nodes: pointers to them stay valid
+  const Impl* last_impl_ = nullptr;
+  Plugin* last_ = nullptr;
 };
 
 std::unique_ptr<ExternalCaller> make_caller() { return std::make_unique<ProcessCaller>(); }
