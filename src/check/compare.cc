@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "polyaudit/oracle/oracle.h"
 #include <optional>
+#include "polyaudit/oracle/oracle.h"
 
 namespace polyaudit {
 namespace {
@@ -105,8 +105,10 @@ double largest_ulp(const std::array<Bound, 3>& lambda, Lane lane) {
     const Wide low = (b.lo > 0 || b.hi < 0) ? std::min(std::fabs(b.lo), std::fabs(b.hi)) : 0;
     const Wide high = std::max(std::fabs(b.lo), std::fabs(b.hi));
     smin = std::max(smin, low);
-    if (high > smax) smax = high, open = b.open;
-    else if (high == smax) open = open && b.open;
+    if (high > smax)
+      smax = high, open = b.open;
+    else if (high == smax)
+      open = open && b.open;
   }
   return common_ulp(smin, smax, lane, open);
 }
@@ -314,8 +316,8 @@ Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const Im
   return *compare_with(impl, c, truth, ExactNumbers{truth}, got, opt);
 }
 
-std::optional<Mismatches> compare_quick(const Impl& impl, const Case& c, const QuickTruth& quick,
-                                        const ImplAnswer& got, const CompareOptions& opt) {
+std::optional<Mismatches> compare_quick(const Impl& impl, const Case& c, const QuickTruth& quick, const ImplAnswer& got,
+                                        const CompareOptions& opt) {
   return compare_with(impl, c, quick.location, BoundedNumbers{quick}, got, opt);
 }
 

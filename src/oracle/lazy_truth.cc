@@ -202,8 +202,8 @@ void point_quick(const Case& c, Truth& t) {
   Boundary found = Boundary::none;
   for (std::size_t k = 0; k < ring_count(c); ++k) {
     const auto [first, last] = ring_span(c, k);
-    const RingLocation r =
-        locate_ring(last - first, [&](std::size_t i) { return epick(c.polygon2[first + i]); }, q);
+    const RingLocation r = locate_ring(
+        last - first, [&](std::size_t i) { return epick(c.polygon2[first + i]); }, q);
     t.half_open_winding += r.half_open;
     if (r.boundary == Boundary::none) winding += r.half_open;
     const bool better = r.boundary == Boundary::vertex ? found != Boundary::vertex : found == Boundary::none;
@@ -393,7 +393,8 @@ bool origin_on_plane_quick(const Case& c, QuickTruth& q) {
   for (int k = 2; k >= 0 && axis < 0; --k) {  // an axis whose projection keeps the polygon's area
     const auto p0 = drop(poly[0].x, poly[0].y, poly[0].z, k);
     for (std::size_t i = 1; i + 1 < poly.size() && axis < 0; ++i) {
-      const auto p1 = drop(poly[i].x, poly[i].y, poly[i].z, k), p2 = drop(poly[i + 1].x, poly[i + 1].y, poly[i + 1].z, k);
+      const auto p1 = drop(poly[i].x, poly[i].y, poly[i].z, k),
+                 p2 = drop(poly[i + 1].x, poly[i + 1].y, poly[i + 1].z, k);
       if (CGAL::orientation(Epick::Point_2(p0[0], p0[1]), Epick::Point_2(p1[0], p1[1]), Epick::Point_2(p2[0], p2[1])) !=
           CGAL::COLLINEAR)
         axis = k;
@@ -508,8 +509,7 @@ bool affine_quick(const Case& c, QuickTruth& q) {
     add(t.degeneracy, Degeneracy::degenerate_polygon);
     return true;
   }
-  const bool planar =
-      CGAL::orientation(epick(tri[0]), epick(tri[1]), epick(tri[2]), epick(c.query3)) == CGAL::COPLANAR;
+  const bool planar = CGAL::orientation(epick(tri[0]), epick(tri[1]), epick(tri[2]), epick(c.query3)) == CGAL::COPLANAR;
   if (!planar) add(t.degeneracy, Degeneracy::non_planar);
   // det of the linear part, as the orientation of its rows seen from the origin
   const auto& m = c.transform.m;

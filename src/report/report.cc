@@ -300,8 +300,8 @@ std::string affine_table(const std::vector<Target>& targets, const CampaignResul
       const FamilyStats& fs = r.stats[t].families[f];
       if (!fs.cases) continue;
       out += fmt::format("{:<34} {:<21} {:>7} {:>10.3g} {:>10.3g} {:>12.3g} {:>8} {:>10} {:>11}\n",
-                         targets[t].impl->name, family_name(f), fs.cases, fs.ulps.quantile(0.5),
-                         fs.ulps.quantile(0.99), fs.ulps.max(), fs.failed, fs.flips_transform, fs.flips_inside_test);
+                         targets[t].impl->name, family_name(f), fs.cases, fs.ulps.quantile(0.5), fs.ulps.quantile(0.99),
+                         fs.ulps.max(), fs.failed, fs.flips_transform, fs.flips_inside_test);
     }
   }
   std::string meshes;

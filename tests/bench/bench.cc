@@ -22,9 +22,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
-#include <new>
 #include <fstream>
 #include <map>
+#include <new>
 #include <thread>
 
 #include <benchmark/benchmark.h>
@@ -282,8 +282,11 @@ json fuzz_rss(const std::string& exe, double seconds) {
   }
   std::remove(log.c_str()), std::remove(checkpoint.c_str()), rmdir(dir);
   const double growth = peak_first_minute > 0 ? peak / peak_first_minute : 0;
-  return {{"seconds", seconds},    {"peak_rss_mb", peak},      {"peak_first_minute_mb", peak_first_minute},
-          {"growth_after_first_minute", growth}, {"samples", samples}};
+  return {{"seconds", seconds},
+          {"peak_rss_mb", peak},
+          {"peak_first_minute_mb", peak_first_minute},
+          {"growth_after_first_minute", growth},
+          {"samples", samples}};
 }
 
 std::string arg(int argc, char** argv, const char* flag, std::string fallback) {
@@ -481,7 +484,8 @@ int main(int argc, char** argv) {
       fmt::print("peak {:.1f} MiB, {:.1f} MiB within the first minute: growth {:.2f}x after it\n", peak, first,
                  rss["growth_after_first_minute"].get<double>());
       g_goals.push_back({"peak RSS below 500 MiB (500 / peak)", 500 / std::max(peak, 1e-9), 1});
-      g_goals.push_back({"RSS flat after the first minute (1.1 x first / peak)", 1.1 * first / std::max(peak, 1e-9), 1});
+      g_goals.push_back(
+          {"RSS flat after the first minute (1.1 x first / peak)", 1.1 * first / std::max(peak, 1e-9), 1});
     }
   }
 

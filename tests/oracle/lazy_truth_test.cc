@@ -122,8 +122,8 @@ BOOST_AUTO_TEST_CASE(lazy_truth_agrees_with_the_full_truth) {
     other.join();
     const std::uint64_t cases = a.cases + b.cases, decided = a.decided + b.decided;
     const std::uint64_t verdicts = a.verdicts + b.verdicts, quick = a.quick_verdicts + b.quick_verdicts;
-    BOOST_TEST_MESSAGE(name(kind) << ": " << cases << " cases, lazy truth decided " << decided << ", verdicts "
-                                  << quick << " of " << verdicts << " decided lazily");
+    BOOST_TEST_MESSAGE(name(kind) << ": " << cases << " cases, lazy truth decided " << decided << ", verdicts " << quick
+                                  << " of " << verdicts << " decided lazily");
     BOOST_TEST(cases == n);
     BOOST_TEST(a.bad_truth + b.bad_truth == 0u, "kind " << name(kind));
     BOOST_TEST(a.bad_verdicts + b.bad_verdicts == 0u, "kind " << name(kind));

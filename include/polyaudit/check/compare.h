@@ -63,8 +63,8 @@ Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const Im
 
 /// compare() on the lazy truth: the same classes wherever its bounds decide
 /// them, nullopt where they cannot (the caller then compares with the full truth).
-std::optional<Mismatches> compare_quick(const Impl& impl, const Case& c, const QuickTruth& quick,
-                                        const ImplAnswer& got, const CompareOptions& opt);
+std::optional<Mismatches> compare_quick(const Impl& impl, const Case& c, const QuickTruth& quick, const ImplAnswer& got,
+                                        const CompareOptions& opt);
 
 /// barycentric_error_ulps from the lazy truth's bounds, to 1/256 ulp (the
 /// drift tables' statistic, whose quantiles are binned to 4.4 % anyway);
