@@ -201,7 +201,8 @@ void point_quick(const Case& c, Truth& t) {
   long winding = 0;
   Boundary found = Boundary::none;
   for (std::size_t k = 0; k < ring_count(c); ++k) {
-    const auto [first, last] = ring_span(c, k);
+    const auto span = ring_span(c, k);
+    const std::size_t first = span.first, last = span.second;  // plain variables: a lambda captures them (clang 14)
     const RingLocation r = locate_ring(
         last - first, [&](std::size_t i) { return epick(c.polygon2[first + i]); }, q);
     t.half_open_winding += r.half_open;
