@@ -225,6 +225,12 @@ std::array<T, 2> drop(T x, T y, T z, int axis) {
   return {x, y};
 }
 
+/// Point x with `axis` dropped.
+Point2 dropped(Point3 x, int axis) {
+  const auto d = drop(x.x, x.y, x.z, axis);
+  return {d[0], d[1]};
+}
+
 /// The axis whose normal component is certainly largest in magnitude by
 /// its lower bound (any axis with a nonzero component projects the plane
 /// one to one); -1 when no component is certainly nonzero.
@@ -391,25 +397,14 @@ bool ray_quick(const Case& c, QuickTruth& q) {
 bool origin_on_plane_quick(const Case& c, QuickTruth& q) {
   const Polygon3& poly = c.polygon3;
   int axis = -1;
-  for (int k = 2; k >= 0 && axis < 0; --k) {  // an axis whose projection keeps the polygon's area
-    const auto p0 = drop(poly[0].x, poly[0].y, poly[0].z, k);
-    for (std::size_t i = 1; i + 1 < poly.size() && axis < 0; ++i) {
-      const auto p1 = drop(poly[i].x, poly[i].y, poly[i].z, k),
-                 p2 = drop(poly[i + 1].x, poly[i + 1].y, poly[i + 1].z, k);
-      if (CGAL::orientation(Epick::Point_2(p0[0], p0[1]), Epick::Point_2(p1[0], p1[1]), Epick::Point_2(p2[0], p2[1])) !=
+  for (int k = 2; k >= 0 && axis < 0; --k)  // an axis whose projection keeps the polygon's area
+    for (std::size_t i = 1; i + 1 < poly.size() && axis < 0; ++i)
+      if (CGAL::orientation(epick(dropped(poly[0], k)), epick(dropped(poly[i], k)), epick(dropped(poly[i + 1], k))) !=
           CGAL::COLLINEAR)
         axis = k;
-    }
-  }
   if (axis < 0) return false;
-  const auto h = drop(c.ray.origin.x, c.ray.origin.y, c.ray.origin.z, axis);
   const RingLocation r = locate_ring(
-      poly.size(),
-      [&](std::size_t i) {
-        const auto p = drop(poly[i].x, poly[i].y, poly[i].z, axis);
-        return Epick::Point_2(p[0], p[1]);
-      },
-      Epick::Point_2(h[0], h[1]));
+      poly.size(), [&](std::size_t i) { return epick(dropped(poly[i], axis)); }, epick(dropped(c.ray.origin, axis)));
   Truth& t = q.location;
   t.boundary = r.boundary, t.index = r.index;
   t.winding = r.boundary == Boundary::none ? r.half_open : 0;
@@ -437,20 +432,19 @@ void locate_by_signs(const std::array<int, 3>& s, Truth& t) {
 
 int sign(CGAL::Orientation o) { return int(o); }
 
-/// lambda_k = N_k / D in exact integers (the triangle and the point on the
-/// grid of their finest coordinate), each bounded to 2^-60; false when a
-/// product would overflow.
-bool barycentric_exact(const Case& c, QuickTruth& q) {
+/// lambda_k = N_k / D of p in triangle (a, b, c), in exact integers (the
+/// four points on the grid of their finest coordinate), each bounded to
+/// 2^-60; false when a product would overflow or the area is zero.
+bool exact_lambda(Point2 a, Point2 b, Point2 c, Point2 p, std::array<Bound, 3>& out) {
   GridShift g;
-  for (Point2 v : c.polygon2) g.add(Point3{v.x, v.y, 0});
-  g.add(Point3{c.query2.x, c.query2.y, 0});
+  for (Point2 v : {a, b, c, p}) g.add(Point3{v.x, v.y, 0});
   Exact e;
   auto at = [&](Point2 v) { return V3{e.of(v.x, g.value()), e.of(v.y, g.value()), 0}; };
-  const V3 a = at(c.polygon2[0]), b = at(c.polygon2[1]), cc = at(c.polygon2[2]), p = at(c.query2);
+  const V3 ia = at(a), ib = at(b), ic = at(c), ip = at(p);
   auto det = [&](const V3& x, const V3& y, const V3& z) { return e.cross(e.sub(y, x), e.sub(z, x), 2); };
-  const i128 whole = det(a, b, cc), n0 = det(p, b, cc), n1 = det(a, p, cc), n2 = det(a, b, p);
+  const i128 whole = det(ia, ib, ic), n0 = det(ip, ib, ic), n1 = det(ia, ip, ic), n2 = det(ia, ib, ip);
   if (!e.ok() || whole == 0) return false;
-  q.lambda = {quotient(n0, whole), quotient(n1, whole), quotient(n2, whole)};
+  out = {quotient(n0, whole), quotient(n1, whole), quotient(n2, whole)};
   return true;
 }
 
@@ -467,7 +461,7 @@ void barycentric_quick(const Case& c, QuickTruth& q) {
   locate_by_signs({sign(CGAL::orientation(p, b, cc)) * area, sign(CGAL::orientation(a, p, cc)) * area,
                    sign(CGAL::orientation(a, b, p)) * area},
                   t);
-  if (barycentric_exact(c, q)) return;
+  if (exact_lambda(v[0], v[1], v[2], c.query2, q.lambda)) return;
   Rounding rounding;
   auto det = [](Point2 x, Point2 y, Point2 z) {
     return (I(y.x) - I(x.x)) * (I(z.y) - I(x.y)) - (I(y.y) - I(x.y)) * (I(z.x) - I(x.x));
@@ -485,21 +479,20 @@ std::array<I, 3> lambda_3d(const I3& a, const I3& b, const I3& c, const I3& p) {
           dot(n, cross(minus(b, a), minus(p, a))) / nn};
 }
 
-/// The signs of a coplanar point's lambda: orientations in a projection that keeps the triangle's area.
-bool coplanar_signs(const Polygon3& tri, Point3 p, std::array<int, 3>& s) {
+/// An axis whose projection keeps the triangle's area, and the signs of a
+/// coplanar point's lambda there (the projection is affine on the plane:
+/// lambda is the same); -1 when there is none (a zero-area triangle).
+int coplanar_signs(const Polygon3& tri, Point3 p, std::array<int, 3>& s) {
   for (int k = 2; k >= 0; --k) {
-    auto at = [&](Point3 x) {
-      const auto d = drop(x.x, x.y, x.z, k);
-      return Epick::Point_2(d[0], d[1]);
-    };
-    const Epick::Point_2 a = at(tri[0]), b = at(tri[1]), c = at(tri[2]), q = at(p);
+    const Epick::Point_2 a = epick(dropped(tri[0], k)), b = epick(dropped(tri[1], k)), c = epick(dropped(tri[2], k)),
+                         q = epick(dropped(p, k));
     const int area = sign(CGAL::orientation(a, b, c));
     if (area == 0) continue;
     s = {sign(CGAL::orientation(q, b, c)) * area, sign(CGAL::orientation(a, q, c)) * area,
          sign(CGAL::orientation(a, b, q)) * area};
-    return true;
+    return k;
   }
-  return false;
+  return -1;
 }
 
 bool affine_quick(const Case& c, QuickTruth& q) {
@@ -518,7 +511,16 @@ bool affine_quick(const Case& c, QuickTruth& q) {
                                          Epick::Point_3(m[1][0], m[1][1], m[1][2]),
                                          Epick::Point_3(m[2][0], m[2][1], m[2][2])) == CGAL::COPLANAR;
   std::array<int, 3> s{};
-  if (planar && !coplanar_signs(tri, c.query3, s)) return false;
+  if (planar) {
+    const int axis = coplanar_signs(tri, c.query3, s);
+    if (axis < 0) return false;
+    // lambda exactly, from the projection: integers of degree 2 where the 3D formula has degree 4
+    if (exact_lambda(dropped(tri[0], axis), dropped(tri[1], axis), dropped(tri[2], axis), dropped(c.query3, axis),
+                     q.lambda)) {
+      locate_by_signs(s, t);
+      return true;
+    }
+  }
   Rounding rounding;
   const std::array<I, 3> l = lambda_3d(interval(tri[0]), interval(tri[1]), interval(tri[2]), interval(c.query3));
   q.lambda = {bound(l[0]), bound(l[1]), bound(l[2])};

@@ -1,7 +1,8 @@
 // The lazy truth against the full one: where it decides, its location is the
 // full truth's, its bounds hold the full truth's t and lambda, and the
 // comparator's verdict on it is the verdict on the full truth, for every
-// built-in target. 10^6 cases per kind (POLYAUDIT_AGREEMENT_CASES sets
+// built-in target (and a barycentric error from its bounds is within 1/256 ulp
+// of the exact one). 10^6 cases per kind (POLYAUDIT_AGREEMENT_CASES sets
 // fewer, for the sanitizer builds): targeted, float-input and uniform.
 #include <boost/test/unit_test.hpp>
 
@@ -98,6 +99,15 @@ Tally agree(Kind kind, const std::vector<Target>& targets, std::uint64_t first, 
       const Mismatches exact = compare(*target.impl, g.value, full, got, opt);
       const std::optional<Mismatches> quick = compare_quick(*target.impl, g.value, q, got, opt);
       ++t.verdicts;
+      // The drift table's statistic: to 1/256 ulp of the exact error (which is itself a double)
+      if (is_barycentric_kind(kind) && !full.triangle_degenerate) {
+        const std::optional<double> lazy_err = quick_barycentric_error_ulps(q, got.bary, target.impl->lane);
+        const double exact_err = barycentric_error_ulps(full.lambda, got.bary, target.impl->lane);
+        if (lazy_err && !(std::fabs(*lazy_err - exact_err) <= 0x1p-8 + 0x1p-50 * exact_err || *lazy_err == exact_err) &&
+            ++t.bad_verdicts <= 3)
+          BOOST_TEST_MESSAGE("lambda error " << *lazy_err << " vs " << exact_err << " on "
+                                             << case_to_json(g.value).dump());
+      }
       if (!quick) continue;
       ++t.quick_verdicts;
       if (*quick != exact && ++t.bad_verdicts <= 3)
