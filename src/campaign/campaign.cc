@@ -47,8 +47,10 @@ struct Observation {
 /// Everything one worker thread owns.
 struct Worker {
   Scratch scratch;
-  Generated generated;  ///< the case at hand, its storage reused from case to case
-  LazyTruth truth;      ///< its truth, likewise
+  Generated generated;                   ///< the case at hand, its storage reused from case to case
+  Case rewritten;                        ///< a rewrite of it, likewise
+  std::vector<Case> block_cases, asked;  ///< a block's cases for the plugins (reused, elements too)
+  LazyTruth truth;                       ///< its truth, likewise
   std::vector<TargetStats> stats;
   std::uint64_t disagreements = 0;
   std::uint64_t cases_since_progress = 0;  ///< target-cases not yet added to the shared count
@@ -155,29 +157,39 @@ class Campaign {
   /// rewrites) in a few round trips instead of one per case.
   void prefetch_plugins(Worker& w, const Group& g, std::uint64_t block) {
     if (!w.scratch.external) return;
-    std::vector<Case> cases;
+    // The block's cases into the worker's buffers: their vectors keep their storage from block to block
+    std::size_t n = 0;
+    auto keep = [&](const Case& c) {
+      if (n == w.block_cases.size()) w.block_cases.emplace_back();
+      w.block_cases[n++] = c;
+    };
+    bool generated = false;
     for (std::size_t t : g.targets) {
       const Impl& impl = *targets_[t].impl;
       if (impl.plugin.empty()) continue;
-      if (cases.empty())
-        for (std::uint64_t i = block * kBlockSize; i < (block + 1) * kBlockSize; ++i) {
-          if (opt_.cases != 0 && i >= opt_.cases) break;
-          const Case c = generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs, opt_.uniform_inputs}).value;
-          cases.push_back(c);
-          Case rewritten;
-          if (checks_rewrites(i))
-            for (Rewrite r : kAllRewrites)
-              if (rewrite_case(c, r, i, &rewritten)) cases.push_back(rewritten);
-          if (checks_cells(i) && !opt_.uniform_inputs && has_cells_checks(g.kind)) {
-            const Case cells = generate_cells(g.kind, opt_.seed, i, g.float_inputs).value;
-            for (std::size_t k = 0; k < cells.cells.size(); ++k) cases.push_back(cell_case(cells, k));
-          }
+      for (std::uint64_t i = block * kBlockSize; !generated && i < (block + 1) * kBlockSize; ++i) {
+        if (opt_.cases != 0 && i >= opt_.cases) break;
+        generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs, opt_.uniform_inputs}, &w.generated);
+        const Case& c = w.generated.value;
+        keep(c);
+        if (checks_rewrites(i))
+          for (Rewrite r : kAllRewrites)
+            if (rewrite_case(c, r, i, &w.rewritten)) keep(w.rewritten);
+        if (checks_cells(i) && !opt_.uniform_inputs && has_cells_checks(g.kind)) {
+          const Case cells = generate_cells(g.kind, opt_.seed, i, g.float_inputs).value;
+          for (std::size_t k = 0; k < cells.cells.size(); ++k) keep(cell_case(cells, k));
         }
+      }
+      generated = true;
       // Outside its contract a case is never sent: a plugin's preconditions may crash it
-      std::vector<Case> asked;
-      for (const Case& c : cases)
-        if (in_contract(impl, c)) asked.push_back(c);
-      w.scratch.external->prefetch(impl, asked, deadline());
+      std::size_t m = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!in_contract(impl, w.block_cases[k])) continue;
+        if (m == w.asked.size()) w.asked.emplace_back();
+        w.asked[m++] = w.block_cases[k];
+      }
+      w.asked.resize(m);
+      w.scratch.external->prefetch(impl, w.asked, deadline());
     }
   }
 
