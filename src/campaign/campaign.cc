@@ -44,8 +44,10 @@ struct Observation {
   const ImplAnswer* original_got = nullptr;  ///< ... and its answer
 };
 
-/// Everything one worker thread owns.
-struct Worker {
+/// Everything one worker thread owns, on cache lines of its own: a worker
+/// writes its case and truth every few hundred nanoseconds, and a neighbour
+/// sharing a line would make it bounce between cores.
+struct alignas(64) Worker {
   Scratch scratch;
   Generated generated;                   ///< the case at hand, its storage reused from case to case
   Case rewritten;                        ///< a rewrite of it, likewise
