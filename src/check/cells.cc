@@ -199,10 +199,9 @@ CellsTruth cells_truth(const Case& c, CellsOracles oracles) {
   QuickTruth quick;
   for (std::size_t k = 0; k < c.cells.size(); ++k) {
     const Case cell = cell_case(c, k);
-    if (oracles == CellsOracles::lazy && !rays && (quick_truth(cell, &quick), quick.decided))
-      out.cells.push_back(quick.location);
-    else
-      out.cells.push_back(cgal_truth(cell));
+    const bool lazy = oracles == CellsOracles::lazy && !rays;  // a point cell's lazy truth always decides
+    if (lazy) quick_truth(cell, &quick);
+    out.cells.push_back(lazy && quick.decided ? quick.location : cgal_truth(cell));
     const Truth& t = out.cells.back();
     if (!t.internal_error.empty()) return out.premise = Premise::oracles_disagree, out;
     if (oracles == CellsOracles::both && !truth_difference(t, gmp_truth(cell)).empty())

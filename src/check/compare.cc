@@ -113,6 +113,18 @@ double largest_ulp(const std::array<Bound, 3>& lambda, Lane lane) {
   return common_ulp(smin, smax, lane, open);
 }
 
+/// Bounds on max_k |got_k - lambda_k|; nullopt for a non-finite answer (infinitely wrong).
+std::optional<std::pair<Wide, Wide>> largest_distance(const BarycentricAnswer& got,
+                                                      const std::array<Bound, 3>& lambda) {
+  Wide lo = 0, hi = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(got.lambda[k])) return std::nullopt;
+    const auto [a, b] = distance(got.lambda[k], lambda[k]);
+    lo = std::max(lo, a), hi = std::max(hi, b);
+  }
+  return std::pair{lo, hi};
+}
+
 struct BoundedNumbers {
   const QuickTruth& q;
   std::optional<RangePlace> place(const RayRange& r) const {
@@ -130,14 +142,9 @@ struct BoundedNumbers {
     return exceeds(lo, hi, common_ulp(q.t, lane), max);
   }
   std::optional<bool> lambda_exceeds(const BarycentricAnswer& got, Lane lane, double max) const {
-    const double unit = largest_ulp(q.lambda, lane);
-    Wide worst_lo = 0, worst_hi = 0;
-    for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(got.lambda[k])) return true;
-      const auto [lo, hi] = distance(got.lambda[k], q.lambda[k]);
-      worst_lo = std::max(worst_lo, lo), worst_hi = std::max(worst_hi, hi);
-    }
-    return exceeds(worst_lo, worst_hi, unit, max);
+    const std::optional<std::pair<Wide, Wide>> worst = largest_distance(got, q.lambda);
+    if (!worst) return true;
+    return exceeds(worst->first, worst->second, largest_ulp(q.lambda, lane), max);
   }
   /// Rounded lambda has a zero only where lambda is within the lanes' underflow
   std::optional<bool> rounds_to_boundary(Lane) const {
@@ -323,14 +330,11 @@ std::optional<Mismatches> compare_quick(const Impl& impl, const Case& c, const Q
 
 std::optional<double> quick_barycentric_error_ulps(const QuickTruth& quick, const BarycentricAnswer& got, Lane lane) {
   if (got.degenerate) return std::numeric_limits<double>::infinity();
+  const std::optional<std::pair<Wide, Wide>> worst = largest_distance(got, quick.lambda);
+  if (!worst) return std::numeric_limits<double>::infinity();
   const double unit = largest_ulp(quick.lambda, lane);
   if (unit == 0) return std::nullopt;
-  Wide lo = 0, hi = 0;
-  for (int k = 0; k < 3; ++k) {
-    if (!std::isfinite(got.lambda[k])) return std::numeric_limits<double>::infinity();
-    const auto [a, b] = distance(got.lambda[k], quick.lambda[k]);
-    lo = std::max(lo, a), hi = std::max(hi, b);
-  }
+  const auto [lo, hi] = *worst;
   // The statistic to 1/256 ulp (a finding's error is exact: it takes the full truth)
   if ((hi - lo) / unit > 0x1p-8L) return std::nullopt;
   return double(hi / unit);
