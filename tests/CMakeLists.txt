@@ -43,6 +43,9 @@ target_link_libraries(test_contracts PRIVATE m)
 
 # End-to-end: the binary's exit codes, messages and files
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:polyaudit>)
+# cli checks a whole run's wall clock against its budget; oracle's agreement
+# test keeps both cores busy for two minutes: never run them side by side
+set_tests_properties(cli oracle PROPERTIES RESOURCE_LOCK cpu_bound)
 add_test(NAME plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_test.sh $<TARGET_FILE:polyaudit>
          ${CMAKE_BINARY_DIR}/examples $<TARGET_FILE:test_misbehaving> $<TARGET_FILE:custom_audit>
          $<TARGET_FILE:test_contracts>)
