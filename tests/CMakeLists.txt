@@ -41,16 +41,21 @@ set_target_properties(test_contracts PROPERTIES PREFIX "lib")
 target_include_directories(test_contracts PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(test_contracts PRIVATE m)
 
+# Exact controls (GMP), some slow or with one deliberate bug, for the trust tests
+add_library(test_exact MODULE plugins/exact.c)
+set_target_properties(test_exact PROPERTIES PREFIX "lib")
+target_include_directories(test_exact PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(test_exact PRIVATE gmp m)
+
 # End-to-end: the binary's exit codes, messages and files
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:polyaudit>)
-# cli checks a whole run's wall clock against its budget; oracle's agreement
-# test keeps both cores busy for two minutes: never run them side by side
-set_tests_properties(cli oracle PROPERTIES RESOURCE_LOCK cpu_bound)
 add_test(NAME plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_test.sh $<TARGET_FILE:polyaudit>
          ${CMAKE_BINARY_DIR}/examples $<TARGET_FILE:test_misbehaving> $<TARGET_FILE:custom_audit>
          $<TARGET_FILE:test_contracts>)
 add_test(NAME fuzz_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_replay_test.sh $<TARGET_FILE:polyaudit>
          ${CMAKE_BINARY_DIR}/fuzz ${PROJECT_SOURCE_DIR}/tests/corpus)
+add_test(NAME trust COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/trust_test.sh $<TARGET_FILE:polyaudit>
+         $<TARGET_FILE:test_exact> ${CMAKE_BINARY_DIR}/examples)
 add_test(NAME hostile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_test.sh $<TARGET_FILE:polyaudit>)
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py)
 add_test(NAME schemas COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.sh $<TARGET_FILE:polyaudit>

@@ -35,6 +35,13 @@ extern "C" {
 
 #define POLYAUDIT_ABI_VERSION 2
 
+/* Every kind: return POLYAUDIT_REFUSED for "I refuse this input" (a library
+ * that throws on a polygon it considers invalid, say). A refusal is never
+ * compared with the truth: it is counted per plugin, and it is a finding
+ * (class `refused`) only when the function declares a `domain` (below) and
+ * so promises to answer every case inside it, the only cases it is asked. */
+#define POLYAUDIT_REFUSED (-1)
+
 /* point-in-polygon, point-in-convex-polygon, point-in-triangle.
  * xy holds n vertices as x0,y0,x1,y1,...
  * Returns 0 outside, 1 inside, 2 on the boundary. */
@@ -59,8 +66,8 @@ typedef int (*polyaudit_multipolygon_f32_fn)(const float* xy, const size_t* ring
 typedef int (*polyaudit_ray_fn)(const double* xyz, size_t n, const double origin[3], const double dir[3], double* t);
 typedef int (*polyaudit_ray_f32_fn)(const float* xyz, size_t n, const float origin[3], const float dir[3], float* t);
 
-/* barycentric. tri holds x0,y0,x1,y1,x2,y2. Returns 0 and writes lambda, or
- * nonzero for "degenerate triangle" (the contract for a zero-area triangle:
+/* barycentric. tri holds x0,y0,x1,y1,x2,y2. Returns 0 and writes lambda,
+ * POLYAUDIT_REFUSED, or any other nonzero value for "degenerate triangle" (the contract for a zero-area triangle:
  * any lambda given for one is an invalid answer). */
 typedef int (*polyaudit_barycentric_fn)(const double tri[6], double px, double py, double lambda[3]);
 typedef int (*polyaudit_barycentric_f32_fn)(const float tri[6], float px, float py, float lambda[3]);
@@ -90,6 +97,10 @@ struct polyaudit_info {
    *   convex         convex, in either orientation (implies simple)
    *   nondegenerate  non-zero area (triangles: not collinear)
    *   finite         every coordinate finite
+   *   valid          polygons and multipolygons valid in the OGC sense: every
+   *                  ring simple with non-zero area, holes inside their shell,
+   *                  no two rings crossing or sharing an edge (they may touch
+   *                  at points), decided exactly
    *   magnitude=A..B every non-zero coordinate has A <= |x| <= B, where A and
    *                  B are numbers or powers of two written 2^E (2^-60..2^60) */
   const char* domain;

@@ -1,7 +1,5 @@
 #include "polyaudit/campaign/campaign.h"
 
-#include <fnmatch.h>
-
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -55,7 +53,8 @@ struct alignas(64) Worker {
   LazyTruth truth;                       ///< its truth, likewise
   std::vector<TargetStats> stats;
   std::uint64_t disagreements = 0;
-  std::uint64_t cases_since_progress = 0;  ///< target-cases not yet added to the shared count
+  std::vector<Disagreement> disagreement_cases;  ///< the first kDisagreementsKept
+  std::uint64_t cases_since_progress = 0;        ///< target-cases not yet added to the shared count
 };
 
 class Campaign {
@@ -201,12 +200,21 @@ class Campaign {
     return start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.seconds));
   }
 
+  /// Counts a disagreement of the exact truths on c, and keeps the first ones
+  /// with both truths (the GMP oracle's unless `secondary` is given).
+  static void disagree(Worker& w, const char* what, const Case& c, const Truth& primary,
+                       const Truth* secondary = nullptr) {
+    ++w.disagreements;
+    if (w.disagreement_cases.size() < kDisagreementsKept)
+      w.disagreement_cases.push_back({what, c, primary, secondary ? *secondary : gmp_truth(c)});
+  }
+
   /// The full truth of the worker's case, or nullptr (counted) when the
   /// primary oracle's own cross-check failed on it.
   static const Truth* usable_full(Worker& w) {
     const Truth& full = w.truth.full();
     if (full.internal_error.empty()) return &full;
-    ++w.disagreements;
+    disagree(w, "primary cross-check", w.truth.value(), full);
     return nullptr;
   }
 
@@ -236,6 +244,7 @@ class Campaign {
       for (int c = 0; c < kCaseClassCount; ++c)
         if (gen.classes & (std::uint64_t(1) << c)) ++st.cases_by_class[c];
       const ImplAnswer got = run_impl(impl, gen.value, w.scratch);
+      if (got.outcome == Outcome::refused) ++st.refusals;
       // The lazy truth first; the full one where its bounds cannot decide
       std::optional<Mismatches> m;
       if (const QuickTruth* quick = truth.quick()) m = compare_quick(impl, gen.value, *quick, got, opt_.compare);
@@ -245,14 +254,16 @@ class Campaign {
         m = compare(impl, gen.value, *full, got, opt_.compare);
       }
       std::optional<FlipCause> cause;
-      if (g.kind == Kind::affine_barycentric && !record_drift(st, impl, gen, w, got, *m, &cause)) return;
+      // Only answers enter the drift tables and the rewrites' comparisons
+      if (g.kind == Kind::affine_barycentric && answered(got) && !record_drift(st, impl, gen, w, got, *m, &cause))
+        return;
       if (*m) {
         const Truth* full = usable_full(w);
         if (!full) return;
         report(w, Observation{t, i, FindingSource::generated_case, gen.classes, &gen.value, full, got, *m, cause},
                &verified);
       }
-      if (checks_rewrites(i)) check_rewrites(w, t, i, gen, got);
+      if (checks_rewrites(i) && answered(got)) check_rewrites(w, t, i, gen, got);
     }
     if (checks_cells(i) && !opt_.uniform_inputs && has_cells_checks(g.kind)) check_cells_case(w, g, i);
   }
@@ -291,7 +302,7 @@ class Campaign {
   }
 
   void check_rewrites(Worker& w, std::size_t t, std::uint64_t i, const Generated& gen, const ImplAnswer& got) {
-    int broken = 0;
+    std::vector<Inconsistency> broken;
     for (const Inconsistency& x :
          find_inconsistencies(*targets_[t].impl, gen.value, w.truth, got, i, w.scratch, &broken)) {
       Observation o{t,
@@ -306,7 +317,7 @@ class Campaign {
       o.original = &gen.value, o.original_got = &got;
       report(w, o);
     }
-    w.disagreements += broken;
+    for (const Inconsistency& x : broken) disagree(w, "rewrite", x.value, w.truth.full(), &x.truth);
   }
 
   /// One cells case, judged for every target under its own policy. The
@@ -321,18 +332,19 @@ class Campaign {
       if (!in_contract(impl, gen.value)) continue;
       if (!truth) truth = cells_truth(gen.value, CellsOracles::lazy);
       if (truth->premise == Premise::oracles_disagree) {
-        ++w.disagreements;
+        disagree_on_cells(w, gen.value, *truth);
         return;
       }
       const CellsVerdict v = check_cells(impl, gen.value, *truth, w.scratch);
-      if (!v.judged) continue;
       TargetStats& st = w.stats[t];
+      if (v.unanswered) ++st.cells_unanswered;
+      if (!v.judged) continue;
       ++st.cells_checked;
       if (gen.transformed) ++st.transformed_corners;
       if (!v.mismatch) continue;
       if (!confirmed) {
         confirmed = cells_truth(gen.value, CellsOracles::both);
-        if (confirmed->premise != Premise::holds) ++w.disagreements;
+        if (confirmed->premise != Premise::holds) disagree_on_cells(w, gen.value, *confirmed);
       }
       if (confirmed->premise != Premise::holds) continue;
       if (gen.transformed) ++st.transformed_leaks;
@@ -352,6 +364,15 @@ class Campaign {
     }
   }
 
+  /// A cells case whose premise the exact truths do not confirm: the whole
+  /// case, with both truths of its last cell examined (where they stopped agreeing).
+  static void disagree_on_cells(Worker& w, const Case& c, const CellsTruth& t) {
+    const std::size_t k = t.cells.empty() ? 0 : t.cells.size() - 1;
+    const Case cell = cell_case(c, k);
+    const Truth primary = cgal_truth(cell), secondary = gmp_truth(cell);
+    disagree(w, "cells premise", c, primary, &secondary);
+  }
+
   /// Reports an observation once the second oracle confirms it. *verified
   /// caches that oracle's verdict on the case for the other targets (-1: not asked yet).
   void report(Worker& w, Observation o, int* verified = nullptr) {
@@ -362,7 +383,7 @@ class Campaign {
       int& v = verified ? *verified : local;
       if (v < 0) v = truth_difference(*o.truth, gmp_truth(*o.value)).empty();
       if (!v) {
-        ++w.disagreements;
+        disagree(w, "second oracle", *o.value, *o.truth);
         return;
       }
     }
@@ -422,6 +443,8 @@ class Campaign {
 
   void merge(const Worker& w, CampaignResult& r) {
     r.oracle_disagreements += w.disagreements;
+    for (const Disagreement& d : w.disagreement_cases)
+      if (r.disagreements.size() < kDisagreementsKept) r.disagreements.push_back(d);
     for (std::size_t t = 0; t < targets_.size(); ++t) {
       const TargetStats& a = w.stats[t];
       TargetStats& b = r.stats[t];
@@ -442,7 +465,7 @@ class Campaign {
         b.first_mismatch_seconds = a.first_mismatch_seconds;
       for (const Finding& f : a.witnesses) keep_witness(b, f);
       for (const auto& [id, bucket] : a.buckets) merge_bucket(b.buckets[id], bucket);
-      b.cells_checked += a.cells_checked;
+      b.cells_checked += a.cells_checked, b.cells_unanswered += a.cells_unanswered, b.refusals += a.refusals;
       b.transformed_corners += a.transformed_corners, b.transformed_leaks += a.transformed_leaks;
       for (std::size_t k = 0; k < kFamilySlots; ++k) {
         const FamilyStats& x = a.families[k];
@@ -498,7 +521,7 @@ std::vector<Target> select_targets(const std::vector<std::string>& impl_globs, c
   for (const Impl& impl : registered_impls()) {
     if (!impl.available) continue;
     bool selected = impl_globs.empty();
-    for (const std::string& g : impl_globs) selected |= fnmatch(g.c_str(), impl.name.c_str(), 0) == 0;
+    for (const std::string& g : impl_globs) selected |= impl_matches(impl, g);
     if (!selected) continue;
     for (Kind k : impl.kinds) {
       bool wanted = kinds.empty();

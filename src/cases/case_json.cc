@@ -288,7 +288,7 @@ bool parse_case_text(const std::string& text, const std::string& path, std::vect
     return false;
   }
   for (JsonRecord& r : records.records) {
-    if (is_bucket_count_record(r.value)) continue;
+    if (is_summary_record(r.value)) continue;
     LocatedCase lc;
     lc.line = r.line;
     std::string why;

@@ -168,8 +168,10 @@ bool parse_json_records(const std::string& text, const std::string& path, const 
 }
 
 bool is_bucket_count_record(const nlohmann::json& record) {
-  return record.is_object() && record.contains("record") && record["record"] == "bucket-count";
+  return is_summary_record(record) && record["record"] == "bucket-count";
 }
+
+bool is_summary_record(const nlohmann::json& record) { return record.is_object() && record.contains("record"); }
 
 std::string partial_line_notice(const std::string& path, const JsonRecords& r) {
   if (r.partial_bytes == 0) return "";

@@ -245,7 +245,8 @@ CellsVerdict check_cells(const Impl& impl, const Case& c, const CellsTruth& trut
   for (std::size_t k = 0; k < c.cells.size(); ++k) {
     v.answers.push_back(run_impl(impl, cell_case(c, k), s));
     const ImplAnswer& a = v.answers.back();
-    if (a.outcome != Outcome::answered) return v;  // a crash is the per-case check's finding
+    // A non-answer is never compared: the per-case check reports it, in its own class
+    if (!answered(a)) return v.unanswered = true, v;
     if (claims(c.kind, a)) ++v.claims;
     if (truth.cells[k].boundary != Boundary::none) {
       ++sharing;

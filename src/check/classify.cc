@@ -30,11 +30,10 @@ Mismatches classify_case(const Impl& impl, const Case& c, const CompareOptions& 
   const ImplAnswer got = run_impl(impl, c, s);
   Mismatches m = compare(impl, c, *truth, got, opt);
   // A few salts: rotations by several offsets, scales by several powers of two
-  int broken = 0;
   LazyTruth lazy;
   lazy.reset(c, truth);
   for (std::uint64_t salt : {0, 1, 2, 3, 9, 10})
-    if (!find_inconsistencies(impl, c, lazy, got, salt, s, &broken).empty()) {
+    if (!find_inconsistencies(impl, c, lazy, got, salt, s, nullptr).empty()) {
       m |= Mismatches(Mismatch::inconsistent);
       break;
     }

@@ -41,9 +41,10 @@ Side as_side(Hit h) { return h == Hit::hit ? Side::inside : (h == Hit::boundary 
 /// (nullopt when they cannot tell). One comparison algorithm serves both.
 struct ExactNumbers {
   const Truth& truth;
+  double t_zero_scale = 1;  ///< ray kinds: the unit of a t-error at an exact t = 0 (t_scale_at_zero)
   std::optional<RangePlace> place(const RayRange& r) const { return range_place(truth, r); }
   std::optional<bool> t_exceeds(double got, Lane lane, double max) const {
-    return t_error_ulps(truth.t, got, lane) > max;
+    return t_error_ulps(truth.t, got, lane, t_zero_scale) > max;
   }
   std::optional<bool> lambda_exceeds(const BarycentricAnswer& got, Lane lane, double max) const {
     return barycentric_error_ulps(truth.lambda, got, lane) > max;
@@ -216,8 +217,13 @@ std::optional<Mismatches> compare_lambda(const Impl& impl, const Truth& truth, c
 template <class Numbers>
 std::optional<Mismatches> compare_with(const Impl& impl, const Case& c, const Truth& truth, const Numbers& num,
                                        const ImplAnswer& got, const CompareOptions& opt) {
-  if (got.outcome == Outcome::crashed) return bit(Mismatch::crash);
-  if (got.outcome == Outcome::timed_out) return bit(Mismatch::timeout);
+  // A non-answer is its own class and nothing else: it is never compared
+  switch (got.outcome) {
+    case Outcome::answered: break;
+    case Outcome::crashed: return bit(Mismatch::crash);
+    case Outcome::timed_out: return bit(Mismatch::timeout);
+    case Outcome::refused: return refusal_is_finding(impl) ? bit(Mismatch::refused) : 0;
+  }
   if (is_point_kind(c.kind)) {
     if (int(got.side) < 0 || int(got.side) > 2) return bit(Mismatch::invalid_answer);
     return compare_side(impl.policy, exact_side(truth, impl.fill_rule), got.side);
@@ -232,6 +238,12 @@ std::optional<Mismatches> compare_with(const Impl& impl, const Case& c, const Tr
 }
 
 }  // namespace
+
+bool refusal_is_finding(const Impl& impl) {
+  // Without a declared domain a plugin has not said which inputs it accepts;
+  // with one, every case it is asked lies inside it (domain.h), so it must answer
+  return !impl.domain.everything();
+}
 
 std::string_view name(FlipCause c) { return c == FlipCause::transform_rounding ? "transform-rounding" : "inside-test"; }
 
@@ -257,6 +269,7 @@ bool class_applies(const Impl& impl, Kind k, Mismatch m) {
     case Mismatch::t_error: return is_ray_kind(k);
     case Mismatch::crash:
     case Mismatch::timeout: return !impl.plugin.empty();
+    case Mismatch::refused: return !impl.plugin.empty() && !impl.domain.everything();
     default: return true;
   }
 }
@@ -275,6 +288,7 @@ std::string_view name(Mismatch m) {
     case Mismatch::t_error: return "t-error";
     case Mismatch::crash: return "crash";
     case Mismatch::timeout: return "timeout";
+    case Mismatch::refused: return "refused";
   }
   return "?";
 }
@@ -312,15 +326,26 @@ double barycentric_error_ulps(const std::array<mpq_class, 3>& exact, const Baryc
   return worst;
 }
 
-double t_error_ulps(const mpq_class& exact, double got, Lane lane) {
+double t_scale_at_zero(const Case& c) {
+  const Point3 o = c.ray.origin, d = c.ray.direction;
+  const double reach = std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)});
+  double far = 0;
+  for (Point3 v : c.polygon3) far = std::max({far, std::fabs(v.x - o.x), std::fabs(v.y - o.y), std::fabs(v.z - o.z)});
+  const double extent = far / reach;
+  return std::isfinite(extent) && extent > 0 ? extent : 1;
+}
+
+double t_error_ulps(const mpq_class& exact, double got, Lane lane, double zero_scale) {
   if (!std::isfinite(got)) return std::numeric_limits<double>::infinity();
   const mpq_class err = abs(mpq_class(got) - exact);  // exactly, then rounded once
-  return err.get_d() / lane_ulp(exact.get_d(), lane);
+  // An ulp of 0 is the smallest subnormal: at t = 0 the unit is an ulp of the ray's extent instead
+  return err.get_d() / lane_ulp(sgn(exact) == 0 ? zero_scale : exact.get_d(), lane);
 }
 
 Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
                    const CompareOptions& opt) {
-  return *compare_with(impl, c, truth, ExactNumbers{truth}, got, opt);
+  const double zero_scale = is_ray_kind(c.kind) ? t_scale_at_zero(c) : 1;
+  return *compare_with(impl, c, truth, ExactNumbers{truth, zero_scale}, got, opt);
 }
 
 std::optional<Mismatches> compare_quick(const Impl& impl, const Case& c, const QuickTruth& quick, const ImplAnswer& got,

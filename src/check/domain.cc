@@ -85,6 +85,52 @@ bool nondegenerate(const Polygon2& p) {
   return false;
 }
 
+/// r on the closed segment pq (exactly: collinear, within its box).
+bool on_segment(Point2 p, Point2 q, Point2 r) {
+  return exact_orientation(p, q, r) == Orientation::zero && std::fmin(p.x, q.x) <= r.x && r.x <= std::fmax(p.x, q.x) &&
+         std::fmin(p.y, q.y) <= r.y && r.y <= std::fmax(p.y, q.y);
+}
+
+/// Rings a and b (simple each) meet at most at one point, where neither
+/// crosses the other: every contact is then a vertex of one ring on the other.
+bool touch_at_most_once(const Polygon2& a, const Polygon2& b) {
+  std::vector<Point2> contacts;
+  const auto note = [&](Point2 p) {
+    for (Point2 q : contacts)
+      if (q.x == p.x && q.y == p.y) return;
+    contacts.push_back(p);
+  };
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      const Point2 p = a[i], q = a[(i + 1) % a.size()], r = b[j], s = b[(j + 1) % b.size()];
+      if (!segments_meet(p, q, r, s)) continue;
+      // A contact that is no endpoint of either edge is a crossing
+      const bool at_vertex = on_segment(p, q, r) || on_segment(p, q, s) || on_segment(r, s, p) || on_segment(r, s, q);
+      if (!at_vertex) return false;
+      // Two endpoints on the other edge: the edges overlap along a line
+      const int ends = on_segment(p, q, r) + on_segment(p, q, s) + on_segment(r, s, p) + on_segment(r, s, q);
+      const bool shared_end = (p == r || p == s || q == r || q == s);
+      if (ends > (shared_end ? 2 : 1)) return false;
+      for (Point2 v : {p, q})
+        if (on_segment(r, s, v)) note(v);
+      for (Point2 v : {r, s})
+        if (on_segment(p, q, v)) note(v);
+      if (contacts.size() > 1) return false;
+    }
+  return true;
+}
+
+/// The OGC rules on a multipolygon's rings (each already valid on its own).
+bool valid_rings(const Case& c) {
+  const std::size_t n = ring_count(c);
+  std::vector<Polygon2> rings;
+  for (std::size_t k = 0; k < n; ++k) rings.push_back(ring_case(c, k).polygon2);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (!touch_at_most_once(rings[i], rings[j])) return false;
+  return true;
+}
+
 }  // namespace
 
 bool float_exact(const Case& c) {
@@ -102,7 +148,7 @@ bool in_domain(const Domain& d, const Case& c) {
   if (c.kind == Kind::point_in_multipolygon) {  // every ring, each judged as a polygon of its own
     for (std::size_t k = 0; k < ring_count(c); ++k)
       if (!in_domain(d, ring_case(c, k))) return false;
-    return true;
+    return !d.valid || valid_rings(c);
   }
   for (double v : case_coordinates(c)) {
     if (d.finite && !std::isfinite(v)) return false;

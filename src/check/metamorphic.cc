@@ -60,17 +60,20 @@ bool rewrite_case(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
   for (Point3& p : out->polygon3) ok = ok && scale_exact(p.x, k) && scale_exact(p.y, k) && scale_exact(p.z, k);
   if (is_point_kind(c.kind))
     ok = ok && scale_exact(out->query2.x, k) && scale_exact(out->query2.y, k);
-  else
+  else  // the direction too, so that t is unchanged: a declared t range keeps the exact answer
     ok = ok && scale_exact(out->ray.origin.x, k) && scale_exact(out->ray.origin.y, k) &&
-         scale_exact(out->ray.origin.z, k);
+         scale_exact(out->ray.origin.z, k) && scale_exact(out->ray.direction.x, k) &&
+         scale_exact(out->ray.direction.y, k) && scale_exact(out->ray.direction.z, k);
   return ok;
 }
 
 std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c, LazyTruth& truth,
-                                                const ImplAnswer& got, std::uint64_t salt, Scratch& s, int* broken) {
+                                                const ImplAnswer& got, std::uint64_t salt, Scratch& s,
+                                                std::vector<Inconsistency>* broken) {
   std::vector<Inconsistency> out;
   const bool ray = is_ray_kind(c.kind);
   if (!ray && !is_point_kind(c.kind)) return out;
+  if (!answered(got)) return out;  // a non-answer is never compared, not even with itself
   const auto exact = [&](const Truth& t) {
     return ray ? int(exact_hit(t, impl.fill_rule, impl.t_range)) : int(exact_side(t, impl.fill_rule));
   };
@@ -88,11 +91,12 @@ std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c,
   for (Rewrite r : kAllRewrites) {
     if (!rewrite_case(c, r, salt, &rc) || !in_contract(impl, rc)) continue;
     const ImplAnswer again = run_impl(impl, rc, s);
+    if (!answered(again)) continue;  // a non-answer: nothing to compare
     if (ray ? again.ray.hit == got.ray.hit : again.side == got.side) continue;
     if (!comparable(truth.full())) return out;
     Truth rt = cgal_truth(rc);
     if (exact(rt) != exact(truth.full())) {
-      ++*broken;
+      if (broken) broken->push_back({r, rc, std::move(rt), again});
       continue;
     }
     out.push_back({r, rc, std::move(rt), again});

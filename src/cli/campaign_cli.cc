@@ -111,6 +111,9 @@ bool make_request(const CampaignFlags& f, bool is_fuzz, RunRequest* rq, std::str
   rq->log_all = f.log_all;
   rq->log_examples = f.log_examples;
   rq->baseline = f.baseline;
+  // A baseline is compared like for like: its seed and case count, unless the command line says otherwise
+  rq->seed_from_baseline = !f.baseline.empty() && f.seed_option->count() == 0;
+  rq->cases_from_baseline = !f.baseline.empty() && f.seconds_option->count() == 0 && f.cases == 0;
   rq->checkpoint = is_fuzz ? f.checkpoint : "";
   rq->resume = f.resume;
   rq->outputs = OutputPaths{f.report, f.markdown, f.sarif, f.junit, f.html};
@@ -176,10 +179,12 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_option("--impl", f.impls, "implementation name or glob (repeatable)");
   add_plugin_options(sub, f.plugin, false);
   sub->add_option("--test", f.test, "test kind, e.g. point-in-polygon");
-  sub->add_option("--seed", f.seed, "campaign seed");
-  sub->add_option("--seconds", f.seconds,
-                  "wall-clock budget of the whole run, minimization included (the campaign stops at 90% of it)")
-      ->check(CLI::Range(0.0, 1e7));
+  f.seed_option = sub->add_option("--seed", f.seed, "campaign seed (with --baseline: the baseline's)");
+  f.seconds_option =
+      sub->add_option("--seconds", f.seconds,
+                      "time budget of the campaign and the minimizer (the campaign stops at 90% of it); start-up, "
+                      "plugin probes and writing the outputs come on top")
+          ->check(CLI::Range(0.0, 1e7));
   sub->add_option("--cases", f.cases, "cases per kind (overrides --seconds; deterministic)")
       ->check(CLI::Range(std::uint64_t(0), std::uint64_t(1) << 48));
   sub->add_option("--jobs", f.jobs, "threads (default: all cores)")->check(CLI::Range(0, 1024));
@@ -195,7 +200,8 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_option("--log-examples", f.log_examples, "records kept per bucket in the log (default 8)")
       ->check(CLI::Range(std::size_t(1), std::size_t(1) << 20));
   sub->add_option("--baseline", f.baseline,
-                  "an earlier --report: list new, unchanged and fixed buckets; exit 1 only for new ones");
+                  "an earlier --report: list new, unchanged and fixed buckets; exit 1 only for new ones. Without "
+                  "--seconds and --cases it reruns the baseline's seed and case count (reproducible)");
   sub->add_option("--html", f.html, "write one self-contained HTML report (buckets, witnesses, danger maps)");
   sub->add_option("--markdown", f.markdown, "write a Markdown summary (for a pull-request comment)");
   sub->add_option("--sarif", f.sarif, "write SARIF 2.1.0 (for code scanning)");
@@ -243,8 +249,11 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
     return ExitCode::internal_error;
   }
   if (out.status == RunStatus::oracle_disagreement) {
-    fmt::print(stderr, "polyaudit: INTERNAL ERROR: {} oracle disagreements (the two exact oracles differ)\n",
-               out.result.oracle_disagreements);
+    fmt::print(stderr,
+               "polyaudit: INTERNAL ERROR: {} oracle disagreements (the two exact oracles differ); the first {} "
+               "with both truths in the report's oracle_disagreement_cases{}\n",
+               out.result.oracle_disagreements, out.result.disagreements.size(),
+               f.log.empty() ? "" : fmt::format(" and as oracle-disagreement records in {}", f.log));
     return ExitCode::internal_error;
   }
   if (!f.html.empty()) fmt::print("polyaudit: wrote HTML report {}\n", f.html);

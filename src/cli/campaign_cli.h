@@ -15,6 +15,7 @@ struct CampaignFlags {
   std::string test;
   std::uint64_t seed = 1;
   double seconds = 30;
+  CLI::Option *seed_option = nullptr, *seconds_option = nullptr;  ///< given on the command line?
   std::uint64_t cases = 0;
   int jobs = 0;
   double max_ulps = -1;  ///< -1: not given (8)

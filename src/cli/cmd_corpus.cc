@@ -89,7 +89,7 @@ std::function<ExitCode()> setup_replay(CLI::App* sub) {
   sub->add_option("path", *target, "a corpus file or directory")->required();
   add_plugin_options(sub, *plugin, true);
   return [target, plugin] {
-    if (!load_plugins(*plugin)) return ExitCode::usage_or_input_error;
+    if (!load_plugins(*plugin, false)) return ExitCode::usage_or_input_error;
     const auto files = corpus_files(*target);
     if (files.empty()) {
       fmt::print(stderr, "polyaudit: {}: no corpus files\n", *target);
@@ -103,10 +103,13 @@ std::function<ExitCode()> setup_replay(CLI::App* sub) {
         fmt::print(stderr, "polyaudit: {}\n", err);
         return ExitCode::usage_or_input_error;
       }
-      const std::vector<Difference> diff = replay_entry(e);
-      for (const Difference& d : diff)
-        fmt::print("replay: {}: {}: expected {}, received {}\n", path, d.field, d.recorded, d.received);
-      if (!diff.empty()) ++differing;
+      bool differs = false;
+      for (const Difference& d : replay_entry(e)) {
+        fmt::print("replay: {}: {}: expected {}, received {}{}\n", path, d.field, d.recorded, d.received,
+                   d.informative ? " (informative: a built-in beside the plugins)" : "");
+        differs |= !d.informative;
+      }
+      if (differs) ++differing;
     }
     fmt::print("replay: {} entries, {} differ\n", files.size(), differing);
     return differing ? ExitCode::mismatches_found : ExitCode::ok;

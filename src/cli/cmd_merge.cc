@@ -66,6 +66,10 @@ bool add_log(const std::string& path, Merge& m, std::string* err) {
       last_count[r.value["bucket"].get<std::string>()] = r.value;
       continue;
     }
+    if (is_summary_record(r.value)) {  // an oracle disagreement: kept as it is, for investigation
+      m.text += r.value.dump() + "\n";
+      continue;
+    }
     if (!r.value.contains("signature") || !r.value["signature"].is_string())
       return bad("field 'signature': missing or not a string");
     ++m.records;

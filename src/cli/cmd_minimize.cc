@@ -63,9 +63,8 @@ std::function<ExitCode()> setup_minimize(CLI::App* sub) {
       fmt::print("minimized: {} ({} evaluations) {}\n", fmt::join(mismatch_names(m.classes), ","), m.evaluations,
                  case_to_json(m.value).dump());
       fmt::print("exact: {}\n", truth_to_json(m.truth, impl->fill_rule).dump());
-      if (rc == ExitCode::ok) rc = ExitCode::mismatches_found;
     }
-    return rc;
+    return rc;  // a minimized witness is the command succeeding: exit 0
   };
 }
 

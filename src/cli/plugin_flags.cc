@@ -74,13 +74,19 @@ bool make_plugin_request(const PluginFlags& f, std::optional<Kind> kind, PluginR
   return err->empty();
 }
 
-bool load_plugins(const PluginFlags& f) {
+bool load_plugins(const PluginFlags& f, bool probe) {
   PluginRequest rq;
   std::string err;
   std::optional<Kind> kind;
   if (!f.test.empty() && !(kind = parse_kind(f.test))) err = fmt::format("--test: unknown kind '{}'", f.test);
   std::vector<const Impl*> loaded;
-  if (!err.empty() || !make_plugin_request(f, kind, &rq, &err) || !register_plugins(rq, &loaded, &err)) {
+  std::vector<std::string> notices;
+  if (err.empty() && make_plugin_request(f, kind, &rq, &err)) {
+    rq.probe = probe;
+    register_plugins(rq, &loaded, &err, &notices);
+  }
+  for (const std::string& n : notices) fmt::print(stderr, "polyaudit: {}\n", n);
+  if (!err.empty()) {
     fmt::print(stderr, "polyaudit: {}\n", err);
     return false;
   }

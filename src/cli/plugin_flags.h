@@ -29,7 +29,8 @@ void add_plugin_options(CLI::App* sub, PluginFlags& f, bool with_test);
 bool make_plugin_request(const PluginFlags& f, std::optional<Kind> kind, PluginRequest* rq, std::string* err);
 
 /// For the commands that are not campaigns: registers the plugins the flags
-/// name. On a problem, prints it and returns false (exit 2).
-bool load_plugins(const PluginFlags& f);
+/// name. On a problem, prints it and returns false (exit 2). `probe`: check
+/// each signature on trivial cases (replay does not: it reports, never refuses).
+bool load_plugins(const PluginFlags& f, bool probe = true);
 
 }  // namespace polyaudit::cli

@@ -155,8 +155,10 @@ std::vector<Difference> replay_entry(const CorpusEntry& e) {
   Scratch s;
   for (auto it = e.answers.begin(); it != e.answers.end(); ++it) {
     const Impl* impl = find_impl(it.key());
+    // A plugin entry requires its plugins' answers; beside them a built-in's is for information
+    const bool informative = !e.contracts.empty() && !e.contracts.contains(it.key());
     if (!impl) {
-      out.push_back({"answers." + it.key(), it->dump(), "(no such implementation)"});
+      out.push_back({"answers." + it.key(), it->dump(), "(no such implementation)", informative});
       continue;
     }
     if (!impl->available) continue;
@@ -165,7 +167,7 @@ std::vector<Difference> replay_entry(const CorpusEntry& e) {
       continue;
     }
     const json got = recorded_answer(*impl, e.value, s);
-    if (got != *it) out.push_back({"answers." + it.key(), it->dump(), got.dump()});
+    if (got != *it) out.push_back({"answers." + it.key(), it->dump(), got.dump(), informative});
   }
   return out;
 }

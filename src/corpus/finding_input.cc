@@ -20,7 +20,7 @@ bool read_findings(const std::string& path, std::vector<RecordedFinding>* out, s
   if (records.layout == JsonLayout::document && is_report(records.records[0].value))
     return findings_from_report(records.records[0].value, path, out, err);
   for (const JsonRecord& r : records.records) {
-    if (is_bucket_count_record(r.value)) continue;
+    if (is_summary_record(r.value)) continue;
     // A corpus entry names its finding in "found_by"; a log record is its own origin
     const bool entry = r.value.is_object() && r.value.contains("found_by") && r.value["found_by"].is_object();
     RecordedFinding f;

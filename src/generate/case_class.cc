@@ -45,6 +45,8 @@ std::string_view name(CaseClass c) {
     case CaseClass::hole_on_outer: return "hole-on-outer";
     case CaseClass::island: return "island";
     case CaseClass::zero_area_ring: return "zero-area-ring";
+    case CaseClass::repeated_ring: return "repeated-ring";
+    case CaseClass::closed_ring: return "closed-ring";
   }
   return "?";
 }

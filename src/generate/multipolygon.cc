@@ -32,7 +32,7 @@ Layout layout(Rng& rng) {
   l.outer = rectangle(0, 0, w, h);
   const std::int64_t x0 = rng.range(1, w / 4), x1 = rng.range(w / 2, w - 1), y0 = rng.range(1, h / 4),
                      y1 = rng.range(h / 2, h - 1);
-  switch (rng.below(6)) {
+  switch (rng.below(7)) {
     case 0:  // one plain hole
       l.inner.push_back(reversed(rectangle(x0, y0, x1, y1)));
       break;
@@ -58,6 +58,11 @@ Layout layout(Rng& rng) {
       l.inner.push_back(reversed(rectangle(x0, y0, (x0 + x1) / 2, y1)));
       l.inner.push_back(reversed(rectangle((x0 + x1) / 2, y0, x1, y1)));
       break;
+    case 5:  // the same hole twice: even-odd and non-zero both count it twice
+      l.inner.push_back(reversed(rectangle(x0, y0, x1, y1)));
+      l.inner.push_back(l.inner.back());
+      add(l.classes, CaseClass::repeated_ring);
+      break;
     default: {  // a ring of zero area: collinear, or a repeated vertex
       const IPoint a{x0, y0}, b{x1, y1};
       l.inner.push_back(Ring{a, b, {2 * b.first - a.first, 2 * b.second - a.second}});
@@ -78,13 +83,16 @@ MultipolygonShape make_multipolygon(Rng& rng) {
   std::int64_t m[2][2] = {{1, 0}, {0, 1}};
   if (rng.chance(2, 3)) m[0][1] = rng.range(-2, 2), m[1][0] = rng.chance(1, 2) ? 0 : rng.range(-1, 1);
   if (m[0][0] * m[1][1] - m[0][1] * m[1][0] == 0) m[1][0] = 0;
-  const bool flip = rng.chance(1, 4);  // against GeoJSON's orientation: the non-zero rule sees winding -1
+  const bool flip = rng.chance(1, 4);    // against GeoJSON's orientation: the non-zero rule sees winding -1
+  const bool closed = rng.chance(1, 6);  // GeoJSON's closed rings: a zero-length closing edge
   MultipolygonShape s;
   s.classes = l.classes;
   if (flip) add(s.classes, CaseClass::clockwise);
+  if (closed) add(s.classes, CaseClass::closed_ring);
   auto emit = [&](const Ring& r) {
     Ring ring = flip ? reversed(r) : r;
     std::rotate(ring.begin(), ring.begin() + std::ptrdiff_t(rng.below(ring.size())), ring.end());
+    if (closed) ring.push_back(ring.front());
     for (auto [x, y] : ring) s.xy.push_back({double(m[0][0] * x + m[0][1] * y), double(m[1][0] * x + m[1][1] * y)});
     s.ring_start.push_back(s.xy.size());
   };

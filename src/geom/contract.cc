@@ -93,6 +93,8 @@ std::optional<Domain> parse_domain(std::string_view s, std::string* err) {
       d.nondegenerate = true;
     } else if (item == "finite") {
       d.finite = true;
+    } else if (item == "valid") {
+      d.valid = d.simple = d.nondegenerate = true;
     } else if (item.rfind("magnitude=", 0) == 0) {
       const std::string_view range = item.substr(10);
       const std::size_t dots = range.find("..");
@@ -104,7 +106,8 @@ std::optional<Domain> parse_domain(std::string_view s, std::string* err) {
       }
       d.min_magnitude = *lo, d.max_magnitude = *hi;
     } else {
-      *err = fmt::format("domain item '{}': expected simple, convex, nondegenerate, finite or magnitude=A..B", item);
+      *err = fmt::format("domain item '{}': expected simple, convex, nondegenerate, valid, finite or magnitude=A..B",
+                         item);
       return std::nullopt;
     }
     items.emplace_back(item);

@@ -1,5 +1,7 @@
 #include "polyaudit/impl/registry.h"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 
 #include "lanes.h"
@@ -56,6 +58,44 @@ const Impl* find_impl(std::string_view n) {
   for (const Impl& i : registered_impls())
     if (i.name == n) return &i;
   return nullptr;
+}
+
+bool impl_matches(const Impl& impl, const std::string& glob) {
+  // An algorithm without its lane means every lane: crossing-parity is crossing-parity/*
+  return fnmatch(glob.c_str(), impl.name.c_str(), 0) == 0 || fnmatch(glob.c_str(), impl.algorithm.c_str(), 0) == 0;
+}
+
+namespace {
+/// Levenshtein distance, for the names nearest a mistyped one.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+std::vector<std::string> nearest_impl_names(std::string_view wanted, std::size_t n) {
+  std::vector<std::pair<std::size_t, std::string>> scored;
+  std::vector<std::string> seen;
+  for (const Impl& i : registered_impls())
+    for (const std::string& candidate : {i.algorithm, i.name}) {
+      if (std::find(seen.begin(), seen.end(), candidate) != seen.end()) continue;
+      seen.push_back(candidate);
+      scored.emplace_back(edit_distance(wanted, candidate), candidate);
+    }
+  std::sort(scored.begin(), scored.end());
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < scored.size() && k < n; ++k) out.push_back(scored[k].second);
+  return out;
 }
 
 bool applies(const Impl& impl, Kind k) {

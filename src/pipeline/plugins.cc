@@ -97,7 +97,8 @@ std::optional<bool> parse_scalar(std::string_view s) {
   return std::nullopt;
 }
 
-bool register_plugins(const PluginRequest& rq, std::vector<const Impl*>* out, std::string* err) {
+bool register_plugins(const PluginRequest& rq, std::vector<const Impl*>* out, std::string* err,
+                      std::vector<std::string>* notices) {
   if (rq.specs.empty()) return true;
   if (rq.timeout_ms <= 0) return *err = "--timeout-ms must be positive", false;
   if (rq.memory_mb < 0) return *err = "--plugin-memory must be positive", false;
@@ -116,7 +117,11 @@ bool register_plugins(const PluginRequest& rq, std::vector<const Impl*>* out, st
       if (!settle_contract(rq, e, &contract, &why)) return *err = fmt::format("{}: {}", label, why), false;
       const Impl impl = make_plugin_impl(e, entry_name(spec, e), contract);
       if (find_impl(impl.name)) return *err = fmt::format("{}: the name '{}' is taken", label, impl.name), false;
-      if (!check_signature(impl, &why)) return *err = fmt::format("{}: {}", label, why), false;
+      if (rq.probe) {
+        const SignatureCheck probe = check_signature(impl);
+        if (!probe.refusal.empty()) return *err = fmt::format("{}: {}", label, probe.refusal), false;
+        if (!probe.trivial_failure.empty() && notices) notices->push_back(probe.trivial_failure);
+      }
       out->push_back(&register_implementation(impl));
     }
   }

@@ -36,7 +36,7 @@ bool Recorder::open(const RunEvents& ev, std::string* err) {
     JsonRecords log;
     if (!read_jsonl(rq_.log, &log, err)) return false;
     for (const JsonRecord& r : log.records) {
-      if (is_bucket_count_record(r.value)) continue;
+      if (is_summary_record(r.value)) continue;
       if (!r.value.contains("signature") || !r.value["signature"].is_string()) {
         *err = fmt::format("{}:{}: field 'signature': missing or not a string", rq_.log, r.line);
         return false;
@@ -119,7 +119,7 @@ void Recorder::write_checkpoint_at(std::uint64_t blocks) {
   checkpointed_ = blocks;
 }
 
-void Recorder::finish(std::uint64_t blocks_done) {
+void Recorder::finish(std::uint64_t blocks_done, const std::vector<Disagreement>& disagreements) {
   std::lock_guard<std::mutex> lock(mu_);
   if (failed_) return;
   if (!rq_.checkpoint.empty())
@@ -136,6 +136,8 @@ void Recorder::finish(std::uint64_t blocks_done) {
     r["examples"] = b.examples;
     if (!log_.write(r)) return fail(rq_.log, log_.error());
   }
+  for (const Disagreement& d : disagreements)
+    if (!log_.write(disagreement_record(d))) return fail(rq_.log, log_.error());
 }
 
 void Recorder::fail(const std::string& file, const std::string& why) {

@@ -2,10 +2,12 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <mutex>
 #include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "polyaudit/minimize/witnesses.h"
 #include "polyaudit/pipeline/recorder.h"
@@ -21,6 +23,34 @@ RunOutcome fail(RunStatus status, std::string error) {
   out.status = status;
   out.error = std::move(error);
   return out;
+}
+
+/// "--impl X: no implementation matches; nearest: ..." for the first glob
+/// that matches nothing, or "".
+std::string unmatched_impl_glob(const std::vector<std::string>& globs) {
+  for (const std::string& g : globs) {
+    const auto& all = registered_impls();
+    if (std::any_of(all.begin(), all.end(), [&](const Impl& i) { return i.available && impl_matches(i, g); })) continue;
+    return fmt::format("--impl {}: no implementation matches; nearest: {} (see `polyaudit list`)", g,
+                       fmt::join(nearest_impl_names(g, 4), ", "));
+  }
+  return "";
+}
+
+/// A baseline run compared like for like: the baseline's seed and case
+/// count where the request leaves them open; a timed comparison is warned about.
+void settle_baseline_run(const RunRequest& rq, const Baseline& b, const RunEvents& ev, CampaignOptions* opt) {
+  if (rq.seed_from_baseline && b.seed) opt->seed = *b.seed;
+  if (rq.cases_from_baseline && b.cases_per_kind) {
+    opt->cases = b.cases_per_kind;
+    return;
+  }
+  if (opt->cases != 0 || !ev.on_notice) return;
+  ev.on_notice(fmt::format(
+      "--baseline on a timed run{}: a faster or slower run reaches other, rarer buckets, so 'new' buckets may be "
+      "rarer ones, not regressions; record the baseline with --cases N and rerun without --seconds to compare like "
+      "for like",
+      rq.cases_from_baseline ? " (the baseline was timed, so there is no case count to rerun)" : ""));
 }
 
 }  // namespace
@@ -45,14 +75,22 @@ RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
     if (!read_baseline(rq.baseline, &*out.baseline, &err)) return fail(RunStatus::input_error, "--baseline: " + err);
   }
   std::vector<const Impl*> plugins;
-  if (!register_plugins(rq.plugins, &plugins, &err)) return fail(RunStatus::input_error, err);
+  std::vector<std::string> notices;
+  if (!register_plugins(rq.plugins, &plugins, &err, &notices)) return fail(RunStatus::input_error, err);
+  if (ev.on_notice)
+    for (const std::string& n : notices) ev.on_notice(n);
   std::vector<std::string> globs = rq.impl_globs;
-  // Plugins are audited with the --impl selection, never instead of it
-  if (!rq.plugins.specs.empty()) globs.push_back("plugin:*");
+  // Plugins are audited with the --impl selection, never instead of it, unless --impl names plugins itself
+  const bool names_plugins =
+      std::any_of(globs.begin(), globs.end(), [](const std::string& g) { return g.rfind("plugin:", 0) == 0; });
+  if (!rq.plugins.specs.empty() && !names_plugins) globs.push_back("plugin:*");
+  if (const std::string unmatched = unmatched_impl_glob(rq.impl_globs); !unmatched.empty())
+    return fail(RunStatus::input_error, unmatched);
   out.targets = select_targets(globs, rq.kind ? std::vector<Kind>{*rq.kind} : std::vector<Kind>{});
   if (out.targets.empty())
     return fail(RunStatus::input_error, "no implementation matches --impl/--test (see `polyaudit list`)");
   CampaignOptions opt = rq.campaign;
+  if (out.baseline) settle_baseline_run(rq, *out.baseline, ev, &opt);
   CheckpointState resumed;
   if (rq.resume && !rq.checkpoint.empty() && !read_checkpoint(rq.checkpoint, opt, &resumed, &err))
     return fail(RunStatus::input_error, err);
@@ -78,7 +116,7 @@ RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
           start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(rq.campaign.seconds));
     minimize_witnesses(out.targets, out.result, mo, opt.jobs);
   }
-  recorder.finish(out.result.blocks_done);
+  recorder.finish(out.result.blocks_done, out.result.disagreements);
   const Baseline* baseline = out.baseline ? &*out.baseline : nullptr;
   if (!recorder.error().empty())
     out.status = RunStatus::output_error, out.error = recorder.error();

@@ -1,6 +1,7 @@
 #include "polyaudit/plugin_host/plugin_host.h"
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,6 +21,7 @@
 #include "polyaudit/cases/hexfloat.h"
 #include "polyaudit/geom/affine.h"
 #include "polyaudit/geom/project.h"
+#include "polyaudit/plugin.h"
 
 namespace polyaudit {
 namespace {
@@ -80,6 +82,7 @@ ImplAnswer answer_of(Kind kind, Outcome outcome, const Reply& r, int exit_status
   a.outcome = outcome;
   if (outcome == Outcome::crashed) a.exit_status = exit_status;
   if (outcome != Outcome::answered) return a;
+  if (r.ret == POLYAUDIT_REFUSED) return a.outcome = Outcome::refused, a;
   if (is_point_kind(kind)) {
     a.side = side_of(r.ret);
   } else if (is_ray_kind(kind)) {
@@ -181,6 +184,21 @@ class ProcessCaller : public ExternalCaller {
 
 std::unique_ptr<ExternalCaller> make_caller() { return std::make_unique<ProcessCaller>(); }
 
+/// Every capture file of this run, for the clean-up at exit.
+std::vector<std::string>& capture_files() {
+  static std::vector<std::string> files;
+  return files;
+}
+
+/// At exit: a capture file that holds nothing is removed (one per plugin and
+/// run piled up in $TMPDIR otherwise); one with output stays, for the user.
+void remove_empty_captures() {
+  for (const std::string& path : capture_files()) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_size == 0) ::unlink(path.c_str());
+  }
+}
+
 /// Where a plugin's stdout and stderr go: $POLYAUDIT_PLUGIN_OUTPUT_DIR, else
 /// $TMPDIR, else /tmp; one file per plugin and run.
 std::string output_capture_path(const std::string& impl_name) {
@@ -232,16 +250,25 @@ PluginEntry entry_of(const std::string& path, const json& e) {
   return out;
 }
 
+/// A t inside the range r for the trivial ray cases: 2 when r holds it, else
+/// a float-exact value well inside r.
+double trivial_t(const RayRange& r) {
+  if (r.min < 2 && 2 <= r.max) return 2;
+  const double t = std::isfinite(r.max) ? r.min / 2 + r.max / 2 : 2 * r.min + 2;
+  return double(float(t)) > r.min && double(float(t)) <= r.max ? double(float(t)) : t;
+}
+
 /// Trivial, float-exact cases of a kind, far from every boundary: a point
-/// inside (at (1, 1), t = 2 for rays, lambda = (1/2, 1/4, 1/4)), then one outside.
-std::vector<Case> trivial_cases(Kind kind) {
+/// inside (at (1, 1), a hit at trivial_t for rays, lambda = (1/2, 1/4,
+/// 1/4)), then one outside.
+std::vector<Case> trivial_cases(Kind kind, const RayRange& range) {
   std::vector<Case> out;
   for (const double q : {1.0, 9.0}) {
     Case c;
     c.kind = kind;
-    if (is_ray_kind(kind)) {
+    if (is_ray_kind(kind)) {  // the plane z = 0 from height t, straight down
       c.polygon3 = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}};
-      c.ray = Ray3{{q, 1, 2}, {0, 0, -1}};
+      c.ray = Ray3{{q, 1, trivial_t(range)}, {0, 0, -1}};
     } else if (kind == Kind::affine_barycentric) {
       c.polygon3 = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}};
       c.query3 = {q, 1, 0};
@@ -258,19 +285,28 @@ std::vector<Case> trivial_cases(Kind kind) {
   return out;
 }
 
-/// Why a trivial answer cannot come from the kind's signature ("" if it
-/// can): out of range, or wrong where no rounding can make it wrong.
-std::string implausible(Kind kind, bool inside, const ImplAnswer& a) {
-  if (a.outcome != Outcome::answered) return a.outcome == Outcome::crashed ? "it crashed" : "it timed out";
+/// Why an answer cannot come from the kind's signature ("" if it can): a
+/// return code outside the kind's answer set (the refusal code is in it).
+std::string out_of_range(Kind kind, const ImplAnswer& a) {
+  if (!answered(a)) return "";
+  if (is_point_kind(kind) && (int(a.side) < 0 || int(a.side) > 2))
+    return fmt::format("it returned {}", int(a.side) - 100);
+  if (is_ray_kind(kind) && (int(a.ray.hit) < 0 || int(a.ray.hit) > 2))
+    return fmt::format("it returned {}", int(a.ray.hit) - 100);
+  return "";
+}
+
+/// How a valid answer on a trivial case is wrong ("" if it is right, up to
+/// a rounding no trivial case can have).
+std::string wrong_on_trivial(Kind kind, bool inside, double t, const ImplAnswer& a) {
+  if (!answered(a)) return "";
   if (is_point_kind(kind)) {
-    if (int(a.side) < 0 || int(a.side) > 2) return fmt::format("it returned {}", int(a.side) - 100);
     if (a.side != (inside ? Side::inside : Side::outside))
       return fmt::format("it answered {}, where the answer is {}", name(a.side), inside ? "inside" : "outside");
   } else if (is_ray_kind(kind)) {
-    if (int(a.ray.hit) < 0 || int(a.ray.hit) > 2) return fmt::format("it returned {}", int(a.ray.hit) - 100);
-    if ((a.ray.hit != Hit::miss) != inside || (inside && !(std::fabs(a.ray.t - 2) < 1e-3)))
+    if ((a.ray.hit != Hit::miss) != inside || (inside && !(std::fabs(a.ray.t - t) < 1e-3 * t)))
       return fmt::format("it answered {} (t = {}), where the answer is {}", name(a.ray.hit), a.ray.t,
-                         inside ? "a hit at t = 2" : "a miss");
+                         inside ? fmt::format("a hit at t = {}", t) : std::string("a miss"));
   } else {
     const std::array<double, 3> exact = inside ? std::array{0.5, 0.25, 0.25} : std::array{-1.5, 2.25, 0.25};
     for (int k = 0; k < 3; ++k)
@@ -278,6 +314,21 @@ std::string implausible(Kind kind, bool inside, const ImplAnswer& a) {
         return fmt::format("its lambda is not ({}, {}, {})", exact[0], exact[1], exact[2]);
   }
   return "";
+}
+
+/// "the point (1, 1) inside the triangle (0,0), (4,0), (0,4)": a trivial case in words.
+std::string describe_trivial(const Case& c) {
+  if (is_ray_kind(c.kind))
+    return fmt::format("the ray from ({}, {}, {}) straight down onto the triangle (0,0,0), (4,0,0), (0,4,0)",
+                       c.ray.origin.x, c.ray.origin.y, c.ray.origin.z);
+  if (c.kind == Kind::affine_barycentric || c.kind == Kind::barycentric)
+    return fmt::format("the point ({}, {}) and the triangle (0,0), (4,0), (0,4)",
+                       c.kind == Kind::barycentric ? c.query2.x : c.query3.x,
+                       c.kind == Kind::barycentric ? c.query2.y : c.query3.y);
+  if (c.kind == Kind::point_in_multipolygon)
+    return fmt::format("the point ({}, {}) and the square (0,0)..(8,8) with the hole (2,2)..(6,6)", c.query2.x,
+                       c.query2.y);
+  return fmt::format("the point ({}, {}) and the triangle (0,0), (4,0), (0,4)", c.query2.x, c.query2.y);
 }
 
 }  // namespace
@@ -331,31 +382,44 @@ Impl make_plugin_impl(const PluginEntry& entry, const std::string& name, const P
   i.plugin = entry.path;
   i.plugin_entry = entry.entry;
   i.plugin_output = output_capture_path(i.name);
+  if (capture_files().empty()) std::atexit(remove_empty_captures);
+  capture_files().push_back(i.plugin_output);
   // The first stage of an affine pipeline, for a barycentric plugin (and for flip provenance)
   if (contract.kind == Kind::affine_barycentric)
     i.affine_transform = contract.single ? transform_in_float : transform_in_double;
   return i;
 }
 
-bool check_signature(const Impl& impl, std::string* err) {
+SignatureCheck check_signature(const Impl& impl) {
+  SignatureCheck out;
   ProcessCaller caller;
   const Kind kind = impl.kinds.front();
-  // The trivial cases are simple, convex and finite, with coordinates of magnitude 1 to 9: only a
-  // declared magnitude range can exclude them
-  const bool asked = impl.domain.min_magnitude <= 1 && impl.domain.max_magnitude >= 9;
+  // The trivial cases are simple, convex, valid and finite, with coordinates of magnitude 1 to 9: only
+  // a declared magnitude range can exclude them
+  if (!(impl.domain.min_magnitude <= 1 && impl.domain.max_magnitude >= 9)) return out;
+  const double t = trivial_t(impl.t_range);
+  const std::string signature = fmt::format("the {} signature of include/polyaudit/plugin.h ({})", name(kind),
+                                            impl.lane == Lane::float32 ? "float" : "double");
   bool inside = true;
-  for (const Case& c : trivial_cases(kind)) {
-    const std::string why = asked ? implausible(kind, inside, caller.call(impl, c)) : "";
+  int non_answers = 0, cases = 0;
+  for (const Case& c : trivial_cases(kind, impl.t_range)) {
+    const ImplAnswer a = caller.call(impl, c);
+    ++cases;
+    if (const std::string why = out_of_range(kind, a); !why.empty()) {
+      out.refusal =
+          fmt::format("{} ({}:{}): on a trivial {} case {}, outside the answer set. Does the function have {}?",
+                      impl.name, impl.plugin, impl.plugin_entry, name(kind), why, signature);
+      return out;
+    }
+    non_answers += a.outcome == Outcome::crashed || a.outcome == Outcome::timed_out;
+    if (const std::string why = wrong_on_trivial(kind, inside, t, a); !why.empty() && out.trivial_failure.empty())
+      out.trivial_failure = fmt::format("{} fails a trivial case: on {}, {}", impl.name, describe_trivial(c), why);
     inside = false;
-    if (why.empty()) continue;
-    *err = fmt::format(
-        "{} ({}:{}): on a trivial {} case {}. Does the function have the {} signature of "
-        "include/polyaudit/plugin.h{}?",
-        impl.name, impl.plugin, impl.plugin_entry, name(kind), why, name(kind),
-        impl.lane == Lane::float32 ? " (float)" : " (double)");
-    return false;
   }
-  return true;
+  if (non_answers == cases)
+    out.refusal = fmt::format("{} ({}:{}): it crashed or hung on every trivial {} case. Does the function have {}?",
+                              impl.name, impl.plugin, impl.plugin_entry, name(kind), signature);
+  return out;
 }
 
 void enable_plugins(const std::string& server, int timeout_ms, long memory_mb) {

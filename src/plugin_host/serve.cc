@@ -58,38 +58,71 @@ json info_json(const polyaudit_info& info) {
   return j;
 }
 
-/// The library's entries: the symbol (with its `_polyaudit` descriptor, if
-/// any), or every entry of its table.
-bool describe(void* lib, const std::string& path, const std::string& symbol, json* out, std::string* err) {
-  *out = json::array();
-  if (!symbol.empty()) {
-    if (!::dlsym(lib, symbol.c_str())) {
-      *err = fmt::format("no symbol '{}' in {}", symbol, path);
-      return false;
-    }
-    json e{{"entry", symbol}};
-    if (const void* info = ::dlsym(lib, (symbol + "_polyaudit").c_str()))
-      e["descriptor"] = info_json(*static_cast<const polyaudit_info*>(info));
-    out->push_back(e);
-    return true;
-  }
+/// The library's table and its length (0 and *err empty: no table; *err: a broken one).
+const polyaudit_info* table_of(void* lib, const std::string& path, std::size_t* size, std::string* err) {
+  *size = 0;
   const auto* table = static_cast<const polyaudit_info*>(::dlsym(lib, kTable));
-  if (!table) {
-    *err = fmt::format("{} has no table '{}': name a function, as {}:SYMBOL", path, kTable, path);
-    return false;
-  }
+  if (!table) return nullptr;
   for (std::size_t k = 0; table[k].name; ++k) {
     if (k == kMaxTableEntries) {
       *err = fmt::format("{}: table '{}' has more than {} entries (is it ended by an entry whose name is NULL?)", path,
                          kTable, kMaxTableEntries);
-      return false;
+      return nullptr;
     }
     if (!table[k].fn) {
       *err = fmt::format("{}: {}[{}] ('{}') has no fn", path, kTable, k, table[k].name);
+      return nullptr;
+    }
+    *size = k + 1;
+  }
+  return table;
+}
+
+json table_entry(const polyaudit_info* table, std::size_t k) {
+  return {{"entry", fmt::format("{}[{}]", kTable, k)}, {"descriptor", info_json(table[k])}};
+}
+
+/// The table entry `name` picks: "polyaudit_plugins[K]", a descriptor's
+/// name, or a function the table holds (-1: none).
+long pick_entry(void* lib, const polyaudit_info* table, std::size_t size, const std::string& name) {
+  if (const long k = table_index(name); k >= 0) return std::size_t(k) < size ? k : -1;
+  for (std::size_t k = 0; k < size; ++k)
+    if (name == table[k].name) return long(k);
+  const void* fn = ::dlsym(lib, name.c_str());
+  for (std::size_t k = 0; fn && k < size; ++k)
+    if (reinterpret_cast<const void*>(table[k].fn) == fn) return long(k);
+  return -1;
+}
+
+/// The library's entries: the one `symbol` names (a symbol with its
+/// `_polyaudit` descriptor, else a table entry by index, by descriptor name
+/// or by function), or every entry of its table.
+bool describe(void* lib, const std::string& path, const std::string& symbol, json* out, std::string* err) {
+  *out = json::array();
+  std::size_t size = 0;
+  const polyaudit_info* table = table_of(lib, path, &size, err);
+  if (!err->empty()) return false;
+  if (symbol.empty()) {
+    if (!table) {
+      *err = fmt::format("{} has no table '{}': name a function, as {}:SYMBOL", path, kTable, path);
       return false;
     }
-    out->push_back({{"entry", fmt::format("{}[{}]", kTable, k)}, {"descriptor", info_json(table[k])}});
+    for (std::size_t k = 0; k < size; ++k) out->push_back(table_entry(table, k));
+    return true;
   }
+  const void* own = ::dlsym(lib, (symbol + "_polyaudit").c_str());
+  const long k = own || !table ? -1 : pick_entry(lib, table, size, symbol);
+  if (k >= 0) return out->push_back(table_entry(table, std::size_t(k))), true;
+  if (table_index(symbol) >= 0 || !::dlsym(lib, symbol.c_str())) {
+    std::string names;
+    for (std::size_t j = 0; j < size; ++j) names += fmt::format("{}{}", j ? ", " : "", table[j].name);
+    *err = fmt::format("no symbol or table entry '{}' in {}{}", symbol, path,
+                       names.empty() ? "" : fmt::format(" (its table has: {})", names));
+    return false;
+  }
+  json e{{"entry", symbol}};
+  if (own) e["descriptor"] = info_json(*static_cast<const polyaudit_info*>(own));
+  out->push_back(e);
   return true;
 }
 

@@ -34,6 +34,9 @@ bool read_baseline(const std::string& path, Baseline* out, std::string* err) {
   };
   if (!j.is_object() || !j.contains("results") || !j["results"].is_array()) return bad("results", "missing");
   out->path = path;
+  if (j.contains("seed") && j["seed"].is_number_unsigned()) out->seed = j["seed"].get<std::uint64_t>();
+  if (j.contains("cases_per_kind") && j["cases_per_kind"].is_number_unsigned())
+    out->cases_per_kind = j["cases_per_kind"].get<std::uint64_t>();
   for (std::size_t r = 0; r < j["results"].size(); ++r) {
     const json& e = j["results"][r];
     const std::string where = fmt::format("results[{}]", r);

@@ -67,7 +67,7 @@ bool parse_jsonl(const std::string& text, const std::string& path, JsonRecords* 
 
 bool record_signatures(const std::string& path, const JsonRecords& c, std::vector<std::string>* out, std::string* err) {
   for (const JsonRecord& r : c.records) {
-    if (is_bucket_count_record(r.value)) continue;
+    if (is_summary_record(r.value)) continue;
     if (!r.value.contains("signature") || !r.value["signature"].is_string()) {
       *err = fmt::format("{}:{}: field 'signature': missing or not a string", path, r.line);
       return false;

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <map>
 
 #include <fmt/format.h>
@@ -63,6 +64,7 @@ std::string crash_reason(int wait_status) {
 json answer_to_json(Kind kind, const ImplAnswer& a) {
   if (a.outcome == Outcome::crashed) return {{"outcome", "crash"}, {"reason", crash_reason(a.exit_status)}};
   if (a.outcome == Outcome::timed_out) return {{"outcome", "timeout"}};
+  if (a.outcome == Outcome::refused) return {{"outcome", "refused"}};
   if (is_point_kind(kind)) return {{"side", std::string(name(a.side))}};
   if (is_ray_kind(kind)) {
     json j{{"hit", std::string(name(a.ray.hit))}};
@@ -105,6 +107,14 @@ json cells_json(const Impl& impl, Kind kind, const Finding& f) {
 }
 
 }  // namespace
+
+json disagreement_record(const Disagreement& d) {
+  return {{"record", "oracle-disagreement"},
+          {"what", d.what},
+          {"case", case_to_json(d.value)},
+          {"primary", truth_to_json(d.primary, FillRule::evenodd)},
+          {"secondary", truth_to_json(d.secondary, FillRule::evenodd)}};
+}
 
 json finding_record(const Finding& f, const Target& target) {
   const Impl& impl = *target.impl;
@@ -175,7 +185,9 @@ json result_json(const Target& target, const TargetStats& s, double seconds, con
   e["test"] = std::string(name(target.kind));
   e["policy"] = std::string(name(impl.policy));
   e["fill_rule"] = std::string(name(impl.fill_rule));
-  if (!impl.plugin_output.empty()) e["plugin_output"] = impl.plugin_output;
+  // Only a capture that holds output is named: an empty one is removed at exit
+  if (std::error_code ec; !impl.plugin_output.empty() && std::filesystem::file_size(impl.plugin_output, ec) > 0 && !ec)
+    e["plugin_output"] = impl.plugin_output;
   if (is_ray_kind(target.kind)) e["t_range"] = ray_range_json(impl.t_range);
   if (!impl.domain.everything()) e["domain"] = {{"declared", impl.domain.text}, {"skipped", s.domain_skipped}};
   e["cases"] = s.cases;
@@ -195,7 +207,8 @@ json result_json(const Target& target, const TargetStats& s, double seconds, con
   for (Mismatch m : kAllMismatches)
     if (!class_applies(impl, target.kind, m)) cannot.push_back(std::string(name(m)));
   e["not_applicable"] = cannot;
-  if (has_cells_checks(target.kind)) e["cells_checked"] = s.cells_checked;
+  if (has_cells_checks(target.kind)) e["cells_checked"] = s.cells_checked, e["cells_unanswered"] = s.cells_unanswered;
+  if (!impl.plugin.empty()) e["refusals"] = s.refusals;
   if (s.transformed_corners)
     e["transformed_meshes"] = {{"corners_checked", s.transformed_corners}, {"watertight", s.transformed_leaks}};
   e["first_mismatch_seconds"] = s.first_mismatch_seconds < 0 ? json(nullptr) : json(s.first_mismatch_seconds);
@@ -235,10 +248,16 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
                 {"fma_lane_flags", "-ffp-contract=fast -mfma"},
                 {"lanes", lanes}};
   j["seed"] = opt.seed;
+  j["cases_per_kind"] = opt.cases;  // 0: a timed run
   j["shard"] = fmt::format("{}/{}", opt.shard, opt.shards);
   j["seconds"] = r.seconds;
   j["interrupted"] = r.interrupted;
   j["oracle_disagreements"] = r.oracle_disagreements;
+  if (!r.disagreements.empty()) {
+    json cases = json::array();
+    for (const Disagreement& d : r.disagreements) cases.push_back(disagreement_record(d));
+    j["oracle_disagreement_cases"] = cases;
+  }
   j["max_ulps"] = opt.compare.max_ulps;
   j["max_t_ulps"] = opt.compare.max_t_ulps;
   std::size_t buckets = 0;
@@ -260,8 +279,8 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
 }
 
 std::string report_table(const std::vector<Target>& targets, const CampaignResult& r) {
-  static constexpr const char* kShort[] = {"miscl",  "f-bnd", "b-pol", "part",  "water", "incon",
-                                           "a-flip", "bary",  "inval", "crash", "tmout", "t-err"};
+  static constexpr const char* kShort[] = {"miscl", "f-bnd", "b-pol", "part",  "water", "incon", "a-flip",
+                                           "bary",  "inval", "crash", "tmout", "t-err", "refus"};
   std::string out = fmt::format("{:<38} {:<23} {:>8} {:>7}", "implementation", "test", "cases", "mism");
   for (const char* c : kShort) out += fmt::format(" {:>6}", c);
   out += fmt::format(" {:>8}  {}\n", "first(s)", "mismatching degeneracies");
@@ -283,7 +302,8 @@ std::string report_table(const std::vector<Target>& targets, const CampaignResul
   out += fmt::format(
       "classes: miscl=misclassified f-bnd=false-boundary b-pol=boundary-policy part=partition "
       "water=watertight incon=inconsistent a-flip=affine-flip bary=barycentric-error "
-      "inval=invalid-answer tmout=timeout t-err=t-error; – = cannot arise for this implementation and test\n");
+      "inval=invalid-answer tmout=timeout t-err=t-error refus=refused; – = cannot arise for this implementation and "
+      "test\n");
   out += fmt::format("oracle disagreements: {} (must be 0)\n", r.oracle_disagreements);
   return out;
 }

@@ -425,6 +425,9 @@ int main(int argc, char** argv) {
     const WitnessSummary& m = run.result.minimized;
     fmt::print("--seconds {:.0f}: whole run {:.2f} s (ratio {:.3f}), campaign {:.2f} s, {} of {} witnesses minimized\n",
                seconds, wall, wall / seconds, run.result.seconds, m.verified, m.witnesses);
+    // The check `make test` used to time: a whole run within its budget plus 3 s of start-up and load
+    g_goals.push_back({fmt::format("--seconds {:.0f}: whole run within budget + 3 s ((s + 3) / wall)", seconds),
+                       (seconds + 3) / wall, 1});
     budget.push_back({{"seconds", seconds},
                       {"wall", wall},
                       {"ratio", wall / seconds},

@@ -132,6 +132,9 @@ struct TargetStats {
   std::map<std::string, Bucket> buckets;           ///< by id
   std::array<FamilyStats, kFamilySlots> families;  ///< affine-barycentric targets only
   std::uint64_t cells_checked = 0;  ///< cells cases the policy promised something on (partition, watertight)
+  /// cells cases not judged: a cell got no answer (a crash, timeout or refusal, each its own finding)
+  std::uint64_t cells_unanswered = 0;
+  std::uint64_t refusals = 0;  ///< cases the implementation refused (findings only inside a declared domain)
   std::uint64_t transformed_corners = 0, transformed_leaks = 0;  ///< ray tests on transformed meshes
 };
 
@@ -169,12 +172,24 @@ struct WitnessSummary {
   double median_vertices = 0, median_bits = 0;
 };
 
+/// A case the exact truths disagree on: an internal error, kept with both
+/// truths so that it can be investigated (the log and the report hold them).
+struct Disagreement {
+  std::string what;  ///< which check: "second oracle", "primary cross-check", "cells premise", "rewrite"
+  Case value;
+  Truth primary;    ///< the primary (CGAL) oracle's truth; for "rewrite", the original case's
+  Truth secondary;  ///< the GMP oracle's truth; for "rewrite", the rewritten case's
+};
+/// How many disagreements a campaign keeps (all are counted).
+inline constexpr std::size_t kDisagreementsKept = 16;
+
 struct CampaignResult {
   std::vector<TargetStats> stats;    ///< parallel to the targets
   WitnessSummary minimized;          ///< the first witness of each class
   WitnessSummary minimized_buckets;  ///< every bucket's witness
   std::uint64_t oracle_disagreements = 0;
-  std::uint64_t blocks_done = 0;  ///< per group, for --resume
+  std::vector<Disagreement> disagreements;  ///< the first kDisagreementsKept, in case order per worker
+  std::uint64_t blocks_done = 0;            ///< per group, for --resume
   double seconds = 0;
   bool interrupted = false;
 };

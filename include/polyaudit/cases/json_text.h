@@ -42,8 +42,11 @@ struct JsonRecords {
 };
 
 /// A log's bucket-count record ({"record": "bucket-count", ...}): the count
-/// of a bucket, not a finding; readers of findings and cases skip it.
+/// of a bucket, not a finding.
 bool is_bucket_count_record(const nlohmann::json& record);
+/// Any record of a log that is no finding ({"record": ...}: a bucket's count,
+/// an oracle disagreement); readers of findings and cases skip them.
+bool is_summary_record(const nlohmann::json& record);
 
 struct JsonReadOptions {
   bool allow_partial_last_line = false;  ///< logs: a killed writer's last line is dropped

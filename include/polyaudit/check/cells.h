@@ -59,6 +59,7 @@ struct CellsVerdict {
   std::vector<ImplAnswer> answers;  ///< each cell's answer
   int claims = 0;                   ///< cells answering inside, boundary, hit
   bool judged = false;              ///< the policy promises something here, and every cell answered
+  bool unanswered = false;          ///< a cell crashed, timed out or refused: nothing is judged
   Mismatches mismatch = 0;          ///< cells_class(kind) or 0
 };
 

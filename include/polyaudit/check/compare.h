@@ -26,13 +26,15 @@ enum class Mismatch : std::uint32_t {
   crash = 1u << 9,
   timeout = 1u << 10,
   t_error = 1u << 11,  ///< a hit's t off the exact t by more than the declared ulp bound
+  refused = 1u << 12,  ///< a refusal of a case inside the plugin's declared domain
 };
 using Mismatches = std::uint32_t;
 
 inline constexpr Mismatch kAllMismatches[] = {
     Mismatch::misclassified,  Mismatch::false_boundary, Mismatch::boundary_policy, Mismatch::partition,
     Mismatch::watertight,     Mismatch::inconsistent,   Mismatch::affine_flip,     Mismatch::barycentric_error,
-    Mismatch::invalid_answer, Mismatch::crash,          Mismatch::timeout,         Mismatch::t_error};
+    Mismatch::invalid_answer, Mismatch::crash,          Mismatch::timeout,         Mismatch::t_error,
+    Mismatch::refused};
 
 std::string_view name(Mismatch m);
 std::vector<std::string> mismatch_names(Mismatches set);
@@ -51,6 +53,11 @@ struct CompareOptions {
   /// t-error threshold: |t' - t| / ulp(t), ulp of the exact t in the lane's precision.
   double max_t_ulps = 8;
 };
+
+/// True when impl's refusals are findings (class refused): it declared a
+/// domain, and every case it is asked lies inside it. Without one, refusals
+/// are counted, never judged.
+bool refusal_is_finding(const Impl& impl);
 
 /// True when the boundary answer `got` is allowed under `policy`
 /// (`inside`/`outside` as the answer's side, `boundary` if it said so).
@@ -81,8 +88,15 @@ std::string_view name(FlipCause c);
 /// pipeline's first stage; without one the inside test is blamed).
 FlipCause flip_cause(const Impl& impl, const Case& c, const Truth& truth);
 
-/// A hit's t error in ulps of the exact t, in the lane's precision (inf for a non-finite t).
-double t_error_ulps(const mpq_class& exact, double got, Lane lane);
+/// The scale of t on a ray case: the t at which the ray has come as far (in
+/// its largest coordinate) as the polygon's farthest vertex from its origin;
+/// 1 when that is 0 or not finite. A t-error at an exact t = 0 is measured
+/// in ulps of it, since an ulp of 0 itself would make any nonzero t an error.
+double t_scale_at_zero(const Case& c);
+
+/// A hit's t error in ulps of the exact t (at t = 0: of zero_scale), in the
+/// lane's precision (inf for a non-finite t).
+double t_error_ulps(const mpq_class& exact, double got, Lane lane, double zero_scale = 1);
 
 /// The lambda error in ulps as defined in CompareOptions (inf if got is degenerate or NaN).
 double barycentric_error_ulps(const std::array<mpq_class, 3>& exact, const BarycentricAnswer& got, Lane lane);

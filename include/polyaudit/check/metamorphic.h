@@ -19,7 +19,8 @@ inline constexpr Rewrite kAllRewrites[] = {Rewrite::rotate, Rewrite::reverse, Re
 std::string_view name(Rewrite r);
 
 /// Writes into *out the rewrite of c: a cyclic rotation of the vertex list,
-/// its reversal, or a scale of every position by 2^k (directions unchanged).
+/// its reversal, or a scale of every coordinate by 2^k (a ray's direction
+/// too, so its exact t, and the answer under any declared t range, stay).
 /// `salt` picks the rotation and k. Returns false when the rewrite does not
 /// apply to the kind or would not be exact (overflow, underflow).
 bool rewrite_case(const Case& c, Rewrite r, std::uint64_t salt, Case* out);
@@ -34,9 +35,11 @@ struct Inconsistency {
 
 /// Runs each rewrite of c (salted) that must not change impl's answer and
 /// returns those that did. A rewrite that changed the exact answer itself is
-/// a bug in the rewrites: it is counted in *broken and not returned.
+/// a bug in the rewrites: it goes to *broken (if given; with its own truth
+/// and the implementation's answer), not into the result.
 /// The truth of c is asked of `truth` only when an answer changed.
 std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c, LazyTruth& truth,
-                                                const ImplAnswer& got, std::uint64_t salt, Scratch& s, int* broken);
+                                                const ImplAnswer& got, std::uint64_t salt, Scratch& s,
+                                                std::vector<Inconsistency>* broken);
 
 }  // namespace polyaudit

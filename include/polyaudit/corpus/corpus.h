@@ -52,12 +52,16 @@ struct Difference {
   std::string field;  ///< "expected.evenodd" or "answers.<implementation>"
   std::string recorded;
   std::string received;
+  /// A built-in's answer in an entry recorded for plugins: shown, never a
+  /// failure (a polyaudit upgrade must not fail a user's CI for our reasons)
+  bool informative = false;
 };
 
 /// Re-runs the oracles and every recorded implementation. An implementation
 /// that no longer exists (a plugin not given with --plugin), or a plugin
 /// whose contract changed, is a difference; one unavailable on this CPU (the
-/// FMA lane without FMA) is skipped.
+/// FMA lane without FMA) is skipped. In an entry with plugins' answers only
+/// those are required; the built-ins' differences are informative.
 std::vector<Difference> replay_entry(const CorpusEntry& e);
 
 }  // namespace polyaudit

@@ -57,10 +57,12 @@ enum class CaseClass : std::uint64_t {
   hole_on_outer = 1ull << 38,   ///< a hole edge collinear with an outer edge, or shared with it
   island = 1ull << 39,          ///< a ring inside a hole (nested islands)
   zero_area_ring = 1ull << 40,  ///< one ring has zero area (collinear or repeated vertices)
+  repeated_ring = 1ull << 41,   ///< the same ring twice (a plugin that drops duplicates answers otherwise)
+  closed_ring = 1ull << 42,     ///< rings closed as in GeoJSON: the last vertex repeats the first
 };
 using CaseClasses = std::uint64_t;
 
-inline constexpr int kCaseClassCount = 41;
+inline constexpr int kCaseClassCount = 43;
 
 /// The transform-family classes, in bit order.
 inline constexpr CaseClass kTransformFamilies[] = {CaseClass::rotation_rational,

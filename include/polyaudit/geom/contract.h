@@ -66,7 +66,11 @@ struct Domain {
   bool convex = false;         ///< convex in either orientation (implies simple)
   bool nondegenerate = false;  ///< non-zero area
   bool finite = false;         ///< every coordinate finite
-  double min_magnitude = 0;    ///< every non-zero coordinate has min <= |x| <= max
+  /// OGC-valid (implies simple and nondegenerate): every ring simple with
+  /// non-zero area; no two rings of a multipolygon cross, share an edge or
+  /// touch at more than one point, so they nest as shells, holes and islands
+  bool valid = false;
+  double min_magnitude = 0;  ///< every non-zero coordinate has min <= |x| <= max
   double max_magnitude = std::numeric_limits<double>::infinity();
   std::string text;  ///< as declared, normalized; empty: every input
   bool everything() const { return text.empty(); }

@@ -65,8 +65,15 @@ struct BarycentricAnswer {
   std::array<double, 3> lambda{};
 };
 
-/// Whether the implementation returned at all.
-enum class Outcome { answered, crashed, timed_out };
+/// Whether the implementation returned an answer at all. Only an answer is
+/// ever compared with the truth or with another answer; a crash, a timeout
+/// and a refusal are classes of their own.
+enum class Outcome {
+  answered,
+  crashed,
+  timed_out,
+  refused,  ///< the implementation said "I refuse this input" (plugin.h: POLYAUDIT_REFUSED)
+};
 
 /// An implementation's answer to a case; only the member of the case's kind is set.
 struct ImplAnswer {
@@ -76,6 +83,9 @@ struct ImplAnswer {
   RayAnswer ray;
   BarycentricAnswer bary;
 };
+
+/// True when `a` holds an answer to compare (not a crash, timeout or refusal).
+inline bool answered(const ImplAnswer& a) { return a.outcome == Outcome::answered; }
 
 using PointTestFn = Side (*)(const Polygon2& poly, Point2 q, Scratch& s);
 /// A multipolygon: every ring's vertices in xy, ring k from ring_start[k] to ring_start[k+1].
@@ -120,6 +130,13 @@ const Impl& register_implementation(Impl impl);
 
 /// The implementation named `name`, or nullptr.
 const Impl* find_impl(std::string_view name);
+
+/// True when `glob` (fnmatch) matches impl's name, or its algorithm: a name
+/// without a lane means every lane.
+bool impl_matches(const Impl& impl, const std::string& glob);
+
+/// The n names (algorithms and implementations) nearest `wanted`, nearest first.
+std::vector<std::string> nearest_impl_names(std::string_view wanted, std::size_t n);
 
 /// True when `impl` answers cases of kind `k`.
 bool applies(const Impl& impl, Kind k);

@@ -27,6 +27,8 @@ struct PluginRequest {
   int timeout_ms = 1000;
   long memory_mb = 0;  ///< > 0: RLIMIT_AS of each plugin child, in MiB
   std::string server;  ///< the executable that serves plugin calls (this binary)
+  /// Probe each function's signature on trivial cases (replay does not: it reports, never refuses)
+  bool probe = true;
 };
 
 /// "float" -> true, "double" -> false (a plugin's scalar), else nullopt.
@@ -34,7 +36,9 @@ std::optional<bool> parse_scalar(std::string_view s);
 
 /// Registers every function the specs name; false and *err (the spec, the
 /// field, the problem) on the first that cannot be audited as asked. The
-/// registered implementations are appended to *out.
-bool register_plugins(const PluginRequest& rq, std::vector<const Impl*>* out, std::string* err);
+/// registered implementations are appended to *out; *notices (if given)
+/// receives one line per function that fails a trivial case.
+bool register_plugins(const PluginRequest& rq, std::vector<const Impl*>* out, std::string* err,
+                      std::vector<std::string>* notices = nullptr);
 
 }  // namespace polyaudit

@@ -31,8 +31,9 @@ class Recorder {
   void on_finding(const Finding& f, const Target& t, const RunEvents& ev);
   /// A checkpoint about every half second, of blocks whose findings are all recorded.
   void on_progress(const Progress& p);
-  /// The final checkpoint at `blocks_done`, then a count record per bucket.
-  void finish(std::uint64_t blocks_done);
+  /// The final checkpoint at `blocks_done`, then a count record per bucket
+  /// and a record per kept oracle disagreement (with both truths).
+  void finish(std::uint64_t blocks_done, const std::vector<Disagreement>& disagreements);
 
   /// Set at the first failed write: the campaign stops at once.
   const std::atomic<bool>& failed() const { return failed_; }

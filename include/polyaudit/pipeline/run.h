@@ -31,7 +31,10 @@ struct RunRequest {
   bool log_all = false;          ///< every finding, not a few per bucket
   std::size_t log_examples = 8;  ///< records kept per bucket (the first, smaller ones, a sample)
   std::string baseline;          ///< an earlier JSON report: which buckets are new
-  std::string checkpoint;        ///< empty: none (fuzz writes one)
+  /// Rerun the baseline's seed, and its case count (a --cases baseline): an
+  /// unchanged implementation then has no new bucket, however busy the machine
+  bool seed_from_baseline = false, cases_from_baseline = false;
+  std::string checkpoint;  ///< empty: none (fuzz writes one)
   bool resume = false;
   OutputPaths outputs;
 };

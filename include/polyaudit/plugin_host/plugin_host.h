@@ -50,10 +50,17 @@ struct PluginContract {
 /// An Impl named "plugin:NAME" answering through `entry` under `contract`.
 Impl make_plugin_impl(const PluginEntry& entry, const std::string& name, const PluginContract& contract);
 
-/// Asks a few trivial cases of the Impl's kind; false and *err when an answer
-/// is out of range (the symbol may not have the kind's signature) or the
-/// child crashes or hangs on them.
-bool check_signature(const Impl& impl, std::string* err);
+/// What the signature probe found on a few trivial cases of the Impl's kind
+/// (a ray's hit inside its declared t range).
+struct SignatureCheck {
+  /// Proof of a wrong ABI: an answer outside the kind's answer set, or a
+  /// crash or hang on every trivial case. Empty: the function can be audited.
+  std::string refusal;
+  /// A valid but wrong answer on a trivial case: a finding, not a refusal.
+  std::string trivial_failure;
+};
+/// Checks the signature, not the code: only what proves a wrong ABI refuses.
+SignatureCheck check_signature(const Impl& impl);
 
 /// Makes every Scratch able to run plugins. `server` is the executable that
 /// serves plugin calls (`<server> serve-plugin ...`, normally this binary);

@@ -2,7 +2,9 @@
 // The buckets of a campaign in every report: as JSON, as the console's lead,
 // and against a baseline (the JSON report of an earlier run), which says
 // which buckets are new, which unchanged, and which are gone.
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,8 @@ namespace polyaudit {
 /// The buckets of an earlier JSON report, per target ("<impl>|<lane>|<test>").
 struct Baseline {
   std::string path;
+  std::optional<std::uint64_t> seed;  ///< the campaign's seed, as the report says
+  std::uint64_t cases_per_kind = 0;   ///< a --cases run's count; 0: a timed run (not reproducible)
   std::map<std::string, std::map<std::string, nlohmann::json>> buckets;  ///< target -> id -> its entry
 };
 

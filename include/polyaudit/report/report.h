@@ -40,6 +40,10 @@ std::string replay_token(const Finding& f, const Target& target);
 /// degeneracy classes, the case as hexfloat, expected and got.
 nlohmann::json finding_record(const Finding& f, const Target& target);
 
+/// A log record of an oracle disagreement: {"record": "oracle-disagreement",
+/// "what", "case", "primary", "secondary"}, both truths under even-odd.
+nlohmann::json disagreement_record(const Disagreement& d);
+
 /// The JSON report (fields fixed by the spec, plus case and degeneracy tables).
 /// With a baseline, every bucket says whether it is new, and the baseline's buckets not found are listed as absent.
 struct Baseline;
