@@ -86,6 +86,7 @@ add_library(pa_generate STATIC
   src/generate/cells.cc
   src/generate/multipolygon.cc
   src/generate/uniform.cc
+  src/generate/trivial.cc
   src/generate/byte_decoder.cc)
 target_link_libraries(pa_generate PUBLIC pa_cases)
 
@@ -95,7 +96,7 @@ add_library(pa_plugin_host STATIC
   src/plugin_host/child.cc
   src/plugin_host/serve.cc
   src/plugin_host/wire.cc)
-target_link_libraries(pa_plugin_host PUBLIC pa_impl ${CMAKE_DL_LIBS})
+target_link_libraries(pa_plugin_host PUBLIC pa_impl pa_generate ${CMAKE_DL_LIBS})
 
 # Stage 3: the comparator and the multi-answer checks (no CGAL).
 add_library(pa_check STATIC

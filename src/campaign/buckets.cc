@@ -5,12 +5,14 @@
 #include "polyaudit/campaign/campaign.h"
 
 namespace polyaudit {
-namespace {
 
-/// The order examples are kept in: case index, then what was answered.
 bool earlier(const Finding& a, const Finding& b) {
+  const bool pa = a.source == FindingSource::probe, pb = b.source == FindingSource::probe;
+  if (pa != pb) return pa;
   return a.index != b.index ? a.index < b.index : int(a.source) < int(b.source);
 }
+
+namespace {
 
 /// The order the witness is chosen by: smaller case, then earlier.
 bool smaller(const Finding& a, const Finding& b) {

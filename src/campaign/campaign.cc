@@ -10,6 +10,7 @@
 #include "polyaudit/check/domain.h"
 #include "polyaudit/check/metamorphic.h"
 #include "polyaudit/generate/generators.h"
+#include "polyaudit/generate/trivial.h"
 #include "polyaudit/oracle/lazy_truth.h"
 #include "polyaudit/oracle/oracle.h"
 
@@ -76,6 +77,7 @@ class Campaign {
     if (groups_.empty()) return result;
     std::vector<Worker> workers(std::max(1, opt_.jobs));
     for (Worker& w : workers) w.stats.assign(targets_.size(), {});
+    ask_trivial_cases(workers.front());
     std::vector<std::thread> threads;
     threads.reserve(workers.size());
     for (Worker& w : workers) threads.emplace_back([&] { work(w); });
@@ -147,6 +149,26 @@ class Campaign {
       last_finish_ = std::max(last_finish_, Clock::now());
     }
     --running_;
+  }
+
+  /// Each plugin's trivial cases, once per campaign (not on a resume, and in
+  /// shard 0 only): a wrong answer there is its smallest, first witness.
+  void ask_trivial_cases(Worker& w) {
+    if (opt_.first_block != 0 || opt_.shard != 0) return;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+      const Impl& impl = *targets_[t].impl;
+      if (impl.plugin.empty()) continue;
+      const std::vector<Case> trivial = trivial_cases(targets_[t].kind, impl.t_range);
+      for (std::size_t k = 0; k < trivial.size(); ++k) {
+        const Case& c = trivial[k];
+        if (!in_contract(impl, c)) continue;
+        const ImplAnswer got = run_impl(impl, c, w.scratch);
+        const Truth truth = cgal_truth(c);
+        ++w.stats[t].cases;
+        if (const Mismatches m = compare(impl, c, truth, got, opt_.compare))
+          report(w, Observation{t, k, FindingSource::probe, 0, &c, &truth, got, m, std::nullopt});
+      }
+    }
   }
 
   /// Every fourth case is also asked under its metamorphic rewrites (salted by its index).
@@ -431,11 +453,11 @@ class Campaign {
       st.first_seconds_by_class[c] = seconds;
   }
 
-  /// Keeps, per class, the finding with the lowest index (deterministic across threads).
+  /// Keeps, per class, the earliest finding (a trivial case's, else the lowest index).
   static void keep_witness(TargetStats& st, const Finding& f) {
     for (Finding& w : st.witnesses)
       if (w.classes == f.classes) {
-        if (f.index < w.index) w = f;
+        if (earlier(f, w)) w = f;
         return;
       }
     st.witnesses.push_back(f);
@@ -503,6 +525,7 @@ std::string_view name(FindingSource s) {
     case FindingSource::scale: return "scale";
     case FindingSource::cells: return "cells";
     case FindingSource::transformed_mesh: return "transformed-mesh";
+    case FindingSource::probe: return "probe";
   }
   return "?";
 }

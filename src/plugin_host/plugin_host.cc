@@ -19,6 +19,7 @@
 
 #include "child.h"
 #include "polyaudit/cases/hexfloat.h"
+#include "polyaudit/generate/trivial.h"
 #include "polyaudit/geom/affine.h"
 #include "polyaudit/geom/project.h"
 #include "polyaudit/plugin.h"
@@ -250,41 +251,6 @@ PluginEntry entry_of(const std::string& path, const json& e) {
   return out;
 }
 
-/// A t inside the range r for the trivial ray cases: 2 when r holds it, else
-/// a float-exact value well inside r.
-double trivial_t(const RayRange& r) {
-  if (r.min < 2 && 2 <= r.max) return 2;
-  const double t = std::isfinite(r.max) ? r.min / 2 + r.max / 2 : 2 * r.min + 2;
-  return double(float(t)) > r.min && double(float(t)) <= r.max ? double(float(t)) : t;
-}
-
-/// Trivial, float-exact cases of a kind, far from every boundary: a point
-/// inside (at (1, 1), a hit at trivial_t for rays, lambda = (1/2, 1/4,
-/// 1/4)), then one outside.
-std::vector<Case> trivial_cases(Kind kind, const RayRange& range) {
-  std::vector<Case> out;
-  for (const double q : {1.0, 9.0}) {
-    Case c;
-    c.kind = kind;
-    if (is_ray_kind(kind)) {  // the plane z = 0 from height t, straight down
-      c.polygon3 = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}};
-      c.ray = Ray3{{q, 1, trivial_t(range)}, {0, 0, -1}};
-    } else if (kind == Kind::affine_barycentric) {
-      c.polygon3 = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}};
-      c.query3 = {q, 1, 0};
-    } else if (kind == Kind::point_in_multipolygon) {  // a square with a square hole: inside, then in the hole
-      c.polygon2 = {{0, 0}, {8, 0}, {8, 8}, {0, 8}, {2, 2}, {2, 6}, {6, 6}, {6, 2}};
-      c.ring_start = {0, 4, 8};
-      c.query2 = q == 1 ? Point2{1, 1} : Point2{4, 4};
-    } else {
-      c.polygon2 = {{0, 0}, {4, 0}, {0, 4}};
-      c.query2 = {q, 1};
-    }
-    out.push_back(c);
-  }
-  return out;
-}
-
 /// Why an answer cannot come from the kind's signature ("" if it can): a
 /// return code outside the kind's answer set (the refusal code is in it).
 std::string out_of_range(Kind kind, const ImplAnswer& a) {
@@ -314,21 +280,6 @@ std::string wrong_on_trivial(Kind kind, bool inside, double t, const ImplAnswer&
         return fmt::format("its lambda is not ({}, {}, {})", exact[0], exact[1], exact[2]);
   }
   return "";
-}
-
-/// "the point (1, 1) inside the triangle (0,0), (4,0), (0,4)": a trivial case in words.
-std::string describe_trivial(const Case& c) {
-  if (is_ray_kind(c.kind))
-    return fmt::format("the ray from ({}, {}, {}) straight down onto the triangle (0,0,0), (4,0,0), (0,4,0)",
-                       c.ray.origin.x, c.ray.origin.y, c.ray.origin.z);
-  if (c.kind == Kind::affine_barycentric || c.kind == Kind::barycentric)
-    return fmt::format("the point ({}, {}) and the triangle (0,0), (4,0), (0,4)",
-                       c.kind == Kind::barycentric ? c.query2.x : c.query3.x,
-                       c.kind == Kind::barycentric ? c.query2.y : c.query3.y);
-  if (c.kind == Kind::point_in_multipolygon)
-    return fmt::format("the point ({}, {}) and the square (0,0)..(8,8) with the hole (2,2)..(6,6)", c.query2.x,
-                       c.query2.y);
-  return fmt::format("the point ({}, {}) and the triangle (0,0), (4,0), (0,4)", c.query2.x, c.query2.y);
 }
 
 }  // namespace

@@ -92,8 +92,9 @@ std::string finding_signature(const Finding& f, const Target& target) {
 }
 
 std::string replay_token(const Finding& f, const Target& target) {
-  return fmt::format("{}:{}:{}{}", f.seed, f.index, name(target.kind),
-                     target.impl->lane == Lane::float32 ? ":float" : "");
+  // A trivial case is no generated one: "probe:K:kind", K its index in generate/trivial.h
+  return fmt::format("{}:{}:{}{}", f.source == FindingSource::probe ? std::string("probe") : std::to_string(f.seed),
+                     f.index, name(target.kind), target.impl->lane == Lane::float32 ? ":float" : "");
 }
 
 namespace {

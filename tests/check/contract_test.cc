@@ -79,6 +79,40 @@ BOOST_AUTO_TEST_CASE(the_declared_domain_keeps_cases_out) {
   BOOST_TEST(!parse_domain("magnitude=5..1", &err).has_value());
 }
 
+/// A multipolygon of an 8 x 8 square and the given inner rings, asked at (1, 1).
+Case with_rings(const std::vector<Polygon2>& inner) {
+  Case c = point_case(Kind::point_in_multipolygon, {{0, 0}, {8, 0}, {8, 8}, {0, 8}}, {1, 1});
+  c.ring_start = {0, 4};
+  for (const Polygon2& r : inner) {
+    c.polygon2.insert(c.polygon2.end(), r.begin(), r.end());
+    c.ring_start.push_back(c.polygon2.size());
+  }
+  return c;
+}
+
+BOOST_AUTO_TEST_CASE(the_valid_domain_is_the_ogc_rule_decided_exactly) {
+  std::string err;
+  const auto valid = parse_domain("valid", &err);
+  BOOST_TEST_REQUIRE(valid.has_value(), err);
+  const Polygon2 hole{{2, 2}, {2, 6}, {6, 6}, {6, 2}};
+  BOOST_TEST(in_domain(*valid, with_rings({hole})));
+  // a hole touching the shell at one point, an island in the hole: valid
+  BOOST_TEST(in_domain(*valid, with_rings({{{0, 0}, {2, 6}, {6, 2}}})));
+  BOOST_TEST(in_domain(*valid, with_rings({hole, {{3, 3}, {5, 3}, {5, 5}, {3, 5}}})));
+  // the same hole twice, a hole sharing an edge with the shell, two holes crossing: invalid
+  BOOST_TEST(!in_domain(*valid, with_rings({hole, hole})));
+  BOOST_TEST(!in_domain(*valid, with_rings({{{2, 0}, {2, 4}, {6, 4}, {6, 0}}})));
+  BOOST_TEST(!in_domain(*valid, with_rings({hole, {{4, 4}, {4, 7}, {7, 7}, {7, 4}}})));
+  // a hole touching the shell at two points cuts the interior apart: invalid
+  BOOST_TEST(!in_domain(*valid, with_rings({{{0, 0}, {4, 2}, {8, 8}, {2, 4}}})));
+  // a ring of zero area, a GeoJSON-closed ring (a repeated vertex): outside the domain
+  BOOST_TEST(!in_domain(*valid, with_rings({{{2, 2}, {4, 4}, {6, 6}}})));
+  BOOST_TEST(!in_domain(*valid, with_rings({{{2, 2}, {2, 6}, {6, 6}, {6, 2}, {2, 2}}})));
+  // a bent hole whose vertex lies exactly on the shell's edge (1 ulp off it is inside)
+  BOOST_TEST(in_domain(*valid, with_rings({{{4, 0}, {2, 3}, {6, 3}}})));
+  BOOST_TEST(in_domain(*valid, with_rings({{{4, std::nextafter(0.0, 1.0)}, {2, 3}, {6, 3}}})));
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 }  // namespace polyaudit::testing

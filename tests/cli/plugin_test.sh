@@ -48,10 +48,12 @@ expect timeout 1 '^mismatch: timeout plugin:hang_on_vertex' -- "$PA" audit --plu
   --policy reports-boundary --cases 64 --timeout-ms 50 --minimize-seconds 0.5 --log hang.jsonl
 check timeout-only-on-vertex only_on_vertex timeout hang.jsonl
 check timeout-logged grep -q '"classes":\["timeout"\]' hang.jsonl
-# Out-of-range answers on the trivial cases: the symbol is not of the kind's signature, exit 2
-expect out-of-range 2 'on a trivial point-in-polygon case it returned 7\. Does the function have the point-in-polygon signature' \
+# Out-of-range answers on the trivial cases prove a wrong ABI: exit 2
+expect out-of-range 2 'on a trivial point-in-polygon case it returned 7, outside the answer set\. Does the function have the point-in-polygon signature' \
   -- "$PA" audit --plugin "$BAD:returns_seven" --test point-in-polygon --cases 64
-expect point-fn-as-ray 2 'on a trivial ray-triangle case it answered .*Does the function have the ray-triangle signature' \
+# Valid answers do not, even from a function of another signature: it is audited, and the
+# console says it fails a trivial case (the probe checks the signature, not the code)
+expect point-fn-as-ray 1 'polyaudit: plugin:pnpoly_quiet fails a trivial case: on the ray from' \
   -- "$PA" audit --plugin "$BAD:pnpoly_quiet" --test ray-triangle --cases 64
 
 # More faults, each a crash whose record says what happened
@@ -85,7 +87,11 @@ for noisy in prints_to_stdout writes_fd1 writes_stderr closes_fds; do
   expect "noisy-$noisy" 1 "plugin:$noisy" -- "$PA" audit --plugin "$BAD:$noisy" --test point-in-polygon \
     --policy half-open --cases 2048 --jobs 2 --report "$noisy.json"
   check "noisy-$noisy-same-findings" [ "$(by_class "$noisy.json")" = "$(by_class quiet.json)" ]
-  check "noisy-$noisy-output-named" grep -q "\"plugin_output\": \"$PWD/captured/polyaudit-" "$noisy.json"
+  if [ "$noisy" = closes_fds ]; then  # nothing captured: the empty capture is removed, and not named
+    check "noisy-$noisy-output-not-named" bash -c "! grep -q plugin_output $noisy.json"
+  else
+    check "noisy-$noisy-output-named" grep -q "\"plugin_output\": \"$PWD/captured/polyaudit-" "$noisy.json"
+  fi
 done
 check stdout-captured grep -qs '^debug: n=' captured/*prints_to_stdout*.out
 check stderr-captured grep -qs '^warning: called with' captured/*writes_stderr*.out

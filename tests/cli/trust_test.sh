@@ -37,6 +37,9 @@ expect slow-point 1 'mismatch: timeout plugin:exact-point-slow' -- "$PA" audit -
   --timeout-ms 100 --cases 512 --report slow-point.json --no-minimize
 check slow-point-only-timeouts only slow-point.json timeout
 check slow-point-cells-unanswered report slow-point.json 'r["cells_unanswered"] > 0'
+expect slow-barycentric 1 'mismatch: timeout plugin:exact-barycentric-slow' -- "$PA" audit \
+  --plugin "$LIB:exact-barycentric-slow" --timeout-ms 100 --cases 512 --report slow-bary.json --no-minimize
+check slow-barycentric-only-timeouts only slow-bary.json timeout
 
 # 2. Declared t ranges everywhere: exact controls with t in (1e-4, 4], double and float, over 10^5 cases
 for entry in exact-ray-eps exact-ray-eps-f32; do
@@ -52,8 +55,11 @@ check t0-no-t-error report t0.json 'r["by_class"].get("t-error", 0) == 0'
 
 # 3. The probe checks the signature, not the code: holes ignored is a finding, with one console line
 expect holes-ignored 1 'polyaudit: plugin:multipolygon-ignores-holes fails a trivial case: on the point \(4, 4\)' -- \
-  "$PA" audit --plugin "$LIB:multipolygon-ignores-holes" --cases 2048 --report holes.json
+  "$PA" audit --plugin "$LIB:multipolygon-ignores-holes" --cases 2048 --report holes.json --log holes.jsonl
 check holes-misclassified report holes.json 'r["by_class"].get("misclassified", 0) > 0'
+# ... and the trivial case itself is its first witness, token probe:1 (the point in the hole)
+check holes-probe-witness grep -q '"token":"probe:1:point-in-multipolygon"' holes.jsonl
+check holes-probe-first report holes.json 'any(w["token"] == "probe:1:point-in-multipolygon" for w in r["witnesses"])'
 # replay reports a deliberately changed plugin, never refuses it: record exact-segment's answers, replay always-misses
 printf '%s\n' '{"kind":"ray-triangle","triangle":[[0,0,0],[4,0,0],[0,4,0]],"ray":{"origin":[1,1,0.5],"direction":[0,0,-1]}}' > hit.json
 expect corpus-of-plugin 0 'corpus: 1 added' -- "$PA" corpus add hit.json --dir corpus --no-minimize --plugin "$EX/libexample_ray_moller.so:moller_trumbore=ray" --test ray-triangle

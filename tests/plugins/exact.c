@@ -174,6 +174,40 @@ int exact_point_slow(const double* xy, size_t n, double qx, double qy) {
   return crossings;
 }
 
+/* Exact barycentric coordinates by Cramer's rule in rationals, rounded;
+ * 1 ("degenerate") for a zero-area triangle. Slow on one call in 16. */
+static void area2(mpq_t out, const double* a, const double* b, double px, double py) {
+  const double p[2] = {px, py};
+  mpq_t t;
+  mpq_init(t);
+  mpq_set_ui(out, 0, 1);
+  const double* v[3] = {a, b, p};
+  for (int k = 0; k < 3; ++k) { /* sum of x_k y_{k+1} - x_{k+1} y_k */
+    mpq_t x, y;
+    mpq_inits(x, y, NULL);
+    mpq_set_d(x, v[k][0]), mpq_set_d(y, v[(k + 1) % 3][1]), mpq_mul(t, x, y), mpq_add(out, out, t);
+    mpq_set_d(x, v[(k + 1) % 3][0]), mpq_set_d(y, v[k][1]), mpq_mul(t, x, y), mpq_sub(out, out, t);
+    mpq_clears(x, y, NULL);
+  }
+  mpq_clear(t);
+}
+int exact_barycentric_slow(const double tri[6], double px, double py, double lambda[3]) {
+  sometimes_sleep();
+  mpq_t whole, part;
+  mpq_inits(whole, part, NULL);
+  area2(whole, tri, tri + 2, tri[4], tri[5]);
+  int degenerate = mpq_sgn(whole) == 0;
+  for (int k = 0; k < 3 && !degenerate; ++k) { /* lambda_k: the area with the point in place of vertex k */
+    const double* b = tri + 2 * ((k + 1) % 3);
+    const double* c = tri + 2 * ((k + 2) % 3);
+    area2(part, b, c, px, py);
+    mpq_div(part, part, whole);
+    lambda[k] = mpq_get_d(part);
+  }
+  mpq_clears(whole, part, NULL);
+  return degenerate;
+}
+
 /* --- a multipolygon bug: the outer ring only, holes ignored ---------------- */
 int multipolygon_ignores_holes(const double* xy, const size_t* ring_start, size_t rings, double qx, double qy) {
   if (rings == 0) return 0;
@@ -256,6 +290,10 @@ const struct polyaudit_info polyaudit_plugins[] = {RAY_ENTRY(exact_ray_eps, "exa
                                                     .kind = "ray-triangle",
                                                     .policy = "reports-boundary",
                                                     .t_min_inclusive = 1},
+                                                   {.abi_version = POLYAUDIT_ABI_VERSION,
+                                                    .name = "exact-barycentric-slow",
+                                                    .fn = (polyaudit_any_fn)exact_barycentric_slow,
+                                                    .kind = "barycentric"},
                                                    {.abi_version = POLYAUDIT_ABI_VERSION,
                                                     .name = "always-misses",
                                                     .fn = (polyaudit_any_fn)always_misses,

@@ -35,11 +35,12 @@ enum class FindingSource {
   scale,
   cells,             ///< a cells case: a fan, subdivision or mesh corner (partition, watertight)
   transformed_mesh,  ///< a cells case of a transformed closed mesh (watertight)
+  probe,             ///< a trivial case of the kind (generate/trivial.h), asked of every plugin first
 };
-inline constexpr FindingSource kAllFindingSources[] = {FindingSource::generated_case, FindingSource::rotate,
-                                                       FindingSource::reverse,        FindingSource::scale,
-                                                       FindingSource::cells,          FindingSource::transformed_mesh};
-/// The name in JSON: "case", "rotate", "reverse", "scale", "cells", "transformed-mesh".
+inline constexpr FindingSource kAllFindingSources[] = {
+    FindingSource::generated_case, FindingSource::rotate,           FindingSource::reverse, FindingSource::scale,
+    FindingSource::cells,          FindingSource::transformed_mesh, FindingSource::probe};
+/// The name in JSON: "case", "rotate", "reverse", "scale", "cells", "transformed-mesh", "probe".
 std::string_view name(FindingSource s);
 /// The source a rewrite's inconsistency is found on.
 FindingSource source_of(Rewrite r);
@@ -97,6 +98,9 @@ struct Bucket {
 inline constexpr std::size_t kBucketExamples = 3;
 /// Adds one finding to its bucket (or several buckets' findings, merged);
 /// deterministic whatever the order.
+/// The order findings are kept in (examples, witnesses): the trivial cases
+/// first, then by case index, then by what was answered. Deterministic across threads.
+bool earlier(const Finding& a, const Finding& b);
 void add_to_bucket(Bucket& b, const Finding& f);
 void merge_bucket(Bucket& into, const Bucket& from);
 /// What a finding shares with its bucket's others: degeneracy, traits, case classes.
