@@ -163,8 +163,7 @@ class Campaign {
         const Case& c = trivial[k];
         if (!in_contract(impl, c)) continue;
         const ImplAnswer got = run_impl(impl, c, w.scratch);
-        const Truth truth = cgal_truth(c);
-        ++w.stats[t].cases;
+        const Truth truth = cgal_truth(c);  // not counted among the cases: those are the generated ones
         if (const Mismatches m = compare(impl, c, truth, got, opt_.compare))
           report(w, Observation{t, k, FindingSource::probe, 0, &c, &truth, got, m, std::nullopt});
       }

@@ -142,9 +142,16 @@ void print_summary(const CampaignFlags& f, const RunOutcome& out) {
                    size.max_bits, w.minimized ? "" : " (as found)");
       }
   if (!f.quiet) fmt::print("{}{}", report_table(targets, r), affine_table(targets, r));
-  for (const Target& t : targets)
-    if (printed_output(*t.impl))
-      fmt::print("polyaudit: {} printed output, captured in {}\n", t.impl->name, t.impl->plugin_output);
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const Impl& impl = *targets[t].impl;
+    if (printed_output(impl))
+      fmt::print("polyaudit: {} printed output, captured in {}\n", impl.name, impl.plugin_output);
+    if (const std::uint64_t n = r.stats[t].refusals)
+      fmt::print("polyaudit: {} refused {} of {} {} cases ({}; never compared)\n", impl.name, n, r.stats[t].cases,
+                 name(targets[t].kind),
+                 refusal_is_finding(impl) ? "inside its declared domain: each is a finding, class refused"
+                                          : "no declared domain: counted, not findings");
+  }
   std::uint64_t total = 0, cases = 0;
   for (const TargetStats& s : r.stats) total += s.mismatches, cases += s.cases;
   std::size_t buckets = 0;

@@ -18,7 +18,7 @@ bool settle(const std::optional<T>& flag, const std::string& declared, T fallbac
   if (declared.empty()) return *out = fallback, true;
   const auto v = parse(declared);
   if (!v) {
-    *err = fmt::format("descriptor field '{}': unknown value '{}'", field, declared);
+    *err = fmt::format("descriptor field '{}': unknown value '{}'", field, printable(declared));
     return false;
   }
   *out = *v;
@@ -29,14 +29,15 @@ bool settle(const std::optional<T>& flag, const std::string& declared, T fallbac
 bool settle_signature(const PluginRequest& rq, const PluginEntry& e, PluginContract* c, std::string* err) {
   std::optional<Kind> kind;
   if (!e.kind.empty() && !(kind = parse_kind(e.kind)))
-    return *err = fmt::format("descriptor field 'kind': unknown kind '{}'", e.kind), false;
+    return *err = fmt::format("descriptor field 'kind': unknown kind '{}'", printable(e.kind)), false;
   if (kind && rq.kind && *kind != *rq.kind)
     return *err = fmt::format("its descriptor says kind '{}', --test says '{}'", e.kind, name(*rq.kind)), false;
   if (!kind && !(kind = rq.kind)) return *err = "no descriptor gives its kind: say it with --test KIND", false;
   c->kind = *kind;
   std::optional<bool> single;
   if (!e.scalar.empty() && !(single = parse_scalar(e.scalar)))
-    return *err = fmt::format("descriptor field 'scalar': expected float or double, got '{}'", e.scalar), false;
+    return *err = fmt::format("descriptor field 'scalar': expected float or double, got '{}'", printable(e.scalar)),
+           false;
   if (single && rq.single && *single != *rq.single)
     return *err = fmt::format("its descriptor says scalar '{}', --scalar says '{}'", e.scalar,
                               *rq.single ? "float" : "double"),
@@ -78,7 +79,7 @@ bool settle_contract(const PluginRequest& rq, const PluginEntry& e, PluginContra
            false;
   std::string why;
   const auto domain = parse_domain(rq.domain.value_or(e.domain), &why);
-  if (!domain) return *err = why, false;
+  if (!domain) return *err = printable(why), false;
   c->domain = *domain;
   return true;
 }
@@ -115,7 +116,14 @@ bool register_plugins(const PluginRequest& rq, std::vector<const Impl*>* out, st
       PluginContract contract;
       const std::string label = fmt::format("--plugin {} ({})", text, e.entry);
       if (!settle_contract(rq, e, &contract, &why)) return *err = fmt::format("{}: {}", label, why), false;
-      const Impl impl = make_plugin_impl(e, entry_name(spec, e), contract);
+      const std::string name = entry_name(spec, e);
+      if (!valid_plugin_name(name))
+        return *err = fmt::format(
+                   "{}: descriptor field 'name': '{}' must be 1 to {} of the letters, digits, '.', "
+                   "'_', '+' and '-'",
+                   printable(label), printable(name), kMaxPluginName),
+               false;
+      const Impl impl = make_plugin_impl(e, name, contract);
       if (find_impl(impl.name)) return *err = fmt::format("{}: the name '{}' is taken", label, impl.name), false;
       if (rq.probe) {
         const SignatureCheck probe = check_signature(impl);

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "polyaudit/cases/case_json.h"
+#include "polyaudit/io/text_file.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit {
@@ -30,8 +31,16 @@ Recorder::Recorder(const RunRequest& rq, const CampaignOptions& opt, const Check
   for (const auto& [id, count] : resumed.bucket_counts) buckets_[id].seen = buckets_[id].committed = count;
 }
 
+Recorder::~Recorder() {
+  if (log_lock_ >= 0) ::close(log_lock_);
+  if (checkpoint_lock_ >= 0) ::unlink((rq_.checkpoint + ".lock").c_str()), ::close(checkpoint_lock_);
+}
+
 bool Recorder::open(const RunEvents& ev, std::string* err) {
+  // One run per log and per checkpoint (a checkpoint is replaced by renames: its lock is a file beside it)
+  if (!rq_.checkpoint.empty() && (checkpoint_lock_ = lock_file(rq_.checkpoint + ".lock", err)) < 0) return false;
   if (rq_.log.empty()) return true;
+  if ((log_lock_ = lock_file(rq_.log, err)) < 0) return false;
   if (rq_.resume && ::access(rq_.log.c_str(), F_OK) == 0) {
     JsonRecords log;
     if (!read_jsonl(rq_.log, &log, err)) return false;

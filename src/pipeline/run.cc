@@ -60,14 +60,13 @@ RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
   std::string err;
   // Every output path before anything runs: a budget spent for a report that cannot be written is lost
   const OutputPaths& o = rq.outputs;
-  if (!check_output_paths({{"--report", o.report},
-                           {"--markdown", o.markdown},
-                           {"--sarif", o.sarif},
-                           {"--junit", o.junit},
-                           {"--html", o.html},
-                           {"--log", rq.log},
-                           {"--checkpoint", rq.checkpoint}},
-                          &err))
+  const std::vector<std::pair<std::string, std::string>> outputs = {
+      {"--report", o.report}, {"--markdown", o.markdown}, {"--sarif", o.sarif},           {"--junit", o.junit},
+      {"--html", o.html},     {"--log", rq.log},          {"--checkpoint", rq.checkpoint}};
+  std::vector<std::pair<std::string, std::string>> files = outputs;
+  files.emplace_back("--baseline", rq.baseline);
+  // One role per file: an output over an input, or two outputs in one file, would destroy data
+  if (!check_one_role_per_file(files, &err) || !check_output_paths(outputs, &err))
     return fail(RunStatus::input_error, err);
   RunOutcome out;
   if (!rq.baseline.empty()) {

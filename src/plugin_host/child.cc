@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -25,10 +26,30 @@ int above_protocol_fds(int fd) {
   return moved;
 }
 
+/// Reads n bytes from fd within timeout_ms in all; 0 read, -1 the peer closed, -2 timed out.
+int read_within(int fd, void* data, std::size_t n, int timeout_ms) {
+  using Clock = std::chrono::steady_clock;
+  const auto end = Clock::now() + std::chrono::milliseconds(timeout_ms);
+  char* p = static_cast<char*>(data);
+  while (n > 0) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now()).count();
+    pollfd pf{fd, POLLIN, 0};
+    const int ready = left <= 0 ? 0 : ::poll(&pf, 1, int(left));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) return -2;
+    const ssize_t r = ::read(fd, p, n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return -1;
+    p += r, n -= std::size_t(r);
+  }
+  return 0;
+}
+
 }  // namespace
 
 bool Child::start(const std::string& server, const std::vector<std::string>& args, const std::string& capture,
-                  std::string* message, std::string* err) {
+                  int timeout_ms, std::string* message, std::string* err) {
+  load_timed_out_ = false;
   int to_child[2], from_child[2];
   if (::pipe2(to_child, O_CLOEXEC) != 0 || ::pipe2(from_child, O_CLOEXEC) != 0) {
     *err = fmt::format("pipe: {}", std::strerror(errno));
@@ -49,7 +70,13 @@ bool Child::start(const std::string& server, const std::vector<std::string>& arg
   argv.reserve(all.size() + 1);
   for (std::string& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const int rc = ::posix_spawn(&pid_, server.c_str(), &fa, nullptr, argv.data(), environ);
+  // A session and process group of its own: a plugin's kill(0, ...) reaches only itself, and
+  // stop() kills the whole group, the plugin's own children included
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSID);
+  const int rc = ::posix_spawn(&pid_, server.c_str(), &fa, &attr, argv.data(), environ);
+  posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&fa);
   ::close(to_child[0]);
   ::close(from_child[1]);
@@ -60,16 +87,20 @@ bool Child::start(const std::string& server, const std::vector<std::string>& arg
     stop();
     return false;
   }
-  // Handshake: status, then a message
+  // Handshake: status, then a message, within the timeout of a call (a library constructor may hang)
   std::int32_t status = -1, len = 0;
-  if (!read_all(out_, &status, sizeof status) || !read_all(out_, &len, sizeof len) || len < 0 || len > kMaxMessage) {
-    *err = "the plugin server died while loading the plugin";
-    stop();
-    return false;
-  }
-  std::string msg(std::size_t(len), '\0');
-  if (!read_all(out_, msg.data(), msg.size())) {
-    *err = "the plugin server died while loading the plugin";
+  std::string msg;
+  int got = read_within(out_, &status, sizeof status, timeout_ms);
+  if (got == 0) got = read_within(out_, &len, sizeof len, timeout_ms);
+  if (got == 0 && (len < 0 || len > kMaxMessage)) got = -1;
+  if (got == 0) msg.resize(std::size_t(len)), got = read_within(out_, msg.data(), msg.size(), timeout_ms);
+  if (got != 0) {
+    load_timed_out_ = got == -2;
+    *err = load_timed_out_ ? fmt::format(
+                                 "the plugin's library did not load within {} ms (a library constructor "
+                                 "that hangs?)",
+                                 timeout_ms)
+                           : "the plugin server died while loading the plugin";
     stop();
     return false;
   }
@@ -131,7 +162,6 @@ Outcome Child::receive(Reply* reply, int timeout_ms, std::size_t expected) {
     do ready = ::poll(&p, 1, timeout_ms);
     while (ready < 0 && errno == EINTR);
     if (ready == 0) {
-      ::kill(pid_, SIGKILL);
       stop();
       return Outcome::timed_out;
     }
@@ -152,8 +182,12 @@ Outcome Child::receive(Reply* reply, int timeout_ms, std::size_t expected) {
 Outcome Child::died() {
   exit_status_ = -1;
   for (int waited_ms = 0; pid_ > 0 && waited_ms < 200; waited_ms += 5) {
-    int status = 0;
-    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+    // Seen exited but not reaped (WNOWAIT): its group id stays reserved while stop() kills the group
+    siginfo_t info{};
+    if (::waitid(P_PID, id_t(pid_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid_) {
+      ::kill(-pid_, SIGKILL);
+      int status = 0;
+      ::waitpid(pid_, &status, 0);
       exit_status_ = status;
       pid_ = -1;
       break;
@@ -171,6 +205,7 @@ void Child::stop() {
   rx_.clear();
   if (pid_ > 0) {
     int status = 0;
+    ::kill(-pid_, SIGKILL);  // the child's whole process group: what it started dies with it
     ::kill(pid_, SIGKILL);
     ::waitpid(pid_, &status, 0);
   }

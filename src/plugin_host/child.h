@@ -16,11 +16,14 @@ class Child {
  public:
   ~Child() { stop(); }
 
-  /// Starts `<server> serve-plugin ARGS...`, its stdout and stderr appended
-  /// to `capture` (none: /dev/null), and reads its handshake. False and *err
-  /// (the child's own words) on failure; *message is the handshake's message.
+  /// Starts `<server> serve-plugin ARGS...` in a session of its own, its
+  /// stdout and stderr appended to `capture` (none: /dev/null), and reads its
+  /// handshake within timeout_ms. False and *err (the child's own words) on
+  /// failure; *message is the handshake's message.
   bool start(const std::string& server, const std::vector<std::string>& args, const std::string& capture,
-             std::string* message, std::string* err);
+             int timeout_ms, std::string* message, std::string* err);
+  /// The last start() failed because the library did not load in time.
+  bool load_timed_out() const { return load_timed_out_; }
 
   bool running() const { return pid_ > 0; }
   /// The wait status of the last child that crashed (-1: unknown).
@@ -47,6 +50,7 @@ class Child {
 
   pid_t pid_ = -1;
   int exit_status_ = -1;
+  bool load_timed_out_ = false;
   int in_ = -1, out_ = -1;
   std::vector<char> rx_;  ///< received bytes not yet taken as a reply
 };

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -32,6 +33,11 @@ using nlohmann::json;
 
 std::string g_server;
 int g_timeout_ms = 1000;
+/// Loading a library has the call's timeout, but at least this: starting the
+/// server process (this binary) is not the plugin's time, and a busy or
+/// sanitized machine takes a while for it.
+constexpr int kMinLoadMs = 5000;
+int load_timeout_ms() { return std::max(g_timeout_ms, kMinLoadMs); }
 long g_memory_mb = 0;
 
 Side side_of(int r) {
@@ -140,7 +146,10 @@ class ProcessCaller : public ExternalCaller {
       if (bitwise_equal(p.cases[it->second], c)) return p.answers[it->second];
     Reply r{};
     Outcome o = Outcome::crashed;
-    if (start(impl, p, c.kind)) o = p.child.ask(c, g_timeout_ms, &r);
+    if (start(impl, p, c.kind))
+      o = p.child.ask(c, g_timeout_ms, &r);
+    else if (p.child.load_timed_out())
+      o = Outcome::timed_out;  // a constructor that hangs: a timeout, within the budget
     return answer_of(c.kind, o, r, p.child.exit_status());
   }
 
@@ -176,7 +185,8 @@ class ProcessCaller : public ExternalCaller {
   }
   static bool start(const Impl& impl, Plugin& p, Kind kind) {
     std::string err;
-    return p.child.running() || p.child.start(g_server, serve_args(impl, kind), impl.plugin_output, nullptr, &err);
+    return p.child.running() ||
+           p.child.start(g_server, serve_args(impl, kind), impl.plugin_output, load_timeout_ms(), nullptr, &err);
   }
   std::map<std::string, Plugin> plugins_;  ///< nodes: pointers to them stay valid
   const Impl* last_impl_ = nullptr;
@@ -210,13 +220,6 @@ std::string output_capture_path(const std::string& impl_name) {
   for (char& c : stem)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
   return fmt::format("{}/polyaudit-{}-{}.out", dir, ::getpid(), stem);
-}
-
-bool valid_name(const std::string& n) {
-  if (n.empty()) return false;
-  for (char c : n)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-') return false;
-  return true;
 }
 
 /// A descriptor's t bound: a hexfloat, "inf", or "nan" (rejected later).
@@ -284,6 +287,27 @@ std::string wrong_on_trivial(Kind kind, bool inside, double t, const ImplAnswer&
 
 }  // namespace
 
+bool valid_plugin_name(std::string_view n) {
+  if (n.empty() || n.size() > kMaxPluginName) return false;
+  for (const char c : n) {
+    const bool letter = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+    if (!letter && c != '.' && c != '_' && c != '+' && c != '-') return false;
+  }
+  return true;
+}
+
+std::string printable(std::string_view s) {
+  std::string out;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u >= 0x7f || c == '\\')
+      out += fmt::format("\\x{:02x}", u);
+    else
+      out += c;
+  }
+  return out;
+}
+
 bool parse_plugin_spec(const std::string& text, PluginSpec* out, std::string* err) {
   std::string rest = text;
   const std::size_t slash = rest.rfind('/');
@@ -291,8 +315,9 @@ bool parse_plugin_spec(const std::string& text, PluginSpec* out, std::string* er
   if (const std::size_t eq = rest.find('=', tail); eq != std::string::npos) {
     out->name = rest.substr(eq + 1);
     rest.resize(eq);
-    if (!valid_name(out->name)) {
-      *err = fmt::format("--plugin {}: NAME '{}' must be letters, digits, '.', '_' or '-'", text, out->name);
+    if (!valid_plugin_name(out->name)) {
+      *err = fmt::format("--plugin {}: NAME '{}' must be 1 to 64 of the letters, digits, '.', '_', '+' and '-'",
+                         printable(text), printable(out->name));
       return false;
     }
   }
@@ -308,7 +333,8 @@ bool parse_plugin_spec(const std::string& text, PluginSpec* out, std::string* er
 bool describe_plugin(const PluginSpec& spec, std::vector<PluginEntry>* out, std::string* err) {
   Child c;
   std::string message;
-  if (!c.start(g_server, {"describe", spec.path, spec.symbol.empty() ? "-" : spec.symbol}, "", &message, err))
+  if (!c.start(g_server, {"describe", spec.path, spec.symbol.empty() ? "-" : spec.symbol}, "", load_timeout_ms(),
+               &message, err))
     return false;
   const json entries = json::parse(message, nullptr, false);
   if (!entries.is_array()) {

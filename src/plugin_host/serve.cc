@@ -2,8 +2,11 @@
 // entries, or answer requests on descriptor 3 with replies on 4 until the
 // parent closes the pipe.
 #include <dlfcn.h>
+#include <linux/capability.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -211,8 +214,25 @@ int serve(void* fn, Kind kind, bool single) {
   }
 }
 
-/// Bounds the child: its captured output, and its address space when asked.
+/// Takes CAP_SYS_RESOURCE from the child for good (bounding, effective,
+/// permitted and inheritable sets): without it even root cannot raise a hard
+/// limit again. Each step may fail for an unprivileged user, who has no
+/// such capability to lose.
+void drop_resource_capability() {
+  ::prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0);
+  ::prctl(PR_CAPBSET_DROP, CAP_SYS_RESOURCE, 0, 0, 0);
+  __user_cap_header_struct header{_LINUX_CAPABILITY_VERSION_3, 0};
+  __user_cap_data_struct data[2] = {};
+  if (::syscall(SYS_capget, &header, data) != 0) return;
+  const unsigned word = CAP_SYS_RESOURCE / 32, bit = 1u << (CAP_SYS_RESOURCE % 32);
+  data[word].effective &= ~bit, data[word].permitted &= ~bit, data[word].inheritable &= ~bit;
+  ::syscall(SYS_capset, &header, data);
+}
+
+/// Bounds the child: its captured output, and its address space when asked,
+/// as hard limits it cannot raise (its resource capability dropped first).
 void limit_child(long memory_mb) {
+  drop_resource_capability();
   // Past the output limit a write fails with EFBIG instead of raising SIGXFSZ
   ::signal(SIGXFSZ, SIG_IGN);
   const rlimit capture{kCaptureBytes, kCaptureBytes};

@@ -1,5 +1,6 @@
 #include "polyaudit/report/outputs.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -23,6 +24,11 @@ bool check_output_paths(const std::vector<std::pair<std::string, std::string>>& 
     const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
     std::error_code ec;
     const char* why = nullptr;
+    std::string not_regular;
+    if (!writable_target(path, &not_regular)) {
+      *err = fmt::format("{}: {}", flag, not_regular);
+      return false;
+    }
     if (!std::filesystem::is_directory(dir, ec))
       why = "its folder does not exist";
     else if (std::filesystem::is_directory(p, ec))
@@ -34,6 +40,34 @@ bool check_output_paths(const std::vector<std::pair<std::string, std::string>>& 
       *err = fmt::format("{}: {}: cannot be written: {}", flag, path, why);
       return false;
     }
+  }
+  return true;
+}
+
+namespace {
+
+/// What makes two paths one file: device and inode when it exists, else its canonical spelling.
+std::string file_identity(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) return fmt::format("inode {}:{}", st.st_dev, st.st_ino);
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+  return "path " + (ec ? path : canonical.string());
+}
+
+}  // namespace
+
+bool check_one_role_per_file(const std::vector<std::pair<std::string, std::string>>& flag_and_path, std::string* err) {
+  std::vector<std::pair<std::string, std::string>> seen;  // identity, flag
+  for (const auto& [flag, path] : flag_and_path) {
+    if (path.empty()) continue;
+    const std::string id = file_identity(path);
+    for (const auto& [other_id, other_flag] : seen)
+      if (other_id == id) {
+        *err = fmt::format("{} and {} name one file ({}): each file has one role", other_flag, flag, path);
+        return false;
+      }
+    seen.emplace_back(id, flag);
   }
   return true;
 }

@@ -9,6 +9,7 @@
 #include "polyaudit/geom/affine.h"
 #include "polyaudit/geom/project.h"
 #include "polyaudit/oracle/oracle.h"
+#include "polyaudit/report/formats.h"
 
 namespace polyaudit {
 namespace {
@@ -145,7 +146,7 @@ std::string affine_svg(const Case& c, const SvgOptions& opt) {
   s += triangle_panel(c.polygon3, c.query3, 0, "before: exact " + location_name(truth, FillRule::evenodd), "#1f3b73");
   s += triangle_panel(image, q, 430, "after (rounded): exact " + location_name(cgal_truth(rounded), FillRule::evenodd),
                       colour);
-  s += fmt::format(R"~(<text x="10" y="460">{}</text>)~", verdict);
+  s += fmt::format(R"~(<text x="10" y="460">{}</text>)~", xml_escape(verdict));
   s += fmt::format(R"~(<text x="10" y="478">P = ({}, {}, {})</text>)~", hexfloat(c.query3.x), hexfloat(c.query3.y),
                    hexfloat(c.query3.z));
   return s + "</svg>\n";
@@ -285,7 +286,7 @@ std::string inset_panel(const Case& c, const Planar& p, const Box& b, const SvgO
                    in.y0 - 14);
   if (opt.impl)
     s += fmt::format(R"~(<text x="{}" y="{}" fill="#c0392b">red rings: {} wrong ({} of {})</text>)~", in.x0,
-                     in.y0 + in.box + 18, opt.impl->name, wrong, (2 * in.g + 1) * (2 * in.g + 1));
+                     in.y0 + in.box + 18, xml_escape(opt.impl->name), wrong, (2 * in.g + 1) * (2 * in.g + 1));
   return s;
 }
 
@@ -345,7 +346,7 @@ std::string cells_svg(const Case& c, const SvgOptions& opt) {
                          : verdict.mismatch ? fmt::format("breaks {}", name(Mismatch(verdict.mismatch)))
                                             : "keeps its promise",
                          verdict.claims, verdict.claims == 1 ? "" : "s");
-  s += fmt::format(R"~(<text x="20" y="24" font-size="13">{}</text>)~", title);
+  s += fmt::format(R"~(<text x="20" y="24" font-size="13">{}</text>)~", xml_escape(title));
   s += labels;
   s += fmt::format(R"~(<text x="500" y="478">point x = {}</text><text x="500" y="494">point y = {}</text>)~",
                    hexfloat(f.x), hexfloat(f.y));

@@ -77,7 +77,7 @@ expect replay-builtin-informative 0 'informative: a built-in beside the plugins'
   "$PA" replay corpus --plugin "$EX/libexample_ray_moller.so:moller_trumbore=ray" --test ray-triangle
 
 # 8. Refusals: counted, never compared; a finding only inside a declared domain
-expect refusals-counted 0 'plugin:exact-point-refuses-repeats' -- "$PA" audit --plugin "$LIB:exact-point-refuses-repeats" \
+expect refusals-counted 0 'polyaudit: plugin:exact-point-refuses-repeats refused [1-9][0-9]* of [0-9]+ point-in-polygon cases \(no declared domain' -- "$PA" audit --plugin "$LIB:exact-point-refuses-repeats" \
   --cases 8192 --report refuse.json
 check refusals-no-findings report refuse.json 'r["refusals"] > 0 and r["mismatches"] == 0'
 expect refusals-outside-domain 0 'plugin:exact-point-refuses-repeats' -- "$PA" audit --plugin "$LIB:exact-point-refuses-repeats" \

@@ -21,6 +21,10 @@ class Recorder {
  public:
   /// `resumed`: the checkpoint a --resume run starts from (empty otherwise).
   Recorder(const RunRequest& rq, const CampaignOptions& opt, const CheckpointState& resumed);
+  /// Releases the locks (and removes the checkpoint's lock file).
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
 
   /// Opens the log; on --resume, reads it back first (what is logged per
   /// bucket, every signature) and cuts a killed run's partial last record.
@@ -66,6 +70,7 @@ class Recorder {
   std::uint64_t resumed_records_ = 0;
   std::atomic<bool> failed_{false};
   std::string error_;
+  int log_lock_ = -1, checkpoint_lock_ = -1;  ///< one run per log and per checkpoint
 };
 
 }  // namespace polyaudit

@@ -6,11 +6,20 @@
 // read by a child.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "polyaudit/impl/registry.h"
 
 namespace polyaudit {
+
+/// The longest plugin name.
+inline constexpr std::size_t kMaxPluginName = 64;
+/// True for a plugin's name (=NAME, a descriptor's `name`, a symbol): 1 to 64
+/// of [A-Za-z0-9._+-]. Names reach reports, HTML, SVG, XML and terminals.
+bool valid_plugin_name(std::string_view n);
+/// s with control characters, bytes above 0x7e and backslashes as \xNN: safe on a terminal.
+std::string printable(std::string_view s);
 
 /// A `--plugin PATH[:SYMBOL][=NAME]` argument.
 struct PluginSpec {

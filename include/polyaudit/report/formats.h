@@ -31,7 +31,8 @@ nlohmann::json report_sarif(const std::vector<Target>& targets, const CampaignRe
 std::string report_junit(const std::vector<Target>& targets, const CampaignResult& r,
                          const Baseline* baseline = nullptr);
 
-/// Text escaped for XML and HTML attributes and text (& < > " ').
+/// Text escaped for XML, SVG and HTML attributes and text (& < > " '), the one
+/// escape of those media; control characters XML cannot hold become "\xNN".
 std::string xml_escape(const std::string& s);
 
 /// The source file a built-in's algorithm lives in (or the plugin library).

@@ -22,6 +22,12 @@ struct OutputPaths {
 /// false and *err ("--report: <path>: ...") for the first that cannot.
 bool check_output_paths(const std::vector<std::pair<std::string, std::string>>& flag_and_path, std::string* err);
 
+/// Checks that no two of these files (outputs and inputs, by flag) are one
+/// file: existing files compared by device and inode (a hard link, a
+/// symlink or another spelling is the same file), new ones by their
+/// canonical path. False and *err ("--log and --report name one file: x").
+bool check_one_role_per_file(const std::vector<std::pair<std::string, std::string>>& flag_and_path, std::string* err);
+
 /// Writes every requested output of a finished campaign. False and *err
 /// (naming the file) at the first that cannot be written; those before it
 /// are complete.
