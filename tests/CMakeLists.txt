@@ -47,6 +47,14 @@ set_target_properties(test_exact PROPERTIES PREFIX "lib")
 target_include_directories(test_exact PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(test_exact PRIVATE gmp m)
 
+# Hostile plugins and a hostile name (tests/hostile/): the box, the outputs, the escapes
+add_library(test_hostile MODULE hostile/hostile.c)
+add_library(test_hangs_on_load MODULE hostile/hangs_on_load.c)
+set_target_properties(test_hostile test_hangs_on_load PROPERTIES PREFIX "lib")
+target_include_directories(test_hostile PRIVATE ${PROJECT_SOURCE_DIR}/include)
+add_executable(hostile_report hostile/hostile_report.cc)
+target_link_libraries(hostile_report PRIVATE pa_cli)
+
 # End-to-end: the binary's exit codes, messages and files
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:polyaudit>)
 add_test(NAME plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_test.sh $<TARGET_FILE:polyaudit>
@@ -56,6 +64,8 @@ add_test(NAME fuzz_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_replay_te
          ${CMAKE_BINARY_DIR}/fuzz ${PROJECT_SOURCE_DIR}/tests/corpus)
 add_test(NAME trust COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/trust_test.sh $<TARGET_FILE:polyaudit>
          $<TARGET_FILE:test_exact> ${CMAKE_BINARY_DIR}/examples)
+add_test(NAME hostile_box COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile/box_test.sh $<TARGET_FILE:polyaudit>
+         $<TARGET_FILE:test_hostile> $<TARGET_FILE:test_hangs_on_load> $<TARGET_FILE:hostile_report>)
 add_test(NAME hostile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_test.sh $<TARGET_FILE:polyaudit>)
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py)
 add_test(NAME schemas COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.sh $<TARGET_FILE:polyaudit>

@@ -115,7 +115,9 @@ class Campaign {
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
   bool out_of_budget() const {
-    if ((opt_.stop && opt_.stop->load()) || (opt_.abort && opt_.abort->load())) return true;
+    if ((opt_.stop && opt_.stop->load()) || (opt_.abort && opt_.abort->load()) ||
+        (opt_.host_failed && opt_.host_failed->load()))
+      return true;
     return opt_.cases == 0 && elapsed() >= opt_.seconds;
   }
 

@@ -223,6 +223,7 @@ std::optional<Mismatches> compare_with(const Impl& impl, const Case& c, const Tr
     case Outcome::crashed: return bit(Mismatch::crash);
     case Outcome::timed_out: return bit(Mismatch::timeout);
     case Outcome::refused: return refusal_is_finding(impl) ? bit(Mismatch::refused) : 0;
+    case Outcome::host_failed: return 0;  // the run stops with an internal error: nothing of the plugin's
   }
   if (is_point_kind(c.kind)) {
     if (int(got.side) < 0 || int(got.side) > 2) return bit(Mismatch::invalid_answer);

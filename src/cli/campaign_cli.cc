@@ -2,14 +2,19 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <csignal>
+#include <cstdint>
 #include <filesystem>
+#include <optional>
+#include <string_view>
 #include <thread>
 
 #include <fmt/format.h>
 
 #include "polyaudit/minimize/minimize.h"
 #include "polyaudit/pipeline/run.h"
+#include "polyaudit/plugin_host/plugin_host.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit::cli {
@@ -18,11 +23,22 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_interrupt(int) { g_stop = true; }
 
+/// A shard number: decimal digits only (no sign, no spaces), below 2^32; nullopt otherwise.
+std::optional<std::uint32_t> shard_number(std::string_view s) {
+  if (s.empty() || s.size() > 10 || s.find_first_not_of("0123456789") != std::string_view::npos) return std::nullopt;
+  std::uint64_t v = 0;
+  std::from_chars(s.data(), s.data() + s.size(), v);
+  if (v > UINT32_MAX) return std::nullopt;
+  return std::uint32_t(v);
+}
+
 bool parse_shard(const std::string& s, std::uint32_t* k, std::uint32_t* n) {
-  unsigned a = 0, b = 0;
-  char slash = 0;
-  if (std::sscanf(s.c_str(), "%u%c%u", &a, &slash, &b) != 3 || slash != '/' || b == 0 || a >= b) return false;
-  *k = a, *n = b;
+  const std::size_t slash = s.find('/');
+  if (slash == std::string::npos) return false;
+  const auto a = shard_number(std::string_view(s).substr(0, slash)),
+             b = shard_number(std::string_view(s).substr(slash + 1));
+  if (!a || !b || *b == 0 || *a >= *b) return false;
+  *k = *a, *n = *b;
   return true;
 }
 
@@ -30,11 +46,9 @@ bool parse_shard(const std::string& s, std::uint32_t* k, std::uint32_t* n) {
 bool env_count(const char* var, std::uint32_t* out, std::string* err) {
   const char* v = std::getenv(var);
   if (!v) return false;
-  unsigned n = 0;
-  char extra = 0;
-  if (std::sscanf(v, "%u%c", &n, &extra) != 1)
-    *err = fmt::format("--shard auto: {}='{}' is not a whole number", var, v);
-  *out = n;
+  const auto n = shard_number(v);
+  if (!n) *err = fmt::format("--shard auto: {}='{}' is not a whole number below 2^32", var, printable(v));
+  *out = n.value_or(0);
   return true;
 }
 
@@ -46,9 +60,9 @@ bool auto_shard(const std::string& s, std::uint32_t* k, std::uint32_t* n, std::s
   std::uint32_t count = 0, first = 0;
   bool have_count = false;
   if (s != "auto") {
-    char extra = 0;
-    if (std::sscanf(s.c_str(), "auto/%u%c", &count, &extra) != 1 || count == 0) return false;
-    have_count = true;
+    const auto given = s.rfind("auto/", 0) == 0 ? shard_number(std::string_view(s).substr(5)) : std::nullopt;
+    if (!given || *given == 0) return false;
+    count = *given, have_count = true;
   }
   const auto count_from = [&](const char* var) {
     if (!have_count && env_count(var, &count, err)) have_count = true;
@@ -251,7 +265,7 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
     return ExitCode::usage_or_input_error;
   }
   print_summary(f, out);
-  if (out.status == RunStatus::output_error) {
+  if (out.status == RunStatus::output_error || out.status == RunStatus::host_error) {
     fmt::print(stderr, "polyaudit: {}\n", out.error);
     return ExitCode::internal_error;
   }

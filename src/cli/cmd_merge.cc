@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "polyaudit/io/text_file.h"
 #include "polyaudit/report/jsonl.h"
+#include "polyaudit/report/outputs.h"
 
 namespace polyaudit::cli {
 namespace {
@@ -30,9 +31,11 @@ nlohmann::json bucket_summary(const std::map<std::string, MergedBucket>& buckets
                    [](const auto& a, const auto& b) { return a.second->count > b.second->count; });
   nlohmann::json out = nlohmann::json::array();
   for (const auto& [id, b] : order) {
-    nlohmann::json e = b->header;
+    // A killed or stopped log has findings but no count records: its buckets' counts are not known
+    nlohmann::json e = b->header.is_object() ? b->header : nlohmann::json::object();
     e.erase("record");
     e["bucket"] = id, e["count"] = b->count, e["examples"] = b->examples;
+    if (!b->header.is_object()) e["count_known"] = false;
     out.push_back(e);
   }
   return {{"buckets", out}};
@@ -42,6 +45,7 @@ nlohmann::json bucket_summary(const std::map<std::string, MergedBucket>& buckets
 struct Merge {
   std::size_t examples = 8;  ///< per bucket
   std::set<std::string> seen;
+  std::map<std::string, std::string> record_logs;  ///< "token signature" of each finding record -> its log
   std::map<std::string, MergedBucket> buckets;
   std::string text;
   std::size_t records = 0, kept = 0;
@@ -72,6 +76,12 @@ bool add_log(const std::string& path, Merge& m, std::string* err) {
     }
     if (!r.value.contains("signature") || !r.value["signature"].is_string())
       return bad("field 'signature': missing or not a string");
+    // The same record in two logs: the logs overlap (one log twice, or a copy), and their counts would add up twice
+    const std::string id = fmt::format("{} {}", r.value.value("token", ""), r.value["signature"].get<std::string>());
+    if (const auto [it, fresh] = m.record_logs.emplace(id, path); !fresh && it->second != path)
+      return bad(fmt::format("the same record as in {} (token {}): the logs overlap; merge each log once", it->second,
+                             r.value.value("token", "?"))
+                     .c_str());
     ++m.records;
     if (!m.seen.insert(r.value["signature"].get<std::string>()).second) continue;
     // A record of a log written before buckets has none: kept, in no bucket
@@ -109,6 +119,14 @@ std::function<ExitCode()> setup_merge(CLI::App* sub) {
     Merge m;
     m.examples = f->examples;
     std::string err;
+    // Each file once, in one role: a log given twice, or the output over an input, is refused
+    std::vector<std::pair<std::string, std::string>> files;
+    for (std::size_t k = 0; k < f->logs.size(); ++k) files.emplace_back(fmt::format("log {}", k + 1), f->logs[k]);
+    files.emplace_back("--out", f->out), files.emplace_back("--summary", f->summary);
+    if (!check_one_role_per_file(files, &err)) {
+      fmt::print(stderr, "polyaudit: merge: {}\n", err);
+      return ExitCode::usage_or_input_error;
+    }
     for (const std::string& path : f->logs)
       if (!add_log(path, m, &err)) {
         fmt::print(stderr, "polyaudit: {}\n", err);

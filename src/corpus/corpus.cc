@@ -96,6 +96,22 @@ bool entry_from_json(const json& j, CorpusEntry* out, std::string* err) {
                         : std::string("expected an answer object"));
   if (j.contains("contracts") && !j["contracts"].is_object())
     return fail("contracts", fmt::format("expected an object, got {}", j["contracts"].type_name()));
+  // Each plugin's contract: kind, scalar and policy as contract_json writes them, beside its answer
+  const json& contracts = j.contains("contracts") ? j["contracts"] : json::object();
+  for (auto it = contracts.begin(); it != contracts.end(); ++it) {
+    const std::string& plugin = it.key();
+    const json& contract = *it;
+    const std::string field = "contracts." + plugin;
+    if (!contract.is_object()) return fail(field, fmt::format("expected an object, got {}", contract.type_name()));
+    for (const char* key : {"kind", "scalar", "policy"})
+      if (!contract.contains(key) || !contract[key].is_string())
+        return fail(field + "." + key, "missing or not a string");
+    if (contract["kind"] != std::string(name(out->value.kind)))
+      return fail(field + ".kind", "does not match the case's kind");
+    if (!parse_policy(contract["policy"].get<std::string>()))
+      return fail(field + ".policy", fmt::format("unknown policy {}", contract["policy"].dump()));
+    if (!j["answers"].contains(plugin)) return fail("answers." + plugin, "missing: the entry records its contract");
+  }
   if (j.contains("kind") && j["kind"] != std::string(name(out->value.kind)))
     return fail("kind", "does not match the case's kind");
   out->signature = j["signature"].get<std::string>();
@@ -113,6 +129,17 @@ bool read_entry_file(const std::string& path, CorpusEntry* out, std::string* err
   std::string why;
   if (!entry_from_json(j, out, &why)) {
     *err = fmt::format("{}:1: {}", path, why);
+    return false;
+  }
+  // An entry lives at <kind>/<signature>.json: a file renamed or moved is not what it says
+  const fs::path p(path);
+  if (p.filename().string() != out->signature + ".json") {
+    *err = fmt::format("{}:1: field 'signature': '{}' does not match the file's name", path, out->signature);
+    return false;
+  }
+  if (p.has_parent_path() && p.parent_path().filename().string() != name(out->value.kind)) {
+    *err = fmt::format("{}:1: field 'kind': a {} entry in the folder '{}'", path, name(out->value.kind),
+                       p.parent_path().filename().string());
     return false;
   }
   return true;

@@ -26,8 +26,13 @@ nlohmann::json header_of(const nlohmann::json& record) {
 
 }  // namespace
 
-Recorder::Recorder(const RunRequest& rq, const CampaignOptions& opt, const CheckpointState& resumed)
-    : rq_(rq), opt_(opt), checkpointed_(resumed.blocks), known_committed_(resumed.blocks) {
+Recorder::Recorder(const RunRequest& rq, const CampaignOptions& opt, nlohmann::json definition,
+                   const CheckpointState& resumed)
+    : rq_(rq),
+      opt_(opt),
+      definition_(std::move(definition)),
+      checkpointed_(resumed.blocks),
+      known_committed_(resumed.blocks) {
   for (const auto& [id, count] : resumed.bucket_counts) buckets_[id].seen = buckets_[id].committed = count;
 }
 
@@ -40,8 +45,9 @@ bool Recorder::open(const RunEvents& ev, std::string* err) {
   // One run per log and per checkpoint (a checkpoint is replaced by renames: its lock is a file beside it)
   if (!rq_.checkpoint.empty() && (checkpoint_lock_ = lock_file(rq_.checkpoint + ".lock", err)) < 0) return false;
   if (rq_.log.empty()) return true;
+  const bool log_existed = ::access(rq_.log.c_str(), F_OK) == 0;
   if ((log_lock_ = lock_file(rq_.log, err)) < 0) return false;
-  if (rq_.resume && ::access(rq_.log.c_str(), F_OK) == 0) {
+  if (rq_.resume && log_existed) {
     JsonRecords log;
     if (!read_jsonl(rq_.log, &log, err)) return false;
     for (const JsonRecord& r : log.records) {
@@ -62,9 +68,18 @@ bool Recorder::open(const RunEvents& ev, std::string* err) {
       if (r.value.contains("case") && case_from_json(r.value["case"], &c, &why))
         b.smallest = std::min(b.smallest, case_weight(c));
     }
+    // A checkpoint's bucket has its first finding in the log: one that claims findings the log lacks is refused
+    for (const auto& [id, b] : buckets_)
+      if (b.committed > 0 && b.examples == 0) {
+        *err = fmt::format(
+            "{}: field 'bucket_counts.{}': {} findings, and the log {} holds none of them (the "
+            "checkpoint belongs to another log, or was tampered with)",
+            rq_.checkpoint, id, b.committed, rq_.log);
+        return false;
+      }
     if (log.partial_bytes && ev.on_notice)
       ev.on_notice(partial_line_notice(rq_.log, log) + "; its finding is found again");
-    if (!drop_partial_line(rq_.log, log, err)) return false;
+    if (!drop_partial_line(rq_.log, log, err) || !drop_trailing_summaries(rq_.log, log, err)) return false;
   }
   return log_.open(rq_.log, !rq_.resume, err);
 }
@@ -84,6 +99,13 @@ std::uint64_t Recorder::local_block(const Finding& f) const {
   return (f.index / kBlockSize) / shards;  // block = local * shards + shard
 }
 
+void Recorder::forget_counts() {
+  std::lock_guard<std::mutex> lock(mu_);
+  for (auto& [id, b] : buckets_) b.seen = b.committed = 0;
+  pending_.clear();
+  checkpointed_ = known_committed_ = 0;
+}
+
 void Recorder::on_finding(const Finding& f, const Target& t, const RunEvents& ev) {
   std::lock_guard<std::mutex> lock(mu_);
   if (failed_) return;  // stopping: nothing after the failure is recorded
@@ -94,7 +116,8 @@ void Recorder::on_finding(const Finding& f, const Target& t, const RunEvents& ev
   if (ev.on_finding) ev.on_finding(f, t);
   if (!log_.is_open() || !keeps(b, f)) return;
   const std::string signature = finding_signature(f, t);
-  if (rq_.log_each_signature_once && signatures_.count(signature)) return;
+  // A resumed run re-finds what its log holds: never the same record twice
+  if ((rq_.log_each_signature_once || rq_.resume) && signatures_.count(signature)) return;
   if (!log_.write(finding_record(f, t))) return fail(rq_.log, log_.error());
   signatures_.insert(signature);
   ++b.examples;
@@ -124,7 +147,7 @@ void Recorder::write_checkpoint_at(std::uint64_t blocks) {
   for (const auto& [id, b] : buckets_)
     if (b.committed) state.bucket_counts[id] = b.committed;
   std::string err;
-  if (!write_checkpoint(rq_.checkpoint, opt_, state, &err)) return fail(rq_.checkpoint, err);
+  if (!write_checkpoint(rq_.checkpoint, definition_, opt_, state, &err)) return fail(rq_.checkpoint, err);
   checkpointed_ = blocks;
 }
 

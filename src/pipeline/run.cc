@@ -11,6 +11,7 @@
 
 #include "polyaudit/minimize/witnesses.h"
 #include "polyaudit/pipeline/recorder.h"
+#include "polyaudit/plugin_host/plugin_host.h"
 #include "polyaudit/report/report.h"
 
 namespace polyaudit {
@@ -91,12 +92,25 @@ RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
   CampaignOptions opt = rq.campaign;
   if (out.baseline) settle_baseline_run(rq, *out.baseline, ev, &opt);
   CheckpointState resumed;
-  if (rq.resume && !rq.checkpoint.empty() && !read_checkpoint(rq.checkpoint, opt, &resumed, &err))
+  if (rq.resume && !rq.checkpoint.empty() && !read_checkpoint(rq.checkpoint, out.targets, opt, &resumed, &err))
     return fail(RunStatus::input_error, err);
-  opt.first_block = resumed.blocks;
-  Recorder recorder(rq, opt, resumed);
+  Recorder recorder(rq, opt, campaign_definition(out.targets, opt), resumed);
   if (!recorder.open(ev, &err)) return fail(RunStatus::input_error, err);
+  // A finished campaign resumed (its report lost, say) is run again in full, its log kept: the outputs
+  // get the true counts and exit code, never those of an empty remainder
+  const std::uint64_t shards = std::max<std::uint32_t>(1, opt.shards);
+  if (opt.cases != 0 && resumed.blocks != 0 && (resumed.blocks * shards + opt.shard) * kBlockSize >= opt.cases) {
+    if (ev.on_notice)
+      ev.on_notice(
+          fmt::format("{} records a finished campaign: running it again to rebuild its outputs with the "
+                      "true counts (its log {} gains no record twice)",
+                      rq.checkpoint, rq.log.empty() ? "(none)" : rq.log));
+    recorder.forget_counts();
+    resumed = CheckpointState{};
+  }
+  opt.first_block = resumed.blocks;
   opt.abort = &recorder.failed();
+  opt.host_failed = &plugin_host_failed();
 
   // The campaign leaves the minimizer its share of a timed budget
   if (rq.minimize && opt.cases == 0) opt.seconds = rq.campaign.seconds * (1 - kMinimizeShare);
@@ -106,7 +120,7 @@ RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
         recorder.on_progress(p);
         if (ev.on_progress) ev.on_progress(p);
       });
-  if (rq.minimize && !recorder.failed()) {
+  if (rq.minimize && !recorder.failed() && !plugin_host_failed()) {
     MinimizeOptions mo;
     mo.seconds = rq.minimize_seconds;
     mo.compare = opt.compare;
@@ -122,6 +136,9 @@ RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
   else if (!write_outputs(rq.outputs, out.targets, out.result, opt, baseline, &err))
     out.status = RunStatus::output_error,
     out.error = err + (rq.log.empty() ? "" : fmt::format(" (the log {} is complete)", rq.log));
+  else if (plugin_host_failed())
+    out.status = RunStatus::host_error,
+    out.error = plugin_host_failure() + "; the run stopped there, and its outputs cover the cases before it";
   else if (out.result.oracle_disagreements)
     out.status = RunStatus::oracle_disagreement;
   return out;

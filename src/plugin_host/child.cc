@@ -50,9 +50,12 @@ int read_within(int fd, void* data, std::size_t n, int timeout_ms) {
 bool Child::start(const std::string& server, const std::vector<std::string>& args, const std::string& capture,
                   int timeout_ms, std::string* message, std::string* err) {
   load_timed_out_ = false;
-  int to_child[2], from_child[2];
+  int to_child[2] = {-1, -1}, from_child[2] = {-1, -1};
   if (::pipe2(to_child, O_CLOEXEC) != 0 || ::pipe2(from_child, O_CLOEXEC) != 0) {
-    *err = fmt::format("pipe: {}", std::strerror(errno));
+    *err = fmt::format("polyaudit cannot open pipes to a plugin child: {} (raise `ulimit -n`, or lower --jobs)",
+                       std::strerror(errno));
+    for (int fd : {to_child[0], to_child[1]})
+      if (fd >= 0) ::close(fd);
     return false;
   }
   for (int* fd : {&to_child[0], &to_child[1], &from_child[0], &from_child[1]}) *fd = above_protocol_fds(*fd);
@@ -82,7 +85,10 @@ bool Child::start(const std::string& server, const std::vector<std::string>& arg
   ::close(from_child[1]);
   in_ = to_child[1], out_ = from_child[0];
   if (rc != 0) {
-    *err = fmt::format("cannot start {}: {}", server, std::strerror(rc));
+    *err = fmt::format(
+        "polyaudit cannot start a plugin child ({}): {} (raise `ulimit -u` or `ulimit -n`, or lower "
+        "--jobs)",
+        server, std::strerror(rc));
     pid_ = -1;
     stop();
     return false;

@@ -1,18 +1,21 @@
 #include "polyaudit/plugin_host/plugin_host.h"
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -32,6 +35,15 @@ using namespace plugin_wire;
 using nlohmann::json;
 
 std::string g_server;
+std::atomic<bool> g_host_failed{false};
+std::mutex g_host_failure_mu;
+std::string g_host_failure;  ///< the first host-side failure, under g_host_failure_mu
+
+void note_host_failure(const std::string& why) {
+  std::lock_guard<std::mutex> lock(g_host_failure_mu);
+  if (g_host_failure.empty()) g_host_failure = why;
+  g_host_failed = true;
+}
 int g_timeout_ms = 1000;
 /// Loading a library has the call's timeout, but at least this: starting the
 /// server process (this binary) is not the plugin's time, and a busy or
@@ -150,6 +162,8 @@ class ProcessCaller : public ExternalCaller {
       o = p.child.ask(c, g_timeout_ms, &r);
     else if (p.child.load_timed_out())
       o = Outcome::timed_out;  // a constructor that hangs: a timeout, within the budget
+    else
+      o = Outcome::host_failed;  // a library that loaded before cannot now: the host's limits, never a plugin crash
     return answer_of(c.kind, o, r, p.child.exit_status());
   }
 
@@ -185,8 +199,13 @@ class ProcessCaller : public ExternalCaller {
   }
   static bool start(const Impl& impl, Plugin& p, Kind kind) {
     std::string err;
-    return p.child.running() ||
-           p.child.start(g_server, serve_args(impl, kind), impl.plugin_output, load_timeout_ms(), nullptr, &err);
+    if (p.child.running() ||
+        p.child.start(g_server, serve_args(impl, kind), impl.plugin_output, load_timeout_ms(), nullptr, &err))
+      return true;
+    // The library was described and probed before: a start failing now (but for a load timeout) is the
+    // host's (descriptors, processes, memory), an internal error
+    if (!p.child.load_timed_out()) note_host_failure(fmt::format("{}: {}", impl.name, err));
+    return false;
   }
   std::map<std::string, Plugin> plugins_;  ///< nodes: pointers to them stay valid
   const Impl* last_impl_ = nullptr;
@@ -382,6 +401,14 @@ SignatureCheck check_signature(const Impl& impl) {
   for (const Case& c : trivial_cases(kind, impl.t_range)) {
     const ImplAnswer a = caller.call(impl, c);
     ++cases;
+    // Not even started: the function cannot be served at all (a clear exit 2, not a failure of the host)
+    if (a.outcome == Outcome::host_failed) {
+      out.refusal = fmt::format("{} ({}:{}): cannot be served: {}", impl.name, impl.plugin, impl.plugin_entry,
+                                plugin_host_failure());
+      std::lock_guard<std::mutex> lock(g_host_failure_mu);
+      g_host_failure.clear(), g_host_failed = false;
+      return out;
+    }
     if (const std::string why = out_of_range(kind, a); !why.empty()) {
       out.refusal =
           fmt::format("{} ({}:{}): on a trivial {} case {}, outside the answer set. Does the function have {}?",
@@ -399,9 +426,22 @@ SignatureCheck check_signature(const Impl& impl) {
   return out;
 }
 
+const std::atomic<bool>& plugin_host_failed() { return g_host_failed; }
+
+std::string plugin_host_failure() {
+  std::lock_guard<std::mutex> lock(g_host_failure_mu);
+  return g_host_failure;
+}
+
 void enable_plugins(const std::string& server, int timeout_ms, long memory_mb) {
   // A child that dies while a request is being written must give EPIPE, not kill polyaudit
   ::signal(SIGPIPE, SIG_IGN);
+  // Every descriptor the host may have: four per child, a child per plugin and thread
+  rlimit files{};
+  if (::getrlimit(RLIMIT_NOFILE, &files) == 0 && files.rlim_cur < files.rlim_max) {
+    files.rlim_cur = files.rlim_max;
+    ::setrlimit(RLIMIT_NOFILE, &files);
+  }
   g_server = server;
   g_timeout_ms = timeout_ms;
   g_memory_mb = memory_mb;

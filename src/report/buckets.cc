@@ -1,7 +1,11 @@
 #include "polyaudit/report/buckets.h"
 
+#include <algorithm>
+#include <filesystem>
+
 #include <fmt/format.h>
 
+#include "polyaudit/cases/json_text.h"
 #include "polyaudit/io/text_file.h"
 #include "polyaudit/report/report.h"
 
@@ -24,12 +28,47 @@ std::string target_key(const Target& t) {
   return fmt::format("{}|{}|{}", t.impl->name, name(t.impl->lane), name(t.kind));
 }
 
+namespace {
+
+/// Why a baseline's bucket cannot be carried into this run's report ("" if it can): the fields
+/// polyaudit reads or copies must have their report-schema types.
+std::string bucket_problem(const json& b) {
+  if (!b.is_object()) return "expected an object";
+  if (!b.contains("id") || !b["id"].is_string() || b["id"].get<std::string>().size() != 16)
+    return "field 'id': expected 16 hex digits";
+  for (const char* text : {"label", "baseline"})
+    if (b.contains(text) && !b[text].is_string()) return fmt::format("field '{}': expected a string", text);
+  for (const char* count : {"count", "first_index"})
+    if (b.contains(count) && !b[count].is_number_unsigned()) return fmt::format("field '{}': expected a count", count);
+  if (b.contains("key")) {
+    const json& k = b["key"];
+    if (!k.is_object()) return "field 'key': expected an object";
+    if (k.contains("location") && !k["location"].is_string()) return "field 'key.location': expected a string";
+    if (k.contains("classes") && !(k["classes"].is_array() && std::all_of(k["classes"].begin(), k["classes"].end(),
+                                                                          [](const json& c) { return c.is_string(); })))
+      return "field 'key.classes': expected an array of class names";
+  }
+  return "";
+}
+
+}  // namespace
+
 bool read_baseline(const std::string& path, Baseline* out, std::string* err) {
+  std::error_code ec;
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxBaselineBytes) {
+    *err = fmt::format(
+        "{}: {} bytes, more than a baseline may have ({} MiB; a report of `audit --report` is far "
+        "smaller)",
+        path, size, kMaxBaselineBytes >> 20);
+    return false;
+  }
   std::string text;
   if (!read_text_file(path, &text, err)) return false;
-  const json j = json::parse(text, nullptr, false);
+  json j;
+  if (!parse_json_document(text, path, &j, err)) return false;  // the parse error, with its line
   const auto bad = [&](const std::string& where, const std::string& what) {
-    *err = fmt::format("{}: {}: {} (expected a JSON report of `polyaudit audit --report`)", path, where, what);
+    *err =
+        fmt::format("{}:1: field '{}': {} (expected a JSON report of `polyaudit audit --report`)", path, where, what);
     return false;
   };
   if (!j.is_object() || !j.contains("results") || !j["results"].is_array()) return bad("results", "missing");
@@ -49,8 +88,8 @@ bool read_baseline(const std::string& path, Baseline* out, std::string* err) {
                                            e["test"].get<std::string>())];
     for (std::size_t b = 0; b < e["buckets"].size(); ++b) {
       const json& bucket = e["buckets"][b];
-      if (!bucket.is_object() || !bucket.contains("id") || !bucket["id"].is_string())
-        return bad(fmt::format("{}.buckets[{}]", where, b), "no 'id'");
+      if (const std::string why = bucket_problem(bucket); !why.empty())
+        return bad(fmt::format("{}.buckets[{}]", where, b), why);
       if (bucket.value("baseline", "") == "absent") continue;  // gone already in that run
       known[bucket["id"].get<std::string>()] = bucket;
     }

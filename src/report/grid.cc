@@ -11,6 +11,7 @@
 #include "polyaudit/io/text_file.h"
 #include "polyaudit/oracle/oracle.h"
 #include "polyaudit/oracle/predicates.h"
+#include "polyaudit/report/formats.h"
 
 namespace polyaudit {
 namespace {
@@ -205,7 +206,8 @@ std::string map_svg(const DangerMap& m) {
   std::string s = fmt::format(
       R"~(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" font-family="monospace" font-size="11">)~",
       std::max(w, 560) + 20, w + top + 60);
-  s += fmt::format(R"~(<rect width="100%" height="100%" fill="white"/><text x="10" y="16">{}</text>)~", m.title);
+  s += fmt::format(R"~(<rect width="100%" height="100%" fill="white"/><text x="10" y="16">{}</text>)~",
+                   xml_escape(m.title));
   s += fmt::format(R"~(<text x="10" y="32">{}</text>)~", map_counts(m));
   for (int j = 0; j < m.size; ++j)
     for (int i = 0; i < m.size;) {

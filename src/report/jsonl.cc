@@ -77,6 +77,26 @@ bool record_signatures(const std::string& path, const JsonRecords& c, std::vecto
   return true;
 }
 
+bool drop_trailing_summaries(const std::string& path, const JsonRecords& c, std::string* err) {
+  std::size_t k = c.records.size();
+  while (k > 0 && is_summary_record(c.records[k - 1].value)) --k;
+  if (k == c.records.size()) return true;
+  // The byte where the first trailing summary's line starts
+  std::string text;
+  if (!read_text_file(path, &text, err)) return false;
+  const int line = c.records[k].line;
+  std::size_t offset = 0;
+  for (int l = 1; l < line && offset != std::string::npos; ++l) {
+    offset = text.find('\n', offset);
+    if (offset != std::string::npos) ++offset;
+  }
+  if (offset == std::string::npos || ::truncate(path.c_str(), off_t(offset)) != 0) {
+    *err = fmt::format("{}: cannot cut the last run's count records: {}", path, std::strerror(errno));
+    return false;
+  }
+  return true;
+}
+
 bool drop_partial_line(const std::string& path, const JsonRecords& c, std::string* err) {
   if (c.partial_bytes == 0) return true;
   if (::truncate(path.c_str(), off_t(c.complete_bytes)) == 0) return true;

@@ -65,6 +65,7 @@ json answer_to_json(Kind kind, const ImplAnswer& a) {
   if (a.outcome == Outcome::crashed) return {{"outcome", "crash"}, {"reason", crash_reason(a.exit_status)}};
   if (a.outcome == Outcome::timed_out) return {{"outcome", "timeout"}};
   if (a.outcome == Outcome::refused) return {{"outcome", "refused"}};
+  if (a.outcome == Outcome::host_failed) return {{"outcome", "host-failed"}};
   if (is_point_kind(kind)) return {{"side", std::string(name(a.side))}};
   if (is_ray_kind(kind)) {
     json j{{"hit", std::string(name(a.ray.hit))}};

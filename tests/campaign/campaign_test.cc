@@ -4,7 +4,10 @@
 #include <fstream>
 #include <set>
 
+#include <fmt/format.h>
+#include <unistd.h>
 #include <boost/test/unit_test.hpp>
+#include <filesystem>
 
 #include "check/test_impls.h"
 #include "polyaudit/io/text_file.h"
@@ -157,13 +160,28 @@ BOOST_AUTO_TEST_CASE(jsonl_reader_drops_only_a_partial_last_line) {
 }
 
 BOOST_AUTO_TEST_CASE(atomic_writes_leave_no_temp_file) {
+  namespace fs = std::filesystem;
   std::string err;
-  BOOST_TEST_REQUIRE(write_file_atomically("campaign_test_report.json", "{}\n", &err), err);
-  std::ifstream tmp("campaign_test_report.json.tmp");
-  BOOST_TEST(!tmp.good());
-  std::remove("campaign_test_report.json");
+  const fs::path dir = fs::temp_directory_path() / fmt::format("polyaudit-atomic-{}", ::getpid());
+  fs::create_directories(dir);
+  const std::string target = (dir / "report.json").string();
+  // A symlink planted where a fixed temporary name would be is never written through
+  { std::ofstream(dir / "victim") << "precious"; }
+  fs::create_symlink(dir / "victim", dir / "report.json.tmp");
+  BOOST_TEST_REQUIRE(write_file_atomically(target, "{}\n", &err), err);
+  std::string victim, report;
+  BOOST_TEST_REQUIRE(read_text_file((dir / "victim").string(), &victim, &err), err);
+  BOOST_TEST_REQUIRE(read_text_file(target, &report, &err), err);
+  BOOST_TEST(victim == "precious");
+  BOOST_TEST(report == "{}\n");
+  // Only the three files: no temporary left behind
+  BOOST_TEST(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 3);
+  // Not a regular file: refused, the device untouched
+  BOOST_TEST(!write_file_atomically("/dev/null", "{}", &err));
+  BOOST_TEST(err.find("/dev/null: is not a regular file (a character device)") == 0, err);
   BOOST_TEST(!write_file_atomically("/nonexistent/dir/report.json", "{}", &err));
-  BOOST_TEST(err.find("/nonexistent/dir/report.json.tmp: cannot write") == 0, err);
+  BOOST_TEST(err.find("/nonexistent/dir/report.json: cannot write") == 0, err);
+  fs::remove_all(dir);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

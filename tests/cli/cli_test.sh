@@ -71,7 +71,12 @@ expect show-bad-impl 2 "--impl: no implementation 'nope'" -- "$PA" show edge.jso
 # shards on two "machines", merged: every signature once
 "$PA" fuzz --impl crossing-parity/double --cases 1024 --shard 0/2 --log shard0.jsonl --checkpoint cp0.json --no-minimize > /dev/null
 "$PA" fuzz --impl crossing-parity/double --cases 1024 --shard 1/2 --log shard1.jsonl --checkpoint cp1.json --no-minimize > /dev/null
-expect merge 0 'merge: [0-9]+ records, [0-9]+ distinct signatures' -- "$PA" merge shard0.jsonl shard1.jsonl shard0.jsonl --out merged.jsonl
+expect merge 0 'merge: [0-9]+ records, [0-9]+ distinct signatures' -- "$PA" merge shard0.jsonl shard1.jsonl --out merged.jsonl
+# overlapping logs would count every bucket twice: one log given twice, or a copy of it, is refused
+expect merge-same-log-twice 2 'log 1 and log 3 name one file' -- "$PA" merge shard0.jsonl shard1.jsonl shard0.jsonl --out twice.jsonl
+cp shard0.jsonl copy0.jsonl
+expect merge-copy 2 'copy0.jsonl:1: the same record as in shard0.jsonl .*the logs overlap' -- \
+  "$PA" merge shard0.jsonl copy0.jsonl --out twice.jsonl
 findings() { grep -vc '"record":"bucket-count"' "$@" | awk -F: '{ n += $NF } END { print n }'; }
 [ "$(findings merged.jsonl)" -eq "$(findings shard0.jsonl shard1.jsonl)" ] && pass=$((pass + 1)) || { echo "FAIL merge count"; failures=$((failures + 1)); }
 printf '{"a":1}\n' > nosig.jsonl

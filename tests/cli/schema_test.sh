@@ -36,7 +36,7 @@ valid checkpoint cp.json
 valid log-record fuzz.jsonl
 valid report fuzz.json
 # merge
-expect merge 0 'distinct signatures' -- "$PA" merge log.jsonl fuzz.jsonl --out merged.jsonl
+expect merge 0 'distinct signatures' -- "$PA" merge log.jsonl plugin-log.jsonl --out merged.jsonl
 valid log-record merged.jsonl
 # corpus add (from a log and from a report) and seeds
 head -5 log.jsonl > few.jsonl

@@ -71,6 +71,19 @@ BOOST_AUTO_TEST_CASE(bad_entries_name_file_and_field) {
   BOOST_TEST(error_of(R"({"signature":"ab","kind":"ray-polygon","case":)" + c +
                       R"(,"expected":{"evenodd":{},"nonzero":{}},"answers":{}})") ==
              "corpus_test_entry.json:1: field 'kind': does not match the case's kind");
+  // A plugin's contract is input: malformed, it is an error, never a "difference"
+  const std::string head = R"({"signature":"ab","case":)" + c + R"(,"expected":{"evenodd":{},"nonzero":{}},)";
+  BOOST_TEST(error_of(head + R"("answers":{"plugin:p":{"side":"inside"}},"contracts":{"plugin:p":5}})") ==
+             "corpus_test_entry.json:1: field 'contracts.plugin:p': expected an object, got number");
+  BOOST_TEST(error_of(head + R"("answers":{"plugin:p":{"side":"inside"}},"contracts":{"plugin:p":{"kind":)"
+                             R"("point-in-polygon","scalar":"double","policy":"sideways"}}})") ==
+             "corpus_test_entry.json:1: field 'contracts.plugin:p.policy': unknown policy \"sideways\"");
+  BOOST_TEST(error_of(head + R"("answers":{},"contracts":{"plugin:p":{"kind":"point-in-polygon","scalar":)"
+                             R"("double","policy":"closed"}}})") ==
+             "corpus_test_entry.json:1: field 'answers.plugin:p': missing: the entry records its contract");
+  // A whole, valid entry in a file not named after its signature
+  BOOST_TEST(error_of(head + R"("answers":{}})") ==
+             "corpus_test_entry.json:1: field 'signature': 'ab' does not match the file's name");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -153,6 +153,8 @@ struct CampaignOptions {
   CompareOptions compare;
   const std::atomic<bool>* stop = nullptr;   ///< set by Ctrl-C
   const std::atomic<bool>* abort = nullptr;  ///< set on a failed write: stop at once
+  /// set when polyaudit itself could not run a plugin call (descriptors, processes): stop at once
+  const std::atomic<bool>* host_failed = nullptr;
 };
 
 /// Called for every verified finding, serialized (one at a time).

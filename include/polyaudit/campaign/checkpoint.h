@@ -5,6 +5,8 @@
 #include <map>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "polyaudit/campaign/campaign.h"
 
 namespace polyaudit {
@@ -17,14 +19,21 @@ struct CheckpointState {
   std::map<std::string, std::uint64_t> bucket_counts;
 };
 
-/// The state recorded in the checkpoint at `path` for the campaign `opt`:
-/// *state is left unchanged when the file does not exist yet. False and *err
-/// ("<path>:1: field '...': ...") for a corrupt file or one written by
-/// another campaign (seed, shard or generator).
-bool read_checkpoint(const std::string& path, const CampaignOptions& opt, CheckpointState* state, std::string* err);
+/// What defines a campaign, so that a checkpoint resumes only its own: the
+/// targets with their conventions, the seed, shard, case count, generator
+/// and its version, and the thresholds.
+nlohmann::json campaign_definition(const std::vector<Target>& targets, const CampaignOptions& opt);
 
-/// Records `state`, through a temporary file and a rename.
-bool write_checkpoint(const std::string& path, const CampaignOptions& opt, const CheckpointState& state,
-                      std::string* err);
+/// The state recorded in the checkpoint at `path` for the campaign `opt` of
+/// `targets`: *state is left unchanged when the file does not exist yet.
+/// False and *err ("<path>:1: field '...': ...") for a corrupt file, one
+/// written by another campaign (naming what differs), or counts no campaign
+/// of this size can have (blocks beyond its cases, more findings than cases).
+bool read_checkpoint(const std::string& path, const std::vector<Target>& targets, const CampaignOptions& opt,
+                     CheckpointState* state, std::string* err);
+
+/// Records `state` and the campaign's definition, through a temporary file and a rename.
+bool write_checkpoint(const std::string& path, const nlohmann::json& definition, const CampaignOptions& opt,
+                      const CheckpointState& state, std::string* err);
 
 }  // namespace polyaudit

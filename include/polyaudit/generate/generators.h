@@ -8,6 +8,10 @@
 
 namespace polyaudit {
 
+/// The version of the generators' output: a change to what (seed, index)
+/// gives bumps it, so that a checkpoint of older cases is not resumed.
+inline constexpr int kGeneratorVersion = 2;
+
 struct GenOptions {
   /// Every coordinate a float, ulp nudges in float ulps, magnitudes in float
   /// range: the inputs of the float lanes, which then lose nothing on entry.

@@ -72,7 +72,8 @@ enum class Outcome {
   answered,
   crashed,
   timed_out,
-  refused,  ///< the implementation said "I refuse this input" (plugin.h: POLYAUDIT_REFUSED)
+  refused,      ///< the implementation said "I refuse this input" (plugin.h: POLYAUDIT_REFUSED)
+  host_failed,  ///< polyaudit itself could not make the call (out of descriptors or processes): no finding
 };
 
 /// An implementation's answer to a case; only the member of the case's kind is set.

@@ -20,7 +20,8 @@ namespace polyaudit {
 class Recorder {
  public:
   /// `resumed`: the checkpoint a --resume run starts from (empty otherwise).
-  Recorder(const RunRequest& rq, const CampaignOptions& opt, const CheckpointState& resumed);
+  /// `definition`: the campaign's (campaign_definition), recorded in each checkpoint.
+  Recorder(const RunRequest& rq, const CampaignOptions& opt, nlohmann::json definition, const CheckpointState& resumed);
   /// Releases the locks (and removes the checkpoint's lock file).
   ~Recorder();
   Recorder(const Recorder&) = delete;
@@ -29,6 +30,10 @@ class Recorder {
   /// Opens the log; on --resume, reads it back first (what is logged per
   /// bucket, every signature) and cuts a killed run's partial last record.
   bool open(const RunEvents& ev, std::string* err);
+
+  /// Starts the counts again from nothing (a finished campaign run again in
+  /// full), keeping what the log holds so that no record is written twice.
+  void forget_counts();
 
   /// Counts a verified finding and logs it if its bucket keeps it (called
   /// from the campaign's threads, one at a time, while on_progress may run).
@@ -61,6 +66,7 @@ class Recorder {
   std::mutex mu_;  ///< on_finding (a worker) against on_progress (the polling thread)
   const RunRequest& rq_;
   const CampaignOptions& opt_;
+  const nlohmann::json definition_;
   JsonlLog log_;
   std::set<std::string> signatures_;  ///< logged, this run or before (--resume)
   std::map<std::string, Logged> buckets_;

@@ -51,6 +51,7 @@ enum class RunStatus {
   input_error,          ///< bad request or input (the error names it); nothing written
   output_error,         ///< a log, checkpoint or report could not be written (the error says what is safe)
   oracle_disagreement,  ///< the two exact oracles differ: an internal error
+  host_error,           ///< polyaudit could not run plugin calls (descriptors, processes): an internal error
 };
 
 struct RunOutcome {

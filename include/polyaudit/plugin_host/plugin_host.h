@@ -4,6 +4,7 @@
 // libFuzzer's -fork does): a crash becomes `crash`, a hang `timeout`.
 // polyaudit itself never loads a plugin library: even its descriptors are
 // read by a child.
+#include <atomic>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -70,6 +71,12 @@ struct SignatureCheck {
 };
 /// Checks the signature, not the code: only what proves a wrong ABI refuses.
 SignatureCheck check_signature(const Impl& impl);
+
+/// Set when polyaudit itself could not run a plugin call (out of descriptors
+/// or processes): the campaign stops, and the run ends with an internal error
+/// saying so (plugin_host_failure()), never with invented plugin crashes.
+const std::atomic<bool>& plugin_host_failed();
+std::string plugin_host_failure();
 
 /// Makes every Scratch able to run plugins. `server` is the executable that
 /// serves plugin calls (`<server> serve-plugin ...`, normally this binary);

@@ -22,8 +22,13 @@ struct Baseline {
   std::map<std::string, std::map<std::string, nlohmann::json>> buckets;  ///< target -> id -> its entry
 };
 
-/// Reads the buckets of a JSON report written by `audit --report`; false and
-/// *err ("<path>: results[3].buckets[0]: no 'id'") for a file that is not one.
+/// The largest baseline read (a report of `audit --report` is a few MiB at most).
+inline constexpr std::size_t kMaxBaselineBytes = std::size_t(64) << 20;
+
+/// Reads the buckets of a JSON report written by `audit --report`, before
+/// the run; false and *err ("<path>:1: field 'results[3].buckets[0]': ...",
+/// or the parse error with its line) for a file that is not one, or one
+/// larger than kMaxBaselineBytes.
 bool read_baseline(const std::string& path, Baseline* out, std::string* err);
 
 /// The key a baseline files a target's buckets under.

@@ -54,4 +54,9 @@ bool record_signatures(const std::string& path, const JsonRecords& c, std::vecto
 /// Cuts the partial last line off the file so that appending stays valid.
 bool drop_partial_line(const std::string& path, const JsonRecords& c, std::string* err);
 
+/// Cuts the log at `path` (read as `c`, its partial line already dropped)
+/// before its trailing summary records (bucket counts, oracle disagreements):
+/// a resumed run writes them anew at its end, so a log holds one set.
+bool drop_trailing_summaries(const std::string& path, const JsonRecords& c, std::string* err);
+
 }  // namespace polyaudit
