@@ -48,7 +48,7 @@ target_include_directories(test_exact PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(test_exact PRIVATE gmp m)
 
 # Hostile plugins and a hostile name (tests/hostile/): the box, the outputs, the escapes
-add_library(test_hostile MODULE hostile/hostile.c)
+add_library(test_hostile MODULE hostile/hostile.c ${PROJECT_SOURCE_DIR}/examples/plugins/point_crossing.c)
 add_library(test_hangs_on_load MODULE hostile/hangs_on_load.c)
 set_target_properties(test_hostile test_hangs_on_load PROPERTIES PREFIX "lib")
 target_include_directories(test_hostile PRIVATE ${PROJECT_SOURCE_DIR}/include)

@@ -54,41 +54,64 @@ void settle_baseline_run(const RunRequest& rq, const Baseline& b, const RunEvent
       rq.cases_from_baseline ? " (the baseline was timed, so there is no case count to rerun)" : ""));
 }
 
-}  // namespace
+/// Registers the plugins and selects the targets: the --impl selection, with the plugins beside it
+/// (never instead of it) unless --impl names plugins itself.
+bool select(const RunRequest& rq, const RunEvents& ev, std::vector<Target>* targets, std::string* err) {
+  std::vector<const Impl*> plugins;
+  std::vector<std::string> notices;
+  if (!register_plugins(rq.plugins, &plugins, err, &notices)) return false;
+  if (ev.on_notice)
+    for (const std::string& n : notices) ev.on_notice(n);
+  std::vector<std::string> globs = rq.impl_globs;
+  const bool names_plugins =
+      std::any_of(globs.begin(), globs.end(), [](const std::string& g) { return g.rfind("plugin:", 0) == 0; });
+  if (!rq.plugins.specs.empty() && !names_plugins) globs.push_back("plugin:*");
+  if (std::string unmatched = unmatched_impl_glob(rq.impl_globs); !unmatched.empty()) return *err = unmatched, false;
+  *targets = select_targets(globs, rq.kind ? std::vector<Kind>{*rq.kind} : std::vector<Kind>{});
+  if (targets->empty()) *err = "no implementation matches --impl/--test (see `polyaudit list`)";
+  return err->empty();
+}
 
-RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
-  const Clock::time_point start = Clock::now();
-  std::string err;
-  // Every output path before anything runs: a budget spent for a report that cannot be written is lost
+/// Every file of the run before anything runs (a budget spent for a report that cannot be written is
+/// lost): one role per file (an output over an input, or two outputs in one, would destroy data), and
+/// every output writable.
+bool check_files(const RunRequest& rq, std::string* err) {
   const OutputPaths& o = rq.outputs;
   const std::vector<std::pair<std::string, std::string>> outputs = {
       {"--report", o.report}, {"--markdown", o.markdown}, {"--sarif", o.sarif},           {"--junit", o.junit},
       {"--html", o.html},     {"--log", rq.log},          {"--checkpoint", rq.checkpoint}};
   std::vector<std::pair<std::string, std::string>> files = outputs;
   files.emplace_back("--baseline", rq.baseline);
-  // One role per file: an output over an input, or two outputs in one file, would destroy data
-  if (!check_one_role_per_file(files, &err) || !check_output_paths(outputs, &err))
-    return fail(RunStatus::input_error, err);
+  return check_one_role_per_file(files, err) && check_output_paths(outputs, err);
+}
+
+/// A finished campaign resumed (its report lost, say) is run again in full, its log kept: the outputs
+/// get the true counts and exit code, never those of an empty remainder.
+void restart_if_finished(const RunRequest& rq, const CampaignOptions& opt, const RunEvents& ev, Recorder& recorder,
+                         CheckpointState* resumed) {
+  const std::uint64_t shards = std::max<std::uint32_t>(1, opt.shards);
+  if (opt.cases == 0 || resumed->blocks == 0 || (resumed->blocks * shards + opt.shard) * kBlockSize < opt.cases) return;
+  if (ev.on_notice)
+    ev.on_notice(
+        fmt::format("{} records a finished campaign: running it again to rebuild its outputs with the "
+                    "true counts (its log {} gains no record twice)",
+                    rq.checkpoint, rq.log.empty() ? "(none)" : rq.log));
+  recorder.forget_counts();
+  *resumed = CheckpointState{};
+}
+
+}  // namespace
+
+RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
+  const Clock::time_point start = Clock::now();
+  std::string err;
+  if (!check_files(rq, &err)) return fail(RunStatus::input_error, err);
   RunOutcome out;
   if (!rq.baseline.empty()) {
     out.baseline.emplace();
     if (!read_baseline(rq.baseline, &*out.baseline, &err)) return fail(RunStatus::input_error, "--baseline: " + err);
   }
-  std::vector<const Impl*> plugins;
-  std::vector<std::string> notices;
-  if (!register_plugins(rq.plugins, &plugins, &err, &notices)) return fail(RunStatus::input_error, err);
-  if (ev.on_notice)
-    for (const std::string& n : notices) ev.on_notice(n);
-  std::vector<std::string> globs = rq.impl_globs;
-  // Plugins are audited with the --impl selection, never instead of it, unless --impl names plugins itself
-  const bool names_plugins =
-      std::any_of(globs.begin(), globs.end(), [](const std::string& g) { return g.rfind("plugin:", 0) == 0; });
-  if (!rq.plugins.specs.empty() && !names_plugins) globs.push_back("plugin:*");
-  if (const std::string unmatched = unmatched_impl_glob(rq.impl_globs); !unmatched.empty())
-    return fail(RunStatus::input_error, unmatched);
-  out.targets = select_targets(globs, rq.kind ? std::vector<Kind>{*rq.kind} : std::vector<Kind>{});
-  if (out.targets.empty())
-    return fail(RunStatus::input_error, "no implementation matches --impl/--test (see `polyaudit list`)");
+  if (!select(rq, ev, &out.targets, &err)) return fail(RunStatus::input_error, err);
   CampaignOptions opt = rq.campaign;
   if (out.baseline) settle_baseline_run(rq, *out.baseline, ev, &opt);
   CheckpointState resumed;
@@ -96,18 +119,7 @@ RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
     return fail(RunStatus::input_error, err);
   Recorder recorder(rq, opt, campaign_definition(out.targets, opt), resumed);
   if (!recorder.open(ev, &err)) return fail(RunStatus::input_error, err);
-  // A finished campaign resumed (its report lost, say) is run again in full, its log kept: the outputs
-  // get the true counts and exit code, never those of an empty remainder
-  const std::uint64_t shards = std::max<std::uint32_t>(1, opt.shards);
-  if (opt.cases != 0 && resumed.blocks != 0 && (resumed.blocks * shards + opt.shard) * kBlockSize >= opt.cases) {
-    if (ev.on_notice)
-      ev.on_notice(
-          fmt::format("{} records a finished campaign: running it again to rebuild its outputs with the "
-                      "true counts (its log {} gains no record twice)",
-                      rq.checkpoint, rq.log.empty() ? "(none)" : rq.log));
-    recorder.forget_counts();
-    resumed = CheckpointState{};
-  }
+  restart_if_finished(rq, opt, ev, recorder, &resumed);
   opt.first_block = resumed.blocks;
   opt.abort = &recorder.failed();
   opt.host_failed = &plugin_host_failed();

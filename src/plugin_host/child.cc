@@ -58,7 +58,16 @@ bool Child::start(const std::string& server, const std::vector<std::string>& arg
       if (fd >= 0) ::close(fd);
     return false;
   }
-  for (int* fd : {&to_child[0], &to_child[1], &from_child[0], &from_child[1]}) *fd = above_protocol_fds(*fd);
+  bool moved = true;
+  for (int* fd : {&to_child[0], &to_child[1], &from_child[0], &from_child[1]})
+    moved = (*fd = above_protocol_fds(*fd)) >= 0 && moved;
+  if (!moved) {  // out of descriptors while moving them: the host's failure, before any child exists
+    *err = fmt::format("polyaudit cannot open pipes to a plugin child: {} (raise `ulimit -n`, or lower --jobs)",
+                       std::strerror(EMFILE));
+    for (int fd : {to_child[0], to_child[1], from_child[0], from_child[1]})
+      if (fd >= 0) ::close(fd);
+    return false;
+  }
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_adddup2(&fa, to_child[0], kRequestFd);

@@ -59,8 +59,7 @@ bash -c "ulimit -n 10; exec \"$PA\" audit --plugin \"$LIB:plain_pnpoly\" --test 
 rc=$?
 check fd-exhaustion-exit-3 [ "$rc" -eq 3 ]
 check fd-exhaustion-says-so grep -q "polyaudit cannot open pipes to a plugin child" fd.out
-# (1 728 invented crashes before; one child dying at the limit's edge can still show as a crash, see the note)
-check fd-exhaustion-no-invented-crashes python3 -c 'import json; r=json.load(open("fd.json"))["results"][0]; exit(r["by_class"].get("crash", 0) > 1)' 
+check fd-exhaustion-no-invented-crashes python3 -c 'import json; r=json.load(open("fd.json"))["results"][0]; exit(r["by_class"].get("crash", 0) != 0)' 
 
 # Safe writes: the temporary file is fresh (a planted symlink is not followed), devices and FIFOs are refused
 echo precious > victim
@@ -89,9 +88,11 @@ expect symlink 2 "--report and --baseline name one file" -- "$PA" audit --impl c
 check baseline-intact grep -q '"tool": "polyaudit"' r.json
 
 # One run per log, and per checkpoint
-"$PA" fuzz --impl crossing-parity/double --seconds 6 --log busy.jsonl --checkpoint busy.cp --quiet > /dev/null 2>&1 &
+"$PA" fuzz --impl crossing-parity/double --seconds 120 --log busy.jsonl --checkpoint busy.cp --quiet > /dev/null 2>&1 &
 first=$!
-for _ in $(seq 1 100); do [ -e busy.cp.lock ] && break; sleep 0.05; done
+# the first run holds both locks once its log exists (a busy machine may take a while to start it)
+for _ in $(seq 1 1200); do [ -e busy.jsonl ] && [ -e busy.cp.lock ] && break; sleep 0.05; done
+sleep 0.2
 expect log-in-use 2 "busy.jsonl: in use by another polyaudit run" -- "$PA" fuzz --impl crossing-parity/double --seconds 1 \
   --log busy.jsonl --checkpoint other.cp
 expect checkpoint-in-use 2 "busy.cp.lock: in use by another polyaudit run" -- "$PA" fuzz --impl crossing-parity/double \

@@ -8,14 +8,9 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-static int pnpoly(const double* xy, size_t n, double qx, double qy) {
-  int inside = 0;
-  for (size_t i = 0, j = n - 1; i < n; j = i++) {
-    const double xi = xy[2 * i], yi = xy[2 * i + 1], xj = xy[2 * j], yj = xy[2 * j + 1];
-    if ((yi > qy) != (yj > qy) && qx < (xj - xi) * (qy - yi) / (yj - yi) + xi) inside = !inside;
-  }
-  return inside;
-}
+/* The example PNPOLY (examples/plugins/point_crossing.c, built into this library too). */
+int crossing_test(const double* xy, size_t n, double qx, double qy);
+static int pnpoly(const double* xy, size_t n, double qx, double qy) { return crossing_test(xy, n, qx, qy); }
 
 /* Nothing hostile: a control for the host's own limits. */
 int plain_pnpoly(const double* xy, size_t n, double qx, double qy) { return pnpoly(xy, n, qx, qy); }
