@@ -45,29 +45,29 @@ int read_within(int fd, void* data, std::size_t n, int timeout_ms) {
   return 0;
 }
 
+/// The two pipes to a child, above the protocol's descriptors; false and
+/// *err (the host out of descriptors, never the plugin's doing), nothing left open.
+bool open_pipes(int to_child[2], int from_child[2], std::string* err) {
+  to_child[0] = to_child[1] = from_child[0] = from_child[1] = -1;
+  int error = 0;
+  if (::pipe2(to_child, O_CLOEXEC) != 0 || ::pipe2(from_child, O_CLOEXEC) != 0) error = errno;
+  for (int* fd : {&to_child[0], &to_child[1], &from_child[0], &from_child[1]})
+    if (*fd >= 0 && (*fd = above_protocol_fds(*fd)) < 0 && error == 0) error = EMFILE;
+  if (error == 0) return true;
+  *err = fmt::format("polyaudit cannot open pipes to a plugin child: {} (raise `ulimit -n`, or lower --jobs)",
+                     std::strerror(error));
+  for (int fd : {to_child[0], to_child[1], from_child[0], from_child[1]})
+    if (fd >= 0) ::close(fd);
+  return false;
+}
+
 }  // namespace
 
 bool Child::start(const std::string& server, const std::vector<std::string>& args, const std::string& capture,
                   int timeout_ms, std::string* message, std::string* err) {
   load_timed_out_ = false;
-  int to_child[2] = {-1, -1}, from_child[2] = {-1, -1};
-  if (::pipe2(to_child, O_CLOEXEC) != 0 || ::pipe2(from_child, O_CLOEXEC) != 0) {
-    *err = fmt::format("polyaudit cannot open pipes to a plugin child: {} (raise `ulimit -n`, or lower --jobs)",
-                       std::strerror(errno));
-    for (int fd : {to_child[0], to_child[1]})
-      if (fd >= 0) ::close(fd);
-    return false;
-  }
-  bool moved = true;
-  for (int* fd : {&to_child[0], &to_child[1], &from_child[0], &from_child[1]})
-    moved = (*fd = above_protocol_fds(*fd)) >= 0 && moved;
-  if (!moved) {  // out of descriptors while moving them: the host's failure, before any child exists
-    *err = fmt::format("polyaudit cannot open pipes to a plugin child: {} (raise `ulimit -n`, or lower --jobs)",
-                       std::strerror(EMFILE));
-    for (int fd : {to_child[0], to_child[1], from_child[0], from_child[1]})
-      if (fd >= 0) ::close(fd);
-    return false;
-  }
+  int to_child[2], from_child[2];
+  if (!open_pipes(to_child, from_child, err)) return false;
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_adddup2(&fa, to_child[0], kRequestFd);
