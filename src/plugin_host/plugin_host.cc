@@ -35,6 +35,14 @@ using namespace plugin_wire;
 using nlohmann::json;
 
 std::string g_server;
+int g_timeout_ms = 1000;
+long g_memory_mb = 0;
+/// Loading a library has the call's timeout, but at least this: starting the
+/// server process (this binary) is not the plugin's time, and a busy or
+/// sanitized machine takes a while for it.
+constexpr int kMinLoadMs = 5000;
+int load_timeout_ms() { return std::max(g_timeout_ms, kMinLoadMs); }
+
 std::atomic<bool> g_host_failed{false};
 std::mutex g_host_failure_mu;
 std::string g_host_failure;  ///< the first host-side failure, under g_host_failure_mu
@@ -44,13 +52,6 @@ void note_host_failure(const std::string& why) {
   if (g_host_failure.empty()) g_host_failure = why;
   g_host_failed = true;
 }
-int g_timeout_ms = 1000;
-/// Loading a library has the call's timeout, but at least this: starting the
-/// server process (this binary) is not the plugin's time, and a busy or
-/// sanitized machine takes a while for it.
-constexpr int kMinLoadMs = 5000;
-int load_timeout_ms() { return std::max(g_timeout_ms, kMinLoadMs); }
-long g_memory_mb = 0;
 
 Side side_of(int r) {
   switch (r) {
