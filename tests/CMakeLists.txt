@@ -13,6 +13,7 @@ add_executable(polyaudit_tests
   check/compare_test.cc
   check/contract_test.cc
   check/cells_test.cc
+  check/domain_sweep_test.cc
   check/bucket_test.cc
   campaign/campaign_test.cc
   corpus/corpus_regression_test.cc
@@ -82,7 +83,7 @@ add_test(NAME buckets COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/buckets_test.sh $<
 # as ratios within one run, never asserted in a test.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
-  add_executable(polyaudit_bench EXCLUDE_FROM_ALL bench/bench.cc)
+  add_executable(polyaudit_bench EXCLUDE_FROM_ALL bench/bench.cc bench/scale.cc)
   target_link_libraries(polyaudit_bench PRIVATE pa_pipeline benchmark::benchmark)
   target_compile_definitions(polyaudit_bench PRIVATE POLYAUDIT_EXE="$<TARGET_FILE:polyaudit>"
                              POLYAUDIT_PLUGIN_DIR="${CMAKE_BINARY_DIR}/examples")

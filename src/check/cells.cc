@@ -1,6 +1,9 @@
 #include "polyaudit/check/cells.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
 #include <tuple>
 
 #include "polyaudit/check/domain.h"
@@ -23,57 +26,94 @@ const std::vector<Point3>& vertices<Point3>(const Case& cell) {
   return cell.polygon3;
 }
 
-/// True when some other cell has the edge b -> a (its twin, reversed).
-template <class P>
-bool edge_shared(const Case& c, std::size_t self, P a, P b) {
-  for (std::size_t k = 0; k < c.cells.size(); ++k) {
-    if (k == self) continue;
-    const Case& cell = c.cells[k];
-    const std::vector<P>& v = vertices<P>(cell);
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const P& x = v[i];
-      const P& y = v[ring_next(cell, i)];
-      if (x == b && y == a) return true;
-    }
-  }
-  return false;
+/// A point's coordinates as a sort key, with -0 as +0 (so equal points have
+/// equal keys); nullopt with a NaN, which equals no point.
+std::optional<std::array<double, 2>> key(Point2 p) {
+  if (std::isnan(p.x) || std::isnan(p.y)) return std::nullopt;
+  return std::array<double, 2>{p.x + 0.0, p.y + 0.0};
 }
+std::optional<std::array<double, 3>> key(Point3 p) {
+  if (std::isnan(p.x) || std::isnan(p.y) || std::isnan(p.z)) return std::nullopt;
+  return std::array<double, 3>{p.x + 0.0, p.y + 0.0, p.z + 0.0};
+}
+
+/// Every directed edge of every cell, sorted: which cells run an edge a
+/// given way, in O(log E).
+template <class P>
+class EdgeIndex {
+ public:
+  explicit EdgeIndex(const Case& c) {
+    for (std::size_t k = 0; k < c.cells.size(); ++k) {
+      const Case& cell = c.cells[k];
+      const std::vector<P>& v = vertices<P>(cell);
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const auto from = key(v[i]), to = key(v[ring_next(cell, i)]);
+        if (from && to) edges_.push_back({*from, *to, k});
+      }
+    }
+    std::sort(edges_.begin(), edges_.end());
+  }
+
+  /// Some cell other than `self` runs the edge a -> b.
+  bool runs(const P& a, const P& b, std::size_t self) const {
+    const auto from = key(a), to = key(b);
+    if (!from || !to) return false;
+    auto it = std::lower_bound(edges_.begin(), edges_.end(), Edge{*from, *to, 0});
+    for (; it != edges_.end() && it->from == *from && it->to == *to; ++it)
+      if (it->cell != self) return true;
+    return false;
+  }
+
+  /// Two cells run one edge the same way.
+  bool edge_repeated() const {
+    for (std::size_t e = 1; e < edges_.size(); ++e)
+      if (edges_[e].from == edges_[e - 1].from && edges_[e].to == edges_[e - 1].to &&
+          edges_[e].cell != edges_[e - 1].cell)
+        return true;
+    return false;
+  }
+
+ private:
+  using Key = typename decltype(key(P{}))::value_type;
+  struct Edge {
+    Key from, to;
+    std::size_t cell;
+    bool operator<(const Edge& o) const { return std::tie(from, to, cell) < std::tie(o.from, o.to, o.cell); }
+  };
+  std::vector<Edge> edges_;
+};
 
 /// True when the cells are consistently oriented pieces of one surface: no
 /// edge runs the same way in two cells (they would overlap there), and every
 /// cell has an edge that another cell runs the other way.
 template <class P>
 bool consistent_seams(const Case& c) {
-  std::vector<std::pair<P, P>> edges;
-  std::vector<std::size_t> owner;
+  const EdgeIndex<P> index(c);
+  if (index.edge_repeated()) return false;
   for (std::size_t k = 0; k < c.cells.size(); ++k) {
     const Case& cell = c.cells[k];
     const std::vector<P>& v = vertices<P>(cell);
-    for (std::size_t i = 0; i < v.size(); ++i) edges.push_back({v[i], v[ring_next(cell, i)]}), owner.push_back(k);
+    bool seamed = false;
+    for (std::size_t i = 0; i < v.size() && !seamed; ++i) seamed = index.runs(v[ring_next(cell, i)], v[i], k);
+    if (!seamed) return false;
   }
-  std::vector<bool> seamed(c.cells.size(), false);
-  for (std::size_t e = 0; e < edges.size(); ++e)
-    for (std::size_t f = e + 1; f < edges.size(); ++f) {
-      if (owner[e] == owner[f]) continue;
-      if (edges[e] == edges[f]) return false;
-      if (edges[e].first == edges[f].second && edges[e].second == edges[f].first)
-        seamed[owner[e]] = seamed[owner[f]] = true;
-    }
-  return std::find(seamed.begin(), seamed.end(), false) == seamed.end();
+  return true;
 }
 
 /// The point lies on cell k's boundary at truth.index: every edge of every
-/// cell through it must be shared, or it is on the union's outer boundary.
+/// cell through it must be shared (some other cell runs it the other way),
+/// or it is on the union's outer boundary.
 template <class P>
 bool inside_union(const Case& c, const std::vector<Truth>& truths) {
+  const EdgeIndex<P> index(c);
   for (std::size_t k = 0; k < c.cells.size(); ++k) {
     const Truth& t = truths[k];
     if (t.boundary == Boundary::none) continue;
     const Case& cell = c.cells[k];
     const std::vector<P>& v = vertices<P>(cell);
     const std::size_t i = std::size_t(t.index), next = ring_next(cell, i), prev = ring_prev(cell, i);
-    if (!edge_shared(c, k, v[i], v[next])) return false;
-    if (t.boundary == Boundary::vertex && !edge_shared(c, k, v[prev], v[i])) return false;
+    if (!index.runs(v[next], v[i], k)) return false;
+    if (t.boundary == Boundary::vertex && !index.runs(v[i], v[prev], k)) return false;
   }
   return true;
 }

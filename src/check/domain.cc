@@ -1,8 +1,10 @@
 #include "polyaudit/check/domain.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "polyaudit/geom/project.h"
+#include "polyaudit/geom/ring_sweep.h"
 #include "polyaudit/oracle/predicates.h"
 
 namespace polyaudit {
@@ -18,50 +20,20 @@ Polygon2 plane_polygon(const Case& c) {
 
 int sign(Orientation o) { return int(o); }
 
-/// True when the closed segments ab and cd share a point.
-bool segments_meet(Point2 a, Point2 b, Point2 c, Point2 d) {
-  const int o1 = sign(exact_orientation(a, b, c)), o2 = sign(exact_orientation(a, b, d));
-  const int o3 = sign(exact_orientation(c, d, a)), o4 = sign(exact_orientation(c, d, b));
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  auto within = [](Point2 p, Point2 q, Point2 r) {  // r on segment pq, given collinear
-    return std::fmin(p.x, q.x) <= r.x && r.x <= std::fmax(p.x, q.x) && std::fmin(p.y, q.y) <= r.y &&
-           r.y <= std::fmax(p.y, q.y);
-  };
-  return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) || (o3 == 0 && within(c, d, a)) ||
-         (o4 == 0 && within(c, d, b));
-}
+/// The exact predicates of the sweep, on doubles (finite ones: the caller checks).
+struct DoubleGeometry {
+  int orient(Point2 a, Point2 b, Point2 c) const { return sign(exact_orientation(a, b, c)); }
+  bool less(Point2 a, Point2 b) const { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+  bool equal(Point2 a, Point2 b) const { return a.x == b.x && a.y == b.y; }
+};
 
-/// For p, q, r on one line: true when q and r lie on the same side of p
-/// (signs of differences are exact in floating point).
-bool same_way(Point2 p, Point2 q, Point2 r) {
-  auto sgn = [](double a, double b) { return (a > b) - (a < b); };
-  const int qx = sgn(q.x, p.x), rx = sgn(r.x, p.x);
-  if (qx != 0 || rx != 0) return qx == rx;
-  return sgn(q.y, p.y) == sgn(r.y, p.y);
+bool finite(const Polygon2& p) {
+  return std::all_of(p.begin(), p.end(), [](Point2 v) { return std::isfinite(v.x) && std::isfinite(v.y); });
 }
 
 }  // namespace
 
-bool simple_polygon(const Polygon2& p) {
-  const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
-      if (p[i].x == p[j].x && p[i].y == p[j].y) return false;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
-      const Point2 a = p[i], b = p[(i + 1) % n], c = p[j], d = p[(j + 1) % n];
-      if (!adjacent) {
-        if (segments_meet(a, b, c, d)) return false;
-        continue;
-      }
-      // Consecutive edges overlap when they fold back along one line
-      const Point2 shared = j == i + 1 ? b : a, before = j == i + 1 ? a : b, after = j == i + 1 ? d : c;
-      if (exact_orientation(before, shared, after) == Orientation::zero && same_way(shared, before, after))
-        return false;
-    }
-  return true;
-}
+bool simple_polygon(const Polygon2& p) { return finite(p) && simple_ring(p, DoubleGeometry{}); }
 
 namespace {
 
@@ -77,58 +49,23 @@ bool convex(const Polygon2& p) {
   return true;
 }
 
-/// Some three vertices are not collinear.
+/// Some three vertices are not collinear: against the line through the
+/// first vertex and the first one distinct from it.
 bool nondegenerate(const Polygon2& p) {
-  for (std::size_t i = 2; i < p.size(); ++i)
-    for (std::size_t j = 1; j < i; ++j)
-      if (exact_orientation(p[0], p[j], p[i]) != Orientation::zero) return true;
-  return false;
-}
-
-/// r on the closed segment pq (exactly: collinear, within its box).
-bool on_segment(Point2 p, Point2 q, Point2 r) {
-  return exact_orientation(p, q, r) == Orientation::zero && std::fmin(p.x, q.x) <= r.x && r.x <= std::fmax(p.x, q.x) &&
-         std::fmin(p.y, q.y) <= r.y && r.y <= std::fmax(p.y, q.y);
-}
-
-/// Rings a and b (simple each) meet at most at one point, where neither
-/// crosses the other: every contact is then a vertex of one ring on the other.
-bool touch_at_most_once(const Polygon2& a, const Polygon2& b) {
-  std::vector<Point2> contacts;
-  const auto note = [&](Point2 p) {
-    for (Point2 q : contacts)
-      if (q.x == p.x && q.y == p.y) return;
-    contacts.push_back(p);
-  };
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t j = 0; j < b.size(); ++j) {
-      const Point2 p = a[i], q = a[(i + 1) % a.size()], r = b[j], s = b[(j + 1) % b.size()];
-      if (!segments_meet(p, q, r, s)) continue;
-      // A contact that is no endpoint of either edge is a crossing
-      const bool at_vertex = on_segment(p, q, r) || on_segment(p, q, s) || on_segment(r, s, p) || on_segment(r, s, q);
-      if (!at_vertex) return false;
-      // Two endpoints on the other edge: the edges overlap along a line
-      const int ends = on_segment(p, q, r) + on_segment(p, q, s) + on_segment(r, s, p) + on_segment(r, s, q);
-      const bool shared_end = (p == r || p == s || q == r || q == s);
-      if (ends > (shared_end ? 2 : 1)) return false;
-      for (Point2 v : {p, q})
-        if (on_segment(r, s, v)) note(v);
-      for (Point2 v : {r, s})
-        if (on_segment(p, q, v)) note(v);
-      if (contacts.size() > 1) return false;
-    }
-  return true;
+  if (p.size() < 3) return false;
+  const auto other = std::find_if(p.begin(), p.end(), [&](Point2 v) { return !(v == p.front()); });
+  if (other == p.end()) return false;
+  return std::any_of(other + 1, p.end(),
+                     [&](Point2 v) { return exact_orientation(p.front(), *other, v) != Orientation::zero; });
 }
 
 /// The OGC rules on a multipolygon's rings (each already valid on its own).
 bool valid_rings(const Case& c) {
-  const std::size_t n = ring_count(c);
   std::vector<Polygon2> rings;
-  for (std::size_t k = 0; k < n; ++k) rings.push_back(ring_case(c, k).polygon2);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
-      if (!touch_at_most_once(rings[i], rings[j])) return false;
-  return true;
+  for (std::size_t k = 0; k < ring_count(c); ++k) rings.push_back(ring_case(c, k).polygon2);
+  std::vector<const Polygon2*> views;
+  for (const Polygon2& r : rings) views.push_back(&r);
+  return rings_touch_at_most_once(views, DoubleGeometry{});
 }
 
 }  // namespace

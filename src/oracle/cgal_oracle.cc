@@ -66,24 +66,6 @@ std::vector<P> merge_repeats(const std::vector<P>& poly) {
   return m;
 }
 
-/// The closed bounding box of an edge; comparisons of input doubles are exact.
-struct EdgeBox {
-  double x0, x1, y0, y1;
-  bool apart(const EdgeBox& o) const { return x1 < o.x0 || o.x1 < x0 || y1 < o.y0 || o.y1 < y0; }
-};
-
-bool edges_overlap_2(const std::vector<Epick::Point_2>& m, const std::vector<EdgeBox>& boxes, std::size_t i,
-                     std::size_t j) {
-  const std::size_t n = m.size();
-  const auto &a = m[i], &b = m[(i + 1) % n], &c = m[j], &d = m[(j + 1) % n];
-  if ((i + 1) % n == j)  // consecutive: they may only share b
-    return orient(a, b, d) == CGAL::COLLINEAR && !CGAL::collinear_are_strictly_ordered_along_line(a, b, d);
-  if ((j + 1) % n == i)
-    return orient(c, d, b) == CGAL::COLLINEAR && !CGAL::collinear_are_strictly_ordered_along_line(c, d, b);
-  if (boxes[i].apart(boxes[j])) return false;  // no orientation needed
-  return CGAL::do_intersect(Epick::Segment_2(a, b), Epick::Segment_2(c, d));
-}
-
 Degeneracies shape_classes_2(const std::vector<Epick::Point_2>& poly) {
   Degeneracies d = 0;
   const std::size_t n = poly.size();
@@ -98,17 +80,9 @@ Degeneracies shape_classes_2(const std::vector<Epick::Point_2>& poly) {
   for (std::size_t i = 0; i < m.size(); ++i)
     if (orient(m[(i + m.size() - 1) % m.size()], m[i], m[(i + 1) % m.size()]) == CGAL::COLLINEAR)
       add(d, Degeneracy::collinear_edges);
-  std::vector<EdgeBox> boxes;
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    const auto &a = m[i], &b = m[(i + 1) % m.size()];
-    boxes.push_back({std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.y(), b.y())});
-  }
-  for (std::size_t i = 0; i < m.size() && !has(d, Degeneracy::self_intersecting); ++i)
-    for (std::size_t j = i + 1; j < m.size(); ++j)
-      if (edges_overlap_2(m, boxes, i, j)) {
-        add(d, Degeneracy::self_intersecting);
-        break;
-      }
+  // CGAL's sweep (O(n log n), on Epick's exact predicates): simple means no
+  // repeated vertex and no two edges meeting but consecutive ones at their vertex
+  if (!CGAL::is_simple_2(m.begin(), m.end(), Epick())) add(d, Degeneracy::self_intersecting);
   return d;
 }
 

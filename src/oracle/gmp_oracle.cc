@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <gmpxx.h>
 
+#include "polyaudit/geom/ring_sweep.h"
 #include "polyaudit/oracle/oracle.h"
 
 namespace polyaudit {
@@ -54,22 +55,6 @@ bool in_box(const P2<N>& a, const P2<N>& b, const P2<N>& c) {
   return cmp(c.x, std::min(a.x, b.x)) >= 0 && cmp(c.x, std::max(a.x, b.x)) <= 0 && cmp(c.y, std::min(a.y, b.y)) >= 0 &&
          cmp(c.y, std::max(a.y, b.y)) <= 0;
 }
-/// The closed bounding boxes of segments ab and cd are disjoint (then the
-/// segments cannot meet, and no orientation is needed).
-template <class N>
-bool boxes_apart(const P2<N>& a, const P2<N>& b, const P2<N>& c, const P2<N>& d) {
-  return std::max(a.x, b.x) < std::min(c.x, d.x) || std::max(c.x, d.x) < std::min(a.x, b.x) ||
-         std::max(a.y, b.y) < std::min(c.y, d.y) || std::max(c.y, d.y) < std::min(a.y, b.y);
-}
-template <class N>
-bool segments_meet(const P2<N>& a, const P2<N>& b, const P2<N>& c, const P2<N>& d) {
-  if (boxes_apart(a, b, c, d)) return false;
-  const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return (o1 == 0 && in_box(a, b, c)) || (o2 == 0 && in_box(a, b, d)) || (o3 == 0 && in_box(c, d, a)) ||
-         (o4 == 0 && in_box(c, d, b));
-}
-
 // --- 2D location: quadrant counting for the winding number --------------------
 
 /// Quadrant of v around q, half-open so every v != q has exactly one.
@@ -123,6 +108,17 @@ void locate(const std::vector<Q2>& poly, const Q2& q, Truth& t) {
 
 // --- polygon shape classes ----------------------------------------------------
 
+/// The sweep's predicates on exact points (polyaudit/geom/ring_sweep.h).
+template <class N>
+struct ExactPlane {
+  int orient(const P2<N>& a, const P2<N>& b, const P2<N>& c) const { return polyaudit::orient(a, b, c); }
+  bool less(const P2<N>& a, const P2<N>& b) const {
+    const int x = cmp(a.x, b.x);
+    return x < 0 || (x == 0 && cmp(a.y, b.y) < 0);
+  }
+  bool equal(const P2<N>& a, const P2<N>& b) const { return a == b; }
+};
+
 template <class N>
 Degeneracies shape_classes(const std::vector<P2<N>>& poly) {
   Degeneracies d = 0;
@@ -143,16 +139,7 @@ Degeneracies shape_classes(const std::vector<P2<N>>& poly) {
   if (k < 3) return d;
   for (std::size_t i = 0; i < k; ++i)
     if (orient(m[(i + k - 1) % k], m[i], m[(i + 1) % k]) == 0) add(d, Degeneracy::collinear_edges);
-  for (std::size_t i = 0; i < k && !has(d, Degeneracy::self_intersecting); ++i) {
-    const P2<N>&a = m[i], &b = m[(i + 1) % k], &c = m[(i + 2) % k];
-    // consecutive edges ab, bc overlap when c turns back along ab
-    const N back = (a.x - b.x) * (c.x - b.x) + (a.y - b.y) * (c.y - b.y);
-    if (orient(a, b, c) == 0 && sgn(back) > 0) add(d, Degeneracy::self_intersecting);
-    for (std::size_t j = i + 2; j < k; ++j) {
-      if ((j + 1) % k == i) continue;
-      if (segments_meet(a, b, m[j], m[(j + 1) % k])) add(d, Degeneracy::self_intersecting);
-    }
-  }
+  if (!simple_ring(m, ExactPlane<N>{})) add(d, Degeneracy::self_intersecting);
   return d;
 }
 

@@ -36,6 +36,7 @@
 #include "polyaudit/oracle/predicates.h"
 #include "polyaudit/pipeline/plugins.h"
 #include "polyaudit/pipeline/run.h"
+#include "scale.h"
 
 #include <optional>
 
@@ -306,6 +307,11 @@ int main(int argc, char** argv) {
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
   json out;
   out["machine"] = {{"cores", cores}};
+  out["scale"] = bench::scale_figures();
+  if (arg(argc, argv, "--only", "") == "scale") {  // this section alone
+    std::ofstream(json_path) << out.dump(1) << "\n";
+    return 0;
+  }
 
   // 1 and 2: Google Benchmark on the implementations alone and the predicates
   for (auto [kind, impl_name] : kSubjects) {
