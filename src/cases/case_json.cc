@@ -165,6 +165,7 @@ bool read_cells(const Reader& r, const json& obj, Case* c, std::vector<P> Case::
   if (cells.size() < 2) return r.fail("cells", fmt::format("need at least 2 cells, got {}", cells.size()));
   if (cells.size() > 4096) return r.fail("cells", fmt::format("{} cells: more than the limit of 4096", cells.size()));
   c->cells.resize(cells.size());
+  std::size_t total = 0;
   for (std::size_t k = 0; k < cells.size(); ++k) {
     c->cells[k].kind = c->kind;
     const std::string field = fmt::format("cells[{}]", k);
@@ -172,6 +173,9 @@ bool read_cells(const Reader& r, const json& obj, Case* c, std::vector<P> Case::
             ? !r.rings(cells[k], field, &c->cells[k])
             : !r.vertices(cells[k], field, c->kind, &(c->cells[k].*poly), read_point))
       return false;
+    total += c->kind == Kind::point_in_multipolygon ? c->cells[k].polygon2.size() : (c->cells[k].*poly).size();
+    if (total > kMaxVertices)
+      return r.fail(field, fmt::format("more than the limit of {} vertices in all cells", kMaxVertices));
   }
   return true;
 }

@@ -49,6 +49,7 @@ bad trailing-garbage "{\"kind\":\"point-in-polygon\",$SQ,\"query\":[1,1]} traili
 bad second-line-bad "{\"kind\":\"point-in-polygon\",$SQ,\"query\":[1,1]}"$'\n'"{\"kind\":\"point-in-polygon\",$SQ,\"query\":[\"x\",1]}" "case$((n + 1)).json:2: field 'query\[0\]'"
 bad binary-garbage "$(head -c 512 /dev/urandom | tr -d '\000' | tr -d '\n')" 'invalid JSON|field'
 bad huge-n "{\"kind\":\"point-in-polygon\",\"polygon\":[$(printf '[0,0],%.0s' $(seq 1 100001))[1,1]],\"query\":[1,1]}" 'more than the limit of 100000'
+bad huge-cells "{\"kind\":\"point-in-polygon\",\"cells\":[[$(printf '[0,0],%.0s' $(seq 1 60000))[1,1]],[$(printf '[0,0],%.0s' $(seq 1 60000))[1,1]]],\"query\":[1,1]}" "field 'cells\[1\]': more than the limit of 100000 vertices in all cells"
 # a 10 MB line
 n=$((n + 1)); { printf '{"kind":"point-in-polygon",%s,"query":[1,1],"note":"' "$SQ"; head -c 10000000 /dev/zero | tr '\0' 'a'; printf '"}\n{}\n'; } > "case$n.json"
 expect ten-mb-line 2 "case$n.json:1: line longer than 8 MiB" -- "$PA" eval "case$n.json"
