@@ -51,8 +51,13 @@ test-asan: deps
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE)" -DCMAKE_C_FLAGS="$(SANITIZE)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" -DCMAKE_MODULE_LINKER_FLAGS="$(SANITIZE)"
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target polyaudit_tests
-	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	  POLYAUDIT_AGREEMENT_CASES=40000 $(ASAN_BUILD)/tests/polyaudit_tests
+	@$(ASAN_RUN) --run_test=oracle > $(ASAN_BUILD)/oracle.log 2>&1 & oracle=$$!; \
+	$(ASAN_RUN) --run_test='!oracle' > $(ASAN_BUILD)/others.log 2>&1; others=$$?; \
+	wait $$oracle; oracle=$$?; cat $(ASAN_BUILD)/others.log $(ASAN_BUILD)/oracle.log; \
+	echo "ASan: oracle suite exit $$oracle, the other suites exit $$others"; [ $$oracle -eq 0 ] && [ $$others -eq 0 ]
+# The oracle suite is the long one: it runs beside the others, one core each.
+ASAN_RUN = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  POLYAUDIT_AGREEMENT_CASES=40000 $(ASAN_BUILD)/tests/polyaudit_tests
 
 # (Under the sanitizers the lazy-against-full agreement test runs 40 000 cases
 # per kind instead of 10^6: ten times slower, and `make test` runs the full count.)
@@ -61,14 +66,14 @@ test-asan: deps
 # campaign and minimizer suites, and the plugin and durability end-to-end
 # tests (their campaigns run over threads, with plugin children).
 TSAN := -fsanitize=thread -fno-omit-frame-pointer
-TSAN_TARGETS := polyaudit polyaudit_tests test_misbehaving test_contracts custom_audit \
+TSAN_TARGETS := polyaudit polyaudit_thread_tests test_misbehaving test_contracts custom_audit \
                 example_point_crossing example_ray_moller example_bary_cramer example_multipolygon example_mine
 test-tsan: deps
 	@[ -f $(TSAN_BUILD)/CMakeCache.txt ] || cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYAUDIT_WERROR=$(WERROR) \
 	  -DCMAKE_CXX_FLAGS="$(TSAN)" -DCMAKE_C_FLAGS="$(TSAN)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(TSAN)" -DCMAKE_MODULE_LINKER_FLAGS="$(TSAN)"
 	cmake --build $(TSAN_BUILD) -j $(JOBS) --target $(TSAN_TARGETS)
-	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(TSAN_BUILD)/tests/polyaudit_tests --run_test=campaign,minimizer
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(TSAN_BUILD)/tests/polyaudit_thread_tests --run_test=campaign,minimizer
 	TSAN_OPTIONS=halt_on_error=1 CRASH_REASON='exited with status 66' SANITIZED=1 tests/cli/plugin_test.sh \
 	  $(TSAN_BUILD)/polyaudit $(TSAN_BUILD)/examples $(TSAN_BUILD)/tests/libtest_misbehaving.so \
 	  $(TSAN_BUILD)/examples/custom_audit $(TSAN_BUILD)/tests/libtest_contracts.so
@@ -94,13 +99,15 @@ docs: build
 # FUZZ_SECONDS (default 20): with clang's libFuzzer (needs clang and
 # libclang-rt-14-dev), or with AFL++ (Debian's afl++).
 FUZZ_TOOLS = clang libclang-rt-14-dev zip unzip
-fuzz-check: deps
+# The seed corpora come from this tree's own polyaudit (POLYAUDIT_SEEDER), so
+# the fuzz builds need not build the command line twice more.
+fuzz-check: build
 	$(call install_missing,$(FUZZ_TOOLS))
-	FUZZ_SECONDS=$(FUZZ_SECONDS) ./fuzz/check_build_sh.sh libfuzzer
+	FUZZ_SECONDS=$(FUZZ_SECONDS) POLYAUDIT_SEEDER=$(CURDIR)/$(BUILD)/polyaudit ./fuzz/check_build_sh.sh libfuzzer
 
-fuzz-check-afl: deps
+fuzz-check-afl: build
 	$(call install_missing,$(FUZZ_TOOLS) afl++)
-	FUZZ_SECONDS=$(FUZZ_SECONDS) ./fuzz/check_build_sh.sh afl
+	FUZZ_SECONDS=$(FUZZ_SECONDS) POLYAUDIT_SEEDER=$(CURDIR)/$(BUILD)/polyaudit ./fuzz/check_build_sh.sh afl
 
 # The benchmark (Google Benchmark, libbenchmark-dev): prints the ratios and
 # writes $(BUILD)/bench.json. Figures are ratios within one run.

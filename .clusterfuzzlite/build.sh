@@ -13,7 +13,11 @@ cmake -S "$SOURCE_DIR" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_C_FLAGS="$CFLAGS" -DCMAKE_CXX_FLAGS="$CXXFLAGS" \
   -DCMAKE_EXE_LINKER_FLAGS="-Wl,-rpath,'\$ORIGIN/lib'" \
   -DPOLYAUDIT_FUZZ_ENGINE="$LIB_FUZZING_ENGINE" -DPOLYAUDIT_BUILD_TESTS=OFF
-cmake --build "$BUILD_DIR" -j"$(nproc)" --target polyaudit \
+# The seeds come from `polyaudit corpus seeds`: POLYAUDIT_SEEDER names a
+# built polyaudit (make fuzz-check passes the tree's own), else it is built here.
+SEEDER="${POLYAUDIT_SEEDER:-}"
+[ -n "$SEEDER" ] || SEEDER_TARGET=polyaudit
+cmake --build "$BUILD_DIR" -j"$(nproc)" --target ${SEEDER_TARGET:-} \
   fuzz_point_in_polygon fuzz_point_in_convex_polygon fuzz_point_in_triangle fuzz_point_in_multipolygon \
   fuzz_ray_triangle \
   fuzz_ray_polygon fuzz_barycentric fuzz_affine_barycentric fuzz_case_parser
@@ -21,7 +25,7 @@ cmake --build "$BUILD_DIR" -j"$(nproc)" --target polyaudit \
 mkdir -p "$OUT/lib"
 SEEDS="$BUILD_DIR/seeds"
 rm -rf "$SEEDS"
-"$BUILD_DIR/polyaudit" corpus seeds --dir "$SOURCE_DIR/tests/corpus" --out "$SEEDS"
+"${SEEDER:-$BUILD_DIR/polyaudit}" corpus seeds --dir "$SOURCE_DIR/tests/corpus" --out "$SEEDS"
 for target in "$BUILD_DIR"/fuzz/fuzz_*; do
   [ -x "$target" ] || continue
   name="$(basename "$target")"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs .clusterfuzzlite/build.sh here with local values for ClusterFuzzLite's
-# variables, then runs every built target for a bounded time.
+# variables, then runs every built target for a bounded time, two at once.
 #   check_build_sh.sh libfuzzer   clang, -fsanitize=fuzzer,address,undefined
 #   check_build_sh.sh afl         afl-clang-fast++ and AFL++'s libFuzzer driver
 # With POLYAUDIT_FUZZ_CONTINUE every target must run clean (a mismatch is
@@ -53,20 +53,30 @@ run_target() {
   [ "${execs:-0}" -gt 0 ] && [ "${crashes:-1}" -eq 0 ]
 }
 
+# The targets two at a time, one core each
 status=0
-for target in "$OUT"/fuzz_*; do
-  [ -x "$target" ] || continue
-  name="$(basename "$target")"
-  corpus="$WORKDIR/corpus-$name"
-  mkdir -p "$corpus"
-  [ -f "$OUT/${name}_seed_corpus.zip" ] && unzip -q -o "$OUT/${name}_seed_corpus.zip" -d "$corpus"
-  if run_target "$target" "$name" "$corpus"; then
-    if [ "$ENGINE" = afl ]; then detail="$(tail -1 "$WORKDIR/$name.log")"
-    else detail="$(grep -c '^mismatch:' "$WORKDIR/$name.log" || true) mismatches logged"; fi
-    echo "fuzz ($ENGINE): $name ran clean for $SECONDS_PER_TARGET s ($detail)"
-  else
-    echo "FAIL fuzz ($ENGINE): $name"; tail -20 "$WORKDIR/$name.log"; status=1
-  fi
+targets=()
+for target in "$OUT"/fuzz_*; do [ -x "$target" ] && targets+=("$target"); done
+for ((i = 0; i < ${#targets[@]}; i += 2)); do
+  running=()
+  for target in "${targets[@]:i:2}"; do
+    name="$(basename "$target")"
+    corpus="$WORKDIR/corpus-$name"
+    mkdir -p "$corpus"
+    [ -f "$OUT/${name}_seed_corpus.zip" ] && unzip -q -o "$OUT/${name}_seed_corpus.zip" -d "$corpus"
+    run_target "$target" "$name" "$corpus" &
+    running+=("$!:$name")
+  done
+  for entry in "${running[@]}"; do
+    name="${entry#*:}"
+    if wait "${entry%%:*}"; then
+      if [ "$ENGINE" = afl ]; then detail="$(tail -1 "$WORKDIR/$name.log")"
+      else detail="$(grep -c '^mismatch:' "$WORKDIR/$name.log" || true) mismatches logged"; fi
+      echo "fuzz ($ENGINE): $name ran clean for $SECONDS_PER_TARGET s ($detail)"
+    else
+      echo "FAIL fuzz ($ENGINE): $name"; tail -20 "$WORKDIR/$name.log"; status=1
+    fi
+  done
 done
 
 # Without POLYAUDIT_FUZZ_CONTINUE a verified mismatch aborts, in a frame named after it

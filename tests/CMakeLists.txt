@@ -5,6 +5,7 @@ add_executable(polyaudit_tests
   oracle/lazy_truth_test.cc
   generate/generators_test.cc
   generate/byte_decoder_test.cc
+  generate/streams_test.cc
   cases/case_json_test.cc
   oracle/oracle_hand_test.cc
   oracle/affine_theorem_test.cc
@@ -23,10 +24,18 @@ add_executable(polyaudit_tests
   report/grid_test.cc)
 # The header-only ("included") Boost.Test: linking the shared library as well would
 # give two copies of its statics (a double free at exit, seen under ASan).
-target_link_libraries(polyaudit_tests PRIVATE pa_corpus Boost::headers)
-target_include_directories(polyaudit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(polyaudit_tests PRIVATE
-  POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+function(polyaudit_test_binary target)
+  target_link_libraries(${target} PRIVATE pa_corpus Boost::headers)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+polyaudit_test_binary(polyaudit_tests)
+
+# The threaded suites alone (campaign, minimizer), for the ThreadSanitizer
+# build of `make test-tsan`: it need not compile every other suite.
+add_executable(polyaudit_thread_tests EXCLUDE_FROM_ALL
+  main_test.cc corpus/corpus_regression_test.cc campaign/campaign_test.cc minimize/minimize_test.cc)
+polyaudit_test_binary(polyaudit_thread_tests)
 
 foreach(suite cases impl oracle generators check campaign minimizer corpus_files corpus report_formats grid)
   add_test(NAME ${suite} COMMAND polyaudit_tests --run_test=${suite} --log_level=message)

@@ -515,7 +515,7 @@ GeneratedCells mesh_corner(Kind kind, Rng& rng, bool float_inputs) {
 }  // namespace
 
 GeneratedCells generate_cells(Kind kind, std::uint64_t seed, std::uint64_t index, bool float_inputs) {
-  Rng rng(seed ^ 0xfa4f4f4full ^ (std::uint64_t(kind) << 48) ^ (float_inputs ? 0x5bd1e995ull << 16 : 0), index);
+  Rng rng(seed ^ 0xfa4f4f4full ^ (kind_stream(kind) << 48) ^ (float_inputs ? 0x5bd1e995ull << 16 : 0), index);
   GeneratedCells g = !is_ray_kind(kind) ? planar_cells(kind, rng, float_inputs)
                      : rng.chance(1, 2) ? embedded_cells(kind, rng, float_inputs)
                                         : mesh_corner(kind, rng, float_inputs);

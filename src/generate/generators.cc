@@ -1,9 +1,12 @@
 #include "polyaudit/generate/generators.h"
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <map>
+#include <string_view>
+#include <utility>
 
 #include "polyaudit/generate/rng.h"
 #include "shapes.h"
@@ -301,8 +304,35 @@ void affine_case(Rng& rng, const GenOptions& opt, Generated& g) {
 
 }  // namespace
 
+namespace {
+
+/// The streams frozen with generator version 2, by name.
+constexpr std::pair<std::string_view, std::uint64_t> kFrozenStreams[] = {
+    {"point-in-polygon", 0}, {"point-in-convex-polygon", 1}, {"point-in-triangle", 2}, {"point-in-multipolygon", 3},
+    {"ray-triangle", 4},     {"ray-polygon", 5},             {"barycentric", 6},       {"affine-barycentric", 7},
+};
+
+std::uint64_t stream_of_name(std::string_view kind) {
+  for (const auto& [frozen, stream] : kFrozenStreams)
+    if (frozen == kind) return stream;
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a of the name
+  for (unsigned char c : kind) h = (h ^ c) * 0x100000001b3ull;
+  return 8 + h % 248;  // 8 bits (the seed mix shifts a stream by 48 or 56), none frozen
+}
+
+}  // namespace
+
+std::uint64_t kind_stream(Kind kind) {
+  static const auto streams = [] {
+    std::array<std::uint64_t, std::size(kAllKinds)> s{};
+    for (Kind k : kAllKinds) s[std::size_t(k)] = stream_of_name(name(k));
+    return s;
+  }();
+  return streams[std::size_t(kind)];
+}
+
 void generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt, Generated* out) {
-  Rng rng(seed ^ (std::uint64_t(kind) << 56) ^ (opt.float_inputs ? 0x5bd1e995ull << 32 : 0), index);
+  Rng rng(seed ^ (kind_stream(kind) << 56) ^ (opt.float_inputs ? 0x5bd1e995ull << 32 : 0), index);
   Generated& g = *out;
   auto build = [&] {
     // Every field starts afresh; the vectors keep their storage

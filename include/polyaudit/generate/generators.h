@@ -12,6 +12,12 @@ namespace polyaudit {
 /// gives bumps it, so that a checkpoint of older cases is not resumed.
 inline constexpr int kGeneratorVersion = 2;
 
+/// The number of a kind's case stream, fixed by the kind's name for good:
+/// adding or reordering kinds changes no case, so replay tokens and pinned
+/// seeds last. The kinds that existed when it was frozen keep the number
+/// their enum ordinal gave them; a new kind's is a hash of its name.
+std::uint64_t kind_stream(Kind kind);
+
 struct GenOptions {
   /// Every coordinate a float, ulp nudges in float ulps, magnitudes in float
   /// range: the inputs of the float lanes, which then lose nothing on entry.
