@@ -308,8 +308,10 @@ namespace {
 
 /// The streams frozen with generator version 2, by name.
 constexpr std::pair<std::string_view, std::uint64_t> kFrozenStreams[] = {
-    {"point-in-polygon", 0}, {"point-in-convex-polygon", 1}, {"point-in-triangle", 2}, {"point-in-multipolygon", 3},
-    {"ray-triangle", 4},     {"ray-polygon", 5},             {"barycentric", 6},       {"affine-barycentric", 7},
+    {"point-in-polygon", 0},  {"point-in-convex-polygon", 1},
+    {"point-in-triangle", 2}, {"point-in-multipolygon", 3},
+    {"ray-triangle", 4},      {"ray-polygon", 5},
+    {"barycentric", 6},       {"affine-barycentric", 7},
 };
 
 std::uint64_t stream_of_name(std::string_view kind) {

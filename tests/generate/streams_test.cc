@@ -41,18 +41,17 @@ BOOST_AUTO_TEST_CASE(every_kind_has_its_own_stream_fixed_by_its_name) {
 
 BOOST_AUTO_TEST_CASE(the_first_cases_of_every_kind_are_pinned) {
   const std::map<std::string, std::uint64_t> pinned = {
-      {"point-in-polygon", 0x6565544025e1db2eull},      {"point-in-convex-polygon", 0x9f05eef7c210b86eull},
-      {"point-in-triangle", 0xc75882fec85f0218ull},     {"point-in-multipolygon", 0xecf3e4c688c49d18ull},
-      {"ray-triangle", 0x42e35c25783ef6b3ull},          {"ray-polygon", 0x8b5553a50bc870a2ull},
-      {"barycentric", 0x63d2fd52567062b7ull},           {"affine-barycentric", 0x7552847e463b0732ull},
+      {"point-in-polygon", 0x6565544025e1db2eull},  {"point-in-convex-polygon", 0x9f05eef7c210b86eull},
+      {"point-in-triangle", 0xc75882fec85f0218ull}, {"point-in-multipolygon", 0xecf3e4c688c49d18ull},
+      {"ray-triangle", 0x42e35c25783ef6b3ull},      {"ray-polygon", 0x8b5553a50bc870a2ull},
+      {"barycentric", 0x63d2fd52567062b7ull},       {"affine-barycentric", 0x7552847e463b0732ull},
   };
   for (Kind k : kAllKinds) {
     const std::uint64_t d = digest(k);
     BOOST_TEST_MESSAGE(name(k) << ": 0x" << std::hex << d);
     const auto it = pinned.find(std::string(name(k)));
-    BOOST_TEST((it != pinned.end() && it->second == d),
-               name(k) << ": its cases changed (digest 0x" << std::hex << d
-                       << "): bump kGeneratorVersion and pin the new digest");
+    BOOST_TEST((it != pinned.end() && it->second == d), name(k) << ": its cases changed (digest 0x" << std::hex << d
+                                                                << "): bump kGeneratorVersion and pin the new digest");
   }
 }
 

@@ -129,7 +129,7 @@ class RingSweep {
     const int o1 = g_.orient(*s.left, *s.right, *t.left), o2 = g_.orient(*s.left, *s.right, *t.right);
     const int o3 = g_.orient(*t.left, *t.right, *s.left), o4 = g_.orient(*t.left, *t.right, *s.right);
     if (o1 * o2 > 0 || o3 * o4 > 0) return false;  // one lies on one side of the other's line
-    if (o1 == 0 && o2 == 0) {                       // collinear, and they share a point only if spans overlap
+    if (o1 == 0 && o2 == 0) {                      // collinear, and they share a point only if spans overlap
       const P& start = g_.less(*s.left, *t.left) ? *t.left : *s.left;
       const P& stop = g_.less(*s.right, *t.right) ? *s.right : *t.right;
       if (g_.less(stop, start)) return false;
