@@ -62,8 +62,10 @@ bool nondegenerate(const Polygon2& p) {
 /// The OGC rules on a multipolygon's rings (each already valid on its own).
 bool valid_rings(const Case& c) {
   std::vector<Polygon2> rings;
+  rings.reserve(ring_count(c));
   for (std::size_t k = 0; k < ring_count(c); ++k) rings.push_back(ring_case(c, k).polygon2);
   std::vector<const Polygon2*> views;
+  views.reserve(rings.size());
   for (const Polygon2& r : rings) views.push_back(&r);
   return rings_touch_at_most_once(views, DoubleGeometry{});
 }

@@ -50,6 +50,7 @@ class RingSweep {
   /// True when no two edges meet where they must not.
   bool run() {
     std::vector<Event> events;
+    events.reserve(2 * segments_.size());
     for (std::uint32_t s = 0; s < segments_.size(); ++s) {
       events.push_back({s, false});
       events.push_back({s, true});
@@ -205,6 +206,7 @@ bool simple_ring(const std::vector<P>& v, const G& g) {
   const std::size_t n = v.size();
   if (n < 3) return n < 2;
   std::vector<const P*> sorted;
+  sorted.reserve(n);
   for (const P& p : v) sorted.push_back(&p);
   std::sort(sorted.begin(), sorted.end(), [&](const P* a, const P* b) { return g.less(*a, *b); });
   for (std::size_t i = 1; i < n; ++i)
