@@ -193,8 +193,19 @@ if(POLYAUDIT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Installed: the binary, the plugin ABI header, and the CMake helper that
-# adds a corpus to a user's own ctest run (cmake/PolyauditRegression.cmake)
-install(TARGETS polyaudit RUNTIME DESTINATION bin)
+# Installed, as the CMake package `polyaudit` (find_package(polyaudit CONFIG)):
+# the command (polyaudit::polyaudit), the plugin ABI header (polyaudit::plugin,
+# an interface target a plugin links for its include directory), and the
+# helper that adds a corpus to a user's own ctest run (polyaudit_add_regression).
+add_library(polyaudit_plugin_abi INTERFACE)
+target_include_directories(polyaudit_plugin_abi INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                          $<INSTALL_INTERFACE:include>)
+set_target_properties(polyaudit_plugin_abi PROPERTIES EXPORT_NAME plugin)
+add_library(polyaudit::plugin ALIAS polyaudit_plugin_abi)
+install(TARGETS polyaudit polyaudit_plugin_abi EXPORT polyauditTargets RUNTIME DESTINATION bin)
 install(FILES include/polyaudit/plugin.h DESTINATION include/polyaudit)
-install(FILES cmake/PolyauditRegression.cmake DESTINATION lib/cmake/polyaudit)
+install(EXPORT polyauditTargets NAMESPACE polyaudit:: DESTINATION lib/cmake/polyaudit)
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/polyauditConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES cmake/polyauditConfig.cmake ${CMAKE_BINARY_DIR}/polyauditConfigVersion.cmake
+              cmake/PolyauditRegression.cmake DESTINATION lib/cmake/polyaudit)

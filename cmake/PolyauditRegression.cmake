@@ -1,14 +1,14 @@
 # polyaudit's regression corpus in your own ctest run:
 #
-#   list(APPEND CMAKE_MODULE_PATH /path/to/polyaudit/cmake)  # or the installed lib/cmake/polyaudit
-#   include(PolyauditRegression)
+#   find_package(polyaudit CONFIG REQUIRED)  # or, from a source tree:
+#   # list(APPEND CMAKE_MODULE_PATH /path/to/polyaudit/cmake) and include(PolyauditRegression)
 #   polyaudit_add_regression(NAME mine-corpus CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus PLUGINS $<TARGET_FILE:mine>)
 #
 # The test runs `polyaudit replay CORPUS --plugin P...`: it fails (exit 1)
 # when an answer of a plugin changed, naming each case, and when the corpus
 # names a plugin that is not given. Optional: TEST KIND (for plugins without
 # a descriptor), POLYAUDIT EXE (default: POLYAUDIT_EXECUTABLE, else the
-# polyaudit on the PATH). PLUGINS take polyaudit's --plugin syntax,
+# installed package's polyaudit::polyaudit, else the polyaudit on the PATH). PLUGINS take polyaudit's --plugin syntax,
 # PATH[:SYMBOL][=NAME], and generator expressions.
 function(polyaudit_add_regression)
   cmake_parse_arguments(PA "" "NAME;CORPUS;TEST;POLYAUDIT" "PLUGINS" ${ARGN})
@@ -18,6 +18,8 @@ function(polyaudit_add_regression)
   if(NOT PA_POLYAUDIT)
     if(POLYAUDIT_EXECUTABLE)
       set(PA_POLYAUDIT "${POLYAUDIT_EXECUTABLE}")
+    elseif(TARGET polyaudit::polyaudit)  # from find_package(polyaudit)
+      set(PA_POLYAUDIT "$<TARGET_FILE:polyaudit::polyaudit>")
     else()
       find_program(PA_POLYAUDIT polyaudit REQUIRED)
     endif()

@@ -81,7 +81,7 @@ add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py)
 add_test(NAME schemas COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.sh $<TARGET_FILE:polyaudit>
          ${CMAKE_BINARY_DIR}/examples ${PROJECT_SOURCE_DIR}/tests/corpus)
 add_test(NAME regression_helper COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/regression_helper_test.sh $<TARGET_FILE:polyaudit>
-         ${PROJECT_SOURCE_DIR})
+         ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME durability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/durability_test.sh $<TARGET_FILE:polyaudit>)
 add_test(NAME html_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/html_browser_test.sh $<TARGET_FILE:polyaudit>
          $<TARGET_FILE:test_contracts>)
