@@ -194,7 +194,7 @@ if(POLYAUDIT_BUILD_TESTS)
 endif()
 
 # Installed, as the CMake package `polyaudit` (find_package(polyaudit CONFIG)):
-# the command (polyaudit::polyaudit), the plugin ABI header (polyaudit::plugin,
+# the command (polyaudit::cli), the plugin ABI header (polyaudit::plugin,
 # an interface target a plugin links for its include directory), and the
 # helper that adds a corpus to a user's own ctest run (polyaudit_add_regression).
 add_library(polyaudit_plugin_abi INTERFACE)
@@ -202,6 +202,7 @@ target_include_directories(polyaudit_plugin_abi INTERFACE $<BUILD_INTERFACE:${PR
                                                           $<INSTALL_INTERFACE:include>)
 set_target_properties(polyaudit_plugin_abi PROPERTIES EXPORT_NAME plugin)
 add_library(polyaudit::plugin ALIAS polyaudit_plugin_abi)
+set_target_properties(polyaudit PROPERTIES EXPORT_NAME cli)  # polyaudit::polyaudit: kept for the C++ library
 install(TARGETS polyaudit polyaudit_plugin_abi EXPORT polyauditTargets RUNTIME DESTINATION bin)
 install(FILES include/polyaudit/plugin.h DESTINATION include/polyaudit)
 install(EXPORT polyauditTargets NAMESPACE polyaudit:: DESTINATION lib/cmake/polyaudit)

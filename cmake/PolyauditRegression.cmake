@@ -8,7 +8,7 @@
 # when an answer of a plugin changed, naming each case, and when the corpus
 # names a plugin that is not given. Optional: TEST KIND (for plugins without
 # a descriptor), POLYAUDIT EXE (default: POLYAUDIT_EXECUTABLE, else the
-# installed package's polyaudit::polyaudit, else the polyaudit on the PATH). PLUGINS take polyaudit's --plugin syntax,
+# installed package's polyaudit::cli, else the polyaudit on the PATH). PLUGINS take polyaudit's --plugin syntax,
 # PATH[:SYMBOL][=NAME], and generator expressions.
 function(polyaudit_add_regression)
   cmake_parse_arguments(PA "" "NAME;CORPUS;TEST;POLYAUDIT" "PLUGINS" ${ARGN})
@@ -18,8 +18,8 @@ function(polyaudit_add_regression)
   if(NOT PA_POLYAUDIT)
     if(POLYAUDIT_EXECUTABLE)
       set(PA_POLYAUDIT "${POLYAUDIT_EXECUTABLE}")
-    elseif(TARGET polyaudit::polyaudit)  # from find_package(polyaudit)
-      set(PA_POLYAUDIT "$<TARGET_FILE:polyaudit::polyaudit>")
+    elseif(TARGET polyaudit::cli)  # from find_package(polyaudit)
+      set(PA_POLYAUDIT "$<TARGET_FILE:polyaudit::cli>")
     else()
       find_program(PA_POLYAUDIT polyaudit REQUIRED)
     endif()
