@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "polyaudit/generate/case_class.h"
+#include "polyaudit/geom/numerics.h"
 #include "polyaudit/io/text_file.h"
 #include "polyaudit/oracle/predicates.h"
 
@@ -22,14 +23,6 @@ struct LaneScale {
 LaneScale lane_scale(Lane lane) {
   if (lane == Lane::float32) return {true, FLT_MIN, std::ldexp(1.0, -60), std::ldexp(1.0, 20), std::ldexp(1.0, 62)};
   return {false, DBL_MIN, std::ldexp(1.0, -500), std::ldexp(1.0, 40), std::ldexp(1.0, 510)};
-}
-
-double ulp(double m, bool in_float) {
-  if (in_float) {
-    const float f = float(m);
-    return double(std::nextafter(f, INFINITY) - f);
-  }
-  return std::nextafter(m, INFINITY) - m;
 }
 
 MagnitudeBand band_of(const std::vector<double>& xs, const LaneScale& s) {

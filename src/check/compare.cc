@@ -3,8 +3,9 @@
 #include <cfloat>
 #include <cmath>
 #include <limits>
-
 #include <optional>
+
+#include "polyaudit/geom/numerics.h"
 #include "polyaudit/oracle/oracle.h"
 
 namespace polyaudit {
@@ -19,14 +20,8 @@ Side side_of_lambda(const std::array<double, 3>& l) {
   return Side::inside;
 }
 
-/// Spacing of the lane's floating-point numbers at |x| (normal range floor).
-double lane_ulp(double x, Lane lane) {
-  const int digits = lane == Lane::float32 ? 24 : 53;
-  const int min_exp = lane == Lane::float32 ? -126 : -1022;
-  int e = min_exp + 1;                       // 0: the subnormal spacing
-  if (x != 0) std::frexp(std::fabs(x), &e);  // |x| in [2^(e-1), 2^e)
-  return std::ldexp(1.0, std::max(e - 1, min_exp) - digits + 1);
-}
+/// Spacing of the lane's floating-point numbers at |x|.
+double lane_ulp(double x, Lane lane) { return ulp(x, lane == Lane::float32); }
 
 Mismatches compare_side(Policy policy, Side expected, Side got) {
   if (expected == Side::boundary) return boundary_answer_allowed(policy, got) ? 0 : bit(Mismatch::boundary_policy);

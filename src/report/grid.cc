@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "polyaudit/check/compare.h"
+#include "polyaudit/geom/numerics.h"
 #include "polyaudit/io/text_file.h"
 #include "polyaudit/oracle/oracle.h"
 #include "polyaudit/oracle/predicates.h"
@@ -17,12 +18,7 @@ namespace polyaudit {
 namespace {
 
 /// v moved by k ulps (k may be negative), in float ulps when `in_float`.
-double up(double v, int k, bool in_float = false) {
-  const double dir = k > 0 ? INFINITY : -INFINITY;
-  for (int i = 0; i < std::abs(k); ++i)
-    v = in_float ? double(std::nextafter(float(v), float(dir))) : std::nextafter(v, dir);
-  return v;
-}
+double up(double v, int k, bool in_float = false) { return step_ulps(v, k, in_float); }
 
 constexpr unsigned char kColours[kCellKinds][3] = {
     {120, 170, 230},  // correct positive / inside

@@ -7,6 +7,7 @@
 #include "polyaudit/cases/hexfloat.h"
 #include "polyaudit/check/cells.h"
 #include "polyaudit/geom/affine.h"
+#include "polyaudit/geom/numerics.h"
 #include "polyaudit/geom/project.h"
 #include "polyaudit/oracle/oracle.h"
 #include "polyaudit/report/formats.h"
@@ -50,18 +51,11 @@ Planar planar(const Case& c, const Truth& t) {
   return p;
 }
 
-/// v moved by k ulps, in float ulps for the float lane.
-double svg_step(double v, long k, bool in_float) {
-  for (long i = 0; i < std::labs(k); ++i)
-    v = in_float ? double(std::nextafter(float(v), k > 0 ? INFINITY : -INFINITY))
-                 : std::nextafter(v, k > 0 ? INFINITY : -INFINITY);
-  return v;
-}
 
 /// The case moved by (i, j) ulps: the query, or the ray's origin in the plane's two axes.
 Case moved(const Case& c, const Planar& p, long i, long j, bool f) {
   Case m = c;
-  auto step = [f](double v, long k) { return svg_step(v, k, f); };
+  auto step = [f](double v, long k) { return step_ulps(v, k, f); };
   if (is_planar_kind(c.kind)) {
     m.query2 = {step(c.query2.x, i), step(c.query2.y, j)};
   } else if (is_ray_kind(c.kind)) {
@@ -85,10 +79,7 @@ Side side_of(const Case& c, const Truth& t) {
   return exact_side(t, FillRule::evenodd);
 }
 
-double ulp_at(double v, double fallback, bool in_float) {
-  const double a = std::fabs(v) > 0 ? std::fabs(v) : fallback;
-  return in_float ? double(std::nextafter(float(a), INFINITY)) - a : std::nextafter(a, INFINITY) - a;
-}
+double ulp_at(double v, double fallback, bool in_float) { return ulp(std::fabs(v) > 0 ? v : fallback, in_float); }
 
 /// One panel: a triangle in 3D, projected along its dominant normal axis, and a point.
 std::string triangle_panel(const Polygon3& tri, Point3 q, double x0, const std::string& title, const char* colour) {
@@ -204,8 +195,8 @@ struct Inset {
 std::string inset_edges(const Planar& p, const Inset& in) {
   const int g = in.g;
   std::vector<mpq_class> xs, ys;
-  for (int i = -g - 1; i <= g + 1; ++i) xs.emplace_back(svg_step(p.focus.x, i, in.in_float));
-  for (int j = -g - 1; j <= g + 1; ++j) ys.emplace_back(svg_step(p.focus.y, j, in.in_float));
+  for (int i = -g - 1; i <= g + 1; ++i) xs.emplace_back(step_ulps(p.focus.x, i, in.in_float));
+  for (int j = -g - 1; j <= g + 1; ++j) ys.emplace_back(step_ulps(p.focus.y, j, in.in_float));
   auto index_of = [&](const std::vector<mpq_class>& grid, const mpq_class& v) {
     if (v <= grid.front()) return double(-g - 2);
     for (std::size_t k = 1; k < grid.size(); ++k)
