@@ -51,7 +51,6 @@ Planar planar(const Case& c, const Truth& t) {
   return p;
 }
 
-
 /// The case moved by (i, j) ulps: the query, or the ray's origin in the plane's two axes.
 Case moved(const Case& c, const Planar& p, long i, long j, bool f) {
   Case m = c;
