@@ -102,7 +102,7 @@ target_link_libraries(pa_plugin_host PUBLIC pa_impl pa_generate ${CMAKE_DL_LIBS}
 add_library(pa_check STATIC
   src/check/compare.cc
   src/check/domain.cc
-  src/check/classify.cc
+  src/check/judge.cc
   src/check/metamorphic.cc
   src/check/cells.cc
   src/check/bucket.cc)

@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "polyaudit/cases/case_json.h"
-#include "polyaudit/check/compare.h"
+#include "polyaudit/check/judge.h"
 #include "polyaudit/generate/byte_decoder.h"
 #include "polyaudit/oracle/oracle.h"
 
@@ -63,13 +63,15 @@ int run_input(Kind kind, const std::uint8_t* data, std::size_t size) {
     std::abort();
   }
   static thread_local Scratch scratch;
+  static thread_local LazyTruth lazy;
+  lazy.reset(c, &truth);
   std::size_t k = 0;
   bool verified = false, checked = false;
   for (const Impl& impl : registered_impls()) {
     if (!impl.available || !applies(impl, kind) || k >= kMaxImpls) continue;
     const std::size_t slot = k++;
     if (only && fnmatch(only, impl.name.c_str(), 0) != 0) continue;
-    const Mismatches m = compare(impl, c, truth, run_impl(impl, c, scratch), CompareOptions{});
+    const Mismatches m = judge_outcome(impl, c, lazy, run_impl(impl, c, scratch), CompareOptions{}).value_or(0);
     const std::size_t cls = class_index(m);
     kOutcome[slot * kClasses + cls]();
     if (!m) continue;

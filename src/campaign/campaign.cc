@@ -8,6 +8,7 @@
 
 #include "polyaudit/check/cells.h"
 #include "polyaudit/check/domain.h"
+#include "polyaudit/check/judge.h"
 #include "polyaudit/check/metamorphic.h"
 #include "polyaudit/generate/generators.h"
 #include "polyaudit/generate/trivial.h"
@@ -166,7 +167,9 @@ class Campaign {
         if (!in_contract(impl, c)) continue;
         const ImplAnswer got = run_impl(impl, c, w.scratch);
         const Truth truth = cgal_truth(c);  // not counted among the cases: those are the generated ones
-        if (const Mismatches m = compare(impl, c, truth, got, opt_.compare))
+        LazyTruth lazy;
+        lazy.reset(c, &truth);
+        if (const Mismatches m = judge_outcome(impl, c, lazy, got, opt_.compare).value_or(0))
           report(w, Observation{t, k, FindingSource::probe, 0, &c, &truth, got, m, std::nullopt});
       }
     }
@@ -268,13 +271,10 @@ class Campaign {
         if (gen.classes & (std::uint64_t(1) << c)) ++st.cases_by_class[c];
       const ImplAnswer got = run_impl(impl, gen.value, w.scratch);
       if (got.outcome == Outcome::refused) ++st.refusals;
-      // The lazy truth first; the full one where its bounds cannot decide
-      std::optional<Mismatches> m;
-      if (const QuickTruth* quick = truth.quick()) m = compare_quick(impl, gen.value, *quick, got, opt_.compare);
+      const std::optional<Mismatches> m = judge_outcome(impl, gen.value, truth, got, opt_.compare);
       if (!m) {
-        const Truth* full = usable_full(w);
-        if (!full) return;
-        m = compare(impl, gen.value, *full, got, opt_.compare);
+        usable_full(w);  // counts the primary oracle's failed cross-check
+        return;
       }
       std::optional<FlipCause> cause;
       // Only answers enter the drift tables and the rewrites' comparisons

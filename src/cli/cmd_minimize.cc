@@ -46,7 +46,7 @@ std::function<ExitCode()> setup_minimize(CLI::App* sub) {
       }
       Scratch s;
       Truth t;
-      const Mismatches target = in.classes ? in.classes : classify_case(*impl, in.value, opt.compare, s, &t);
+      const Mismatches target = in.classes ? in.classes : judge_case(*impl, in.value, opt.compare, s, &t);
       if (!target) {
         fmt::print("{}: {} shows no mismatch on this case\n", in.where, impl->name);
         continue;

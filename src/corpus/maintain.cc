@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "polyaudit/cases/case_json.h"
-#include "polyaudit/check/classify.h"
+#include "polyaudit/check/judge.h"
 #include "polyaudit/generate/byte_decoder.h"
 #include "polyaudit/io/text_file.h"
 #include "polyaudit/minimize/minimize.h"
@@ -43,7 +43,7 @@ CorpusStatus entry_for_finding(const RecordedFinding& in, const EntryOptions& op
   Scratch s;
   MinimizeOptions mo;
   mo.seconds = opt.minimize_seconds;
-  f.classes = in.classes ? in.classes : classify_case(*impl, in.value, mo.compare, s, &f.truth);
+  f.classes = in.classes ? in.classes : judge_case(*impl, in.value, mo.compare, s, &f.truth);
   if (opt.minimize && f.classes) {
     const Minimized m = minimize(*impl, in.value, f.classes, mo);
     if (!m.verified) {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "polyaudit/check/cells.h"
-#include "polyaudit/check/classify.h"
+#include "polyaudit/check/judge.h"
 #include "polyaudit/check/metamorphic.h"
 #include "polyaudit/oracle/oracle.h"
 
@@ -93,7 +93,7 @@ class Search {
         deadline_(std::min(opt.deadline, Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                                             std::chrono::duration<double>(opt.seconds)))) {
     out_.value = c;
-    out_.classes = classify_case(impl_, c, opt_.compare, scratch_, &out_.truth);
+    out_.classes = judge_case(impl_, c, opt_.compare, scratch_, &out_.truth);
     size_ = case_size(c, out_.truth.degeneracy);
     original_degeneracy_ = out_.truth.degeneracy;
   }
@@ -124,7 +124,7 @@ class Search {
     if (exhausted()) return false;
     ++evaluations_;
     Truth t;
-    const Mismatches m = classify_case(impl_, c, opt_.compare, scratch_, &t);
+    const Mismatches m = judge_case(impl_, c, opt_.compare, scratch_, &t);
     if ((m & target_) != target_) return false;
     // The same failure, not another one: no degeneracy class the original lacks
     if ((t.degeneracy & ~original_degeneracy_) != 0) return false;

@@ -63,12 +63,12 @@ BOOST_AUTO_TEST_CASE(minimization_never_changes_the_class) {
     for (std::uint64_t i = 0, found = 0; i < 4000 && found < 8; ++i) {
       const Case c = generate(kind, 5, i, GenOptions{impl.lane == Lane::float32}).value;
       Truth t;
-      const Mismatches m = classify_case(impl, c, opt.compare, s, &t);
+      const Mismatches m = judge_case(impl, c, opt.compare, s, &t);
       if (!m) continue;
       ++found, ++checked;
       const Minimized out = minimize(impl, c, m, opt);
       Truth again;
-      BOOST_TEST((classify_case(impl, out.value, opt.compare, s, &again) & m) == m, name << " index " << i);
+      BOOST_TEST((judge_case(impl, out.value, opt.compare, s, &again) & m) == m, name << " index " << i);
       BOOST_TEST(out.verified);
       BOOST_TEST(!simpler(case_size(c, t.degeneracy), case_size(out.value, again.degeneracy)));
     }

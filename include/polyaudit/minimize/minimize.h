@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "polyaudit/check/classify.h"
+#include "polyaudit/check/judge.h"
 
 namespace polyaudit {
 
