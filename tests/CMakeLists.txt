@@ -15,6 +15,7 @@ add_executable(polyaudit_tests
   check/contract_test.cc
   check/cells_test.cc
   check/domain_sweep_test.cc
+  check/judge_test.cc
   check/bucket_test.cc
   campaign/campaign_test.cc
   corpus/corpus_regression_test.cc
@@ -30,6 +31,11 @@ function(polyaudit_test_binary target)
   target_compile_definitions(${target} PRIVATE POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 polyaudit_test_binary(polyaudit_tests)
+# The judge's test on plugins: the plugin host serves them through polyaudit
+target_link_libraries(polyaudit_tests PRIVATE pa_pipeline)
+target_compile_definitions(polyaudit_tests PRIVATE POLYAUDIT_EXE="$<TARGET_FILE:polyaudit>"
+                                                   POLYAUDIT_TEST_PLUGINS="$<TARGET_FILE:test_contracts>")
+add_dependencies(polyaudit_tests polyaudit test_contracts)
 
 # The threaded suites alone (campaign, minimizer), for the ThreadSanitizer
 # build of `make test-tsan`: it need not compile every other suite.
