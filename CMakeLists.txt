@@ -129,6 +129,7 @@ add_library(pa_report STATIC
   src/report/buckets.cc
   src/report/html.cc
   src/report/jsonl.cc
+  src/report/merge.cc
   src/report/formats.cc
   src/report/grid.cc
   src/report/svg.cc

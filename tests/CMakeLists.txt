@@ -22,6 +22,7 @@ add_executable(polyaudit_tests
   corpus/corpus_test.cc
   minimize/minimize_test.cc
   report/formats_test.cc
+  report/merge_test.cc
   report/grid_test.cc)
 # The header-only ("included") Boost.Test: linking the shared library as well would
 # give two copies of its statics (a double free at exit, seen under ASan).
