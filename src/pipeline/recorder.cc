@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <bit>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -13,15 +14,31 @@
 namespace polyaudit {
 namespace {
 
-/// What a bucket's count record says besides the count, from one of its finding records.
-nlohmann::json header_of(const nlohmann::json& record) {
+/// What a bucket's count record says besides the count: its target, and
+/// the label of its key (classes, location, band).
+nlohmann::json count_header(std::string implementation, std::string lane, std::string kind,
+                            std::vector<std::string> label) {
+  return {{"implementation", std::move(implementation)},
+          {"lane", std::move(lane)},
+          {"kind", std::move(kind)},
+          {"bucket_label", fmt::format("{}", fmt::join(label, " "))}};
+}
+
+/// The header from the bucket's first finding.
+nlohmann::json header_of(const Finding& f, const Target& t) {
+  std::vector<std::string> label = mismatch_names(f.classes);
+  label.emplace_back(name(f.bucket_key.location));
+  label.emplace_back(name(f.bucket_key.band));
+  return count_header(t.impl->name, std::string(name(t.impl->lane)), std::string(name(t.kind)), std::move(label));
+}
+
+/// The same, from a finding record of a resumed log (written from those fields).
+nlohmann::json header_of_record(const nlohmann::json& record) {
   std::vector<std::string> label = record.value("classes", std::vector<std::string>{});
   label.push_back(record.value("location", "?"));
   label.push_back(record.value("band", "?"));
-  return {{"implementation", record.value("implementation", "")},
-          {"lane", record.value("lane", "")},
-          {"kind", record.value("kind", "")},
-          {"bucket_label", fmt::format("{}", fmt::join(label, " "))}};
+  return count_header(record.value("implementation", ""), record.value("lane", ""), record.value("kind", ""),
+                      std::move(label));
 }
 
 }  // namespace
@@ -62,7 +79,7 @@ bool Recorder::open(const RunEvents& ev, std::string* err) {
       if (!r.value.contains("bucket") || !r.value["bucket"].is_string()) continue;
       Logged& b = buckets_[r.value["bucket"].get<std::string>()];
       ++b.examples;
-      if (b.header.is_null()) b.header = header_of(r.value);
+      if (b.header.is_null()) b.header = header_of_record(r.value);
       Case c;
       std::string why;
       if (r.value.contains("case") && case_from_json(r.value["case"], &c, &why))
@@ -111,7 +128,7 @@ void Recorder::on_finding(const Finding& f, const Target& t, const RunEvents& ev
   if (failed_) return;  // stopping: nothing after the failure is recorded
   Logged& b = buckets_[f.bucket];
   ++b.seen;
-  if (b.header.is_null()) b.header = header_of(finding_record(f, t));
+  if (b.header.is_null()) b.header = header_of(f, t);
   pending_[local_block(f)].push_back(f.bucket);
   if (ev.on_finding) ev.on_finding(f, t);
   if (!log_.is_open() || !keeps(b, f)) return;
