@@ -10,6 +10,7 @@
 #include "polyaudit/oracle/lazy_truth.h"
 #include "polyaudit/oracle/oracle.h"
 #include "polyaudit/oracle/predicates.h"
+#include "polyaudit/oracle/rational.h"
 
 namespace polyaudit {
 namespace {
@@ -129,25 +130,19 @@ Orientation crossing_sign(const Polygon3& cell, Point3 d) {
 
 // --- how many times the cells turn around a shared point ----------------------
 
-/// A point in exact rationals: the plane's, or space seen along the ray.
-struct Q2 {
-  mpq_class x, y;
-};
-Q2 minus(const Q2& a, const Q2& b) { return {a.x - b.x, a.y - b.y}; }
+using exact::cross;
+using exact::dot;
+using exact::Q2;
+using exact::q3;
+using exact::Q3;
+using exact::sub;
+
 int half(const Q2& v) { return v.y > 0 || (v.y == 0 && v.x > 0) ? 0 : 1; }  // [0, pi) or [pi, 2 pi)
 /// Angle order of two directions in [0, 2 pi), exactly.
 bool angle_less(const Q2& a, const Q2& b) {
   if (half(a) != half(b)) return half(a) < half(b);
   return a.x * b.y - a.y * b.x > 0;
 }
-
-/// A vector in exact rationals.
-struct Q3 {
-  mpq_class x, y, z;
-};
-Q3 cross(const Q3& a, const Q3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-mpq_class dot(const Q3& a, const Q3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Q3 exact(Point3 p) { return {p.x, p.y, p.z}; }
 
 /// The plane of a cells case: the plane itself, or space seen along the ray
 /// (coordinates on two exact axes u, w perpendicular to its direction).
@@ -160,7 +155,7 @@ struct View {
     if (!rays)
       for (Point2 p : cell.polygon2) out.push_back({p.x, p.y});
     else
-      for (Point3 p : cell.polygon3) out.push_back((*this)(exact(p)));
+      for (Point3 p : cell.polygon3) out.push_back((*this)(q3(p)));
     return out;
   }
 };
@@ -172,8 +167,8 @@ View view_of(const Case& c) {
   const Point3 d = c.ray.direction;
   const double ax = std::fabs(d.x), ay = std::fabs(d.y), az = std::fabs(d.z);
   const Q3 axis = ax <= ay && ax <= az ? Q3{1, 0, 0} : ay <= az ? Q3{0, 1, 0} : Q3{0, 0, 1};
-  v.u = cross(exact(d), axis);
-  v.w = cross(exact(d), v.u);
+  v.u = cross(q3(d), axis);
+  v.w = cross(q3(d), v.u);
   return v;
 }
 
@@ -195,7 +190,7 @@ bool covers_once(const Case& c, const std::vector<Truth>& truths) {
     // One corner per cell: the point on exactly one edge, or on the two edges of one vertex
     std::size_t edges_through = 0;
     for (std::size_t j = 0; j < v.size(); ++j) {
-      const Q2 a = minus(v[j], q), b = minus(v[ring_next(cell, j)], q);
+      const Q2 a = sub(v[j], q), b = sub(v[ring_next(cell, j)], q);
       edges_through += a.x * b.y - a.y * b.x == 0 && a.x * b.x + a.y * b.y <= 0;
     }
     if (edges_through != (t.boundary == Boundary::edge ? 1u : 2u)) return false;
@@ -206,11 +201,10 @@ bool covers_once(const Case& c, const std::vector<Truth>& truths) {
     std::size_t low = first;
     for (std::size_t j = first + 1; j < last; ++j)
       if (v[j].x < v[low].x || (v[j].x == v[low].x && v[j].y < v[low].y)) low = j;
-    const Q2 pl = minus(v[ring_prev(cell, low)], v[low]), nl = minus(v[ring_next(cell, low)], v[low]);
+    const Q2 pl = sub(v[ring_prev(cell, low)], v[low]), nl = sub(v[ring_next(cell, low)], v[low]);
     const mpq_class turn = nl.x * pl.y - nl.y * pl.x;  // > 0: anticlockwise
     if (turn == 0) return false;
-    Q2 next = minus(v[ring_next(cell, i)], q),
-       prev = minus(t.boundary == Boundary::edge ? v[i] : v[ring_prev(cell, i)], q);
+    Q2 next = sub(v[ring_next(cell, i)], q), prev = sub(t.boundary == Boundary::edge ? v[i] : v[ring_prev(cell, i)], q);
     if (turn < 0) std::swap(next, prev);
     // The interior corner runs anticlockwise from `next` to `prev`
     if (angle_less(next, prev) == angle_less(prev, next)) return false;  // a corner of angle 0

@@ -13,30 +13,21 @@
 
 #include "polyaudit/geom/ring_sweep.h"
 #include "polyaudit/oracle/oracle.h"
+#include "polyaudit/oracle/rational.h"
 
 namespace polyaudit {
 namespace {
 
-/// A point in exact numbers: rationals, or integers for the point kinds'
-/// shape classes (every input double scaled by one common power of two).
-template <class N>
-struct P2 {
-  N x, y;
-  bool operator==(const P2& o) const { return x == o.x && y == o.y; }
-};
-using Q2 = P2<mpq_class>;
-using Z2 = P2<mpz_class>;
-struct Q3 {
-  mpq_class x, y, z;
-  bool operator==(const Q3& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-
-Q2 q2(Point2 p) { return {mpq_class(p.x), mpq_class(p.y)}; }
-Q3 q3(Point3 p) { return {mpq_class(p.x), mpq_class(p.y), mpq_class(p.z)}; }
-Q3 sub(const Q3& a, const Q3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Q3 cross3(const Q3& a, const Q3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-mpq_class dot3(const Q3& a, const Q3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-bool is_zero(const Q3& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0; }
+using exact::cross;
+using exact::dot;
+using exact::is_zero;
+using exact::P2;
+using exact::q2;
+using exact::Q2;
+using exact::q3;
+using exact::Q3;
+using exact::sub;
+using exact::Z2;
 
 /// Sign of the area of (a, b, c): +1 anticlockwise.
 template <class N>
@@ -210,13 +201,13 @@ Truth ray_truth(const Case& c) {
   for (std::size_t i = 1; i < n && a == 0; ++i)
     if (!(poly[i] == poly[0])) a = i;
   for (std::size_t i = a + 1; a != 0 && i < n && is_zero(nrm); ++i)
-    nrm = cross3(sub(poly[a], poly[0]), sub(poly[i], poly[0]));
+    nrm = cross(sub(poly[a], poly[0]), sub(poly[i], poly[0]));
   if (is_zero(nrm)) {
     add(t.degeneracy, Degeneracy::degenerate_polygon);
     return t;
   }
   for (const Q3& v : poly)
-    if (sgn(dot3(nrm, sub(v, poly[0]))) != 0) {
+    if (sgn(dot(nrm, sub(v, poly[0]))) != 0) {
       add(t.degeneracy, Degeneracy::non_planar);
       return t;
     }
@@ -228,7 +219,7 @@ Truth ray_truth(const Case& c) {
   t.degeneracy |= shape_classes(flat);
 
   const Q3 o = q3(c.ray.origin), d = q3(c.ray.direction);
-  const mpq_class nd = dot3(nrm, d), num = dot3(nrm, sub(poly[0], o));
+  const mpq_class nd = dot(nrm, d), num = dot(nrm, sub(poly[0], o));
   if (sgn(nd) == 0) {
     const bool in_plane = sgn(num) == 0;
     t.meet = in_plane ? PlaneMeet::in_plane : PlaneMeet::parallel;
@@ -270,10 +261,10 @@ Truth barycentric_truth(const Case& c) {
 /// Lambda of the orthogonal projection of p, from the Gram system of the edges.
 bool gram_lambda(const Q3& a, const Q3& b, const Q3& c, const Q3& p, std::array<mpq_class, 3>& out) {
   const Q3 e1 = sub(b, a), e2 = sub(c, a), w = sub(p, a);
-  const mpq_class g11 = dot3(e1, e1), g12 = dot3(e1, e2), g22 = dot3(e2, e2);
+  const mpq_class g11 = dot(e1, e1), g12 = dot(e1, e2), g22 = dot(e2, e2);
   const mpq_class det = g11 * g22 - g12 * g12;
   if (sgn(det) == 0) return false;
-  const mpq_class r1 = dot3(w, e1), r2 = dot3(w, e2);
+  const mpq_class r1 = dot(w, e1), r2 = dot(w, e2);
   const mpq_class l2 = (r1 * g22 - r2 * g12) / det, l3 = (g11 * r2 - g12 * r1) / det;
   out = {1 - l2 - l3, l2, l3};
   return true;
@@ -296,7 +287,7 @@ Truth affine_truth(const Case& c) {
     return t;
   }
   locate_by_lambda(t);
-  if (sgn(dot3(cross3(sub(b, a), sub(cc, a)), sub(p, a))) != 0) add(t.degeneracy, Degeneracy::non_planar);
+  if (sgn(dot(cross(sub(b, a), sub(cc, a)), sub(p, a))) != 0) add(t.degeneracy, Degeneracy::non_planar);
   // det A by the rule of Sarrus (the CGAL oracle expands by cofactors)
   const Affine3& f = c.transform;
   auto e = [&](int i, int j) { return mpq_class(f.m[i][j]); };
