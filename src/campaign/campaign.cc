@@ -307,7 +307,7 @@ class Campaign {
       full = usable_full(w);
       if (!full) return false;
       if (full->triangle_degenerate || full->image_degenerate) return true;
-      if (!err) err = barycentric_error_ulps(full->lambda, got.bary, impl.lane);
+      if (!err) err = barycentric_error_ulps(*full, got.bary, impl.lane);
     }
     const FlipCause cause = flip ? flip_cause(impl, gen.value, *full) : FlipCause::inside_test;
     for (std::size_t f = 0; f < kFamilySlots; ++f) {

@@ -31,6 +31,31 @@ Mismatches compare_side(Policy policy, Side expected, Side got) {
 
 Side as_side(Hit h) { return h == Hit::hit ? Side::inside : (h == Hit::boundary ? Side::boundary : Side::outside); }
 
+/// A hit's t error in ulps of the exact t (at t = 0: of zero_scale), in the
+/// lane's precision (inf for a non-finite t).
+double t_error_ulps(const mpq_class& exact, double got, Lane lane, double zero_scale) {
+  if (!std::isfinite(got)) return std::numeric_limits<double>::infinity();
+  const mpq_class err = abs(mpq_class(got) - exact);  // exactly, then rounded once
+  // An ulp of 0 is the smallest subnormal: at t = 0 the unit is an ulp of the ray's extent instead
+  return err.get_d() / lane_ulp(sgn(exact) == 0 ? zero_scale : exact.get_d(), lane);
+}
+
+/// The lambda error in ulps as defined in CompareOptions (inf if got is degenerate or NaN).
+double lambda_error_ulps(const std::array<mpq_class, 3>& exact, const BarycentricAnswer& got, Lane lane) {
+  if (got.degenerate) return std::numeric_limits<double>::infinity();
+  double scale = 0;
+  for (const mpq_class& l : exact) scale = std::max(scale, std::fabs(l.get_d()));
+  const double unit = lane_ulp(scale, lane);
+  double worst = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(got.lambda[k])) return std::numeric_limits<double>::infinity();
+    // |got - exact| exactly in rationals, then rounded once
+    const mpq_class err = abs(mpq_class(got.lambda[k]) - exact[k]);
+    worst = std::max(worst, err.get_d() / unit);
+  }
+  return worst;
+}
+
 /// The comparator's questions about the exact rationals (t, lambda), asked
 /// of the full truth (always answered) or of the lazy truth's bounds
 /// (nullopt when they cannot tell). One comparison algorithm serves both.
@@ -42,7 +67,7 @@ struct ExactNumbers {
     return t_error_ulps(truth.t, got, lane, t_zero_scale) > max;
   }
   std::optional<bool> lambda_exceeds(const BarycentricAnswer& got, Lane lane, double max) const {
-    return barycentric_error_ulps(truth.lambda, got, lane) > max;
+    return lambda_error_ulps(truth.lambda, got, lane) > max;
   }
   /// lambda rounded to the lane's precision has a zero and no negative
   std::optional<bool> rounds_to_boundary(Lane lane) const {
@@ -307,21 +332,6 @@ bool boundary_answer_allowed(Policy policy, Side got) {
   return true;
 }
 
-double barycentric_error_ulps(const std::array<mpq_class, 3>& exact, const BarycentricAnswer& got, Lane lane) {
-  if (got.degenerate) return std::numeric_limits<double>::infinity();
-  double scale = 0;
-  for (const mpq_class& l : exact) scale = std::max(scale, std::fabs(l.get_d()));
-  const double unit = lane_ulp(scale, lane);
-  double worst = 0;
-  for (int k = 0; k < 3; ++k) {
-    if (!std::isfinite(got.lambda[k])) return std::numeric_limits<double>::infinity();
-    // |got - exact| exactly in rationals, then rounded once
-    const mpq_class err = abs(mpq_class(got.lambda[k]) - exact[k]);
-    worst = std::max(worst, err.get_d() / unit);
-  }
-  return worst;
-}
-
 double t_scale_at_zero(const Case& c) {
   const Point3 o = c.ray.origin, d = c.ray.direction;
   const double reach = std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)});
@@ -331,11 +341,8 @@ double t_scale_at_zero(const Case& c) {
   return std::isfinite(extent) && extent > 0 ? extent : 1;
 }
 
-double t_error_ulps(const mpq_class& exact, double got, Lane lane, double zero_scale) {
-  if (!std::isfinite(got)) return std::numeric_limits<double>::infinity();
-  const mpq_class err = abs(mpq_class(got) - exact);  // exactly, then rounded once
-  // An ulp of 0 is the smallest subnormal: at t = 0 the unit is an ulp of the ray's extent instead
-  return err.get_d() / lane_ulp(sgn(exact) == 0 ? zero_scale : exact.get_d(), lane);
+double barycentric_error_ulps(const Truth& truth, const BarycentricAnswer& got, Lane lane) {
+  return lambda_error_ulps(truth.lambda, got, lane);
 }
 
 Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,

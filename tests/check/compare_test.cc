@@ -108,7 +108,8 @@ BOOST_AUTO_TEST_CASE(policies_judge_boundary_answers) {
 }
 
 BOOST_AUTO_TEST_CASE(barycentric_ulps_are_normwise) {
-  const std::array<mpq_class, 3> exact{mpq_class(1, 2), mpq_class(1, 4), mpq_class(1, 4)};
+  Truth exact;
+  exact.lambda = {mpq_class(1, 2), mpq_class(1, 4), mpq_class(1, 4)};
   BarycentricAnswer got{false, {0.5, 0.25, 0.25}};
   BOOST_TEST(barycentric_error_ulps(exact, got, Lane::float64) == 0.0);
   got.lambda[2] = std::nextafter(0.25, 1.0);  // 2^-54 off; the unit is ulp(1/2) = 2^-53

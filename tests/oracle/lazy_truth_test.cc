@@ -102,7 +102,7 @@ Tally agree(Kind kind, const std::vector<Target>& targets, std::uint64_t first, 
       // The drift table's statistic: to 1/256 ulp of the exact error (which is itself a double)
       if (is_barycentric_kind(kind) && !full.triangle_degenerate) {
         const std::optional<double> lazy_err = quick_barycentric_error_ulps(q, got.bary, target.impl->lane);
-        const double exact_err = barycentric_error_ulps(full.lambda, got.bary, target.impl->lane);
+        const double exact_err = barycentric_error_ulps(full, got.bary, target.impl->lane);
         if (lazy_err && !(std::fabs(*lazy_err - exact_err) <= 0x1p-8 + 0x1p-50 * exact_err || *lazy_err == exact_err) &&
             ++t.bad_verdicts <= 3)
           BOOST_TEST_MESSAGE("lambda error " << *lazy_err << " vs " << exact_err << " on "

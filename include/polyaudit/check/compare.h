@@ -94,11 +94,8 @@ FlipCause flip_cause(const Impl& impl, const Case& c, const Truth& truth);
 /// in ulps of it, since an ulp of 0 itself would make any nonzero t an error.
 double t_scale_at_zero(const Case& c);
 
-/// A hit's t error in ulps of the exact t (at t = 0: of zero_scale), in the
-/// lane's precision (inf for a non-finite t).
-double t_error_ulps(const mpq_class& exact, double got, Lane lane, double zero_scale = 1);
-
-/// The lambda error in ulps as defined in CompareOptions (inf if got is degenerate or NaN).
-double barycentric_error_ulps(const std::array<mpq_class, 3>& exact, const BarycentricAnswer& got, Lane lane);
+/// The lambda error in ulps of the truth's exact lambda, as defined in
+/// CompareOptions (inf if got is degenerate or NaN).
+double barycentric_error_ulps(const Truth& truth, const BarycentricAnswer& got, Lane lane);
 
 }  // namespace polyaudit
