@@ -302,10 +302,6 @@ void affine_case(Rng& rng, const GenOptions& opt, Generated& g) {
   finish(rng, g, opt.float_inputs);
 }
 
-}  // namespace
-
-namespace {
-
 /// The streams frozen with generator version 2, by name.
 constexpr std::pair<std::string_view, std::uint64_t> kFrozenStreams[] = {
     {"point-in-polygon", 0},  {"point-in-convex-polygon", 1},

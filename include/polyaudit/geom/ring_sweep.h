@@ -110,7 +110,7 @@ class RingSweep {
     if (side != 0) return side;
     // p on t (t spans the sweep line at p): both start at p, or p is inside t
     const bool shared_start = g_.equal(p, *e.left);
-    if (!shared_start && (s.ring == e.ring || !touch_once_)) forbidden_ = true;  // a vertex inside an edge
+    if (!shared_start && s.ring == e.ring) forbidden_ = true;  // a vertex inside an edge of its own ring
     const int turn = shared_start ? g_.orient(p, *e.right, *s.right) : g_.orient(*e.left, *e.right, *s.right);
     if (turn != 0) return turn;
     forbidden_ = true;  // collinear from p on: the two overlap
@@ -135,11 +135,11 @@ class RingSweep {
       const P& stop = g_.less(*s.right, *t.right) ? *s.right : *t.right;
       if (g_.less(stop, start)) return false;
       if (s.ring == t.ring) return !adjacent(s, t);
-      return !touch_once_ || g_.less(start, stop);  // a common piece of positive length
+      return g_.less(start, stop);  // a common piece of positive length
     }
     // They meet: crossing where both are straight, or at an end of one
     if (s.ring == t.ring) return !adjacent(s, t);
-    return !touch_once_ || (o1 * o2 < 0 && o3 * o4 < 0);
+    return o1 * o2 < 0 && o3 * o4 < 0;  // (two rings exist only with touch_once)
   }
 
   void check(typename Status::iterator a, typename Status::iterator b) {
