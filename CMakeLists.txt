@@ -112,7 +112,8 @@ target_link_libraries(pa_check PUBLIC pa_impl pa_oracle pa_generate)
 add_library(pa_campaign STATIC
   src/campaign/campaign.cc
   src/campaign/buckets.cc
-  src/campaign/checkpoint.cc)
+  src/campaign/checkpoint.cc
+  src/campaign/token.cc)
 target_link_libraries(pa_campaign PUBLIC pa_check)
 find_package(Threads REQUIRED)
 target_link_libraries(pa_campaign PUBLIC Threads::Threads)

@@ -83,6 +83,8 @@ add_test(NAME trust COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/trust_test.sh $<TARG
          $<TARGET_FILE:test_exact> ${CMAKE_BINARY_DIR}/examples)
 add_test(NAME hostile_box COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile/box_test.sh $<TARGET_FILE:polyaudit>
          $<TARGET_FILE:test_hostile> $<TARGET_FILE:test_hangs_on_load> $<TARGET_FILE:hostile_report>)
+add_test(NAME token COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/token_test.sh $<TARGET_FILE:polyaudit>
+         $<TARGET_FILE:test_exact>)
 add_test(NAME hostile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_test.sh $<TARGET_FILE:polyaudit>)
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py)
 add_test(NAME schemas COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.sh $<TARGET_FILE:polyaudit>

@@ -415,7 +415,7 @@ class Campaign {
     const Mismatches m = o.classes;
     const Truth& truth = *o.truth;
     Finding f;
-    f.target = t, f.seed = opt_.seed, f.index = i, f.source = o.source;
+    f.target = t, f.seed = opt_.seed, f.index = i, f.source = o.source, f.uniform = opt_.uniform_inputs;
     f.value = *o.value, f.truth = truth, f.got = o.got, f.classes = m, f.case_classes = o.case_classes;
     if (o.cells) {
       f.cell_answers = o.cells->answers;

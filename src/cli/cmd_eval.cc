@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "plugin_flags.h"
+#include "polyaudit/campaign/token.h"
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/cases/hexfloat.h"
 #include "polyaudit/check/cells.h"
@@ -56,46 +57,67 @@ ExitCode eval_cells(const std::string& where, const Case& c, Scratch& scratch) {
   return ExitCode::ok;
 }
 
+/// One case: its exact truth from both oracles, then every applicable answer.
+ExitCode eval_case(const std::string& where, const Case& c, Scratch& scratch) {
+  fmt::print("{}: {}\n", where, case_to_json(c).dump());
+  if (is_cells_case(c)) return eval_cells(where, c, scratch);
+  const Truth truth = cgal_truth(c);
+  const Truth second = gmp_truth(c);
+  for (FillRule rule : {FillRule::evenodd, FillRule::nonzero})
+    fmt::print("  exact ({}): {}\n", name(rule), truth_to_json(truth, rule).dump());
+  ExitCode rc = ExitCode::ok;
+  const std::string diff = truth_difference(truth, second);
+  if (!diff.empty() || !truth.internal_error.empty()) {
+    fmt::print(stderr, "polyaudit: ORACLE DISAGREEMENT at {}: {}{}\n", where, diff, truth.internal_error);
+    rc = ExitCode::internal_error;
+  }
+  for (const Impl& impl : registered_impls())
+    if (impl.available && in_contract(impl, c))
+      fmt::print("  {:<38} {}\n", impl.name, answer_text(impl, c.kind, run_impl(impl, c, scratch)));
+  return rc;
+}
+
 }  // namespace
 
 std::function<ExitCode()> setup_eval(CLI::App* sub) {
   auto files = std::make_shared<std::vector<std::string>>();
+  auto tokens = std::make_shared<std::vector<std::string>>();
   auto plugin = std::make_shared<PluginFlags>();
-  sub->add_option("files", *files, "case files (JSON or JSON Lines)")->required();
+  sub->add_option("files", *files, "case files (JSON or JSON Lines)");
+  sub->add_option("--token", *tokens,
+                  "a replay token (gVERSION:SEED:INDEX:KIND...): evaluate the case it names (repeatable)");
   add_plugin_options(sub, *plugin, true);
-  return [files, plugin] {
-    if (!load_plugins(*plugin)) return ExitCode::usage_or_input_error;
-    ExitCode rc = ExitCode::ok;
-    Scratch scratch;
+  return [files, tokens, plugin] {
+    if (files->empty() && tokens->empty()) {
+      fmt::print(stderr, "polyaudit: eval: give case files or --token\n");
+      return ExitCode::usage_or_input_error;
+    }
+    // Every token and file is read before anything is evaluated: a bad one is an input error alone
+    std::vector<std::pair<std::string, Case>> todo;
+    std::string err;
+    for (const std::string& text : *tokens) {
+      const std::optional<ReplayToken> t = parse_token(text, &err);
+      std::optional<Case> c = t ? token_case(*t, RayRange{}, &err) : std::nullopt;
+      if (!c) {
+        fmt::print(stderr, "polyaudit: {}\n", err);
+        return ExitCode::usage_or_input_error;
+      }
+      todo.emplace_back(text, std::move(*c));
+    }
     for (const std::string& path : *files) {
       std::vector<LocatedCase> cases;
-      std::string err;
       if (!read_case_file(path, &cases, &err)) {
         fmt::print(stderr, "polyaudit: {}\n", err);
         return ExitCode::usage_or_input_error;
       }
-      for (const LocatedCase& lc : cases) {
-        if (is_cells_case(lc.value)) {
-          fmt::print("{}:{}: {}\n", path, lc.line, case_to_json(lc.value).dump());
-          const ExitCode cells_rc = eval_cells(fmt::format("{}:{}", path, lc.line), lc.value, scratch);
-          if (cells_rc != ExitCode::ok) rc = cells_rc;
-          continue;
-        }
-        const Truth truth = cgal_truth(lc.value);
-        const Truth second = gmp_truth(lc.value);
-        fmt::print("{}:{}: {}\n", path, lc.line, case_to_json(lc.value).dump());
-        for (FillRule rule : {FillRule::evenodd, FillRule::nonzero})
-          fmt::print("  exact ({}): {}\n", name(rule), truth_to_json(truth, rule).dump());
-        const std::string diff = truth_difference(truth, second);
-        if (!diff.empty() || !truth.internal_error.empty()) {
-          fmt::print(stderr, "polyaudit: ORACLE DISAGREEMENT at {}:{}: {}{}\n", path, lc.line, diff,
-                     truth.internal_error);
-          rc = ExitCode::internal_error;
-        }
-        for (const Impl& impl : registered_impls())
-          if (impl.available && in_contract(impl, lc.value))
-            fmt::print("  {:<38} {}\n", impl.name, answer_text(impl, lc.value.kind, run_impl(impl, lc.value, scratch)));
-      }
+      for (LocatedCase& lc : cases) todo.emplace_back(fmt::format("{}:{}", path, lc.line), std::move(lc.value));
+    }
+    if (!load_plugins(*plugin)) return ExitCode::usage_or_input_error;
+    ExitCode rc = ExitCode::ok;
+    Scratch scratch;
+    for (const auto& [where, c] : todo) {
+      const ExitCode one = eval_case(where, c, scratch);
+      if (one != ExitCode::ok) rc = one;
     }
     return rc;
   };

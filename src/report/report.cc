@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "polyaudit/build_info.h"
+#include "polyaudit/campaign/token.h"
 #include "polyaudit/cases/case_json.h"
 #include "polyaudit/cases/hexfloat.h"
 #include "polyaudit/report/buckets.h"
@@ -93,9 +94,10 @@ std::string finding_signature(const Finding& f, const Target& target) {
 }
 
 std::string replay_token(const Finding& f, const Target& target) {
-  // A trivial case is no generated one: "probe:K:kind", K its index in generate/trivial.h
-  return fmt::format("{}:{}:{}{}", f.source == FindingSource::probe ? std::string("probe") : std::to_string(f.seed),
-                     f.index, name(target.kind), target.impl->lane == Lane::float32 ? ":float" : "");
+  ReplayToken t;
+  t.source = f.source, t.seed = f.seed, t.index = f.index, t.kind = target.kind;
+  t.float_inputs = target.impl->lane == Lane::float32, t.uniform = f.uniform;
+  return to_string(t);
 }
 
 namespace {

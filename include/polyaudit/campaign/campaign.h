@@ -50,7 +50,8 @@ struct Finding {
   std::size_t target = 0;  ///< index into the campaign's targets
   std::uint64_t seed = 0, index = 0;
   FindingSource source = FindingSource::generated_case;
-  Case value;  ///< the case that was answered wrongly
+  bool uniform = false;  ///< found by the baseline generator (CampaignOptions::uniform_inputs)
+  Case value;            ///< the case that was answered wrongly
   Truth truth;
   ImplAnswer got;
   Mismatches classes = 0;

@@ -33,7 +33,7 @@ nlohmann::json contract_json(const Impl& impl);
 /// kind, classes, degeneracy, case bits), as 16 hex digits.
 std::string finding_signature(const Finding& f, const Target& target);
 
-/// The replay token printed with every finding: "<seed>:<index>:<kind>[:float]".
+/// The replay token printed with every finding (campaign/token.h).
 std::string replay_token(const Finding& f, const Target& target);
 
 /// One JSONL record: seed, index, implementation, lane, kind, policy, classes,
