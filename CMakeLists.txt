@@ -51,6 +51,7 @@ target_link_libraries(pa_io PUBLIC fmt::fmt)
 add_library(pa_cases STATIC
   src/geom/answer.cc
   src/geom/contract.cc
+  src/kinds/kind_table.cc
   src/cases/case.cc
   src/cases/hexfloat.cc
   src/cases/json_text.cc

@@ -44,6 +44,12 @@ add_executable(polyaudit_thread_tests EXCLUDE_FROM_ALL
   main_test.cc corpus/corpus_regression_test.cc campaign/campaign_test.cc minimize/minimize_test.cc)
 polyaudit_test_binary(polyaudit_thread_tests)
 
+# A dummy kind added to the table (tests/kinds/): a binary of its own, so
+# that the kind it adds stays out of every other suite
+add_executable(polyaudit_kind_tests kinds/dummy_kind_test.cc)
+polyaudit_test_binary(polyaudit_kind_tests)
+add_test(NAME kinds COMMAND polyaudit_kind_tests --log_level=message)
+
 foreach(suite cases impl oracle generators check campaign minimizer corpus_files corpus report_formats grid)
   add_test(NAME ${suite} COMMAND polyaudit_tests --run_test=${suite} --log_level=message)
 endforeach()

@@ -7,7 +7,7 @@ import pathlib
 import re
 import sys
 
-ORDER = ["io", "geom", "cases", "generate", "impl", "oracle", "plugin_host", "check", "campaign", "report",
+ORDER = ["io", "geom", "kinds", "cases", "generate", "impl", "oracle", "plugin_host", "check", "campaign", "report",
          "minimize", "corpus", "pipeline", "cli"]
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 

@@ -63,7 +63,7 @@ class Campaign {
  public:
   Campaign(const std::vector<Target>& targets, const CampaignOptions& opt, const FindingSink& sink)
       : targets_(targets), opt_(opt), sink_(sink), start_(Clock::now()) {
-    for (Kind k : kAllKinds)
+    for (Kind k : all_kinds())
       for (bool f : {false, true}) {
         Group g{k, f, {}};
         for (std::size_t t = 0; t < targets.size(); ++t)
@@ -278,7 +278,7 @@ class Campaign {
       }
       std::optional<FlipCause> cause;
       // Only answers enter the drift tables and the rewrites' comparisons
-      if (g.kind == Kind::affine_barycentric && answered(got) && !record_drift(st, impl, gen, w, got, *m, &cause))
+      if (is_transform_kind(g.kind) && answered(got) && !record_drift(st, impl, gen, w, got, *m, &cause))
         return;
       if (*m) {
         const Truth* full = usable_full(w);

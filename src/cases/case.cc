@@ -21,12 +21,12 @@ bool same(const std::vector<P>& a, const std::vector<P>& b) {
 }  // namespace
 
 std::size_t ring_count(const Case& c) {
-  if (c.kind != Kind::point_in_multipolygon) return 1;
+  if (!is_rings_kind(c.kind)) return 1;
   return c.ring_start.empty() ? 0 : c.ring_start.size() - 1;  // a cells case's rings are its cells'
 }
 
 std::pair<std::size_t, std::size_t> ring_span(const Case& c, std::size_t k) {
-  if (c.kind == Kind::point_in_multipolygon) return {c.ring_start[k], c.ring_start[k + 1]};
+  if (is_rings_kind(c.kind)) return {c.ring_start[k], c.ring_start[k + 1]};
   return {0, is_planar_kind(c.kind) ? c.polygon2.size() : c.polygon3.size()};
 }
 
@@ -50,7 +50,7 @@ std::size_t ring_prev(const Case& c, std::size_t i) {
 
 Case ring_case(const Case& c, std::size_t k) {
   Case r;
-  r.kind = Kind::point_in_polygon;
+  r.kind = kind_row(c.kind).one_ring;
   const auto [first, last] = ring_span(c, k);
   r.polygon2.assign(c.polygon2.begin() + std::ptrdiff_t(first), c.polygon2.begin() + std::ptrdiff_t(last));
   r.query2 = c.query2;

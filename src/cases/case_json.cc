@@ -30,9 +30,7 @@ json points(const std::vector<P>& ps) {
   return a;
 }
 
-const char* polygon_field(Kind k) {
-  return k == Kind::point_in_multipolygon ? "rings" : is_triangle_kind(k) ? "triangle" : "polygon";
-}
+const char* polygon_field(Kind k) { return is_rings_kind(k) ? "rings" : is_triangle_kind(k) ? "triangle" : "polygon"; }
 
 /// A multipolygon's rings: [[[x, y], ...], ...].
 json rings(const Case& c) {
@@ -47,7 +45,7 @@ json rings(const Case& c) {
 
 /// The polygon of c as written: its vertices, or its rings.
 json shape(const Case& c) {
-  if (c.kind == Kind::point_in_multipolygon) return rings(c);
+  if (is_rings_kind(c.kind)) return rings(c);
   return is_planar_kind(c.kind) ? points(c.polygon2) : points(c.polygon3);
 }
 
@@ -138,7 +136,7 @@ struct Reader {
     c->ring_start = {0};
     for (std::size_t k = 0; k < j.size(); ++k) {
       Polygon2 ring;
-      if (!vertices(j[k], fmt::format("{}[{}]", field, k), Kind::point_in_polygon, &ring, &Reader::point2))
+      if (!vertices(j[k], fmt::format("{}[{}]", field, k), kind_row(c->kind).one_ring, &ring, &Reader::point2))
         return false;
       if (c->polygon2.size() + ring.size() > kMaxVertices)
         return fail(field, fmt::format("more than the limit of {} vertices in all", kMaxVertices));
@@ -169,11 +167,10 @@ bool read_cells(const Reader& r, const json& obj, Case* c, std::vector<P> Case::
   for (std::size_t k = 0; k < cells.size(); ++k) {
     c->cells[k].kind = c->kind;
     const std::string field = fmt::format("cells[{}]", k);
-    if (c->kind == Kind::point_in_multipolygon
-            ? !r.rings(cells[k], field, &c->cells[k])
-            : !r.vertices(cells[k], field, c->kind, &(c->cells[k].*poly), read_point))
+    if (is_rings_kind(c->kind) ? !r.rings(cells[k], field, &c->cells[k])
+                               : !r.vertices(cells[k], field, c->kind, &(c->cells[k].*poly), read_point))
       return false;
-    total += c->kind == Kind::point_in_multipolygon ? c->cells[k].polygon2.size() : (c->cells[k].*poly).size();
+    total += is_rings_kind(c->kind) ? c->cells[k].polygon2.size() : (c->cells[k].*poly).size();
     if (total > kMaxVertices)
       return r.fail(field, fmt::format("more than the limit of {} vertices in all cells", kMaxVertices));
   }
@@ -187,7 +184,7 @@ std::set<std::string> allowed_fields(Kind k, bool cells) {
     f.insert("ray");
   else
     f.insert("query");
-  if (k == Kind::affine_barycentric) f.insert("transform");
+  if (is_transform_kind(k)) f.insert("transform");
   return f;
 }
 
@@ -246,7 +243,7 @@ bool case_from_json(const nlohmann::json& in, Case* out, std::string* err) {
   if (cells && !(is_planar_kind(c.kind) ? read_cells(r, j, &c, &Case::polygon2, &Reader::point2)
                                         : read_cells(r, j, &c, &Case::polygon3, &Reader::point3)))
     return false;
-  if (c.kind == Kind::point_in_multipolygon && !cells) {
+  if (is_rings_kind(c.kind) && !cells) {
     const json* rs = r.member(j, "rings");
     if (!rs || !r.rings(*rs, "rings", &c)) return false;
     const json* q = r.member(j, "query");

@@ -252,7 +252,7 @@ std::optional<Mismatches> compare_with(const Impl& impl, const Case& c, const Tr
   if (is_ray_kind(c.kind)) return compare_ray(impl, truth, num, got.ray, opt);
   // A zero-area triangle has no lambda: the contract is to answer "degenerate"
   if (truth.triangle_degenerate) return got.bary.degenerate ? 0 : bit(Mismatch::invalid_answer);
-  if (c.kind == Kind::barycentric) return compare_lambda(impl, truth, num, got.bary, false, opt);
+  if (!is_transform_kind(c.kind)) return compare_lambda(impl, truth, num, got.bary, false, opt);
   // affine-barycentric: against the lambda of the untransformed input
   if (truth.image_degenerate || has(truth.degeneracy, Degeneracy::non_planar)) return 0;
   return compare_lambda(impl, truth, num, got.bary, true, opt);
@@ -271,7 +271,7 @@ std::string_view name(FlipCause c) { return c == FlipCause::transform_rounding ?
 FlipCause flip_cause(const Impl& impl, const Case& c, const Truth& truth) {
   if (!impl.affine_transform) return FlipCause::inside_test;
   Case image;
-  image.kind = Kind::affine_barycentric;
+  image.kind = c.kind;
   for (Point3 v : c.polygon3) image.polygon3.push_back(impl.affine_transform(c.transform, v));
   image.query3 = impl.affine_transform(c.transform, c.query3);  // the identity transform is the default
   const Truth rounded = cgal_truth(image);
@@ -285,7 +285,7 @@ bool class_applies(const Impl& impl, Kind k, Mismatch m) {
     case Mismatch::boundary_policy: return impl.policy != Policy::any || is_ray_kind(k);
     case Mismatch::partition: return is_point_kind(k);
     case Mismatch::watertight: return is_ray_kind(k);
-    case Mismatch::affine_flip: return k == Kind::affine_barycentric;
+    case Mismatch::affine_flip: return is_transform_kind(k);
     case Mismatch::barycentric_error: return is_barycentric_kind(k);
     case Mismatch::t_error: return is_ray_kind(k);
     case Mismatch::crash:

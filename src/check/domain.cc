@@ -75,7 +75,7 @@ bool valid_rings(const Case& c) {
 bool float_exact(const Case& c) {
   for (double v : case_coordinates(c))
     if (std::isfinite(v) && double(float(v)) != v) return false;
-  if (c.kind == Kind::affine_barycentric)
+  if (is_transform_kind(c.kind))
     for (const auto& row : c.transform.m)
       for (double v : row)
         if (double(float(v)) != v) return false;
@@ -84,7 +84,7 @@ bool float_exact(const Case& c) {
 
 bool in_domain(const Domain& d, const Case& c) {
   if (d.everything()) return true;
-  if (c.kind == Kind::point_in_multipolygon) {  // every ring, each judged as a polygon of its own
+  if (is_rings_kind(c.kind)) {  // every ring, each judged as a polygon of its own
     for (std::size_t k = 0; k < ring_count(c); ++k)
       if (!in_domain(d, ring_case(c, k))) return false;
     return !d.valid || valid_rings(c);

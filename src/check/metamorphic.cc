@@ -40,7 +40,7 @@ bool rewrite_case(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
   if (!is_point_kind(c.kind) && !is_ray_kind(c.kind)) return false;
   *out = c;
   if (r != Rewrite::scale) {
-    if (c.kind == Kind::point_in_multipolygon) {  // each ring on its own (reversing all keeps both rules' answers)
+    if (is_rings_kind(c.kind)) {  // each ring on its own (reversing all keeps both rules' answers)
       for (std::size_t k = 0; k < ring_count(c); ++k) {
         const auto [first, last] = ring_span(c, k);
         Polygon2 ring(c.polygon2.begin() + std::ptrdiff_t(first), c.polygon2.begin() + std::ptrdiff_t(last));

@@ -39,7 +39,7 @@ std::function<ExitCode()> setup_list(CLI::App* sub) {
     }
     if (!plugin->specs.empty()) return ExitCode::ok;
     fmt::print("\nkinds:");
-    for (Kind k : kAllKinds) fmt::print(" {}", name(k));
+    for (Kind k : all_kinds()) fmt::print(" {}", name(k));
     fmt::print("\npolicies:");
     for (Policy p : kAllPolicies) fmt::print(" {}", name(p));
     fmt::print("\nfill rules: evenodd nonzero\nlanes: float double double/fma (FMA {})\n",

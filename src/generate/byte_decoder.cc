@@ -57,7 +57,7 @@ Case decode_case(Kind kind, const std::uint8_t* data, std::size_t size) {
     v.push_back(decode_value(in, v));
     return v.back();
   };
-  if (kind == Kind::point_in_multipolygon) {  // a ring count, then each ring's vertex count and vertices
+  if (is_rings_kind(kind)) {  // a ring count, then each ring's vertex count and vertices
     const std::size_t rings = 1 + in.next() % 8;
     c.ring_start = {0};
     for (std::size_t k = 0; k < rings; ++k) {
@@ -90,7 +90,7 @@ Case decode_case(Kind kind, const std::uint8_t* data, std::size_t size) {
 
 std::vector<std::uint8_t> encode_case(const Case& c) {
   std::vector<std::uint8_t> out;
-  if (c.kind == Kind::point_in_multipolygon) {
+  if (is_rings_kind(c.kind)) {
     out.push_back(std::uint8_t(ring_count(c) - 1));
     for (std::size_t k = 0; k < ring_count(c); ++k) {
       const auto [first, last] = ring_span(c, k);
@@ -111,7 +111,7 @@ std::vector<std::uint8_t> encode_case(const Case& c) {
   const Point3 tail[2] = {is_ray_kind(c.kind) ? c.ray.origin : c.query3, c.ray.direction};
   for (int k = 0; k < (is_ray_kind(c.kind) ? 2 : 1); ++k)
     encode_value(out, tail[k].x), encode_value(out, tail[k].y), encode_value(out, tail[k].z);
-  if (c.kind == Kind::affine_barycentric)
+  if (is_transform_kind(c.kind))
     for (const auto& row : c.transform.m)
       for (double e : row) encode_value(out, e);
   return out;

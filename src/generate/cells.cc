@@ -170,10 +170,10 @@ Subdivision hole_and_island(Rng& rng) {
 
 /// A subdivision whose cells the kind can be asked about.
 Subdivision subdivision(Rng& rng, Kind kind) {
-  if (kind == Kind::point_in_multipolygon && rng.chance(1, 3)) return hole_and_island(rng);
+  if (is_rings_kind(kind) && rng.chance(1, 3)) return hole_and_island(rng);
   const std::int64_t r = std::int64_t(1) << (2 + rng.below(10));
-  const bool triangles = kind == Kind::point_in_triangle || kind == Kind::ray_triangle;
-  const bool convex = kind == Kind::point_in_convex_polygon;
+  const bool triangles = is_triangle_kind(kind);
+  const bool convex = is_convex_polygon_kind(kind);
   const std::uint64_t pick = rng.below(triangles ? 3 : convex ? 5 : 7);
   switch (pick) {
     case 0: return star(rng, r, StarCell::triangle);
@@ -254,7 +254,7 @@ GeneratedCells planar_cells(Kind kind, Rng& rng, bool float_inputs) {
     ring(s.cells[k]);
     if (auto it = s.holes.find(k); it != s.holes.end())
       for (const auto& r : it->second) ring(r);
-    if (kind != Kind::point_in_multipolygon) c.ring_start.clear();
+    if (!is_rings_kind(kind)) c.ring_start.clear();
     g.value.cells.push_back(c);
   }
   Point2 q = scaled(p.x, p.y, e);
@@ -493,7 +493,7 @@ bool transform_corner(Rng& rng, const std::vector<Point3>& v, const std::vector<
 /// The faces around a vertex or an edge of a closed mesh, with a ray that
 /// enters the solid exactly there.
 GeneratedCells mesh_corner(Kind kind, Rng& rng, bool float_inputs) {
-  Mesh m = kind == Kind::ray_triangle ? triangle_mesh(rng) : polygon_mesh(rng);
+  Mesh m = is_triangle_kind(kind) ? triangle_mesh(rng) : polygon_mesh(rng);
   const int ex = map_exactly(rng, m, float_inputs);
   GeneratedCells g;
   g.value.kind = kind;

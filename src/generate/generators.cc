@@ -54,16 +54,21 @@ void finish(Rng& rng, Generated& g, bool float_inputs) {
   tag_magnitudes(all, float_inputs, g.classes);
 }
 
+/// The polygons a kind's generator draws.
+gen::ShapeFamily shape_family(Kind kind) {
+  return is_triangle_kind(kind)         ? gen::ShapeFamily::triangle
+         : is_convex_polygon_kind(kind) ? gen::ShapeFamily::convex
+                                        : gen::ShapeFamily::any;
+}
+
 // --- 2D kinds -----------------------------------------------------------------
 
 void planar_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
   g.value.kind = kind;
-  const auto family = kind == Kind::point_in_polygon          ? gen::ShapeFamily::any
-                      : kind == Kind::point_in_convex_polygon ? gen::ShapeFamily::convex
-                                                              : gen::ShapeFamily::triangle;
+  const gen::ShapeFamily family = shape_family(kind);
   gen::Shape shape;
   thread_local Polygon2 query_ring;  // a multipolygon's ring the query is placed on or near (reused)
-  if (kind == Kind::point_in_multipolygon) {
+  if (is_rings_kind(kind)) {
     gen::MultipolygonShape m = gen::make_multipolygon(rng);
     shape.poly = std::move(m.xy), shape.classes = m.classes, g.value.ring_start = std::move(m.ring_start);
     const std::size_t k = rng.below(g.value.ring_start.size() - 1);
@@ -73,8 +78,7 @@ void planar_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
     shape = gen::make_shape(rng, family);
   }
   g.classes = shape.classes;
-  const gen::QueryPlan plan =
-      gen::make_query(rng, kind == Kind::point_in_multipolygon ? query_ring : shape.poly, g.classes);
+  const gen::QueryPlan plan = gen::make_query(rng, is_rings_kind(kind) ? query_ring : shape.poly, g.classes);
   thread_local std::vector<double> coords;  // reused from case to case
   coords.clear();
   for (Point2 p : shape.poly) coords.push_back(p.x), coords.push_back(p.y);
@@ -172,8 +176,7 @@ RayPlacement place_ray(Rng& rng, const Embedding& e, const gen::QueryPlan& plan,
 
 void ray_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
   g.value.kind = kind;
-  gen::Shape shape =
-      gen::make_shape(rng, kind == Kind::ray_triangle ? gen::ShapeFamily::triangle : gen::ShapeFamily::any);
+  gen::Shape shape = gen::make_shape(rng, shape_family(kind));
   g.classes = shape.classes & ~(std::uint64_t(CaseClass::clockwise));
   CaseClasses where = 0;
   const gen::QueryPlan plan = gen::make_query(rng, shape.poly, where);
@@ -274,8 +277,8 @@ Affine3 gen::make_transform(Rng& rng, bool float_inputs, CaseClasses& classes) {
 
 namespace {
 
-void affine_case(Rng& rng, const GenOptions& opt, Generated& g) {
-  g.value.kind = Kind::affine_barycentric;
+void affine_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
+  g.value.kind = kind;
   gen::Shape shape = gen::make_shape(rng, gen::ShapeFamily::triangle);
   g.classes = shape.classes & ~(std::uint64_t(CaseClass::clockwise));
   const gen::QueryPlan plan = gen::make_query(rng, shape.poly, g.classes);
@@ -302,32 +305,9 @@ void affine_case(Rng& rng, const GenOptions& opt, Generated& g) {
   finish(rng, g, opt.float_inputs);
 }
 
-/// The streams frozen with generator version 2, by name.
-constexpr std::pair<std::string_view, std::uint64_t> kFrozenStreams[] = {
-    {"point-in-polygon", 0},  {"point-in-convex-polygon", 1},
-    {"point-in-triangle", 2}, {"point-in-multipolygon", 3},
-    {"ray-triangle", 4},      {"ray-polygon", 5},
-    {"barycentric", 6},       {"affine-barycentric", 7},
-};
-
-std::uint64_t stream_of_name(std::string_view kind) {
-  for (const auto& [frozen, stream] : kFrozenStreams)
-    if (frozen == kind) return stream;
-  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a of the name
-  for (unsigned char c : kind) h = (h ^ c) * 0x100000001b3ull;
-  return 8 + h % 248;  // 8 bits (the seed mix shifts a stream by 48 or 56), none frozen
-}
-
 }  // namespace
 
-std::uint64_t kind_stream(Kind kind) {
-  static const auto streams = [] {
-    std::array<std::uint64_t, std::size(kAllKinds)> s{};
-    for (Kind k : kAllKinds) s[std::size_t(k)] = stream_of_name(name(k));
-    return s;
-  }();
-  return streams[std::size_t(kind)];
-}
+std::uint64_t kind_stream(Kind kind) { return kind_row(kind).stream; }
 
 void generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt, Generated* out) {
   Rng rng(seed ^ (kind_stream(kind) << 56) ^ (opt.float_inputs ? 0x5bd1e995ull << 32 : 0), index);
@@ -340,7 +320,7 @@ void generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptio
     g.classes = 0;
     if (opt.uniform) return generate_uniform(kind, rng, opt.float_inputs, g);
     if (is_ray_kind(kind)) return ray_case(kind, rng, opt, g);
-    if (kind == Kind::affine_barycentric) return affine_case(rng, opt, g);
+    if (is_transform_kind(kind)) return affine_case(kind, rng, opt, g);
     return planar_case(kind, rng, opt, g);
   };
   build();

@@ -54,7 +54,7 @@ void generate_uniform(Kind kind, Rng& rng, bool float_inputs, Generated& out) {
   out.classes = std::uint64_t(CaseClass::generic);
   Case& c = out.value;
   c.kind = kind;
-  const bool convex = kind == Kind::point_in_convex_polygon;
+  const bool convex = is_convex_polygon_kind(kind);
   const std::size_t n = is_triangle_kind(kind) ? 3 : 3 + rng.below(10);
   thread_local std::vector<IPoint> poly, ring;  // reused from case to case
   do random_polygon(rng, g, convex ? n + 3 : n, convex, poly);
@@ -63,7 +63,7 @@ void generate_uniform(Kind kind, Rng& rng, bool float_inputs, Generated& out) {
   if (is_planar_kind(kind)) {
     append_polygon(poly, g, c.polygon2);
     c.query2 = q;
-    if (kind != Kind::point_in_multipolygon) return;
+    if (!is_rings_kind(kind)) return;
     // More random rings, in either orientation
     c.ring_start.assign({0, c.polygon2.size()});
     for (std::uint64_t k = rng.below(3); k-- > 0;) {
@@ -79,7 +79,7 @@ void generate_uniform(Kind kind, Rng& rng, bool float_inputs, Generated& out) {
   const double a = double(rng.range(-3, 3)), b = double(rng.range(-3, 3));
   auto lift = [&](Point2 p) { return Point3{p.x, p.y, a * p.x + b * p.y}; };
   for (IPoint v : poly) c.polygon3.push_back(lift({g.of(v.first), g.of(v.second)}));
-  if (kind == Kind::affine_barycentric) {
+  if (is_transform_kind(kind)) {
     c.query3 = lift(q);
     for (auto& row : c.transform.m)
       for (double& v : row) v = g.of(g.k(rng));

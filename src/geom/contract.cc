@@ -36,17 +36,6 @@ constexpr std::array<std::pair<FillRule, std::string_view>, 2> kFillNames{{
     {FillRule::evenodd, "evenodd"},
     {FillRule::nonzero, "nonzero"},
 }};
-constexpr std::array<std::pair<Kind, std::string_view>, std::size(kAllKinds)> kKindNames{{
-    {Kind::point_in_polygon, "point-in-polygon"},
-    {Kind::point_in_convex_polygon, "point-in-convex-polygon"},
-    {Kind::point_in_triangle, "point-in-triangle"},
-    {Kind::point_in_multipolygon, "point-in-multipolygon"},
-    {Kind::ray_triangle, "ray-triangle"},
-    {Kind::ray_polygon, "ray-polygon"},
-    {Kind::barycentric, "barycentric"},
-    {Kind::affine_barycentric, "affine-barycentric"},
-}};
-
 /// "1e-300", "2^-60", "0x1p-60": a magnitude bound; nullopt if malformed.
 std::optional<double> parse_magnitude(std::string_view s) {
   const std::string text(s);
@@ -118,9 +107,7 @@ std::optional<Domain> parse_domain(std::string_view s, std::string* err) {
 
 std::string_view name(Policy p) { return lookup(kPolicyNames, p); }
 std::string_view name(FillRule f) { return lookup(kFillNames, f); }
-std::string_view name(Kind k) { return lookup(kKindNames, k); }
 std::optional<Policy> parse_policy(std::string_view s) { return parse(kPolicyNames, s); }
 std::optional<FillRule> parse_fill_rule(std::string_view s) { return parse(kFillNames, s); }
-std::optional<Kind> parse_kind(std::string_view s) { return parse(kKindNames, s); }
 
 }  // namespace polyaudit

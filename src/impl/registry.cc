@@ -110,13 +110,13 @@ ImplAnswer run_impl(const Impl& impl, const Case& c, Scratch& s) {
     return none;
   }
   ImplAnswer a;
-  if (c.kind == Kind::point_in_multipolygon)
+  if (is_rings_kind(c.kind))
     a.side = impl.multipolygon(c.polygon2, c.ring_start, c.query2, s);
   else if (is_point_kind(c.kind))
     a.side = impl.point(c.polygon2, c.query2, s);
   else if (is_ray_kind(c.kind))
     a.ray = impl.ray(c.polygon3, c.ray, s);
-  else if (c.kind == Kind::barycentric)
+  else if (!is_transform_kind(c.kind))
     a.bary = impl.barycentric(c.polygon2, c.query2, s);
   else
     a.bary = impl.affine_barycentric(c.polygon3, c.query3, c.transform, s);

@@ -140,7 +140,7 @@ class Search {
 
   /// A multipolygon: each ring the finding does not need, keeping one.
   bool drop_rings() {
-    if (out_.value.kind != Kind::point_in_multipolygon || is_cells_case(out_.value)) return false;
+    if (!is_rings_kind(out_.value.kind) || is_cells_case(out_.value)) return false;
     bool any = false;
     for (std::size_t k = ring_count(out_.value); k-- > 0 && ring_count(out_.value) > 1 && !exhausted();) {
       if (k >= ring_count(out_.value)) continue;  // a later ring went first
@@ -157,7 +157,7 @@ class Search {
   /// Erases vertices [start, start + chunk); a multipolygon's chunk must lie
   /// in one ring and leave it 3 vertices. False when it cannot.
   static bool erase_vertices(Case& c, std::size_t start, std::size_t chunk) {
-    if (c.kind == Kind::point_in_multipolygon) {
+    if (is_rings_kind(c.kind)) {
       std::size_t k = 0;
       while (c.ring_start[k + 1] <= start) ++k;
       if (start + chunk > c.ring_start[k + 1] || c.ring_start[k + 1] - c.ring_start[k] - chunk < 3) return false;
@@ -328,7 +328,7 @@ class Search {
 
   /// Transform entries toward the identity, then toward short values.
   bool simplify_transform() {
-    if (out_.value.kind != Kind::affine_barycentric) return false;
+    if (!is_transform_kind(out_.value.kind)) return false;
     bool any = false;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 4 && !exhausted(); ++j) {

@@ -305,10 +305,10 @@ Truth cgal_truth(const Case& c) {
     for (std::size_t k = 0; k < c.cells.size(); ++k) cells.push_back(cgal_truth(cell_case(c, k)));
     return cells[first_touched_cell(cells)];
   }
-  if (c.kind == Kind::point_in_multipolygon) return multipolygon_truth(c);
+  if (is_rings_kind(c.kind)) return multipolygon_truth(c);
   if (is_point_kind(c.kind)) return point_truth(c);
   if (is_ray_kind(c.kind)) return ray_truth(c);
-  if (c.kind == Kind::barycentric) return barycentric_truth(c);
+  if (!is_transform_kind(c.kind)) return barycentric_truth(c);
   return affine_truth(c);
 }
 

@@ -552,7 +552,7 @@ void quick_truth(const Case& c, QuickTruth* out) {
   } else if (is_ray_kind(c.kind)) {
     q.decided = ray_quick(c, q);
     if (q.location.meet == PlaneMeet::origin_on_plane) q.decided = origin_on_plane_quick(c, q);
-  } else if (c.kind == Kind::barycentric) {
+  } else if (!is_transform_kind(c.kind)) {
     barycentric_quick(c, q);
     q.decided = true;
   } else {

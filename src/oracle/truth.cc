@@ -88,8 +88,7 @@ std::string location_name(const Truth& t, FillRule rule) {
       }
     }
   }
-  if ((t.kind == Kind::barycentric || t.kind == Kind::affine_barycentric) && t.triangle_degenerate)
-    return "degenerate-triangle";
+  if (is_barycentric_kind(t.kind) && t.triangle_degenerate) return "degenerate-triangle";
   std::string where = point_location(t, "on-");
   if (!where.empty()) return where;
   return covered(t.winding, rule) ? "inside" : "outside";
@@ -111,7 +110,7 @@ nlohmann::json truth_to_json(const Truth& t, FillRule rule) {
     }
   } else if (!t.triangle_degenerate) {
     j["lambda"] = rationals(t.lambda);
-    if (t.kind == Kind::affine_barycentric) {
+    if (is_transform_kind(t.kind)) {
       if (t.image_degenerate)
         j["image"] = "degenerate-image";
       else

@@ -90,7 +90,7 @@ Case as_barycentric_call(const Impl& impl, const Case& c) {
   const Point3 q = impl.affine_transform(c.transform, c.query3);
   const int axis = triangle_axis(img[0], img[1], img[2]);
   Case b;
-  b.kind = Kind::barycentric;
+  b.kind = kind_row(c.kind).image;
   project_polygon<double>(img, axis, b.polygon2);
   b.query2 = drop_axis(q, axis);
   return b;
@@ -138,7 +138,7 @@ std::vector<std::string> serve_args(const Impl& impl, Kind kind) {
   return {"serve",
           impl.plugin,
           impl.plugin_entry,
-          std::string(name(kind == Kind::affine_barycentric ? Kind::barycentric : kind)),
+          std::string(name(kind_row(kind).image)),
           impl.lane == Lane::float32 ? "float" : "double",
           std::to_string(g_memory_mb)};
 }
@@ -150,7 +150,7 @@ class ProcessCaller : public ExternalCaller {
   ImplAnswer call(const Impl& impl, const Case& given) override {
     // Under affine maps a barycentric plugin answers the transformed, projected triangle
     Case projected;
-    const bool affine = given.kind == Kind::affine_barycentric;
+    const bool affine = is_transform_kind(given.kind);
     if (affine) projected = as_barycentric_call(impl, given);
     const Case& c = affine ? projected : given;
     Plugin& p = plugin(impl);
@@ -175,7 +175,7 @@ class ProcessCaller : public ExternalCaller {
     if (given.empty()) return;
     p.cases.resize(given.size());
     for (std::size_t k = 0; k < given.size(); ++k)
-      p.cases[k] = given[k].kind == Kind::affine_barycentric ? as_barycentric_call(impl, given[k]) : given[k];
+      p.cases[k] = is_transform_kind(given[k].kind) ? as_barycentric_call(impl, given[k]) : given[k];
     p.answers.clear(), p.replies.clear();
     if (!start(impl, p, p.cases[0].kind)) return;  // each call() reports the crash itself
     const std::vector<Outcome> outcomes = p.child.ask_batch(p.cases, g_timeout_ms, deadline, &p.replies);
@@ -382,8 +382,7 @@ Impl make_plugin_impl(const PluginEntry& entry, const std::string& name, const P
   if (capture_files().empty()) std::atexit(remove_empty_captures);
   capture_files().push_back(i.plugin_output);
   // The first stage of an affine pipeline, for a barycentric plugin (and for flip provenance)
-  if (contract.kind == Kind::affine_barycentric)
-    i.affine_transform = contract.single ? transform_in_float : transform_in_double;
+  if (is_transform_kind(contract.kind)) i.affine_transform = contract.single ? transform_in_float : transform_in_double;
   return i;
 }
 

@@ -167,7 +167,7 @@ const std::vector<std::size_t>& ring_starts(const std::vector<double>& d, std::s
 /// One call of a double signature.
 Reply call_double(void* fn, Kind kind, std::vector<double>& d, std::size_t n) {
   Reply r{};
-  if (kind == Kind::point_in_multipolygon) {
+  if (is_rings_kind(kind)) {
     const std::vector<std::size_t>& starts = ring_starts(d, n);
     r.ret = reinterpret_cast<polyaudit_multipolygon_fn>(fn)(d.data(), starts.data(), starts.size() - 1, d[2 * n],
                                                             d[2 * n + 1]);
@@ -186,7 +186,7 @@ Reply call_float(void* fn, Kind kind, const std::vector<double>& d, std::vector<
   f.assign(d.begin(), d.end());
   Reply r{};
   float v[3] = {0, 0, 0};
-  if (kind == Kind::point_in_multipolygon) {
+  if (is_rings_kind(kind)) {
     const std::vector<std::size_t>& starts = ring_starts(d, n);
     r.ret = reinterpret_cast<polyaudit_multipolygon_f32_fn>(fn)(f.data(), starts.data(), starts.size() - 1, f[2 * n],
                                                                 f[2 * n + 1]);

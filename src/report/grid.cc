@@ -60,8 +60,8 @@ Case base_case(Kind kind, bool near_vertex) {
   // The edge (-24,-24)-(24,24) through (0.5, 0.5), or the vertex (0.5, 0.5) of a skew triangle
   c.polygon2 = near_vertex ? Polygon2{{0.5, 0.5}, {12, 13}, {24, 7}} : Polygon2{{-24, -24}, {24, 24}, {24, -24}};
   c.query2 = {0.5, 0.5};
-  if (kind == Kind::point_in_multipolygon) c.ring_start = {0, 3};  // one ring
-  if (kind == Kind::affine_barycentric) {
+  if (is_rings_kind(kind)) c.ring_start = {0, 3};  // one ring
+  if (is_transform_kind(kind)) {
     for (Point2 p : c.polygon2) c.polygon3.push_back({p.x, p.y, 0});
     c.query3 = {0.5, 0.5, 0};
     c.transform.m = {{{0.6, -0.8, 0, 1}, {0.8, 0.6, 0, -2}, {0, 0, 1, 0}}};  // rotation by a 3-4-5 triple
@@ -73,7 +73,7 @@ Case stepped(const Case& base, int i, int j, bool f) {
   Case c = base;
   if (is_ray_kind(c.kind))
     c.ray.origin.x = up(c.ray.origin.x, i, f), c.ray.origin.y = up(c.ray.origin.y, j, f);
-  else if (c.kind == Kind::affine_barycentric)
+  else if (is_transform_kind(c.kind))
     c.query3.x = up(c.query3.x, i, f), c.query3.y = up(c.query3.y, j, f);
   else
     c.query2 = {up(c.query2.x, i, f), up(c.query2.y, j, f)};
@@ -157,10 +157,21 @@ DangerMap orientation_map(int config, int size) {
   return m;
 }
 
+namespace {
+
+/// The kind a danger map asks the implementation: its triangle kind with a
+/// side answer, else with a hit, else its first.
+Kind triangle_kind(const Impl& impl) {
+  for (AnswerType answer : {AnswerType::side, AnswerType::hit})
+    for (Kind k : all_kinds())
+      if (is_triangle_kind(k) && kind_row(k).answer == answer && applies(impl, k)) return k;
+  return impl.kinds.front();
+}
+
+}  // namespace
+
 DangerMap implementation_map(const Impl& impl, bool near_vertex, int size) {
-  const Kind kind = applies(impl, Kind::point_in_triangle) ? Kind::point_in_triangle
-                    : applies(impl, Kind::ray_triangle)    ? Kind::ray_triangle
-                                                           : impl.kinds.front();
+  const Kind kind = triangle_kind(impl);
   const Case base = base_case(kind, near_vertex);
   DangerMap m;
   m.size = size;

@@ -206,7 +206,7 @@ json result_json(const Target& target, const TargetStats& s, double seconds, con
   e["degeneracy_sample"] = {{"every", kDegeneracySample}, {"cases", s.degeneracy_sampled}};
   e["cases_by_class"] =
       counts(s.cases_by_class, kCaseClassCount, [](std::size_t i) { return name(CaseClass(std::uint64_t(1) << i)); });
-  if (target.kind == Kind::affine_barycentric) e["affine"] = family_json(s);
+  if (is_transform_kind(target.kind)) e["affine"] = family_json(s);
   json cannot = json::array();
   for (Mismatch m : kAllMismatches)
     if (!class_applies(impl, target.kind, m)) cannot.push_back(std::string(name(m)));
@@ -315,7 +315,7 @@ std::string report_table(const std::vector<Target>& targets, const CampaignResul
 std::string affine_table(const std::vector<Target>& targets, const CampaignResult& r) {
   std::string out;
   for (std::size_t t = 0; t < targets.size(); ++t) {
-    if (targets[t].kind != Kind::affine_barycentric) continue;
+    if (!is_transform_kind(targets[t].kind)) continue;
     if (out.empty())
       out = fmt::format("\n{:<34} {:<21} {:>7} {:>10} {:>10} {:>12} {:>8} {:>10} {:>11}\n", "affine pipeline",
                         "transform family", "cases", "median ulp", "p99 ulp", "max ulp", "nan/deg", "flips:xf",

@@ -126,7 +126,7 @@ std::string affine_svg(const Case& c, const SvgOptions& opt) {
                           flip ? fmt::format(" - FLIP, cause: {}", name(flip_cause(*opt.impl, c, truth))) : "");
   }
   Case rounded;
-  rounded.kind = Kind::affine_barycentric;
+  rounded.kind = c.kind;
   rounded.polygon3 = image;
   rounded.query3 = q;
   std::string s =
@@ -347,7 +347,7 @@ std::string cells_svg(const Case& c, const SvgOptions& opt) {
 
 std::string case_svg(const Case& c, const SvgOptions& opt) {
   if (is_cells_case(c)) return cells_svg(c, opt);
-  if (c.kind == Kind::affine_barycentric) return affine_svg(c, opt);
+  if (is_transform_kind(c.kind)) return affine_svg(c, opt);
   const Truth truth = cgal_truth(c);
   const Planar p = planar(c, truth);
   const Box b = bounds(p);

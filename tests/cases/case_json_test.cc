@@ -61,7 +61,7 @@ BOOST_AUTO_TEST_CASE(hexfloat_round_trips_every_class_of_double) {
 }
 
 BOOST_AUTO_TEST_CASE(generated_cases_round_trip_bitwise) {
-  for (Kind k : kAllKinds)
+  for (Kind k : all_kinds())
     for (std::uint64_t i = 0; i < 500; ++i) {
       const Case c = generate(k, 99, i).value;
       const std::string text = case_to_json(c).dump();

@@ -82,7 +82,7 @@ BOOST_AUTO_TEST_CASE(the_premise_needs_the_unions_interior_and_one_turn) {
 }
 
 BOOST_AUTO_TEST_CASE(generated_cells_cases_hold_their_premise_and_round_trip) {
-  for (Kind k : kAllKinds) {
+  for (Kind k : all_kinds()) {
     if (!has_cells_checks(k)) continue;
     int holds = 0;
     const int n = 300;
@@ -107,7 +107,7 @@ BOOST_AUTO_TEST_CASE(generated_cells_cases_hold_their_premise_and_round_trip) {
 // The campaign decides a premise on the lazy truths' locations: the same
 // premise, sharing and cell locations as on both oracles' full truths.
 BOOST_AUTO_TEST_CASE(the_lazy_premise_is_the_full_one) {
-  for (Kind k : kAllKinds) {
+  for (Kind k : all_kinds()) {
     if (!has_cells_checks(k)) continue;
     for (std::uint64_t i = 0; i < 3000; ++i) {
       const GeneratedCells g = generate_cells(k, 11, i, i % 3 == 0);

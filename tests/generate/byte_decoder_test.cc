@@ -11,7 +11,7 @@ using namespace polyaudit;
 BOOST_AUTO_TEST_SUITE(generators)
 
 BOOST_AUTO_TEST_CASE(encoded_cases_decode_bit_for_bit) {
-  for (Kind k : kAllKinds)
+  for (Kind k : all_kinds())
     for (std::uint64_t i = 0; i < 300; ++i) {
       const Case c = generate(k, 13, i).value;
       if (!is_triangle_kind(k) && (is_planar_kind(k) ? c.polygon2.size() : c.polygon3.size()) > 128) continue;
@@ -25,7 +25,7 @@ BOOST_AUTO_TEST_CASE(any_bytes_decode_to_a_valid_case) {
   for (int t = 0; t < 2000; ++t) {
     std::vector<std::uint8_t> bytes(rng.below(200));
     for (auto& b : bytes) b = std::uint8_t(rng.below(256));
-    for (Kind k : kAllKinds) {
+    for (Kind k : all_kinds()) {
       const Case c = decode_case(k, bytes.data(), bytes.size());
       // valid input: it survives the strict reader
       std::vector<LocatedCase> back;

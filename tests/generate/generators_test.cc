@@ -25,7 +25,7 @@ struct Claim {
 BOOST_AUTO_TEST_SUITE(generators)
 
 BOOST_AUTO_TEST_CASE(same_seed_and_index_give_the_same_bits) {
-  for (Kind k : kAllKinds)
+  for (Kind k : all_kinds())
     for (std::uint64_t i = 0; i < 300; ++i) {
       const Generated a = generate(k, kSeed, i), b = generate(k, kSeed, i);
       BOOST_TEST(bitwise_equal(a.value, b.value));
@@ -41,7 +41,7 @@ BOOST_AUTO_TEST_CASE(same_seed_and_index_give_the_same_bits) {
 BOOST_AUTO_TEST_CASE(generating_into_a_reused_case_gives_the_same_bits) {
   Generated reused;
   for (std::uint64_t i = 0; i < 400; ++i)
-    for (Kind k : kAllKinds) {
+    for (Kind k : all_kinds()) {
       const GenOptions opt{i % 3 == 1, i % 3 == 2};
       generate(k, kSeed, i, opt, &reused);
       const Generated fresh = generate(k, kSeed, i, opt);
@@ -84,7 +84,7 @@ BOOST_AUTO_TEST_CASE(exact_classes_are_confirmed_by_the_oracle) {
 BOOST_AUTO_TEST_CASE(every_class_appears_early) {
   // Within the first 2 000 cases of each kind, every class of that kind appears.
   std::map<std::string, int> seen;
-  for (Kind k : kAllKinds)
+  for (Kind k : all_kinds())
     for (bool f : {false, true})
       for (std::uint64_t i = 0; i < 2000; ++i)
         for (const std::string& c : case_class_names(generate(k, kSeed, i, GenOptions{f}).classes)) ++seen[c];
@@ -96,7 +96,7 @@ BOOST_AUTO_TEST_CASE(every_class_appears_early) {
 }
 
 BOOST_AUTO_TEST_CASE(float_inputs_are_floats) {
-  for (Kind k : kAllKinds)
+  for (Kind k : all_kinds())
     for (std::uint64_t i = 0; i < 2000; ++i) {
       Generated g = generate(k, kSeed, i, GenOptions{true});
       std::string bad;

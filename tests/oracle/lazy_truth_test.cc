@@ -124,7 +124,7 @@ BOOST_AUTO_TEST_SUITE(oracle)
 
 BOOST_AUTO_TEST_CASE(lazy_truth_agrees_with_the_full_truth) {
   const std::uint64_t n = agreement_cases();
-  for (Kind kind : kAllKinds) {
+  for (Kind kind : all_kinds()) {
     const std::vector<Target> targets = select_targets({}, {kind});
     Tally a, b;  // two threads, odd and even indices
     std::thread other([&] { b = agree(kind, targets, 1, n, 2); });

@@ -29,7 +29,7 @@ BOOST_AUTO_TEST_SUITE(oracle)
 
 // 8 kinds x 14 000 double cases + 8 x 1 000 float cases = 120 000 cases.
 BOOST_AUTO_TEST_CASE(agree_on_generated_cases) {
-  for (Kind k : kAllKinds) {
+  for (Kind k : all_kinds()) {
     BOOST_TEST(disagreements(k, 14000, false) == 0, "kind " << name(k));
     BOOST_TEST(disagreements(k, 1000, true) == 0, "kind " << name(k) << " (float inputs)");
   }

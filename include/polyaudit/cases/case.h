@@ -6,6 +6,7 @@
 #include "polyaudit/geom/answer.h"
 #include "polyaudit/geom/contract.h"
 #include "polyaudit/geom/types.h"
+#include "polyaudit/kinds/kind_table.h"
 
 namespace polyaudit {
 
@@ -49,16 +50,6 @@ Case ring_case(const Case& c, std::size_t k);
 inline bool is_cells_case(const Case& c) { return !c.cells.empty(); }
 /// Cell k of a cells case, with the shared query or ray.
 Case cell_case(const Case& c, std::size_t k);
-
-/// True when the kind's polygon must have exactly three vertices.
-constexpr bool is_triangle_kind(Kind k) {
-  return k == Kind::point_in_triangle || k == Kind::ray_triangle || k == Kind::barycentric ||
-         k == Kind::affine_barycentric;
-}
-/// True when the kind stores its polygon and query in 2D.
-constexpr bool is_planar_kind(Kind k) { return is_point_kind(k) || k == Kind::barycentric; }
-/// The kinds a cells case exists for: the point kinds and the ray kinds.
-constexpr bool has_cells_checks(Kind k) { return is_point_kind(k) || is_ray_kind(k); }
 
 /// Every coordinate of the case, in a fixed order: the polygon (every cell's,
 /// in order), then the query point or the ray's origin and direction (not an

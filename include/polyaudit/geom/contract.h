@@ -20,7 +20,7 @@ enum class Policy {
 /// Which points a self-overlapping polygon covers.
 enum class FillRule { evenodd, nonzero };
 
-/// The fixed test kinds, as named in the CLI and in JSON.
+/// The test kinds; kinds/kind_table.h has each one's row (its name, layout, answer).
 enum class Kind {
   point_in_polygon,
   point_in_convex_polygon,
@@ -32,20 +32,14 @@ enum class Kind {
   affine_barycentric,
 };
 
-inline constexpr Kind kAllKinds[] = {Kind::point_in_polygon,  Kind::point_in_convex_polygon,
-                                     Kind::point_in_triangle, Kind::point_in_multipolygon,
-                                     Kind::ray_triangle,      Kind::ray_polygon,
-                                     Kind::barycentric,       Kind::affine_barycentric};
 inline constexpr Policy kAllPolicies[] = {Policy::closed, Policy::open, Policy::half_open, Policy::reports_boundary,
                                           Policy::any};
 
 std::string_view name(Policy p);
 std::string_view name(FillRule f);
-std::string_view name(Kind k);
 
 std::optional<Policy> parse_policy(std::string_view s);
 std::optional<FillRule> parse_fill_rule(std::string_view s);
-std::optional<Kind> parse_kind(std::string_view s);
 
 /// The ray parameters a ray test counts as hits: min < t <= max, or
 /// min <= t when min_inclusive. t = min follows min_inclusive, separately
@@ -79,19 +73,5 @@ struct Domain {
 /// Parses "simple,convex,finite,magnitude=2^-60..2^60"; nullopt and *err
 /// (naming the item) when an item is unknown or malformed.
 std::optional<Domain> parse_domain(std::string_view s, std::string* err);
-
-/// True for the kinds whose query is a 2D point and whose answer is a Side.
-constexpr bool is_point_kind(Kind k) {
-  return k == Kind::point_in_polygon || k == Kind::point_in_convex_polygon || k == Kind::point_in_triangle ||
-         k == Kind::point_in_multipolygon;
-}
-/// True for the kinds whose query is a ray and whose answer is a Hit.
-constexpr bool is_ray_kind(Kind k) { return k == Kind::ray_triangle || k == Kind::ray_polygon; }
-/// True for the kinds a fill rule changes the answer of (general polygons).
-constexpr bool uses_fill_rule(Kind k) {
-  return k == Kind::point_in_polygon || k == Kind::ray_polygon || k == Kind::point_in_multipolygon;
-}
-/// True for the kinds whose answer is barycentric coordinates.
-constexpr bool is_barycentric_kind(Kind k) { return k == Kind::barycentric || k == Kind::affine_barycentric; }
 
 }  // namespace polyaudit

@@ -1,0 +1,90 @@
+#include "polyaudit/kinds/kind_table.h"
+
+#include <cstdlib>
+#include <deque>
+
+namespace polyaudit {
+namespace {
+
+using enum AnswerType;
+using enum Layout;
+using enum CellsCheck;
+
+// The streams are frozen (generator version 2): the first eight kinds keep
+// the numbers their enum ordinals gave them. A kind added later takes a
+// hash of its name (register_kind, or a row written here with
+// stream_of_name's value), so adding or reordering rows changes no case.
+// clang-format off
+const KindRow kRows[] = {
+  //  kind                           name                       stream answer       dims layout    convex fill  transform cells       one_ring                 image
+  {Kind::point_in_polygon,        "point-in-polygon",        0, side,        2, polygon,  false, true,  false, partition,  Kind::point_in_polygon,        Kind::point_in_polygon},
+  {Kind::point_in_convex_polygon, "point-in-convex-polygon", 1, side,        2, polygon,  true,  false, false, partition,  Kind::point_in_convex_polygon, Kind::point_in_convex_polygon},
+  {Kind::point_in_triangle,       "point-in-triangle",       2, side,        2, triangle, true,  false, false, partition,  Kind::point_in_triangle,       Kind::point_in_triangle},
+  {Kind::point_in_multipolygon,   "point-in-multipolygon",   3, side,        2, rings,    false, true,  false, partition,  Kind::point_in_polygon,        Kind::point_in_multipolygon},
+  {Kind::ray_triangle,            "ray-triangle",            4, hit,         3, triangle, true,  false, false, watertight, Kind::ray_triangle,            Kind::ray_triangle},
+  {Kind::ray_polygon,             "ray-polygon",             5, hit,         3, polygon,  false, true,  false, watertight, Kind::ray_polygon,             Kind::ray_polygon},
+  {Kind::barycentric,             "barycentric",             6, barycentric, 2, triangle, true,  false, false, none,       Kind::barycentric,             Kind::barycentric},
+  {Kind::affine_barycentric,      "affine-barycentric",      7, barycentric, 3, triangle, true,  false, true,  none,       Kind::affine_barycentric,      Kind::barycentric},
+};
+// clang-format on
+
+/// The table: the rows above, then any registered kind (a deque: rows never move).
+std::deque<KindRow>& table() {
+  static std::deque<KindRow> t = [] {
+    std::deque<KindRow> d;
+    for (std::size_t i = 0; i < std::size(kRows); ++i) {
+      if (std::size_t(kRows[i].kind) != i) std::abort();  // a row out of its enum order
+      d.push_back(kRows[i]);
+    }
+    return d;
+  }();
+  return t;
+}
+
+std::vector<Kind>& kinds() {
+  static std::vector<Kind> k = [] {
+    std::vector<Kind> v;
+    for (const KindRow& r : table()) v.push_back(r.kind);
+    return v;
+  }();
+  return k;
+}
+
+std::uint64_t stream_of_name(std::string_view name) {
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a of the name
+  for (unsigned char c : name) h = (h ^ c) * 0x100000001b3ull;
+  return std::size(kRows) + h % (256 - std::size(kRows));  // 8 bits (shifted by 48 or 56), none frozen
+}
+
+}  // namespace
+
+const KindRow& kind_row(Kind k) {
+  const std::deque<KindRow>& t = table();
+  if (std::size_t(k) >= t.size()) std::abort();  // not a kind: a caller's bug
+  return t[std::size_t(k)];
+}
+
+const std::vector<Kind>& all_kinds() { return kinds(); }
+
+std::string_view name(Kind k) { return std::size_t(k) < table().size() ? kind_row(k).name : "?"; }
+
+std::optional<Kind> parse_kind(std::string_view s) {
+  for (const KindRow& r : table())
+    if (r.name == s) return r.kind;
+  return std::nullopt;
+}
+
+Kind register_kind(KindRow row) {
+  std::deque<KindRow>& t = table();
+  std::vector<Kind>& every = kinds();  // made before the row is added, which it then gets once
+  const Kind old = row.kind, k = Kind(t.size());
+  row.kind = k;
+  if (row.one_ring == old) row.one_ring = k;
+  if (row.image == old) row.image = k;
+  row.stream = stream_of_name(row.name);
+  t.push_back(row);
+  every.push_back(k);
+  return k;
+}
+
+}  // namespace polyaudit
