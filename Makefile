@@ -10,14 +10,18 @@ SUDO  := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 ASAN_BUILD ?= build-asan
 TSAN_BUILD ?= build-tsan
+COV_BUILD  ?= build-cov
 FUZZ_SECONDS ?= 20
 # GCC warns maybe-uninitialized falsely inside <regex> and <functional> under
 # ASan (its manual says sanitizers cause such false positives): a warning
 # there, not an error; every other warning stays an error.
+# The sanitizer builds keep assert() (RelWithDebInfo without -DNDEBUG): our
+# internal invariants, and CGAL's preconditions, are checked there.
+ASSERTS := -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g"
 SANITIZE := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined \
             -Wno-error=maybe-uninitialized
 
-.PHONY: deps configure build audit test test-asan test-tsan fuzz-check fuzz-check-afl bench tidy format-check docs clean
+.PHONY: deps configure build audit test test-asan test-tsan coverage fuzz-check fuzz-check-afl bench tidy format-check docs clean
 
 # Installs the Debian packages of $(1) that are missing (apt-get update first).
 define install_missing
@@ -47,7 +51,7 @@ test: build
 
 # The whole Boost.Test suite under AddressSanitizer and UBSan, in its own build directory.
 test-asan: deps
-	@[ -f $(ASAN_BUILD)/CMakeCache.txt ] || cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYAUDIT_WERROR=$(WERROR) \
+	@[ -f $(ASAN_BUILD)/CMakeCache.txt ] || cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(ASSERTS) -DPOLYAUDIT_WERROR=$(WERROR) \
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE)" -DCMAKE_C_FLAGS="$(SANITIZE)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" -DCMAKE_MODULE_LINKER_FLAGS="$(SANITIZE)"
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target polyaudit_tests
@@ -69,7 +73,7 @@ TSAN := -fsanitize=thread -fno-omit-frame-pointer
 TSAN_TARGETS := polyaudit polyaudit_thread_tests test_misbehaving test_contracts custom_audit \
                 example_point_crossing example_ray_moller example_bary_cramer example_multipolygon example_mine
 test-tsan: deps
-	@[ -f $(TSAN_BUILD)/CMakeCache.txt ] || cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYAUDIT_WERROR=$(WERROR) \
+	@[ -f $(TSAN_BUILD)/CMakeCache.txt ] || cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(ASSERTS) -DPOLYAUDIT_WERROR=$(WERROR) \
 	  -DCMAKE_CXX_FLAGS="$(TSAN)" -DCMAKE_C_FLAGS="$(TSAN)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(TSAN)" -DCMAKE_MODULE_LINKER_FLAGS="$(TSAN)"
 	cmake --build $(TSAN_BUILD) -j $(JOBS) --target $(TSAN_TARGETS)
@@ -78,6 +82,22 @@ test-tsan: deps
 	  $(TSAN_BUILD)/polyaudit $(TSAN_BUILD)/examples $(TSAN_BUILD)/tests/libtest_misbehaving.so \
 	  $(TSAN_BUILD)/examples/custom_audit $(TSAN_BUILD)/tests/libtest_contracts.so
 	TSAN_OPTIONS=halt_on_error=1 DURABILITY_CASES=3000 tests/cli/durability_test.sh $(TSAN_BUILD)/polyaudit
+
+# Line coverage of src/ by the test suite (gcovr, from Debian): an
+# instrumented build of its own, every ctest entry (the agreement test at
+# 40 000 cases per kind, as under the sanitizers), then the summary, kept in
+# $(COV_BUILD)/coverage.txt (per file) and coverage-summary.json.
+COVERAGE := --coverage
+coverage: deps
+	$(call install_missing,gcovr)
+	@[ -f $(COV_BUILD)/CMakeCache.txt ] || cmake -S . -B $(COV_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYAUDIT_WERROR=$(WERROR) \
+	  -DCMAKE_CXX_FLAGS="$(COVERAGE)" -DCMAKE_C_FLAGS="$(COVERAGE)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$(COVERAGE)" -DCMAKE_MODULE_LINKER_FLAGS="$(COVERAGE)"
+	cmake --build $(COV_BUILD) -j $(JOBS)
+	find $(COV_BUILD) -name '*.gcda' -delete
+	cd $(COV_BUILD) && POLYAUDIT_AGREEMENT_CASES=40000 ctest --no-tests=error --output-on-failure -j $(JOBS)
+	gcovr --root . --object-directory $(COV_BUILD) --filter 'src/' --filter 'include/' -j $(JOBS) \
+	  --txt $(COV_BUILD)/coverage.txt --json-summary $(COV_BUILD)/coverage-summary.json --print-summary
 
 # Static analysis of src/ with the project's .clang-tidy (any finding fails).
 tidy: configure
@@ -118,4 +138,4 @@ bench: deps
 	./$(BUILD)/polyaudit_bench --json $(BUILD)/bench.json
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD) $(COV_BUILD)

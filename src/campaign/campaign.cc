@@ -1,5 +1,6 @@
 #include "polyaudit/campaign/campaign.h"
 
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -112,6 +113,7 @@ class Campaign {
       tickets_ahead_.erase(tickets_ahead_.begin());
       ++tickets_contiguous_;
     }
+    assert(tickets_contiguous_ <= next_ticket_);  // only a handed-out ticket finishes
   }
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
@@ -278,8 +280,7 @@ class Campaign {
       }
       std::optional<FlipCause> cause;
       // Only answers enter the drift tables and the rewrites' comparisons
-      if (is_transform_kind(g.kind) && answered(got) && !record_drift(st, impl, gen, w, got, *m, &cause))
-        return;
+      if (is_transform_kind(g.kind) && answered(got) && !record_drift(st, impl, gen, w, got, *m, &cause)) return;
       if (*m) {
         const Truth* full = usable_full(w);
         if (!full) return;

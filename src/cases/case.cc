@@ -1,6 +1,7 @@
 #include "polyaudit/cases/case.h"
 
 #include <bit>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 
@@ -26,7 +27,12 @@ std::size_t ring_count(const Case& c) {
 }
 
 std::pair<std::size_t, std::size_t> ring_span(const Case& c, std::size_t k) {
-  if (is_rings_kind(c.kind)) return {c.ring_start[k], c.ring_start[k + 1]};
+  if (is_rings_kind(c.kind)) {
+    assert(k + 1 < c.ring_start.size() && c.ring_start[k] <= c.ring_start[k + 1] &&
+           c.ring_start[k + 1] <= c.polygon2.size());
+    return {c.ring_start[k], c.ring_start[k + 1]};
+  }
+  assert(k == 0);
   return {0, is_planar_kind(c.kind) ? c.polygon2.size() : c.polygon3.size()};
 }
 
@@ -58,6 +64,7 @@ Case ring_case(const Case& c, std::size_t k) {
 }
 
 Case cell_case(const Case& c, std::size_t k) {
+  assert(k < c.cells.size() && c.cells[k].cells.empty());  // cells hold polygons, never cells of their own
   Case cell = c.cells[k];
   cell.kind = c.kind;
   cell.query2 = c.query2;

@@ -2,15 +2,22 @@
 
 #include <fmt/format.h>
 #include <fmt/printf.h>
+
+#include <bit>
+#include <cassert>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 
 namespace polyaudit {
 
 std::string hexfloat(double d) {
   // glibc's %a is exact for every finite double, subnormals included.
-  return fmt::sprintf("%a", d);
+  std::string text = fmt::sprintf("%a", d);
+  assert(!std::isfinite(d) || std::bit_cast<std::uint64_t>(std::strtod(text.c_str(), nullptr)) ==
+                                  std::bit_cast<std::uint64_t>(d));  // every double leaves memory bit for bit
+  return text;
 }
 
 std::string decimal17(double d) { return fmt::sprintf("%.17g", d); }

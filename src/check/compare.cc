@@ -1,5 +1,6 @@
 #include "polyaudit/check/compare.h"
 
+#include <cassert>
 #include <cfloat>
 #include <cmath>
 #include <limits>
@@ -245,6 +246,7 @@ std::optional<Mismatches> compare_with(const Impl& impl, const Case& c, const Tr
     case Outcome::refused: return refusal_is_finding(impl) ? bit(Mismatch::refused) : 0;
     case Outcome::host_failed: return 0;  // the run stops with an internal error: nothing of the plugin's
   }
+  assert(got.outcome == Outcome::answered);  // only an answer is ever compared
   if (is_point_kind(c.kind)) {
     if (int(got.side) < 0 || int(got.side) > 2) return bit(Mismatch::invalid_answer);
     return compare_side(impl.policy, exact_side(truth, impl.fill_rule), got.side);

@@ -17,6 +17,7 @@
 //   bool less(const P& a, const P& b)              (x, y) lexicographic order
 //   bool equal(const P& a, const P& b)
 #include <algorithm>
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -167,6 +168,7 @@ class RingSweep {
     if (touch_once_) note_contacts(point(events[first]), events, first, last);
     for (std::size_t k = first; k < last && !forbidden_ && events[k].end; ++k) {
       const auto it = position_[events[k].segment];
+      assert(it != status_.end() && *it == events[k].segment);  // an edge ends only after it started
       const auto below = it == status_.begin() ? status_.end() : std::prev(it), above = std::next(it);
       status_.erase(it);
       if (below != status_.end() && above != status_.end()) check(below, above);
