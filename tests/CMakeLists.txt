@@ -24,7 +24,8 @@ add_executable(polyaudit_tests
   report/formats_test.cc
   report/merge_test.cc
   report/grid_test.cc
-  pipeline/recorder_test.cc)
+  pipeline/recorder_test.cc
+  plugin_host/child_test.cc)
 # The header-only ("included") Boost.Test: linking the shared library as well would
 # give two copies of its statics (a double free at exit, seen under ASan).
 function(polyaudit_test_binary target)
@@ -51,7 +52,7 @@ add_executable(polyaudit_kind_tests kinds/dummy_kind_test.cc)
 polyaudit_test_binary(polyaudit_kind_tests)
 add_test(NAME kinds COMMAND polyaudit_kind_tests --log_level=message)
 
-foreach(suite cases impl oracle generators check campaign minimizer corpus_files corpus report_formats grid pipeline)
+foreach(suite cases impl oracle generators check campaign minimizer corpus_files corpus report_formats grid pipeline plugin_host)
   add_test(NAME ${suite} COMMAND polyaudit_tests --run_test=${suite} --log_level=message)
 endforeach()
 
