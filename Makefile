@@ -99,10 +99,13 @@ coverage: deps
 	gcovr --root . --object-directory $(COV_BUILD) --filter 'src/' --filter 'include/' -j $(JOBS) \
 	  --txt $(COV_BUILD)/coverage.txt --json-summary $(COV_BUILD)/coverage-summary.json --print-summary
 
-# Static analysis of src/ with the project's .clang-tidy (any finding fails).
+# Static analysis of src/, tests/ and the benchmark with the project's
+# .clang-tidy (any finding fails). The benchmark's library is installed so
+# that its sources are in the compile database.
 tidy: configure
-	$(call install_missing,clang-tidy-14)
-	run-clang-tidy-14 -p $(BUILD) -quiet -j $(JOBS) "$(CURDIR)/src/.*\.cc"
+	$(call install_missing,clang-tidy-14 libbenchmark-dev)
+	@grep -q 'tests/bench/bench.cc' $(BUILD)/compile_commands.json || cmake -S . -B $(BUILD) > /dev/null
+	run-clang-tidy-14 -p $(BUILD) -quiet -j $(JOBS) "$(CURDIR)/(src|tests)/.*\.cc"
 
 # The house format: fails on any file clang-format would change.
 FORMAT_FILES = $(shell git ls-files '*.cc' '*.h' '*.c')

@@ -296,35 +296,8 @@ std::string arg(int argc, char** argv, const char* flag, std::string fallback) {
   return fallback;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const std::string json_path = arg(argc, argv, "--json", "bench.json");
-  const std::string exe = arg(argc, argv, "--polyaudit", POLYAUDIT_EXE);
-  const std::string plugins = arg(argc, argv, "--plugins", POLYAUDIT_PLUGIN_DIR);
-  const double detect_seconds = std::stod(arg(argc, argv, "--seconds", "10"));
-  const double rss_seconds = std::stod(arg(argc, argv, "--rss-seconds", "600"));
-  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
-  json out;
-  out["machine"] = {{"cores", cores}};
-  out["scale"] = bench::scale_figures();
-  if (arg(argc, argv, "--only", "") == "scale") {  // this section alone
-    std::ofstream(json_path) << out.dump(1) << "\n";
-    return 0;
-  }
-
-  // 1 and 2: Google Benchmark on the implementations alone and the predicates
-  for (auto [kind, impl_name] : kSubjects) {
-    const std::vector<Target> t = select_targets({impl_name}, {kind});
-    for (bool uniform : {true, false}) register_impl_alone(kind, *t.at(0).impl, uniform);
-  }
-  register_orientations();
-  int gb_argc = 1;
-  benchmark::Initialize(&gb_argc, argv);
-  Collector collector;
-  benchmark::RunSpecifiedBenchmarks(&collector);
-  for (const auto& [n, v] : collector.items_per_second) out["items_per_second"][n] = v;
-
+/// The campaign's cost over the implementation alone, one target.
+void campaign_against_impl(Collector& collector, json& out) {
   fmt::print("\n== campaign (one target, 1 thread) against the implementation alone ==\n");
   fmt::print("{:<26} {:<11} {:>14} {:>14} {:>8}\n", "kind", "mix", "impl alone/s", "campaign/s", "ratio");
   for (auto [kind, impl_name] : kSubjects) {
@@ -347,7 +320,10 @@ int main(int argc, char** argv) {
       out["campaign_vs_impl"].push_back(row);
     }
   }
+}
 
+/// The same with every double-input target of a kind, as audit runs them.
+void campaign_all_targets(json& out) {
   fmt::print("\n== campaign with every double-input target of a kind (as audit runs it), 1 thread ==\n");
   fmt::print("{:<26} {:<11} {:>8} {:>14} {:>14} {:>8}\n", "kind", "mix", "targets", "impls alone/s", "campaign/s",
              "ratio");
@@ -374,7 +350,10 @@ int main(int argc, char** argv) {
       out["campaign_all_targets_vs_impls"].push_back(row);
     }
   }
+}
 
+/// The exact orientation predicates against naive double.
+void predicate_costs(Collector& collector, json& out) {
   fmt::print("\n== orientation predicates, relative to naive double ==\n");
   for (const char* dim : {"orient2d", "orient3d"})
     for (const char* mix : {"generic", "degenerate"}) {
@@ -386,16 +365,21 @@ int main(int argc, char** argv) {
         out["predicate_cost_vs_naive"][dim][mix][e] = cost;
       }
     }
+}
 
+/// Every built-in on one thread against every core.
+void thread_scaling(const std::vector<Target>& all, int cores, json& out) {
   fmt::print("\n== threads: every built-in, 1 thread against {} ==\n", cores);
-  const std::vector<Target> all = select_targets({}, {});
   const auto [one, many] = best_of_interleaved(all, 1, all, cores, 2.0);
   const double scaling = one > 0 ? many / one : 0;
   fmt::print("1 thread {:.0f}/s, {} threads {:.0f}/s (best of 3 interleaved runs each): scaling {:.2f}x\n", one, cores,
              many, scaling);
   out["threads"] = {{"one", one}, {"all", many}, {"cores", cores}, {"scaling", scaling}};
   out["threads"].update(goal(fmt::format("threads, {} against 1", cores), scaling, 1.8));
+}
 
+/// A plugin in its child process against the same test built in.
+void plugin_against_builtin(int cores, const std::string& exe, const std::string& plugins, json& out) {
   fmt::print("\n== plugin (isolated child) against built-in, crossing test, point-in-polygon, {} threads ==\n", cores);
   PluginRequest request;
   request.specs = {plugins + "/libexample_point_crossing.so:crossing_test"};
@@ -416,7 +400,10 @@ int main(int argc, char** argv) {
   } else {
     fmt::print("plugin not measured: {}\n", why);
   }
+}
 
+/// Whole runs against their --seconds budget.
+void runs_within_budget(int cores, json& out) {
   // --seconds bounds the whole run: campaign, minimizer and outputs, as `audit` runs them
   fmt::print("\n== whole runs against their budget (every built-in, {} threads) ==\n", cores);
   nlohmann::json budget = nlohmann::json::array();
@@ -442,7 +429,10 @@ int main(int argc, char** argv) {
                       {"minimized", m.verified}});
   }
   out["budget"] = budget;
+}
 
+/// Time to first detection: targeted generators against uniform.
+void first_detection(const std::vector<Target>& all, int cores, double detect_seconds, json& out) {
   fmt::print("\n== time to first detection, {} s each, {} threads: targeted generators against uniform ==\n",
              detect_seconds, cores);
   const CampaignRate targeted = time_campaign(all, 0, cores, false, detect_seconds);
@@ -472,7 +462,10 @@ int main(int argc, char** argv) {
   }
   fmt::print("(implementation, class) pairs found: targeted {}, uniform {}\n", found_t, found_u);
   out["first_detection_pairs"] = {{"targeted", found_t}, {"uniform", found_u}};
+}
 
+/// Heap allocations per target-case.
+void allocations(json& out) {
   fmt::print("\n== heap allocations per target-case (one target, 1 thread, 20000 cases) ==\n");
   for (auto [kind, impl_name] : kSubjects) {
     const std::vector<Target> t = select_targets({impl_name}, {kind});
@@ -483,7 +476,10 @@ int main(int argc, char** argv) {
       out["allocations_per_case"].push_back({{"kind", name(kind)}, {"mix", mix}, {"allocations", a}});
     }
   }
+}
 
+/// Peak RSS of a long fuzz run.
+void fuzz_memory(const std::string& exe, double rss_seconds, json& out) {
   if (rss_seconds > 0) {
     fmt::print("\n== peak RSS of `polyaudit fuzz --seconds {}` (every built-in, bounded logs) ==\n", rss_seconds);
     const json rss = fuzz_rss(exe, rss_seconds);
@@ -497,7 +493,10 @@ int main(int argc, char** argv) {
           {"RSS flat after the first minute (1.1 x first / peak)", 1.1 * first / std::max(peak, 1e-9), 1});
     }
   }
+}
 
+/// Every goal, met or missed.
+void goals_met(json& out) {
   fmt::print("\n== the targets of issue 16 ==\n");
   std::size_t met = 0;
   for (const Goal& g : g_goals) {
@@ -507,6 +506,48 @@ int main(int argc, char** argv) {
   }
   fmt::print("{} of {} met\n", met, g_goals.size());
   out["targets_met"] = {{"met", met}, {"of", g_goals.size()}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string json_path = arg(argc, argv, "--json", "bench.json");
+  const std::string exe = arg(argc, argv, "--polyaudit", POLYAUDIT_EXE);
+  const std::string plugins = arg(argc, argv, "--plugins", POLYAUDIT_PLUGIN_DIR);
+  const double detect_seconds = std::stod(arg(argc, argv, "--seconds", "10"));
+  const double rss_seconds = std::stod(arg(argc, argv, "--rss-seconds", "600"));
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  json out;
+  out["machine"] = {{"cores", cores}};
+  out["scale"] = bench::scale_figures();
+  if (arg(argc, argv, "--only", "") == "scale") {  // this section alone
+    std::ofstream(json_path) << out.dump(1) << "\n";
+    return 0;
+  }
+
+  // 1 and 2: Google Benchmark on the implementations alone and the predicates
+  for (auto [kind, impl_name] : kSubjects) {
+    const std::vector<Target> t = select_targets({impl_name}, {kind});
+    for (bool uniform : {true, false}) register_impl_alone(kind, *t.at(0).impl, uniform);
+  }
+  register_orientations();
+  int gb_argc = 1;
+  benchmark::Initialize(&gb_argc, argv);
+  Collector collector;
+  benchmark::RunSpecifiedBenchmarks(&collector);
+  for (const auto& [n, v] : collector.items_per_second) out["items_per_second"][n] = v;
+
+  campaign_against_impl(collector, out);
+  campaign_all_targets(out);
+  predicate_costs(collector, out);
+  const std::vector<Target> all = select_targets({}, {});
+  thread_scaling(all, cores, out);
+  plugin_against_builtin(cores, exe, plugins, out);
+  runs_within_budget(cores, out);
+  first_detection(all, cores, detect_seconds, out);
+  allocations(out);
+  fuzz_memory(exe, rss_seconds, out);
+  goals_met(out);
 
   std::ofstream(json_path) << out.dump(1) << "\n";
   fmt::print("\nwritten to {}\n", json_path);

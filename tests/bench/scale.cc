@@ -75,9 +75,11 @@ nlohmann::json scale_figures() {
   nlohmann::json out;
   fmt::print("\n== exact checks at scale: seconds at n vertices, time per vertex 10^5 against 10^3 ==\n");
   fmt::print("{:<24} {:>10} {:>10} {:>10} {:>8}\n", "check", "10^3", "10^4", "10^5", "growth");
-  for (const auto& [what, run] : checks) {
+  for (const auto& check : checks) {
+    const std::string& what = check.first;
+    const auto& run = check.second;  // not a structured binding: a lambda captures it
     std::vector<double> seconds;
-    for (std::size_t n : {1000, 10000, 100000}) seconds.push_back(best_seconds([&, n] { run(n); }));
+    for (std::size_t n : {1000, 10000, 100000}) seconds.push_back(best_seconds([&run, n] { run(n); }));
     const double growth = (seconds[2] / 1e5) / (seconds[0] / 1e3);
     fmt::print("{:<24} {:>10.4f} {:>10.4f} {:>10.4f} {:>8.2f}\n", what, seconds[0], seconds[1], seconds[2], growth);
     out[what] = {{"seconds", seconds}, {"vertices", {1000, 10000, 100000}}, {"per_vertex_growth", growth}};

@@ -142,6 +142,7 @@ BOOST_AUTO_TEST_CASE(the_sweep_decides_ring_contacts_as_the_pairwise_definition_
     for (std::size_t i = 0; i < rings.size(); ++i)
       for (std::size_t j = i + 1; j < rings.size(); ++j) expected = expected && touch_by_pairs(rings[i], rings[j]);
     std::vector<const Polygon2*> views;
+    views.reserve(rings.size());
     for (const Polygon2& r : rings) views.push_back(&r);
     BOOST_TEST_REQUIRE(rings_touch_at_most_once(views, CountingGeometry{}) == expected, "rings " << k);
     (expected ? valid : invalid) += 1;

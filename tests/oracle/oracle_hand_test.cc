@@ -26,7 +26,8 @@ Case ray_case(Polygon3 poly, Point3 origin, Point3 dir) {
 
 /// Both oracles' truth, required to agree.
 Truth truth(const Case& c) {
-  const Truth a = cgal_truth(c), b = gmp_truth(c);
+  Truth a = cgal_truth(c);
+  const Truth b = gmp_truth(c);
   BOOST_TEST(truth_difference(a, b) == "");
   BOOST_TEST(a.internal_error == "");
   return a;

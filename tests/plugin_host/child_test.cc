@@ -47,6 +47,7 @@ BOOST_AUTO_TEST_CASE(replies_in_fragments_are_put_together_in_order) {
   BOOST_TEST(r.values[1] == 2.0);
   BOOST_TEST(r.values[2] == 3.0);
   std::vector<Case> cases;
+  cases.reserve(40);
   for (int i = 0; i < 40; ++i) cases.push_back(triangle(i + 0.5));
   std::vector<Reply> replies;
   const auto far = std::chrono::steady_clock::now() + std::chrono::minutes(5);

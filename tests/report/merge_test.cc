@@ -15,7 +15,7 @@ namespace {
 std::string log_file(const std::string& name, const std::string& text) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "polyaudit-merge-test";
   std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
+  std::string path = (dir / name).string();
   std::ofstream(path) << text;
   return path;
 }
