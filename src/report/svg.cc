@@ -10,6 +10,7 @@
 #include "polyaudit/geom/numerics.h"
 #include "polyaudit/geom/project.h"
 #include "polyaudit/oracle/oracle.h"
+#include "polyaudit/oracle/rational.h"
 #include "polyaudit/report/formats.h"
 
 namespace polyaudit {
@@ -199,7 +200,7 @@ std::string inset_edges(const Planar& p, const Inset& in) {
   auto index_of = [&](const std::vector<mpq_class>& grid, const mpq_class& v) {
     if (v <= grid.front()) return double(-g - 2);
     for (std::size_t k = 1; k < grid.size(); ++k)
-      if (v <= grid[k]) return double(k) - g - 2 + mpq_class((v - grid[k - 1]) / (grid[k] - grid[k - 1])).get_d();
+      if (v <= grid[k]) return double(k) - g - 2 + exact::fraction(grid[k - 1], grid[k], v);
     return double(g + 2);
   };
   std::string s;
@@ -212,9 +213,8 @@ std::string inset_edges(const Planar& p, const Inset& in) {
         const double col = index_of(xs, mpq_class(a.x));
         line = fmt::format("{:.3f},{:.3f} {:.3f},{:.3f}", in.ix(col), in.iy(-g - 2), in.ix(col), in.iy(g + 2));
       } else {
-        const mpq_class slope = (mpq_class(b.y) - a.y) / (mpq_class(b.x) - a.x);
         for (std::size_t i = 0; i < xs.size(); ++i) {
-          const mpq_class y = mpq_class(a.y) + slope * (xs[i] - a.x);
+          const mpq_class y = exact::line_y_at(exact::q2(a), exact::q2(b), xs[i]);
           line += fmt::format("{:.3f},{:.3f} ", in.ix(double(i) - g - 1), in.iy(index_of(ys, y)));
         }
       }

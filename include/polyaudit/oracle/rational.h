@@ -1,6 +1,7 @@
 #pragma once
 // Points and vectors in exact numbers (GMP): the one exact kernel of the
-// stages that construct outside CGAL, the GMP oracle and the cells premise.
+// stages that construct outside CGAL: the GMP oracle, the cells premise and
+// the SVG pictures.
 // Nothing rounds; predicates are signs of these exact expressions.
 #include <gmpxx.h>
 
@@ -33,5 +34,14 @@ inline Q3 cross(const Q3& a, const Q3& b) {
 }
 inline mpq_class dot(const Q3& a, const Q3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline bool is_zero(const Q3& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0; }
+
+/// The y of the line through a and b (a.x != b.x) at x: a construction.
+inline mpq_class line_y_at(const Q2& a, const Q2& b, const mpq_class& x) {
+  return a.y + (b.y - a.y) / (b.x - a.x) * (x - a.x);
+}
+/// Where v lies from lo (0) to hi (1), lo < hi, rounded to a double only at the end.
+inline double fraction(const mpq_class& lo, const mpq_class& hi, const mpq_class& v) {
+  return mpq_class((v - lo) / (hi - lo)).get_d();
+}
 
 }  // namespace polyaudit::exact
