@@ -16,7 +16,7 @@ namespace {
 
 /// The order the witness is chosen by: smaller case, then earlier.
 bool smaller(const Finding& a, const Finding& b) {
-  const auto wa = case_weight(a.value), wb = case_weight(b.value);
+  const auto wa = measure_case(a.value).weight(), wb = measure_case(b.value).weight();
   return wa != wb ? wa < wb : earlier(a, b);
 }
 

@@ -1,9 +1,11 @@
 #include "polyaudit/cases/case.h"
 
+#include <algorithm>
 #include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 
 namespace polyaudit {
 namespace {
@@ -90,6 +92,27 @@ std::vector<double> case_coordinates(const Case& c) {
   else
     v.insert(v.end(), {c.query3.x, c.query3.y, c.query3.z});
   return v;
+}
+
+std::size_t vertex_count(const Case& c) {
+  std::size_t n = is_planar_kind(c.kind) ? c.polygon2.size() : c.polygon3.size();
+  for (const Case& cell : c.cells) n += vertex_count(cell);
+  return n;
+}
+
+CaseMeasure measure_case(const Case& c) {
+  CaseMeasure m;
+  m.vertices = vertex_count(c);
+  auto add = [&m](double v, long& bits, int& max_bits) {
+    const int b = significant_bits(v);
+    bits += b, max_bits = std::max(max_bits, b);
+    if (v != 0) m.total_exponent += std::abs(std::ilogb(v));
+  };
+  for (double v : case_coordinates(c)) add(v, m.bits, m.max_bits);
+  if (is_transform_kind(c.kind))
+    for (const auto& row : c.transform.m)
+      for (double v : row) add(v, m.transform_bits, m.transform_max_bits);
+  return m;
 }
 
 bool bitwise_equal(const Case& a, const Case& b) {

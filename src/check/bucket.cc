@@ -308,12 +308,4 @@ std::string bucket_id(const Impl& impl, Kind kind, const BucketKey& k) {
   return content_hash(fmt::format("{}|{}|{}|{}", impl.name, name(impl.lane), name(kind), bucket_key_json(k).dump()));
 }
 
-std::pair<std::size_t, long> case_weight(const Case& c) {
-  long bits = 0;
-  for (double x : case_coordinates(c)) bits += significant_bits(x);
-  std::size_t vertices = c.polygon2.size() + c.polygon3.size();
-  for (const Case& cell : c.cells) vertices += cell.polygon2.size() + cell.polygon3.size();
-  return {vertices, bits};
-}
-
 }  // namespace polyaudit

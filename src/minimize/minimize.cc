@@ -56,12 +56,6 @@ Coordinates coordinates(Case& c) {
   return k;
 }
 
-std::size_t vertex_count(const Case& c) {
-  std::size_t n = is_planar_kind(c.kind) ? c.polygon2.size() : c.polygon3.size();
-  for (const Case& cell : c.cells) n += vertex_count(cell);
-  return n;
-}
-
 /// Simpler values than v, simplest first: 0, v in fewer bits, nearby small integers.
 std::vector<double> simpler_values(double v, const std::vector<double>& others) {
   std::vector<double> out{0};
@@ -363,17 +357,12 @@ class Search {
 }  // namespace
 
 CaseSize case_size(const Case& c, Degeneracies degeneracy) {
+  const CaseMeasure m = measure_case(c);
   CaseSize s;
-  s.vertices = vertex_count(c);
-  Case copy = c;
-  const Coordinates co = coordinates(copy);
-  for (const auto* group : {&co.positions, &co.directions, &co.transform})
-    for (double* p : *group) {
-      const int b = significant_bits(*p);
-      s.max_bits = std::max(s.max_bits, b);
-      s.total_bits += b;
-      if (*p != 0) s.total_exponent += std::abs(std::ilogb(*p));
-    }
+  s.vertices = m.vertices;
+  s.max_bits = std::max(m.max_bits, m.transform_max_bits);
+  s.total_bits = m.bits + m.transform_bits;
+  s.total_exponent = m.total_exponent;
   s.degeneracies = std::popcount(degeneracy);
   return s;
 }

@@ -83,7 +83,7 @@ bool Recorder::open(const RunEvents& ev, std::string* err) {
       Case c;
       std::string why;
       if (r.value.contains("case") && case_from_json(r.value["case"], &c, &why))
-        b.smallest = std::min(b.smallest, case_weight(c));
+        b.smallest = std::min(b.smallest, measure_case(c).weight());
     }
     // A checkpoint's bucket has its first finding in the log: one that claims findings the log lacks is refused
     for (const auto& [id, b] : buckets_)
@@ -107,7 +107,7 @@ bool Recorder::keeps(const Logged& b, const Finding& f) const {
   // The first; a much smaller one (at most half the vertices, or a quarter of the bits);
   // and a sample thinning out as the bucket grows (its 256th, 65536th, ... finding)
   if (b.examples == 0 || (std::has_single_bit(b.seen) && std::countr_zero(b.seen) % 8 == 0)) return true;
-  const auto [vertices, bits] = case_weight(f.value);
+  const auto [vertices, bits] = measure_case(f.value).weight();
   return 2 * vertices <= b.smallest.first || (vertices <= b.smallest.first && 4 * bits <= b.smallest.second);
 }
 
@@ -138,7 +138,7 @@ void Recorder::on_finding(const Finding& f, const Target& t, const RunEvents& ev
   if (!log_.write(finding_record(f, t))) return fail(rq_.log, log_.error());
   signatures_.insert(signature);
   ++b.examples;
-  b.smallest = std::min(b.smallest, case_weight(f.value));
+  b.smallest = std::min(b.smallest, measure_case(f.value).weight());
 }
 
 void Recorder::fold_pending(std::uint64_t committed_blocks) {

@@ -17,9 +17,8 @@ namespace {
 
 /// A witness's size as `mismatch:` lines print it: vertices, and the most significant bits of any coordinate.
 std::pair<std::size_t, int> witness_size(const Finding& f) {
-  int bits = 0;
-  for (double x : case_coordinates(f.value)) bits = std::max(bits, significant_bits(x));
-  return {case_weight(f.value).first, bits};
+  const CaseMeasure m = measure_case(f.value);
+  return {m.vertices, m.max_bits};
 }
 
 }  // namespace

@@ -93,7 +93,7 @@ struct Bucket {
   std::string label() const { return bucket_label(key, always, prevalence.at_least(kMostlyShare)); }
   std::uint64_t count = 0, first_index = ~std::uint64_t(0);
   double first_seconds = -1;
-  Finding witness;                ///< the smallest finding (case_weight, then index), minimized later
+  Finding witness;                ///< the smallest finding (CaseMeasure::weight, then index), minimized later
   std::vector<Finding> examples;  ///< the lowest-index ones, up to kBucketExamples
 };
 inline constexpr std::size_t kBucketExamples = 3;

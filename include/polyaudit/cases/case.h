@@ -59,6 +59,24 @@ std::vector<double> case_coordinates(const Case& c);
 /// Significant bits of a double's mantissa (0 for zero, 1 for powers of two).
 int significant_bits(double d);
 
+/// The vertices of a case's polygon, or of every cell of a cells case.
+std::size_t vertex_count(const Case& c);
+
+/// How big a case is to a reader: the one measure behind a bucket's
+/// smallest example, the size a witness is printed with, and the
+/// minimizer's "simpler".
+struct CaseMeasure {
+  std::size_t vertices = 0;  ///< vertex_count
+  long bits = 0;             ///< significant bits, summed over case_coordinates
+  int max_bits = 0;          ///< the most of any of them
+  long transform_bits = 0;   ///< summed over an affine transform's entries (a transform kind's)
+  int transform_max_bits = 0;
+  long total_exponent = 0;  ///< |binary exponent|, summed over every nonzero coordinate and entry
+  /// A bucket's smallest example: fewest vertices, then fewest bits.
+  std::pair<std::size_t, long> weight() const { return {vertices, bits}; }
+};
+CaseMeasure measure_case(const Case& c);
+
 /// Bitwise equality (distinguishes -0.0 from +0.0), used by round-trip checks.
 bool bitwise_equal(const Case& a, const Case& b);
 

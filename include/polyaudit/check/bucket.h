@@ -100,8 +100,4 @@ nlohmann::json bucket_key_json(const BucketKey& key);
 /// What is shared as JSON: degeneracy, traits, case_classes (names).
 nlohmann::json shared_json(const Shared& s);
 
-/// The size a bucket's smallest example is chosen by: vertices, then the
-/// sum of significant bits of every coordinate.
-std::pair<std::size_t, long> case_weight(const Case& c);
-
 }  // namespace polyaudit
