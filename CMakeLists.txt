@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(polyaudit VERSION 0.1.0 LANGUAGES C CXX)
+# Position-independent throughout: the stages also go into the shared API library
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -173,6 +175,22 @@ target_link_libraries(pa_cli PUBLIC pa_corpus pa_pipeline CLI11::CLI11)
 add_executable(polyaudit src/cli/main.cc)
 target_link_libraries(polyaudit PRIVATE pa_cli)
 
+# The C++ API (include/polyaudit/audit.h): one shared library with every
+# stage inside and only the API exported. It serves plugin calls through the
+# polyaudit executable, whose path its users get as POLYAUDIT_EXECUTABLE_PATH.
+add_library(polyaudit_api SHARED src/pipeline/audit.cc)
+target_link_libraries(polyaudit_api PRIVATE pa_pipeline)
+target_link_options(polyaudit_api PRIVATE -Wl,--exclude-libs,ALL)
+target_compile_features(polyaudit_api INTERFACE cxx_std_17)
+target_include_directories(polyaudit_api INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                   $<INSTALL_INTERFACE:include>)
+target_compile_definitions(polyaudit_api INTERFACE
+  $<BUILD_INTERFACE:POLYAUDIT_EXECUTABLE_PATH="$<TARGET_FILE:polyaudit>">
+  $<INSTALL_INTERFACE:POLYAUDIT_EXECUTABLE_PATH="$<INSTALL_PREFIX>/bin/polyaudit">)
+set_target_properties(polyaudit_api PROPERTIES OUTPUT_NAME polyaudit EXPORT_NAME polyaudit CXX_VISIBILITY_PRESET hidden
+                                               VISIBILITY_INLINES_HIDDEN ON VERSION ${PROJECT_VERSION})
+add_library(polyaudit::polyaudit ALIAS polyaudit_api)
+
 # Example plugins (the C ABI of include/polyaudit/plugin.h) and a custom audit binary
 foreach(example point_crossing ray_moller bary_cramer multipolygon)
   add_library(example_${example} MODULE examples/plugins/${example}.c)
@@ -186,7 +204,11 @@ set_target_properties(example_mine PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECT
 target_include_directories(example_mine PRIVATE include)
 add_executable(custom_audit examples/custom_audit/custom_audit.cc)
 set_target_properties(custom_audit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
-target_link_libraries(custom_audit PRIVATE pa_cli)
+target_link_libraries(custom_audit PRIVATE polyaudit::polyaudit)
+add_library(example_custom_audit_mine MODULE examples/custom_audit/mine.c)
+set_target_properties(example_custom_audit_mine PROPERTIES PREFIX "lib" OUTPUT_NAME mine_halfspace
+                                                           LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
+target_link_libraries(example_custom_audit_mine PRIVATE polyaudit::plugin)
 
 add_subdirectory(fuzz)
 
@@ -205,9 +227,10 @@ target_include_directories(polyaudit_plugin_abi INTERFACE $<BUILD_INTERFACE:${PR
                                                           $<INSTALL_INTERFACE:include>)
 set_target_properties(polyaudit_plugin_abi PROPERTIES EXPORT_NAME plugin)
 add_library(polyaudit::plugin ALIAS polyaudit_plugin_abi)
-set_target_properties(polyaudit PROPERTIES EXPORT_NAME cli)  # polyaudit::polyaudit: kept for the C++ library
-install(TARGETS polyaudit polyaudit_plugin_abi EXPORT polyauditTargets RUNTIME DESTINATION bin)
-install(FILES include/polyaudit/plugin.h DESTINATION include/polyaudit)
+set_target_properties(polyaudit PROPERTIES EXPORT_NAME cli)
+install(TARGETS polyaudit polyaudit_plugin_abi polyaudit_api EXPORT polyauditTargets RUNTIME DESTINATION bin
+        LIBRARY DESTINATION lib)
+install(FILES include/polyaudit/plugin.h include/polyaudit/audit.h DESTINATION include/polyaudit)
 install(EXPORT polyauditTargets NAMESPACE polyaudit:: DESTINATION lib/cmake/polyaudit)
 include(CMakePackageConfigHelpers)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/polyauditConfigVersion.cmake COMPATIBILITY SameMajorVersion)

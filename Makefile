@@ -70,7 +70,7 @@ ASAN_RUN = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_er
 # campaign and minimizer suites, and the plugin and durability end-to-end
 # tests (their campaigns run over threads, with plugin children).
 TSAN := -fsanitize=thread -fno-omit-frame-pointer
-TSAN_TARGETS := polyaudit polyaudit_thread_tests test_misbehaving test_contracts custom_audit \
+TSAN_TARGETS := polyaudit polyaudit_thread_tests test_misbehaving test_contracts custom_audit example_custom_audit_mine \
                 example_point_crossing example_ray_moller example_bary_cramer example_multipolygon example_mine
 test-tsan: deps
 	@[ -f $(TSAN_BUILD)/CMakeCache.txt ] || cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(ASSERTS) -DPOLYAUDIT_WERROR=$(WERROR) \

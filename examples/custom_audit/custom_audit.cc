@@ -1,33 +1,32 @@
-// A custom audit binary: link your implementation, register it, and get the
-// whole polyaudit command line with it in the table (audit, fuzz, corpus...).
-//   ./custom_audit audit --impl 'mine/*'
-#include "commands.h"
-#include "polyaudit/impl/registry.h"
+// A program that audits its own code through polyaudit's C++ API alone
+// (<polyaudit/audit.h>, linked as polyaudit::polyaudit): the test lives in
+// a plugin library (mine.c, the C ABI of <polyaudit/plugin.h>), the audit
+// runs in-process, and the program reads the buckets off the report.
+//   ./custom_audit build/examples/libmine_halfspace.so [CASES]
+#include <cstdio>
+#include <string>
 
-namespace {
-
-/// Your inside test: here, the half-space test with a (bad) absolute epsilon.
-polyaudit::Side my_inside(const polyaudit::Polygon2& poly, polyaudit::Point2 q, polyaudit::Scratch&) {
-  bool neg = false, pos = false;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const auto a = poly[i], b = poly[(i + 1) % poly.size()];
-    const double s = (b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x);
-    neg |= s < -1e-12;
-    pos |= s > 1e-12;
-  }
-  return neg && pos ? polyaudit::Side::outside : polyaudit::Side::inside;
-}
-
-}  // namespace
+#include <polyaudit/audit.h>
 
 int main(int argc, char** argv) {
-  polyaudit::Impl mine;
-  mine.name = "mine/halfspace-eps";
-  mine.algorithm = "mine";
-  mine.summary = "half-space test with |s| <= 1e-12 as zero";
-  mine.kinds = {polyaudit::Kind::point_in_convex_polygon, polyaudit::Kind::point_in_triangle};
-  mine.policy = polyaudit::Policy::closed;
-  mine.point = my_inside;
-  polyaudit::register_implementation(mine);
-  return polyaudit::cli::run(argc, argv);
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s PLUGIN_LIBRARY [CASES]\n", argv[0]);
+    return 2;
+  }
+  polyaudit::AuditRequest rq;
+  rq.plugins = {std::string(argv[1]) + ":halfspace_eps"};
+  rq.cases = argc > 2 ? std::stoull(argv[2]) : 20000;
+  rq.seed = 1;
+  const polyaudit::AuditReport r = polyaudit::audit(rq);
+  if (r.status != polyaudit::AuditReport::Status::ok) {
+    std::fprintf(stderr, "custom_audit: %s\n", r.error.c_str());
+    return r.exit_code();
+  }
+  for (const polyaudit::AuditTarget& t : r.targets)
+    std::printf("%s on %s: %llu cases, %llu mismatches\n", t.implementation.c_str(), t.test.c_str(),
+                static_cast<unsigned long long>(t.cases), static_cast<unsigned long long>(t.mismatches));
+  for (const polyaudit::AuditBucket& b : r.buckets)
+    std::printf("  bucket %s x%llu  %s  witness %s %s\n", b.id.c_str(), static_cast<unsigned long long>(b.count),
+                b.label.c_str(), b.witness.token.c_str(), b.witness.case_json.c_str());
+  return r.exit_code();
 }

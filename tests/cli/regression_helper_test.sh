@@ -28,7 +28,18 @@ expect ctest-fails 8 'replay: .*/regression/corpus/point-in-triangle/[0-9a-f]+\.
 # Installed into a prefix: the package gives the plugin's include directory,
 # the command and the helper; nothing else is named on the command line
 check install cmake --install "$BUILT" --prefix "$PWD/prefix"
-expect installed-files 0 'polyauditConfig.cmake' -- ls prefix/lib/cmake/polyaudit prefix/bin/polyaudit prefix/include/polyaudit/plugin.h
+expect installed-files 0 'polyauditConfig.cmake' -- ls prefix/lib/cmake/polyaudit prefix/bin/polyaudit prefix/include/polyaudit/plugin.h \
+  prefix/include/polyaudit/audit.h prefix/lib/libpolyaudit.so
+# include/ holds only what is installed: the C ABI and the C++ API
+expect installed-headers 0 '^2$' -- sh -c 'find prefix/include -type f | wc -l'
+# The C++ API from the prefix alone: examples/custom_audit audits its plugin in-process
+cp -r "$SRC/examples/custom_audit" custom_audit
+check custom-configure cmake -S custom_audit -B build/custom -DCMAKE_PREFIX_PATH="$PWD/prefix"
+check custom-build cmake --build build/custom
+expect custom-audit 1 'plugin:mine-halfspace-eps on point-in-convex-polygon: 2000 cases, [1-9][0-9]* mismatches' -- \
+  build/custom/custom_audit build/custom/libmine_halfspace.so 2000
+expect custom-audit-server 1 'witness g2:1:[0-9]+:point-in-convex-polygon' -- \
+  env PATH=/nonexistent build/custom/custom_audit build/custom/libmine_halfspace.so 2000
 expect find-package 0 'polyaudit: the installed package in .*/prefix/lib/cmake/polyaudit' -- \
   cmake -S regression -B build/installed -DCMAKE_PREFIX_PATH="$PWD/prefix"
 check build-installed cmake --build build/installed
