@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """The tree's one-way imports, checked: each stage of src/ and
 include/polyaudit/ includes only the stages before it (ARCHITECTURE.md),
-nothing outside src/cli includes a cli header, and only src/oracle includes
-CGAL. Exits 1 naming each file that breaks a rule."""
+nothing outside src/cli includes a cli header, only src/oracle includes
+CGAL, and the installed headers (the C ABI plugin.h, the C++ API audit.h)
+include nothing of ours. Exits 1 naming each file that breaks a rule."""
 import pathlib
 import re
 import sys
@@ -10,12 +11,13 @@ import sys
 ORDER = ["io", "geom", "kinds", "cases", "generate", "impl", "oracle", "plugin_host", "check", "campaign", "report",
          "minimize", "corpus", "pipeline", "cli"]
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+PUBLIC = ["plugin.h", "audit.h"]  # include/polyaudit/: installed, standalone
 
 
 def area_of(path):
     parts = path.relative_to(ROOT).parts
     if parts[0] == "include":
-        return None if parts[2] == "plugin.h" else parts[2]  # plugin.h: the C ABI, includes nothing of ours
+        return None if parts[2] in PUBLIC else parts[2]
     return parts[1]
 
 
@@ -25,9 +27,11 @@ def main():
     files += list((ROOT / "include" / "polyaudit").rglob("*.h"))
     for path in files:
         area = area_of(path)
+        text = path.read_text()
+        if area is None and re.search(r'#include [<"]polyaudit/', text):
+            bad.append(f"{path.relative_to(ROOT)}: an installed header includes one of ours")
         if area is None or path.name == "build_info.h.in":
             continue
-        text = path.read_text()
         rank = ORDER.index(area)
         for used in re.findall(r'#include "polyaudit/([a-z_]+)/', text):
             if ORDER.index(used) > rank:
