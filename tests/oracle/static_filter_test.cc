@@ -25,11 +25,18 @@ struct Tally {
   }
 };
 
+// Only finite points are asked: a rounded construction below may overflow,
+// and an exact predicate has no answer for an infinity (CGAL asserts so).
+bool finite(Point2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+bool finite(Point3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
 void check2(Tally& t, Point2 a, Point2 b, Point2 c) {
+  if (!finite(a) || !finite(b) || !finite(c)) return;
   t.check(orientation(PredicateEngine::filtered, a, b, c), orientation(PredicateEngine::epick, a, b, c),
           filter_only(a, b, c));
 }
 void check3(Tally& t, Point3 a, Point3 b, Point3 c, Point3 d) {
+  if (!finite(a) || !finite(b) || !finite(c) || !finite(d)) return;
   t.check(orientation(PredicateEngine::filtered, a, b, c, d), orientation(PredicateEngine::epick, a, b, c, d),
           filter_only(a, b, c, d));
 }
