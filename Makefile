@@ -10,7 +10,6 @@ SUDO  := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 ASAN_BUILD ?= build-asan
 TSAN_BUILD ?= build-tsan
-COV_BUILD  ?= build-cov
 FUZZ_SECONDS ?= 20
 # GCC warns maybe-uninitialized falsely inside <regex> and <functional> under
 # ASan (its manual says sanitizers cause such false positives): a warning
@@ -49,12 +48,15 @@ audit: build
 test: build
 	cd $(BUILD) && ctest --no-tests=error --output-on-failure -j $(JOBS)
 
-# The whole Boost.Test suite under AddressSanitizer and UBSan, in its own build directory.
+# The whole Boost.Test suite under AddressSanitizer and UBSan, in its own
+# build directory, instrumented for line coverage too (gcov: `make coverage`
+# reads what this run leaves).
 test-asan: deps
 	@[ -f $(ASAN_BUILD)/CMakeCache.txt ] || cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(ASSERTS) -DPOLYAUDIT_WERROR=$(WERROR) \
-	  -DCMAKE_CXX_FLAGS="$(SANITIZE)" -DCMAKE_C_FLAGS="$(SANITIZE)" \
-	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" -DCMAKE_MODULE_LINKER_FLAGS="$(SANITIZE)"
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE) --coverage" -DCMAKE_C_FLAGS="$(SANITIZE) --coverage" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE) --coverage" -DCMAKE_MODULE_LINKER_FLAGS="$(SANITIZE) --coverage"
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target polyaudit_tests
+	@find $(ASAN_BUILD) -name '*.gcda' -delete
 	@$(ASAN_RUN) --run_test=oracle > $(ASAN_BUILD)/oracle.log 2>&1 & oracle=$$!; \
 	$(ASAN_RUN) --run_test='!oracle' > $(ASAN_BUILD)/others.log 2>&1; others=$$?; \
 	wait $$oracle; oracle=$$?; cat $(ASAN_BUILD)/others.log $(ASAN_BUILD)/oracle.log; \
@@ -65,6 +67,15 @@ ASAN_RUN = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_er
 
 # (Under the sanitizers the lazy-against-full agreement test runs 40 000 cases
 # per kind instead of 10^6: ten times slower, and `make test` runs the full count.)
+
+# Line coverage of src/ (and the headers of include/) by the Boost.Test
+# suite, from the ASan+UBSan run above (gcovr, from Debian): the summary is
+# printed and kept in $(ASAN_BUILD)/coverage.txt (per file) and
+# coverage-summary.json. CI runs this target in place of test-asan.
+coverage: test-asan
+	$(call install_missing,gcovr)
+	gcovr --root . --object-directory $(ASAN_BUILD) --filter 'src/' --filter 'include/' -j $(JOBS) \
+	  --txt $(ASAN_BUILD)/coverage.txt --json-summary $(ASAN_BUILD)/coverage-summary.json --print-summary
 
 # The threaded parts under ThreadSanitizer, in their own build directory: the
 # campaign and minimizer suites, and the plugin and durability end-to-end
@@ -82,22 +93,6 @@ test-tsan: deps
 	  $(TSAN_BUILD)/polyaudit $(TSAN_BUILD)/examples $(TSAN_BUILD)/tests/libtest_misbehaving.so \
 	  $(TSAN_BUILD)/examples/custom_audit $(TSAN_BUILD)/tests/libtest_contracts.so
 	TSAN_OPTIONS=halt_on_error=1 DURABILITY_CASES=3000 tests/cli/durability_test.sh $(TSAN_BUILD)/polyaudit
-
-# Line coverage of src/ by the test suite (gcovr, from Debian): an
-# instrumented build of its own, every ctest entry (the agreement test at
-# 40 000 cases per kind, as under the sanitizers), then the summary, kept in
-# $(COV_BUILD)/coverage.txt (per file) and coverage-summary.json.
-COVERAGE := --coverage
-coverage: deps
-	$(call install_missing,gcovr)
-	@[ -f $(COV_BUILD)/CMakeCache.txt ] || cmake -S . -B $(COV_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYAUDIT_WERROR=$(WERROR) \
-	  -DCMAKE_CXX_FLAGS="$(COVERAGE)" -DCMAKE_C_FLAGS="$(COVERAGE)" \
-	  -DCMAKE_EXE_LINKER_FLAGS="$(COVERAGE)" -DCMAKE_MODULE_LINKER_FLAGS="$(COVERAGE)"
-	cmake --build $(COV_BUILD) -j $(JOBS)
-	find $(COV_BUILD) -name '*.gcda' -delete
-	cd $(COV_BUILD) && POLYAUDIT_AGREEMENT_CASES=40000 ctest --no-tests=error --output-on-failure -j $(JOBS)
-	gcovr --root . --object-directory $(COV_BUILD) --filter 'src/' --filter 'include/' -j $(JOBS) \
-	  --txt $(COV_BUILD)/coverage.txt --json-summary $(COV_BUILD)/coverage-summary.json --print-summary
 
 # Static analysis of src/, tests/ and the benchmark with the project's
 # .clang-tidy (any finding fails). The benchmark's library is installed so
@@ -141,4 +136,4 @@ bench: deps
 	./$(BUILD)/polyaudit_bench --json $(BUILD)/bench.json
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD) $(COV_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)
