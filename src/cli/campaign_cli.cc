@@ -190,12 +190,6 @@ void print_progress(const Progress& p, const CampaignOptions& opt) {
 
 }  // namespace
 
-std::string self_executable() {
-  char buf[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  return n > 0 ? std::string(buf, std::size_t(n)) : std::string("polyaudit");
-}
-
 void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_option("--impl", f.impls, "implementation name or glob (repeatable)");
   add_plugin_options(sub, f.plugin, false);

@@ -37,9 +37,6 @@ struct CampaignFlags {
 /// Registers the options common to audit and fuzz on `sub`.
 void add_campaign_options(CLI::App* sub, CampaignFlags& f);
 
-/// The path of this executable (it also serves plugin calls).
-std::string self_executable();
-
 /// Runs a campaign from parsed flags: prints the table, writes log and report.
 ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz);
 

@@ -2,8 +2,6 @@
 // run_audit, and the report read off the same JSON `--report` writes.
 #include "polyaudit/audit.h"
 
-#include <unistd.h>
-
 #include <thread>
 
 #include <fmt/format.h>
@@ -25,12 +23,6 @@ bool parse_field(const std::string& text, const char* field, Parse parse, std::o
   return bool(*out);
 }
 
-std::string current_executable() {
-  char buf[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  return n > 0 ? std::string(buf, std::size_t(n)) : std::string();
-}
-
 bool to_run_request(const AuditRequest& a, RunRequest* rq, std::string* err) {
   std::optional<Kind> kind;
   if (!parse_field(a.test, "test", parse_kind, &kind, err)) return false;
@@ -47,7 +39,7 @@ bool to_run_request(const AuditRequest& a, RunRequest* rq, std::string* err) {
   if (!a.domain.empty()) p.domain = a.domain == "any" ? "" : a.domain;
   p.timeout_ms = a.timeout_ms;
   p.memory_mb = a.plugin_memory_mb;
-  p.server = a.executable.empty() ? current_executable() : a.executable;
+  p.server = a.executable.empty() ? self_executable() : a.executable;
   CampaignOptions& opt = rq->campaign;
   opt.seed = a.seed, opt.cases = a.cases, opt.seconds = a.seconds;
   opt.jobs = a.jobs > 0 ? a.jobs : int(std::max(1u, std::thread::hardware_concurrency()));

@@ -1,5 +1,7 @@
 #include "polyaudit/pipeline/plugins.h"
 
+#include <unistd.h>
+
 #include <cmath>
 
 #include <fmt/format.h>
@@ -91,6 +93,12 @@ std::string entry_name(const PluginSpec& spec, const PluginEntry& e) {
 }
 
 }  // namespace
+
+std::string self_executable() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  return n > 0 ? std::string(buf, std::size_t(n)) : std::string("polyaudit");
+}
 
 std::optional<bool> parse_scalar(std::string_view s) {
   if (s == "float") return true;

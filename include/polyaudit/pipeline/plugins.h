@@ -31,6 +31,10 @@ struct PluginRequest {
   bool probe = true;
 };
 
+/// This process's executable (/proc/self/exe): the server of plugin calls
+/// when the caller is polyaudit itself.
+std::string self_executable();
+
 /// "float" -> true, "double" -> false (a plugin's scalar), else nullopt.
 std::optional<bool> parse_scalar(std::string_view s);
 
