@@ -10,6 +10,7 @@ SUDO  := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 ASAN_BUILD ?= build-asan
 TSAN_BUILD ?= build-tsan
+COVERAGE_BUILD ?= build-coverage
 FUZZ_SECONDS ?= 20
 # GCC warns maybe-uninitialized falsely inside <regex> and <functional> under
 # ASan (its manual says sanitizers cause such false positives): a warning
@@ -49,33 +50,41 @@ test: build
 	cd $(BUILD) && ctest --no-tests=error --output-on-failure -j $(JOBS)
 
 # The whole Boost.Test suite under AddressSanitizer and UBSan, in its own
-# build directory, instrumented for line coverage too (gcov: `make coverage`
-# reads what this run leaves).
+# build directory. The oracle suite is the long one: it runs beside the
+# others, one core each.
 test-asan: deps
 	@[ -f $(ASAN_BUILD)/CMakeCache.txt ] || cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(ASSERTS) -DPOLYAUDIT_WERROR=$(WERROR) \
-	  -DCMAKE_CXX_FLAGS="$(SANITIZE) --coverage" -DCMAKE_C_FLAGS="$(SANITIZE) --coverage" \
-	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE) --coverage" -DCMAKE_MODULE_LINKER_FLAGS="$(SANITIZE) --coverage"
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE)" -DCMAKE_C_FLAGS="$(SANITIZE)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" -DCMAKE_MODULE_LINKER_FLAGS="$(SANITIZE)"
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target polyaudit_tests
-	@find $(ASAN_BUILD) -name '*.gcda' -delete
-	@$(ASAN_RUN) --run_test=oracle > $(ASAN_BUILD)/oracle.log 2>&1 & oracle=$$!; \
-	$(ASAN_RUN) --run_test='!oracle' > $(ASAN_BUILD)/others.log 2>&1; others=$$?; \
-	wait $$oracle; oracle=$$?; cat $(ASAN_BUILD)/others.log $(ASAN_BUILD)/oracle.log; \
-	echo "ASan: oracle suite exit $$oracle, the other suites exit $$others"; [ $$oracle -eq 0 ] && [ $$others -eq 0 ]
-# The oracle suite is the long one: it runs beside the others, one core each.
-ASAN_RUN = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  POLYAUDIT_AGREEMENT_CASES=40000 $(ASAN_BUILD)/tests/polyaudit_tests
+	$(call run_suite_in_two,$(ASAN_BUILD),ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1)
 
-# (Under the sanitizers the lazy-against-full agreement test runs 40 000 cases
-# per kind instead of 10^6: ten times slower, and `make test` runs the full count.)
+# Runs the Boost.Test suite of build $(1) with environment $(2): the oracle
+# suite beside the others, one core each. Under the sanitizers and gcov the
+# lazy-against-full agreement test runs 40 000 cases per kind instead of 10^6
+# (ten times slower; `make test` runs the full count).
+define run_suite_in_two
+	@$(2) POLYAUDIT_AGREEMENT_CASES=40000 $(1)/tests/polyaudit_tests --run_test=oracle > $(1)/oracle.log 2>&1 & oracle=$$!; \
+	$(2) POLYAUDIT_AGREEMENT_CASES=40000 $(1)/tests/polyaudit_tests --run_test='!oracle' > $(1)/others.log 2>&1; others=$$?; \
+	wait $$oracle; oracle=$$?; cat $(1)/others.log $(1)/oracle.log; \
+	echo "$(1): oracle suite exit $$oracle, the other suites exit $$others"; [ $$oracle -eq 0 ] && [ $$others -eq 0 ]
+endef
 
 # Line coverage of src/ (and the headers of include/) by the Boost.Test
-# suite, from the ASan+UBSan run above (gcovr, from Debian): the summary is
-# printed and kept in $(ASAN_BUILD)/coverage.txt (per file) and
-# coverage-summary.json. CI runs this target in place of test-asan.
-coverage: test-asan
+# suite (gcov, read by Debian's gcovr), in its own build directory with
+# assert() kept: the summary is printed and kept in $(COVERAGE_BUILD)/
+# coverage.txt (per file) and coverage-summary.json. Not run by CI, whose
+# time it would push past its budget.
+coverage: deps
 	$(call install_missing,gcovr)
-	gcovr --root . --object-directory $(ASAN_BUILD) --filter 'src/' --filter 'include/' -j $(JOBS) \
-	  --txt $(ASAN_BUILD)/coverage.txt --json-summary $(ASAN_BUILD)/coverage-summary.json --print-summary
+	@[ -f $(COVERAGE_BUILD)/CMakeCache.txt ] || cmake -S . -B $(COVERAGE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DPOLYAUDIT_WERROR=$(WERROR) \
+	  -DCMAKE_CXX_FLAGS=--coverage -DCMAKE_C_FLAGS=--coverage -DCMAKE_EXE_LINKER_FLAGS=--coverage -DCMAKE_MODULE_LINKER_FLAGS=--coverage
+	cmake --build $(COVERAGE_BUILD) -j $(JOBS) --target polyaudit_tests
+	@find $(COVERAGE_BUILD) -name '*.gcda' -delete
+	$(call run_suite_in_two,$(COVERAGE_BUILD),)
+	gcovr --root . --object-directory $(COVERAGE_BUILD) --filter 'src/' --filter 'include/' --gcov-ignore-parse-errors \
+	  --txt $(COVERAGE_BUILD)/coverage.txt --json-summary $(COVERAGE_BUILD)/coverage-summary.json --print-summary
 
 # The threaded parts under ThreadSanitizer, in their own build directory: the
 # campaign and minimizer suites, and the plugin and durability end-to-end
@@ -136,4 +145,4 @@ bench: deps
 	./$(BUILD)/polyaudit_bench --json $(BUILD)/bench.json
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD) $(COVERAGE_BUILD)

@@ -23,15 +23,8 @@ jobs:
         run: make test
       - name: clang-tidy
         run: make tidy
-      - name: ASan + UBSan, with line coverage
-        run: make coverage
-      - name: keep the coverage summary
-        uses: actions/upload-artifact@v4
-        with:
-          name: coverage
-          path: |
-            build-asan/coverage.txt
-            build-asan/coverage-summary.json
+      - name: ASan + UBSan
+        run: make test-asan
       - name: ThreadSanitizer
         run: make test-tsan
       - name: libFuzzer through .clusterfuzzlite/build.sh
