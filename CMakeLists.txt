@@ -46,7 +46,7 @@ configure_file(src/build_info.h.in ${CMAKE_BINARY_DIR}/generated/polyaudit/build
 
 # Whole files in and out (the one reader and the one atomic writer).
 add_library(pa_io STATIC src/io/text_file.cc)
-target_include_directories(pa_io PUBLIC include)
+target_include_directories(pa_io PUBLIC include src)
 target_link_libraries(pa_io PUBLIC fmt::fmt)
 
 # Stage 1: geometry and the case format (no CGAL).
@@ -58,7 +58,7 @@ add_library(pa_cases STATIC
   src/cases/hexfloat.cc
   src/cases/json_text.cc
   src/cases/case_json.cc)
-target_include_directories(pa_cases PUBLIC include ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(pa_cases PUBLIC include src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(pa_cases PUBLIC pa_io fmt::fmt nlohmann_json::nlohmann_json)
 
 # Stage 2: implementations under test, in float/double (strict) and double/FMA.
@@ -151,6 +151,7 @@ target_link_libraries(pa_corpus PUBLIC pa_report pa_minimize)
 # The whole run of audit and fuzz: every stage in order, within one budget.
 add_library(pa_pipeline STATIC
   src/pipeline/plugins.cc
+  src/pipeline/request.cc
   src/pipeline/run.cc
   src/pipeline/recorder.cc)
 target_link_libraries(pa_pipeline PUBLIC pa_minimize pa_report pa_plugin_host)

@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/corpus/corpus.h"
-#include "polyaudit/report/jsonl.h"
+#include "cases/case_json.h"
+#include "corpus/corpus.h"
+#include "report/jsonl.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

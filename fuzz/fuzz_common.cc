@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <utility>
 
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/check/judge.h"
-#include "polyaudit/generate/byte_decoder.h"
-#include "polyaudit/oracle/oracle.h"
+#include "cases/case_json.h"
+#include "check/judge.h"
+#include "generate/byte_decoder.h"
+#include "oracle/oracle.h"
 
 namespace polyaudit::fuzz {
 namespace {

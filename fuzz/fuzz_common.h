@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "polyaudit/geom/answer.h"
-#include "polyaudit/geom/contract.h"
+#include "geom/answer.h"
+#include "geom/contract.h"
 
 namespace polyaudit::fuzz {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "polyaudit/io/text_file.h"
+#include "io/text_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 

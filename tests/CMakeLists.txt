@@ -25,6 +25,9 @@ add_executable(polyaudit_tests
   report/merge_test.cc
   report/grid_test.cc
   pipeline/recorder_test.cc
+  pipeline/audit_test.cc
+  # the C++ API's one source: in the shared library, its own copy of every stage
+  ${PROJECT_SOURCE_DIR}/src/pipeline/audit.cc
   plugin_host/child_test.cc)
 # The header-only ("included") Boost.Test: linking the shared library as well would
 # give two copies of its statics (a double free at exit, seen under ASan).

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-"""The tree's one-way imports, checked: each stage of src/ and
-include/polyaudit/ includes only the stages before it (ARCHITECTURE.md),
+"""The tree's one-way imports, checked: each stage of src/ (headers beside
+their sources) includes only the stages before it (ARCHITECTURE.md),
 nothing outside src/cli includes a cli header, only src/oracle includes
-CGAL, and the installed headers (the C ABI plugin.h, the C++ API audit.h)
-include nothing of ours. Exits 1 naming each file that breaks a rule."""
+CGAL, include/polyaudit/ holds only the installed headers (the C ABI
+plugin.h, the C++ API audit.h), and they include nothing of ours. Exits 1
+naming each file that breaks a rule."""
 import pathlib
 import re
 import sys
@@ -16,25 +17,31 @@ PUBLIC = ["plugin.h", "audit.h"]  # include/polyaudit/: installed, standalone
 
 def area_of(path):
     parts = path.relative_to(ROOT).parts
-    if parts[0] == "include":
-        return None if parts[2] in PUBLIC else parts[2]
-    return parts[1]
+    return None if parts[0] == "include" else parts[1]
 
 
 def main():
     bad = []
     files = [p for p in (ROOT / "src").rglob("*") if p.suffix in (".cc", ".h")]
-    files += list((ROOT / "include" / "polyaudit").rglob("*.h"))
+    installed = [p for p in (ROOT / "include").rglob("*") if p.is_file()]
+    for path in installed:
+        if path.relative_to(ROOT / "include").as_posix() not in [f"polyaudit/{name}" for name in PUBLIC]:
+            bad.append(f"{path.relative_to(ROOT)}: include/ holds only the installed headers; put it beside its sources")
+    files += installed
     for path in files:
         area = area_of(path)
         text = path.read_text()
-        if area is None and re.search(r'^#include [<"]polyaudit/', text, re.M):
+        if area is None and re.search(r'^#include "', text, re.M):
             bad.append(f"{path.relative_to(ROOT)}: an installed header includes one of ours")
         if area is None or path.name == "build_info.h.in":
             continue
         rank = ORDER.index(area)
-        for used in re.findall(r'#include "polyaudit/([a-z_]+)/', text):
-            if ORDER.index(used) > rank:
+        for used in re.findall(r'#include "([a-z_]+)/', text):
+            if used == "polyaudit":  # the installed headers, and the generated build_info.h
+                continue
+            if used not in ORDER:
+                bad.append(f"{path.relative_to(ROOT)}: includes '{used}/', which is no stage")
+            elif ORDER.index(used) > rank:
                 bad.append(f"{path.relative_to(ROOT)}: stage '{area}' includes the later stage '{used}'")
         if area != "cli" and re.search(r'#include "(commands|campaign_cli)\.h"', text):
             bad.append(f"{path.relative_to(ROOT)}: includes a cli header outside src/cli")

@@ -2,10 +2,10 @@
 // Lets Boost.Test print polyaudit's enums in failure messages.
 #include <ostream>
 
-#include "polyaudit/check/bucket.h"
-#include "polyaudit/geom/answer.h"
-#include "polyaudit/geom/contract.h"
-#include "polyaudit/oracle/truth.h"
+#include "check/bucket.h"
+#include "geom/answer.h"
+#include "geom/contract.h"
+#include "oracle/truth.h"
 
 namespace polyaudit {
 inline std::ostream& operator<<(std::ostream& o, Side s) { return o << name(s); }

@@ -11,6 +11,7 @@
 //
 // The request holds the options of `polyaudit audit` (README, "Command
 // line"), under the same names; the report holds what its JSON report does.
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -49,12 +50,15 @@ struct AuditRequest {
   double seconds = 30;                    ///< --seconds, the whole run's budget when cases is 0
   int jobs = 0;                           ///< --jobs; 0: every core
   bool uniform = false;                   ///< --uniform: the baseline generator
+  std::uint32_t shard = 0, shards = 1;    ///< `fuzz --shard K/N`: this run's share of the cases
   double max_ulps = -1, max_t_ulps = -1;  ///< --max-ulps, --max-t-ulps; < 0: the defaults
 
   bool minimize = true;                              ///< false: --no-minimize
   double minimize_seconds = 2;                       ///< --minimize-seconds per witness
   std::string log;                                   ///< --log FILE.jsonl
   bool log_all = false;                              ///< --log-all
+  bool log_each_signature_once = false;              ///< a log record per signature (as `fuzz` logs)
+  std::size_t log_examples = 8;                      ///< --log-examples: records kept per bucket
   std::string baseline;                              ///< --baseline REPORT.json: which buckets are new
   std::string report, markdown, sarif, junit, html;  ///< --report, --markdown, --sarif, --junit, --html
 };
@@ -106,7 +110,12 @@ struct AuditReport {
   POLYAUDIT_API int exit_code() const;
 };
 
-/// Runs one audit, as `polyaudit audit` does with the same options.
+/// Runs one audit, as `polyaudit audit` does with the same options. A
+/// program may call it again, with the same plugins or others: each call
+/// registers its own plugins and removes them when it returns. While it runs
+/// SIGXFSZ is blocked in the calling thread (and the run's threads), so a
+/// file-size limit fails a write (Status::output_error) instead of killing
+/// the program. Calls must not overlap (one audit at a time per process).
 POLYAUDIT_API AuditReport audit(const AuditRequest& request);
 
 }  // namespace polyaudit

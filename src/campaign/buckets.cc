@@ -2,7 +2,7 @@
 // way whatever order the findings arrive in.
 #include <algorithm>
 
-#include "polyaudit/campaign/campaign.h"
+#include "campaign/campaign.h"
 
 namespace polyaudit {
 

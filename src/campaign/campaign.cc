@@ -1,4 +1,4 @@
-#include "polyaudit/campaign/campaign.h"
+#include "campaign/campaign.h"
 
 #include <cassert>
 #include <chrono>
@@ -7,14 +7,14 @@
 #include <set>
 #include <thread>
 
-#include "polyaudit/check/cells.h"
-#include "polyaudit/check/domain.h"
-#include "polyaudit/check/judge.h"
-#include "polyaudit/check/metamorphic.h"
-#include "polyaudit/generate/generators.h"
-#include "polyaudit/generate/trivial.h"
-#include "polyaudit/oracle/lazy_truth.h"
-#include "polyaudit/oracle/oracle.h"
+#include "check/cells.h"
+#include "check/domain.h"
+#include "check/judge.h"
+#include "check/metamorphic.h"
+#include "generate/generators.h"
+#include "generate/trivial.h"
+#include "oracle/lazy_truth.h"
+#include "oracle/oracle.h"
 
 namespace polyaudit {
 namespace {

@@ -1,4 +1,4 @@
-#include "polyaudit/campaign/checkpoint.h"
+#include "campaign/checkpoint.h"
 
 #include <unistd.h>
 
@@ -7,9 +7,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "polyaudit/cases/json_text.h"
-#include "polyaudit/generate/generators.h"
-#include "polyaudit/io/text_file.h"
+#include "cases/json_text.h"
+#include "generate/generators.h"
+#include "io/text_file.h"
 
 namespace polyaudit {
 namespace {

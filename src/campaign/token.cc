@@ -1,11 +1,11 @@
-#include "polyaudit/campaign/token.h"
+#include "campaign/token.h"
 
 #include <charconv>
 #include <vector>
 
 #include <fmt/format.h>
 
-#include "polyaudit/generate/trivial.h"
+#include "generate/trivial.h"
 
 namespace polyaudit {
 namespace {

@@ -1,4 +1,4 @@
-#include "polyaudit/cases/case.h"
+#include "cases/case.h"
 
 #include <algorithm>
 #include <bit>

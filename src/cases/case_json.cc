@@ -1,4 +1,4 @@
-#include "polyaudit/cases/case_json.h"
+#include "cases/case_json.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 
 #include <fmt/format.h>
 
-#include "polyaudit/cases/hexfloat.h"
-#include "polyaudit/cases/json_text.h"
-#include "polyaudit/io/text_file.h"
+#include "cases/hexfloat.h"
+#include "cases/json_text.h"
+#include "io/text_file.h"
 
 namespace polyaudit {
 namespace {

@@ -1,4 +1,4 @@
-#include "polyaudit/cases/hexfloat.h"
+#include "cases/hexfloat.h"
 
 #include <fmt/format.h>
 #include <fmt/printf.h>

@@ -1,4 +1,4 @@
-#include "polyaudit/cases/json_text.h"
+#include "cases/json_text.h"
 
 #include <algorithm>
 #include <set>

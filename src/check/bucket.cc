@@ -1,4 +1,4 @@
-#include "polyaudit/check/bucket.h"
+#include "check/bucket.h"
 
 #include <algorithm>
 #include <bit>
@@ -7,10 +7,10 @@
 
 #include <fmt/format.h>
 
-#include "polyaudit/generate/case_class.h"
-#include "polyaudit/geom/numerics.h"
-#include "polyaudit/io/text_file.h"
-#include "polyaudit/oracle/predicates.h"
+#include "generate/case_class.h"
+#include "geom/numerics.h"
+#include "io/text_file.h"
+#include "oracle/predicates.h"
 
 namespace polyaudit {
 namespace {

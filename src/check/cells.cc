@@ -1,4 +1,4 @@
-#include "polyaudit/check/cells.h"
+#include "check/cells.h"
 
 #include <algorithm>
 #include <array>
@@ -6,11 +6,11 @@
 #include <optional>
 #include <tuple>
 
-#include "polyaudit/check/domain.h"
-#include "polyaudit/oracle/lazy_truth.h"
-#include "polyaudit/oracle/oracle.h"
-#include "polyaudit/oracle/predicates.h"
-#include "polyaudit/oracle/rational.h"
+#include "check/domain.h"
+#include "oracle/lazy_truth.h"
+#include "oracle/oracle.h"
+#include "oracle/predicates.h"
+#include "oracle/rational.h"
 
 namespace polyaudit {
 namespace {

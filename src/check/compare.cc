@@ -1,4 +1,4 @@
-#include "polyaudit/check/compare.h"
+#include "check/compare.h"
 
 #include <cassert>
 #include <cfloat>
@@ -6,8 +6,8 @@
 #include <limits>
 #include <optional>
 
-#include "polyaudit/geom/numerics.h"
-#include "polyaudit/oracle/oracle.h"
+#include "geom/numerics.h"
+#include "oracle/oracle.h"
 
 namespace polyaudit {
 namespace {

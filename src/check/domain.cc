@@ -1,11 +1,11 @@
-#include "polyaudit/check/domain.h"
+#include "check/domain.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "polyaudit/geom/project.h"
-#include "polyaudit/geom/ring_sweep.h"
-#include "polyaudit/oracle/predicates.h"
+#include "geom/project.h"
+#include "geom/ring_sweep.h"
+#include "oracle/predicates.h"
 
 namespace polyaudit {
 namespace {

@@ -1,9 +1,9 @@
-#include "polyaudit/check/judge.h"
+#include "check/judge.h"
 
-#include "polyaudit/check/cells.h"
-#include "polyaudit/check/domain.h"
-#include "polyaudit/check/metamorphic.h"
-#include "polyaudit/oracle/oracle.h"
+#include "check/cells.h"
+#include "check/domain.h"
+#include "check/metamorphic.h"
+#include "oracle/oracle.h"
 
 namespace polyaudit {
 

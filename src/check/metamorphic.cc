@@ -1,10 +1,10 @@
-#include "polyaudit/check/metamorphic.h"
+#include "check/metamorphic.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "polyaudit/check/domain.h"
-#include "polyaudit/oracle/oracle.h"
+#include "check/domain.h"
+#include "oracle/oracle.h"
 
 namespace polyaudit {
 namespace {

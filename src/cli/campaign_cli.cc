@@ -8,14 +8,13 @@
 #include <filesystem>
 #include <optional>
 #include <string_view>
-#include <thread>
 
 #include <fmt/format.h>
 
-#include "polyaudit/minimize/minimize.h"
-#include "polyaudit/pipeline/run.h"
-#include "polyaudit/plugin_host/plugin_host.h"
-#include "polyaudit/report/report.h"
+#include "minimize/minimize.h"
+#include "pipeline/run.h"
+#include "plugin_host/plugin_host.h"
+#include "report/report.h"
 
 namespace polyaudit::cli {
 namespace {
@@ -90,47 +89,41 @@ bool auto_shard(const std::string& s, std::uint32_t* k, std::uint32_t* n, std::s
   return err->empty();
 }
 
-/// The request of parsed flags; false and *err on a flag that does not parse.
+/// The request of parsed flags (as the C++ API's, converted by the same
+/// run_request_of), then what only the command line knows: the stop flag, the
+/// checkpoint, and a baseline's seed and case count where no flag gives them.
 bool make_request(const CampaignFlags& f, bool is_fuzz, RunRequest* rq, std::string* err) {
-  if (!f.test.empty() && !(rq->kind = parse_kind(f.test))) *err = fmt::format("--test: unknown kind '{}'", f.test);
-  CampaignOptions& opt = rq->campaign;
+  AuditRequest a;
   std::string from;
   if (f.shard.rfind("auto", 0) == 0) {
-    if (auto_shard(f.shard, &opt.shard, &opt.shards, &from, err))
-      fmt::print(stderr, "polyaudit: shard {}/{} from {}\n", opt.shard, opt.shards, from);
+    if (auto_shard(f.shard, &a.shard, &a.shards, &from, err))
+      fmt::print(stderr, "polyaudit: shard {}/{} from {}\n", a.shard, a.shards, from);
     else if (err->empty())
       *err = fmt::format("--shard: expected auto or auto/N with N > 0, got '{}'", f.shard);
-  } else if (!parse_shard(f.shard, &opt.shard, &opt.shards)) {
+  } else if (!parse_shard(f.shard, &a.shard, &a.shards)) {
     *err = fmt::format("--shard: expected K/N with 0 <= K < N, or auto[/N], got '{}'", f.shard);
   }
-  // A threshold for answers the kind does not give is a mistake, not a no-op
-  if (rq->kind && f.max_t_ulps >= 0 && !is_ray_kind(*rq->kind))
-    *err = fmt::format("--max-t-ulps applies to ray kinds, not to '{}'", f.test);
-  if (rq->kind && f.max_ulps >= 0 && !is_barycentric_kind(*rq->kind))
-    *err = fmt::format("--max-ulps applies to barycentric kinds, not to '{}'", f.test);
-  if (!err->empty() || !make_plugin_request(f.plugin, rq->kind, &rq->plugins, err)) return false;
-  rq->impl_globs = f.impls;
-  opt.seed = f.seed;
-  opt.seconds = f.seconds;
-  opt.cases = f.cases;
-  opt.jobs = f.jobs > 0 ? f.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
-  if (f.max_ulps >= 0) opt.compare.max_ulps = f.max_ulps;
-  if (f.max_t_ulps >= 0) opt.compare.max_t_ulps = f.max_t_ulps;
-  opt.uniform_inputs = f.uniform;
-  opt.stop = &g_stop;
-  rq->minimize = !f.no_minimize;
-  rq->minimize_seconds = f.minimize_seconds;
-  rq->log = f.log;
-  rq->log_each_signature_once = f.dedup;
-  rq->log_all = f.log_all;
-  rq->log_examples = f.log_examples;
-  rq->baseline = f.baseline;
+  if (!err->empty() || !plugin_fields(f.plugin, &a, err)) return false;
+  a.implementations = f.impls;
+  a.test = f.test;
+  a.seed = f.seed, a.cases = f.cases, a.seconds = f.seconds, a.jobs = f.jobs;
+  a.uniform = f.uniform;
+  a.max_ulps = f.max_ulps, a.max_t_ulps = f.max_t_ulps;
+  a.minimize = !f.no_minimize;
+  a.minimize_seconds = f.minimize_seconds;
+  a.log = f.log;
+  a.log_all = f.log_all;
+  a.log_each_signature_once = f.dedup;
+  a.log_examples = f.log_examples;
+  a.baseline = f.baseline;
+  a.report = f.report, a.markdown = f.markdown, a.sarif = f.sarif, a.junit = f.junit, a.html = f.html;
+  if (!run_request_of(a, FieldNames::flags, rq, err)) return false;
+  rq->campaign.stop = &g_stop;
   // A baseline is compared like for like: its seed and case count, unless the command line says otherwise
   rq->seed_from_baseline = !f.baseline.empty() && f.seed_option->count() == 0;
   rq->cases_from_baseline = !f.baseline.empty() && f.seconds_option->count() == 0 && f.cases == 0;
   rq->checkpoint = is_fuzz ? f.checkpoint : "";
   rq->resume = f.resume;
-  rq->outputs = OutputPaths{f.report, f.markdown, f.sarif, f.junit, f.html};
   return true;
 }
 

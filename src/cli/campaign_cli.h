@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "campaign/campaign.h"
 #include "commands.h"
 #include "plugin_flags.h"
-#include "polyaudit/campaign/campaign.h"
 
 namespace polyaudit::cli {
 

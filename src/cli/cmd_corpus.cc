@@ -2,8 +2,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "corpus/maintain.h"
 #include "plugin_flags.h"
-#include "polyaudit/corpus/maintain.h"
 
 namespace polyaudit::cli {
 namespace {

@@ -3,15 +3,15 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "campaign/token.h"
+#include "cases/case_json.h"
+#include "cases/hexfloat.h"
+#include "check/cells.h"
+#include "check/domain.h"
 #include "commands.h"
+#include "impl/registry.h"
+#include "oracle/oracle.h"
 #include "plugin_flags.h"
-#include "polyaudit/campaign/token.h"
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/cases/hexfloat.h"
-#include "polyaudit/check/cells.h"
-#include "polyaudit/check/domain.h"
-#include "polyaudit/impl/registry.h"
-#include "polyaudit/oracle/oracle.h"
 
 namespace polyaudit::cli {
 namespace {

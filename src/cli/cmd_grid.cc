@@ -4,10 +4,10 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "io/text_file.h"
 #include "plugin_flags.h"
-#include "polyaudit/io/text_file.h"
-#include "polyaudit/report/grid.h"
-#include "polyaudit/report/report.h"
+#include "report/grid.h"
+#include "report/report.h"
 
 namespace polyaudit::cli {
 namespace {

@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "impl/registry.h"
 #include "plugin_flags.h"
-#include "polyaudit/impl/registry.h"
 
 namespace polyaudit::cli {
 namespace {

@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "polyaudit/io/text_file.h"
-#include "polyaudit/report/merge.h"
-#include "polyaudit/report/outputs.h"
+#include "io/text_file.h"
+#include "report/merge.h"
+#include "report/outputs.h"
 
 namespace polyaudit::cli {
 

@@ -1,12 +1,12 @@
 // polyaudit minimize FILE: shrink findings to readable witnesses.
 #include <fmt/format.h>
 
+#include "cases/case_json.h"
+#include "check/domain.h"
 #include "commands.h"
+#include "corpus/finding_input.h"
+#include "minimize/minimize.h"
 #include "plugin_flags.h"
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/check/domain.h"
-#include "polyaudit/corpus/finding_input.h"
-#include "polyaudit/minimize/minimize.h"
 
 namespace polyaudit::cli {
 

@@ -1,6 +1,6 @@
 // polyaudit serve-plugin ARGS...: the child side of plugin isolation (internal).
 #include "commands.h"
-#include "polyaudit/plugin_host/plugin_host.h"
+#include "plugin_host/plugin_host.h"
 
 namespace polyaudit::cli {
 

@@ -2,11 +2,11 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "corpus/finding_input.h"
+#include "io/text_file.h"
 #include "plugin_flags.h"
-#include "polyaudit/corpus/finding_input.h"
-#include "polyaudit/io/text_file.h"
-#include "polyaudit/report/report.h"
-#include "polyaudit/report/svg.h"
+#include "report/report.h"
+#include "report/svg.h"
 
 namespace polyaudit::cli {
 

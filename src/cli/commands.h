@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "polyaudit/corpus/finding_input.h"
+#include "corpus/finding_input.h"
 
 namespace polyaudit::cli {
 

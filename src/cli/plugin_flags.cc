@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "campaign_cli.h"
-#include "polyaudit/cases/hexfloat.h"
+#include "cases/hexfloat.h"
 
 namespace polyaudit::cli {
 namespace {
@@ -50,28 +50,20 @@ void add_plugin_options(CLI::App* sub, PluginFlags& f, bool with_test) {
                   "limit each plugin child's address space to MB MiB (RLIMIT_AS); going over it is a crash");
 }
 
-bool make_plugin_request(const PluginFlags& f, std::optional<Kind> kind, PluginRequest* rq, std::string* err) {
-  rq->specs = f.specs;
-  rq->kind = kind;
-  rq->timeout_ms = f.timeout_ms;
-  rq->memory_mb = f.memory_mb;
-  rq->server = self_executable();
+bool plugin_fields(const PluginFlags& f, AuditRequest* a, std::string* err) {
+  a->plugins = f.specs;
+  a->scalar = f.scalar, a->policy = f.policy, a->fill_rule = f.fill_rule, a->domain = f.domain;
+  a->timeout_ms = f.timeout_ms;
+  a->plugin_memory_mb = f.memory_mb;
   if (f.t_min_inclusive && f.t_min_exclusive) *err = "--t-min-inclusive and --t-min-exclusive contradict";
-  if (f.t_min_inclusive || f.t_min_exclusive) rq->t_min_inclusive = f.t_min_inclusive;
-  if (!f.domain.empty()) rq->domain = f.domain == "any" ? "" : f.domain;
-  if (!err->empty() || !parse_flag(f.scalar, "--scalar", parse_scalar, &rq->single, err) ||
-      !parse_flag(f.policy, "--policy", parse_policy, &rq->policy, err) ||
-      !parse_flag(f.fill_rule, "--fill-rule", parse_fill_rule, &rq->fill_rule, err) ||
-      !parse_flag(f.t_min, "--t-min", number, &rq->t_min, err) ||
-      !parse_flag(f.t_max, "--t-max", number, &rq->t_max, err))
-    return false;
-  const bool conventions = rq->single || rq->policy || rq->fill_rule || rq->t_min || rq->t_max || rq->t_min_inclusive ||
-                           rq->domain || f.memory_mb;
-  if (conventions && f.specs.empty())
-    *err =
-        "--scalar, --policy, --fill-rule, --t-*, --domain and --plugin-memory "
-        "describe a plugin: give --plugin too";
-  return err->empty();
+  if (f.t_min_inclusive || f.t_min_exclusive) a->t_min_inclusive = f.t_min_inclusive;
+  return err->empty() && parse_flag(f.t_min, "--t-min", number, &a->t_min, err) &&
+         parse_flag(f.t_max, "--t-max", number, &a->t_max, err);
+}
+
+bool make_plugin_request(const PluginFlags& f, std::optional<Kind> kind, PluginRequest* rq, std::string* err) {
+  AuditRequest a;
+  return plugin_fields(f, &a, err) && plugin_request_of(a, kind, FieldNames::flags, rq, err);
 }
 
 bool load_plugins(const PluginFlags& f, bool probe) {

@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "polyaudit/pipeline/plugins.h"
+#include "pipeline/request.h"
 
 namespace polyaudit::cli {
 
@@ -23,6 +23,10 @@ struct PluginFlags {
 /// Registers the plugin options on `sub`, with --test for the commands that
 /// have none of their own.
 void add_plugin_options(CLI::App* sub, PluginFlags& f, bool with_test);
+
+/// The plugin fields of an audit's request from the flags' text; false and
+/// *err on a t bound that does not parse, or contradicting t-min flags.
+bool plugin_fields(const PluginFlags& f, AuditRequest* a, std::string* err);
 
 /// The request of parsed flags for kind `kind` (--test; none: as each
 /// descriptor says); false and *err on a flag that does not parse.

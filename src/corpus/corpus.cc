@@ -1,16 +1,16 @@
-#include "polyaudit/corpus/corpus.h"
+#include "corpus/corpus.h"
 
 #include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
 
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/check/domain.h"
-#include "polyaudit/impl/registry.h"
-#include "polyaudit/io/text_file.h"
-#include "polyaudit/oracle/oracle.h"
-#include "polyaudit/report/report.h"
+#include "cases/case_json.h"
+#include "check/domain.h"
+#include "impl/registry.h"
+#include "io/text_file.h"
+#include "oracle/oracle.h"
+#include "report/report.h"
 
 namespace polyaudit {
 namespace {

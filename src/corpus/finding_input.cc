@@ -1,9 +1,9 @@
-#include "polyaudit/corpus/finding_input.h"
+#include "corpus/finding_input.h"
 
 #include <fmt/format.h>
 
-#include "polyaudit/cases/json_text.h"
-#include "polyaudit/io/text_file.h"
+#include "cases/json_text.h"
+#include "io/text_file.h"
 
 namespace polyaudit {
 

@@ -1,16 +1,16 @@
-#include "polyaudit/corpus/maintain.h"
+#include "corpus/maintain.h"
 
 #include <filesystem>
 
 #include <fmt/format.h>
 
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/check/judge.h"
-#include "polyaudit/generate/byte_decoder.h"
-#include "polyaudit/io/text_file.h"
-#include "polyaudit/minimize/minimize.h"
-#include "polyaudit/oracle/oracle.h"
-#include "polyaudit/report/report.h"
+#include "cases/case_json.h"
+#include "check/judge.h"
+#include "generate/byte_decoder.h"
+#include "io/text_file.h"
+#include "minimize/minimize.h"
+#include "oracle/oracle.h"
+#include "report/report.h"
 
 namespace polyaudit {
 namespace {

@@ -1,4 +1,4 @@
-#include "polyaudit/generate/byte_decoder.h"
+#include "generate/byte_decoder.h"
 
 #include <bit>
 #include <cfloat>

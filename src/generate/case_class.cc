@@ -1,4 +1,4 @@
-#include "polyaudit/generate/case_class.h"
+#include "generate/case_class.h"
 
 namespace polyaudit {
 

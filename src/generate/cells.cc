@@ -9,7 +9,7 @@
 #include <map>
 #include <set>
 
-#include "polyaudit/generate/generators.h"
+#include "generate/generators.h"
 #include "shapes.h"
 
 namespace polyaudit {

@@ -1,4 +1,4 @@
-#include "polyaudit/generate/generators.h"
+#include "generate/generators.h"
 
 #include <algorithm>
 #include <array>
@@ -8,7 +8,7 @@
 #include <string_view>
 #include <utility>
 
-#include "polyaudit/generate/rng.h"
+#include "generate/rng.h"
 #include "shapes.h"
 
 namespace polyaudit {

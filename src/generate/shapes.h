@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "polyaudit/generate/case_class.h"
-#include "polyaudit/generate/rng.h"
-#include "polyaudit/geom/types.h"
+#include "generate/case_class.h"
+#include "generate/rng.h"
+#include "geom/types.h"
 
 namespace polyaudit::gen {
 

@@ -1,4 +1,4 @@
-#include "polyaudit/generate/trivial.h"
+#include "generate/trivial.h"
 
 #include <cmath>
 

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "polyaudit/generate/generators.h"
-#include "polyaudit/generate/rng.h"
+#include "generate/generators.h"
+#include "generate/rng.h"
 #include "shapes.h"
 
 namespace polyaudit {

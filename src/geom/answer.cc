@@ -1,4 +1,4 @@
-#include "polyaudit/geom/answer.h"
+#include "geom/answer.h"
 
 namespace polyaudit {
 

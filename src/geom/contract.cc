@@ -1,4 +1,4 @@
-#include "polyaudit/geom/contract.h"
+#include "geom/contract.h"
 
 #include <array>
 #include <cerrno>

@@ -4,15 +4,15 @@
 // that lane's namespace, so each lane gets its own instantiations.
 #include <span>
 
-#include "polyaudit/geom/affine.h"
-#include "polyaudit/impl/barycentric.h"
-#include "polyaudit/impl/crossing_number.h"
-#include "polyaudit/impl/halfspace_convex.h"
-#include "polyaudit/impl/moller_trumbore.h"
-#include "polyaudit/impl/ray_plane.h"
-#include "polyaudit/impl/registry.h"
-#include "polyaudit/impl/winding_number.h"
-#include "polyaudit/impl/woop_watertight.h"
+#include "geom/affine.h"
+#include "impl/barycentric.h"
+#include "impl/crossing_number.h"
+#include "impl/halfspace_convex.h"
+#include "impl/moller_trumbore.h"
+#include "impl/ray_plane.h"
+#include "impl/registry.h"
+#include "impl/winding_number.h"
+#include "impl/woop_watertight.h"
 
 namespace polyaudit::impl {
 inline namespace POLYAUDIT_FP_LANE {

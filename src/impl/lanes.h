@@ -2,7 +2,7 @@
 // Private to src/impl: the two lane translation units' entry points.
 #include <vector>
 
-#include "polyaudit/impl/registry.h"
+#include "impl/registry.h"
 
 namespace polyaudit::impl {
 

@@ -1,4 +1,6 @@
-#include "polyaudit/impl/registry.h"
+#include "impl/registry.h"
+
+#include <cassert>
 
 #include <fnmatch.h>
 
@@ -52,6 +54,11 @@ const std::deque<Impl>& registered_impls() { return table(); }
 const Impl& register_implementation(Impl impl) {
   table().push_back(std::move(impl));  // a deque keeps earlier references valid
   return table().back();
+}
+
+void unregister_implementation(const Impl& impl) {
+  assert(!table().empty() && &table().back() == &impl);
+  table().pop_back();  // a deque's pop_back keeps every other reference valid
 }
 
 const Impl* find_impl(std::string_view n) {

@@ -1,4 +1,4 @@
-#include "polyaudit/io/text_file.h"
+#include "io/text_file.h"
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -1,4 +1,4 @@
-#include "polyaudit/kinds/kind_table.h"
+#include "kinds/kind_table.h"
 
 #include <cstdlib>
 #include <deque>

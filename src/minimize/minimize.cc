@@ -1,14 +1,14 @@
-#include "polyaudit/minimize/minimize.h"
+#include "minimize/minimize.h"
 
 #include <algorithm>
 #include <bit>
 #include <chrono>
 #include <cmath>
 
-#include "polyaudit/check/cells.h"
-#include "polyaudit/check/judge.h"
-#include "polyaudit/check/metamorphic.h"
-#include "polyaudit/oracle/oracle.h"
+#include "check/cells.h"
+#include "check/judge.h"
+#include "check/metamorphic.h"
+#include "oracle/oracle.h"
 
 namespace polyaudit {
 namespace {

@@ -1,11 +1,11 @@
-#include "polyaudit/minimize/witnesses.h"
+#include "minimize/witnesses.h"
 
 #include <algorithm>
 #include <atomic>
 #include <thread>
 
-#include "polyaudit/check/cells.h"
-#include "polyaudit/oracle/oracle.h"
+#include "check/cells.h"
+#include "oracle/oracle.h"
 
 namespace polyaudit {
 namespace {

@@ -11,7 +11,7 @@
 #include <CGAL/Polygon_with_holes_2.h>
 
 #include "exact_kernel.h"
-#include "polyaudit/oracle/oracle.h"
+#include "oracle/oracle.h"
 
 namespace polyaudit {
 namespace {

@@ -12,7 +12,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/gmpxx.h>
 
-#include "polyaudit/geom/types.h"
+#include "geom/types.h"
 
 namespace polyaudit::oracle {
 

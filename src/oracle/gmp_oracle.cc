@@ -11,9 +11,9 @@
 #include <fmt/format.h>
 #include <gmpxx.h>
 
-#include "polyaudit/geom/ring_sweep.h"
-#include "polyaudit/oracle/oracle.h"
-#include "polyaudit/oracle/rational.h"
+#include "geom/ring_sweep.h"
+#include "oracle/oracle.h"
+#include "oracle/rational.h"
 
 namespace polyaudit {
 namespace {

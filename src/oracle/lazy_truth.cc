@@ -4,7 +4,7 @@
 // rules are those of cgal_oracle.cc, so that where it decides it is that
 // oracle's answer. Epick's predicates assume round-to-nearest: they run
 // outside the Protect_FPU_rounding blocks, in which only intervals are used.
-#include "polyaudit/oracle/lazy_truth.h"
+#include "oracle/lazy_truth.h"
 
 #include <CGAL/Interval_nt.h>
 
@@ -14,7 +14,7 @@
 #include <limits>
 
 #include "exact_kernel.h"
-#include "polyaudit/oracle/oracle.h"
+#include "oracle/oracle.h"
 
 namespace polyaudit {
 namespace {

@@ -1,7 +1,7 @@
 // The exact predicates for the other stages, and the orientation on each
 // engine (see predicates.h). A CGAL translation unit of its own, so that
 // Epeck is compiled once, here.
-#include "polyaudit/oracle/predicates.h"
+#include "oracle/predicates.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 

@@ -15,7 +15,7 @@
 // and the caller asks CGAL.
 #include <cmath>
 
-#include "polyaudit/geom/types.h"
+#include "geom/types.h"
 
 namespace polyaudit::oracle {
 

@@ -1,7 +1,7 @@
 // Truth helpers shared by both oracles and every later stage. No CGAL here.
 #include <fmt/format.h>
 
-#include "polyaudit/oracle/truth.h"
+#include "oracle/truth.h"
 
 #include <cmath>
 

@@ -1,60 +1,18 @@
-// The C++ API (include/polyaudit/audit.h): the request as RunRequest, one
-// run_audit, and the report read off the same JSON `--report` writes.
+// The C++ API (include/polyaudit/audit.h): the request as the command
+// line's (pipeline/request.h), one run_audit, and the report read off the
+// same JSON `--report` writes.
 #include "polyaudit/audit.h"
 
-#include <thread>
+#include <csignal>
+#include <ctime>
 
-#include <fmt/format.h>
-
-#include "polyaudit/pipeline/run.h"
-#include "polyaudit/report/report.h"
+#include "pipeline/request.h"
+#include "report/report.h"
 
 namespace polyaudit {
 namespace {
 
 using nlohmann::json;
-
-/// *out = parse(text) unless text is empty; false and *err naming the field otherwise.
-template <class T, class Parse>
-bool parse_field(const std::string& text, const char* field, Parse parse, std::optional<T>* out, std::string* err) {
-  if (text.empty()) return true;
-  *out = parse(text);
-  if (!*out) *err = fmt::format("AuditRequest::{}: unknown value '{}'", field, text);
-  return bool(*out);
-}
-
-bool to_run_request(const AuditRequest& a, RunRequest* rq, std::string* err) {
-  std::optional<Kind> kind;
-  if (!parse_field(a.test, "test", parse_kind, &kind, err)) return false;
-  rq->kind = kind;
-  rq->impl_globs = a.implementations;
-  PluginRequest& p = rq->plugins;
-  p.specs = a.plugins;
-  p.kind = kind;
-  if (!parse_field(a.scalar, "scalar", parse_scalar, &p.single, err) ||
-      !parse_field(a.policy, "policy", parse_policy, &p.policy, err) ||
-      !parse_field(a.fill_rule, "fill_rule", parse_fill_rule, &p.fill_rule, err))
-    return false;
-  p.t_min = a.t_min, p.t_max = a.t_max, p.t_min_inclusive = a.t_min_inclusive;
-  if (!a.domain.empty()) p.domain = a.domain == "any" ? "" : a.domain;
-  p.timeout_ms = a.timeout_ms;
-  p.memory_mb = a.plugin_memory_mb;
-  p.server = a.executable.empty() ? self_executable() : a.executable;
-  CampaignOptions& opt = rq->campaign;
-  opt.seed = a.seed, opt.cases = a.cases, opt.seconds = a.seconds;
-  opt.jobs = a.jobs > 0 ? a.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
-  opt.uniform_inputs = a.uniform;
-  if (a.max_ulps >= 0) opt.compare.max_ulps = a.max_ulps;
-  if (a.max_t_ulps >= 0) opt.compare.max_t_ulps = a.max_t_ulps;
-  rq->minimize = a.minimize;
-  rq->minimize_seconds = a.minimize_seconds;
-  rq->log = a.log;
-  rq->log_all = a.log_all;
-  rq->baseline = a.baseline;
-  rq->seed_from_baseline = rq->cases_from_baseline = false;  // the request says what it runs
-  rq->outputs = OutputPaths{a.report, a.markdown, a.sarif, a.junit, a.html};
-  return true;
-}
 
 AuditFinding finding_of(const json& record) {
   AuditFinding f;
@@ -104,6 +62,31 @@ void read_report(const json& j, AuditReport* out) {
   }
 }
 
+/// Blocks SIGXFSZ in the calling thread (and so in every thread the run
+/// starts) while it lives: past a file-size limit a write then fails with
+/// EFBIG, which the run reports as an output error, instead of the signal
+/// killing the user's program. The caller's own disposition is untouched,
+/// and a signal left pending by the run is taken before the mask returns.
+class FileSizeSignalBlocked {
+ public:
+  FileSizeSignalBlocked() {
+    sigemptyset(&xfsz_);
+    sigaddset(&xfsz_, SIGXFSZ);
+    pthread_sigmask(SIG_BLOCK, &xfsz_, &before_);
+  }
+  FileSizeSignalBlocked(const FileSizeSignalBlocked&) = delete;
+  FileSizeSignalBlocked& operator=(const FileSizeSignalBlocked&) = delete;
+  ~FileSizeSignalBlocked() {
+    const timespec now{0, 0};
+    while (sigtimedwait(&xfsz_, nullptr, &now) == SIGXFSZ) {
+    }
+    pthread_sigmask(SIG_SETMASK, &before_, nullptr);
+  }
+
+ private:
+  sigset_t xfsz_{}, before_{};
+};
+
 }  // namespace
 
 int AuditReport::exit_code() const {
@@ -123,10 +106,11 @@ int AuditReport::exit_code() const {
 AuditReport audit(const AuditRequest& request) {
   AuditReport out;
   RunRequest rq;
-  if (!to_run_request(request, &rq, &out.error)) {
+  if (!run_request_of(request, FieldNames::members, &rq, &out.error)) {
     out.status = AuditReport::Status::input_error;
     return out;
   }
+  const FileSizeSignalBlocked blocked;
   const RunOutcome run = run_audit(rq, RunEvents{});
   out.status = status_of(run.status);
   out.error = run.error;

@@ -1,4 +1,4 @@
-#include "polyaudit/pipeline/plugins.h"
+#include "pipeline/plugins.h"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "polyaudit/plugin_host/plugin_host.h"
+#include "plugin_host/plugin_host.h"
 
 namespace polyaudit {
 namespace {
@@ -104,6 +104,10 @@ std::optional<bool> parse_scalar(std::string_view s) {
   if (s == "float") return true;
   if (s == "double") return false;
   return std::nullopt;
+}
+
+PluginRegistrations::~PluginRegistrations() {
+  for (auto it = impls.rbegin(); it != impls.rend(); ++it) unregister_implementation(**it);
 }
 
 bool register_plugins(const PluginRequest& rq, std::vector<const Impl*>* out, std::string* err,

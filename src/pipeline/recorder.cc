@@ -1,4 +1,4 @@
-#include "polyaudit/pipeline/recorder.h"
+#include "pipeline/recorder.h"
 
 #include <unistd.h>
 
@@ -7,9 +7,9 @@
 
 #include <fmt/format.h>
 
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/io/text_file.h"
-#include "polyaudit/report/report.h"
+#include "cases/case_json.h"
+#include "io/text_file.h"
+#include "report/report.h"
 
 namespace polyaudit {
 namespace {

@@ -1,4 +1,4 @@
-#include "polyaudit/pipeline/run.h"
+#include "pipeline/run.h"
 
 #include <unistd.h>
 
@@ -9,10 +9,10 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "polyaudit/minimize/witnesses.h"
-#include "polyaudit/pipeline/recorder.h"
-#include "polyaudit/plugin_host/plugin_host.h"
-#include "polyaudit/report/report.h"
+#include "minimize/witnesses.h"
+#include "pipeline/recorder.h"
+#include "plugin_host/plugin_host.h"
+#include "report/report.h"
 
 namespace polyaudit {
 namespace {
@@ -56,16 +56,18 @@ void settle_baseline_run(const RunRequest& rq, const Baseline& b, const RunEvent
 
 /// Registers the plugins and selects the targets: the --impl selection, with the plugins beside it
 /// (never instead of it) unless --impl names plugins itself.
-bool select(const RunRequest& rq, const RunEvents& ev, std::vector<Target>* targets, std::string* err) {
-  std::vector<const Impl*> plugins;
+bool select(const RunRequest& rq, const RunEvents& ev, RunOutcome* out, std::string* err) {
+  out->plugins = std::make_shared<PluginRegistrations>();
   std::vector<std::string> notices;
-  if (!register_plugins(rq.plugins, &plugins, err, &notices)) return false;
+  if (!register_plugins(rq.plugins, &out->plugins->impls, err, &notices)) return false;
+  std::vector<Target>* targets = &out->targets;
   if (ev.on_notice)
     for (const std::string& n : notices) ev.on_notice(n);
   std::vector<std::string> globs = rq.impl_globs;
   const bool names_plugins =
       std::any_of(globs.begin(), globs.end(), [](const std::string& g) { return g.rfind("plugin:", 0) == 0; });
-  if (!rq.plugins.specs.empty() && !names_plugins) globs.push_back("plugin:*");
+  if (!names_plugins)  // this run's plugins by name (a plugin's name holds no glob character)
+    for (const Impl* impl : out->plugins->impls) globs.push_back(impl->name);
   if (std::string unmatched = unmatched_impl_glob(rq.impl_globs); !unmatched.empty()) return *err = unmatched, false;
   *targets = select_targets(globs, rq.kind ? std::vector<Kind>{*rq.kind} : std::vector<Kind>{});
   if (targets->empty()) *err = "no implementation matches --impl/--test (see `polyaudit list`)";
@@ -111,7 +113,7 @@ RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
     out.baseline.emplace();
     if (!read_baseline(rq.baseline, &*out.baseline, &err)) return fail(RunStatus::input_error, "--baseline: " + err);
   }
-  if (!select(rq, ev, &out.targets, &err)) return fail(RunStatus::input_error, err);
+  if (!select(rq, ev, &out, &err)) return fail(RunStatus::input_error, err);
   CampaignOptions opt = rq.campaign;
   if (out.baseline) settle_baseline_run(rq, *out.baseline, ev, &opt);
   CheckpointState resumed;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "polyaudit/impl/registry.h"
+#include "impl/registry.h"
 #include "wire.h"
 
 namespace polyaudit::plugin_wire {

@@ -1,4 +1,4 @@
-#include "polyaudit/plugin_host/plugin_host.h"
+#include "plugin_host/plugin_host.h"
 
 #include <signal.h>
 #include <sys/resource.h>
@@ -21,11 +21,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cases/hexfloat.h"
 #include "child.h"
-#include "polyaudit/cases/hexfloat.h"
-#include "polyaudit/generate/trivial.h"
-#include "polyaudit/geom/affine.h"
-#include "polyaudit/geom/project.h"
+#include "generate/trivial.h"
+#include "geom/affine.h"
+#include "geom/project.h"
 #include "polyaudit/plugin.h"
 
 namespace polyaudit {
@@ -441,6 +441,10 @@ void enable_plugins(const std::string& server, int timeout_ms, long memory_mb) {
   if (::getrlimit(RLIMIT_NOFILE, &files) == 0 && files.rlim_cur < files.rlim_max) {
     files.rlim_cur = files.rlim_max;
     ::setrlimit(RLIMIT_NOFILE, &files);
+  }
+  {  // a new run's plugins start with no failure of an earlier run's
+    std::lock_guard<std::mutex> lock(g_host_failure_mu);
+    g_host_failure.clear(), g_host_failed = false;
   }
   g_server = server;
   g_timeout_ms = timeout_ms;

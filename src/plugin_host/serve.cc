@@ -17,9 +17,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "polyaudit/cases/hexfloat.h"
+#include "cases/hexfloat.h"
+#include "plugin_host/plugin_host.h"
 #include "polyaudit/plugin.h"
-#include "polyaudit/plugin_host/plugin_host.h"
 #include "wire.h"
 
 namespace polyaudit {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "polyaudit/cases/case.h"
+#include "cases/case.h"
 
 namespace polyaudit::plugin_wire {
 

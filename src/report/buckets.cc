@@ -1,13 +1,13 @@
-#include "polyaudit/report/buckets.h"
+#include "report/buckets.h"
 
 #include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
 
-#include "polyaudit/cases/json_text.h"
-#include "polyaudit/io/text_file.h"
-#include "polyaudit/report/report.h"
+#include "cases/json_text.h"
+#include "io/text_file.h"
+#include "report/report.h"
 
 namespace polyaudit {
 

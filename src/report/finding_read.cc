@@ -1,8 +1,8 @@
-#include "polyaudit/report/finding_read.h"
+#include "report/finding_read.h"
 
 #include <fmt/format.h>
 
-#include "polyaudit/cases/case_json.h"
+#include "cases/case_json.h"
 
 namespace polyaudit {
 

@@ -1,15 +1,15 @@
-#include "polyaudit/report/formats.h"
+#include "report/formats.h"
 
 #include <ctime>
 #include <set>
 
 #include <fmt/format.h>
 
+#include "cases/case_json.h"
+#include "check/cells.h"
 #include "polyaudit/build_info.h"
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/check/cells.h"
-#include "polyaudit/report/buckets.h"
-#include "polyaudit/report/report.h"
+#include "report/buckets.h"
+#include "report/report.h"
 
 namespace polyaudit {
 namespace {
@@ -80,14 +80,14 @@ std::string implementation_source(const Impl& impl) {
   if (!impl.plugin.empty()) return impl.plugin;  // the library's path
   const std::string& a = impl.algorithm;
   auto starts = [&](const char* p) { return a.rfind(p, 0) == 0; };
-  if (starts("ray-plane+")) return "include/polyaudit/impl/ray_plane.h";
-  if (starts("winding")) return "include/polyaudit/impl/winding_number.h";
-  if (starts("crossing")) return "include/polyaudit/impl/crossing_number.h";
-  if (starts("halfspace")) return "include/polyaudit/impl/halfspace_convex.h";
-  if (starts("barycentric")) return "include/polyaudit/impl/barycentric.h";
-  if (starts("moller")) return "include/polyaudit/impl/moller_trumbore.h";
-  if (starts("woop")) return "include/polyaudit/impl/woop_watertight.h";
-  if (starts("affine")) return "include/polyaudit/geom/affine.h";
+  if (starts("ray-plane+")) return "src/impl/ray_plane.h";
+  if (starts("winding")) return "src/impl/winding_number.h";
+  if (starts("crossing")) return "src/impl/crossing_number.h";
+  if (starts("halfspace")) return "src/impl/halfspace_convex.h";
+  if (starts("barycentric")) return "src/impl/barycentric.h";
+  if (starts("moller")) return "src/impl/moller_trumbore.h";
+  if (starts("woop")) return "src/impl/woop_watertight.h";
+  if (starts("affine")) return "src/geom/affine.h";
   return impl.name;  // registered by a custom audit binary: its own name
 }
 

@@ -1,4 +1,4 @@
-#include "polyaudit/report/grid.h"
+#include "report/grid.h"
 
 #include <png.h>
 
@@ -7,12 +7,12 @@
 
 #include <fmt/format.h>
 
-#include "polyaudit/check/compare.h"
-#include "polyaudit/geom/numerics.h"
-#include "polyaudit/io/text_file.h"
-#include "polyaudit/oracle/oracle.h"
-#include "polyaudit/oracle/predicates.h"
-#include "polyaudit/report/formats.h"
+#include "check/compare.h"
+#include "geom/numerics.h"
+#include "io/text_file.h"
+#include "oracle/oracle.h"
+#include "oracle/predicates.h"
+#include "report/formats.h"
 
 namespace polyaudit {
 namespace {

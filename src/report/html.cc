@@ -1,15 +1,15 @@
-#include "polyaudit/report/html.h"
+#include "report/html.h"
 
 #include <set>
 
 #include <fmt/format.h>
 
 #include "polyaudit/build_info.h"
-#include "polyaudit/report/buckets.h"
-#include "polyaudit/report/formats.h"
-#include "polyaudit/report/grid.h"
-#include "polyaudit/report/report.h"
-#include "polyaudit/report/svg.h"
+#include "report/buckets.h"
+#include "report/formats.h"
+#include "report/grid.h"
+#include "report/report.h"
+#include "report/svg.h"
 
 namespace polyaudit {
 namespace {

@@ -1,4 +1,4 @@
-#include "polyaudit/report/jsonl.h"
+#include "report/jsonl.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "polyaudit/io/text_file.h"
+#include "io/text_file.h"
 
 namespace polyaudit {
 

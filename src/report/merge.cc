@@ -1,4 +1,4 @@
-#include "polyaudit/report/merge.h"
+#include "report/merge.h"
 
 #include <algorithm>
 #include <utility>
@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "polyaudit/cases/json_text.h"
-#include "polyaudit/report/jsonl.h"
+#include "cases/json_text.h"
+#include "report/jsonl.h"
 
 namespace polyaudit {
 

@@ -1,4 +1,4 @@
-#include "polyaudit/report/outputs.h"
+#include "report/outputs.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -10,10 +10,10 @@
 
 #include <fmt/format.h>
 
-#include "polyaudit/io/text_file.h"
-#include "polyaudit/report/formats.h"
-#include "polyaudit/report/html.h"
-#include "polyaudit/report/report.h"
+#include "io/text_file.h"
+#include "report/formats.h"
+#include "report/html.h"
+#include "report/report.h"
 
 namespace polyaudit {
 

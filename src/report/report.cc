@@ -1,4 +1,4 @@
-#include "polyaudit/report/report.h"
+#include "report/report.h"
 
 #include <sys/wait.h>
 
@@ -11,11 +11,11 @@
 
 #include <fmt/format.h>
 
+#include "campaign/token.h"
+#include "cases/case_json.h"
+#include "cases/hexfloat.h"
 #include "polyaudit/build_info.h"
-#include "polyaudit/campaign/token.h"
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/cases/hexfloat.h"
-#include "polyaudit/report/buckets.h"
+#include "report/buckets.h"
 
 namespace polyaudit {
 namespace {

@@ -1,17 +1,17 @@
-#include "polyaudit/report/svg.h"
+#include "report/svg.h"
 
 #include <cmath>
 
 #include <fmt/format.h>
 
-#include "polyaudit/cases/hexfloat.h"
-#include "polyaudit/check/cells.h"
-#include "polyaudit/geom/affine.h"
-#include "polyaudit/geom/numerics.h"
-#include "polyaudit/geom/project.h"
-#include "polyaudit/oracle/oracle.h"
-#include "polyaudit/oracle/rational.h"
-#include "polyaudit/report/formats.h"
+#include "cases/hexfloat.h"
+#include "check/cells.h"
+#include "geom/affine.h"
+#include "geom/numerics.h"
+#include "geom/project.h"
+#include "oracle/oracle.h"
+#include "oracle/rational.h"
+#include "report/formats.h"
 
 namespace polyaudit {
 namespace {

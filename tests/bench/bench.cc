@@ -31,11 +31,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "polyaudit/campaign/campaign.h"
-#include "polyaudit/generate/rng.h"
-#include "polyaudit/oracle/predicates.h"
-#include "polyaudit/pipeline/plugins.h"
-#include "polyaudit/pipeline/run.h"
+#include "campaign/campaign.h"
+#include "generate/rng.h"
+#include "oracle/predicates.h"
+#include "pipeline/plugins.h"
+#include "pipeline/run.h"
 #include "scale.h"
 
 #include <optional>

@@ -7,9 +7,9 @@
 
 #include <fmt/format.h>
 
-#include "polyaudit/check/domain.h"
-#include "polyaudit/geom/contract.h"
-#include "polyaudit/oracle/oracle.h"
+#include "check/domain.h"
+#include "geom/contract.h"
+#include "oracle/oracle.h"
 
 namespace polyaudit::bench {
 namespace {

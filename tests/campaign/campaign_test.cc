@@ -10,9 +10,9 @@
 #include <filesystem>
 
 #include "check/test_impls.h"
-#include "polyaudit/io/text_file.h"
-#include "polyaudit/report/jsonl.h"
-#include "polyaudit/report/report.h"
+#include "io/text_file.h"
+#include "report/jsonl.h"
+#include "report/report.h"
 
 using namespace polyaudit;
 using namespace polyaudit::testing;

@@ -6,9 +6,9 @@
 
 #include <boost/test/unit_test.hpp>
 
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/cases/hexfloat.h"
-#include "polyaudit/generate/generators.h"
+#include "cases/case_json.h"
+#include "cases/hexfloat.h"
+#include "generate/generators.h"
 
 using namespace polyaudit;
 

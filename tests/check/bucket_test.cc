@@ -2,9 +2,9 @@
 // and an id that depends on the key alone, never on the case.
 #include <boost/test/unit_test.hpp>
 
-#include "polyaudit/campaign/campaign.h"
-#include "polyaudit/check/bucket.h"
-#include "polyaudit/oracle/oracle.h"
+#include "campaign/campaign.h"
+#include "check/bucket.h"
+#include "oracle/oracle.h"
 #include "test_print.h"
 
 namespace polyaudit::testing {

@@ -3,10 +3,10 @@
 // generated cells cases of every kind.
 #include <boost/test/unit_test.hpp>
 
+#include "cases/case_json.h"
+#include "check/cells.h"
 #include "check/test_impls.h"
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/check/cells.h"
-#include "polyaudit/generate/generators.h"
+#include "generate/generators.h"
 #include "test_print.h"
 
 namespace polyaudit::testing {

@@ -2,9 +2,9 @@
 // and absent for an exact implementation built on the oracle.
 #include <boost/test/unit_test.hpp>
 
+#include "campaign/campaign.h"
 #include "check/test_impls.h"
-#include "polyaudit/campaign/campaign.h"
-#include "polyaudit/generate/generators.h"
+#include "generate/generators.h"
 #include "test_print.h"
 
 using namespace polyaudit;

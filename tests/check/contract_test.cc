@@ -3,9 +3,9 @@
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 
+#include "check/compare.h"
+#include "check/domain.h"
 #include "check/test_impls.h"
-#include "polyaudit/check/compare.h"
-#include "polyaudit/check/domain.h"
 #include "test_print.h"
 
 namespace polyaudit::testing {

@@ -7,9 +7,9 @@
 #include <random>
 #include <vector>
 
-#include "polyaudit/check/domain.h"
-#include "polyaudit/geom/ring_sweep.h"
-#include "polyaudit/oracle/predicates.h"
+#include "check/domain.h"
+#include "geom/ring_sweep.h"
+#include "oracle/predicates.h"
 
 namespace polyaudit::testing {
 namespace {

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/check/domain.h"
-#include "polyaudit/check/judge.h"
-#include "polyaudit/generate/generators.h"
-#include "polyaudit/oracle/oracle.h"
-#include "polyaudit/pipeline/plugins.h"
+#include "cases/case_json.h"
+#include "check/domain.h"
+#include "check/judge.h"
+#include "generate/generators.h"
+#include "oracle/oracle.h"
+#include "pipeline/plugins.h"
 #include "test_print.h"
 
 namespace polyaudit::testing {

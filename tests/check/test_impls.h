@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "polyaudit/impl/registry.h"
-#include "polyaudit/oracle/oracle.h"
+#include "impl/registry.h"
+#include "oracle/oracle.h"
 
 namespace polyaudit::testing {
 

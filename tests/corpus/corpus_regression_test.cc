@@ -5,8 +5,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "corpus/corpus.h"
 #include "corpus/corpus_registry.h"
-#include "polyaudit/corpus/corpus.h"
 
 namespace polyaudit::testing {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <boost/test/unit_test.hpp>
 
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/corpus/corpus.h"
+#include "cases/case_json.h"
+#include "corpus/corpus.h"
 
 using namespace polyaudit;
 

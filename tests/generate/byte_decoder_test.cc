@@ -1,10 +1,10 @@
 // The fuzzers' byte decoder: total, and exact on the seeds it encodes.
 #include <boost/test/unit_test.hpp>
 
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/generate/byte_decoder.h"
-#include "polyaudit/generate/generators.h"
-#include "polyaudit/generate/rng.h"
+#include "cases/case_json.h"
+#include "generate/byte_decoder.h"
+#include "generate/generators.h"
+#include "generate/rng.h"
 
 using namespace polyaudit;
 

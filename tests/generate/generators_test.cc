@@ -3,9 +3,9 @@
 
 #include <boost/test/unit_test.hpp>
 
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/generate/generators.h"
-#include "polyaudit/oracle/oracle.h"
+#include "cases/case_json.h"
+#include "generate/generators.h"
+#include "oracle/oracle.h"
 #include "test_print.h"
 
 using namespace polyaudit;

@@ -6,8 +6,8 @@
 #include <map>
 #include <string>
 
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/generate/generators.h"
+#include "cases/case_json.h"
+#include "generate/generators.h"
 
 namespace polyaudit::testing {
 

@@ -9,8 +9,8 @@
 #include <set>
 #include <string>
 
+#include "generate/generators.h"
 #include "generate/stream_digest.h"
-#include "polyaudit/generate/generators.h"
 
 namespace polyaudit::testing {
 

@@ -2,7 +2,7 @@
 // registration does not restrict names, plugins' do): every report format
 // must escape it for its medium. ./hostile_report audit --impl '<*' --html r.html
 #include "commands.h"
-#include "polyaudit/impl/registry.h"
+#include "impl/registry.h"
 
 int main(int argc, char** argv) {
   polyaudit::Impl hostile = *polyaudit::find_impl("crossing-parity/double");

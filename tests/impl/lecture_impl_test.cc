@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 #include <boost/test/unit_test.hpp>
 
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/check/compare.h"
-#include "polyaudit/oracle/oracle.h"
+#include "cases/case_json.h"
+#include "check/compare.h"
+#include "oracle/oracle.h"
 #include "test_print.h"
 
 using namespace polyaudit;

@@ -8,10 +8,10 @@
 #define BOOST_TEST_MODULE dummy_kind
 #include <boost/test/included/unit_test.hpp>
 
+#include "campaign/campaign.h"
+#include "check/judge.h"
 #include "generate/stream_digest.h"
-#include "polyaudit/campaign/campaign.h"
-#include "polyaudit/check/judge.h"
-#include "polyaudit/impl/registry.h"
+#include "impl/registry.h"
 
 namespace polyaudit::testing {
 namespace {

@@ -2,10 +2,10 @@
 // changes the mismatch class.
 #include <boost/test/unit_test.hpp>
 
+#include "cases/case_json.h"
 #include "check/test_impls.h"
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/generate/generators.h"
-#include "polyaudit/minimize/minimize.h"
+#include "generate/generators.h"
+#include "minimize/minimize.h"
 #include "test_print.h"
 
 using namespace polyaudit;

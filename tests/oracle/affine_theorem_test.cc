@@ -2,8 +2,8 @@
 // coordinates, lambda(f(P); f(A), f(B), f(C)) = lambda(P; A, B, C).
 #include <boost/test/unit_test.hpp>
 
-#include "polyaudit/generate/generators.h"
-#include "polyaudit/oracle/oracle.h"
+#include "generate/generators.h"
+#include "oracle/oracle.h"
 
 using namespace polyaudit;
 

@@ -10,11 +10,11 @@
 #include <cstdlib>
 #include <thread>
 
-#include "polyaudit/campaign/campaign.h"
-#include "polyaudit/cases/case_json.h"
-#include "polyaudit/generate/generators.h"
-#include "polyaudit/oracle/lazy_truth.h"
-#include "polyaudit/oracle/oracle.h"
+#include "campaign/campaign.h"
+#include "cases/case_json.h"
+#include "generate/generators.h"
+#include "oracle/lazy_truth.h"
+#include "oracle/oracle.h"
 #include "test_print.h"
 
 using namespace polyaudit;

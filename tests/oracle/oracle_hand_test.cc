@@ -1,7 +1,7 @@
 // Hand-computed exact answers for every oracle function, checked in both oracles.
 #include <boost/test/unit_test.hpp>
 
-#include "polyaudit/oracle/oracle.h"
+#include "oracle/oracle.h"
 #include "test_print.h"
 
 using namespace polyaudit;

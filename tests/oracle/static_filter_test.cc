@@ -6,9 +6,9 @@
 
 #include <boost/test/unit_test.hpp>
 
-#include "polyaudit/generate/generators.h"
-#include "polyaudit/generate/rng.h"
-#include "polyaudit/oracle/predicates.h"
+#include "generate/generators.h"
+#include "generate/rng.h"
+#include "oracle/predicates.h"
 
 using namespace polyaudit;
 

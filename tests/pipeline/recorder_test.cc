@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <map>
 
-#include "polyaudit/impl/registry.h"
-#include "polyaudit/io/text_file.h"
-#include "polyaudit/pipeline/recorder.h"
+#include "impl/registry.h"
+#include "io/text_file.h"
+#include "pipeline/recorder.h"
 
 namespace polyaudit::testing {
 namespace {

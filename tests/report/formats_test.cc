@@ -5,7 +5,7 @@
 
 #include <boost/test/unit_test.hpp>
 
-#include "polyaudit/report/formats.h"
+#include "report/formats.h"
 
 using namespace polyaudit;
 

@@ -4,8 +4,8 @@
 #include <gmpxx.h>
 #include <boost/test/unit_test.hpp>
 
-#include "polyaudit/oracle/oracle.h"
-#include "polyaudit/report/grid.h"
+#include "oracle/oracle.h"
+#include "report/grid.h"
 
 using namespace polyaudit;
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include "polyaudit/report/merge.h"
+#include "report/merge.h"
 
 namespace polyaudit::testing {
 namespace {

@@ -1,0 +1,83 @@
+#pragma once
+// A Case is a test kind plus its inputs, in doubles, exactly as replayed.
+#include <utility>
+#include <vector>
+
+#include "geom/answer.h"
+#include "geom/contract.h"
+#include "geom/types.h"
+#include "kinds/kind_table.h"
+
+namespace polyaudit {
+
+/// One input to one test kind. Only the fields of `kind` are meaningful:
+///  - point kinds, barycentric: polygon2 (a triangle has 3 vertices), query2;
+///  - point-in-multipolygon: polygon2 holds every ring's vertices, ring after
+///    ring; ring k is vertices ring_start[k] .. ring_start[k+1]-1 (rings + 1
+///    entries, as in the plugin ABI). Even-odd counts crossings over all
+///    rings; non-zero sums the winding numbers of all rings, so that rings
+///    oriented as in GeoJSON (RFC 7946: exteriors anticlockwise, holes
+///    clockwise) have winding 1 inside and 0 in holes;
+///  - ray kinds: polygon3, ray;
+///  - affine-barycentric: polygon3 (3 vertices), query3, transform.
+/// A cells case (a fan or mesh, for partition and watertight) has `cells`
+/// instead of a polygon: every cell around the one query or ray it shares.
+struct Case {
+  Kind kind = Kind::point_in_polygon;
+  Polygon2 polygon2;
+  Point2 query2;
+  Polygon3 polygon3;
+  Ray3 ray;
+  Point3 query3;
+  Affine3 transform;
+  std::vector<std::size_t> ring_start;  ///< point-in-multipolygon only
+  /// A cells case: each cell's polygon (its query and ray are unused);
+  /// cell_case() makes cell k a case of its own.
+  std::vector<Case> cells;
+};
+
+/// The rings of a polygon: a multipolygon's, or the one ring of any other kind.
+std::size_t ring_count(const Case& c);
+/// Ring k's vertices [first, last) in polygon2 (or polygon3).
+std::pair<std::size_t, std::size_t> ring_span(const Case& c, std::size_t k);
+/// The vertex after i in its ring (cyclically), and the one before.
+std::size_t ring_next(const Case& c, std::size_t i);
+std::size_t ring_prev(const Case& c, std::size_t i);
+/// Ring k of a multipolygon as a point-in-polygon case with the same query.
+Case ring_case(const Case& c, std::size_t k);
+
+/// True for a fan or mesh case.
+inline bool is_cells_case(const Case& c) { return !c.cells.empty(); }
+/// Cell k of a cells case, with the shared query or ray.
+Case cell_case(const Case& c, std::size_t k);
+
+/// Every coordinate of the case, in a fixed order: the polygon (every cell's,
+/// in order), then the query point or the ray's origin and direction (not an
+/// affine transform).
+std::vector<double> case_coordinates(const Case& c);
+
+/// Significant bits of a double's mantissa (0 for zero, 1 for powers of two).
+int significant_bits(double d);
+
+/// The vertices of a case's polygon, or of every cell of a cells case.
+std::size_t vertex_count(const Case& c);
+
+/// How big a case is to a reader: the one measure behind a bucket's
+/// smallest example, the size a witness is printed with, and the
+/// minimizer's "simpler".
+struct CaseMeasure {
+  std::size_t vertices = 0;  ///< vertex_count
+  long bits = 0;             ///< significant bits, summed over case_coordinates
+  int max_bits = 0;          ///< the most of any of them
+  long transform_bits = 0;   ///< summed over an affine transform's entries (a transform kind's)
+  int transform_max_bits = 0;
+  long total_exponent = 0;  ///< |binary exponent|, summed over every nonzero coordinate and entry
+  /// A bucket's smallest example: fewest vertices, then fewest bits.
+  std::pair<std::size_t, long> weight() const { return {vertices, bits}; }
+};
+CaseMeasure measure_case(const Case& c);
+
+/// Bitwise equality (distinguishes -0.0 from +0.0), used by round-trip checks.
+bool bitwise_equal(const Case& a, const Case& b);
+
+}  // namespace polyaudit

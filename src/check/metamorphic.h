@@ -1,0 +1,45 @@
+#pragma once
+// Exact rewrites of a case that preserve its exact answer and every boundary
+// convention; an answer that changes under one is `inconsistent`.
+#include <cstdint>
+#include <string_view>
+
+#include <vector>
+
+#include "cases/case.h"
+#include "impl/registry.h"
+#include "oracle/lazy_truth.h"
+#include "oracle/truth.h"
+
+namespace polyaudit {
+
+enum class Rewrite { rotate, reverse, scale };
+inline constexpr Rewrite kAllRewrites[] = {Rewrite::rotate, Rewrite::reverse, Rewrite::scale};
+
+std::string_view name(Rewrite r);
+
+/// Writes into *out the rewrite of c: a cyclic rotation of the vertex list,
+/// its reversal, or a scale of every coordinate by 2^k (a ray's direction
+/// too, so its exact t, and the answer under any declared t range, stay).
+/// `salt` picks the rotation and k. Returns false when the rewrite does not
+/// apply to the kind or would not be exact (overflow, underflow).
+bool rewrite_case(const Case& c, Rewrite r, std::uint64_t salt, Case* out);
+
+/// A rewrite under which an implementation changed its answer.
+struct Inconsistency {
+  Rewrite rewrite;
+  Case value;      ///< the rewritten case
+  Truth truth;     ///< its exact truth (the same answer as the original's)
+  ImplAnswer got;  ///< the implementation's answer to it
+};
+
+/// Runs each rewrite of c (salted) that must not change impl's answer and
+/// returns those that did. A rewrite that changed the exact answer itself is
+/// a bug in the rewrites: it goes to *broken (if given; with its own truth
+/// and the implementation's answer), not into the result.
+/// The truth of c is asked of `truth` only when an answer changed.
+std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c, LazyTruth& truth,
+                                                const ImplAnswer& got, std::uint64_t salt, Scratch& s,
+                                                std::vector<Inconsistency>* broken);
+
+}  // namespace polyaudit

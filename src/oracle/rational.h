@@ -1,0 +1,47 @@
+#pragma once
+// Points and vectors in exact numbers (GMP): the one exact kernel of the
+// stages that construct outside CGAL: the GMP oracle, the cells premise and
+// the SVG pictures.
+// Nothing rounds; predicates are signs of these exact expressions.
+#include <gmpxx.h>
+
+#include "geom/types.h"
+
+namespace polyaudit::exact {
+
+/// A point of the plane in exact numbers: rationals, or integers (the GMP
+/// oracle's shape classes scale every input double by one power of two).
+template <class N>
+struct P2 {
+  N x, y;
+  bool operator==(const P2& o) const { return x == o.x && y == o.y; }
+};
+using Q2 = P2<mpq_class>;
+using Z2 = P2<mpz_class>;
+
+/// A point or vector of space in exact rationals.
+struct Q3 {
+  mpq_class x, y, z;
+  bool operator==(const Q3& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+
+inline Q2 q2(Point2 p) { return {mpq_class(p.x), mpq_class(p.y)}; }
+inline Q3 q3(Point3 p) { return {mpq_class(p.x), mpq_class(p.y), mpq_class(p.z)}; }
+inline Q2 sub(const Q2& a, const Q2& b) { return {a.x - b.x, a.y - b.y}; }
+inline Q3 sub(const Q3& a, const Q3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline Q3 cross(const Q3& a, const Q3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline mpq_class dot(const Q3& a, const Q3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline bool is_zero(const Q3& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0; }
+
+/// The y of the line through a and b (a.x != b.x) at x: a construction.
+inline mpq_class line_y_at(const Q2& a, const Q2& b, const mpq_class& x) {
+  return a.y + (b.y - a.y) / (b.x - a.x) * (x - a.x);
+}
+/// Where v lies from lo (0) to hi (1), lo < hi, rounded to a double only at the end.
+inline double fraction(const mpq_class& lo, const mpq_class& hi, const mpq_class& v) {
+  return mpq_class((v - lo) / (hi - lo)).get_d();
+}
+
+}  // namespace polyaudit::exact
