@@ -58,7 +58,7 @@ const Impl& register_implementation(Impl impl) {
 
 void unregister_implementation(const Impl& impl) {
   assert(!table().empty() && &table().back() == &impl);
-  (void)impl;  // read by the assert alone
+  (void)impl;          // read by the assert alone
   table().pop_back();  // a deque's pop_back keeps every other reference valid
 }
 
