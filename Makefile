@@ -72,13 +72,15 @@ endef
 
 # Line coverage of src/ (and the headers of include/) by the Boost.Test
 # suite (gcov, read by Debian's gcovr), in its own build directory with
-# assert() kept: the summary is printed and kept in $(COVERAGE_BUILD)/
-# coverage.txt (per file) and coverage-summary.json. Not run by CI, whose
-# time it would push past its budget.
+# assert() kept, at -O2 as the corpus was recorded (the FMA lane's answers
+# depend on which products the optimizer fuses: at -O1 some differ). The
+# summary is printed and kept in $(COVERAGE_BUILD)/coverage.txt (per file)
+# and coverage-summary.json. Not run by CI, whose time it would push past
+# its budget.
 coverage: deps
 	$(call install_missing,gcovr)
 	@[ -f $(COVERAGE_BUILD)/CMakeCache.txt ] || cmake -S . -B $(COVERAGE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DPOLYAUDIT_WERROR=$(WERROR) \
+	  $(ASSERTS) -DPOLYAUDIT_WERROR=$(WERROR) \
 	  -DCMAKE_CXX_FLAGS=--coverage -DCMAKE_C_FLAGS=--coverage -DCMAKE_EXE_LINKER_FLAGS=--coverage -DCMAKE_MODULE_LINKER_FLAGS=--coverage
 	cmake --build $(COVERAGE_BUILD) -j $(JOBS) --target polyaudit_tests
 	@find $(COVERAGE_BUILD) -name '*.gcda' -delete
