@@ -85,7 +85,7 @@ coverage: deps
 	cmake --build $(COVERAGE_BUILD) -j $(JOBS) --target polyaudit_tests
 	@find $(COVERAGE_BUILD) -name '*.gcda' -delete
 	$(call run_suite_in_two,$(COVERAGE_BUILD),)
-	gcovr --root . --object-directory $(COVERAGE_BUILD) --filter 'src/' --filter 'include/' --gcov-ignore-parse-errors \
+	gcovr --root . --object-directory $(COVERAGE_BUILD) $(COVERAGE_BUILD) --filter 'src/' --filter 'include/' --gcov-ignore-parse-errors \
 	  --txt $(COVERAGE_BUILD)/coverage.txt --json-summary $(COVERAGE_BUILD)/coverage-summary.json --print-summary
 
 # The threaded parts under ThreadSanitizer, in their own build directory: the
