@@ -60,7 +60,6 @@ bool select(const RunRequest& rq, const RunEvents& ev, RunOutcome* out, std::str
   out->plugins = std::make_shared<PluginRegistrations>();
   std::vector<std::string> notices;
   if (!register_plugins(rq.plugins, &out->plugins->impls, err, &notices)) return false;
-  std::vector<Target>* targets = &out->targets;
   if (ev.on_notice)
     for (const std::string& n : notices) ev.on_notice(n);
   std::vector<std::string> globs = rq.impl_globs;
@@ -69,8 +68,8 @@ bool select(const RunRequest& rq, const RunEvents& ev, RunOutcome* out, std::str
   if (!names_plugins)  // this run's plugins by name (a plugin's name holds no glob character)
     for (const Impl* impl : out->plugins->impls) globs.push_back(impl->name);
   if (std::string unmatched = unmatched_impl_glob(rq.impl_globs); !unmatched.empty()) return *err = unmatched, false;
-  *targets = select_targets(globs, rq.kind ? std::vector<Kind>{*rq.kind} : std::vector<Kind>{});
-  if (targets->empty()) *err = "no implementation matches --impl/--test (see `polyaudit list`)";
+  out->targets = select_targets(globs, rq.kind ? std::vector<Kind>{*rq.kind} : std::vector<Kind>{});
+  if (out->targets.empty()) *err = "no implementation matches --impl/--test (see `polyaudit list`)";
   return err->empty();
 }
 

@@ -53,6 +53,12 @@ void note_host_failure(const std::string& why) {
   g_host_failed = true;
 }
 
+/// Forgets the host failure noted so far (a refused signature's, or an earlier run's).
+void forget_host_failure() {
+  std::lock_guard<std::mutex> lock(g_host_failure_mu);
+  g_host_failure.clear(), g_host_failed = false;
+}
+
 Side side_of(int r) {
   switch (r) {
     case 0: return Side::outside;
@@ -405,8 +411,7 @@ SignatureCheck check_signature(const Impl& impl) {
     if (a.outcome == Outcome::host_failed) {
       out.refusal = fmt::format("{} ({}:{}): cannot be served: {}", impl.name, impl.plugin, impl.plugin_entry,
                                 plugin_host_failure());
-      std::lock_guard<std::mutex> lock(g_host_failure_mu);
-      g_host_failure.clear(), g_host_failed = false;
+      forget_host_failure();
       return out;
     }
     if (const std::string why = out_of_range(kind, a); !why.empty()) {
@@ -442,10 +447,7 @@ void enable_plugins(const std::string& server, int timeout_ms, long memory_mb) {
     files.rlim_cur = files.rlim_max;
     ::setrlimit(RLIMIT_NOFILE, &files);
   }
-  {  // a new run's plugins start with no failure of an earlier run's
-    std::lock_guard<std::mutex> lock(g_host_failure_mu);
-    g_host_failure.clear(), g_host_failed = false;
-  }
+  forget_host_failure();  // a new run's plugins start with no failure of an earlier run's
   g_server = server;
   g_timeout_ms = timeout_ms;
   g_memory_mb = memory_mb;
