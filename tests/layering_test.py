@@ -31,7 +31,7 @@ def main():
     for path in files:
         area = area_of(path)
         text = path.read_text()
-        if area is None and re.search(r'^#include "', text, re.M):
+        if area is None and re.search(r'^#include ("|<polyaudit/)', text, re.M):
             bad.append(f"{path.relative_to(ROOT)}: an installed header includes one of ours")
         if area is None or path.name == "build_info.h.in":
             continue
