@@ -98,7 +98,8 @@ add_library(pa_plugin_host STATIC
   src/plugin_host/plugin_host.cc
   src/plugin_host/child.cc
   src/plugin_host/serve.cc
-  src/plugin_host/wire.cc)
+  src/plugin_host/wire.cc
+  src/plugin_host/kind_calls.cc)
 target_link_libraries(pa_plugin_host PUBLIC pa_impl pa_generate ${CMAKE_DL_LIBS})
 
 # Stage 3: the comparator and the multi-answer checks (no CGAL).
@@ -148,13 +149,24 @@ add_library(pa_corpus STATIC
   src/corpus/maintain.cc)
 target_link_libraries(pa_corpus PUBLIC pa_report pa_minimize)
 
+# The kind modules: each layout's functions of every stage, attached to the
+# kind table's rows by register_builtin_kinds() (src/kinds/builtin.h).
+add_library(pa_kinds STATIC
+  src/kinds/builtin.cc
+  src/kinds/polygon.cc
+  src/kinds/multipolygon.cc
+  src/kinds/ray.cc
+  src/kinds/barycentric.cc
+  src/kinds/affine.cc)
+target_link_libraries(pa_kinds PUBLIC pa_oracle pa_generate pa_plugin_host)
+
 # The whole run of audit and fuzz: every stage in order, within one budget.
 add_library(pa_pipeline STATIC
   src/pipeline/plugins.cc
   src/pipeline/request.cc
   src/pipeline/run.cc
   src/pipeline/recorder.cc)
-target_link_libraries(pa_pipeline PUBLIC pa_minimize pa_report pa_plugin_host)
+target_link_libraries(pa_pipeline PUBLIC pa_minimize pa_report pa_plugin_host pa_kinds)
 
 # The command line, as a library so a custom audit binary can link it.
 add_library(pa_cli STATIC

@@ -4,7 +4,7 @@
 # are libFuzzer binaries.
 set(POLYAUDIT_FUZZ_ENGINE "" CACHE STRING "link flags of the fuzzing engine (empty: replay main)")
 add_library(pa_fuzz_common STATIC fuzz_common.cc)
-target_link_libraries(pa_fuzz_common PUBLIC pa_check)
+target_link_libraries(pa_fuzz_common PUBLIC pa_check pa_kinds)
 set(POLYAUDIT_FUZZ_TARGETS point_in_polygon point_in_convex_polygon point_in_triangle point_in_multipolygon
     ray_triangle ray_polygon
     barycentric affine_barycentric case_parser)

@@ -6,9 +6,11 @@
 
 #include "cases/case_json.h"
 #include "corpus/corpus.h"
+#include "kinds/builtin.h"
 #include "report/jsonl.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  polyaudit::register_builtin_kinds();
   const std::string text(reinterpret_cast<const char*>(data), size);
   std::vector<polyaudit::LocatedCase> cases;
   std::string err;

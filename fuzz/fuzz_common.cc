@@ -10,6 +10,7 @@
 #include "cases/case_json.h"
 #include "check/judge.h"
 #include "generate/byte_decoder.h"
+#include "kinds/builtin.h"
 #include "oracle/oracle.h"
 
 namespace polyaudit::fuzz {
@@ -50,6 +51,7 @@ std::size_t class_index(Mismatches m) {
 }  // namespace
 
 int run_input(Kind kind, const std::uint8_t* data, std::size_t size) {
+  register_builtin_kinds();
   static const bool keep_going = [] {
     const char* e = std::getenv("POLYAUDIT_FUZZ_CONTINUE");
     return e && *e == '1';

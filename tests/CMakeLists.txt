@@ -32,7 +32,7 @@ add_executable(polyaudit_tests
 # The header-only ("included") Boost.Test: linking the shared library as well would
 # give two copies of its statics (a double free at exit, seen under ASan).
 function(polyaudit_test_binary target)
-  target_link_libraries(${target} PRIVATE pa_corpus Boost::headers)
+  target_link_libraries(${target} PRIVATE pa_corpus pa_kinds Boost::headers)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()

@@ -10,14 +10,25 @@ import re
 import sys
 
 ORDER = ["io", "geom", "kinds", "cases", "generate", "impl", "oracle", "plugin_host", "check", "campaign", "report",
-         "minimize", "corpus", "pipeline", "cli"]
+         "minimize", "corpus", "kind_modules", "pipeline", "cli"]
+# src/kinds/ holds the kind table, which every stage asks (rank "kinds"), and
+# the kind modules, which take each stage's functions (rank "kind_modules").
+KIND_TABLE = ["kind_table.h", "kind_table.cc", "kind_module.h"]
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 PUBLIC = ["plugin.h", "audit.h"]  # include/polyaudit/: installed, standalone
 
 
 def area_of(path):
     parts = path.relative_to(ROOT).parts
-    return None if parts[0] == "include" else parts[1]
+    if parts[0] == "include":
+        return None
+    return "kind_modules" if parts[1] == "kinds" and path.name not in KIND_TABLE else parts[1]
+
+
+def stage_of_include(used):
+    """The stage of an included "stage/file.h"."""
+    folder, _, name = used.partition("/")
+    return "kind_modules" if folder == "kinds" and name not in KIND_TABLE else folder
 
 
 def main():
@@ -36,7 +47,8 @@ def main():
         if area is None or path.name == "build_info.h.in":
             continue
         rank = ORDER.index(area)
-        for used in re.findall(r'#include "([a-z_]+)/', text):
+        for included in re.findall(r'#include "([a-z_]+/[^"]*)"', text):
+            used = stage_of_include(included)
             if used == "polyaudit":  # the installed headers, and the generated build_info.h
                 continue
             if used not in ORDER:

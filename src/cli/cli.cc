@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "kinds/builtin.h"
 
 namespace polyaudit::cli {
 namespace {
@@ -34,6 +35,7 @@ bool load_findings(const std::string& path, std::vector<RecordedFinding>* out) {
 }
 
 int run(int argc, char** argv) {
+  register_builtin_kinds();
   CLI::App app{"polyaudit: exact-arithmetic robustness checker for floating-point inside tests"};
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, std::function<ExitCode()>>> runs;

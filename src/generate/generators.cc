@@ -8,7 +8,9 @@
 #include <string_view>
 #include <utility>
 
+#include "generate/kind_generators.h"
 #include "generate/rng.h"
+#include "kinds/kind_module.h"
 #include "shapes.h"
 
 namespace polyaudit {
@@ -307,6 +309,14 @@ void affine_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
 
 }  // namespace
 
+void kind_generators::planar(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
+  planar_case(kind, rng, opt, g);
+}
+void kind_generators::ray(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) { ray_case(kind, rng, opt, g); }
+void kind_generators::affine(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
+  affine_case(kind, rng, opt, g);
+}
+
 std::uint64_t kind_stream(Kind kind) { return kind_row(kind).stream; }
 
 void generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptions& opt, Generated* out) {
@@ -319,9 +329,7 @@ void generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptio
     c.query2 = {}, c.ray = {}, c.query3 = {}, c.transform = {};
     g.classes = 0;
     if (opt.uniform) return generate_uniform(kind, rng, opt.float_inputs, g);
-    if (is_ray_kind(kind)) return ray_case(kind, rng, opt, g);
-    if (is_transform_kind(kind)) return affine_case(kind, rng, opt, g);
-    return planar_case(kind, rng, opt, g);
+    return kind_module(kind).generate(kind, rng, opt, g);
   };
   build();
   // Float lanes: redraw (deterministically) until every input is a float

@@ -1,7 +1,11 @@
 #include "kinds/kind_table.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <string>
+
+#include "kinds/kind_module.h"
 
 namespace polyaudit {
 namespace {
@@ -16,15 +20,15 @@ using enum CellsCheck;
 // stream_of_name's value), so adding or reordering rows changes no case.
 // clang-format off
 const KindRow kRows[] = {
-  //  kind                           name                       stream answer       dims layout    convex fill  transform cells       one_ring                 image
-  {Kind::point_in_polygon,        "point-in-polygon",        0, side,        2, polygon,  false, true,  false, partition,  Kind::point_in_polygon,        Kind::point_in_polygon},
-  {Kind::point_in_convex_polygon, "point-in-convex-polygon", 1, side,        2, polygon,  true,  false, false, partition,  Kind::point_in_convex_polygon, Kind::point_in_convex_polygon},
-  {Kind::point_in_triangle,       "point-in-triangle",       2, side,        2, triangle, true,  false, false, partition,  Kind::point_in_triangle,       Kind::point_in_triangle},
-  {Kind::point_in_multipolygon,   "point-in-multipolygon",   3, side,        2, rings,    false, true,  false, partition,  Kind::point_in_polygon,        Kind::point_in_multipolygon},
-  {Kind::ray_triangle,            "ray-triangle",            4, hit,         3, triangle, true,  false, false, watertight, Kind::ray_triangle,            Kind::ray_triangle},
-  {Kind::ray_polygon,             "ray-polygon",             5, hit,         3, polygon,  false, true,  false, watertight, Kind::ray_polygon,             Kind::ray_polygon},
-  {Kind::barycentric,             "barycentric",             6, barycentric, 2, triangle, true,  false, false, none,       Kind::barycentric,             Kind::barycentric},
-  {Kind::affine_barycentric,      "affine-barycentric",      7, barycentric, 3, triangle, true,  false, true,  none,       Kind::affine_barycentric,      Kind::barycentric},
+  //  kind                           name                       stream answer       dims layout    convex fill  transform cells       one_ring                 image                     module
+  {Kind::point_in_polygon,        "point-in-polygon",        0, side,        2, polygon,  false, true,  false, partition,  Kind::point_in_polygon,        Kind::point_in_polygon,        "polygon"},
+  {Kind::point_in_convex_polygon, "point-in-convex-polygon", 1, side,        2, polygon,  true,  false, false, partition,  Kind::point_in_convex_polygon, Kind::point_in_convex_polygon, "polygon"},
+  {Kind::point_in_triangle,       "point-in-triangle",       2, side,        2, triangle, true,  false, false, partition,  Kind::point_in_triangle,       Kind::point_in_triangle,       "polygon"},
+  {Kind::point_in_multipolygon,   "point-in-multipolygon",   3, side,        2, rings,    false, true,  false, partition,  Kind::point_in_polygon,        Kind::point_in_multipolygon,   "multipolygon"},
+  {Kind::ray_triangle,            "ray-triangle",            4, hit,         3, triangle, true,  false, false, watertight, Kind::ray_triangle,            Kind::ray_triangle,            "ray"},
+  {Kind::ray_polygon,             "ray-polygon",             5, hit,         3, polygon,  false, true,  false, watertight, Kind::ray_polygon,             Kind::ray_polygon,             "ray"},
+  {Kind::barycentric,             "barycentric",             6, barycentric, 2, triangle, true,  false, false, none,       Kind::barycentric,             Kind::barycentric,             "barycentric"},
+  {Kind::affine_barycentric,      "affine-barycentric",      7, barycentric, 3, triangle, true,  false, true,  none,       Kind::affine_barycentric,      Kind::barycentric,             "affine"},
 };
 // clang-format on
 
@@ -62,6 +66,21 @@ const KindRow& kind_row(Kind k) {
   const std::deque<KindRow>& t = table();
   if (std::size_t(k) >= t.size()) std::abort();  // not a kind: a caller's bug
   return t[std::size_t(k)];
+}
+
+const KindModule& kind_module(Kind k) {
+  const KindModule* m = kind_row(k).module;
+  if (!m) {  // a caller's bug: no entry point may run a stage before registering the modules
+    std::fprintf(stderr, "polyaudit: internal error: kind '%s' has no module (register_builtin_kinds() not called)\n",
+                 std::string(kind_row(k).name).c_str());
+    std::abort();
+  }
+  return *m;
+}
+
+void attach_module(Kind k, const KindModule* m) {
+  if (std::size_t(k) >= table().size()) std::abort();
+  table()[std::size_t(k)].module = m;
 }
 
 const std::vector<Kind>& all_kinds() { return kinds(); }

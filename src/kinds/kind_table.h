@@ -12,6 +12,8 @@
 
 namespace polyaudit {
 
+struct KindModule;
+
 /// What an implementation of the kind answers.
 enum class AnswerType {
   side,         ///< inside, outside or boundary (ImplAnswer::side)
@@ -44,6 +46,10 @@ struct KindRow {
   /// The kind one ring of a rings case is asked as, alone; the kind the image
   /// of a transform case is asked as. Itself for the other kinds.
   Kind one_ring, image;
+  /// Its module (kind_module.h): the functions of its layout and answer,
+  /// by name, and as attached by register_builtin_kinds() (or register_kind).
+  std::string_view module_name;
+  const KindModule* module = nullptr;
 };
 
 /// The row of a kind (every Kind value that exists has one).
@@ -56,8 +62,8 @@ std::optional<Kind> parse_kind(std::string_view s);
 
 /// Adds a kind to the table (tests: a dummy kind): its stream is a hash of
 /// its name, unused by every other kind; row.kind, one_ring and image are
-/// set to the new Kind where they are that value. Not thread-safe: call it
-/// before any campaign starts. Returns the new kind.
+/// set to the new Kind where they are that value; row.module must be set.
+/// Not thread-safe: call it before any campaign starts. Returns the new kind.
 Kind register_kind(KindRow row);
 
 /// The answer types, as the pipeline asks them.

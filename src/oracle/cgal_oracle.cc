@@ -11,6 +11,8 @@
 #include <CGAL/Polygon_with_holes_2.h>
 
 #include "exact_kernel.h"
+#include "kinds/kind_module.h"
+#include "oracle/kind_truths.h"
 #include "oracle/oracle.h"
 
 namespace polyaudit {
@@ -299,17 +301,21 @@ Truth affine_truth(const Case& c) {
 
 }  // namespace
 
+namespace cgal_oracle {
+Truth polygon(const Case& c) { return point_truth(c); }
+Truth multipolygon(const Case& c) { return multipolygon_truth(c); }
+Truth ray(const Case& c) { return ray_truth(c); }
+Truth barycentric(const Case& c) { return barycentric_truth(c); }
+Truth affine(const Case& c) { return affine_truth(c); }
+}  // namespace cgal_oracle
+
 Truth cgal_truth(const Case& c) {
   if (is_cells_case(c)) {
     std::vector<Truth> cells;
     for (std::size_t k = 0; k < c.cells.size(); ++k) cells.push_back(cgal_truth(cell_case(c, k)));
     return cells[first_touched_cell(cells)];
   }
-  if (is_rings_kind(c.kind)) return multipolygon_truth(c);
-  if (is_point_kind(c.kind)) return point_truth(c);
-  if (is_ray_kind(c.kind)) return ray_truth(c);
-  if (!is_transform_kind(c.kind)) return barycentric_truth(c);
-  return affine_truth(c);
+  return kind_module(c.kind).cgal_truth(c);
 }
 
 }  // namespace polyaudit

@@ -5,6 +5,8 @@
 // oracle's answer. Epick's predicates assume round-to-nearest: they run
 // outside the Protect_FPU_rounding blocks, in which only intervals are used.
 #include "oracle/lazy_truth.h"
+#include "kinds/kind_module.h"
+#include "oracle/kind_truths.h"
 
 #include <CGAL/Interval_nt.h>
 
@@ -542,22 +544,27 @@ void reset(QuickTruth& q, Kind kind) {
 
 }  // namespace
 
+namespace lazy_oracle {
+bool polygon(const Case& c, QuickTruth& q) {
+  point_quick(c, q.location);
+  return true;
+}
+bool ray(const Case& c, QuickTruth& q) {
+  const bool decided = ray_quick(c, q);
+  return q.location.meet == PlaneMeet::origin_on_plane ? origin_on_plane_quick(c, q) : decided;
+}
+bool barycentric(const Case& c, QuickTruth& q) {
+  barycentric_quick(c, q);
+  return true;
+}
+bool affine(const Case& c, QuickTruth& q) { return affine_quick(c, q); }
+}  // namespace lazy_oracle
+
 void quick_truth(const Case& c, QuickTruth* out) {
   QuickTruth& q = *out;
   reset(q, c.kind);
   if (is_cells_case(c)) return;
-  if (is_point_kind(c.kind)) {
-    point_quick(c, q.location);
-    q.decided = true;
-  } else if (is_ray_kind(c.kind)) {
-    q.decided = ray_quick(c, q);
-    if (q.location.meet == PlaneMeet::origin_on_plane) q.decided = origin_on_plane_quick(c, q);
-  } else if (!is_transform_kind(c.kind)) {
-    barycentric_quick(c, q);
-    q.decided = true;
-  } else {
-    q.decided = affine_quick(c, q);
-  }
+  q.decided = kind_module(c.kind).quick_truth(c, q);
 }
 
 void LazyTruth::reset(const Case& c, const Truth* known) {

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <ctime>
 
+#include "kinds/builtin.h"
 #include "pipeline/request.h"
 #include "report/report.h"
 
@@ -104,6 +105,7 @@ int AuditReport::exit_code() const {
 }
 
 AuditReport audit(const AuditRequest& request) {
+  register_builtin_kinds();
   AuditReport out;
   RunRequest rq;
   if (!run_request_of(request, FieldNames::members, &rq, &out.error)) {

@@ -1,4 +1,5 @@
 #include "plugin_host/plugin_host.h"
+#include "kinds/kind_module.h"
 
 #include <signal.h>
 #include <sys/resource.h>
@@ -59,24 +60,6 @@ void forget_host_failure() {
   g_host_failure.clear(), g_host_failed = false;
 }
 
-Side side_of(int r) {
-  switch (r) {
-    case 0: return Side::outside;
-    case 1: return Side::inside;
-    case 2: return Side::boundary;
-  }
-  return static_cast<Side>(100 + r);  // outside the answer set: invalid-answer
-}
-
-Hit hit_of(int r) {
-  switch (r) {
-    case 0: return Hit::miss;
-    case 1: return Hit::hit;
-    case 2: return Hit::boundary;
-  }
-  return static_cast<Hit>(100 + r);
-}
-
 /// The transform stage polyaudit runs for a barycentric plugin under affine
 /// maps: f(p) rounded in the plugin's scalar, each row left to right.
 Point3 transform_in_double(const Affine3& f, Point3 p) { return apply_affine(f, p); }
@@ -109,15 +92,7 @@ ImplAnswer answer_of(Kind kind, Outcome outcome, const Reply& r, int exit_status
   if (outcome == Outcome::crashed) a.exit_status = exit_status;
   if (outcome != Outcome::answered) return a;
   if (r.ret == POLYAUDIT_REFUSED) return a.outcome = Outcome::refused, a;
-  if (is_point_kind(kind)) {
-    a.side = side_of(r.ret);
-  } else if (is_ray_kind(kind)) {
-    a.ray.hit = hit_of(r.ret);
-    a.ray.t = r.values[0];
-  } else {
-    a.bary.degenerate = r.ret != 0;
-    a.bary.lambda = {r.values[0], r.values[1], r.values[2]};
-  }
+  kind_module(kind).answer_of_reply(r.ret, r.values, a);
   return a;
 }
 
@@ -283,32 +258,13 @@ PluginEntry entry_of(const std::string& path, const json& e) {
 /// Why an answer cannot come from the kind's signature ("" if it can): a
 /// return code outside the kind's answer set (the refusal code is in it).
 std::string out_of_range(Kind kind, const ImplAnswer& a) {
-  if (!answered(a)) return "";
-  if (is_point_kind(kind) && (int(a.side) < 0 || int(a.side) > 2))
-    return fmt::format("it returned {}", int(a.side) - 100);
-  if (is_ray_kind(kind) && (int(a.ray.hit) < 0 || int(a.ray.hit) > 2))
-    return fmt::format("it returned {}", int(a.ray.hit) - 100);
-  return "";
+  return answered(a) ? kind_module(kind).out_of_range(a) : "";
 }
 
 /// How a valid answer on a trivial case is wrong ("" if it is right, up to
 /// a rounding no trivial case can have).
 std::string wrong_on_trivial(Kind kind, bool inside, double t, const ImplAnswer& a) {
-  if (!answered(a)) return "";
-  if (is_point_kind(kind)) {
-    if (a.side != (inside ? Side::inside : Side::outside))
-      return fmt::format("it answered {}, where the answer is {}", name(a.side), inside ? "inside" : "outside");
-  } else if (is_ray_kind(kind)) {
-    if ((a.ray.hit != Hit::miss) != inside || (inside && !(std::fabs(a.ray.t - t) < 1e-3 * t)))
-      return fmt::format("it answered {} (t = {}), where the answer is {}", name(a.ray.hit), a.ray.t,
-                         inside ? fmt::format("a hit at t = {}", t) : std::string("a miss"));
-  } else {
-    const std::array<double, 3> exact = inside ? std::array{0.5, 0.25, 0.25} : std::array{-1.5, 2.25, 0.25};
-    for (int k = 0; k < 3; ++k)
-      if (a.bary.degenerate || !(std::fabs(a.bary.lambda[k] - exact[k]) < 1e-3))
-        return fmt::format("its lambda is not ({}, {}, {})", exact[0], exact[1], exact[2]);
-  }
-  return "";
+  return answered(a) ? kind_module(kind).wrong_on_trivial(inside, t, a) : "";
 }
 
 }  // namespace

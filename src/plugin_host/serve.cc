@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cases/hexfloat.h"
+#include "kinds/kind_module.h"
 #include "plugin_host/plugin_host.h"
 #include "polyaudit/plugin.h"
 #include "wire.h"
@@ -156,27 +157,10 @@ class InputBuffer {
   std::size_t pos_ = 0, end_ = 0;
 };
 
-/// A multipolygon's ring starts, after its 2 n coordinates and its query.
-const std::vector<std::size_t>& ring_starts(const std::vector<double>& d, std::size_t n) {
-  static thread_local std::vector<std::size_t> starts;
-  starts.assign(d.begin() + std::ptrdiff_t(2 * n + 2), d.end());
-  if (starts.empty()) starts.push_back(0);  // no rings at all
-  return starts;
-}
-
 /// One call of a double signature.
 Reply call_double(void* fn, Kind kind, std::vector<double>& d, std::size_t n) {
   Reply r{};
-  if (is_rings_kind(kind)) {
-    const std::vector<std::size_t>& starts = ring_starts(d, n);
-    r.ret = reinterpret_cast<polyaudit_multipolygon_fn>(fn)(d.data(), starts.data(), starts.size() - 1, d[2 * n],
-                                                            d[2 * n + 1]);
-  } else if (is_point_kind(kind))
-    r.ret = reinterpret_cast<polyaudit_point_fn>(fn)(d.data(), n, d[2 * n], d[2 * n + 1]);
-  else if (is_ray_kind(kind))
-    r.ret = reinterpret_cast<polyaudit_ray_fn>(fn)(d.data(), n, &d[3 * n], &d[3 * n + 3], &r.values[0]);
-  else
-    r.ret = reinterpret_cast<polyaudit_barycentric_fn>(fn)(d.data(), d[6], d[7], r.values);
+  r.ret = kind_module(kind).call_double(fn, d, n, r.values);
   return r;
 }
 
@@ -186,16 +170,7 @@ Reply call_float(void* fn, Kind kind, const std::vector<double>& d, std::vector<
   f.assign(d.begin(), d.end());
   Reply r{};
   float v[3] = {0, 0, 0};
-  if (is_rings_kind(kind)) {
-    const std::vector<std::size_t>& starts = ring_starts(d, n);
-    r.ret = reinterpret_cast<polyaudit_multipolygon_f32_fn>(fn)(f.data(), starts.data(), starts.size() - 1, f[2 * n],
-                                                                f[2 * n + 1]);
-  } else if (is_point_kind(kind))
-    r.ret = reinterpret_cast<polyaudit_point_f32_fn>(fn)(f.data(), n, f[2 * n], f[2 * n + 1]);
-  else if (is_ray_kind(kind))
-    r.ret = reinterpret_cast<polyaudit_ray_f32_fn>(fn)(f.data(), n, &f[3 * n], &f[3 * n + 3], &v[0]);
-  else
-    r.ret = reinterpret_cast<polyaudit_barycentric_f32_fn>(fn)(f.data(), f[6], f[7], v);
+  r.ret = kind_module(kind).call_float(fn, f, d, n, v);
   for (int k = 0; k < 3; ++k) r.values[k] = v[k];
   return r;
 }

@@ -33,6 +33,7 @@
 
 #include "campaign/campaign.h"
 #include "generate/rng.h"
+#include "kinds/builtin.h"
 #include "oracle/predicates.h"
 #include "pipeline/plugins.h"
 #include "pipeline/run.h"
@@ -511,6 +512,7 @@ void goals_met(json& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  polyaudit::register_builtin_kinds();
   const std::string json_path = arg(argc, argv, "--json", "bench.json");
   const std::string exe = arg(argc, argv, "--polyaudit", POLYAUDIT_EXE);
   const std::string plugins = arg(argc, argv, "--plugins", POLYAUDIT_PLUGIN_DIR);

@@ -12,12 +12,14 @@
 #include "check/judge.h"
 #include "generate/stream_digest.h"
 #include "impl/registry.h"
+#include "kinds/builtin.h"
 
 namespace polyaudit::testing {
 namespace {
 
 Kind dummy_kind() {
   static const Kind k = [] {
+    register_builtin_kinds();  // before the row is copied, module and all
     KindRow row = kind_row(Kind::point_in_polygon);
     row.name = "dummy-kind";
     return register_kind(row);

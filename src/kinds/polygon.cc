@@ -1,0 +1,29 @@
+// The polygon module. Point in one ring (point-in-polygon, -convex-polygon, -triangle): polygon2 and query2, answered
+// by a side.
+#include "generate/kind_generators.h"
+#include "kinds/builtin.h"
+#include "kinds/kind_module.h"
+#include "oracle/kind_truths.h"
+#include "plugin_host/kind_calls.h"
+
+namespace polyaudit {
+
+const KindModule& polygon_module() {
+  static const KindModule m{
+      .name = "polygon",
+      .cgal_truth = &cgal_oracle::polygon,
+      .gmp_truth = &gmp_oracle::polygon,
+      .quick_truth = &lazy_oracle::polygon,
+      .generate = &kind_generators::planar,
+      .trivial_case = &trivial::polygon,
+      .describe_trivial = &trivial::describe_polygon,
+      .call_double = &kind_calls::polygon_double,
+      .call_float = &kind_calls::polygon_float,
+      .answer_of_reply = &kind_calls::side_answer,
+      .out_of_range = &kind_calls::side_out_of_range,
+      .wrong_on_trivial = &kind_calls::side_wrong_on_trivial,
+  };
+  return m;
+}
+
+}  // namespace polyaudit

@@ -1,0 +1,29 @@
+// The ray module. A ray against a planar polygon in 3D (ray-triangle, ray-polygon): polygon3 and ray, answered by a hit
+// and t.
+#include "generate/kind_generators.h"
+#include "kinds/builtin.h"
+#include "kinds/kind_module.h"
+#include "oracle/kind_truths.h"
+#include "plugin_host/kind_calls.h"
+
+namespace polyaudit {
+
+const KindModule& ray_module() {
+  static const KindModule m{
+      .name = "ray",
+      .cgal_truth = &cgal_oracle::ray,
+      .gmp_truth = &gmp_oracle::ray,
+      .quick_truth = &lazy_oracle::ray,
+      .generate = &kind_generators::ray,
+      .trivial_case = &trivial::ray,
+      .describe_trivial = &trivial::describe_ray,
+      .call_double = &kind_calls::ray_double,
+      .call_float = &kind_calls::ray_float,
+      .answer_of_reply = &kind_calls::hit_answer,
+      .out_of_range = &kind_calls::hit_out_of_range,
+      .wrong_on_trivial = &kind_calls::hit_wrong_on_trivial,
+  };
+  return m;
+}
+
+}  // namespace polyaudit

@@ -1,0 +1,38 @@
+#pragma once
+// Each layout's truths, as its kind module (kinds/kind_module.h) takes them:
+// the primary (CGAL), the second (GMP alone) and the lazy one. The stage's
+// entry points (oracle.h, lazy_truth.h) call them through the module.
+#include "cases/case.h"
+#include "oracle/lazy_truth.h"
+#include "oracle/truth.h"
+
+namespace polyaudit {
+
+/// The primary oracle's truth of one case (not a cells case) per layout.
+namespace cgal_oracle {
+Truth polygon(const Case& c);       ///< one ring, 2D query
+Truth multipolygon(const Case& c);  ///< several rings, 2D query
+Truth ray(const Case& c);           ///< a ray against a planar polygon in 3D
+Truth barycentric(const Case& c);   ///< a 2D triangle's lambda
+Truth affine(const Case& c);        ///< a 3D triangle's lambda and its image's
+}  // namespace cgal_oracle
+
+/// The second oracle's, per layout.
+namespace gmp_oracle {
+Truth polygon(const Case& c);
+Truth multipolygon(const Case& c);
+Truth ray(const Case& c);
+Truth barycentric(const Case& c);
+Truth affine(const Case& c);
+}  // namespace gmp_oracle
+
+/// The lazy truth's, per layout: fills q's location and bounds; false where
+/// its filters cannot decide (q is reset by the caller).
+namespace lazy_oracle {
+bool polygon(const Case& c, QuickTruth& q);  ///< one ring or several
+bool ray(const Case& c, QuickTruth& q);
+bool barycentric(const Case& c, QuickTruth& q);
+bool affine(const Case& c, QuickTruth& q);
+}  // namespace lazy_oracle
+
+}  // namespace polyaudit

@@ -1,0 +1,123 @@
+#include "plugin_host/kind_calls.h"
+
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "polyaudit/plugin.h"
+
+namespace polyaudit::kind_calls {
+namespace {
+
+/// A multipolygon's ring starts, after its 2 n coordinates and its query.
+const std::vector<std::size_t>& ring_starts(const std::vector<double>& d, std::size_t n) {
+  static thread_local std::vector<std::size_t> starts;
+  starts.assign(d.begin() + std::ptrdiff_t(2 * n + 2), d.end());
+  if (starts.empty()) starts.push_back(0);  // no rings at all
+  return starts;
+}
+
+Side side_of(int r) {
+  switch (r) {
+    case 0: return Side::outside;
+    case 1: return Side::inside;
+    case 2: return Side::boundary;
+  }
+  return static_cast<Side>(100 + r);  // outside the answer set: invalid-answer
+}
+
+Hit hit_of(int r) {
+  switch (r) {
+    case 0: return Hit::miss;
+    case 1: return Hit::hit;
+    case 2: return Hit::boundary;
+  }
+  return static_cast<Hit>(100 + r);
+}
+
+}  // namespace
+
+// --- the child's calls -------------------------------------------------------
+
+std::int32_t polygon_double(void* fn, std::vector<double>& d, std::size_t n, double*) {
+  return reinterpret_cast<polyaudit_point_fn>(fn)(d.data(), n, d[2 * n], d[2 * n + 1]);
+}
+
+std::int32_t multipolygon_double(void* fn, std::vector<double>& d, std::size_t n, double*) {
+  const std::vector<std::size_t>& starts = ring_starts(d, n);
+  return reinterpret_cast<polyaudit_multipolygon_fn>(fn)(d.data(), starts.data(), starts.size() - 1, d[2 * n],
+                                                         d[2 * n + 1]);
+}
+
+std::int32_t ray_double(void* fn, std::vector<double>& d, std::size_t n, double* values) {
+  return reinterpret_cast<polyaudit_ray_fn>(fn)(d.data(), n, &d[3 * n], &d[3 * n + 3], &values[0]);
+}
+
+std::int32_t barycentric_double(void* fn, std::vector<double>& d, std::size_t, double* values) {
+  return reinterpret_cast<polyaudit_barycentric_fn>(fn)(d.data(), d[6], d[7], values);
+}
+
+std::int32_t polygon_float(void* fn, std::vector<float>& f, const std::vector<double>&, std::size_t n, float*) {
+  return reinterpret_cast<polyaudit_point_f32_fn>(fn)(f.data(), n, f[2 * n], f[2 * n + 1]);
+}
+
+std::int32_t multipolygon_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n, float*) {
+  const std::vector<std::size_t>& starts = ring_starts(d, n);
+  return reinterpret_cast<polyaudit_multipolygon_f32_fn>(fn)(f.data(), starts.data(), starts.size() - 1, f[2 * n],
+                                                             f[2 * n + 1]);
+}
+
+std::int32_t ray_float(void* fn, std::vector<float>& f, const std::vector<double>&, std::size_t n, float* values) {
+  return reinterpret_cast<polyaudit_ray_f32_fn>(fn)(f.data(), n, &f[3 * n], &f[3 * n + 3], &values[0]);
+}
+
+std::int32_t barycentric_float(void* fn, std::vector<float>& f, const std::vector<double>&, std::size_t,
+                               float* values) {
+  return reinterpret_cast<polyaudit_barycentric_f32_fn>(fn)(f.data(), f[6], f[7], values);
+}
+
+// --- the host's reading ------------------------------------------------------
+
+void side_answer(std::int32_t ret, const double*, ImplAnswer& a) { a.side = side_of(ret); }
+
+void hit_answer(std::int32_t ret, const double* values, ImplAnswer& a) {
+  a.ray.hit = hit_of(ret);
+  a.ray.t = values[0];
+}
+
+void lambda_answer(std::int32_t ret, const double* values, ImplAnswer& a) {
+  a.bary.degenerate = ret != 0;
+  a.bary.lambda = {values[0], values[1], values[2]};
+}
+
+std::string side_out_of_range(const ImplAnswer& a) {
+  return int(a.side) < 0 || int(a.side) > 2 ? fmt::format("it returned {}", int(a.side) - 100) : "";
+}
+
+std::string hit_out_of_range(const ImplAnswer& a) {
+  return int(a.ray.hit) < 0 || int(a.ray.hit) > 2 ? fmt::format("it returned {}", int(a.ray.hit) - 100) : "";
+}
+
+std::string lambda_out_of_range(const ImplAnswer&) { return ""; }  // every return code means "degenerate" or not
+
+std::string side_wrong_on_trivial(bool inside, double, const ImplAnswer& a) {
+  if (a.side == (inside ? Side::inside : Side::outside)) return "";
+  return fmt::format("it answered {}, where the answer is {}", name(a.side), inside ? "inside" : "outside");
+}
+
+std::string hit_wrong_on_trivial(bool inside, double t, const ImplAnswer& a) {
+  if ((a.ray.hit != Hit::miss) == inside && (!inside || std::fabs(a.ray.t - t) < 1e-3 * t)) return "";
+  return fmt::format("it answered {} (t = {}), where the answer is {}", name(a.ray.hit), a.ray.t,
+                     inside ? fmt::format("a hit at t = {}", t) : std::string("a miss"));
+}
+
+std::string lambda_wrong_on_trivial(bool inside, double, const ImplAnswer& a) {
+  const std::array<double, 3> exact = inside ? std::array{0.5, 0.25, 0.25} : std::array{-1.5, 2.25, 0.25};
+  for (int k = 0; k < 3; ++k)
+    if (a.bary.degenerate || !(std::fabs(a.bary.lambda[k] - exact[k]) < 1e-3))
+      return fmt::format("its lambda is not ({}, {}, {})", exact[0], exact[1], exact[2]);
+  return "";
+}
+
+}  // namespace polyaudit::kind_calls
