@@ -57,6 +57,8 @@ add_library(pa_cases STATIC
   src/cases/case.cc
   src/cases/hexfloat.cc
   src/cases/json_text.cc
+  src/cases/case_reader.cc
+  src/cases/case_layouts.cc
   src/cases/case_json.cc)
 target_include_directories(pa_cases PUBLIC include src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(pa_cases PUBLIC pa_io fmt::fmt nlohmann_json::nlohmann_json)

@@ -7,21 +7,10 @@
 #include <cstdint>
 #include <cstdlib>
 
+#include "cases/case_layouts.h"
+#include "kinds/kind_module.h"
+
 namespace polyaudit {
-namespace {
-
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-bool same(Point2 a, Point2 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y); }
-bool same(Point3 a, Point3 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z); }
-template <class P>
-bool same(const std::vector<P>& a, const std::vector<P>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!same(a[i], b[i])) return false;
-  return true;
-}
-
-}  // namespace
 
 std::size_t ring_count(const Case& c) {
   if (!is_rings_kind(c.kind)) return 1;
@@ -80,22 +69,12 @@ std::vector<double> case_coordinates(const Case& c) {
     for (Point2 p : cell.polygon2) v.insert(v.end(), {p.x, p.y});
     for (Point3 p : cell.polygon3) v.insert(v.end(), {p.x, p.y, p.z});
   }
-  if (is_planar_kind(c.kind)) {
-    for (Point2 p : c.polygon2) v.insert(v.end(), {p.x, p.y});
-    v.insert(v.end(), {c.query2.x, c.query2.y});
-    return v;
-  }
-  for (Point3 p : c.polygon3) v.insert(v.end(), {p.x, p.y, p.z});
-  if (is_ray_kind(c.kind))
-    v.insert(v.end(),
-             {c.ray.origin.x, c.ray.origin.y, c.ray.origin.z, c.ray.direction.x, c.ray.direction.y, c.ray.direction.z});
-  else
-    v.insert(v.end(), {c.query3.x, c.query3.y, c.query3.z});
+  kind_module(c.kind).coordinates(c, v);
   return v;
 }
 
 std::size_t vertex_count(const Case& c) {
-  std::size_t n = is_planar_kind(c.kind) ? c.polygon2.size() : c.polygon3.size();
+  std::size_t n = kind_module(c.kind).vertices(c);
   for (const Case& cell : c.cells) n += vertex_count(cell);
   return n;
 }
@@ -118,16 +97,11 @@ CaseMeasure measure_case(const Case& c) {
 bool bitwise_equal(const Case& a, const Case& b) {
   if (a.kind != b.kind || a.cells.size() != b.cells.size() || a.ring_start != b.ring_start) return false;
   for (std::size_t k = 0; k < a.cells.size(); ++k)
-    if (!same(a.cells[k].polygon2, b.cells[k].polygon2) || !same(a.cells[k].polygon3, b.cells[k].polygon3) ||
+    if (!case_layouts::same_polygon(a.cells[k].polygon2, b.cells[k].polygon2) ||
+        !case_layouts::same_polygon(a.cells[k].polygon3, b.cells[k].polygon3) ||
         a.cells[k].ring_start != b.cells[k].ring_start)
       return false;
-  if (is_planar_kind(a.kind)) return same(a.polygon2, b.polygon2) && same(a.query2, b.query2);
-  if (!same(a.polygon3, b.polygon3)) return false;
-  if (is_ray_kind(a.kind)) return same(a.ray.origin, b.ray.origin) && same(a.ray.direction, b.ray.direction);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 4; ++j)
-      if (!same_bits(a.transform.m[i][j], b.transform.m[i][j])) return false;
-  return same(a.query3, b.query3);
+  return kind_module(a.kind).same_inputs(a, b);
 }
 
 int significant_bits(double d) {

@@ -11,13 +11,17 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include "geom/contract.h"
 
 namespace polyaudit {
 
 struct Case;
+struct CaseReader;
 struct Truth;
 struct QuickTruth;
 class Rng;
@@ -27,6 +31,22 @@ struct ImplAnswer;
 
 struct KindModule {
   const char* name;  ///< the module's, for messages ("polygon", "ray", ...)
+
+  // cases/: the case's fields in JSON (case_json.cc writes the kind, a note
+  // and a cells case's cells). The polygon's field name, its value written
+  // and read (c->kind set; into a cell of a cells case too); the query's
+  // fields written into and read from the case object, and their names.
+  std::string_view (*polygon_field)(Kind kind);
+  nlohmann::json (*write_polygon)(const Case& c);
+  bool (*read_polygon)(const CaseReader& r, const nlohmann::json& j, const std::string& field, Case* c);
+  void (*write_query)(const Case& c, nlohmann::json& j);
+  bool (*read_query)(const CaseReader& r, const nlohmann::json& j, Case* c);
+  const std::vector<std::string>* query_fields;
+  /// Every coordinate of the polygon, then of the query (not a transform),
+  /// appended to v; the polygon's vertices; bitwise equality but for cells.
+  void (*coordinates)(const Case& c, std::vector<double>& v);
+  std::size_t (*vertices)(const Case& c);
+  bool (*same_inputs)(const Case& a, const Case& b);
 
   // oracle/: the primary truth (CGAL), the second truth (GMP alone), and the
   // lazy truth, which returns false where its filters cannot decide.

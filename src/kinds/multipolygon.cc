@@ -1,5 +1,6 @@
 // The multipolygon module. Point in several rings (point-in-multipolygon): polygon2 with ring_start, query2, answered
 // by a side.
+#include "cases/case_layouts.h"
 #include "generate/kind_generators.h"
 #include "kinds/builtin.h"
 #include "kinds/kind_module.h"
@@ -11,6 +12,15 @@ namespace polyaudit {
 const KindModule& multipolygon_module() {
   static const KindModule m{
       .name = "multipolygon",
+      .polygon_field = &case_layouts::rings_field,
+      .write_polygon = &case_layouts::write_rings,
+      .read_polygon = &case_layouts::read_rings,
+      .write_query = &case_layouts::write_point2,
+      .read_query = &case_layouts::read_point2,
+      .query_fields = &case_layouts::kPoint2Fields,
+      .coordinates = &case_layouts::coordinates_point2,
+      .vertices = &case_layouts::vertices2,
+      .same_inputs = &case_layouts::same_point2,
       .cgal_truth = &cgal_oracle::multipolygon,
       .gmp_truth = &gmp_oracle::multipolygon,
       .quick_truth = &lazy_oracle::polygon,

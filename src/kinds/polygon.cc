@@ -1,5 +1,6 @@
 // The polygon module. Point in one ring (point-in-polygon, -convex-polygon, -triangle): polygon2 and query2, answered
 // by a side.
+#include "cases/case_layouts.h"
 #include "generate/kind_generators.h"
 #include "kinds/builtin.h"
 #include "kinds/kind_module.h"
@@ -11,6 +12,15 @@ namespace polyaudit {
 const KindModule& polygon_module() {
   static const KindModule m{
       .name = "polygon",
+      .polygon_field = &case_layouts::one_ring_field,
+      .write_polygon = &case_layouts::write_polygon2,
+      .read_polygon = &case_layouts::read_polygon2,
+      .write_query = &case_layouts::write_point2,
+      .read_query = &case_layouts::read_point2,
+      .query_fields = &case_layouts::kPoint2Fields,
+      .coordinates = &case_layouts::coordinates_point2,
+      .vertices = &case_layouts::vertices2,
+      .same_inputs = &case_layouts::same_point2,
       .cgal_truth = &cgal_oracle::polygon,
       .gmp_truth = &gmp_oracle::polygon,
       .quick_truth = &lazy_oracle::polygon,

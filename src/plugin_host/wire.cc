@@ -28,7 +28,7 @@ bool read_all(int fd, void* data, std::size_t n) {
   return true;
 }
 
-std::size_t vertices(const Case& c) { return is_ray_kind(c.kind) ? c.polygon3.size() : c.polygon2.size(); }
+std::size_t vertices(const Case& c) { return vertex_count(c); }
 
 void append_request(const Case& c, std::vector<char>* out) {
   std::vector<double> data = case_coordinates(c);

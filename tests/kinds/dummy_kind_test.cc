@@ -11,17 +11,54 @@
 #include "campaign/campaign.h"
 #include "check/judge.h"
 #include "generate/stream_digest.h"
+#include "generate/trivial.h"
 #include "impl/registry.h"
 #include "kinds/builtin.h"
+#include "kinds/kind_module.h"
+#include "oracle/oracle.h"
 
 namespace polyaudit::testing {
 namespace {
 
+/// How often the stages called each entry of the dummy's module.
+struct ModuleCalls {
+  std::uint64_t cgal = 0, gmp = 0, quick = 0, generate = 0, trivial = 0, write = 0, read = 0, coordinates = 0;
+};
+ModuleCalls g_calls;
+
+/// The dummy's module: a module of its own, whose entries count their calls
+/// and then do what point-in-polygon's do.
+const KindModule& counting_module() {
+  static const KindModule m = [] {
+    KindModule c = polygon_module();
+    c.name = "counting";
+    c.cgal_truth = [](const Case& x) { return ++g_calls.cgal, polygon_module().cgal_truth(x); };
+    c.gmp_truth = [](const Case& x) { return ++g_calls.gmp, polygon_module().gmp_truth(x); };
+    c.quick_truth = [](const Case& x, QuickTruth& q) { return ++g_calls.quick, polygon_module().quick_truth(x, q); };
+    c.generate = [](Kind k, Rng& rng, const GenOptions& opt, Generated& g) {
+      ++g_calls.generate, polygon_module().generate(k, rng, opt, g);
+    };
+    c.trivial_case = [](bool inside, const RayRange& r, Case& x) {
+      ++g_calls.trivial, polygon_module().trivial_case(inside, r, x);
+    };
+    c.write_polygon = [](const Case& x) { return ++g_calls.write, polygon_module().write_polygon(x); };
+    c.read_polygon = [](const CaseReader& r, const nlohmann::json& j, const std::string& field, Case* x) {
+      return ++g_calls.read, polygon_module().read_polygon(r, j, field, x);
+    };
+    c.coordinates = [](const Case& x, std::vector<double>& v) {
+      ++g_calls.coordinates, polygon_module().coordinates(x, v);
+    };
+    return c;
+  }();
+  return m;
+}
+
 Kind dummy_kind() {
   static const Kind k = [] {
-    register_builtin_kinds();  // before the row is copied, module and all
+    register_builtin_kinds();
     KindRow row = kind_row(Kind::point_in_polygon);
     row.name = "dummy-kind";
+    row.module = &counting_module();
     return register_kind(row);
   }();
   return k;
@@ -89,6 +126,31 @@ BOOST_AUTO_TEST_CASE(the_pipeline_takes_the_new_kind_from_its_row) {
   BOOST_TEST(differing == 0u);
   BOOST_TEST(mismatching > 0u);  // the dummy's cases reach the degeneracies, as its row's generator promises
   BOOST_TEST(pip_equal < 20u);   // from a stream of its own
+}
+
+BOOST_AUTO_TEST_CASE(the_stages_call_the_module_of_the_row) {
+  const Kind dummy = dummy_kind();
+  const ModuleCalls before = g_calls;
+  Scratch s;
+  for (std::uint64_t i = 0; i < 200; ++i) {
+    const Case c = generate(dummy, 5, i).value;
+    Case back;
+    std::string err;
+    BOOST_REQUIRE_MESSAGE(case_from_json(case_to_json(c), &back, &err), err);
+    BOOST_TEST(oracles_difference(c).empty());  // both oracles' entries
+    QuickTruth q;
+    quick_truth(c, &q);
+    BOOST_TEST(case_coordinates(c).size() == case_coordinates(as_point_in_polygon(c)).size());
+  }
+  BOOST_TEST(trivial_cases(dummy, RayRange{}).size() == 2u);
+  BOOST_TEST(g_calls.generate - before.generate >= 200u);
+  BOOST_TEST(g_calls.write - before.write == 200u);
+  BOOST_TEST(g_calls.read - before.read == 200u);
+  BOOST_TEST(g_calls.cgal - before.cgal == 200u);
+  BOOST_TEST(g_calls.gmp - before.gmp == 200u);
+  BOOST_TEST(g_calls.quick - before.quick == 200u);
+  BOOST_TEST(g_calls.coordinates - before.coordinates >= 200u);
+  BOOST_TEST(g_calls.trivial - before.trivial == 2u);
 }
 
 BOOST_AUTO_TEST_CASE(a_campaign_audits_the_new_kind) {

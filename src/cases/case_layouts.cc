@@ -1,0 +1,167 @@
+#include "cases/case_layouts.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+
+#include "cases/hexfloat.h"
+
+namespace polyaudit::case_layouts {
+namespace {
+
+using nlohmann::json;
+
+json num(double d) { return hexfloat(d); }
+json point(Point2 p) { return json::array({num(p.x), num(p.y)}); }
+json point(Point3 p) { return json::array({num(p.x), num(p.y), num(p.z)}); }
+template <class P>
+json points(const std::vector<P>& ps) {
+  json a = json::array();
+  for (const P& p : ps) a.push_back(point(p));
+  return a;
+}
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool same(Point2 a, Point2 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y); }
+bool same(Point3 a, Point3 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z); }
+
+}  // namespace
+
+bool same_polygon(const Polygon2& a, const Polygon2& b) {
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(), [](Point2 p, Point2 q) { return same(p, q); });
+}
+bool same_polygon(const Polygon3& a, const Polygon3& b) {
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(), [](Point3 p, Point3 q) { return same(p, q); });
+}
+
+const std::vector<std::string> kPoint2Fields{"query"}, kRayFields{"ray"}, kAffineFields{"query", "transform"};
+
+std::string_view one_ring_field(Kind kind) { return is_triangle_kind(kind) ? "triangle" : "polygon"; }
+std::string_view rings_field(Kind) { return "rings"; }
+
+// --- the polygon ---------------------------------------------------------------
+
+json write_polygon2(const Case& c) { return points(c.polygon2); }
+json write_polygon3(const Case& c) { return points(c.polygon3); }
+
+json write_rings(const Case& c) {  // [[[x, y], ...], ...]
+  json a = json::array();
+  for (std::size_t k = 0; k < ring_count(c); ++k) {
+    const auto [first, last] = ring_span(c, k);
+    a.push_back(
+        points(Polygon2(c.polygon2.begin() + std::ptrdiff_t(first), c.polygon2.begin() + std::ptrdiff_t(last))));
+  }
+  return a;
+}
+
+bool read_polygon2(const CaseReader& r, const json& j, const std::string& field, Case* c) {
+  return r.vertices(j, field, c->kind, &c->polygon2, &CaseReader::point2);
+}
+
+bool read_polygon3(const CaseReader& r, const json& j, const std::string& field, Case* c) {
+  return r.vertices(j, field, c->kind, &c->polygon3, &CaseReader::point3);
+}
+
+bool read_rings(const CaseReader& r, const json& j, const std::string& field, Case* c) {
+  if (!j.is_array()) return r.fail(field, fmt::format("expected an array of rings, got {}", j.type_name()));
+  if (j.empty()) return r.fail(field, "need at least 1 ring");
+  c->polygon2.clear();
+  c->ring_start = {0};
+  for (std::size_t k = 0; k < j.size(); ++k) {
+    Polygon2 ring;
+    if (!r.vertices(j[k], fmt::format("{}[{}]", field, k), kind_row(c->kind).one_ring, &ring, &CaseReader::point2))
+      return false;
+    if (c->polygon2.size() + ring.size() > kMaxCaseVertices)
+      return r.fail(field, fmt::format("more than the limit of {} vertices in all", kMaxCaseVertices));
+    c->polygon2.insert(c->polygon2.end(), ring.begin(), ring.end());
+    c->ring_start.push_back(c->polygon2.size());
+  }
+  return true;
+}
+
+// --- the query -----------------------------------------------------------------
+
+void write_point2(const Case& c, json& j) { j["query"] = point(c.query2); }
+
+void write_ray(const Case& c, json& j) {
+  j["ray"] = {{"origin", point(c.ray.origin)}, {"direction", point(c.ray.direction)}};
+}
+
+void write_affine(const Case& c, json& j) {
+  j["query"] = point(c.query3);
+  json rows = json::array();
+  for (const auto& row : c.transform.m)
+    rows.push_back(json::array({num(row[0]), num(row[1]), num(row[2]), num(row[3])}));
+  j["transform"] = rows;
+}
+
+bool read_point2(const CaseReader& r, const json& j, Case* c) {
+  const json* q = r.member(j, "query");
+  return q && r.point2(*q, "query", &c->query2);
+}
+
+bool read_ray(const CaseReader& r, const json& j, Case* c) {
+  const json* ray = r.member(j, "ray");
+  if (!ray) return false;
+  if (!ray->is_object()) return r.fail("ray", fmt::format("expected an object, got {}", ray->type_name()));
+  for (auto it = ray->begin(); it != ray->end(); ++it)
+    if (it.key() != "origin" && it.key() != "direction") return r.fail("ray." + it.key(), "unknown field");
+  const json* o = r.member(*ray, "origin");
+  if (!o) return r.fail("ray.origin", "missing");
+  if (!r.point3(*o, "ray.origin", &c->ray.origin)) return false;
+  const json* d = r.member(*ray, "direction");
+  if (!d) return r.fail("ray.direction", "missing");
+  return r.point3(*d, "ray.direction", &c->ray.direction);
+}
+
+bool read_affine(const CaseReader& r, const json& j, Case* c) {
+  const json* q = r.member(j, "query");
+  if (!q || !r.point3(*q, "query", &c->query3)) return false;
+  const json* t = r.member(j, "transform");
+  if (!t) return false;
+  if (!t->is_array() || t->size() != 3) return r.fail("transform", "expected 3 rows of 4 numbers ([A | d])");
+  for (std::size_t i = 0; i < 3; ++i)
+    if (!r.coords((*t)[i], fmt::format("transform[{}]", i), 4, c->transform.m[i].data())) return false;
+  return true;
+}
+
+// --- coordinates, size, bits ---------------------------------------------------
+
+void coordinates_point2(const Case& c, std::vector<double>& v) {
+  for (Point2 p : c.polygon2) v.insert(v.end(), {p.x, p.y});
+  v.insert(v.end(), {c.query2.x, c.query2.y});
+}
+
+void coordinates_ray(const Case& c, std::vector<double>& v) {
+  for (Point3 p : c.polygon3) v.insert(v.end(), {p.x, p.y, p.z});
+  v.insert(v.end(),
+           {c.ray.origin.x, c.ray.origin.y, c.ray.origin.z, c.ray.direction.x, c.ray.direction.y, c.ray.direction.z});
+}
+
+void coordinates_affine(const Case& c, std::vector<double>& v) {
+  for (Point3 p : c.polygon3) v.insert(v.end(), {p.x, p.y, p.z});
+  v.insert(v.end(), {c.query3.x, c.query3.y, c.query3.z});
+}
+
+std::size_t vertices2(const Case& c) { return c.polygon2.size(); }
+std::size_t vertices3(const Case& c) { return c.polygon3.size(); }
+
+bool same_point2(const Case& a, const Case& b) {
+  return same_polygon(a.polygon2, b.polygon2) && same(a.query2, b.query2);
+}
+
+bool same_ray(const Case& a, const Case& b) {
+  return same_polygon(a.polygon3, b.polygon3) && same(a.ray.origin, b.ray.origin) &&
+         same(a.ray.direction, b.ray.direction);
+}
+
+bool same_affine(const Case& a, const Case& b) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (!same_bits(a.transform.m[i][j], b.transform.m[i][j])) return false;
+  return same_polygon(a.polygon3, b.polygon3) && same(a.query3, b.query3);
+}
+
+}  // namespace polyaudit::case_layouts
