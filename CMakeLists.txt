@@ -160,7 +160,7 @@ add_library(pa_kinds STATIC
   src/kinds/ray.cc
   src/kinds/barycentric.cc
   src/kinds/affine.cc)
-target_link_libraries(pa_kinds PUBLIC pa_oracle pa_generate pa_plugin_host)
+target_link_libraries(pa_kinds PUBLIC pa_report pa_minimize pa_plugin_host)
 
 # The whole run of audit and fuzz: every stage in order, within one budget.
 add_library(pa_pipeline STATIC

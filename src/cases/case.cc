@@ -24,7 +24,7 @@ std::pair<std::size_t, std::size_t> ring_span(const Case& c, std::size_t k) {
     return {c.ring_start[k], c.ring_start[k + 1]};
   }
   assert(k == 0);
-  return {0, is_planar_kind(c.kind) ? c.polygon2.size() : c.polygon3.size()};
+  return {0, kind_module(c.kind).vertices(c)};
 }
 
 namespace {

@@ -10,6 +10,7 @@
 #include "generate/case_class.h"
 #include "geom/numerics.h"
 #include "io/text_file.h"
+#include "kinds/kind_module.h"
 #include "oracle/predicates.h"
 
 namespace polyaudit {
@@ -139,7 +140,7 @@ Traits common_traits(const Case& c, const std::vector<double>& xs) {
     for (Point2 p : cell.polygon2) add2(p);
     for (Point3 p : cell.polygon3) add3(p);
   }
-  if (is_planar_kind(c.kind)) add2(c.query2);
+  if (kind_row(c.kind).dims == 2) add2(c.query2);  // a 3D query is no vertex: only the extent of 2D cases takes it
   double extent = 0;
   for (int k = 0; k < 3; ++k)
     if (hi[k] >= lo[k]) extent = std::max(extent, hi[k] - lo[k]);
@@ -152,17 +153,7 @@ LocationClass location_of(const Case& c, const Truth& t, const LaneScale& s) {
   if (t.boundary == Boundary::vertex) return LocationClass::on_vertex;
   if (t.boundary == Boundary::edge) return LocationClass::on_edge;
   if (is_cells_case(c)) return LocationClass::strict;  // a cells case's point is near every cell
-  if (is_planar_kind(c.kind)) {
-    const double m = std::max(std::fabs(c.query2.x), std::fabs(c.query2.y));
-    return near_planar(c, kNearUlps * ulp(m == 0 ? DBL_TRUE_MIN : m, s.in_float));
-  }
-  Point3 p = c.query3;
-  if (is_ray_kind(c.kind)) {
-    if (t.meet != PlaneMeet::crosses && t.meet != PlaneMeet::origin_on_plane) return LocationClass::strict;
-    p = {t.hit_point[0].get_d(), t.hit_point[1].get_d(), t.hit_point[2].get_d()};
-  }
-  const double m = max_norm(p);
-  return near_spatial(c.polygon3, p, kNearUlps * ulp(m == 0 ? DBL_TRUE_MIN : m, s.in_float));
+  return kind_module(c.kind).near_location(c, t, s.in_float);
 }
 
 template <class E, std::size_t N>
@@ -224,12 +215,34 @@ BucketKey bucket_key(const Impl& impl, const Case& c, const Truth& t, Mismatches
 
 Traits case_traits(const Case& c, const Truth& t) {
   Traits traits = common_traits(c, case_coordinates(c));
-  if (!is_cells_case(c)) {
-    if (is_planar_kind(c.kind)) traits |= planar_traits(c);
-    if (is_ray_kind(c.kind)) traits |= ray_traits(c, t);
-  }
+  if (!is_cells_case(c)) traits |= kind_module(c.kind).traits(c, t);
   return traits;
 }
+
+namespace kind_buckets {
+
+LocationClass near_planar_query(const Case& c, const Truth&, bool in_float) {
+  const double m = std::max(std::fabs(c.query2.x), std::fabs(c.query2.y));
+  return near_planar(c, kNearUlps * ulp(m == 0 ? DBL_TRUE_MIN : m, in_float));
+}
+
+LocationClass near_hit_point(const Case& c, const Truth& t, bool in_float) {
+  if (t.meet != PlaneMeet::crosses && t.meet != PlaneMeet::origin_on_plane) return LocationClass::strict;
+  const Point3 p{t.hit_point[0].get_d(), t.hit_point[1].get_d(), t.hit_point[2].get_d()};
+  const double m = max_norm(p);
+  return near_spatial(c.polygon3, p, kNearUlps * ulp(m == 0 ? DBL_TRUE_MIN : m, in_float));
+}
+
+LocationClass near_spatial_query(const Case& c, const Truth&, bool in_float) {
+  const double m = max_norm(c.query3);
+  return near_spatial(c.polygon3, c.query3, kNearUlps * ulp(m == 0 ? DBL_TRUE_MIN : m, in_float));
+}
+
+Traits planar(const Case& c, const Truth&) { return planar_traits(c); }
+Traits ray(const Case& c, const Truth& t) { return ray_traits(c, t); }
+Traits none(const Case&, const Truth&) { return 0; }
+
+}  // namespace kind_buckets
 
 Shared common(const Shared& a, const Shared& b) {
   return {a.degeneracy & b.degeneracy, a.traits & b.traits, a.case_classes & b.case_classes};

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "check/domain.h"
+#include "kinds/kind_module.h"
 #include "oracle/lazy_truth.h"
 #include "oracle/oracle.h"
 #include "oracle/predicates.h"
@@ -162,7 +163,7 @@ struct View {
 
 View view_of(const Case& c) {
   View v;
-  v.rays = is_ray_kind(c.kind);
+  v.rays = kind_row(c.kind).cells == CellsCheck::watertight;  // rays across a mesh, not points in the plane
   if (!v.rays) return v;
   const Point3 d = c.ray.direction;
   const double ax = std::fabs(d.x), ay = std::fabs(d.y), az = std::fabs(d.z);
@@ -216,19 +217,20 @@ bool covers_once(const Case& c, const std::vector<Truth>& truths) {
 
 }  // namespace
 
-bool claims(Kind kind, const ImplAnswer& a) {
-  return is_ray_kind(kind) ? a.ray.hit != Hit::miss : a.side != Side::outside;
-}
+bool claims(Kind kind, const ImplAnswer& a) { return kind_module(kind).answer_side(a) != Side::outside; }
 
 Mismatches cells_class(Kind k) {
-  if (is_point_kind(k)) return Mismatches(Mismatch::partition);
-  if (is_ray_kind(k)) return Mismatches(Mismatch::watertight);
+  switch (kind_row(k).cells) {
+    case CellsCheck::partition: return Mismatches(Mismatch::partition);
+    case CellsCheck::watertight: return Mismatches(Mismatch::watertight);
+    case CellsCheck::none: return 0;
+  }
   return 0;
 }
 
 CellsTruth cells_truth(const Case& c, CellsOracles oracles) {
   CellsTruth out;
-  const bool rays = is_ray_kind(c.kind);
+  const bool rays = kind_row(c.kind).cells == CellsCheck::watertight;
   int sharing = 0, covering = 0;
   QuickTruth quick;
   for (std::size_t k = 0; k < c.cells.size(); ++k) {
@@ -272,7 +274,7 @@ CellsTruth cells_truth(const Case& c, CellsOracles oracles) {
 CellsVerdict check_cells(const Impl& impl, const Case& c, const CellsTruth& truth, Scratch& s) {
   CellsVerdict v;
   if (truth.premise != Premise::holds || !applies(impl, c.kind)) return v;
-  const bool rays = is_ray_kind(c.kind);
+  const bool rays = kind_row(c.kind).cells == CellsCheck::watertight;
   // A ray hit outside the implementation's t range promises nothing
   if (rays && range_place(truth.cells[0], impl.t_range) != RangePlace::within) return v;
   int boundary_answers_on_shared = 0, sharing = 0;

@@ -6,7 +6,9 @@
 #include <limits>
 #include <optional>
 
+#include "check/kind_comparisons.h"
 #include "geom/numerics.h"
+#include "kinds/kind_module.h"
 #include "oracle/oracle.h"
 
 namespace polyaudit {
@@ -235,29 +237,55 @@ std::optional<Mismatches> compare_lambda(const Impl& impl, const Truth& truth, c
   return m;
 }
 
+/// A side answer (the point kinds).
 template <class Numbers>
-std::optional<Mismatches> compare_with(const Impl& impl, const Case& c, const Truth& truth, const Numbers& num,
-                                       const ImplAnswer& got, const CompareOptions& opt) {
+std::optional<Mismatches> compare_side_answer(const Impl& impl, const Case&, const Truth& truth, const Numbers&,
+                                              const ImplAnswer& got, const CompareOptions&) {
+  if (int(got.side) < 0 || int(got.side) > 2) return bit(Mismatch::invalid_answer);
+  return compare_side(impl.policy, exact_side(truth, impl.fill_rule), got.side);
+}
+
+/// A ray's hit and t (the ray kinds).
+template <class Numbers>
+std::optional<Mismatches> compare_hit_answer(const Impl& impl, const Case&, const Truth& truth, const Numbers& num,
+                                             const ImplAnswer& got, const CompareOptions& opt) {
+  return compare_ray(impl, truth, num, got.ray, opt);
+}
+
+/// A 2D triangle's lambda (barycentric); with after_affine, of a 3D
+/// triangle's image against the untransformed lambda (affine-barycentric).
+template <bool after_affine, class Numbers>
+std::optional<Mismatches> compare_lambda_answer(const Impl& impl, const Case&, const Truth& truth, const Numbers& num,
+                                                const ImplAnswer& got, const CompareOptions& opt) {
+  // A zero-area triangle has no lambda: the contract is to answer "degenerate"
+  if (truth.triangle_degenerate) return got.bary.degenerate ? 0 : bit(Mismatch::invalid_answer);
+  if (after_affine && (truth.image_degenerate || has(truth.degeneracy, Degeneracy::non_planar))) return 0;
+  return compare_lambda(impl, truth, num, got.bary, after_affine, opt);
+}
+
+/// The classes of a non-answer, or nullopt for an answer (which is compared).
+std::optional<Mismatches> non_answer_classes(const Impl& impl, const ImplAnswer& got) {
   // A non-answer is its own class and nothing else: it is never compared
   switch (got.outcome) {
-    case Outcome::answered: break;
+    case Outcome::answered: return std::nullopt;
     case Outcome::crashed: return bit(Mismatch::crash);
     case Outcome::timed_out: return bit(Mismatch::timeout);
     case Outcome::refused: return refusal_is_finding(impl) ? bit(Mismatch::refused) : 0;
     case Outcome::host_failed: return 0;  // the run stops with an internal error: nothing of the plugin's
   }
-  assert(got.outcome == Outcome::answered);  // only an answer is ever compared
-  if (is_point_kind(c.kind)) {
-    if (int(got.side) < 0 || int(got.side) > 2) return bit(Mismatch::invalid_answer);
-    return compare_side(impl.policy, exact_side(truth, impl.fill_rule), got.side);
-  }
-  if (is_ray_kind(c.kind)) return compare_ray(impl, truth, num, got.ray, opt);
-  // A zero-area triangle has no lambda: the contract is to answer "degenerate"
-  if (truth.triangle_degenerate) return got.bary.degenerate ? 0 : bit(Mismatch::invalid_answer);
-  if (!is_transform_kind(c.kind)) return compare_lambda(impl, truth, num, got.bary, false, opt);
-  // affine-barycentric: against the lambda of the untransformed input
-  if (truth.image_degenerate || has(truth.degeneracy, Degeneracy::non_planar)) return 0;
-  return compare_lambda(impl, truth, num, got.bary, true, opt);
+  return std::nullopt;
+}
+
+/// An answer's comparison on the full truth, and on the lazy truth's bounds.
+template <auto compare_answer>
+Mismatches on_full_truth(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
+                         const CompareOptions& opt, double t_zero_scale) {
+  return *compare_answer(impl, c, truth, ExactNumbers{truth, t_zero_scale}, got, opt);
+}
+template <auto compare_answer>
+std::optional<Mismatches> on_lazy_truth(const Impl& impl, const Case& c, const QuickTruth& quick, const ImplAnswer& got,
+                                        const CompareOptions& opt) {
+  return compare_answer(impl, c, quick.location, BoundedNumbers{quick}, got, opt);
 }
 
 }  // namespace
@@ -285,8 +313,8 @@ FlipCause flip_cause(const Impl& impl, const Case& c, const Truth& truth) {
 bool class_applies(const Impl& impl, Kind k, Mismatch m) {
   switch (m) {
     case Mismatch::boundary_policy: return impl.policy != Policy::any || is_ray_kind(k);
-    case Mismatch::partition: return is_point_kind(k);
-    case Mismatch::watertight: return is_ray_kind(k);
+    case Mismatch::partition: return kind_row(k).cells == CellsCheck::partition;
+    case Mismatch::watertight: return kind_row(k).cells == CellsCheck::watertight;
     case Mismatch::affine_flip: return is_transform_kind(k);
     case Mismatch::barycentric_error: return is_barycentric_kind(k);
     case Mismatch::t_error: return is_ray_kind(k);
@@ -349,14 +377,68 @@ double barycentric_error_ulps(const Truth& truth, const BarycentricAnswer& got, 
 
 Mismatches compare(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
                    const CompareOptions& opt) {
-  const double zero_scale = is_ray_kind(c.kind) ? t_scale_at_zero(c) : 1;
-  return *compare_with(impl, c, truth, ExactNumbers{truth, zero_scale}, got, opt);
+  if (const std::optional<Mismatches> m = non_answer_classes(impl, got)) return *m;
+  assert(got.outcome == Outcome::answered);  // only an answer is ever compared
+  return kind_module(c.kind).compare(impl, c, truth, got, opt);
 }
 
 std::optional<Mismatches> compare_quick(const Impl& impl, const Case& c, const QuickTruth& quick, const ImplAnswer& got,
                                         const CompareOptions& opt) {
-  return compare_with(impl, c, quick.location, BoundedNumbers{quick}, got, opt);
+  if (const std::optional<Mismatches> m = non_answer_classes(impl, got)) return *m;
+  assert(got.outcome == Outcome::answered);
+  return kind_module(c.kind).compare_quick(impl, c, quick, got, opt);
 }
+
+namespace kind_comparisons {
+Mismatches side(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got, const CompareOptions& opt) {
+  return on_full_truth<compare_side_answer<ExactNumbers>>(impl, c, truth, got, opt, 1);
+}
+Mismatches hit(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got, const CompareOptions& opt) {
+  return on_full_truth<compare_hit_answer<ExactNumbers>>(impl, c, truth, got, opt, t_scale_at_zero(c));
+}
+Mismatches lambda(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
+                  const CompareOptions& opt) {
+  return on_full_truth<compare_lambda_answer<false, ExactNumbers>>(impl, c, truth, got, opt, 1);
+}
+Mismatches affine_lambda(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
+                         const CompareOptions& opt) {
+  return on_full_truth<compare_lambda_answer<true, ExactNumbers>>(impl, c, truth, got, opt, 1);
+}
+std::optional<Mismatches> side_quick(const Impl& impl, const Case& c, const QuickTruth& q, const ImplAnswer& got,
+                                     const CompareOptions& opt) {
+  return on_lazy_truth<compare_side_answer<BoundedNumbers>>(impl, c, q, got, opt);
+}
+std::optional<Mismatches> hit_quick(const Impl& impl, const Case& c, const QuickTruth& q, const ImplAnswer& got,
+                                    const CompareOptions& opt) {
+  return on_lazy_truth<compare_hit_answer<BoundedNumbers>>(impl, c, q, got, opt);
+}
+std::optional<Mismatches> lambda_quick(const Impl& impl, const Case& c, const QuickTruth& q, const ImplAnswer& got,
+                                       const CompareOptions& opt) {
+  return on_lazy_truth<compare_lambda_answer<false, BoundedNumbers>>(impl, c, q, got, opt);
+}
+std::optional<Mismatches> affine_lambda_quick(const Impl& impl, const Case& c, const QuickTruth& q,
+                                              const ImplAnswer& got, const CompareOptions& opt) {
+  return on_lazy_truth<compare_lambda_answer<true, BoundedNumbers>>(impl, c, q, got, opt);
+}
+
+Side side_answer_side(const ImplAnswer& a) { return a.side; }
+Side hit_answer_side(const ImplAnswer& a) { return as_side(a.ray.hit); }
+Side lambda_answer_side(const ImplAnswer& a) {
+  return a.bary.degenerate ? Side::outside : side_of_lambda(a.bary.lambda);
+}
+Side side_truth_side(const Truth& t, FillRule rule, const RayRange&) { return exact_side(t, rule); }
+Side hit_truth_side(const Truth& t, FillRule rule, const RayRange& range) { return as_side(exact_hit(t, rule, range)); }
+std::string_view side_answer_name(const ImplAnswer& a) { return name(a.side); }
+std::string_view hit_answer_name(const ImplAnswer& a) { return name(a.ray.hit); }
+std::string_view lambda_answer_name(const ImplAnswer& a) { return a.bary.degenerate ? "degenerate" : "lambda"; }
+bool side_accepts_any(const Truth&) { return false; }
+bool same_side(const ImplAnswer& a, const ImplAnswer& b) { return a.side == b.side; }
+bool same_hit(const ImplAnswer& a, const ImplAnswer& b) { return a.ray.hit == b.ray.hit; }
+bool hit_accepts_any(const Truth& t) {
+  return t.meet == PlaneMeet::in_plane || t.meet == PlaneMeet::undefined ||
+         has(t.degeneracy, Degeneracy::degenerate_polygon);
+}
+}  // namespace kind_comparisons
 
 std::optional<double> quick_barycentric_error_ulps(const QuickTruth& quick, const BarycentricAnswer& got, Lane lane) {
   if (got.degenerate) return std::numeric_limits<double>::infinity();

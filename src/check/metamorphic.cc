@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "check/domain.h"
+#include "check/kind_comparisons.h"
+#include "kinds/kind_module.h"
 #include "oracle/oracle.h"
 
 namespace polyaudit {
@@ -25,6 +27,17 @@ void rotate_reverse(std::vector<P>& poly, Rewrite r, std::uint64_t salt) {
     std::rotate(poly.begin(), poly.begin() + 1 + salt % (poly.size() - 1), poly.end());
 }
 
+/// The power of two a scale rewrite multiplies by: 2^1 .. 2^8 or their inverses.
+int scale_of(std::uint64_t salt) { return int(1 + salt % 8) * (salt & 8 ? -1 : 1); }
+
+/// A 2D case scaled by 2^k: every vertex and the query.
+bool scale_points2(Case& c, std::uint64_t salt) {
+  const int k = scale_of(salt);
+  bool ok = true;
+  for (Point2& p : c.polygon2) ok = ok && scale_exact(p.x, k) && scale_exact(p.y, k);
+  return ok && scale_exact(c.query2.x, k) && scale_exact(c.query2.y, k);
+}
+
 }  // namespace
 
 std::string_view name(Rewrite r) {
@@ -37,62 +50,64 @@ std::string_view name(Rewrite r) {
 }
 
 bool rewrite_case(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
-  if (!is_point_kind(c.kind) && !is_ray_kind(c.kind)) return false;
+  const auto rewrite = kind_module(c.kind).rewrite;
+  return rewrite && rewrite(c, r, salt, out);
+}
+
+namespace kind_rewrites {
+
+bool polygon2(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
   *out = c;
-  if (r != Rewrite::scale) {
-    if (is_rings_kind(c.kind)) {  // each ring on its own (reversing all keeps both rules' answers)
-      for (std::size_t k = 0; k < ring_count(c); ++k) {
-        const auto [first, last] = ring_span(c, k);
-        Polygon2 ring(c.polygon2.begin() + std::ptrdiff_t(first), c.polygon2.begin() + std::ptrdiff_t(last));
-        rotate_reverse(ring, r, salt + k);
-        std::copy(ring.begin(), ring.end(), out->polygon2.begin() + std::ptrdiff_t(first));
-      }
-    } else if (is_point_kind(c.kind)) {
-      rotate_reverse(out->polygon2, r, salt);
-    } else {
-      rotate_reverse(out->polygon3, r, salt);
-    }
-    return true;
+  if (r != Rewrite::scale) return rotate_reverse(out->polygon2, r, salt), true;
+  return scale_points2(*out, salt);
+}
+
+bool rings(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
+  *out = c;
+  if (r == Rewrite::scale) return scale_points2(*out, salt);
+  for (std::size_t k = 0; k < ring_count(c); ++k) {  // each ring on its own (reversing all keeps both rules' answers)
+    const auto [first, last] = ring_span(c, k);
+    Polygon2 ring(c.polygon2.begin() + std::ptrdiff_t(first), c.polygon2.begin() + std::ptrdiff_t(last));
+    rotate_reverse(ring, r, salt + k);
+    std::copy(ring.begin(), ring.end(), out->polygon2.begin() + std::ptrdiff_t(first));
   }
-  const int k = int(1 + salt % 8) * (salt & 8 ? -1 : 1);
+  return true;
+}
+
+bool ray(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
+  *out = c;
+  if (r != Rewrite::scale) return rotate_reverse(out->polygon3, r, salt), true;
+  const int k = scale_of(salt);
   bool ok = true;
-  for (Point2& p : out->polygon2) ok = ok && scale_exact(p.x, k) && scale_exact(p.y, k);
   for (Point3& p : out->polygon3) ok = ok && scale_exact(p.x, k) && scale_exact(p.y, k) && scale_exact(p.z, k);
-  if (is_point_kind(c.kind))
-    ok = ok && scale_exact(out->query2.x, k) && scale_exact(out->query2.y, k);
-  else  // the direction too, so that t is unchanged: a declared t range keeps the exact answer
-    ok = ok && scale_exact(out->ray.origin.x, k) && scale_exact(out->ray.origin.y, k) &&
+  // the direction too, so that t is unchanged: a declared t range keeps the exact answer
+  return ok && scale_exact(out->ray.origin.x, k) && scale_exact(out->ray.origin.y, k) &&
          scale_exact(out->ray.origin.z, k) && scale_exact(out->ray.direction.x, k) &&
          scale_exact(out->ray.direction.y, k) && scale_exact(out->ray.direction.z, k);
-  return ok;
 }
+
+}  // namespace kind_rewrites
 
 std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c, LazyTruth& truth,
                                                 const ImplAnswer& got, std::uint64_t salt, Scratch& s,
                                                 std::vector<Inconsistency>* broken) {
   std::vector<Inconsistency> out;
-  const bool ray = is_ray_kind(c.kind);
-  if (!ray && !is_point_kind(c.kind)) return out;
+  const KindModule& m = kind_module(c.kind);
+  if (!m.rewrite) return out;
   if (!answered(got)) return out;  // a non-answer is never compared, not even with itself
-  const auto exact = [&](const Truth& t) {
-    return ray ? int(exact_hit(t, impl.fill_rule, impl.t_range)) : int(exact_side(t, impl.fill_rule));
-  };
+  const auto exact = [&](const Truth& t) { return m.truth_side(t, impl.fill_rule, impl.t_range); };
   // Rays in the plane and degenerate polygons accept any answer, and so do
   // boundary points under policy any: nothing to compare there
   const auto comparable = [&](const Truth& t) {
-    if (ray && (t.meet == PlaneMeet::in_plane || t.meet == PlaneMeet::undefined ||
-                has(t.degeneracy, Degeneracy::degenerate_polygon)))
-      return false;
-    const bool on_boundary = ray ? exact_hit(t, impl.fill_rule, impl.t_range) == Hit::boundary
-                                 : exact_side(t, impl.fill_rule) == Side::boundary;
-    return !(on_boundary && impl.policy == Policy::any);
+    if (m.accepts_any_answer(t)) return false;
+    return !(exact(t) == Side::boundary && impl.policy == Policy::any);
   };
   thread_local Case rc;  // reused: a rewrite is asked of most cases, an inconsistency is rare
   for (Rewrite r : kAllRewrites) {
     if (!rewrite_case(c, r, salt, &rc) || !in_contract(impl, rc)) continue;
     const ImplAnswer again = run_impl(impl, rc, s);
     if (!answered(again)) continue;  // a non-answer: nothing to compare
-    if (ray ? again.ray.hit == got.ray.hit : again.side == got.side) continue;
+    if (m.same_answer(again, got)) continue;
     if (!comparable(truth.full())) return out;
     Truth rt = cgal_truth(rc);
     if (exact(rt) != exact(truth.full())) {

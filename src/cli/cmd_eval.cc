@@ -10,23 +10,12 @@
 #include "check/domain.h"
 #include "commands.h"
 #include "impl/registry.h"
+#include "kinds/kind_module.h"
 #include "oracle/oracle.h"
 #include "plugin_flags.h"
 
 namespace polyaudit::cli {
 namespace {
-
-std::string answer_text(const Impl& impl, Kind kind, const ImplAnswer& a) {
-  if (is_point_kind(kind)) return std::string(name(a.side));
-  if (is_ray_kind(kind)) {
-    if (a.ray.hit == Hit::miss) return "miss";
-    return fmt::format("{} t={} ({})", name(a.ray.hit), hexfloat(a.ray.t), decimal17(a.ray.t));
-  }
-  (void)impl;
-  if (a.bary.degenerate) return "degenerate";
-  return fmt::format("lambda=[{}, {}, {}]", hexfloat(a.bary.lambda[0]), hexfloat(a.bary.lambda[1]),
-                     hexfloat(a.bary.lambda[2]));
-}
 
 /// A cells case: each cell's exact truth, then every implementation's answer
 /// per cell and what its policy makes of them together.
@@ -46,8 +35,8 @@ ExitCode eval_cells(const std::string& where, const Case& c, Scratch& scratch) {
     const CellsVerdict v = check_cells(impl, c, truth, scratch);
     std::vector<std::string> answers;
     for (std::size_t k = 0; k < c.cells.size(); ++k)
-      answers.push_back(
-          answer_text(impl, c.kind, k < v.answers.size() ? v.answers[k] : run_impl(impl, cell_case(c, k), scratch)));
+      answers.push_back(kind_module(c.kind).answer_text(
+          k < v.answers.size() ? v.answers[k] : run_impl(impl, cell_case(c, k), scratch)));
     const std::string verdict =
         !v.judged    ? "no promise"
         : v.mismatch ? fmt::format("{} ({} claims)", fmt::join(mismatch_names(v.mismatch), ","), v.claims)
@@ -73,7 +62,7 @@ ExitCode eval_case(const std::string& where, const Case& c, Scratch& scratch) {
   }
   for (const Impl& impl : registered_impls())
     if (impl.available && in_contract(impl, c))
-      fmt::print("  {:<38} {}\n", impl.name, answer_text(impl, c.kind, run_impl(impl, c, scratch)));
+      fmt::print("  {:<38} {}\n", impl.name, kind_module(c.kind).answer_text(run_impl(impl, c, scratch)));
   return rc;
 }
 

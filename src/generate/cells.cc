@@ -5,11 +5,14 @@
 // the union, and for point kinds sometimes a few ulps off it.
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <map>
 #include <set>
 
 #include "generate/generators.h"
+#include "generate/kind_generators.h"
+#include "kinds/kind_module.h"
 #include "shapes.h"
 
 namespace polyaudit {
@@ -516,11 +519,19 @@ GeneratedCells mesh_corner(Kind kind, Rng& rng, bool float_inputs) {
 
 GeneratedCells generate_cells(Kind kind, std::uint64_t seed, std::uint64_t index, bool float_inputs) {
   Rng rng(seed ^ 0xfa4f4f4full ^ (kind_stream(kind) << 48) ^ (float_inputs ? 0x5bd1e995ull << 16 : 0), index);
-  GeneratedCells g = !is_ray_kind(kind) ? planar_cells(kind, rng, float_inputs)
-                     : rng.chance(1, 2) ? embedded_cells(kind, rng, float_inputs)
-                                        : mesh_corner(kind, rng, float_inputs);
+  const auto cells = kind_module(kind).generate_cells;
+  assert(cells);  // only a kind with a cells check is asked
+  GeneratedCells g = cells(kind, rng, float_inputs);
   if (float_inputs) add(g.classes, CaseClass::float_representable);
   return g;
+}
+
+GeneratedCells kind_generators::planar_cells(Kind kind, Rng& rng, bool float_inputs) {
+  return polyaudit::planar_cells(kind, rng, float_inputs);
+}
+
+GeneratedCells kind_generators::ray_cells(Kind kind, Rng& rng, bool float_inputs) {
+  return rng.chance(1, 2) ? embedded_cells(kind, rng, float_inputs) : mesh_corner(kind, rng, float_inputs);
 }
 
 }  // namespace polyaudit

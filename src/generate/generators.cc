@@ -65,22 +65,11 @@ gen::ShapeFamily shape_family(Kind kind) {
 
 // --- 2D kinds -----------------------------------------------------------------
 
-void planar_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
-  g.value.kind = kind;
-  const gen::ShapeFamily family = shape_family(kind);
-  gen::Shape shape;
-  thread_local Polygon2 query_ring;  // a multipolygon's ring the query is placed on or near (reused)
-  if (is_rings_kind(kind)) {
-    gen::MultipolygonShape m = gen::make_multipolygon(rng);
-    shape.poly = std::move(m.xy), shape.classes = m.classes, g.value.ring_start = std::move(m.ring_start);
-    const std::size_t k = rng.below(g.value.ring_start.size() - 1);
-    query_ring.assign(shape.poly.begin() + std::ptrdiff_t(g.value.ring_start[k]),
-                      shape.poly.begin() + std::ptrdiff_t(g.value.ring_start[k + 1]));
-  } else {
-    shape = gen::make_shape(rng, family);
-  }
+/// A 2D case of a shape, with its query placed on or near query_ring (the
+/// shape's, or one of a multipolygon's rings), then scaled and nudged.
+void place_planar(const gen::Shape& shape, const Polygon2& query_ring, Rng& rng, const GenOptions& opt, Generated& g) {
   g.classes = shape.classes;
-  const gen::QueryPlan plan = gen::make_query(rng, is_rings_kind(kind) ? query_ring : shape.poly, g.classes);
+  const gen::QueryPlan plan = gen::make_query(rng, query_ring, g.classes);
   thread_local std::vector<double> coords;  // reused from case to case
   coords.clear();
   for (Point2 p : shape.poly) coords.push_back(p.x), coords.push_back(p.y);
@@ -96,6 +85,24 @@ void planar_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
   }
   g.value.query2 = q;
   finish(rng, g, opt.float_inputs);
+}
+
+void planar_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
+  g.value.kind = kind;
+  const gen::Shape shape = gen::make_shape(rng, shape_family(kind));
+  place_planar(shape, shape.poly, rng, opt, g);
+}
+
+void multipolygon_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
+  g.value.kind = kind;
+  gen::MultipolygonShape m = gen::make_multipolygon(rng);
+  gen::Shape shape;
+  shape.poly = std::move(m.xy), shape.classes = m.classes, g.value.ring_start = std::move(m.ring_start);
+  const std::size_t k = rng.below(g.value.ring_start.size() - 1);
+  thread_local Polygon2 query_ring;  // the ring the query is placed on or near (reused)
+  query_ring.assign(shape.poly.begin() + std::ptrdiff_t(g.value.ring_start[k]),
+                    shape.poly.begin() + std::ptrdiff_t(g.value.ring_start[k + 1]));
+  place_planar(shape, query_ring, rng, opt, g);
 }
 
 // --- 3D embedding of a 2D shape ------------------------------------------------
@@ -311,6 +318,9 @@ void affine_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
 
 void kind_generators::planar(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
   planar_case(kind, rng, opt, g);
+}
+void kind_generators::multipolygon(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
+  multipolygon_case(kind, rng, opt, g);
 }
 void kind_generators::ray(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) { ray_case(kind, rng, opt, g); }
 void kind_generators::affine(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {

@@ -2,7 +2,10 @@
 // Each layout's generators, as its kind module (kinds/kind_module.h) takes
 // them: the targeted case, and the trivial cases of the probe. The stage's
 // entry points (generators.h, trivial.h) call them through the module.
+#include <cstddef>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "cases/case.h"
 #include "generate/generators.h"
@@ -11,12 +14,54 @@ namespace polyaudit {
 
 class Rng;
 
+/// The bytes a fuzzer gives, read as decode_case documents (byte_decoder.h):
+/// past their end every byte reads as 0.
+struct ByteReader {
+  const std::uint8_t* data;
+  std::size_t size, pos = 0;
+  std::vector<double> earlier;  ///< the coordinates read so far (an opcode may copy one)
+
+  std::uint8_t next() { return pos < size ? data[pos++] : 0; }
+  bool more() const { return pos < size; }
+  double value();  ///< one coordinate
+};
+
+/// The bytes that decode back to a case, bit for bit.
+struct ByteWriter {
+  std::vector<std::uint8_t> out;
+  void byte(std::uint8_t b) { out.push_back(b); }
+  void value(double v);                         ///< a raw double
+  void vertices(const Case& c, std::size_t n);  ///< a polygon's vertex count (none for a triangle)
+};
+
 /// One targeted case of the kind into g, whose fields generate() has reset.
 namespace kind_generators {
-void planar(Kind kind, Rng& rng, const GenOptions& opt, Generated& g);  ///< one ring or several, or a 2D triangle
-void ray(Kind kind, Rng& rng, const GenOptions& opt, Generated& g);     ///< a planar polygon in 3D and a ray
-void affine(Kind kind, Rng& rng, const GenOptions& opt, Generated& g);  ///< a 3D triangle and an affine map
+void planar(Kind kind, Rng& rng, const GenOptions& opt, Generated& g);        ///< one ring, or a 2D triangle
+void multipolygon(Kind kind, Rng& rng, const GenOptions& opt, Generated& g);  ///< several rings
+void ray(Kind kind, Rng& rng, const GenOptions& opt, Generated& g);           ///< a planar polygon in 3D and a ray
+void affine(Kind kind, Rng& rng, const GenOptions& opt, Generated& g);        ///< a 3D triangle and an affine map
+/// One case of the uniform baseline into c (c.kind set; generators.h:
+/// generate_uniform): a random polygon on a fine grid and a query, ray or map.
+void uniform_planar(Rng& rng, bool float_inputs, Case& c);
+void uniform_rings(Rng& rng, bool float_inputs, Case& c);
+void uniform_ray(Rng& rng, bool float_inputs, Case& c);
+void uniform_affine(Rng& rng, bool float_inputs, Case& c);
+/// A cells case of the kind (generators.h: generate_cells), before its float tag.
+GeneratedCells planar_cells(Kind kind, Rng& rng, bool float_inputs);
+GeneratedCells ray_cells(Kind kind, Rng& rng, bool float_inputs);
 }  // namespace kind_generators
+
+/// A fuzzer's bytes as a case of the layout (c.kind set), and back.
+namespace kind_bytes {
+void decode_polygon2(ByteReader& in, Case& c);
+void decode_rings(ByteReader& in, Case& c);
+void decode_ray(ByteReader& in, Case& c);
+void decode_affine(ByteReader& in, Case& c);
+void encode_polygon2(const Case& c, ByteWriter& out);
+void encode_rings(const Case& c, ByteWriter& out);
+void encode_ray(const Case& c, ByteWriter& out);
+void encode_affine(const Case& c, ByteWriter& out);
+}  // namespace kind_bytes
 
 /// A trivial case of the layout into c (c.kind set): inside (at (1, 1)),
 /// or outside (at (9, 1); a multipolygon's in its hole); and it in words.

@@ -6,7 +6,9 @@
 #include <cmath>
 
 #include "generate/generators.h"
+#include "generate/kind_generators.h"
 #include "generate/rng.h"
+#include "kinds/kind_module.h"
 #include "shapes.h"
 
 namespace polyaudit {
@@ -50,44 +52,81 @@ void append_polygon(const std::vector<IPoint>& p, const Grid& g, Polygon2& out) 
 }  // namespace
 
 void generate_uniform(Kind kind, Rng& rng, bool float_inputs, Generated& out) {
-  const Grid g(float_inputs ? 20 : 29);
   out.classes = std::uint64_t(CaseClass::generic);
-  Case& c = out.value;
-  c.kind = kind;
-  const bool convex = is_convex_polygon_kind(kind);
-  const std::size_t n = is_triangle_kind(kind) ? 3 : 3 + rng.below(10);
-  thread_local std::vector<IPoint> poly, ring;  // reused from case to case
+  out.value.kind = kind;
+  kind_module(kind).generate_uniform(rng, float_inputs, out.value);
+}
+
+namespace {
+
+/// The start every layout's uniform case shares: a random polygon (convex
+/// for a convex kind; 3 vertices for a triangle kind) and a query point.
+struct UniformStart {
+  Grid g;
+  std::vector<IPoint>& poly;
+  Point2 q;
+};
+
+UniformStart uniform_start(Rng& rng, bool float_inputs, Kind kind) {
+  const Grid g(float_inputs ? 20 : 29);
+  const bool convex = kind_row(kind).convex && kind_row(kind).layout == Layout::polygon;
+  const std::size_t n = kind_row(kind).layout == Layout::triangle ? 3 : 3 + rng.below(10);
+  thread_local std::vector<IPoint> poly;  // reused from case to case
   do random_polygon(rng, g, convex ? n + 3 : n, convex, poly);
   while (poly.size() < 3);
   const Point2 q{g.of(g.k(rng)), g.of(g.k(rng))};
-  if (is_planar_kind(kind)) {
-    append_polygon(poly, g, c.polygon2);
-    c.query2 = q;
-    if (!is_rings_kind(kind)) return;
-    // More random rings, in either orientation
-    c.ring_start.assign({0, c.polygon2.size()});
-    for (std::uint64_t k = rng.below(3); k-- > 0;) {
-      do random_polygon(rng, g, 3 + rng.below(6), false, ring);
-      while (ring.size() < 3);
-      if (rng.chance(1, 2)) std::reverse(ring.begin(), ring.end());
-      append_polygon(ring, g, c.polygon2);
-      c.ring_start.push_back(c.polygon2.size());
-    }
-    return;
+  return {g, poly, q};
+}
+
+/// In 3D: the plane z = a x + b y, exact on the grid, and the polygon on it.
+struct Lift {
+  double a, b;
+  Point3 operator()(Point2 p) const { return Point3{p.x, p.y, a * p.x + b * p.y}; }
+};
+
+Lift lift_polygon(Rng& rng, const UniformStart& u, Case& c) {
+  const Lift lift{double(rng.range(-3, 3)), double(rng.range(-3, 3))};
+  for (IPoint v : u.poly) c.polygon3.push_back(lift({u.g.of(v.first), u.g.of(v.second)}));
+  return lift;
+}
+
+}  // namespace
+
+void kind_generators::uniform_planar(Rng& rng, bool float_inputs, Case& c) {
+  const UniformStart u = uniform_start(rng, float_inputs, c.kind);
+  append_polygon(u.poly, u.g, c.polygon2);
+  c.query2 = u.q;
+}
+
+void kind_generators::uniform_rings(Rng& rng, bool float_inputs, Case& c) {
+  uniform_planar(rng, float_inputs, c);
+  const Grid g(float_inputs ? 20 : 29);
+  // More random rings, in either orientation
+  thread_local std::vector<IPoint> ring;
+  c.ring_start.assign({0, c.polygon2.size()});
+  for (std::uint64_t k = rng.below(3); k-- > 0;) {
+    do random_polygon(rng, g, 3 + rng.below(6), false, ring);
+    while (ring.size() < 3);
+    if (rng.chance(1, 2)) std::reverse(ring.begin(), ring.end());
+    append_polygon(ring, g, c.polygon2);
+    c.ring_start.push_back(c.polygon2.size());
   }
-  // In 3D: the plane z = a x + b y, exact on the grid
-  const double a = double(rng.range(-3, 3)), b = double(rng.range(-3, 3));
-  auto lift = [&](Point2 p) { return Point3{p.x, p.y, a * p.x + b * p.y}; };
-  for (IPoint v : poly) c.polygon3.push_back(lift({g.of(v.first), g.of(v.second)}));
-  if (is_transform_kind(kind)) {
-    c.query3 = lift(q);
-    for (auto& row : c.transform.m)
-      for (double& v : row) v = g.of(g.k(rng));
-    return;
-  }
+}
+
+void kind_generators::uniform_affine(Rng& rng, bool float_inputs, Case& c) {
+  const UniformStart u = uniform_start(rng, float_inputs, c.kind);
+  const Lift lift = lift_polygon(rng, u, c);
+  c.query3 = lift(u.q);
+  for (auto& row : c.transform.m)
+    for (double& v : row) v = u.g.of(u.g.k(rng));
+}
+
+void kind_generators::uniform_ray(Rng& rng, bool float_inputs, Case& c) {
+  const UniformStart u = uniform_start(rng, float_inputs, c.kind);
+  const Lift lift = lift_polygon(rng, u, c);
   // A ray from a random origin towards a random point of the polygon's box
-  const Point3 o{2 * g.of(g.k(rng)), 2 * g.of(g.k(rng)), 2 * g.of(g.k(rng))};
-  const Point3 target = lift(q);
+  const Point3 o{2 * u.g.of(u.g.k(rng)), 2 * u.g.of(u.g.k(rng)), 2 * u.g.of(u.g.k(rng))};
+  const Point3 target = lift(u.q);
   Point3 d = target - o;
   if (float_inputs) d = {double(float(d.x)), double(float(d.y)), double(float(d.z))};
   c.ray = {o, d};

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 
+#include "impl/builtin_calls.h"
+#include "kinds/kind_module.h"
 #include "lanes.h"
 
 namespace polyaudit {
@@ -118,17 +120,24 @@ ImplAnswer run_impl(const Impl& impl, const Case& c, Scratch& s) {
     return none;
   }
   ImplAnswer a;
-  if (is_rings_kind(c.kind))
-    a.side = impl.multipolygon(c.polygon2, c.ring_start, c.query2, s);
-  else if (is_point_kind(c.kind))
-    a.side = impl.point(c.polygon2, c.query2, s);
-  else if (is_ray_kind(c.kind))
-    a.ray = impl.ray(c.polygon3, c.ray, s);
-  else if (!is_transform_kind(c.kind))
-    a.bary = impl.barycentric(c.polygon2, c.query2, s);
-  else
-    a.bary = impl.affine_barycentric(c.polygon3, c.query3, c.transform, s);
+  kind_module(c.kind).call_builtin(impl, c, s, a);
   return a;
 }
+
+namespace builtin_calls {
+void polygon(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a) {
+  a.side = impl.point(c.polygon2, c.query2, s);
+}
+void multipolygon(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a) {
+  a.side = impl.multipolygon(c.polygon2, c.ring_start, c.query2, s);
+}
+void ray(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a) { a.ray = impl.ray(c.polygon3, c.ray, s); }
+void barycentric(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a) {
+  a.bary = impl.barycentric(c.polygon2, c.query2, s);
+}
+void affine(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a) {
+  a.bary = impl.affine_barycentric(c.polygon3, c.query3, c.transform, s);
+}
+}  // namespace builtin_calls
 
 }  // namespace polyaudit

@@ -8,6 +8,8 @@
 #include "check/cells.h"
 #include "check/judge.h"
 #include "check/metamorphic.h"
+#include "kinds/kind_module.h"
+#include "minimize/kind_passes.h"
 #include "oracle/oracle.h"
 
 namespace polyaudit {
@@ -25,8 +27,7 @@ double round_to_bits(double v, int b) {
 
 /// The coordinates of a case: positions (translated and scaled together),
 /// directions (scaled on their own) and transform entries.
-struct Coordinates {
-  std::vector<double*> positions, directions, transform;
+struct Coordinates : CoordinateSlots {
   /// A cells case's positions start with its cells' vertices; a vertex shared by
   /// two cells moves only with its copies (snap_shared_values), never alone.
   std::size_t cell_positions = 0;
@@ -39,20 +40,7 @@ Coordinates coordinates(Case& c) {
     for (Point3& p : cell.polygon3) k.positions.insert(k.positions.end(), {&p.x, &p.y, &p.z});
   }
   k.cell_positions = k.positions.size();
-  if (is_planar_kind(c.kind)) {
-    for (Point2& p : c.polygon2) k.positions.insert(k.positions.end(), {&p.x, &p.y});
-    k.positions.insert(k.positions.end(), {&c.query2.x, &c.query2.y});
-    return k;
-  }
-  for (Point3& p : c.polygon3) k.positions.insert(k.positions.end(), {&p.x, &p.y, &p.z});
-  if (is_ray_kind(c.kind)) {
-    k.positions.insert(k.positions.end(), {&c.ray.origin.x, &c.ray.origin.y, &c.ray.origin.z});
-    k.directions = {&c.ray.direction.x, &c.ray.direction.y, &c.ray.direction.z};
-  } else {
-    k.positions.insert(k.positions.end(), {&c.query3.x, &c.query3.y, &c.query3.z});
-    for (auto& row : c.transform.m)
-      for (double& v : row) k.transform.push_back(&v);
-  }
+  kind_module(c.kind).coordinate_slots(c, k);
   return k;
 }
 
@@ -134,7 +122,7 @@ class Search {
 
   /// A multipolygon: each ring the finding does not need, keeping one.
   bool drop_rings() {
-    if (!is_rings_kind(out_.value.kind) || is_cells_case(out_.value)) return false;
+    if (kind_row(out_.value.kind).layout != Layout::rings || is_cells_case(out_.value)) return false;
     bool any = false;
     for (std::size_t k = ring_count(out_.value); k-- > 0 && ring_count(out_.value) > 1 && !exhausted();) {
       if (k >= ring_count(out_.value)) continue;  // a later ring went first
@@ -146,22 +134,6 @@ class Search {
       any |= accept(c, "drop_rings");
     }
     return any;
-  }
-
-  /// Erases vertices [start, start + chunk); a multipolygon's chunk must lie
-  /// in one ring and leave it 3 vertices. False when it cannot.
-  static bool erase_vertices(Case& c, std::size_t start, std::size_t chunk) {
-    if (is_rings_kind(c.kind)) {
-      std::size_t k = 0;
-      while (c.ring_start[k + 1] <= start) ++k;
-      if (start + chunk > c.ring_start[k + 1] || c.ring_start[k + 1] - c.ring_start[k] - chunk < 3) return false;
-      for (std::size_t j = k + 1; j < c.ring_start.size(); ++j) c.ring_start[j] -= chunk;
-    }
-    if (is_planar_kind(c.kind))
-      c.polygon2.erase(c.polygon2.begin() + std::ptrdiff_t(start), c.polygon2.begin() + std::ptrdiff_t(start + chunk));
-    else
-      c.polygon3.erase(c.polygon3.begin() + std::ptrdiff_t(start), c.polygon3.begin() + std::ptrdiff_t(start + chunk));
-    return true;
   }
 
   /// A cells case: each cell that the finding does not need, keeping two.
@@ -178,13 +150,13 @@ class Search {
   /// ddmin over the vertex list, keeping at least 3 (triangles keep exactly 3).
   /// A cells case keeps its cells whole (their shared edges must match).
   bool drop_vertices() {
-    if (is_triangle_kind(out_.value.kind) || is_cells_case(out_.value)) return false;
+    if (kind_row(out_.value.kind).layout == Layout::triangle || is_cells_case(out_.value)) return false;
     bool any = false;
     for (std::size_t chunk = vertex_count(out_.value) / 2; chunk >= 1 && !exhausted(); chunk /= 2)
       for (std::size_t start = 0; start + chunk <= vertex_count(out_.value) && !exhausted();) {
         if (vertex_count(out_.value) - chunk < 3) break;
         Case c = out_.value;
-        if (!erase_vertices(c, start, chunk)) {
+        if (!kind_module(c.kind).erase_vertices(c, start, chunk)) {
           start += chunk;
           continue;
         }
@@ -273,7 +245,7 @@ class Search {
   /// Translate positions by a short amount, and scale by powers of two, toward small magnitudes.
   bool translate_and_scale() {
     bool any = false;
-    const int dims = is_planar_kind(out_.value.kind) ? 2 : 3;
+    const int dims = kind_row(out_.value.kind).dims;
     for (int axis = 0; axis < dims && !exhausted(); ++axis) {
       const double first = *coordinates(out_.value).positions[axis];
       for (int b = 1; b <= 8; ++b) {
@@ -322,7 +294,7 @@ class Search {
 
   /// Transform entries toward the identity, then toward short values.
   bool simplify_transform() {
-    if (!is_transform_kind(out_.value.kind)) return false;
+    if (!kind_row(out_.value.kind).transform) return false;
     bool any = false;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 4 && !exhausted(); ++j) {
@@ -378,5 +350,45 @@ Minimized minimize(const Impl& impl, const Case& c, Mismatches target, const Min
                    const std::function<void(const MinimizeStep&)>& on_step) {
   return Search(impl, c, target, opt, on_step).run();
 }
+
+namespace kind_passes {
+
+void planar_slots(Case& c, CoordinateSlots& k) {
+  for (Point2& p : c.polygon2) k.positions.insert(k.positions.end(), {&p.x, &p.y});
+  k.positions.insert(k.positions.end(), {&c.query2.x, &c.query2.y});
+}
+
+void ray_slots(Case& c, CoordinateSlots& k) {
+  for (Point3& p : c.polygon3) k.positions.insert(k.positions.end(), {&p.x, &p.y, &p.z});
+  k.positions.insert(k.positions.end(), {&c.ray.origin.x, &c.ray.origin.y, &c.ray.origin.z});
+  k.directions = {&c.ray.direction.x, &c.ray.direction.y, &c.ray.direction.z};
+}
+
+void affine_slots(Case& c, CoordinateSlots& k) {
+  for (Point3& p : c.polygon3) k.positions.insert(k.positions.end(), {&p.x, &p.y, &p.z});
+  k.positions.insert(k.positions.end(), {&c.query3.x, &c.query3.y, &c.query3.z});
+  for (auto& row : c.transform.m)
+    for (double& v : row) k.transform.push_back(&v);
+}
+
+bool erase_polygon2(Case& c, std::size_t start, std::size_t chunk) {
+  c.polygon2.erase(c.polygon2.begin() + std::ptrdiff_t(start), c.polygon2.begin() + std::ptrdiff_t(start + chunk));
+  return true;
+}
+
+bool erase_polygon3(Case& c, std::size_t start, std::size_t chunk) {
+  c.polygon3.erase(c.polygon3.begin() + std::ptrdiff_t(start), c.polygon3.begin() + std::ptrdiff_t(start + chunk));
+  return true;
+}
+
+bool erase_in_ring(Case& c, std::size_t start, std::size_t chunk) {
+  std::size_t k = 0;
+  while (c.ring_start[k + 1] <= start) ++k;
+  if (start + chunk > c.ring_start[k + 1] || c.ring_start[k + 1] - c.ring_start[k] - chunk < 3) return false;
+  for (std::size_t j = k + 1; j < c.ring_start.size(); ++j) c.ring_start[j] -= chunk;
+  return erase_polygon2(c, start, chunk);
+}
+
+}  // namespace kind_passes
 
 }  // namespace polyaudit

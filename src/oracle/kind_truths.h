@@ -2,6 +2,10 @@
 // Each layout's truths, as its kind module (kinds/kind_module.h) takes them:
 // the primary (CGAL), the second (GMP alone) and the lazy one. The stage's
 // entry points (oracle.h, lazy_truth.h) call them through the module.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
 #include "cases/case.h"
 #include "oracle/lazy_truth.h"
 #include "oracle/truth.h"
@@ -34,5 +38,21 @@ bool ray(const Case& c, QuickTruth& q);
 bool barycentric(const Case& c, QuickTruth& q);
 bool affine(const Case& c, QuickTruth& q);
 }  // namespace lazy_oracle
+
+/// A truth in words and in JSON, and what differs between two truths, per
+/// answer type (truth.h: location_name, truth_to_json, truth_difference).
+namespace answer_truths {
+std::string side_location(const Truth& t, FillRule rule);  ///< "on-edge", "inside", ...
+std::string hit_location(const Truth& t, FillRule rule);   ///< "hit-vertex", "parallel", "miss", ...
+std::string lambda_location(const Truth& t, FillRule rule);
+void side_json(const Truth& t, FillRule rule, nlohmann::json& j);  ///< side, winding, half-open winding
+void hit_json(const Truth& t, FillRule rule, nlohmann::json& j);   ///< hit, t, hit point, winding
+void lambda_json(const Truth& t, FillRule rule, nlohmann::json& j);
+void affine_json(const Truth& t, FillRule rule, nlohmann::json& j);  ///< and the image's lambda
+/// Appends "field: a vs b; " for each field the answer type's truths differ in.
+void side_difference(const Truth& a, const Truth& b, std::string& d);
+void hit_difference(const Truth& a, const Truth& b, std::string& d);
+void lambda_difference(const Truth& a, const Truth& b, std::string& d);
+}  // namespace answer_truths
 
 }  // namespace polyaudit

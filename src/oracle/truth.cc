@@ -3,6 +3,9 @@
 
 #include "oracle/truth.h"
 
+#include "kinds/kind_module.h"
+#include "oracle/kind_truths.h"
+
 #include <cmath>
 
 namespace polyaudit {
@@ -69,54 +72,109 @@ Hit exact_hit(const Truth& t, FillRule rule, const RayRange& range) {
   return Hit::hit;
 }
 
-std::string location_name(const Truth& t, FillRule rule) {
-  if (is_ray_kind(t.kind)) {
-    switch (t.meet) {
-      case PlaneMeet::undefined: return "degenerate-plane";
-      case PlaneMeet::parallel: return "parallel";
-      case PlaneMeet::in_plane: return "in-plane";
-      case PlaneMeet::behind: return "behind";
-      case PlaneMeet::origin_on_plane: {
-        std::string where = point_location(t, "");
-        if (!where.empty()) return "origin-on-plane:" + where;
-        return covered(t.winding, rule) ? "origin-on-plane:inside" : "origin-on-plane:outside";
-      }
-      case PlaneMeet::crosses: {
-        std::string where = point_location(t, "hit-");
-        if (!where.empty()) return where;
-        return covered(t.winding, rule) ? "hit-interior" : "miss";
-      }
-    }
-  }
-  if (is_barycentric_kind(t.kind) && t.triangle_degenerate) return "degenerate-triangle";
+namespace answer_truths {
+
+std::string side_location(const Truth& t, FillRule rule) {
   std::string where = point_location(t, "on-");
   if (!where.empty()) return where;
   return covered(t.winding, rule) ? "inside" : "outside";
 }
 
+std::string hit_location(const Truth& t, FillRule rule) {
+  switch (t.meet) {
+    case PlaneMeet::undefined: return "degenerate-plane";
+    case PlaneMeet::parallel: return "parallel";
+    case PlaneMeet::in_plane: return "in-plane";
+    case PlaneMeet::behind: return "behind";
+    case PlaneMeet::origin_on_plane: {
+      std::string where = point_location(t, "");
+      if (!where.empty()) return "origin-on-plane:" + where;
+      return covered(t.winding, rule) ? "origin-on-plane:inside" : "origin-on-plane:outside";
+    }
+    case PlaneMeet::crosses: {
+      std::string where = point_location(t, "hit-");
+      if (!where.empty()) return where;
+      return covered(t.winding, rule) ? "hit-interior" : "miss";
+    }
+  }
+  return side_location(t, rule);
+}
+
+std::string lambda_location(const Truth& t, FillRule rule) {
+  return t.triangle_degenerate ? "degenerate-triangle" : side_location(t, rule);
+}
+
+void side_json(const Truth& t, FillRule rule, nlohmann::json& j) {
+  j["side"] = std::string(name(exact_side(t, rule)));
+  j["winding"] = t.winding;
+  j["half_open_winding"] = t.half_open_winding;
+}
+
+void hit_json(const Truth& t, FillRule rule, nlohmann::json& j) {
+  j["hit"] = std::string(name(exact_hit(t, rule)));
+  if (t.meet == PlaneMeet::crosses || t.meet == PlaneMeet::behind || t.meet == PlaneMeet::origin_on_plane) {
+    j["t"] = rational(t.t);
+    j["hit_point"] = rationals(t.hit_point);
+    j["winding"] = t.winding;
+  }
+}
+
+void lambda_json(const Truth& t, FillRule, nlohmann::json& j) {
+  if (!t.triangle_degenerate) j["lambda"] = rationals(t.lambda);
+}
+
+void affine_json(const Truth& t, FillRule rule, nlohmann::json& j) {
+  lambda_json(t, rule, j);
+  if (t.triangle_degenerate) return;
+  if (t.image_degenerate)
+    j["image"] = "degenerate-image";
+  else
+    j["image_lambda"] = rationals(t.image_lambda);
+}
+
+namespace {
+void note(std::string& d, const char* field, const std::string& x, const std::string& y) {
+  if (x != y) d += fmt::format("{}: {} vs {}; ", field, x, y);
+}
+}  // namespace
+
+void side_difference(const Truth& a, const Truth& b, std::string& d) {
+  note(d, "boundary", std::to_string(int(a.boundary)), std::to_string(int(b.boundary)));
+  note(d, "index", std::to_string(a.index), std::to_string(b.index));
+  note(d, "winding", std::to_string(a.winding), std::to_string(b.winding));
+  note(d, "half_open_winding", std::to_string(a.half_open_winding), std::to_string(b.half_open_winding));
+}
+
+void hit_difference(const Truth& a, const Truth& b, std::string& d) {
+  note(d, "meet", std::to_string(int(a.meet)), std::to_string(int(b.meet)));
+  if (a.meet == b.meet && a.meet != PlaneMeet::parallel && a.meet != PlaneMeet::in_plane &&
+      a.meet != PlaneMeet::undefined) {
+    note(d, "t", rational(a.t), rational(b.t));
+    for (int i = 0; i < 3; ++i) note(d, "hit_point", rational(a.hit_point[i]), rational(b.hit_point[i]));
+  }
+  note(d, "boundary", std::to_string(int(a.boundary)), std::to_string(int(b.boundary)));
+  note(d, "index", std::to_string(a.index), std::to_string(b.index));
+  // Projection may flip a 3D polygon's orientation, so compare |winding| for rays.
+  note(d, "winding", std::to_string(std::labs(a.winding)), std::to_string(std::labs(b.winding)));
+}
+
+void lambda_difference(const Truth& a, const Truth& b, std::string& d) {
+  note(d, "triangle_degenerate", std::to_string(a.triangle_degenerate), std::to_string(b.triangle_degenerate));
+  for (int i = 0; i < 3; ++i) note(d, "lambda", rational(a.lambda[i]), rational(b.lambda[i]));
+  note(d, "image_degenerate", std::to_string(a.image_degenerate), std::to_string(b.image_degenerate));
+  for (int i = 0; i < 3; ++i) note(d, "image_lambda", rational(a.image_lambda[i]), rational(b.image_lambda[i]));
+  note(d, "boundary", std::to_string(int(a.boundary)), std::to_string(int(b.boundary)));
+  note(d, "index", std::to_string(a.index), std::to_string(b.index));
+}
+
+}  // namespace answer_truths
+
+std::string location_name(const Truth& t, FillRule rule) { return kind_module(t.kind).truth_location(t, rule); }
+
 nlohmann::json truth_to_json(const Truth& t, FillRule rule) {
   nlohmann::json j;
   j["location"] = location_name(t, rule);
-  if (is_point_kind(t.kind)) {
-    j["side"] = std::string(name(exact_side(t, rule)));
-    j["winding"] = t.winding;
-    j["half_open_winding"] = t.half_open_winding;
-  } else if (is_ray_kind(t.kind)) {
-    j["hit"] = std::string(name(exact_hit(t, rule)));
-    if (t.meet == PlaneMeet::crosses || t.meet == PlaneMeet::behind || t.meet == PlaneMeet::origin_on_plane) {
-      j["t"] = rational(t.t);
-      j["hit_point"] = rationals(t.hit_point);
-      j["winding"] = t.winding;
-    }
-  } else if (!t.triangle_degenerate) {
-    j["lambda"] = rationals(t.lambda);
-    if (is_transform_kind(t.kind)) {
-      if (t.image_degenerate)
-        j["image"] = "degenerate-image";
-      else
-        j["image_lambda"] = rationals(t.image_lambda);
-    }
-  }
+  kind_module(t.kind).truth_json(t, rule, j);
   j["degeneracy"] = degeneracy_names(t.degeneracy);
   return j;
 }
@@ -151,35 +209,9 @@ void locate_by_lambda(Truth& t) {
 
 std::string truth_difference(const Truth& a, const Truth& b) {
   std::string d;
-  auto note = [&](const char* field, const std::string& x, const std::string& y) {
-    if (x != y) d += fmt::format("{}: {} vs {}; ", field, x, y);
-  };
-  note("degeneracy", fmt::format("{}", fmt::join(degeneracy_names(a.degeneracy), ",")),
-       fmt::format("{}", fmt::join(degeneracy_names(b.degeneracy), ",")));
-  if (is_ray_kind(a.kind)) {
-    note("meet", std::to_string(int(a.meet)), std::to_string(int(b.meet)));
-    if (a.meet == b.meet && a.meet != PlaneMeet::parallel && a.meet != PlaneMeet::in_plane &&
-        a.meet != PlaneMeet::undefined) {
-      note("t", rational(a.t), rational(b.t));
-      for (int i = 0; i < 3; ++i) note("hit_point", rational(a.hit_point[i]), rational(b.hit_point[i]));
-    }
-  }
-  if (is_point_kind(a.kind) || is_ray_kind(a.kind)) {
-    note("boundary", std::to_string(int(a.boundary)), std::to_string(int(b.boundary)));
-    note("index", std::to_string(a.index), std::to_string(b.index));
-    // Projection may flip a 3D polygon's orientation, so compare |winding| for rays.
-    const bool ray = is_ray_kind(a.kind);
-    note("winding", std::to_string(ray ? std::labs(a.winding) : a.winding),
-         std::to_string(ray ? std::labs(b.winding) : b.winding));
-    if (!ray) note("half_open_winding", std::to_string(a.half_open_winding), std::to_string(b.half_open_winding));
-  } else {
-    note("triangle_degenerate", std::to_string(a.triangle_degenerate), std::to_string(b.triangle_degenerate));
-    for (int i = 0; i < 3; ++i) note("lambda", rational(a.lambda[i]), rational(b.lambda[i]));
-    note("image_degenerate", std::to_string(a.image_degenerate), std::to_string(b.image_degenerate));
-    for (int i = 0; i < 3; ++i) note("image_lambda", rational(a.image_lambda[i]), rational(b.image_lambda[i]));
-    note("boundary", std::to_string(int(a.boundary)), std::to_string(int(b.boundary)));
-    note("index", std::to_string(a.index), std::to_string(b.index));
-  }
+  answer_truths::note(d, "degeneracy", fmt::format("{}", fmt::join(degeneracy_names(a.degeneracy), ",")),
+                      fmt::format("{}", fmt::join(degeneracy_names(b.degeneracy), ",")));
+  kind_module(a.kind).truth_difference(a, b, d);
   return d;
 }
 

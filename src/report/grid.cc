@@ -10,9 +10,11 @@
 #include "check/compare.h"
 #include "geom/numerics.h"
 #include "io/text_file.h"
+#include "kinds/kind_module.h"
 #include "oracle/oracle.h"
 #include "oracle/predicates.h"
 #include "report/formats.h"
+#include "report/kind_reports.h"
 
 namespace polyaudit {
 namespace {
@@ -50,52 +52,15 @@ int sign_of(Side s) { return s == Side::inside ? 1 : (s == Side::outside ? -1 : 
 Case base_case(Kind kind, bool near_vertex) {
   Case c;
   c.kind = kind;
-  if (is_ray_kind(kind)) {
-    c.polygon3 = {{0, 0, 0}, {8, 1, 3}, {2, 9, 5}};
-    const Point3 target = near_vertex ? Point3{8, 1, 3} : Point3{4, 0.5, 1.5};  // a vertex, or edge 0's midpoint
-    c.ray.direction = {-1, -2, -7};
-    c.ray.origin = {target.x + 1, target.y + 2, target.z + 7};
-    return c;
-  }
-  // The edge (-24,-24)-(24,24) through (0.5, 0.5), or the vertex (0.5, 0.5) of a skew triangle
-  c.polygon2 = near_vertex ? Polygon2{{0.5, 0.5}, {12, 13}, {24, 7}} : Polygon2{{-24, -24}, {24, 24}, {24, -24}};
-  c.query2 = {0.5, 0.5};
-  if (is_rings_kind(kind)) c.ring_start = {0, 3};  // one ring
-  if (is_transform_kind(kind)) {
-    for (Point2 p : c.polygon2) c.polygon3.push_back({p.x, p.y, 0});
-    c.query3 = {0.5, 0.5, 0};
-    c.transform.m = {{{0.6, -0.8, 0, 1}, {0.8, 0.6, 0, -2}, {0, 0, 1, 0}}};  // rotation by a 3-4-5 triple
-  }
+  kind_module(kind).map_case(near_vertex, c);
   return c;
 }
 
-Case stepped(const Case& base, int i, int j, bool f) {
-  Case c = base;
-  if (is_ray_kind(c.kind))
-    c.ray.origin.x = up(c.ray.origin.x, i, f), c.ray.origin.y = up(c.ray.origin.y, j, f);
-  else if (is_transform_kind(c.kind))
-    c.query3.x = up(c.query3.x, i, f), c.query3.y = up(c.query3.y, j, f);
-  else
-    c.query2 = {up(c.query2.x, i, f), up(c.query2.y, j, f)};
-  return c;
-}
-
-/// The exact and the answered side of one case (hits and all-lambda-positive as inside).
 std::pair<Side, Side> sides(const Impl& impl, const Case& c, Scratch& s) {
   const Truth t = cgal_truth(c);
   const ImplAnswer a = run_impl(impl, c, s);
-  if (is_point_kind(c.kind)) return {exact_side(t, impl.fill_rule), a.side};
-  if (is_ray_kind(c.kind)) {
-    auto as_side = [](Hit h) {
-      return h == Hit::hit ? Side::inside : (h == Hit::boundary ? Side::boundary : Side::outside);
-    };
-    return {as_side(exact_hit(t, impl.fill_rule, impl.t_range)), as_side(a.ray.hit)};
-  }
-  const auto& l = a.bary.lambda;
-  const Side got = a.bary.degenerate || l[0] < 0 || l[1] < 0 || l[2] < 0 ? Side::outside
-                   : (l[0] == 0 || l[1] == 0 || l[2] == 0)               ? Side::boundary
-                                                                         : Side::inside;
-  return {exact_side(t, FillRule::evenodd), got};
+  const KindModule& m = kind_module(c.kind);
+  return {m.truth_side(t, impl.fill_rule, impl.t_range), m.answer_side(a)};
 }
 
 /// libpng's output, appended to a string.
@@ -180,7 +145,7 @@ DangerMap implementation_map(const Impl& impl, bool near_vertex, int size) {
   for (int j = 0; j < size; ++j)
     for (int i = 0; i < size; ++i) {
       // the float lane steps in float ulps, so its inputs lose nothing on entry
-      const Case c = stepped(base, i - size / 2, j - size / 2, impl.lane == Lane::float32);
+      const Case c = kind_module(base.kind).map_step(base, i - size / 2, j - size / 2, impl.lane == Lane::float32);
       const auto [exact, got] = sides(impl, c, s);
       Cell cell = classify_sign(sign_of(exact), sign_of(got));
       // a boundary point answered as the policy allows is correct
@@ -233,5 +198,52 @@ std::string map_svg(const DangerMap& m) {
         kCellNames[k]);
   return s + "</svg>\n";
 }
+
+namespace kind_reports {
+
+void planar_map_case(bool near_vertex, Case& c) {
+  // The edge (-24,-24)-(24,24) through (0.5, 0.5), or the vertex (0.5, 0.5) of a skew triangle
+  c.polygon2 = near_vertex ? Polygon2{{0.5, 0.5}, {12, 13}, {24, 7}} : Polygon2{{-24, -24}, {24, 24}, {24, -24}};
+  c.query2 = {0.5, 0.5};
+}
+
+void rings_map_case(bool near_vertex, Case& c) {
+  planar_map_case(near_vertex, c);
+  c.ring_start = {0, 3};  // one ring
+}
+
+void ray_map_case(bool near_vertex, Case& c) {
+  c.polygon3 = {{0, 0, 0}, {8, 1, 3}, {2, 9, 5}};
+  const Point3 target = near_vertex ? Point3{8, 1, 3} : Point3{4, 0.5, 1.5};  // a vertex, or edge 0's midpoint
+  c.ray.direction = {-1, -2, -7};
+  c.ray.origin = {target.x + 1, target.y + 2, target.z + 7};
+}
+
+void affine_map_case(bool near_vertex, Case& c) {
+  planar_map_case(near_vertex, c);
+  for (Point2 p : c.polygon2) c.polygon3.push_back({p.x, p.y, 0});
+  c.query3 = {0.5, 0.5, 0};
+  c.transform.m = {{{0.6, -0.8, 0, 1}, {0.8, 0.6, 0, -2}, {0, 0, 1, 0}}};  // rotation by a 3-4-5 triple
+}
+
+Case planar_map_step(const Case& base, int i, int j, bool in_float) {
+  Case c = base;
+  c.query2 = {up(c.query2.x, i, in_float), up(c.query2.y, j, in_float)};
+  return c;
+}
+
+Case ray_map_step(const Case& base, int i, int j, bool in_float) {
+  Case c = base;
+  c.ray.origin.x = up(c.ray.origin.x, i, in_float), c.ray.origin.y = up(c.ray.origin.y, j, in_float);
+  return c;
+}
+
+Case affine_map_step(const Case& base, int i, int j, bool in_float) {
+  Case c = base;
+  c.query3.x = up(c.query3.x, i, in_float), c.query3.y = up(c.query3.y, j, in_float);
+  return c;
+}
+
+}  // namespace kind_reports
 
 }  // namespace polyaudit

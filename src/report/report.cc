@@ -14,8 +14,10 @@
 #include "campaign/token.h"
 #include "cases/case_json.h"
 #include "cases/hexfloat.h"
+#include "kinds/kind_module.h"
 #include "polyaudit/build_info.h"
 #include "report/buckets.h"
+#include "report/kind_reports.h"
 
 namespace polyaudit {
 namespace {
@@ -67,18 +69,41 @@ json answer_to_json(Kind kind, const ImplAnswer& a) {
   if (a.outcome == Outcome::timed_out) return {{"outcome", "timeout"}};
   if (a.outcome == Outcome::refused) return {{"outcome", "refused"}};
   if (a.outcome == Outcome::host_failed) return {{"outcome", "host-failed"}};
-  if (is_point_kind(kind)) return {{"side", std::string(name(a.side))}};
-  if (is_ray_kind(kind)) {
-    json j{{"hit", std::string(name(a.ray.hit))}};
-    if (a.ray.hit != Hit::miss) j["t"] = hexfloat(a.ray.t), j["t_decimal"] = decimal17(a.ray.t);
-    return j;
-  }
+  return kind_module(kind).answer_json(a);
+}
+
+namespace kind_reports {
+
+json side_answer_json(const ImplAnswer& a) { return {{"side", std::string(name(a.side))}}; }
+
+json hit_answer_json(const ImplAnswer& a) {
+  json j{{"hit", std::string(name(a.ray.hit))}};
+  if (a.ray.hit != Hit::miss) j["t"] = hexfloat(a.ray.t), j["t_decimal"] = decimal17(a.ray.t);
+  return j;
+}
+
+json lambda_answer_json(const ImplAnswer& a) {
   if (a.bary.degenerate) return {{"degenerate", true}};
   json l = json::array();
   for (double v : a.bary.lambda)
     l.push_back(std::isfinite(v) ? hexfloat(v) : (std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf")));
   return {{"lambda", l}};
 }
+
+std::string side_answer_text(const ImplAnswer& a) { return std::string(name(a.side)); }
+
+std::string hit_answer_text(const ImplAnswer& a) {
+  if (a.ray.hit == Hit::miss) return "miss";
+  return fmt::format("{} t={} ({})", name(a.ray.hit), hexfloat(a.ray.t), decimal17(a.ray.t));
+}
+
+std::string lambda_answer_text(const ImplAnswer& a) {
+  if (a.bary.degenerate) return "degenerate";
+  return fmt::format("lambda=[{}, {}, {}]", hexfloat(a.bary.lambda[0]), hexfloat(a.bary.lambda[1]),
+                     hexfloat(a.bary.lambda[2]));
+}
+
+}  // namespace kind_reports
 
 json expected_to_json(const Impl& impl, const Truth& t) {
   json j = truth_to_json(t, impl.fill_rule);

@@ -9,75 +9,14 @@
 #include "geom/affine.h"
 #include "geom/numerics.h"
 #include "geom/project.h"
+#include "kinds/kind_module.h"
 #include "oracle/oracle.h"
 #include "oracle/rational.h"
 #include "report/formats.h"
+#include "report/kind_reports.h"
 
 namespace polyaudit {
 namespace {
-
-/// The case seen in 2D: the polygon, the point of interest, and how to move
-/// that point by (i, j) ulps and ask again.
-struct Planar {
-  Polygon2 poly;
-  Point2 focus;
-  int axis = 2;                         ///< rays: the dropped axis
-  std::vector<std::size_t> ring_start;  ///< a multipolygon's rings (empty: one ring)
-
-  /// The rings as [first, last) spans of poly.
-  std::vector<std::pair<std::size_t, std::size_t>> rings() const {
-    if (ring_start.size() < 2) return {{0, poly.size()}};
-    std::vector<std::pair<std::size_t, std::size_t>> out;
-    for (std::size_t k = 0; k + 1 < ring_start.size(); ++k) out.push_back({ring_start[k], ring_start[k + 1]});
-    return out;
-  }
-};
-
-Planar planar(const Case& c, const Truth& t) {
-  Planar p;
-  if (is_planar_kind(c.kind)) {
-    p.poly = c.polygon2;
-    p.focus = c.query2;
-    p.ring_start = c.ring_start;
-    return p;
-  }
-  // Drop the dominant axis of the first non-degenerate normal
-  p.axis = polygon_axis<double>(c.polygon3);
-  project_polygon<double>(c.polygon3, p.axis, p.poly);
-  const Point3 hit = is_ray_kind(c.kind) && t.meet != PlaneMeet::parallel && t.meet != PlaneMeet::in_plane &&
-                             t.meet != PlaneMeet::undefined
-                         ? Point3{t.hit_point[0].get_d(), t.hit_point[1].get_d(), t.hit_point[2].get_d()}
-                         : (is_ray_kind(c.kind) ? c.ray.origin : c.query3);
-  p.focus = drop_axis(hit, p.axis);
-  return p;
-}
-
-/// The case moved by (i, j) ulps: the query, or the ray's origin in the plane's two axes.
-Case moved(const Case& c, const Planar& p, long i, long j, bool f) {
-  Case m = c;
-  auto step = [f](double v, long k) { return step_ulps(v, k, f); };
-  if (is_planar_kind(c.kind)) {
-    m.query2 = {step(c.query2.x, i), step(c.query2.y, j)};
-  } else if (is_ray_kind(c.kind)) {
-    double* o[3] = {&m.ray.origin.x, &m.ray.origin.y, &m.ray.origin.z};
-    const int u = (p.axis + 1) % 3, w = (p.axis + 2) % 3;
-    *o[u] = step(*o[u], i), *o[w] = step(*o[w], j);
-  } else {
-    double* q[3] = {&m.query3.x, &m.query3.y, &m.query3.z};
-    const int u = (p.axis + 1) % 3, w = (p.axis + 2) % 3;
-    *q[u] = step(*q[u], i), *q[w] = step(*q[w], j);
-  }
-  return m;
-}
-
-/// The exact side of a case, whatever its kind (hits as inside).
-Side side_of(const Case& c, const Truth& t) {
-  if (is_ray_kind(c.kind)) {
-    const Hit h = exact_hit(t, FillRule::evenodd);
-    return h == Hit::hit ? Side::inside : (h == Hit::boundary ? Side::boundary : Side::outside);
-  }
-  return exact_side(t, FillRule::evenodd);
-}
 
 double ulp_at(double v, double fallback, bool in_float) { return ulp(std::fabs(v) > 0 ? v : fallback, in_float); }
 
@@ -104,8 +43,275 @@ std::string triangle_panel(const Polygon3& tri, Point3 q, double x0, const std::
   return s;
 }
 
+/// The bounding box of a planar view: its polygon and its focus.
+struct Box {
+  double lo_x, hi_x, lo_y, hi_y;
+};
+
+Box bounds(const PlaneView& p) {
+  Box b{p.focus.x, p.focus.x, p.focus.y, p.focus.y};
+  for (Point2 v : p.poly)
+    b.lo_x = std::min(b.lo_x, v.x), b.hi_x = std::max(b.hi_x, v.x), b.lo_y = std::min(b.lo_y, v.y),
+    b.hi_y = std::max(b.hi_y, v.y);
+  return b;
+}
+
+/// Left: the polygon, fitted to a 400 x 400 box, the focus ringed.
+std::string overview_panel(const Case& c, const PlaneView& p, const Truth& truth, const Box& b) {
+  const double span = std::max({b.hi_x - b.lo_x, b.hi_y - b.lo_y, 1e-300});
+  auto X = [&](double x) { return 30 + 400 * (x - b.lo_x) / span; };
+  auto Y = [&](double y) { return 450 - 400 * (y - b.lo_y) / span; };
+  std::string path;  // every ring a subpath: holes show as holes under even-odd
+  for (const auto& [first, last] : p.rings())
+    for (std::size_t i = first; i < last; ++i)
+      path += fmt::format("{}{:.3f},{:.3f}{}", i == first ? "M" : "L", X(p.poly[i].x), Y(p.poly[i].y),
+                          i + 1 == last ? "Z " : " ");
+  std::string s =
+      fmt::format(R"~(<path d="{}" fill="#cfe0f5" fill-rule="evenodd" stroke="#1f3b73" stroke-width="1.5"/>)~", path);
+  for (std::size_t i = 0; i < p.poly.size(); ++i)
+    s +=
+        fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="3" fill="#1f3b73"/><text x="{:.3f}" y="{:.3f}">v{}</text>)~",
+                    X(p.poly[i].x), Y(p.poly[i].y), X(p.poly[i].x) + 5, Y(p.poly[i].y) - 5, i);
+  s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="5" fill="none" stroke="#c0392b" stroke-width="2"/>)~",
+                   X(p.focus.x), Y(p.focus.y));
+  s += fmt::format(R"~(<text x="20" y="20" font-size="13">{}: exact {}{}</text>)~", name(c.kind),
+                   location_name(truth, FillRule::evenodd),
+                   p.ray_origins ? fmt::format(" (ray projected along axis {})", "xyz"[p.axis]) : "");
+  return s;
+}
+
+/// Right: the inset of the doubles around the focus, +-g ulps on each axis.
+struct Inset {
+  int g = 8;
+  bool in_float = false;
+  double box = 380, x0 = 460, y0 = 60, cell = 0;
+  double ix(double i) const { return x0 + (i + g) * cell; }
+  double iy(double j) const { return y0 + box - (j + g) * cell; }
+};
+
+/// The polygon's edges in the inset, exactly through the actual doubles: ulps
+/// are not uniform across a power of two, so positions are found between the
+/// neighbouring rows and columns.
+std::string inset_edges(const PlaneView& p, const Inset& in) {
+  const int g = in.g;
+  std::vector<mpq_class> xs, ys;
+  for (int i = -g - 1; i <= g + 1; ++i) xs.emplace_back(step_ulps(p.focus.x, i, in.in_float));
+  for (int j = -g - 1; j <= g + 1; ++j) ys.emplace_back(step_ulps(p.focus.y, j, in.in_float));
+  auto index_of = [&](const std::vector<mpq_class>& grid, const mpq_class& v) {
+    if (v <= grid.front()) return double(-g - 2);
+    for (std::size_t k = 1; k < grid.size(); ++k)
+      if (v <= grid[k]) return double(k) - g - 2 + exact::fraction(grid[k - 1], grid[k], v);
+    return double(g + 2);
+  };
+  std::string s;
+  for (const auto& [first, last] : p.rings())
+    for (std::size_t k = first; k < last; ++k) {
+      const Point2 a = p.poly[k], b = p.poly[k + 1 == last ? first : k + 1];
+      if (a == b) continue;
+      std::string line;
+      if (a.x == b.x) {
+        const double col = index_of(xs, mpq_class(a.x));
+        line = fmt::format("{:.3f},{:.3f} {:.3f},{:.3f}", in.ix(col), in.iy(-g - 2), in.ix(col), in.iy(g + 2));
+      } else {
+        for (std::size_t i = 0; i < xs.size(); ++i) {
+          const mpq_class y = exact::line_y_at(exact::q2(a), exact::q2(b), xs[i]);
+          line += fmt::format("{:.3f},{:.3f} ", in.ix(double(i) - g - 1), in.iy(index_of(ys, y)));
+        }
+      }
+      s += fmt::format(
+          R"~(<polyline points="{}" fill="none" stroke="#1f3b73" stroke-width="1.5" clip-path="url(#inset)"/>)~", line);
+    }
+  return s;
+}
+
+/// A dot per moved case, coloured by its exact side, ringed red where the
+/// implementation is wrong; *wrong counts the rings.
+std::string inset_dots(const Case& c, const PlaneView& p, const Inset& in, const SvgOptions& opt, int* wrong) {
+  std::string s;
+  Scratch scratch;
+  for (int i = -in.g; i <= in.g; ++i)
+    for (int j = -in.g; j <= in.g; ++j) {
+      const Case m = kind_module(c.kind).move_focus(c, p, i, j, in.in_float);
+      const Truth t = cgal_truth(m);
+      const Side side = kind_module(m.kind).truth_side(t, FillRule::evenodd, RayRange{0, true});
+      const char* fill = side == Side::inside ? "#2e6fd0" : (side == Side::boundary ? "#111" : "#fff");
+      s += fmt::format(R"~(<circle cx="{:.2f}" cy="{:.2f}" r="{:.2f}" fill="{}" stroke="#555" stroke-width="0.6"/>)~",
+                       in.ix(i), in.iy(j), in.cell * 0.22, fill);
+      if (opt.impl && applies(*opt.impl, c.kind) &&
+          compare(*opt.impl, m, t, run_impl(*opt.impl, m, scratch), CompareOptions{}) != 0) {
+        ++*wrong;
+        s += fmt::format(
+            R"~(<circle cx="{:.2f}" cy="{:.2f}" r="{:.2f}" fill="none" stroke="#c0392b" stroke-width="1.6"/>)~",
+            in.ix(i), in.iy(j), in.cell * 0.4);
+      }
+    }
+  return s;
+}
+
+/// The inset with its frame, labels and the focus marked.
+std::string inset_panel(const Case& c, const PlaneView& p, const Box& b, const SvgOptions& opt) {
+  Inset in;
+  in.g = opt.half_width;
+  in.in_float = opt.impl && opt.impl->lane == Lane::float32;
+  in.cell = in.box / (2 * in.g);
+  const bool ray = p.ray_origins;
+  const Point2 grid_at = p.grid_at;
+  const double ux = ulp_at(grid_at.x, std::max(std::fabs(b.lo_x), std::fabs(b.hi_x)) * 0x1p-52, in.in_float);
+  const double uy = ulp_at(grid_at.y, std::max(std::fabs(b.lo_y), std::fabs(b.hi_y)) * 0x1p-52, in.in_float);
+  std::string s =
+      fmt::format(R"~(<defs><clipPath id="inset"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath></defs>)~",
+                  in.x0, in.y0, in.box, in.box);
+  s += fmt::format(R"~(<rect x="{}" y="{}" width="{}" height="{}" fill="#fafafa" stroke="#999"/>)~", in.x0, in.y0,
+                   in.box, in.box);
+  if (!ray) s += inset_edges(p, in);
+  int wrong = 0;
+  s += inset_dots(c, p, in, opt, &wrong);
+  s += fmt::format(
+      R"~(<rect x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" fill="none" stroke="#e67e22" stroke-width="1.5"/>)~",
+      in.ix(-0.5), in.iy(0.5), in.cell, in.cell);
+  s += fmt::format(R"~(<text x="{}" y="{}">{} around it, +-{} ulps: x ulp {}, y ulp {}</text>)~", in.x0, in.y0 - 28,
+                   ray ? "ray origins" : (in.in_float ? "floats" : "doubles"), in.g, hexfloat(ux), hexfloat(uy));
+  s += fmt::format(R"~(<text x="{}" y="{}">blue: exact inside, black: boundary, white: outside</text>)~", in.x0,
+                   in.y0 - 14);
+  if (opt.impl)
+    s += fmt::format(R"~(<text x="{}" y="{}" fill="#c0392b">red rings: {} wrong ({} of {})</text>)~", in.x0,
+                     in.y0 + in.box + 18, xml_escape(opt.impl->name), wrong, (2 * in.g + 1) * (2 * in.g + 1));
+  return s;
+}
+
+/// A cells case: every cell (rays: projected along one axis), filled by
+/// whether the implementation claims the point in it (or, without one, by
+/// whether the point is on its boundary), each labelled with its answer.
+std::string cells_svg(const Case& c, const SvgOptions& opt) {
+  const CellsTruth truth = cells_truth(c, CellsOracles::primary);
+  std::vector<PlaneView> views;
+  for (std::size_t k = 0; k < c.cells.size(); ++k)
+    views.push_back(kind_module(c.kind).plane_view(cell_case(c, k), truth.cells[k]));
+  if (views[0].projected)  // one projection for all: the first cell's
+    for (std::size_t k = 0; k < views.size(); ++k) {
+      project_polygon<double>(c.cells[k].polygon3, views[0].axis, views[k].poly);
+      views[k].focus = views[0].focus, views[k].axis = views[0].axis;
+    }
+  Box b = bounds(views[0]);
+  for (const PlaneView& v : views) {
+    const Box o = bounds(v);
+    b = {std::min(b.lo_x, o.lo_x), std::max(b.hi_x, o.hi_x), std::min(b.lo_y, o.lo_y), std::max(b.hi_y, o.hi_y)};
+  }
+  const double span = std::max({b.hi_x - b.lo_x, b.hi_y - b.lo_y, 1e-300});
+  auto X = [&](double x) { return 40 + 440 * (x - b.lo_x) / span; };
+  auto Y = [&](double y) { return 490 - 440 * (y - b.lo_y) / span; };
+  Scratch scratch;
+  const CellsVerdict verdict = opt.impl ? check_cells(*opt.impl, c, truth, scratch) : CellsVerdict{};
+  std::string s =
+      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
+  s += R"~(<rect width="860" height="520" fill="white"/>)~";
+  std::string labels;
+  for (std::size_t k = 0; k < views.size(); ++k) {
+    std::string pts;
+    double cx = 0, cy = 0;
+    for (Point2 v : views[k].poly) pts += fmt::format("{:.3f},{:.3f} ", X(v.x), Y(v.y)), cx += v.x, cy += v.y;
+    cx /= double(views[k].poly.size()), cy /= double(views[k].poly.size());
+    const bool touches = truth.cells[k].boundary != Boundary::none;
+    std::string answer = location_name(truth.cells[k], FillRule::evenodd);
+    const char* fill = touches ? "#f5deb3" : "#eef2f7";
+    if (k < verdict.answers.size()) {
+      const ImplAnswer& a = verdict.answers[k];
+      fill = claims(c.kind, a) ? "#b7e4c7" : "#eef2f7";
+      answer = fmt::format("{} (exact {})", kind_module(c.kind).answer_name(a), answer);
+    }
+    s += fmt::format(R"~(<polygon points="{}" fill="{}" stroke="#1f3b73" stroke-width="1.2"/>)~", pts, fill);
+    s += fmt::format(R"~(<text x="{:.3f}" y="{:.3f}" font-size="12">c{}</text>)~", X(cx) - 6, Y(cy) + 4, k);
+    labels += fmt::format(R"~(<text x="500" y="{}">c{}: {}</text>)~", 60 + 16 * k, k, answer);
+  }
+  const Point2 f = views[0].focus;
+  s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="6" fill="none" stroke="#c0392b" stroke-width="2"/>)~", X(f.x),
+                   Y(f.y));
+  const std::string premise = truth.premise != Premise::holds ? "premise fails"
+                              : truth.shared                  ? "point shared by the cells"
+                                                              : "point inside one cell";
+  std::string title = fmt::format("{} cells case, {} cells: {}", name(c.kind), c.cells.size(), premise);
+  if (opt.impl)
+    title += fmt::format("; {} {} ({} claim{})", opt.impl->name,
+                         !verdict.judged    ? "promises nothing here"
+                         : verdict.mismatch ? fmt::format("breaks {}", name(Mismatch(verdict.mismatch)))
+                                            : "keeps its promise",
+                         verdict.claims, verdict.claims == 1 ? "" : "s");
+  s += fmt::format(R"~(<text x="20" y="24" font-size="13">{}</text>)~", xml_escape(title));
+  s += labels;
+  s += fmt::format(R"~(<text x="500" y="478">point x = {}</text><text x="500" y="494">point y = {}</text>)~",
+                   hexfloat(f.x), hexfloat(f.y));
+  return s + "</svg>\n";
+}
+
+}  // namespace
+
+std::string case_svg(const Case& c, const SvgOptions& opt) {
+  if (is_cells_case(c)) return cells_svg(c, opt);
+  return kind_module(c.kind).draw(c, opt);
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> PlaneView::rings() const {
+  if (ring_start.size() < 2) return {{0, poly.size()}};
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t k = 0; k + 1 < ring_start.size(); ++k) out.push_back({ring_start[k], ring_start[k + 1]});
+  return out;
+}
+
+namespace kind_reports {
+
+std::string plane(const Case& c, const SvgOptions& opt) {
+  const Truth truth = cgal_truth(c);
+  const PlaneView p = kind_module(c.kind).plane_view(c, truth);
+  const Box b = bounds(p);
+  std::string s =
+      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
+  s += R"~(<rect width="860" height="520" fill="white"/>)~";
+  s += overview_panel(c, p, truth, b);
+  s += inset_panel(c, p, b, opt);
+  s += fmt::format(R"~(<text x="20" y="478">focus x = {} ({})</text>)~", hexfloat(p.focus.x), decimal17(p.focus.x));
+  s += fmt::format(R"~(<text x="20" y="494">focus y = {} ({})</text>)~", hexfloat(p.focus.y), decimal17(p.focus.y));
+  s += "</svg>\n";
+  return s;
+}
+
+PlaneView planar_view(const Case& c, const Truth&) {
+  PlaneView p;
+  p.poly = c.polygon2;
+  p.focus = p.grid_at = c.query2;
+  p.ring_start = c.ring_start;
+  return p;
+}
+
+PlaneView ray_view(const Case& c, const Truth& t) {
+  PlaneView p;
+  // Drop the dominant axis of the first non-degenerate normal
+  p.axis = polygon_axis<double>(c.polygon3);
+  p.projected = p.ray_origins = true;
+  project_polygon<double>(c.polygon3, p.axis, p.poly);
+  const bool meets = t.meet != PlaneMeet::parallel && t.meet != PlaneMeet::in_plane && t.meet != PlaneMeet::undefined;
+  const Point3 hit =
+      meets ? Point3{t.hit_point[0].get_d(), t.hit_point[1].get_d(), t.hit_point[2].get_d()} : c.ray.origin;
+  p.focus = drop_axis(hit, p.axis);
+  p.grid_at = drop_axis(c.ray.origin, p.axis);  // the dots are rays whose origin moved in the plane's two axes
+  return p;
+}
+
+Case planar_moved(const Case& c, const PlaneView&, long i, long j, bool in_float) {
+  Case m = c;
+  m.query2 = {step_ulps(c.query2.x, i, in_float), step_ulps(c.query2.y, j, in_float)};
+  return m;
+}
+
+Case ray_moved(const Case& c, const PlaneView& p, long i, long j, bool in_float) {
+  Case m = c;
+  double* o[3] = {&m.ray.origin.x, &m.ray.origin.y, &m.ray.origin.z};
+  const int u = (p.axis + 1) % 3, w = (p.axis + 2) % 3;
+  *o[u] = step_ulps(*o[u], i, in_float), *o[w] = step_ulps(*o[w], j, in_float);
+  return m;
+}
+
 /// Before and after an affine map: the flipped point marked.
-std::string affine_svg(const Case& c, const SvgOptions& opt) {
+std::string affine(const Case& c, const SvgOptions& opt) {
   const Truth truth = cgal_truth(c);
   auto map = [&](Point3 v) {
     if (opt.impl && opt.impl->affine_transform) return opt.impl->affine_transform(c.transform, v);
@@ -143,223 +349,6 @@ std::string affine_svg(const Case& c, const SvgOptions& opt) {
   return s + "</svg>\n";
 }
 
-/// The bounding box of a planar view: its polygon and its focus.
-struct Box {
-  double lo_x, hi_x, lo_y, hi_y;
-};
-
-Box bounds(const Planar& p) {
-  Box b{p.focus.x, p.focus.x, p.focus.y, p.focus.y};
-  for (Point2 v : p.poly)
-    b.lo_x = std::min(b.lo_x, v.x), b.hi_x = std::max(b.hi_x, v.x), b.lo_y = std::min(b.lo_y, v.y),
-    b.hi_y = std::max(b.hi_y, v.y);
-  return b;
-}
-
-/// Left: the polygon, fitted to a 400 x 400 box, the focus ringed.
-std::string overview_panel(const Case& c, const Planar& p, const Truth& truth, const Box& b) {
-  const double span = std::max({b.hi_x - b.lo_x, b.hi_y - b.lo_y, 1e-300});
-  auto X = [&](double x) { return 30 + 400 * (x - b.lo_x) / span; };
-  auto Y = [&](double y) { return 450 - 400 * (y - b.lo_y) / span; };
-  std::string path;  // every ring a subpath: holes show as holes under even-odd
-  for (const auto& [first, last] : p.rings())
-    for (std::size_t i = first; i < last; ++i)
-      path += fmt::format("{}{:.3f},{:.3f}{}", i == first ? "M" : "L", X(p.poly[i].x), Y(p.poly[i].y),
-                          i + 1 == last ? "Z " : " ");
-  std::string s =
-      fmt::format(R"~(<path d="{}" fill="#cfe0f5" fill-rule="evenodd" stroke="#1f3b73" stroke-width="1.5"/>)~", path);
-  for (std::size_t i = 0; i < p.poly.size(); ++i)
-    s +=
-        fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="3" fill="#1f3b73"/><text x="{:.3f}" y="{:.3f}">v{}</text>)~",
-                    X(p.poly[i].x), Y(p.poly[i].y), X(p.poly[i].x) + 5, Y(p.poly[i].y) - 5, i);
-  s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="5" fill="none" stroke="#c0392b" stroke-width="2"/>)~",
-                   X(p.focus.x), Y(p.focus.y));
-  s += fmt::format(R"~(<text x="20" y="20" font-size="13">{}: exact {}{}</text>)~", name(c.kind),
-                   location_name(truth, FillRule::evenodd),
-                   is_ray_kind(c.kind) ? fmt::format(" (ray projected along axis {})", "xyz"[p.axis]) : "");
-  return s;
-}
-
-/// Right: the inset of the doubles around the focus, +-g ulps on each axis.
-struct Inset {
-  int g = 8;
-  bool in_float = false;
-  double box = 380, x0 = 460, y0 = 60, cell = 0;
-  double ix(double i) const { return x0 + (i + g) * cell; }
-  double iy(double j) const { return y0 + box - (j + g) * cell; }
-};
-
-/// The polygon's edges in the inset, exactly through the actual doubles: ulps
-/// are not uniform across a power of two, so positions are found between the
-/// neighbouring rows and columns.
-std::string inset_edges(const Planar& p, const Inset& in) {
-  const int g = in.g;
-  std::vector<mpq_class> xs, ys;
-  for (int i = -g - 1; i <= g + 1; ++i) xs.emplace_back(step_ulps(p.focus.x, i, in.in_float));
-  for (int j = -g - 1; j <= g + 1; ++j) ys.emplace_back(step_ulps(p.focus.y, j, in.in_float));
-  auto index_of = [&](const std::vector<mpq_class>& grid, const mpq_class& v) {
-    if (v <= grid.front()) return double(-g - 2);
-    for (std::size_t k = 1; k < grid.size(); ++k)
-      if (v <= grid[k]) return double(k) - g - 2 + exact::fraction(grid[k - 1], grid[k], v);
-    return double(g + 2);
-  };
-  std::string s;
-  for (const auto& [first, last] : p.rings())
-    for (std::size_t k = first; k < last; ++k) {
-      const Point2 a = p.poly[k], b = p.poly[k + 1 == last ? first : k + 1];
-      if (a == b) continue;
-      std::string line;
-      if (a.x == b.x) {
-        const double col = index_of(xs, mpq_class(a.x));
-        line = fmt::format("{:.3f},{:.3f} {:.3f},{:.3f}", in.ix(col), in.iy(-g - 2), in.ix(col), in.iy(g + 2));
-      } else {
-        for (std::size_t i = 0; i < xs.size(); ++i) {
-          const mpq_class y = exact::line_y_at(exact::q2(a), exact::q2(b), xs[i]);
-          line += fmt::format("{:.3f},{:.3f} ", in.ix(double(i) - g - 1), in.iy(index_of(ys, y)));
-        }
-      }
-      s += fmt::format(
-          R"~(<polyline points="{}" fill="none" stroke="#1f3b73" stroke-width="1.5" clip-path="url(#inset)"/>)~", line);
-    }
-  return s;
-}
-
-/// A dot per moved case, coloured by its exact side, ringed red where the
-/// implementation is wrong; *wrong counts the rings.
-std::string inset_dots(const Case& c, const Planar& p, const Inset& in, const SvgOptions& opt, int* wrong) {
-  std::string s;
-  Scratch scratch;
-  for (int i = -in.g; i <= in.g; ++i)
-    for (int j = -in.g; j <= in.g; ++j) {
-      const Case m = moved(c, p, i, j, in.in_float);
-      const Truth t = cgal_truth(m);
-      const Side side = side_of(m, t);
-      const char* fill = side == Side::inside ? "#2e6fd0" : (side == Side::boundary ? "#111" : "#fff");
-      s += fmt::format(R"~(<circle cx="{:.2f}" cy="{:.2f}" r="{:.2f}" fill="{}" stroke="#555" stroke-width="0.6"/>)~",
-                       in.ix(i), in.iy(j), in.cell * 0.22, fill);
-      if (opt.impl && applies(*opt.impl, c.kind) &&
-          compare(*opt.impl, m, t, run_impl(*opt.impl, m, scratch), CompareOptions{}) != 0) {
-        ++*wrong;
-        s += fmt::format(
-            R"~(<circle cx="{:.2f}" cy="{:.2f}" r="{:.2f}" fill="none" stroke="#c0392b" stroke-width="1.6"/>)~",
-            in.ix(i), in.iy(j), in.cell * 0.4);
-      }
-    }
-  return s;
-}
-
-/// The inset with its frame, labels and the focus marked.
-std::string inset_panel(const Case& c, const Planar& p, const Box& b, const SvgOptions& opt) {
-  Inset in;
-  in.g = opt.half_width;
-  in.in_float = opt.impl && opt.impl->lane == Lane::float32;
-  in.cell = in.box / (2 * in.g);
-  const bool ray = is_ray_kind(c.kind);
-  // Rays: the dots are rays whose origin moved by (i, j) ulps in the plane's two axes
-  const Point2 grid_at = ray ? drop_axis(c.ray.origin, p.axis) : p.focus;
-  const double ux = ulp_at(grid_at.x, std::max(std::fabs(b.lo_x), std::fabs(b.hi_x)) * 0x1p-52, in.in_float);
-  const double uy = ulp_at(grid_at.y, std::max(std::fabs(b.lo_y), std::fabs(b.hi_y)) * 0x1p-52, in.in_float);
-  std::string s =
-      fmt::format(R"~(<defs><clipPath id="inset"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath></defs>)~",
-                  in.x0, in.y0, in.box, in.box);
-  s += fmt::format(R"~(<rect x="{}" y="{}" width="{}" height="{}" fill="#fafafa" stroke="#999"/>)~", in.x0, in.y0,
-                   in.box, in.box);
-  if (!ray) s += inset_edges(p, in);
-  int wrong = 0;
-  s += inset_dots(c, p, in, opt, &wrong);
-  s += fmt::format(
-      R"~(<rect x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" fill="none" stroke="#e67e22" stroke-width="1.5"/>)~",
-      in.ix(-0.5), in.iy(0.5), in.cell, in.cell);
-  s += fmt::format(R"~(<text x="{}" y="{}">{} around it, +-{} ulps: x ulp {}, y ulp {}</text>)~", in.x0, in.y0 - 28,
-                   ray ? "ray origins" : (in.in_float ? "floats" : "doubles"), in.g, hexfloat(ux), hexfloat(uy));
-  s += fmt::format(R"~(<text x="{}" y="{}">blue: exact inside, black: boundary, white: outside</text>)~", in.x0,
-                   in.y0 - 14);
-  if (opt.impl)
-    s += fmt::format(R"~(<text x="{}" y="{}" fill="#c0392b">red rings: {} wrong ({} of {})</text>)~", in.x0,
-                     in.y0 + in.box + 18, xml_escape(opt.impl->name), wrong, (2 * in.g + 1) * (2 * in.g + 1));
-  return s;
-}
-
-/// A cells case: every cell (rays: projected along one axis), filled by
-/// whether the implementation claims the point in it (or, without one, by
-/// whether the point is on its boundary), each labelled with its answer.
-std::string cells_svg(const Case& c, const SvgOptions& opt) {
-  const CellsTruth truth = cells_truth(c, CellsOracles::primary);
-  std::vector<Planar> views;
-  for (std::size_t k = 0; k < c.cells.size(); ++k) views.push_back(planar(cell_case(c, k), truth.cells[k]));
-  if (is_ray_kind(c.kind))  // one projection for all: the first cell's
-    for (std::size_t k = 0; k < views.size(); ++k) {
-      project_polygon<double>(c.cells[k].polygon3, views[0].axis, views[k].poly);
-      views[k].focus = views[0].focus, views[k].axis = views[0].axis;
-    }
-  Box b = bounds(views[0]);
-  for (const Planar& v : views) {
-    const Box o = bounds(v);
-    b = {std::min(b.lo_x, o.lo_x), std::max(b.hi_x, o.hi_x), std::min(b.lo_y, o.lo_y), std::max(b.hi_y, o.hi_y)};
-  }
-  const double span = std::max({b.hi_x - b.lo_x, b.hi_y - b.lo_y, 1e-300});
-  auto X = [&](double x) { return 40 + 440 * (x - b.lo_x) / span; };
-  auto Y = [&](double y) { return 490 - 440 * (y - b.lo_y) / span; };
-  Scratch scratch;
-  const CellsVerdict verdict = opt.impl ? check_cells(*opt.impl, c, truth, scratch) : CellsVerdict{};
-  std::string s =
-      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
-  s += R"~(<rect width="860" height="520" fill="white"/>)~";
-  std::string labels;
-  for (std::size_t k = 0; k < views.size(); ++k) {
-    std::string pts;
-    double cx = 0, cy = 0;
-    for (Point2 v : views[k].poly) pts += fmt::format("{:.3f},{:.3f} ", X(v.x), Y(v.y)), cx += v.x, cy += v.y;
-    cx /= double(views[k].poly.size()), cy /= double(views[k].poly.size());
-    const bool touches = truth.cells[k].boundary != Boundary::none;
-    std::string answer = location_name(truth.cells[k], FillRule::evenodd);
-    const char* fill = touches ? "#f5deb3" : "#eef2f7";
-    if (k < verdict.answers.size()) {
-      const ImplAnswer& a = verdict.answers[k];
-      fill = claims(c.kind, a) ? "#b7e4c7" : "#eef2f7";
-      answer = fmt::format("{} (exact {})", is_ray_kind(c.kind) ? name(a.ray.hit) : name(a.side), answer);
-    }
-    s += fmt::format(R"~(<polygon points="{}" fill="{}" stroke="#1f3b73" stroke-width="1.2"/>)~", pts, fill);
-    s += fmt::format(R"~(<text x="{:.3f}" y="{:.3f}" font-size="12">c{}</text>)~", X(cx) - 6, Y(cy) + 4, k);
-    labels += fmt::format(R"~(<text x="500" y="{}">c{}: {}</text>)~", 60 + 16 * k, k, answer);
-  }
-  const Point2 f = views[0].focus;
-  s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="6" fill="none" stroke="#c0392b" stroke-width="2"/>)~", X(f.x),
-                   Y(f.y));
-  const std::string premise = truth.premise != Premise::holds ? "premise fails"
-                              : truth.shared                  ? "point shared by the cells"
-                                                              : "point inside one cell";
-  std::string title = fmt::format("{} cells case, {} cells: {}", name(c.kind), c.cells.size(), premise);
-  if (opt.impl)
-    title += fmt::format("; {} {} ({} claim{})", opt.impl->name,
-                         !verdict.judged    ? "promises nothing here"
-                         : verdict.mismatch ? fmt::format("breaks {}", name(Mismatch(verdict.mismatch)))
-                                            : "keeps its promise",
-                         verdict.claims, verdict.claims == 1 ? "" : "s");
-  s += fmt::format(R"~(<text x="20" y="24" font-size="13">{}</text>)~", xml_escape(title));
-  s += labels;
-  s += fmt::format(R"~(<text x="500" y="478">point x = {}</text><text x="500" y="494">point y = {}</text>)~",
-                   hexfloat(f.x), hexfloat(f.y));
-  return s + "</svg>\n";
-}
-
-}  // namespace
-
-std::string case_svg(const Case& c, const SvgOptions& opt) {
-  if (is_cells_case(c)) return cells_svg(c, opt);
-  if (is_transform_kind(c.kind)) return affine_svg(c, opt);
-  const Truth truth = cgal_truth(c);
-  const Planar p = planar(c, truth);
-  const Box b = bounds(p);
-  std::string s =
-      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
-  s += R"~(<rect width="860" height="520" fill="white"/>)~";
-  s += overview_panel(c, p, truth, b);
-  s += inset_panel(c, p, b, opt);
-  s += fmt::format(R"~(<text x="20" y="478">focus x = {} ({})</text>)~", hexfloat(p.focus.x), decimal17(p.focus.x));
-  s += fmt::format(R"~(<text x="20" y="494">focus y = {} ({})</text>)~", hexfloat(p.focus.y), decimal17(p.focus.y));
-  s += "</svg>\n";
-  return s;
-}
+}  // namespace kind_reports
 
 }  // namespace polyaudit

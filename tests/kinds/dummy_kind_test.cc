@@ -15,7 +15,10 @@
 #include "impl/registry.h"
 #include "kinds/builtin.h"
 #include "kinds/kind_module.h"
+#include "minimize/kind_passes.h"
+#include "minimize/minimize.h"
 #include "oracle/oracle.h"
+#include "report/svg.h"
 
 namespace polyaudit::testing {
 namespace {
@@ -23,6 +26,8 @@ namespace {
 /// How often the stages called each entry of the dummy's module.
 struct ModuleCalls {
   std::uint64_t cgal = 0, gmp = 0, quick = 0, generate = 0, trivial = 0, write = 0, read = 0, coordinates = 0;
+  std::uint64_t call = 0, compare = 0, compare_quick = 0, rewrite = 0, location = 0, slots = 0, draw = 0,
+                truth_json = 0;
 };
 ModuleCalls g_calls;
 
@@ -47,6 +52,27 @@ const KindModule& counting_module() {
     };
     c.coordinates = [](const Case& x, std::vector<double>& v) {
       ++g_calls.coordinates, polygon_module().coordinates(x, v);
+    };
+    c.call_builtin = [](const Impl& impl, const Case& x, Scratch& s, ImplAnswer& a) {
+      ++g_calls.call, polygon_module().call_builtin(impl, x, s, a);
+    };
+    c.compare = [](const Impl& impl, const Case& x, const Truth& t, const ImplAnswer& a, const CompareOptions& o) {
+      return ++g_calls.compare, polygon_module().compare(impl, x, t, a, o);
+    };
+    c.compare_quick = [](const Impl& impl, const Case& x, const QuickTruth& q, const ImplAnswer& a,
+                         const CompareOptions& o) {
+      return ++g_calls.compare_quick, polygon_module().compare_quick(impl, x, q, a, o);
+    };
+    c.rewrite = [](const Case& x, Rewrite r, std::uint64_t salt, Case* out) {
+      return ++g_calls.rewrite, polygon_module().rewrite(x, r, salt, out);
+    };
+    c.near_location = [](const Case& x, const Truth& t, bool in_float) {
+      return ++g_calls.location, polygon_module().near_location(x, t, in_float);
+    };
+    c.coordinate_slots = [](Case& x, CoordinateSlots& k) { ++g_calls.slots, polygon_module().coordinate_slots(x, k); };
+    c.draw = [](const Case& x, const SvgOptions& o) { return ++g_calls.draw, polygon_module().draw(x, o); };
+    c.truth_json = [](const Truth& t, FillRule rule, nlohmann::json& j) {
+      ++g_calls.truth_json, polygon_module().truth_json(t, rule, j);
     };
     return c;
   }();
@@ -169,6 +195,43 @@ BOOST_AUTO_TEST_CASE(a_campaign_audits_the_new_kind) {
   BOOST_TEST(findings > 0u);
   BOOST_TEST(r.stats[0].cells_checked > 0u);
   BOOST_TEST(r.stats[1].cases == 4000u);  // the kinds before it are audited as ever
+}
+
+BOOST_AUTO_TEST_CASE(the_later_stages_call_the_module_too) {
+  const Kind dummy = dummy_kind();
+  const ModuleCalls before = g_calls;
+  CampaignOptions opt;
+  opt.cases = 2000;
+  opt.seed = 9;
+  opt.jobs = 1;
+  std::vector<Finding> findings;
+  run_campaign(
+      {{&dummy_impl(), dummy}}, opt, [&](const Finding& f, const Target&) { findings.push_back(f); }, nullptr);
+  BOOST_REQUIRE(!findings.empty());
+  BOOST_TEST(g_calls.call - before.call >= 2000u);  // the built-in, through the module's call
+  BOOST_TEST(g_calls.compare_quick - before.compare_quick > 0u);
+  BOOST_TEST(g_calls.rewrite - before.rewrite > 0u);
+  BOOST_TEST(g_calls.location - before.location > 0u);  // the buckets' location class
+  const Finding* plain = nullptr;
+  for (const Finding& f : findings)
+    if (!is_cells_case(f.value)) plain = &f;
+  BOOST_REQUIRE(plain);
+  MinimizeOptions mo;
+  mo.max_evaluations = 200;
+  const Minimized small = minimize(dummy_impl(), plain->value, plain->classes, mo, nullptr);
+  BOOST_TEST((small.value.kind == dummy));
+  BOOST_TEST(g_calls.slots - before.slots > 0u);
+  // On the full truth (the campaign's lazy truth decided every point case)
+  Scratch scratch;
+  const Mismatches per_case =
+      compare(dummy_impl(), small.value, small.truth, run_impl(dummy_impl(), small.value, scratch), CompareOptions{});
+  BOOST_TEST(per_case != 0u);                     // the witness still fails
+  BOOST_TEST((per_case & ~small.classes) == 0u);  // with its own classes (inconsistent needs a rewrite)
+  BOOST_TEST(g_calls.compare - before.compare > 0u);
+  BOOST_TEST(case_svg(small.value, SvgOptions{&dummy_impl()}).find("<svg") == 0u);
+  BOOST_TEST(g_calls.draw - before.draw == 1u);
+  BOOST_TEST(truth_to_json(small.truth, FillRule::evenodd).contains("side"));
+  BOOST_TEST(g_calls.truth_json - before.truth_json >= 1u);
 }
 
 }  // namespace polyaudit::testing

@@ -1,0 +1,75 @@
+#pragma once
+// Each answer type's comparison (compare.h), as a kind module
+// (kinds/kind_module.h) takes it: on the full truth, and on the lazy
+// truth's bounds (nullopt where they cannot decide). Only answers reach
+// them: compare() and compare_quick() class a non-answer themselves.
+#include <optional>
+#include <string_view>
+
+#include "check/bucket.h"
+#include "check/compare.h"
+#include "check/metamorphic.h"
+
+namespace polyaudit::kind_comparisons {
+
+/// A side (the point kinds), under the policy and fill rule.
+Mismatches side(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got, const CompareOptions& opt);
+/// A ray's hit and t: the declared t range, the policy, the t-error.
+Mismatches hit(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got, const CompareOptions& opt);
+/// A 2D triangle's lambda: its side and its error.
+Mismatches lambda(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
+                  const CompareOptions& opt);
+/// The lambda of a 3D triangle's image, against the untransformed truth (affine-flip).
+Mismatches affine_lambda(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
+                         const CompareOptions& opt);
+
+std::optional<Mismatches> side_quick(const Impl& impl, const Case& c, const QuickTruth& q, const ImplAnswer& got,
+                                     const CompareOptions& opt);
+std::optional<Mismatches> hit_quick(const Impl& impl, const Case& c, const QuickTruth& q, const ImplAnswer& got,
+                                    const CompareOptions& opt);
+std::optional<Mismatches> lambda_quick(const Impl& impl, const Case& c, const QuickTruth& q, const ImplAnswer& got,
+                                       const CompareOptions& opt);
+std::optional<Mismatches> affine_lambda_quick(const Impl& impl, const Case& c, const QuickTruth& q,
+                                              const ImplAnswer& got, const CompareOptions& opt);
+
+/// An answer as a side (a hit as inside, a miss as outside; lambda under
+/// the closed convention), the truth's side likewise, and the answer's name.
+Side side_answer_side(const ImplAnswer& a);
+Side hit_answer_side(const ImplAnswer& a);
+Side lambda_answer_side(const ImplAnswer& a);
+Side side_truth_side(const Truth& t, FillRule rule, const RayRange& range);
+Side hit_truth_side(const Truth& t, FillRule rule, const RayRange& range);
+std::string_view side_answer_name(const ImplAnswer& a);
+std::string_view hit_answer_name(const ImplAnswer& a);
+std::string_view lambda_answer_name(const ImplAnswer& a);
+
+/// True when the truth accepts any answer (a ray in the polygon's plane, or
+/// a degenerate polygon: nothing to compare, not even two answers).
+bool side_accepts_any(const Truth& t);
+/// True when two answers are the same (the same value, in the answer set or not).
+bool same_side(const ImplAnswer& a, const ImplAnswer& b);
+bool same_hit(const ImplAnswer& a, const ImplAnswer& b);
+bool hit_accepts_any(const Truth& t);
+
+}  // namespace polyaudit::kind_comparisons
+
+/// A bucket's location class near the boundary (bucket.h), for a case that
+/// is on no vertex or edge: by the query, the exact hit point, or a 3D query;
+/// and the layout's traits of a case (not a cells case).
+namespace polyaudit::kind_buckets {
+LocationClass near_planar_query(const Case& c, const Truth& t, bool in_float);
+LocationClass near_hit_point(const Case& c, const Truth& t, bool in_float);
+LocationClass near_spatial_query(const Case& c, const Truth& t, bool in_float);
+Traits planar(const Case& c, const Truth& t);  ///< clockwise, mixed exponents
+Traits ray(const Case& c, const Truth& t);     ///< nearly parallel, back-facing, behind
+Traits none(const Case& c, const Truth& t);
+}  // namespace polyaudit::kind_buckets
+
+/// The exact rewrites of a case that keep its answer (metamorphic.h) per
+/// layout: rotate or reverse each ring, scale by a power of two. False when
+/// the rewrite is not exact (a scale that overflows or underflows).
+namespace polyaudit::kind_rewrites {
+bool polygon2(const Case& c, Rewrite r, std::uint64_t salt, Case* out);
+bool rings(const Case& c, Rewrite r, std::uint64_t salt, Case* out);
+bool ray(const Case& c, Rewrite r, std::uint64_t salt, Case* out);
+}  // namespace polyaudit::kind_rewrites

@@ -1,0 +1,13 @@
+#pragma once
+// Each layout's call of a built-in implementation (registry.h: run_impl), as
+// its kind module (kinds/kind_module.h) takes it: the Impl's function of the
+// layout on the case's fields, its answer into a.
+#include "impl/registry.h"
+
+namespace polyaudit::builtin_calls {
+void polygon(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a);       ///< Impl::point
+void multipolygon(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a);  ///< Impl::multipolygon
+void ray(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a);           ///< Impl::ray
+void barycentric(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a);   ///< Impl::barycentric
+void affine(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a);        ///< Impl::affine_barycentric
+}  // namespace polyaudit::builtin_calls

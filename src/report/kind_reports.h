@@ -1,0 +1,68 @@
+#pragma once
+// Each layout's part of the reports, as its kind module (kinds/kind_module.h)
+// takes it: an answer in JSON; the picture (svg.h), whole, or for a polygon
+// seen in 2D its view and the case with its focus moved by ulps (the
+// inset's dots); and the danger map's case (grid.h) and its steps.
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/case.h"
+#include "oracle/truth.h"
+#include "report/svg.h"
+
+namespace polyaudit {
+
+/// The case seen in 2D: the polygon, the point of interest, and where the
+/// inset's grid of moved cases is centred.
+struct PlaneView {
+  Polygon2 poly;
+  Point2 focus;
+  Point2 grid_at;                       ///< the coordinates the inset moves by ulps
+  int axis = 2;                         ///< a 3D polygon's dropped axis
+  bool projected = false;               ///< poly is a 3D polygon dropped along axis
+  bool ray_origins = false;             ///< the inset's dots are rays whose origins moved (no edges drawn)
+  std::vector<std::size_t> ring_start;  ///< a multipolygon's rings (empty: one ring)
+
+  /// The rings as [first, last) spans of poly.
+  std::vector<std::pair<std::size_t, std::size_t>> rings() const;
+};
+
+namespace kind_reports {
+/// The picture of a polygon seen in 2D (the module's plane_view and move_focus).
+std::string plane(const Case& c, const SvgOptions& opt);
+/// Before and after an affine map: the two triangles, the flipped point marked.
+std::string affine(const Case& c, const SvgOptions& opt);
+
+PlaneView planar_view(const Case& c, const Truth& t);  ///< a 2D polygon (its rings) and the query
+PlaneView ray_view(const Case& c, const Truth& t);     ///< a 3D polygon projected, and the exact hit
+/// The case with its focus moved by (i, j) ulps: the query, or the ray's
+/// origin in the plane's two axes.
+Case planar_moved(const Case& c, const PlaneView& p, long i, long j, bool in_float);
+Case ray_moved(const Case& c, const PlaneView& p, long i, long j, bool in_float);
+
+/// An answer (never a non-answer) in a report's JSON: side; hit and t; lambda.
+nlohmann::json side_answer_json(const ImplAnswer& a);
+nlohmann::json hit_answer_json(const ImplAnswer& a);
+nlohmann::json lambda_answer_json(const ImplAnswer& a);
+
+/// An answer in words (eval's lines): "inside"; "hit t=0x1p+1 (2)"; "lambda=[...]".
+std::string side_answer_text(const ImplAnswer& a);
+std::string hit_answer_text(const ImplAnswer& a);
+std::string lambda_answer_text(const ImplAnswer& a);
+
+/// The danger map's case (c.kind set): near an edge's midpoint, or near a
+/// vertex; and it with the query (a ray: its origin) moved by (i, j) ulps.
+void planar_map_case(bool near_vertex, Case& c);
+void rings_map_case(bool near_vertex, Case& c);
+void ray_map_case(bool near_vertex, Case& c);
+void affine_map_case(bool near_vertex, Case& c);
+Case planar_map_step(const Case& base, int i, int j, bool in_float);
+Case ray_map_step(const Case& base, int i, int j, bool in_float);
+Case affine_map_step(const Case& base, int i, int j, bool in_float);
+}  // namespace kind_reports
+
+}  // namespace polyaudit
