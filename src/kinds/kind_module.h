@@ -129,9 +129,9 @@ struct KindModule {
   void (*coordinate_slots)(Case& c, CoordinateSlots& k);
   bool (*erase_vertices)(Case& c, std::size_t start, std::size_t chunk);
 
-  // report/: an answer in JSON; the case's picture, and for a polygon seen
-  // in 2D its view and the case with the view's focus moved by (i, j) ulps;
-  // the danger map's case (c.kind set) and its steps.
+  // report/: an answer in JSON and in words; the case's picture, and for a
+  // polygon seen in 2D its view and the case with the view's focus moved by
+  // (i, j) ulps; the danger map's case (c.kind set) and its steps.
   nlohmann::json (*answer_json)(const ImplAnswer& a);
   std::string (*answer_text)(const ImplAnswer& a);
   std::string (*draw)(const Case& c, const SvgOptions& opt);
