@@ -3,20 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "check/kind_comparisons.h"
 #include "geom/project.h"
 #include "geom/ring_sweep.h"
+#include "kinds/kind_module.h"
 #include "oracle/predicates.h"
 
 namespace polyaudit {
 namespace {
-
-/// The polygon in 2D: as given, or projected along its dominant normal axis.
-Polygon2 plane_polygon(const Case& c) {
-  if (is_planar_kind(c.kind)) return c.polygon2;
-  Polygon2 out;
-  if (c.polygon3.size() >= 3) project_polygon<double>(c.polygon3, polygon_axis<double>(c.polygon3), out);
-  return out;
-}
 
 int sign(Orientation o) { return int(o); }
 
@@ -82,22 +76,41 @@ bool float_exact(const Case& c) {
   return true;
 }
 
-bool in_domain(const Domain& d, const Case& c) {
-  if (d.everything()) return true;
-  if (is_rings_kind(c.kind)) {  // every ring, each judged as a polygon of its own
-    for (std::size_t k = 0; k < ring_count(c); ++k)
-      if (!in_domain(d, ring_case(c, k))) return false;
-    return !d.valid || valid_rings(c);
-  }
+bool in_domain(const Domain& d, const Case& c) { return d.everything() || kind_module(c.kind).in_domain(d, c); }
+
+namespace {
+
+/// The coordinates within the declared magnitudes (and finite), then the
+/// polygon p (the case's, in its plane) simple, convex, non-degenerate as declared.
+bool coordinates_and_polygon_in_domain(const Domain& d, const Case& c, const Polygon2& p) {
   for (double v : case_coordinates(c)) {
     if (d.finite && !std::isfinite(v)) return false;
     if (v != 0 && (std::fabs(v) < d.min_magnitude || std::fabs(v) > d.max_magnitude)) return false;
   }
   if (!d.simple && !d.convex && !d.nondegenerate) return true;
-  const Polygon2 p = plane_polygon(c);
   if (d.nondegenerate && !nondegenerate(p)) return false;
   return d.convex ? convex(p) : (!d.simple || simple_polygon(p));
 }
+
+}  // namespace
+
+namespace kind_domains {
+
+bool planar(const Domain& d, const Case& c) { return coordinates_and_polygon_in_domain(d, c, c.polygon2); }
+
+bool spatial(const Domain& d, const Case& c) {  // the polygon projected along its dominant normal axis
+  Polygon2 p;
+  if (c.polygon3.size() >= 3) project_polygon<double>(c.polygon3, polygon_axis<double>(c.polygon3), p);
+  return coordinates_and_polygon_in_domain(d, c, p);
+}
+
+bool rings(const Domain& d, const Case& c) {  // every ring, each judged as a polygon of its own
+  for (std::size_t k = 0; k < ring_count(c); ++k)
+    if (!in_domain(d, ring_case(c, k))) return false;
+  return !d.valid || valid_rings(c);
+}
+
+}  // namespace kind_domains
 
 bool in_contract(const Impl& impl, const Case& c) {
   if (is_cells_case(c)) {

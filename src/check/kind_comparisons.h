@@ -8,6 +8,7 @@
 
 #include "check/bucket.h"
 #include "check/compare.h"
+#include "check/domain.h"
 #include "check/metamorphic.h"
 
 namespace polyaudit::kind_comparisons {
@@ -52,6 +53,14 @@ bool same_hit(const ImplAnswer& a, const ImplAnswer& b);
 bool hit_accepts_any(const Truth& t);
 
 }  // namespace polyaudit::kind_comparisons
+
+/// Whether a case lies in a declared domain (domain.h: in_domain), per
+/// layout: the polygon as given, projected into its plane, or ring by ring.
+namespace polyaudit::kind_domains {
+bool planar(const Domain& d, const Case& c);
+bool spatial(const Domain& d, const Case& c);
+bool rings(const Domain& d, const Case& c);
+}  // namespace polyaudit::kind_domains
 
 /// A bucket's location class near the boundary (bucket.h), for a case that
 /// is on no vertex or edge: by the query, the exact hit point, or a 3D query;

@@ -54,6 +54,7 @@ const KindModule& affine_module() {
       .rewrite = nullptr,
       .near_location = &kind_buckets::near_spatial_query,
       .traits = &kind_buckets::none,
+      .in_domain = &kind_domains::spatial,
       .coordinate_slots = &kind_passes::affine_slots,
       .erase_vertices = &kind_passes::erase_polygon3,
       .answer_json = &kind_reports::lambda_answer_json,

@@ -122,6 +122,8 @@ struct KindModule {
   /// strict), and the layout's traits of a case (check/bucket.h).
   LocationClass (*near_location)(const Case& c, const Truth& t, bool in_float);
   std::uint32_t (*traits)(const Case& c, const Truth& t);
+  /// Whether the case (not everything is declared) lies in a plugin's declared domain.
+  bool (*in_domain)(const Domain& d, const Case& c);
 
   // minimize/: where the case's own coordinates are (appended to k, not a
   // cells case's cells'), and the erasing of vertices [start, start + chunk)

@@ -54,6 +54,7 @@ const KindModule& polygon_module() {
       .rewrite = &kind_rewrites::polygon2,
       .near_location = &kind_buckets::near_planar_query,
       .traits = &kind_buckets::planar,
+      .in_domain = &kind_domains::planar,
       .coordinate_slots = &kind_passes::planar_slots,
       .erase_vertices = &kind_passes::erase_polygon2,
       .answer_json = &kind_reports::side_answer_json,
