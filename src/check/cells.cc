@@ -16,6 +16,10 @@
 namespace polyaudit {
 namespace {
 
+/// The kind's cells are faces of a mesh crossed by a ray (watertight), not
+/// cells of a planar partition around a point.
+bool ray_cells(Kind k) { return kind_row(k).cells == CellsCheck::watertight; }
+
 /// Vertices of cell k as points of the plane or of space, for edge matching.
 template <class P>
 const std::vector<P>& vertices(const Case& cell);
@@ -163,7 +167,7 @@ struct View {
 
 View view_of(const Case& c) {
   View v;
-  v.rays = kind_row(c.kind).cells == CellsCheck::watertight;  // rays across a mesh, not points in the plane
+  v.rays = ray_cells(c.kind);
   if (!v.rays) return v;
   const Point3 d = c.ray.direction;
   const double ax = std::fabs(d.x), ay = std::fabs(d.y), az = std::fabs(d.z);
@@ -230,7 +234,7 @@ Mismatches cells_class(Kind k) {
 
 CellsTruth cells_truth(const Case& c, CellsOracles oracles) {
   CellsTruth out;
-  const bool rays = kind_row(c.kind).cells == CellsCheck::watertight;
+  const bool rays = ray_cells(c.kind);
   int sharing = 0, covering = 0;
   QuickTruth quick;
   for (std::size_t k = 0; k < c.cells.size(); ++k) {
@@ -274,7 +278,7 @@ CellsTruth cells_truth(const Case& c, CellsOracles oracles) {
 CellsVerdict check_cells(const Impl& impl, const Case& c, const CellsTruth& truth, Scratch& s) {
   CellsVerdict v;
   if (truth.premise != Premise::holds || !applies(impl, c.kind)) return v;
-  const bool rays = kind_row(c.kind).cells == CellsCheck::watertight;
+  const bool rays = ray_cells(c.kind);
   // A ray hit outside the implementation's t range promises nothing
   if (rays && range_place(truth.cells[0], impl.t_range) != RangePlace::within) return v;
   int boundary_answers_on_shared = 0, sharing = 0;

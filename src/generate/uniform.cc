@@ -78,6 +78,14 @@ UniformStart uniform_start(Rng& rng, bool float_inputs, Kind kind) {
   return {g, poly, q};
 }
 
+/// The start as a 2D case: its polygon and query.
+UniformStart planar_start(Rng& rng, bool float_inputs, Case& c) {
+  UniformStart u = uniform_start(rng, float_inputs, c.kind);
+  append_polygon(u.poly, u.g, c.polygon2);
+  c.query2 = u.q;
+  return u;
+}
+
 /// In 3D: the plane z = a x + b y, exact on the grid, and the polygon on it.
 struct Lift {
   double a, b;
@@ -92,23 +100,18 @@ Lift lift_polygon(Rng& rng, const UniformStart& u, Case& c) {
 
 }  // namespace
 
-void kind_generators::uniform_planar(Rng& rng, bool float_inputs, Case& c) {
-  const UniformStart u = uniform_start(rng, float_inputs, c.kind);
-  append_polygon(u.poly, u.g, c.polygon2);
-  c.query2 = u.q;
-}
+void kind_generators::uniform_planar(Rng& rng, bool float_inputs, Case& c) { planar_start(rng, float_inputs, c); }
 
 void kind_generators::uniform_rings(Rng& rng, bool float_inputs, Case& c) {
-  uniform_planar(rng, float_inputs, c);
-  const Grid g(float_inputs ? 20 : 29);
+  const UniformStart u = planar_start(rng, float_inputs, c);
   // More random rings, in either orientation
   thread_local std::vector<IPoint> ring;
   c.ring_start.assign({0, c.polygon2.size()});
   for (std::uint64_t k = rng.below(3); k-- > 0;) {
-    do random_polygon(rng, g, 3 + rng.below(6), false, ring);
+    do random_polygon(rng, u.g, 3 + rng.below(6), false, ring);
     while (ring.size() < 3);
     if (rng.chance(1, 2)) std::reverse(ring.begin(), ring.end());
-    append_polygon(ring, g, c.polygon2);
+    append_polygon(ring, u.g, c.polygon2);
     c.ring_start.push_back(c.polygon2.size());
   }
 }

@@ -28,12 +28,10 @@ bool read_all(int fd, void* data, std::size_t n) {
   return true;
 }
 
-std::size_t vertices(const Case& c) { return vertex_count(c); }
-
 void append_request(const Case& c, std::vector<char>* out) {
   std::vector<double> data = case_coordinates(c);
   for (std::size_t s : c.ring_start) data.push_back(double(s));  // a multipolygon's rings, after its query
-  const std::uint32_t header[2] = {std::uint32_t(vertices(c)), std::uint32_t(data.size())};
+  const std::uint32_t header[2] = {std::uint32_t(vertex_count(c)), std::uint32_t(data.size())};
   const char* h = reinterpret_cast<const char*>(header);
   const char* d = reinterpret_cast<const char*>(data.data());
   out->insert(out->end(), h, h + sizeof header);

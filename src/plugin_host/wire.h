@@ -28,8 +28,6 @@ struct Reply {
 bool write_all(int fd, const void* data, std::size_t n);
 bool read_all(int fd, void* data, std::size_t n);
 
-/// The vertex count of a case's polygon.
-std::size_t vertices(const Case& c);
 /// Appends a case's request (header and doubles) to *out.
 void append_request(const Case& c, std::vector<char>* out);
 
