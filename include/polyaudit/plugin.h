@@ -72,6 +72,17 @@ typedef int (*polyaudit_ray_f32_fn)(const float* xyz, size_t n, const float orig
 typedef int (*polyaudit_barycentric_fn)(const double tri[6], double px, double py, double lambda[3]);
 typedef int (*polyaudit_barycentric_f32_fn)(const float tri[6], float px, float py, float lambda[3]);
 
+/* point-in-polyhedron. xyz holds n vertices as x0,y0,z0,...; tri holds m
+ * faces as three vertex indices each, counterclockwise seen from outside.
+ * The mesh is closed (every edge used as often in each direction), and its
+ * winding number is the fill rule's count: a mirrored mesh (clockwise
+ * faces) has winding -1 inside. Returns 0 outside, 1 inside, 2 on the
+ * surface (a face, an edge or a vertex). */
+typedef int (*polyaudit_polyhedron_fn)(const double* xyz, size_t n, const unsigned* tri, size_t m, double qx,
+                                       double qy, double qz);
+typedef int (*polyaudit_polyhedron_f32_fn)(const float* xyz, size_t n, const unsigned* tri, size_t m, float qx,
+                                           float qy, float qz);
+
 /* Any of the above, as stored in a table entry. */
 typedef void (*polyaudit_any_fn)(void);
 
@@ -80,11 +91,13 @@ struct polyaudit_info {
   const char* name;      /* stable name for reports and the corpus: [A-Za-z0-9._-]+ */
   polyaudit_any_fn fn;   /* table entries: the function; NULL beside a symbol `f` (f is used) */
   const char* kind;      /* "point-in-polygon", "point-in-convex-polygon", "point-in-triangle",
-                            "ray-triangle", "ray-polygon", "barycentric", "affine-barycentric" */
+                            "ray-triangle", "ray-polygon", "barycentric", "affine-barycentric",
+                            "point-in-polyhedron" */
   const char* scalar;    /* "double" (default) or "float": which signature fn has */
   const char* policy;    /* boundary convention: "closed" (default), "open", "half-open",
                             "reports-boundary", "any" */
-  const char* fill_rule; /* point-in-polygon and ray-polygon: "evenodd" (default) or "nonzero" */
+  const char* fill_rule; /* point-in-polygon, -multipolygon, -polyhedron and ray-polygon: "evenodd"
+                            (default) or "nonzero" */
   /* Rays: the hits counted are those with t_min < t <= t_max (t_min <= t when
    * t_min_inclusive). Defaults: t_min = 0 exclusive, as renderers do; t_max =
    * 0 means no upper bound (+infinity). */

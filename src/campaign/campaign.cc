@@ -528,6 +528,7 @@ std::string_view name(FindingSource s) {
     case FindingSource::cells: return "cells";
     case FindingSource::transformed_mesh: return "transformed-mesh";
     case FindingSource::probe: return "probe";
+    case FindingSource::repeat: return "repeat";
   }
   return "?";
 }
@@ -537,6 +538,7 @@ FindingSource source_of(Rewrite r) {
     case Rewrite::rotate: return FindingSource::rotate;
     case Rewrite::reverse: return FindingSource::reverse;
     case Rewrite::scale: return FindingSource::scale;
+    case Rewrite::repeat: return FindingSource::repeat;
   }
   return FindingSource::rotate;
 }

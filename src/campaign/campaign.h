@@ -36,11 +36,12 @@ enum class FindingSource {
   cells,             ///< a cells case: a fan, subdivision or mesh corner (partition, watertight)
   transformed_mesh,  ///< a cells case of a transformed closed mesh (watertight)
   probe,             ///< a trivial case of the kind (generate/trivial.h), asked of every plugin first
+  repeat,            ///< the same case asked again, answered otherwise (`inconsistent`: not deterministic)
 };
 inline constexpr FindingSource kAllFindingSources[] = {
     FindingSource::generated_case, FindingSource::rotate,           FindingSource::reverse, FindingSource::scale,
-    FindingSource::cells,          FindingSource::transformed_mesh, FindingSource::probe};
-/// The name in JSON: "case", "rotate", "reverse", "scale", "cells", "transformed-mesh", "probe".
+    FindingSource::cells,          FindingSource::transformed_mesh, FindingSource::probe,  FindingSource::repeat};
+/// The name in JSON: "case", "rotate", "reverse", "scale", "cells", "transformed-mesh", "probe", "repeat".
 std::string_view name(FindingSource s);
 /// The source a rewrite's inconsistency is found on.
 FindingSource source_of(Rewrite r);

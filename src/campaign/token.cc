@@ -91,7 +91,7 @@ std::optional<ReplayToken> parse_token(std::string_view text, std::string* err) 
     if (!s)
       return fail(
           fmt::format("unknown field '{}' (float, uniform, or a source: rotate, reverse, scale, cells, "
-                      "transformed-mesh)",
+                      "transformed-mesh, repeat)",
                       f[at]));
     t.source = *s, ++at;
   }

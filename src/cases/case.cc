@@ -6,11 +6,33 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <map>
+
+#include <fmt/format.h>
 
 #include "cases/case_layouts.h"
 #include "kinds/kind_module.h"
 
 namespace polyaudit {
+
+std::string mesh_defect(const std::vector<Face>& faces, std::size_t vertices) {
+  std::map<std::pair<unsigned, unsigned>, long> balance;  // edge (a < b): uses a -> b less uses b -> a
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const Face& f = faces[i];
+    for (unsigned v : f)
+      if (v >= vertices) return fmt::format("face {} has vertex index {}, past the {} vertices", i, v, vertices);
+    if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0]) return fmt::format("face {} repeats a vertex", i);
+    for (int k = 0; k < 3; ++k) {
+      const unsigned a = f[k], b = f[(k + 1) % 3];
+      balance[std::minmax(a, b)] += a < b ? 1 : -1;
+    }
+  }
+  for (const auto& [edge, b] : balance)
+    if (b != 0)
+      return fmt::format("the mesh is not closed: edge {}-{} is used {} more time(s) from {} than back", edge.first,
+                         edge.second, b > 0 ? b : -b, b > 0 ? edge.first : edge.second);
+  return "";
+}
 
 std::size_t ring_count(const Case& c) {
   if (!is_rings_kind(c.kind)) return 1;

@@ -1,5 +1,6 @@
 #pragma once
 // A Case is a test kind plus its inputs, in doubles, exactly as replayed.
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -19,7 +20,11 @@ namespace polyaudit {
 ///    oriented as in GeoJSON (RFC 7946: exteriors anticlockwise, holes
 ///    clockwise) have winding 1 inside and 0 in holes;
 ///  - ray kinds: polygon3, ray;
-///  - affine-barycentric: polygon3 (3 vertices), query3, transform.
+///  - affine-barycentric: polygon3 (3 vertices), query3, transform;
+///  - point-in-polyhedron: polygon3 holds the mesh's vertices, faces its
+///    triangles, query3 the point. The mesh is closed: every edge is used as
+///    often in one direction as in the other (case_json checks it), so the
+///    winding number around a point off it is an integer.
 /// A cells case (a fan or mesh, for partition and watertight) has `cells`
 /// instead of a polygon: every cell around the one query or ray it shares.
 struct Case {
@@ -31,6 +36,7 @@ struct Case {
   Point3 query3;
   Affine3 transform;
   std::vector<std::size_t> ring_start;  ///< point-in-multipolygon only
+  std::vector<Face> faces;              ///< point-in-polyhedron only
   /// A cells case: each cell's polygon (its query and ray are unused);
   /// cell_case() makes cell k a case of its own.
   std::vector<Case> cells;
@@ -45,6 +51,11 @@ std::size_t ring_next(const Case& c, std::size_t i);
 std::size_t ring_prev(const Case& c, std::size_t i);
 /// Ring k of a multipolygon as a point-in-polygon case with the same query.
 Case ring_case(const Case& c, std::size_t k);
+
+/// Why faces do not make a closed mesh over `vertices` vertices: an index
+/// out of range, a face with a repeated vertex, an edge used more often one
+/// way than the other; "" when they do.
+std::string mesh_defect(const std::vector<Face>& faces, std::size_t vertices);
 
 /// True for a fan or mesh case.
 inline bool is_cells_case(const Case& c) { return !c.cells.empty(); }

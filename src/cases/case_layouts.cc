@@ -36,10 +36,12 @@ bool same_polygon(const Polygon3& a, const Polygon3& b) {
          std::equal(a.begin(), a.end(), b.begin(), [](Point3 p, Point3 q) { return same(p, q); });
 }
 
-const std::vector<std::string> kPoint2Fields{"query"}, kRayFields{"ray"}, kAffineFields{"query", "transform"};
+const std::vector<std::string> kPoint2Fields{"query"}, kRayFields{"ray"}, kAffineFields{"query", "transform"},
+    kPoint3Fields{"query"};
 
 std::string_view one_ring_field(Kind kind) { return is_triangle_kind(kind) ? "triangle" : "polygon"; }
 std::string_view rings_field(Kind) { return "rings"; }
+std::string_view mesh_field(Kind) { return "mesh"; }
 
 // --- the polygon ---------------------------------------------------------------
 
@@ -54,6 +56,12 @@ json write_rings(const Case& c) {  // [[[x, y], ...], ...]
         points(Polygon2(c.polygon2.begin() + std::ptrdiff_t(first), c.polygon2.begin() + std::ptrdiff_t(last))));
   }
   return a;
+}
+
+json write_mesh(const Case& c) {
+  json faces = json::array();
+  for (const Face& f : c.faces) faces.push_back(json::array({f[0], f[1], f[2]}));
+  return {{"vertices", points(c.polygon3)}, {"faces", faces}};
 }
 
 bool read_polygon2(const CaseReader& r, const json& j, const std::string& field, Case* c) {
@@ -81,6 +89,35 @@ bool read_rings(const CaseReader& r, const json& j, const std::string& field, Ca
   return true;
 }
 
+bool read_mesh(const CaseReader& r, const json& j, const std::string& field, Case* c) {
+  if (!j.is_object()) return r.fail(field, fmt::format("expected an object with vertices and faces, got {}", j.type_name()));
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (it.key() != "vertices" && it.key() != "faces") return r.fail(field + "." + it.key(), "unknown field");
+  const json* v = r.member(j, "vertices");
+  if (!v) return r.fail(field + ".vertices", "missing");
+  if (!r.vertices(*v, field + ".vertices", c->kind, &c->polygon3, &CaseReader::point3)) return false;
+  const json* f = r.member(j, "faces");
+  if (!f) return r.fail(field + ".faces", "missing");
+  const std::string faces = field + ".faces";
+  if (!f->is_array()) return r.fail(faces, fmt::format("expected an array of faces, got {}", f->type_name()));
+  if (f->empty()) return r.fail(faces, "need at least 1 face");
+  if (f->size() > 2 * kMaxCaseVertices) return r.fail(faces, fmt::format("more than the limit of {} faces", 2 * kMaxCaseVertices));
+  c->faces.resize(f->size());
+  for (std::size_t i = 0; i < f->size(); ++i) {
+    const json& face = (*f)[i];
+    const std::string at = fmt::format("{}[{}]", faces, i);
+    if (!face.is_array() || face.size() != 3) return r.fail(at, "expected 3 vertex indices");
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (!face[k].is_number_unsigned() || face[k].get<std::uint64_t>() >= c->polygon3.size())
+        return r.fail(fmt::format("{}[{}]", at, k),
+                      fmt::format("expected a vertex index below {}", c->polygon3.size()));
+      c->faces[i][k] = face[k].get<unsigned>();
+    }
+  }
+  const std::string defect = mesh_defect(c->faces, c->polygon3.size());
+  return defect.empty() || r.fail(faces, defect);
+}
+
 // --- the query -----------------------------------------------------------------
 
 void write_point2(const Case& c, json& j) { j["query"] = point(c.query2); }
@@ -95,6 +132,13 @@ void write_affine(const Case& c, json& j) {
   for (const auto& row : c.transform.m)
     rows.push_back(json::array({num(row[0]), num(row[1]), num(row[2]), num(row[3])}));
   j["transform"] = rows;
+}
+
+void write_point3(const Case& c, json& j) { j["query"] = point(c.query3); }
+
+bool read_point3(const CaseReader& r, const json& j, Case* c) {
+  const json* q = r.member(j, "query");
+  return q && r.point3(*q, "query", &c->query3);
 }
 
 bool read_point2(const CaseReader& r, const json& j, Case* c) {
@@ -155,6 +199,10 @@ bool same_point2(const Case& a, const Case& b) {
 bool same_ray(const Case& a, const Case& b) {
   return same_polygon(a.polygon3, b.polygon3) && same(a.ray.origin, b.ray.origin) &&
          same(a.ray.direction, b.ray.direction);
+}
+
+bool same_mesh(const Case& a, const Case& b) {
+  return same_polygon(a.polygon3, b.polygon3) && a.faces == b.faces && same(a.query3, b.query3);
 }
 
 bool same_affine(const Case& a, const Case& b) {

@@ -17,30 +17,36 @@ namespace polyaudit::case_layouts {
 /// The polygon's field: "triangle" or "polygon" by the kind's layout; "rings".
 std::string_view one_ring_field(Kind kind);
 std::string_view rings_field(Kind kind);
+std::string_view mesh_field(Kind kind);  ///< "mesh"
 
 /// The polygon as written: its vertices, 2D or 3D; a multipolygon's rings.
 nlohmann::json write_polygon2(const Case& c);
 nlohmann::json write_polygon3(const Case& c);
 nlohmann::json write_rings(const Case& c);
+nlohmann::json write_mesh(const Case& c);  ///< {"vertices": [[x, y, z], ...], "faces": [[i, j, k], ...]}
 
 /// The polygon at j (the value of `field`) into c (c->kind set).
 bool read_polygon2(const CaseReader& r, const nlohmann::json& j, const std::string& field, Case* c);
 bool read_polygon3(const CaseReader& r, const nlohmann::json& j, const std::string& field, Case* c);
 bool read_rings(const CaseReader& r, const nlohmann::json& j, const std::string& field, Case* c);
+/// A mesh must be closed: every edge used as often in each direction.
+bool read_mesh(const CaseReader& r, const nlohmann::json& j, const std::string& field, Case* c);
 
 /// The query's fields, written into j; read from the case object j.
 void write_point2(const Case& c, nlohmann::json& j);  ///< "query": [x, y]
 void write_ray(const Case& c, nlohmann::json& j);     ///< "ray": {"origin", "direction"}
 void write_affine(const Case& c, nlohmann::json& j);  ///< "query": [x, y, z], "transform": [A | d]
+void write_point3(const Case& c, nlohmann::json& j);  ///< "query": [x, y, z]
 bool read_point2(const CaseReader& r, const nlohmann::json& j, Case* c);
 bool read_ray(const CaseReader& r, const nlohmann::json& j, Case* c);
 bool read_affine(const CaseReader& r, const nlohmann::json& j, Case* c);
+bool read_point3(const CaseReader& r, const nlohmann::json& j, Case* c);
 
 /// Every coordinate of the polygon, then of the query (a point, or a ray's
 /// origin and direction; not an affine transform), appended to v.
 void coordinates_point2(const Case& c, std::vector<double>& v);
 void coordinates_ray(const Case& c, std::vector<double>& v);
-void coordinates_affine(const Case& c, std::vector<double>& v);
+void coordinates_affine(const Case& c, std::vector<double>& v);  ///< polygon3 (a mesh's vertices), then query3
 /// The polygon's vertices (of every ring).
 std::size_t vertices2(const Case& c);
 std::size_t vertices3(const Case& c);
@@ -48,12 +54,13 @@ std::size_t vertices3(const Case& c);
 bool same_point2(const Case& a, const Case& b);
 bool same_ray(const Case& a, const Case& b);
 bool same_affine(const Case& a, const Case& b);
+bool same_mesh(const Case& a, const Case& b);  ///< vertices, faces and query3
 
 /// Bitwise equality of two polygons (tells -0.0 from +0.0).
 bool same_polygon(const Polygon2& a, const Polygon2& b);
 bool same_polygon(const Polygon3& a, const Polygon3& b);
 
 /// The names of the query's fields, for the check that a case has no others.
-extern const std::vector<std::string> kPoint2Fields, kRayFields, kAffineFields;
+extern const std::vector<std::string> kPoint2Fields, kRayFields, kAffineFields, kPoint3Fields;
 
 }  // namespace polyaudit::case_layouts

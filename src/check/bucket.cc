@@ -152,6 +152,7 @@ Traits common_traits(const Case& c, const std::vector<double>& xs) {
 LocationClass location_of(const Case& c, const Truth& t, const LaneScale& s) {
   if (t.boundary == Boundary::vertex) return LocationClass::on_vertex;
   if (t.boundary == Boundary::edge) return LocationClass::on_edge;
+  if (t.boundary == Boundary::face) return LocationClass::on_face;
   if (is_cells_case(c)) return LocationClass::strict;  // a cells case's point is near every cell
   return kind_module(c.kind).near_location(c, t, s.in_float);
 }
@@ -164,9 +165,10 @@ std::vector<std::string> names_of(std::uint32_t set, const E (&all)[N]) {
   return out;
 }
 
-/// on-edge and on-vertex: the location class already says them.
-constexpr Degeneracies kLocationDegeneracies =
-    std::uint32_t(Degeneracy::on_edge) | std::uint32_t(Degeneracy::on_vertex);
+/// on-edge, on-vertex and on-face: the location class already says them.
+constexpr Degeneracies kLocationDegeneracies = std::uint32_t(Degeneracy::on_edge) |
+                                               std::uint32_t(Degeneracy::on_vertex) |
+                                               std::uint32_t(Degeneracy::on_face);
 
 }  // namespace
 
@@ -177,6 +179,7 @@ std::string_view name(LocationClass l) {
     case LocationClass::near_vertex: return "near-vertex";
     case LocationClass::near_edge: return "near-edge";
     case LocationClass::strict: return "strict";
+    case LocationClass::on_face: return "on-face";
   }
   return "?";
 }
@@ -236,6 +239,25 @@ LocationClass near_hit_point(const Case& c, const Truth& t, bool in_float) {
 LocationClass near_spatial_query(const Case& c, const Truth&, bool in_float) {
   const double m = max_norm(c.query3);
   return near_spatial(c.polygon3, c.query3, kNearUlps * ulp(m == 0 ? DBL_TRUE_MIN : m, in_float));
+}
+
+LocationClass near_mesh_query(const Case& c, const Truth&, bool in_float) {
+  const double m = max_norm(c.query3);
+  const double h = kNearUlps * ulp(m == 0 ? DBL_TRUE_MIN : m, in_float);
+  LocationClass best = LocationClass::strict;
+  for (const Face& f : c.faces) {
+    const LocationClass l = near_spatial({c.polygon3[f[0]], c.polygon3[f[1]], c.polygon3[f[2]]}, c.query3, h);
+    if (l == LocationClass::near_vertex) return l;
+    if (l == LocationClass::near_edge) best = l;
+  }
+  return best;
+}
+
+Traits mesh(const Case& c, const Truth&) {
+  double volume = 0;  // six times the signed volume, in doubles: a label, not a proof
+  for (const Face& f : c.faces)
+    volume += dot(c.polygon3[f[0]], cross(c.polygon3[f[1]], c.polygon3[f[2]]));
+  return volume < 0 ? std::uint32_t(Trait::clockwise) : 0;
 }
 
 Traits planar(const Case& c, const Truth&) { return planar_traits(c); }

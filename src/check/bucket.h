@@ -19,7 +19,7 @@ namespace polyaudit {
 /// Where the query (or the ray's exact hit point) lies. on-vertex and on-edge
 /// are exact; near means within kNearUlps ulps (of the query's largest
 /// coordinate, in the lane's precision) of a vertex or of an edge.
-enum class LocationClass { on_vertex, on_edge, near_vertex, near_edge, strict };
+enum class LocationClass { on_vertex, on_edge, near_vertex, near_edge, strict, on_face };
 inline constexpr double kNearUlps = 256;
 
 /// The magnitudes of the case's coordinates, in the lane's precision:

@@ -110,6 +110,25 @@ bool rings(const Domain& d, const Case& c) {  // every ring, each judged as a po
   return !d.valid || valid_rings(c);
 }
 
+bool mesh(const Domain& d, const Case& c) {
+  if (d.simple || d.convex || d.valid) return false;
+  Domain coordinates = d;  // the coordinates' items only: the faces are judged below
+  coordinates.nondegenerate = false;
+  if (!coordinates_and_polygon_in_domain(coordinates, c, {})) return false;
+  if (!d.nondegenerate) return true;
+  for (const Face& f : c.faces) {  // collinear iff every axis projection has zero area
+    const Polygon3 tri{c.polygon3[f[0]], c.polygon3[f[1]], c.polygon3[f[2]]};
+    bool flat = true;
+    for (int axis = 0; axis < 3 && flat; ++axis) {
+      Polygon2 p;
+      project_polygon<double>(tri, axis, p);
+      flat = !nondegenerate(p);
+    }
+    if (flat) return false;
+  }
+  return true;
+}
+
 }  // namespace kind_domains
 
 bool in_contract(const Impl& impl, const Case& c) {

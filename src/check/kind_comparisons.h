@@ -60,6 +60,9 @@ namespace polyaudit::kind_domains {
 bool planar(const Domain& d, const Case& c);
 bool spatial(const Domain& d, const Case& c);
 bool rings(const Domain& d, const Case& c);
+/// A mesh: finite, magnitude, nondegenerate (no collinear face) are decided;
+/// simple, convex and valid are polygons' and no mesh is in them.
+bool mesh(const Domain& d, const Case& c);
 }  // namespace polyaudit::kind_domains
 
 /// A bucket's location class near the boundary (bucket.h), for a case that
@@ -69,8 +72,10 @@ namespace polyaudit::kind_buckets {
 LocationClass near_planar_query(const Case& c, const Truth& t, bool in_float);
 LocationClass near_hit_point(const Case& c, const Truth& t, bool in_float);
 LocationClass near_spatial_query(const Case& c, const Truth& t, bool in_float);
+LocationClass near_mesh_query(const Case& c, const Truth& t, bool in_float);  ///< near a face's vertex or edge
 Traits planar(const Case& c, const Truth& t);  ///< clockwise, mixed exponents
 Traits ray(const Case& c, const Truth& t);     ///< nearly parallel, back-facing, behind
+Traits mesh(const Case& c, const Truth& t);    ///< clockwise (negative signed volume: a mirrored mesh)
 Traits none(const Case& c, const Truth& t);
 }  // namespace polyaudit::kind_buckets
 
@@ -81,4 +86,7 @@ namespace polyaudit::kind_rewrites {
 bool polygon2(const Case& c, Rewrite r, std::uint64_t salt, Case* out);
 bool rings(const Case& c, Rewrite r, std::uint64_t salt, Case* out);
 bool ray(const Case& c, Rewrite r, std::uint64_t salt, Case* out);
+/// A mesh: its faces' corners and order rotated, every face reversed, the
+/// scale; and the case itself again (repeat: an answer must not change).
+bool mesh(const Case& c, Rewrite r, std::uint64_t salt, Case* out);
 }  // namespace polyaudit::kind_rewrites

@@ -45,6 +45,7 @@ std::string_view name(Rewrite r) {
     case Rewrite::rotate: return "rotate";
     case Rewrite::reverse: return "reverse";
     case Rewrite::scale: return "scale";
+    case Rewrite::repeat: return "repeat";
   }
   return "?";
 }
@@ -57,12 +58,14 @@ bool rewrite_case(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
 namespace kind_rewrites {
 
 bool polygon2(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
+  if (r == Rewrite::repeat) return false;
   *out = c;
   if (r != Rewrite::scale) return rotate_reverse(out->polygon2, r, salt), true;
   return scale_points2(*out, salt);
 }
 
 bool rings(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
+  if (r == Rewrite::repeat) return false;
   *out = c;
   if (r == Rewrite::scale) return scale_points2(*out, salt);
   for (std::size_t k = 0; k < ring_count(c); ++k) {  // each ring on its own (reversing all keeps both rules' answers)
@@ -75,6 +78,7 @@ bool rings(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
 }
 
 bool ray(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
+  if (r == Rewrite::repeat) return false;
   *out = c;
   if (r != Rewrite::scale) return rotate_reverse(out->polygon3, r, salt), true;
   const int k = scale_of(salt);
@@ -84,6 +88,29 @@ bool ray(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
   return ok && scale_exact(out->ray.origin.x, k) && scale_exact(out->ray.origin.y, k) &&
          scale_exact(out->ray.origin.z, k) && scale_exact(out->ray.direction.x, k) &&
          scale_exact(out->ray.direction.y, k) && scale_exact(out->ray.direction.z, k);
+}
+
+bool mesh(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
+  *out = c;
+  std::vector<Face>& f = out->faces;
+  switch (r) {
+    case Rewrite::repeat: return true;
+    case Rewrite::rotate:  // each face's corners, and the order of the faces
+      for (Face& g : f) std::rotate(g.begin(), g.begin() + std::ptrdiff_t(1 + salt % 2), g.end());
+      std::rotate(f.begin(), f.begin() + std::ptrdiff_t(salt % f.size()), f.end());
+      return true;
+    case Rewrite::reverse:  // every face turned inward (winding -w: the same side under both rules), in reverse order
+      for (Face& g : f) std::swap(g[1], g[2]);
+      std::reverse(f.begin(), f.end());
+      return true;
+    case Rewrite::scale: {
+      const int k = scale_of(salt);
+      bool ok = true;
+      for (Point3& p : out->polygon3) ok = ok && scale_exact(p.x, k) && scale_exact(p.y, k) && scale_exact(p.z, k);
+      return ok && scale_exact(out->query3.x, k) && scale_exact(out->query3.y, k) && scale_exact(out->query3.z, k);
+    }
+  }
+  return false;
 }
 
 }  // namespace kind_rewrites

@@ -13,8 +13,10 @@
 
 namespace polyaudit {
 
-enum class Rewrite { rotate, reverse, scale };
-inline constexpr Rewrite kAllRewrites[] = {Rewrite::rotate, Rewrite::reverse, Rewrite::scale};
+/// repeat: the same case asked again (a mesh's determinism; the kinds of
+/// before the mesh have no repeat, so their audits are unchanged).
+enum class Rewrite { rotate, reverse, scale, repeat };
+inline constexpr Rewrite kAllRewrites[] = {Rewrite::rotate, Rewrite::reverse, Rewrite::scale, Rewrite::repeat};
 
 std::string_view name(Rewrite r);
 

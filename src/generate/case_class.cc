@@ -47,6 +47,8 @@ std::string_view name(CaseClass c) {
     case CaseClass::zero_area_ring: return "zero-area-ring";
     case CaseClass::repeated_ring: return "repeated-ring";
     case CaseClass::closed_ring: return "closed-ring";
+    case CaseClass::exact_face: return "exact-face";
+    case CaseClass::non_convex: return "non-convex";
   }
   return "?";
 }

@@ -59,10 +59,13 @@ enum class CaseClass : std::uint64_t {
   zero_area_ring = 1ull << 40,  ///< one ring has zero area (collinear or repeated vertices)
   repeated_ring = 1ull << 41,   ///< the same ring twice (a plugin that drops duplicates answers otherwise)
   closed_ring = 1ull << 42,     ///< rings closed as in GeoJSON: the last vertex repeats the first
+  // meshes (point-in-polyhedron)
+  exact_face = 1ull << 43,    ///< query exactly inside a face (a dyadic point of it)
+  non_convex = 1ull << 44,    ///< an L-solid or a solid with a tunnel
 };
 using CaseClasses = std::uint64_t;
 
-inline constexpr int kCaseClassCount = 43;
+inline constexpr int kCaseClassCount = 45;
 
 /// The transform-family classes, in bit order.
 inline constexpr CaseClass kTransformFamilies[] = {CaseClass::rotation_rational,

@@ -14,13 +14,7 @@
 #include "shapes.h"
 
 namespace polyaudit {
-namespace {
-
-using gen::Embedding;
-using gen::Magnitude;
-using gen::make_embedding;
-using gen::make_transform;
-using gen::random_direction;
+namespace gen {
 
 /// Tags magnitudes from the final values themselves.
 void tag_magnitudes(const std::vector<double>& coords, bool float_inputs, CaseClasses& classes) {
@@ -48,13 +42,26 @@ void for_each_coord(Case& c, F f) {
 
 void finish(Rng& rng, Generated& g, bool float_inputs) {
   bool zeros = false;
-  if (rng.chance(1, 4)) for_each_coord(g.value, [&](double& v) { zeros |= gen::sign_zeros(rng, v); });
+  if (rng.chance(1, 4)) for_each_coord(g.value, [&](double& v) { zeros |= sign_zeros(rng, v); });
   if (zeros) add(g.classes, CaseClass::signed_zero);
   thread_local std::vector<double> all;  // reused from case to case
   all.clear();
   for_each_coord(g.value, [&](double& v) { all.push_back(v); });
   tag_magnitudes(all, float_inputs, g.classes);
 }
+
+}  // namespace gen
+
+namespace {
+
+using gen::finish;
+using gen::for_each_coord;
+
+using gen::Embedding;
+using gen::Magnitude;
+using gen::make_embedding;
+using gen::make_transform;
+using gen::random_direction;
 
 /// The polygons a kind's generator draws.
 gen::ShapeFamily shape_family(Kind kind) {
@@ -335,7 +342,7 @@ void generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptio
   auto build = [&] {
     // Every field starts afresh; the vectors keep their storage
     Case& c = g.value;
-    c.polygon2.clear(), c.polygon3.clear(), c.ring_start.clear(), c.cells.clear();
+    c.polygon2.clear(), c.polygon3.clear(), c.ring_start.clear(), c.faces.clear(), c.cells.clear();
     c.query2 = {}, c.ray = {}, c.query3 = {}, c.transform = {};
     g.classes = 0;
     if (opt.uniform) return generate_uniform(kind, rng, opt.float_inputs, g);

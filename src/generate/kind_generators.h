@@ -40,12 +40,14 @@ void planar(Kind kind, Rng& rng, const GenOptions& opt, Generated& g);        //
 void multipolygon(Kind kind, Rng& rng, const GenOptions& opt, Generated& g);  ///< several rings
 void ray(Kind kind, Rng& rng, const GenOptions& opt, Generated& g);           ///< a planar polygon in 3D and a ray
 void affine(Kind kind, Rng& rng, const GenOptions& opt, Generated& g);        ///< a 3D triangle and an affine map
+void polyhedron(Kind kind, Rng& rng, const GenOptions& opt, Generated& g);    ///< a closed triangle mesh and a point
 /// One case of the uniform baseline into c (c.kind set; generators.h:
 /// generate_uniform): a random polygon on a fine grid and a query, ray or map.
 void uniform_planar(Rng& rng, bool float_inputs, Case& c);
 void uniform_rings(Rng& rng, bool float_inputs, Case& c);
 void uniform_ray(Rng& rng, bool float_inputs, Case& c);
 void uniform_affine(Rng& rng, bool float_inputs, Case& c);
+void uniform_polyhedron(Rng& rng, bool float_inputs, Case& c);  ///< a rotated solid on a 2^-16 grid
 /// A cells case of the kind (generators.h: generate_cells), before its float tag.
 GeneratedCells planar_cells(Kind kind, Rng& rng, bool float_inputs);
 GeneratedCells ray_cells(Kind kind, Rng& rng, bool float_inputs);
@@ -61,6 +63,10 @@ void encode_polygon2(const Case& c, ByteWriter& out);
 void encode_rings(const Case& c, ByteWriter& out);
 void encode_ray(const Case& c, ByteWriter& out);
 void encode_affine(const Case& c, ByteWriter& out);
+/// A mesh: one of the generator's solids with its coordinates from the
+/// bytes, or every vertex and face given (how encode writes one).
+void decode_mesh(ByteReader& in, Case& c);
+void encode_mesh(const Case& c, ByteWriter& out);
 }  // namespace kind_bytes
 
 /// A trivial case of the layout into c (c.kind set): inside (at (1, 1)),
@@ -70,10 +76,12 @@ void polygon(bool inside, const RayRange& range, Case& c);
 void multipolygon(bool inside, const RayRange& range, Case& c);
 void ray(bool inside, const RayRange& range, Case& c);
 void affine(bool inside, const RayRange& range, Case& c);
+void polyhedron(bool inside, const RayRange& range, Case& c);  ///< a tetrahedron, the point (1, 1, 1) or (9, 1, 1)
 std::string describe_polygon(const Case& c);
 std::string describe_multipolygon(const Case& c);
 std::string describe_ray(const Case& c);
 std::string describe_affine(const Case& c);
+std::string describe_polyhedron(const Case& c);
 }  // namespace trivial
 
 }  // namespace polyaudit

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "generate/case_class.h"
+#include "generate/generators.h"
 #include "generate/rng.h"
 #include "geom/types.h"
 
@@ -96,5 +97,9 @@ Point3 random_direction(Rng& rng, Point3 n);
 /// A composition of one to three affine families (rotations, scales, shears,
 /// translations, singular maps), rounded in double; *classes gets the families.
 Affine3 make_transform(Rng& rng, bool float_inputs, CaseClasses& classes);
+
+/// Tags a generated case's magnitude classes from its final coordinates,
+/// after turning some zeros into -0.0 (signed_zero).
+void finish(Rng& rng, Generated& g, bool float_inputs);
 
 }  // namespace polyaudit::gen

@@ -30,6 +30,7 @@ enum class Kind {
   ray_polygon,
   barycentric,
   affine_barycentric,
+  point_in_polyhedron,  ///< a closed triangle mesh and a 3D point (see case.h)
 };
 
 inline constexpr Policy kAllPolicies[] = {Policy::closed, Policy::open, Policy::half_open, Policy::reports_boundary,

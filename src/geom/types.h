@@ -25,6 +25,10 @@ using Point3 = Vec3<double>;
 using Polygon2 = std::vector<Point2>;
 using Polygon3 = std::vector<Point3>;
 
+/// A triangle of a mesh: three indices into its vertices, counterclockwise
+/// seen from outside (its normal (b - a) x (c - a) points out).
+using Face = std::array<unsigned, 3>;
+
 /// The ray r(t) = origin + t * direction, t >= 0 (the lecture's p0 + t d).
 struct Ray3 {
   Point3 origin;

@@ -10,4 +10,5 @@ void multipolygon(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a);  
 void ray(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a);           ///< Impl::ray
 void barycentric(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a);   ///< Impl::barycentric
 void affine(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a);        ///< Impl::affine_barycentric
+void polyhedron(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a);    ///< Impl::polyhedron
 }  // namespace polyaudit::builtin_calls

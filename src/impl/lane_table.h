@@ -9,6 +9,7 @@
 #include "impl/crossing_number.h"
 #include "impl/halfspace_convex.h"
 #include "impl/moller_trumbore.h"
+#include "impl/point_in_polyhedron.h"
 #include "impl/ray_plane.h"
 #include "impl/registry.h"
 #include "impl/winding_number.h"
@@ -219,6 +220,21 @@ BarycentricAnswer affine_barycentric_entry(const Polygon3& tri, Point3 p, const 
   return as_answer<T>(barycentric_coordinates_3d(map(tri[0]), map(tri[1]), map(tri[2]), map(p)));
 }
 
+// --- point in polyhedron -----------------------------------------------------
+
+template <class T>
+Side crossing_signed_nonzero_3d(std::span<const Vec3<T>> v, std::span<const Face> f, Vec3<T> q) {
+  return polyhedron_crossing_signed(v, f, q) != 0 ? Side::inside : Side::outside;
+}
+
+template <class T>
+using MeshTest = Side (*)(std::span<const Vec3<T>>, std::span<const Face>, Vec3<T>);
+
+template <class T, MeshTest<T> Test>
+Side polyhedron_entry(const Polygon3& vertices, const std::vector<Face>& faces, Point3 q, Scratch& s) {
+  return Test(lane_polygon<T>(vertices, s), faces, to_lane<T>(q));
+}
+
 }  // namespace POLYAUDIT_FP_LANE
 }  // namespace polyaudit::impl
 
@@ -320,6 +336,24 @@ void add_barycentric_tests(const LaneTable& t) {
   affine.affine_transform = affine_transform_entry<T>;
 }
 
+/// Point in polyhedron: crossings along +x, and the winding number by solid angles.
+template <class T>
+void add_polyhedron_tests(const LaneTable& t) {
+  const std::vector<Kind> mesh{Kind::point_in_polyhedron};
+  t.add("mesh-crossing-parity", "ray/triangle per face along +x, hits at t > 0 counted, parity (trimesh-style)", mesh,
+        Policy::any, FillRule::evenodd)
+      .polyhedron = polyhedron_entry<T, polyhedron_crossing_parity<T>>;
+  t.add("mesh-crossing-signed", "signed crossings along +x with a half-open tie rule in yz, nonzero rule", mesh,
+        Policy::half_open, FillRule::nonzero)
+      .polyhedron = polyhedron_entry<T, crossing_signed_nonzero_3d<T>>;
+  t.add("mesh-solid-angle", "winding number as summed solid angles (van Oosterom-Strackee), |sum| > 2 pi", mesh,
+        Policy::any, FillRule::nonzero)
+      .polyhedron = polyhedron_entry<T, polyhedron_solid_angle<T>>;
+  t.add("mesh-generalized-winding", "generalized winding number (Jacobson et al. 2013), |w| >= 1/2", mesh,
+        Policy::any, FillRule::nonzero)
+      .polyhedron = polyhedron_entry<T, polyhedron_generalized_winding<T>>;
+}
+
 /// Appends every algorithm in lane `lane`, run in scalar T.
 template <class T>
 void add_lane(std::vector<Impl>& out, Lane lane, bool available) {
@@ -327,6 +361,7 @@ void add_lane(std::vector<Impl>& out, Lane lane, bool available) {
   add_point_tests<T>(table);
   add_ray_tests<T>(table);
   add_barycentric_tests<T>(table);
+  add_polyhedron_tests<T>(table);
 }
 
 }  // namespace POLYAUDIT_FP_LANE

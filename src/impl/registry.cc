@@ -132,6 +132,9 @@ void multipolygon(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a) {
   a.side = impl.multipolygon(c.polygon2, c.ring_start, c.query2, s);
 }
 void ray(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a) { a.ray = impl.ray(c.polygon3, c.ray, s); }
+void polyhedron(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a) {
+  a.side = impl.polyhedron(c.polygon3, c.faces, c.query3, s);
+}
 void barycentric(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a) {
   a.bary = impl.barycentric(c.polygon2, c.query2, s);
 }

@@ -95,6 +95,8 @@ using MultipolygonTestFn = Side (*)(const Polygon2& xy, const std::vector<std::s
 using RayTestFn = RayAnswer (*)(const Polygon3& poly, const Ray3& ray, Scratch& s);
 using BarycentricFn = BarycentricAnswer (*)(const Polygon2& tri, Point2 p, Scratch& s);
 using AffineBarycentricFn = BarycentricAnswer (*)(const Polygon3& tri, Point3 p, const Affine3& f, Scratch& s);
+/// A closed triangle mesh (case.h): its vertices, its faces, the query.
+using PolyhedronTestFn = Side (*)(const Polygon3& vertices, const std::vector<Face>& faces, Point3 q, Scratch& s);
 /// The transform stage of an affine pipeline alone, in the lane's arithmetic.
 using AffineTransformFn = Point3 (*)(const Affine3& f, Point3 p);
 
@@ -119,6 +121,7 @@ struct Impl {
   BarycentricFn barycentric = nullptr;
   AffineBarycentricFn affine_barycentric = nullptr;
   AffineTransformFn affine_transform = nullptr;  ///< with affine_barycentric: its first stage
+  PolyhedronTestFn polyhedron = nullptr;
 };
 
 /// Every implementation: the built-ins in a stable order, then the registered

@@ -17,5 +17,6 @@ const KindModule& multipolygon_module();  ///< several rings, 2D query, side
 const KindModule& ray_module();           ///< a planar polygon in 3D and a ray, hit and t
 const KindModule& barycentric_module();   ///< a 2D triangle, lambda
 const KindModule& affine_module();        ///< a 3D triangle and an affine map, lambda
+const KindModule& polyhedron_module();    ///< a closed triangle mesh and a 3D query, side
 
 }  // namespace polyaudit

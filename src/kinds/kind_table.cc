@@ -29,8 +29,18 @@ const KindRow kRows[] = {
   {Kind::ray_polygon,             "ray-polygon",             5, hit,         3, polygon,  false, true,  false, watertight, Kind::ray_polygon,             Kind::ray_polygon,             "ray"},
   {Kind::barycentric,             "barycentric",             6, barycentric, 2, triangle, true,  false, false, none,       Kind::barycentric,             Kind::barycentric,             "barycentric"},
   {Kind::affine_barycentric,      "affine-barycentric",      7, barycentric, 3, triangle, true,  false, true,  none,       Kind::affine_barycentric,      Kind::barycentric,             "affine"},
+  {Kind::point_in_polyhedron,     "point-in-polyhedron",    80, side,        3, mesh,     false, true,  false, none,       Kind::point_in_polyhedron,     Kind::point_in_polyhedron,     "polyhedron"},
 };
 // clang-format on
+
+/// The streams 0..7 are the frozen kinds'; every later kind's is a hash of its name.
+constexpr std::uint64_t kFrozenStreams = 8;
+
+std::uint64_t stream_of_name(std::string_view name) {
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a of the name
+  for (unsigned char c : name) h = (h ^ c) * 0x100000001b3ull;
+  return kFrozenStreams + h % (256 - kFrozenStreams);  // 8 bits (shifted by 48 or 56), none frozen
+}
 
 /// The table: the rows above, then any registered kind (a deque: rows never move).
 std::deque<KindRow>& table() {
@@ -38,6 +48,7 @@ std::deque<KindRow>& table() {
     std::deque<KindRow> d;
     for (std::size_t i = 0; i < std::size(kRows); ++i) {
       if (std::size_t(kRows[i].kind) != i) std::abort();  // a row out of its enum order
+      if (i >= kFrozenStreams && kRows[i].stream != stream_of_name(kRows[i].name)) std::abort();  // not its name's
       d.push_back(kRows[i]);
     }
     return d;
@@ -52,12 +63,6 @@ std::vector<Kind>& kinds() {
     return v;
   }();
   return k;
-}
-
-std::uint64_t stream_of_name(std::string_view name) {
-  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a of the name
-  for (unsigned char c : name) h = (h ^ c) * 0x100000001b3ull;
-  return std::size(kRows) + h % (256 - std::size(kRows));  // 8 bits (shifted by 48 or 56), none frozen
 }
 
 }  // namespace

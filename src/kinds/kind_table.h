@@ -26,6 +26,7 @@ enum class Layout {
   triangle,  ///< exactly three vertices
   polygon,   ///< one ring of three or more
   rings,     ///< several rings (Case::ring_start): outer rings, holes, islands
+  mesh,      ///< a closed triangle mesh (Case::faces)
 };
 
 /// The check a cells case (a fan or mesh around one point) gets.

@@ -20,11 +20,15 @@ namespace kind_passes {
 void planar_slots(Case& c, CoordinateSlots& k);  ///< polygon2, query2
 void ray_slots(Case& c, CoordinateSlots& k);     ///< polygon3, the ray's origin; its direction
 void affine_slots(Case& c, CoordinateSlots& k);  ///< polygon3, query3; the transform
+void mesh_slots(Case& c, CoordinateSlots& k);    ///< a mesh's vertices, query3
 /// Erases vertices [start, start + chunk); false when the layout cannot
 /// (a multipolygon's run must lie in one ring and leave it 3 vertices).
 bool erase_polygon2(Case& c, std::size_t start, std::size_t chunk);
 bool erase_polygon3(Case& c, std::size_t start, std::size_t chunk);
 bool erase_in_ring(Case& c, std::size_t start, std::size_t chunk);
+/// A mesh: each vertex collapsed onto a neighbour, the faces that lose an
+/// edge dropped (the mesh stays closed); false below 4 faces.
+bool collapse_mesh_vertices(Case& c, std::size_t start, std::size_t chunk);
 }  // namespace kind_passes
 
 }  // namespace polyaudit

@@ -381,6 +381,39 @@ bool erase_polygon3(Case& c, std::size_t start, std::size_t chunk) {
   return true;
 }
 
+void mesh_slots(Case& c, CoordinateSlots& k) {
+  for (Point3& p : c.polygon3) k.positions.insert(k.positions.end(), {&p.x, &p.y, &p.z});
+  k.positions.insert(k.positions.end(), {&c.query3.x, &c.query3.y, &c.query3.z});
+}
+
+bool collapse_mesh_vertices(Case& c, std::size_t start, std::size_t chunk) {
+  const auto erased = [&](unsigned v) { return v >= start && v < start + chunk; };
+  std::vector<unsigned> onto(c.polygon3.size());
+  for (unsigned v = 0; v < onto.size(); ++v) onto[v] = v;
+  for (unsigned v = unsigned(start); v < start + chunk; ++v) {
+    bool found = false;
+    for (const Face& f : c.faces)
+      for (int k = 0; k < 3 && !found; ++k)
+        if (f[k] == v && !erased(f[(k + 1) % 3])) onto[v] = f[(k + 1) % 3], found = true;
+    if (!found) return false;  // a vertex of no face, or one whose neighbours all go too
+  }
+  // Each collapse keeps every edge's uses balanced: the faces that lose an edge are dropped whole
+  std::vector<Face> kept;
+  for (Face f : c.faces) {
+    for (unsigned& v : f) v = onto[v];
+    if (f[0] != f[1] && f[1] != f[2] && f[2] != f[0]) kept.push_back(f);
+  }
+  if (kept.size() < 4) return false;
+  std::vector<unsigned> renumber(c.polygon3.size());
+  Polygon3 vertices;
+  for (unsigned v = 0; v < renumber.size(); ++v)
+    if (!erased(v)) renumber[v] = unsigned(vertices.size()), vertices.push_back(c.polygon3[v]);
+  for (Face& f : kept)
+    for (unsigned& v : f) v = renumber[v];
+  c.polygon3 = std::move(vertices), c.faces = std::move(kept);
+  return true;
+}
+
 bool erase_in_ring(Case& c, std::size_t start, std::size_t chunk) {
   std::size_t k = 0;
   while (c.ring_start[k + 1] <= start) ++k;

@@ -19,6 +19,7 @@ Truth multipolygon(const Case& c);  ///< several rings, 2D query
 Truth ray(const Case& c);           ///< a ray against a planar polygon in 3D
 Truth barycentric(const Case& c);   ///< a 2D triangle's lambda
 Truth affine(const Case& c);        ///< a 3D triangle's lambda and its image's
+Truth polyhedron(const Case& c);    ///< a closed triangle mesh's winding number, 3D query
 }  // namespace cgal_oracle
 
 /// The second oracle's, per layout.
@@ -28,6 +29,7 @@ Truth multipolygon(const Case& c);
 Truth ray(const Case& c);
 Truth barycentric(const Case& c);
 Truth affine(const Case& c);
+Truth polyhedron(const Case& c);
 }  // namespace gmp_oracle
 
 /// The lazy truth's, per layout: fills q's location and bounds; false where
@@ -37,6 +39,7 @@ bool polygon(const Case& c, QuickTruth& q);  ///< one ring or several
 bool ray(const Case& c, QuickTruth& q);
 bool barycentric(const Case& c, QuickTruth& q);
 bool affine(const Case& c, QuickTruth& q);
+bool polyhedron(const Case& c, QuickTruth& q);  ///< the primary's own predicates: it always decides
 }  // namespace lazy_oracle
 
 /// A truth in words and in JSON, and what differs between two truths, per

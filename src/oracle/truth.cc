@@ -20,6 +20,7 @@ nlohmann::json rationals(const std::array<mpq_class, 3>& v) {
 std::string point_location(const Truth& t, const char* prefix) {
   if (t.boundary == Boundary::vertex) return fmt::format("{}vertex({})", prefix, t.index);
   if (t.boundary == Boundary::edge) return fmt::format("{}edge({})", prefix, t.index);
+  if (t.boundary == Boundary::face) return fmt::format("{}face({})", prefix, t.index);
   return "";
 }
 
@@ -38,6 +39,7 @@ std::string_view name(Degeneracy d) {
     case Degeneracy::ray_in_plane: return "ray-in-plane";
     case Degeneracy::origin_on_plane: return "origin-on-plane";
     case Degeneracy::non_planar: return "non-planar";
+    case Degeneracy::on_face: return "on-face";
   }
   return "?";
 }

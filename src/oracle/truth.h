@@ -29,6 +29,7 @@ enum class Degeneracy : std::uint32_t {
   ray_in_plane = 1u << 8,        ///< n . d = 0 with the origin in the plane
   origin_on_plane = 1u << 9,     ///< the ray's origin lies in the plane (t = 0)
   non_planar = 1u << 10,         ///< a 3D polygon's vertices are not coplanar
+  on_face = 1u << 11,            ///< a mesh's query on a face's interior
 };
 using Degeneracies = std::uint32_t;
 
@@ -36,7 +37,7 @@ inline constexpr Degeneracy kAllDegeneracies[] = {
     Degeneracy::on_edge,           Degeneracy::on_vertex,       Degeneracy::ray_through_vertex,
     Degeneracy::zero_length_edge,  Degeneracy::collinear_edges, Degeneracy::degenerate_polygon,
     Degeneracy::self_intersecting, Degeneracy::ray_parallel,    Degeneracy::ray_in_plane,
-    Degeneracy::origin_on_plane,   Degeneracy::non_planar};
+    Degeneracy::origin_on_plane,   Degeneracy::non_planar,      Degeneracy::on_face};
 
 std::string_view name(Degeneracy d);
 constexpr bool has(Degeneracies set, Degeneracy d) { return (set & std::uint32_t(d)) != 0; }
@@ -45,7 +46,7 @@ constexpr void add(Degeneracies& set, Degeneracy d) { set |= std::uint32_t(d); }
 std::vector<std::string> degeneracy_names(Degeneracies set);
 
 /// Where a point lies relative to a polygon's boundary.
-enum class Boundary { none, vertex, edge };
+enum class Boundary { none, vertex, edge, face };
 
 /// How a ray meets the polygon's plane.
 enum class PlaneMeet { crosses, parallel, in_plane, behind, origin_on_plane, undefined };
@@ -57,7 +58,7 @@ struct Truth {
 
   // Point kinds, and the hit point of ray kinds
   Boundary boundary = Boundary::none;
-  int index = -1;              ///< vertex or edge index (edge i joins v_i and v_{i+1})
+  int index = -1;              ///< vertex or edge index (edge i joins v_i and v_{i+1}); a mesh's face, or its edge 3 f + k (face f's from corner k to k + 1)
   long winding = 0;            ///< winding number (0 on the boundary)
   long half_open_winding = 0;  ///< PNPOLY's tie rule evaluated exactly (point kinds)
 

@@ -18,6 +18,13 @@ const std::vector<std::size_t>& ring_starts(const std::vector<double>& d, std::s
   return starts;
 }
 
+/// A mesh's faces, after its 3 n coordinates and its query.
+const std::vector<unsigned>& mesh_faces(const std::vector<double>& d, std::size_t n) {
+  static thread_local std::vector<unsigned> faces;
+  faces.assign(d.begin() + std::ptrdiff_t(3 * n + 3), d.end());
+  return faces;
+}
+
 Side side_of(int r) {
   switch (r) {
     case 0: return Side::outside;
@@ -58,6 +65,12 @@ std::int32_t barycentric_double(void* fn, std::vector<double>& d, std::size_t, d
   return reinterpret_cast<polyaudit_barycentric_fn>(fn)(d.data(), d[6], d[7], values);
 }
 
+std::int32_t polyhedron_double(void* fn, std::vector<double>& d, std::size_t n, double*) {
+  const std::vector<unsigned>& faces = mesh_faces(d, n);
+  return reinterpret_cast<polyaudit_polyhedron_fn>(fn)(d.data(), n, faces.data(), faces.size() / 3, d[3 * n],
+                                                       d[3 * n + 1], d[3 * n + 2]);
+}
+
 std::int32_t polygon_float(void* fn, std::vector<float>& f, const std::vector<double>&, std::size_t n, float*) {
   return reinterpret_cast<polyaudit_point_f32_fn>(fn)(f.data(), n, f[2 * n], f[2 * n + 1]);
 }
@@ -75,6 +88,12 @@ std::int32_t ray_float(void* fn, std::vector<float>& f, const std::vector<double
 std::int32_t barycentric_float(void* fn, std::vector<float>& f, const std::vector<double>&, std::size_t,
                                float* values) {
   return reinterpret_cast<polyaudit_barycentric_f32_fn>(fn)(f.data(), f[6], f[7], values);
+}
+
+std::int32_t polyhedron_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n, float*) {
+  const std::vector<unsigned>& faces = mesh_faces(d, n);
+  return reinterpret_cast<polyaudit_polyhedron_f32_fn>(fn)(f.data(), n, faces.data(), faces.size() / 3, f[3 * n],
+                                                           f[3 * n + 1], f[3 * n + 2]);
 }
 
 // --- the host's reading ------------------------------------------------------

@@ -18,6 +18,7 @@ std::int32_t polygon_double(void* fn, std::vector<double>& d, std::size_t n, dou
 std::int32_t multipolygon_double(void* fn, std::vector<double>& d, std::size_t n, double* values);
 std::int32_t ray_double(void* fn, std::vector<double>& d, std::size_t n, double* values);
 std::int32_t barycentric_double(void* fn, std::vector<double>& d, std::size_t n, double* values);
+std::int32_t polyhedron_double(void* fn, std::vector<double>& d, std::size_t n, double* values);
 
 /// The same for the _f32 signature, on f, d converted to floats exactly.
 std::int32_t polygon_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n, float* values);
@@ -26,6 +27,8 @@ std::int32_t multipolygon_float(void* fn, std::vector<float>& f, const std::vect
 std::int32_t ray_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n, float* values);
 std::int32_t barycentric_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n,
                                float* values);
+std::int32_t polyhedron_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n,
+                              float* values);
 
 /// The answer of a return code and values, per answer type (a return code
 /// outside the answer set stays out of it: invalid-answer).

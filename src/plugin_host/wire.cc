@@ -31,6 +31,8 @@ bool read_all(int fd, void* data, std::size_t n) {
 void append_request(const Case& c, std::vector<char>* out) {
   std::vector<double> data = case_coordinates(c);
   for (std::size_t s : c.ring_start) data.push_back(double(s));  // a multipolygon's rings, after its query
+  for (const Face& f : c.faces)                                  // a mesh's faces, likewise
+    for (unsigned v : f) data.push_back(double(v));
   const std::uint32_t header[2] = {std::uint32_t(vertex_count(c)), std::uint32_t(data.size())};
   const char* h = reinterpret_cast<const char*>(header);
   const char* d = reinterpret_cast<const char*>(data.data());

@@ -226,6 +226,18 @@ void affine_map_case(bool near_vertex, Case& c) {
   c.transform.m = {{{0.6, -0.8, 0, 1}, {0.8, 0.6, 0, -2}, {0, 0, 1, 0}}};  // rotation by a 3-4-5 triple
 }
 
+void mesh_map_case(bool near_vertex, Case& c) {  // a tetrahedron; its vertex, or an edge's midpoint, level with x
+  c.polygon3 = {{1, 1, 1}, {9, 1, 1}, {1, 9, 1}, {1, 1, 9}};
+  c.faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  c.query3 = near_vertex ? Point3{1, 1, 1} : Point3{1, 5, 1};
+}
+
+Case mesh_map_step(const Case& base, int i, int j, bool in_float) {  // across the +x ray's yz
+  Case c = base;
+  c.query3.y = up(c.query3.y, i, in_float), c.query3.z = up(c.query3.z, j, in_float);
+  return c;
+}
+
 Case planar_map_step(const Case& base, int i, int j, bool in_float) {
   Case c = base;
   c.query2 = {up(c.query2.x, i, in_float), up(c.query2.y, j, in_float)};

@@ -39,10 +39,14 @@ std::string affine(const Case& c, const SvgOptions& opt);
 
 PlaneView planar_view(const Case& c, const Truth& t);  ///< a 2D polygon (its rings) and the query
 PlaneView ray_view(const Case& c, const Truth& t);     ///< a 3D polygon projected, and the exact hit
+/// A mesh seen along +x (along its face's normal axis for a query on a
+/// face): the faces whose projection holds the query, each a ring.
+PlaneView mesh_view(const Case& c, const Truth& t);
 /// The case with its focus moved by (i, j) ulps: the query, or the ray's
 /// origin in the plane's two axes.
 Case planar_moved(const Case& c, const PlaneView& p, long i, long j, bool in_float);
 Case ray_moved(const Case& c, const PlaneView& p, long i, long j, bool in_float);
+Case mesh_moved(const Case& c, const PlaneView& p, long i, long j, bool in_float);  ///< the query, in the view's axes
 
 /// An answer (never a non-answer) in a report's JSON: side; hit and t; lambda.
 nlohmann::json side_answer_json(const ImplAnswer& a);
@@ -60,9 +64,11 @@ void planar_map_case(bool near_vertex, Case& c);
 void rings_map_case(bool near_vertex, Case& c);
 void ray_map_case(bool near_vertex, Case& c);
 void affine_map_case(bool near_vertex, Case& c);
+void mesh_map_case(bool near_vertex, Case& c);  ///< a tetrahedron: at its vertex, or an edge's midpoint
 Case planar_map_step(const Case& base, int i, int j, bool in_float);
 Case ray_map_step(const Case& base, int i, int j, bool in_float);
 Case affine_map_step(const Case& base, int i, int j, bool in_float);
+Case mesh_map_step(const Case& base, int i, int j, bool in_float);  ///< the query moved in y and z
 }  // namespace kind_reports
 
 }  // namespace polyaudit

@@ -296,6 +296,40 @@ PlaneView ray_view(const Case& c, const Truth& t) {
   return p;
 }
 
+PlaneView mesh_view(const Case& c, const Truth& t) {
+  PlaneView p;
+  p.projected = true;
+  p.axis = 0;  // along +x, the crossing tests' ray: the faces drawn are those it meets
+  if (t.boundary == Boundary::face) {
+    const Face& f = c.faces[std::size_t(t.index)];
+    p.axis = triangle_axis(c.polygon3[f[0]], c.polygon3[f[1]], c.polygon3[f[2]]);
+  }
+  const Point2 q = drop_axis(c.query3, p.axis);
+  auto add_face = [&](const Face& f) {
+    for (unsigned v : f) p.poly.push_back(drop_axis(c.polygon3[v], p.axis));
+    p.ring_start.push_back(p.poly.size());
+  };
+  p.ring_start = {0};
+  for (const Face& f : c.faces) {  // in doubles: which faces to draw, not a proof
+    const Point2 a = drop_axis(c.polygon3[f[0]], p.axis), b = drop_axis(c.polygon3[f[1]], p.axis),
+                 d = drop_axis(c.polygon3[f[2]], p.axis);
+    const double s0 = cross(b - a, q - a), s1 = cross(d - b, q - b), s2 = cross(a - d, q - d);
+    if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) add_face(f);
+  }
+  if (p.poly.empty())
+    for (const Face& f : c.faces) add_face(f);
+  p.focus = p.grid_at = q;
+  return p;
+}
+
+Case mesh_moved(const Case& c, const PlaneView& p, long i, long j, bool in_float) {
+  Case m = c;
+  double* o[3] = {&m.query3.x, &m.query3.y, &m.query3.z};
+  const int u = (p.axis + 1) % 3, w = (p.axis + 2) % 3;
+  *o[u] = step_ulps(*o[u], i, in_float), *o[w] = step_ulps(*o[w], j, in_float);
+  return m;
+}
+
 Case planar_moved(const Case& c, const PlaneView&, long i, long j, bool in_float) {
   Case m = c;
   m.query2 = {step_ulps(c.query2.x, i, in_float), step_ulps(c.query2.y, j, in_float)};
