@@ -198,8 +198,15 @@ Point3 plan_query(Rng& rng, const Mesh& m, CaseClasses& classes, bool* on_surfac
   const Face& f = m.faces[rng.below(m.faces.size())];
   const Point3 a = m.v[f[0]], b = m.v[f[1]], c = m.v[f[2]];
   *on_surface = true;
-  switch (rng.below(4)) {
+  switch (rng.below(5)) {
     case 0: add(classes, CaseClass::exact_vertex); return a;
+    case 4: {  // the mean of four vertices: inside a convex solid, or on its surface
+      *on_surface = false;
+      add(classes, CaseClass::generic);
+      Point3 sum{};
+      for (int k = 0; k < 4; ++k) sum = sum + m.v[rng.below(m.v.size())];
+      return 0.25 * sum;
+    }
     case 1: add(classes, CaseClass::exact_edge); return rng.chance(1, 2) ? 0.5 * (a + b) : 0.25 * (3.0 * a + b);
     case 2: add(classes, CaseClass::exact_face); return 0.25 * (2.0 * a + b + c);
     default: {  // a grid point of the bounding box, grown by 2
@@ -225,8 +232,8 @@ Point3 aligned_query(Rng& rng, const Case& c, CaseClasses& classes) {
     add(classes, CaseClass::ray_edge);
   } else {
     add(classes, CaseClass::ray_vertex);
+    add(classes, CaseClass::through_vertex);
   }
-  add(classes, CaseClass::through_vertex);
   p.x -= 0.25 * double(rng.range(-64, 64));
   return p;
 }
@@ -279,10 +286,13 @@ void polyhedron_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
   c.query3 = scaled(c.query3);
   if (rng.chance(1, 3)) {  // a few ulps off, in one axis
     double* axis[3] = {&c.query3.x, &c.query3.y, &c.query3.z};
-    double& v = *axis[rng.below(3)];
-    v = gen::nudge(rng, v, opt.float_inputs);
+    const std::uint64_t a = rng.below(3);
+    *axis[a] = gen::nudge(rng, *axis[a], opt.float_inputs);
     g.classes &= ~(std::uint64_t(CaseClass::exact_vertex) | std::uint64_t(CaseClass::exact_edge) |
                    std::uint64_t(CaseClass::exact_face));
+    if (a != 0)  // off the +x line it was level with
+      g.classes &= ~(std::uint64_t(CaseClass::through_vertex) | std::uint64_t(CaseClass::ray_vertex) |
+                     std::uint64_t(CaseClass::ray_edge));
     add(g.classes, CaseClass::near_hit);
   }
   gen::finish(rng, g, opt.float_inputs);

@@ -81,6 +81,30 @@ BOOST_AUTO_TEST_CASE(exact_classes_are_confirmed_by_the_oracle) {
   }
 }
 
+// Every generated mesh is closed; every exact class of a query is confirmed,
+// and a mirrored (clockwise) mesh has winding -1 inside, 0 outside.
+BOOST_AUTO_TEST_CASE(mesh_classes_are_confirmed_by_the_oracle) {
+  int inside = 0, on_surface = 0;
+  for (std::uint64_t i = 0; i < 4000; ++i) {
+    const Generated g = generate(Kind::point_in_polyhedron, kSeed, i, GenOptions{i % 2 == 1});
+    auto ctx = [&] { return std::to_string(i) + ": " + case_to_json(g.value).dump(); };
+    BOOST_TEST(mesh_defect(g.value.faces, g.value.polygon3.size()).empty(), ctx());
+    const Truth t = cgal_truth(g.value);
+    if (has(g.classes, CaseClass::exact_vertex)) BOOST_TEST((t.boundary == Boundary::vertex), ctx());
+    if (has(g.classes, CaseClass::exact_edge))
+      BOOST_TEST((t.boundary == Boundary::edge || t.boundary == Boundary::vertex), ctx());
+    if (has(g.classes, CaseClass::exact_face)) BOOST_TEST((t.boundary != Boundary::none), ctx());
+    if (has(g.classes, CaseClass::through_vertex)) BOOST_TEST(has(t.degeneracy, Degeneracy::ray_through_vertex), ctx());
+    const long expected_inside = has(g.classes, CaseClass::clockwise) ? -1 : 1;
+    BOOST_TEST((t.winding == 0 || t.winding == expected_inside), ctx());
+    inside += t.winding != 0;
+    on_surface += t.boundary != Boundary::none;
+  }
+  // Neither side nor the surface is rare
+  BOOST_TEST(inside > 400);
+  BOOST_TEST(on_surface > 400);
+}
+
 BOOST_AUTO_TEST_CASE(every_class_appears_early) {
   // Within the first 2 000 cases of each kind, every class of that kind appears.
   std::map<std::string, int> seen;

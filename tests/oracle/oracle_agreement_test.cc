@@ -1,4 +1,6 @@
 // The two exact oracles agree on every generated case, degenerate ones included.
+#include <cstdlib>
+
 #include <boost/test/unit_test.hpp>
 
 #include "cases/case_json.h"
@@ -16,7 +18,7 @@ int disagreements(Kind kind, std::uint64_t count, bool float_inputs) {
   for (std::uint64_t i = 0; i < count; ++i) {
     const Generated g = generate(kind, 20261212, i, GenOptions{float_inputs});
     const Truth a = cgal_truth(g.value), b = gmp_truth(g.value);
-    const std::string diff = truth_difference(a, b) + a.internal_error;
+    const std::string diff = truth_difference(a, b) + a.internal_error + b.internal_error;
     if (!diff.empty() && ++bad <= 3)
       BOOST_TEST_MESSAGE("disagreement: " << diff << " on " << case_to_json(g.value).dump());
   }
@@ -33,6 +35,23 @@ BOOST_AUTO_TEST_CASE(agree_on_generated_cases) {
     BOOST_TEST(disagreements(k, 14000, false) == 0, "kind " << name(k));
     BOOST_TEST(disagreements(k, 1000, true) == 0, "kind " << name(k) << " (float inputs)");
   }
+}
+
+// Meshes: the GMP oracle counts along rays of its own, the CGAL one along +x
+// with its tie rule, so the winding number is found two ways. 20 000 double
+// cases, 5 000 float, 5 000 uniform by default; POLYAUDIT_MESH_AGREEMENT_CASES
+// sets the double count (the closing note's 10^6 run).
+BOOST_AUTO_TEST_CASE(agree_on_meshes) {
+  const char* env = std::getenv("POLYAUDIT_MESH_AGREEMENT_CASES");
+  const std::uint64_t n = env ? std::strtoull(env, nullptr, 10) : 20000;
+  BOOST_TEST(disagreements(Kind::point_in_polyhedron, n, false) == 0);
+  BOOST_TEST(disagreements(Kind::point_in_polyhedron, 5000, true) == 0);
+  int bad = 0;
+  for (std::uint64_t i = 0; i < 5000; ++i) {
+    const Generated g = generate(Kind::point_in_polyhedron, 7, i, GenOptions{false, true});
+    bad += !oracles_difference(g.value).empty();
+  }
+  BOOST_TEST(bad == 0);
 }
 
 // Multipolygons (holes touching the outer ring, shared and collinear edges,

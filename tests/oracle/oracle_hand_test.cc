@@ -24,6 +24,16 @@ Case ray_case(Polygon3 poly, Point3 origin, Point3 dir) {
   return c;
 }
 
+/// The tetrahedron (0,0,0), (4,0,0), (0,4,0), (0,0,4), faces outward, and a query.
+Case tetra_case(Point3 q, double scale = 1) {
+  Case c;
+  c.kind = Kind::point_in_polyhedron;
+  c.polygon3 = {{0, 0, 0}, {4 * scale, 0, 0}, {0, 4 * scale, 0}, {0, 0, 4 * scale}};
+  c.faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  c.query3 = q;
+  return c;
+}
+
 /// Both oracles' truth, required to agree.
 Truth truth(const Case& c) {
   Truth a = cgal_truth(c);
@@ -43,6 +53,36 @@ const Polygon3 kTriangle{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}};
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(oracle)
+
+BOOST_AUTO_TEST_CASE(mesh_locations) {
+  BOOST_TEST(where(tetra_case({1, 1, 1})) == "inside");
+  BOOST_TEST(truth(tetra_case({1, 1, 1})).winding == 1);
+  BOOST_TEST(where(tetra_case({5, 1, 1})) == "outside");
+  BOOST_TEST(where(tetra_case({-1, 1, 1})) == "outside");
+  BOOST_TEST(where(tetra_case({0, 0, 4})) == "on-vertex(3)");
+  BOOST_TEST(where(tetra_case({2, 0, 0})) == "on-edge(2)");  // face 0 (0, 2, 1): its corner 2 -> 0 is edge 0-1
+  BOOST_TEST(where(tetra_case({1, 1, 0})) == "on-face(0)");
+  BOOST_TEST(where(tetra_case({1, 1, 2})) == "on-face(3)");
+  // Level with vertices along +x, inside and outside: the +x rule's ties
+  BOOST_TEST(where(tetra_case({-3, 0, 0})) == "outside");
+  BOOST_TEST(where(tetra_case({-3, 4, 0})) == "outside");
+  BOOST_TEST(has(truth(tetra_case({-3, 4, 0})).degeneracy, Degeneracy::ray_through_vertex));
+  BOOST_TEST(where(tetra_case({0.5, 0.5, 0.5})) == "inside");
+  // Mirrored (every face turned inward): winding -1, inside under both rules
+  Case mirrored = tetra_case({1, 1, 1});
+  for (Face& f : mirrored.faces) std::swap(f[1], f[2]);
+  BOOST_TEST(truth(mirrored).winding == -1);
+  BOOST_TEST(where(mirrored, FillRule::nonzero) == "inside");
+  // The same solid twice: winding 2, inside under nonzero only
+  Case twice = tetra_case({1, 1, 1});
+  for (Face f : tetra_case({}).faces) twice.faces.push_back(f);
+  BOOST_TEST(truth(twice).winding == 2);
+  BOOST_TEST(where(twice, FillRule::evenodd) == "outside");
+  BOOST_TEST(where(twice, FillRule::nonzero) == "inside");
+  // On a face, the half-open winding is the +x rule's: beyond the face, or not
+  BOOST_TEST(truth(tetra_case({1, 1, 2})).half_open_winding == 0);   // the slanted face: leaving it in +x
+  BOOST_TEST(truth(tetra_case({0, 1, 1})).half_open_winding == 1);   // the face x = 0: entering in +x
+}
 
 BOOST_AUTO_TEST_CASE(point_locations) {
   BOOST_TEST(where(point_case(kSquare, {2, 2})) == "inside");
