@@ -75,6 +75,12 @@ set_target_properties(test_exact PROPERTIES PREFIX "lib")
 target_include_directories(test_exact PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(test_exact PRIVATE gmp m)
 
+# Point-in-polyhedron plugins (GMP): exact controls, a planted bug, a nondeterministic answer
+add_library(test_mesh MODULE plugins/mesh.c)
+set_target_properties(test_mesh PROPERTIES PREFIX "lib")
+target_include_directories(test_mesh PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(test_mesh PRIVATE gmp)
+
 # Hostile plugins and a hostile name (tests/hostile/): the box, the outputs, the escapes
 add_library(test_hostile MODULE hostile/hostile.c ${PROJECT_SOURCE_DIR}/examples/plugins/point_crossing.c)
 add_library(test_hangs_on_load MODULE hostile/hangs_on_load.c)
@@ -96,6 +102,8 @@ add_test(NAME hostile_box COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile/box_test.s
          $<TARGET_FILE:test_hostile> $<TARGET_FILE:test_hangs_on_load> $<TARGET_FILE:hostile_report>)
 add_test(NAME token COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/token_test.sh $<TARGET_FILE:polyaudit>
          $<TARGET_FILE:test_exact>)
+add_test(NAME mesh_plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_plugin_test.sh $<TARGET_FILE:polyaudit>
+         $<TARGET_FILE:test_mesh>)
 add_test(NAME hostile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_test.sh $<TARGET_FILE:polyaudit>)
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py)
 add_test(NAME schemas COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.sh $<TARGET_FILE:polyaudit>

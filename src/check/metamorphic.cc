@@ -135,7 +135,8 @@ std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c,
     const ImplAnswer again = run_impl(impl, rc, s);
     if (!answered(again)) continue;  // a non-answer: nothing to compare
     if (m.same_answer(again, got)) continue;
-    if (!comparable(truth.full())) return out;
+    // The same case again must get the same answer, even where any answer would do
+    if (r != Rewrite::repeat && !comparable(truth.full())) continue;
     Truth rt = cgal_truth(rc);
     if (exact(rt) != exact(truth.full())) {
       if (broken) broken->push_back({r, rc, std::move(rt), again});

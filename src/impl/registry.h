@@ -30,8 +30,9 @@ class ExternalCaller {
   virtual ~ExternalCaller() = default;
   virtual ImplAnswer call(const Impl& impl, const Case& c) = 0;
   /// Answers these cases ahead, in as few round trips as possible, until
-  /// `deadline`; a later call() on a bitwise-equal case returns the stored
-  /// answer. Optional.
+  /// `deadline`; a later call() on a bitwise-equal case returns a stored
+  /// answer, each once (a case given twice, as the repeat rewrite is, gets
+  /// two answers; asked more often, it is asked anew). Optional.
   virtual void prefetch(const Impl& impl, const std::vector<Case>& cases,
                         std::chrono::steady_clock::time_point deadline) {
     (void)impl, (void)cases, (void)deadline;

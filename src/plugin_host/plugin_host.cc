@@ -136,8 +136,12 @@ class ProcessCaller : public ExternalCaller {
     const Case& c = affine ? projected : given;
     Plugin& p = plugin(impl);
     const auto range = p.prefetched.equal_range(case_hash(c));
+    // Each prefetched answer is used once: a case asked again (the repeat rewrite) gets its own answer
     for (auto it = range.first; it != range.second; ++it)
-      if (bitwise_equal(p.cases[it->second], c)) return p.answers[it->second];
+      if (!p.used[it->second] && bitwise_equal(p.cases[it->second], c)) {
+        p.used[it->second] = true;
+        return p.answers[it->second];
+      }
     Reply r{};
     Outcome o = Outcome::crashed;
     if (start(impl, p, c.kind))
@@ -158,6 +162,7 @@ class ProcessCaller : public ExternalCaller {
     for (std::size_t k = 0; k < given.size(); ++k)
       p.cases[k] = is_transform_kind(given[k].kind) ? as_barycentric_call(impl, given[k]) : given[k];
     p.answers.clear(), p.replies.clear();
+    p.used.assign(given.size(), false);
     if (!start(impl, p, p.cases[0].kind)) return;  // each call() reports the crash itself
     const std::vector<Outcome> outcomes = p.child.ask_batch(p.cases, g_timeout_ms, deadline, &p.replies);
     for (std::size_t k = 0; k < outcomes.size(); ++k) {
@@ -172,6 +177,7 @@ class ProcessCaller : public ExternalCaller {
     std::vector<Case> cases;  ///< the last prefetched batch, its answers, and where each case is
     std::vector<Reply> replies;
     std::vector<ImplAnswer> answers;
+    std::vector<bool> used;  ///< answers already returned
     std::unordered_multimap<std::uint64_t, std::size_t> prefetched;
   };
   /// impl's child and batch; the last one asked is remembered (one lookup per block, not per case).

@@ -29,7 +29,7 @@ int disagreements(Kind kind, std::uint64_t count, bool float_inputs) {
 
 BOOST_AUTO_TEST_SUITE(oracle)
 
-// 8 kinds x 14 000 double cases + 8 x 1 000 float cases = 120 000 cases.
+// 9 kinds x 14 000 double cases + 9 x 1 000 float cases = 135 000 cases.
 BOOST_AUTO_TEST_CASE(agree_on_generated_cases) {
   for (Kind k : all_kinds()) {
     BOOST_TEST(disagreements(k, 14000, false) == 0, "kind " << name(k));
