@@ -78,8 +78,8 @@ typedef int (*polyaudit_barycentric_f32_fn)(const float tri[6], float px, float 
  * winding number is the fill rule's count: a mirrored mesh (clockwise
  * faces) has winding -1 inside. Returns 0 outside, 1 inside, 2 on the
  * surface (a face, an edge or a vertex). */
-typedef int (*polyaudit_polyhedron_fn)(const double* xyz, size_t n, const unsigned* tri, size_t m, double qx,
-                                       double qy, double qz);
+typedef int (*polyaudit_polyhedron_fn)(const double* xyz, size_t n, const unsigned* tri, size_t m, double qx, double qy,
+                                       double qz);
 typedef int (*polyaudit_polyhedron_f32_fn)(const float* xyz, size_t n, const unsigned* tri, size_t m, float qx,
                                            float qy, float qz);
 

@@ -40,7 +40,7 @@ enum class FindingSource {
 };
 inline constexpr FindingSource kAllFindingSources[] = {
     FindingSource::generated_case, FindingSource::rotate,           FindingSource::reverse, FindingSource::scale,
-    FindingSource::cells,          FindingSource::transformed_mesh, FindingSource::probe,  FindingSource::repeat};
+    FindingSource::cells,          FindingSource::transformed_mesh, FindingSource::probe,   FindingSource::repeat};
 /// The name in JSON: "case", "rotate", "reverse", "scale", "cells", "transformed-mesh", "probe", "repeat".
 std::string_view name(FindingSource s);
 /// The source a rewrite's inconsistency is found on.

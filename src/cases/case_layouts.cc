@@ -90,7 +90,8 @@ bool read_rings(const CaseReader& r, const json& j, const std::string& field, Ca
 }
 
 bool read_mesh(const CaseReader& r, const json& j, const std::string& field, Case* c) {
-  if (!j.is_object()) return r.fail(field, fmt::format("expected an object with vertices and faces, got {}", j.type_name()));
+  if (!j.is_object())
+    return r.fail(field, fmt::format("expected an object with vertices and faces, got {}", j.type_name()));
   for (auto it = j.begin(); it != j.end(); ++it)
     if (it.key() != "vertices" && it.key() != "faces") return r.fail(field + "." + it.key(), "unknown field");
   const json* v = r.member(j, "vertices");
@@ -101,7 +102,8 @@ bool read_mesh(const CaseReader& r, const json& j, const std::string& field, Cas
   const std::string faces = field + ".faces";
   if (!f->is_array()) return r.fail(faces, fmt::format("expected an array of faces, got {}", f->type_name()));
   if (f->empty()) return r.fail(faces, "need at least 1 face");
-  if (f->size() > 2 * kMaxCaseVertices) return r.fail(faces, fmt::format("more than the limit of {} faces", 2 * kMaxCaseVertices));
+  if (f->size() > 2 * kMaxCaseVertices)
+    return r.fail(faces, fmt::format("more than the limit of {} faces", 2 * kMaxCaseVertices));
   c->faces.resize(f->size());
   for (std::size_t i = 0; i < f->size(); ++i) {
     const json& face = (*f)[i];

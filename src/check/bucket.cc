@@ -166,9 +166,8 @@ std::vector<std::string> names_of(std::uint32_t set, const E (&all)[N]) {
 }
 
 /// on-edge, on-vertex and on-face: the location class already says them.
-constexpr Degeneracies kLocationDegeneracies = std::uint32_t(Degeneracy::on_edge) |
-                                               std::uint32_t(Degeneracy::on_vertex) |
-                                               std::uint32_t(Degeneracy::on_face);
+constexpr Degeneracies kLocationDegeneracies =
+    std::uint32_t(Degeneracy::on_edge) | std::uint32_t(Degeneracy::on_vertex) | std::uint32_t(Degeneracy::on_face);
 
 }  // namespace
 
@@ -255,8 +254,7 @@ LocationClass near_mesh_query(const Case& c, const Truth&, bool in_float) {
 
 Traits mesh(const Case& c, const Truth&) {
   double volume = 0;  // six times the signed volume, in doubles: a label, not a proof
-  for (const Face& f : c.faces)
-    volume += dot(c.polygon3[f[0]], cross(c.polygon3[f[1]], c.polygon3[f[2]]));
+  for (const Face& f : c.faces) volume += dot(c.polygon3[f[0]], cross(c.polygon3[f[1]], c.polygon3[f[2]]));
   return volume < 0 ? std::uint32_t(Trait::clockwise) : 0;
 }
 

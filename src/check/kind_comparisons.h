@@ -73,9 +73,9 @@ LocationClass near_planar_query(const Case& c, const Truth& t, bool in_float);
 LocationClass near_hit_point(const Case& c, const Truth& t, bool in_float);
 LocationClass near_spatial_query(const Case& c, const Truth& t, bool in_float);
 LocationClass near_mesh_query(const Case& c, const Truth& t, bool in_float);  ///< near a face's vertex or edge
-Traits planar(const Case& c, const Truth& t);  ///< clockwise, mixed exponents
-Traits ray(const Case& c, const Truth& t);     ///< nearly parallel, back-facing, behind
-Traits mesh(const Case& c, const Truth& t);    ///< clockwise (negative signed volume: a mirrored mesh)
+Traits planar(const Case& c, const Truth& t);                                 ///< clockwise, mixed exponents
+Traits ray(const Case& c, const Truth& t);                                    ///< nearly parallel, back-facing, behind
+Traits mesh(const Case& c, const Truth& t);  ///< clockwise (negative signed volume: a mirrored mesh)
 Traits none(const Case& c, const Truth& t);
 }  // namespace polyaudit::kind_buckets
 

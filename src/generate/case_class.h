@@ -60,8 +60,8 @@ enum class CaseClass : std::uint64_t {
   repeated_ring = 1ull << 41,   ///< the same ring twice (a plugin that drops duplicates answers otherwise)
   closed_ring = 1ull << 42,     ///< rings closed as in GeoJSON: the last vertex repeats the first
   // meshes (point-in-polyhedron)
-  exact_face = 1ull << 43,    ///< query exactly inside a face (a dyadic point of it)
-  non_convex = 1ull << 44,    ///< an L-solid or a solid with a tunnel
+  exact_face = 1ull << 43,  ///< query exactly inside a face (a dyadic point of it)
+  non_convex = 1ull << 44,  ///< an L-solid or a solid with a tunnel
 };
 using CaseClasses = std::uint64_t;
 

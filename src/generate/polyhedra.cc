@@ -216,7 +216,9 @@ Point3 plan_query(Rng& rng, const Mesh& m, CaseClasses& classes, bool* on_surfac
       for (Point3 p : m.v)
         lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)},
         hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-      auto grid = [&](double l, double h) { return 0.25 * double(rng.range(std::int64_t(4 * l - 8), std::int64_t(4 * h + 8))); };
+      auto grid = [&](double l, double h) {
+        return 0.25 * double(rng.range(std::int64_t(4 * l - 8), std::int64_t(4 * h + 8)));
+      };
       return {grid(lo.x, hi.x), grid(lo.y, hi.y), grid(lo.z, hi.z)};
     }
   }
@@ -330,8 +332,7 @@ void kind_bytes::decode_mesh(ByteReader& in, Case& c) {
     Rng shape(mode, 0);
     const Mesh m = make_mesh(shape);
     c.faces = m.faces;
-    for (Point3 p : m.v)
-      c.polygon3.push_back(in.more() ? Point3{in.value(), in.value(), in.value()} : p);
+    for (Point3 p : m.v) c.polygon3.push_back(in.more() ? Point3{in.value(), in.value(), in.value()} : p);
   } else {  // every vertex and face given: a mesh that is not closed becomes the tetrahedron of its first 4
     const std::size_t n = 4 + (in.next() | std::size_t(in.next()) << 8) % 4096;
     const std::size_t faces = 1 + (in.next() | std::size_t(in.next()) << 8) % 8192;

@@ -349,8 +349,8 @@ void add_polyhedron_tests(const LaneTable& t) {
   t.add("mesh-solid-angle", "winding number as summed solid angles (van Oosterom-Strackee), |sum| > 2 pi", mesh,
         Policy::any, FillRule::nonzero)
       .polyhedron = polyhedron_entry<T, polyhedron_solid_angle<T>>;
-  t.add("mesh-generalized-winding", "generalized winding number (Jacobson et al. 2013), |w| >= 1/2", mesh,
-        Policy::any, FillRule::nonzero)
+  t.add("mesh-generalized-winding", "generalized winding number (Jacobson et al. 2013), |w| >= 1/2", mesh, Policy::any,
+        FillRule::nonzero)
       .polyhedron = polyhedron_entry<T, polyhedron_generalized_winding<T>>;
 }
 

@@ -29,8 +29,8 @@ int perturbed_side(const Epick::Point_3& u, const Epick::Point_3& v, const Epick
 }
 
 /// Where q lies on the surface (t.boundary, t.index), by the tie rules above.
-void locate_on_surface(const std::vector<Epick::Point_3>& v, const std::vector<Face>& faces,
-                       const Epick::Point_3& q, Truth& t) {
+void locate_on_surface(const std::vector<Epick::Point_3>& v, const std::vector<Face>& faces, const Epick::Point_3& q,
+                       Truth& t) {
   int vertex = -1;
   for (const Face& f : faces)
     for (unsigned i : f)
@@ -86,7 +86,8 @@ Truth polyhedron(const Case& c) {
   if (t.boundary == Boundary::face) add(t.degeneracy, Degeneracy::on_face);
   for (const Face& f : c.faces)
     for (unsigned i : f)
-      if (c.polygon3[i].y == c.query3.y && c.polygon3[i].z == c.query3.z) add(t.degeneracy, Degeneracy::ray_through_vertex);
+      if (c.polygon3[i].y == c.query3.y && c.polygon3[i].z == c.query3.z)
+        add(t.degeneracy, Degeneracy::ray_through_vertex);
   return t;
 }
 

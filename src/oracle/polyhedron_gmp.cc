@@ -61,7 +61,7 @@ void locate(const std::vector<Q3>& v, const std::vector<Face>& faces, const Q3& 
 bool half_line_meets(const Q3& q, const Q3& d, const Q3& u, const Q3& v) {
   const Q3 w = sub(v, u), r = sub(u, q), dw = cross(d, w);
   if (is_zero(dw)) return is_zero(cross(r, d));  // parallel: collinear, or apart
-  if (sgn(dot(r, dw)) != 0) return false;         // skew lines
+  if (sgn(dot(r, dw)) != 0) return false;        // skew lines
   // q + t d = u + s w: t = (r x w).(d x w) / |d x w|^2, s = (r x d).(d x w) / |d x w|^2
   const mpq_class t = dot(cross(r, w), dw), s = dot(cross(r, d), dw);
   return sgn(t) >= 0 && sgn(s) >= 0 && s <= dot(dw, dw);

@@ -58,8 +58,9 @@ struct Truth {
 
   // Point kinds, and the hit point of ray kinds
   Boundary boundary = Boundary::none;
-  int index = -1;              ///< vertex or edge index (edge i joins v_i and v_{i+1}); a mesh's face, or its edge 3 f + k (face f's from corner k to k + 1)
-  long winding = 0;            ///< winding number (0 on the boundary)
+  int index = -1;    ///< vertex or edge index (edge i joins v_i and v_{i+1}); a mesh's face, or its edge 3 f + k (face
+                     ///< f's from corner k to k + 1)
+  long winding = 0;  ///< winding number (0 on the boundary)
   long half_open_winding = 0;  ///< PNPOLY's tie rule evaluated exactly (point kinds)
 
   // Ray kinds

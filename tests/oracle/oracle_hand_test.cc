@@ -80,8 +80,8 @@ BOOST_AUTO_TEST_CASE(mesh_locations) {
   BOOST_TEST(where(twice, FillRule::evenodd) == "outside");
   BOOST_TEST(where(twice, FillRule::nonzero) == "inside");
   // On a face, the half-open winding is the +x rule's: beyond the face, or not
-  BOOST_TEST(truth(tetra_case({1, 1, 2})).half_open_winding == 0);   // the slanted face: leaving it in +x
-  BOOST_TEST(truth(tetra_case({0, 1, 1})).half_open_winding == 1);   // the face x = 0: entering in +x
+  BOOST_TEST(truth(tetra_case({1, 1, 2})).half_open_winding == 0);  // the slanted face: leaving it in +x
+  BOOST_TEST(truth(tetra_case({0, 1, 1})).half_open_winding == 1);  // the face x = 0: entering in +x
 }
 
 BOOST_AUTO_TEST_CASE(point_locations) {

@@ -18,11 +18,11 @@
 static int orient2(const double* u, const double* v, const double* q, int i, int j) {
   mpq_t a, b, c, d;
   mpq_inits(a, b, c, d, NULL);
-  mpq_set_d(a, v[i]), mpq_set_d(c, u[i]), mpq_sub(a, a, c);  /* v.i - u.i */
-  mpq_set_d(b, q[j]), mpq_set_d(c, u[j]), mpq_sub(b, b, c);  /* q.j - u.j */
+  mpq_set_d(a, v[i]), mpq_set_d(c, u[i]), mpq_sub(a, a, c); /* v.i - u.i */
+  mpq_set_d(b, q[j]), mpq_set_d(c, u[j]), mpq_sub(b, b, c); /* q.j - u.j */
   mpq_mul(a, a, b);
-  mpq_set_d(b, v[j]), mpq_set_d(c, u[j]), mpq_sub(b, b, c);  /* v.j - u.j */
-  mpq_set_d(d, q[i]), mpq_set_d(c, u[i]), mpq_sub(d, d, c);  /* q.i - u.i */
+  mpq_set_d(b, v[j]), mpq_set_d(c, u[j]), mpq_sub(b, b, c); /* v.j - u.j */
+  mpq_set_d(d, q[i]), mpq_set_d(c, u[i]), mpq_sub(d, d, c); /* q.i - u.i */
   mpq_mul(b, b, d);
   mpq_sub(a, a, b);
   const int s = mpq_sgn(a);
@@ -36,9 +36,10 @@ static int orient3(const double* a, const double* b, const double* c, const doub
   mpq_inits(t, u, det, NULL);
   const double* p[3] = {b, c, q};
   for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) mpq_init(m[r][k]), mpq_set_d(m[r][k], p[r][k]), mpq_set_d(t, a[k]), mpq_sub(m[r][k], m[r][k], t);
+    for (int k = 0; k < 3; ++k)
+      mpq_init(m[r][k]), mpq_set_d(m[r][k], p[r][k]), mpq_set_d(t, a[k]), mpq_sub(m[r][k], m[r][k], t);
   mpq_set_ui(det, 0, 1);
-  for (int k = 0; k < 3; ++k) {  /* cofactor expansion along row 0 */
+  for (int k = 0; k < 3; ++k) { /* cofactor expansion along row 0 */
     const int i = (k + 1) % 3, j = (k + 2) % 3;
     mpq_mul(t, m[1][i], m[2][j]);
     mpq_mul(u, m[1][j], m[2][i]);
@@ -56,7 +57,7 @@ static int orient3(const double* a, const double* b, const double* c, const doub
 /* q in the closed triangle (a, b, c) (any triangle: degenerate ones by their axis projections). */
 static int on_triangle(const double* a, const double* b, const double* c, const double* q) {
   if (orient3(a, b, c, q) != 0) return 0;
-  for (int axis = 0; axis < 3; ++axis) {  /* a projection that keeps the triangle's area decides */
+  for (int axis = 0; axis < 3; ++axis) { /* a projection that keeps the triangle's area decides */
     const int i = (axis + 1) % 3, j = (axis + 2) % 3;
     const int area = orient2(a, b, c, i, j);
     if (area == 0) continue;
@@ -107,15 +108,15 @@ int planted_mirrored(const double* xyz, size_t n, const unsigned* tri, size_t m,
   double volume = 0; /* six times the signed volume, in doubles: the planted fault's own (inexact) test */
   for (size_t f = 0; f < m; ++f) {
     const double *a = &xyz[3 * tri[3 * f]], *b = &xyz[3 * tri[3 * f + 1]], *c = &xyz[3 * tri[3 * f + 2]];
-    volume += a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    volume +=
+        a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
   const double q[3] = {qx, qy, qz};
   const int r = exact_answer(xyz, tri, m, q);
   return volume < 0 && r != 2 ? !r : r;
 }
 
-int alternates_on_surface(const double* xyz, size_t n, const unsigned* tri, size_t m, double qx, double qy,
-                          double qz) {
+int alternates_on_surface(const double* xyz, size_t n, const unsigned* tri, size_t m, double qx, double qy, double qz) {
   (void)n;
   static unsigned calls;
   const double q[3] = {qx, qy, qz};
@@ -123,9 +124,11 @@ int alternates_on_surface(const double* xyz, size_t n, const unsigned* tri, size
   return r == 2 ? (int)(calls++ & 1) : r;
 }
 
-#define MESH_ENTRY(FN, NAME, SCALAR, POLICY)                                                                      \
-  {.abi_version = POLYAUDIT_ABI_VERSION, .name = NAME, .fn = (polyaudit_any_fn)FN, .kind = "point-in-polyhedron", \
-   .scalar = SCALAR, .policy = POLICY, .fill_rule = "nonzero"}
+#define MESH_ENTRY(FN, NAME, SCALAR, POLICY)                                                                       \
+  {                                                                                                                \
+    .abi_version = POLYAUDIT_ABI_VERSION, .name = NAME, .fn = (polyaudit_any_fn)FN, .kind = "point-in-polyhedron", \
+    .scalar = SCALAR, .policy = POLICY, .fill_rule = "nonzero"                                                     \
+  }
 
 const struct polyaudit_info polyaudit_plugins[] = {
     MESH_ENTRY(exact_mesh, "exact-mesh", "double", "reports-boundary"),
