@@ -81,6 +81,7 @@ Case cell_case(const Case& c, std::size_t k) {
   Case cell = c.cells[k];
   cell.kind = c.kind;
   cell.query2 = c.query2;
+  cell.query3 = c.query3;
   cell.ray = c.ray;
   return cell;
 }

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <tuple>
 
 #include "check/domain.h"
+#include "check/kind_comparisons.h"
 #include "kinds/kind_module.h"
 #include "oracle/lazy_truth.h"
 #include "oracle/oracle.h"
@@ -252,28 +254,81 @@ CellsTruth cells_truth(const Case& c, CellsOracles oracles) {
     else if (covered(t.winding, FillRule::evenodd))
       ++covering;
   }
+  const auto premise = kind_module(c.kind).cells_premise;
+  if (premise && premise(c, out.cells, sharing, covering, &out.shared)) out.premise = Premise::holds;
+  return out;
+}
+
+namespace kind_cells {
+
+bool surface(const Case& c, const std::vector<Truth>& cells, int sharing, int covering, bool* shared) {
+  const bool rays = ray_cells(c.kind);
   if (rays) {
     // The ray must cross the surface there, not graze a fold: every cell's
     // plane crossed the same way (a flat fan always is)
     const Orientation first = crossing_sign(c.cells[0].polygon3, c.ray.direction);
     for (const Case& cell : c.cells)
-      if (first == Orientation::zero || crossing_sign(cell.polygon3, c.ray.direction) != first) return out;
+      if (first == Orientation::zero || crossing_sign(cell.polygon3, c.ray.direction) != first) return false;
   }
   // Every cell a genuine region: no ring of zero area, repeated vertex or self-crossing
   if (!rays)
     for (const Case& cell : c.cells)
       for (std::size_t r = 0; r < ring_count(cell); ++r)
-        if (!simple_polygon(ring_case(cell, r).polygon2)) return out;
-  if (!(rays ? consistent_seams<Point3>(c) : consistent_seams<Point2>(c))) return out;
-  if (covering == 1 && sharing == 0) {
-    out.premise = Premise::holds;
-  } else if (covering == 0 && sharing >= 2) {
-    out.shared = true;
-    const bool inner = rays ? inside_union<Point3>(c, out.cells) : inside_union<Point2>(c, out.cells);
-    if (inner && covers_once(c, out.cells)) out.premise = Premise::holds;
-  }
-  return out;
+        if (!simple_polygon(ring_case(cell, r).polygon2)) return false;
+  if (!(rays ? consistent_seams<Point3>(c) : consistent_seams<Point2>(c))) return false;
+  if (covering == 1 && sharing == 0) return true;
+  if (covering != 0 || sharing < 2) return false;
+  *shared = true;
+  const bool inner = rays ? inside_union<Point3>(c, cells) : inside_union<Point2>(c, cells);
+  return inner && covers_once(c, cells);
 }
+
+bool solids(const Case& c, const std::vector<Truth>&, int sharing, int covering, bool* shared) {
+  // Each cell convex and outward: every vertex on or below every face's plane, some strictly
+  for (const Case& cell : c.cells) {
+    bool solid = false;
+    for (const Face& f : cell.faces)
+      for (Point3 v : cell.polygon3) {
+        const Orientation o = exact_orientation(cell.polygon3[f[0]], cell.polygon3[f[1]], cell.polygon3[f[2]], v);
+        if (o == Orientation::positive) return false;
+        solid |= o == Orientation::negative;
+      }
+    if (!solid) return false;
+  }
+  if (covering == 1 && sharing == 0) return true;
+  if (covering != 0 || sharing < 2) return false;
+  *shared = true;
+  // Their union: every face of every cell, less each face whose reverse another cell has
+  Case all;
+  all.kind = c.kind, all.query3 = c.query3;
+  std::map<std::array<double, 3>, unsigned> index;
+  std::map<Face, int> faces;  // by its corners rotated to start at the lowest index; the count net of reverses
+  for (const Case& cell : c.cells)
+    for (const Face& f : cell.faces) {
+      Face g;
+      for (int k = 0; k < 3; ++k) {
+        const Point3 p = cell.polygon3[f[k]];
+        const auto at = key(p);
+        if (!at) return false;  // a NaN vertex: no union to speak of
+        const auto [it, added] = index.try_emplace(*at, unsigned(all.polygon3.size()));
+        if (added) all.polygon3.push_back(p);
+        g[k] = it->second;
+      }
+      std::rotate(g.begin(), std::min_element(g.begin(), g.end()), g.end());
+      const Face reverse{g[0], g[2], g[1]};
+      if (auto r = faces.find(reverse); r != faces.end() && r->second > 0)
+        --r->second;
+      else
+        ++faces[g];
+    }
+  for (const auto& [f, n] : faces)
+    for (int k = 0; k < n; ++k) all.faces.push_back(f);
+  if (all.faces.empty()) return false;
+  const Truth u = cgal_truth(all);
+  return u.internal_error.empty() && u.boundary == Boundary::none && u.winding == 1;
+}
+
+}  // namespace kind_cells
 
 CellsVerdict check_cells(const Impl& impl, const Case& c, const CellsTruth& truth, Scratch& s) {
   CellsVerdict v;

@@ -65,6 +65,19 @@ bool rings(const Domain& d, const Case& c);
 bool mesh(const Domain& d, const Case& c);
 }  // namespace polyaudit::kind_domains
 
+/// A cells case's premise per layout (cells.h: cells_truth), past the truths
+/// of its cells:
+///  - surface: pieces of a plane, or faces of a mesh crossed by a ray: every
+///    ring simple (planar), every face crossed the same way (rays), the seams
+///    consistent, and a shared point inside the union, turned around once;
+///  - solids: closed meshes sharing faces: each convex and outward, and a
+///    shared point inside their union (the meshes summed, each shared face
+///    cancelled against its reverse), where the union's winding is 1.
+namespace polyaudit::kind_cells {
+bool surface(const Case& c, const std::vector<Truth>& cells, int sharing, int covering, bool* shared);
+bool solids(const Case& c, const std::vector<Truth>& cells, int sharing, int covering, bool* shared);
+}  // namespace polyaudit::kind_cells
+
 /// A bucket's location class near the boundary (bucket.h), for a case that
 /// is on no vertex or edge: by the query, the exact hit point, or a 3D query;
 /// and the layout's traits of a case (not a cells case).

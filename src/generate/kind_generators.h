@@ -51,6 +51,10 @@ void uniform_polyhedron(Rng& rng, bool float_inputs, Case& c);  ///< a rotated s
 /// A cells case of the kind (generators.h: generate_cells), before its float tag.
 GeneratedCells planar_cells(Kind kind, Rng& rng, bool float_inputs);
 GeneratedCells ray_cells(Kind kind, Rng& rng, bool float_inputs);
+/// Convex solids sharing faces (a box split in 2, 4 or 8, a cube split into
+/// two prisms, a tetrahedron in two, an octahedron in its 8 octants), with
+/// the point on a shared face, edge or vertex, a few ulps off, or inside one.
+GeneratedCells mesh_cells(Kind kind, Rng& rng, bool float_inputs);
 }  // namespace kind_generators
 
 /// A fuzzer's bytes as a case of the layout (c.kind set), and back.

@@ -300,7 +300,193 @@ void polyhedron_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
   gen::finish(rng, g, opt.float_inputs);
 }
 
+// --- solids sharing faces (the partition check) ---------------------------------
+
+/// A convex cell from its triangles and quads: each quad split along the
+/// diagonal through its lexicographically lowest corner, so that two cells
+/// sharing a quad split it alike; then every face turned outward.
+struct CellBuilder {
+  Mesh m;
+  std::map<std::tuple<double, double, double>, unsigned> index;
+  unsigned at(Point3 p) { return vertex_at(m, index, p); }
+  void triangle(Point3 a, Point3 b, Point3 c) { m.faces.push_back({at(a), at(b), at(c)}); }
+  void quad(Point3 a, Point3 b, Point3 c, Point3 d) {  // a, b, c, d around it
+    const Point3 q[4] = {a, b, c, d};
+    int low = 0;
+    for (int k = 1; k < 4; ++k)
+      if (std::tie(q[k].x, q[k].y, q[k].z) < std::tie(q[low].x, q[low].y, q[low].z)) low = k;
+    const int i = low % 2;  // the diagonal 0-2 or 1-3
+    triangle(q[i], q[i + 1], q[(i + 2) % 4]), triangle(q[i], q[(i + 2) % 4], q[(i + 3) % 4]);
+  }
+  Mesh done() {
+    orient_outward(m);
+    return std::move(m);
+  }
+};
+
+Mesh box(Point3 lo, Point3 hi) {
+  CellBuilder b;
+  auto p = [&](int x, int y, int z) { return Point3{x ? hi.x : lo.x, y ? hi.y : lo.y, z ? hi.z : lo.z}; };
+  for (int a = 0; a < 3; ++a)
+    for (int side = 0; side < 2; ++side) {
+      int c[4][3];
+      for (int k = 0; k < 4; ++k) {  // the square around axis a at `side`
+        c[k][a] = side;
+        c[k][(a + 1) % 3] = k == 1 || k == 2;
+        c[k][(a + 2) % 3] = k >= 2;
+      }
+      b.quad(p(c[0][0], c[0][1], c[0][2]), p(c[1][0], c[1][1], c[1][2]), p(c[2][0], c[2][1], c[2][2]),
+             p(c[3][0], c[3][1], c[3][2]));
+    }
+  return b.done();
+}
+
+Mesh simplex(Point3 a, Point3 b, Point3 c, Point3 d) {
+  CellBuilder s;
+  s.triangle(a, b, c), s.triangle(a, b, d), s.triangle(a, c, d), s.triangle(b, c, d);
+  return s.done();
+}
+
+/// The prism over triangle (a, b, c) of the plane z = 0, up to z = 4.
+Mesh tall_prism(Point3 a, Point3 b, Point3 c) {
+  const Point3 up{0, 0, 4};
+  CellBuilder s;
+  s.triangle(a, b, c), s.triangle(a + up, b + up, c + up);
+  s.quad(a, b, b + up, a + up), s.quad(b, c, c + up, b + up), s.quad(c, a, a + up, c + up);
+  return s.done();
+}
+
+/// Cells of one of six splits (of tetrahedra only: `simplices`, whose
+/// rounded images stay convex), and the split solid's interior test.
+struct Split {
+  std::vector<Mesh> cells;
+  bool (*interior)(Point3 p);
+};
+
+Split make_cells(Rng& rng, bool simplices) {
+  Split split{{}, [](Point3 p) { return p.x > 0 && p.y > 0 && p.z > 0 && p.x < 4 && p.y < 4 && p.z < 4; }};
+  std::vector<Mesh>& out = split.cells;
+  switch (simplices ? 4 + rng.below(2) : rng.below(6)) {
+    case 0: {  // a box split in two across one axis
+      const int a = int(rng.below(3));
+      Point3 mid_lo{0, 0, 0}, mid_hi{4, 4, 4};
+      double* lo_axis[3] = {&mid_lo.x, &mid_lo.y, &mid_lo.z};
+      double* hi_axis[3] = {&mid_hi.x, &mid_hi.y, &mid_hi.z};
+      *hi_axis[a] = 2;
+      out.push_back(box({0, 0, 0}, mid_hi));
+      *lo_axis[a] = 2;
+      out.push_back(box(mid_lo, {4, 4, 4}));
+      break;
+    }
+    case 1:  // four boxes around the line x = y = 2
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) out.push_back(box({2.0 * i, 2.0 * j, 0}, {2.0 * i + 2, 2.0 * j + 2, 4}));
+      break;
+    case 2:  // eight boxes around the point (2, 2, 2)
+      for (int i = 0; i < 8; ++i)
+        out.push_back(box({2.0 * (i & 1), 2.0 * (i >> 1 & 1), 2.0 * (i >> 2)},
+                          {2.0 * (i & 1) + 2, 2.0 * (i >> 1 & 1) + 2, 2.0 * (i >> 2) + 2}));
+      break;
+    case 3:  // a cube split into two prisms by the plane x = y
+      out.push_back(tall_prism({0, 0, 0}, {4, 0, 0}, {4, 4, 0}));
+      out.push_back(tall_prism({0, 0, 0}, {4, 4, 0}, {0, 4, 0}));
+      break;
+    case 4:  // a tetrahedron split by the plane through an edge and the opposite edge's midpoint
+      out.push_back(simplex({0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 2, 2}));
+      out.push_back(simplex({0, 0, 0}, {4, 0, 0}, {0, 2, 2}, {0, 0, 4}));
+      split.interior = [](Point3 p) { return p.x > 0 && p.y > 0 && p.z > 0 && p.x + p.y + p.z < 4; };
+      break;
+    default:  // an octahedron in its eight octants
+      for (int i = 0; i < 8; ++i) {
+        const double sx = i & 1 ? -4 : 4, sy = i & 2 ? -4 : 4, sz = i & 4 ? -4 : 4;
+        out.push_back(simplex({0, 0, 0}, {sx, 0, 0}, {0, sy, 0}, {0, 0, sz}));
+      }
+      split.interior = [](Point3 p) { return std::fabs(p.x) + std::fabs(p.y) + std::fabs(p.z) < 4; };
+  }
+  return split;
+}
+
+/// A point on a face two cells share (on the face, an edge or a vertex of
+/// it) inside the split solid, or inside cell 0. Grid coordinates: the sums
+/// and the tests are exact.
+Point3 shared_point(Rng& rng, const Split& split, CaseClasses& classes) {
+  const std::vector<Mesh>& cells = split.cells;
+  std::vector<std::array<Point3, 3>> shared;
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    for (const Face& f : cells[k].faces)
+      for (std::size_t j = k + 1; j < cells.size(); ++j)
+        for (const Face& g : cells[j].faces) {
+          const Point3 a = cells[k].v[f[0]], b = cells[k].v[f[1]], c = cells[k].v[f[2]];
+          const Point3 x = cells[j].v[g[0]], y = cells[j].v[g[1]], z = cells[j].v[g[2]];
+          if ((a == x && b == z && c == y) || (a == y && b == x && c == z) || (a == z && b == y && c == x))
+            shared.push_back({a, b, c});
+        }
+  const std::uint64_t pick = rng.below(5);
+  for (int tries = 0; tries < 16 && !shared.empty() && pick < 4; ++tries) {
+    const auto& [a, b, c] = shared[rng.below(shared.size())];
+    const int k = int(rng.below(3));  // which corner, edge or point of the face
+    const Point3 corner[3] = {a, b, c}, p = corner[k], q = corner[(k + 1) % 3], r = corner[(k + 2) % 3];
+    const Point3 at = pick == 0 ? p : pick == 1 ? 0.5 * (p + q) : 0.25 * (2.0 * p + q + r);
+    if (!split.interior(at)) continue;  // on the solid's own surface: one cell alone has it
+    add(classes, pick == 0 ? CaseClass::exact_vertex : pick == 1 ? CaseClass::exact_edge : CaseClass::exact_face);
+    return at;
+  }
+  add(classes, CaseClass::generic);
+  Point3 sum{};
+  for (Point3 p : cells[0].v) sum = sum + p;
+  const double n = double(cells[0].v.size());  // rounded or not, well inside the convex cell
+  return (1 / n) * sum;
+}
+
 }  // namespace
+
+GeneratedCells kind_generators::mesh_cells(Kind kind, Rng& rng, bool float_inputs) {
+  GeneratedCells g;
+  g.value.kind = kind;
+  const bool rotated = rng.chance(1, 4);
+  const Split split = make_cells(rng, rotated);
+  const std::vector<Mesh>& cells = split.cells;
+  Point3 q = shared_point(rng, split, g.classes);
+  std::vector<Polygon3> placed(cells.size());
+  if (rotated) {  // rounded: every copy of a vertex rounds alike (not a ray's transformed mesh)
+    const Rotation r = make_rotation(rng);
+    auto place = [&](Point3 p) {
+      Point3 out = r(p);
+      if (float_inputs) out = {double(float(out.x)), double(float(out.y)), double(float(out.z))};
+      return out;
+    };
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      for (Point3 p : cells[k].v) placed[k].push_back(place(p));
+    q = place(q);
+    add(g.classes, CaseClass::rotation_angle);
+    if (has(g.classes, CaseClass::exact_edge) || has(g.classes, CaseClass::exact_face))  // rounded off it
+      g.classes = (g.classes & ~(std::uint64_t(CaseClass::exact_edge) | std::uint64_t(CaseClass::exact_face))) |
+                  std::uint64_t(CaseClass::near_hit);
+  } else {
+    CaseClasses ignored = 0;
+    IntegerMap f = make_integer_map(rng, ignored);
+    while (f.mirrored) f = make_integer_map(rng, ignored);  // mirrored cells face inward: keep them outward
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      for (Point3 p : cells[k].v) placed[k].push_back(f(p));
+    q = f(q);
+  }
+  if (rng.chance(1, 3)) {
+    double* axis[3] = {&q.x, &q.y, &q.z};
+    const std::uint64_t a = rng.below(3);
+    *axis[a] = gen::nudge(rng, *axis[a], float_inputs);
+    g.classes &= ~(std::uint64_t(CaseClass::exact_vertex) | std::uint64_t(CaseClass::exact_edge) |
+                   std::uint64_t(CaseClass::exact_face));
+    add(g.classes, CaseClass::near_hit);
+  }
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    Case& cell = g.value.cells.emplace_back();
+    cell.kind = kind;
+    cell.polygon3 = std::move(placed[k]);
+    cell.faces = cells[k].faces;
+  }
+  g.value.query3 = q;
+  return g;
+}
 
 void kind_generators::polyhedron(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
   polyhedron_case(kind, rng, opt, g);

@@ -55,6 +55,7 @@ const KindModule& affine_module() {
       .near_location = &kind_buckets::near_spatial_query,
       .traits = &kind_buckets::none,
       .in_domain = &kind_domains::spatial,
+      .cells_premise = nullptr,
       .coordinate_slots = &kind_passes::affine_slots,
       .erase_vertices = &kind_passes::erase_polygon3,
       .answer_json = &kind_reports::lambda_answer_json,

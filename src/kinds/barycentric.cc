@@ -55,6 +55,7 @@ const KindModule& barycentric_module() {
       .near_location = &kind_buckets::near_planar_query,
       .traits = &kind_buckets::planar,
       .in_domain = &kind_domains::planar,
+      .cells_premise = nullptr,
       .coordinate_slots = &kind_passes::planar_slots,
       .erase_vertices = &kind_passes::erase_polygon2,
       .answer_json = &kind_reports::lambda_answer_json,

@@ -124,6 +124,11 @@ struct KindModule {
   std::uint32_t (*traits)(const Case& c, const Truth& t);
   /// Whether the case (not everything is declared) lies in a plugin's declared domain.
   bool (*in_domain)(const Domain& d, const Case& c);
+  /// The layout's part of a cells case's premise (check/cells.h), given its
+  /// cells' truths: `sharing` of them have the point on their boundary and
+  /// `covering` inside; sets *shared for a point shared by several cells
+  /// (nullptr for a kind without a cells check).
+  bool (*cells_premise)(const Case& c, const std::vector<Truth>& cells, int sharing, int covering, bool* shared);
 
   // minimize/: where the case's own coordinates are (appended to k, not a
   // cells case's cells'), and the erasing of vertices [start, start + chunk)

@@ -29,7 +29,7 @@ const KindRow kRows[] = {
   {Kind::ray_polygon,             "ray-polygon",             5, hit,         3, polygon,  false, true,  false, watertight, Kind::ray_polygon,             Kind::ray_polygon,             "ray"},
   {Kind::barycentric,             "barycentric",             6, barycentric, 2, triangle, true,  false, false, none,       Kind::barycentric,             Kind::barycentric,             "barycentric"},
   {Kind::affine_barycentric,      "affine-barycentric",      7, barycentric, 3, triangle, true,  false, true,  none,       Kind::affine_barycentric,      Kind::barycentric,             "affine"},
-  {Kind::point_in_polyhedron,     "point-in-polyhedron",    80, side,        3, mesh,     false, true,  false, none,       Kind::point_in_polyhedron,     Kind::point_in_polyhedron,     "polyhedron"},
+  {Kind::point_in_polyhedron,     "point-in-polyhedron",    80, side,        3, mesh,     false, true,  false, partition,       Kind::point_in_polyhedron,     Kind::point_in_polyhedron,     "polyhedron"},
 };
 // clang-format on
 

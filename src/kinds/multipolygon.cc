@@ -55,6 +55,7 @@ const KindModule& multipolygon_module() {
       .near_location = &kind_buckets::near_planar_query,
       .traits = &kind_buckets::planar,
       .in_domain = &kind_domains::rings,
+      .cells_premise = &kind_cells::surface,
       .coordinate_slots = &kind_passes::planar_slots,
       .erase_vertices = &kind_passes::erase_in_ring,
       .answer_json = &kind_reports::side_answer_json,

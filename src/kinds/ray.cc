@@ -55,6 +55,7 @@ const KindModule& ray_module() {
       .near_location = &kind_buckets::near_hit_point,
       .traits = &kind_buckets::ray,
       .in_domain = &kind_domains::spatial,
+      .cells_premise = &kind_cells::surface,
       .coordinate_slots = &kind_passes::ray_slots,
       .erase_vertices = &kind_passes::erase_polygon3,
       .answer_json = &kind_reports::hit_answer_json,

@@ -23,6 +23,31 @@ Case split_square(Point2 q) {
   return c;
 }
 
+/// A tetrahedron as a mesh cell, its faces turned outward.
+Case tetra_cell(Point3 a, Point3 b, Point3 c, Point3 d) {
+  Case cell;
+  cell.kind = Kind::point_in_polyhedron;
+  cell.polygon3 = {a, b, c, d};
+  cell.faces = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
+  for (Face& f : cell.faces) {
+    const unsigned other = 6 - f[0] - f[1] - f[2];  // the vertex not on the face
+    const Point3 n = cross(cell.polygon3[f[1]] - cell.polygon3[f[0]], cell.polygon3[f[2]] - cell.polygon3[f[0]]);
+    if (dot(n, cell.polygon3[other] - cell.polygon3[f[0]]) > 0) std::swap(f[1], f[2]);
+  }
+  return cell;
+}
+
+/// The tetrahedron (0,0,0), (4,0,0), (0,4,0), (0,0,4) split by the plane
+/// through its edge on the x axis and the point (0, 2, 2), and a query.
+Case split_tetra(Point3 q) {
+  Case c;
+  c.kind = Kind::point_in_polyhedron;
+  c.cells = {tetra_cell({0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 2, 2}),
+             tetra_cell({0, 0, 0}, {4, 0, 0}, {0, 2, 2}, {0, 0, 4})};
+  c.query3 = q;
+  return c;
+}
+
 Mismatches judge(PointTestFn fn, Policy policy, const Case& c) {
   const Impl impl = [&] {
     Impl i = make_impl("cells", {Kind::point_in_polygon}, policy);
@@ -81,6 +106,27 @@ BOOST_AUTO_TEST_CASE(the_premise_needs_the_unions_interior_and_one_turn) {
   BOOST_TEST(int(cells_truth(folded, CellsOracles::both).premise) == int(Premise::fails));
 }
 
+BOOST_AUTO_TEST_CASE(solids_premise) {
+  // On the shared face, inside the tetrahedron: shared by both cells
+  const CellsTruth on_face = cells_truth(split_tetra({1, 1, 1}), CellsOracles::both);
+  BOOST_TEST(int(on_face.premise) == int(Premise::holds));
+  BOOST_TEST(on_face.shared);
+  // Inside one cell only
+  const CellsTruth inside = cells_truth(split_tetra({1, 0.5, 1}), CellsOracles::both);
+  BOOST_TEST(int(inside.premise) == int(Premise::holds));
+  BOOST_TEST(!inside.shared);
+  // The shared face's vertex (0, 2, 2) is on the tetrahedron's own surface: one solid alone
+  BOOST_TEST(int(cells_truth(split_tetra({0, 2, 2}), CellsOracles::both).premise) == int(Premise::fails));
+  // Two cells that overlap (the second the whole tetrahedron) are no partition
+  Case overlap = split_tetra({1, 1, 1});
+  overlap.cells[1] = tetra_cell({0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 0, 4});
+  BOOST_TEST(int(cells_truth(overlap, CellsOracles::both).premise) == int(Premise::fails));
+  // A cell turned inward is not a solid's
+  Case inward = split_tetra({1, 1, 1});
+  for (Face& f : inward.cells[0].faces) std::swap(f[1], f[2]);
+  BOOST_TEST(int(cells_truth(inward, CellsOracles::both).premise) == int(Premise::fails));
+}
+
 BOOST_AUTO_TEST_CASE(generated_cells_cases_hold_their_premise_and_round_trip) {
   for (Kind k : all_kinds()) {
     if (!has_cells_checks(k)) continue;
@@ -92,8 +138,9 @@ BOOST_AUTO_TEST_CASE(generated_cells_cases_hold_their_premise_and_round_trip) {
       const CellsTruth t = cells_truth(g.value, CellsOracles::both);
       BOOST_TEST(int(t.premise) != int(Premise::oracles_disagree));
       holds += t.premise == Premise::holds;
-      // Exact queries are shared (a nudge along an edge may stay on it)
-      if (t.premise == Premise::holds && !has(g.classes, CaseClass::near_hit)) BOOST_TEST(t.shared);
+      // Exact queries are shared (a nudge along an edge may stay on it); a generic one is inside one cell
+      if (t.premise == Premise::holds && !has(g.classes, CaseClass::near_hit))
+        BOOST_TEST(t.shared != has(g.classes, CaseClass::generic));
       Case back;
       std::string err;
       BOOST_TEST_REQUIRE(case_from_json(case_to_json(g.value), &back, &err), err);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # point-in-polyhedron on plugins (tests/plugins/mesh.c), end to end: exact
-# controls in double and float have no finding; a planted bug's bucket names
+# controls in double and float have no finding; a half-open one breaks no
+# partition, and a closed one declared half-open does; a planted bug's bucket names
 # its trigger; a nondeterministic answer is found by asking again; the
 # corpus records a finding and replays it; eval and show take a mesh case;
 # a mesh that is not closed is refused with its field named.
@@ -16,8 +17,8 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 print(sum(x["mismatches"] for x in r["results"] if x["impl"].startswith("plugin:")))' "$1"; }
 
-# 1. Exact controls: every finding would be a false report
-for entry in exact-mesh exact-mesh-f32; do
+# 1. Exact controls: every finding would be a false report (the half-open one is judged on partitions too)
+for entry in exact-mesh exact-mesh-f32 exact-mesh-half-open; do
   expect "$entry has no finding" 0 "plugin:$entry +point-in-polyhedron" -- "$PA" audit --plugin "$LIB:$entry" \
     --cases 6000 --report "$entry.json"
   expect "$entry: 0 mismatches in the report" 0 '^0$' -- findings "$entry.json"
@@ -31,6 +32,15 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 res = [x for x in r["results"] if x["impl"].startswith("plugin:")][0]
 print(res["buckets"][0]["label"])' planted.json
+
+# The partition check: solids sharing a face, a point on it claimed by both under half-open
+expect "closed-declared-half-open breaks the partition" 1 'mismatch: partition plugin:closed-declared-half-open g2:[0-9]+:[0-9]+:point-in-polyhedron(:float)?:cells' \
+  -- "$PA" audit --plugin "$LIB:closed-declared-half-open" --cases 6000 --report partition.json
+expect "... and only it" 0 '^partition$' -- python3 -c '
+import json, sys
+r = json.load(open(sys.argv[1]))
+res = [x for x in r["results"] if x["impl"].startswith("plugin:")][0]
+print(" ".join(k for k, v in res["by_class"].items() if v))' partition.json
 
 # 3. Determinism: asked again, the answer changed (the repeat rewrite), where any answer would do
 expect "alternating answers on the surface are inconsistent under repeat" 1 \

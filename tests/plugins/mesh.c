@@ -5,6 +5,10 @@
  *  - planted-mirrored: the exact answer, inverted on a mesh whose signed
  *    volume is negative (a sign convention flipped): its bucket must name
  *    the trait "clockwise";
+ *  - exact-mesh-half-open: exact under half-open (the rule below, on the
+ *    surface too): the partition check has nothing to report on it;
+ *  - closed-declared-half-open: inside on the surface, declaring half-open:
+ *    the partition check must show it;
  *  - alternates-on-surface: the exact answer off the surface; on it, under
  *    policy any (where every answer is allowed), inside and outside in turn
  *    from call to call, as a test that retries with a random ray does: only
@@ -75,9 +79,14 @@ static int perturbed_side(const double* u, const double* v, const double* q) {
   return 0;
 }
 
-static int exact_answer(const double* xyz, const unsigned* tri, size_t m, const double* q) {
+static int on_surface(const double* xyz, const unsigned* tri, size_t m, const double* q) {
   for (size_t f = 0; f < m; ++f)
-    if (on_triangle(&xyz[3 * tri[3 * f]], &xyz[3 * tri[3 * f + 1]], &xyz[3 * tri[3 * f + 2]], q)) return 2;
+    if (on_triangle(&xyz[3 * tri[3 * f]], &xyz[3 * tri[3 * f + 1]], &xyz[3 * tri[3 * f + 2]], q)) return 1;
+  return 0;
+}
+
+/* The half-open rule: the winding number at q moved by (d, e, e^2), exactly. */
+static long half_open_winding(const double* xyz, const unsigned* tri, size_t m, const double* q) {
   long w = 0;
   for (size_t f = 0; f < m; ++f) {
     const double *a = &xyz[3 * tri[3 * f]], *b = &xyz[3 * tri[3 * f + 1]], *c = &xyz[3 * tri[3 * f + 2]];
@@ -86,7 +95,26 @@ static int exact_answer(const double* xyz, const unsigned* tri, size_t m, const 
     const int offset = orient3(a, b, c, q);
     if (offset != 0 && (offset > 0) != (s > 0)) w += s;
   }
-  return w != 0;
+  return w;
+}
+
+static int exact_answer(const double* xyz, const unsigned* tri, size_t m, const double* q) {
+  return on_surface(xyz, tri, m, q) ? 2 : half_open_winding(xyz, tri, m, q) != 0;
+}
+
+int exact_mesh_half_open(const double* xyz, size_t n, const unsigned* tri, size_t m, double qx, double qy,
+                         double qz) {
+  (void)n;
+  const double q[3] = {qx, qy, qz};
+  return half_open_winding(xyz, tri, m, q) != 0;
+}
+
+/* Closed on the surface (inside there) while it declares half-open: every cell sharing a point claims it. */
+int closed_declared_half_open(const double* xyz, size_t n, const unsigned* tri, size_t m, double qx, double qy,
+                              double qz) {
+  (void)n;
+  const double q[3] = {qx, qy, qz};
+  return on_surface(xyz, tri, m, q) || half_open_winding(xyz, tri, m, q) != 0;
 }
 
 int exact_mesh(const double* xyz, size_t n, const unsigned* tri, size_t m, double qx, double qy, double qz) {
@@ -135,4 +163,6 @@ const struct polyaudit_info polyaudit_plugins[] = {
     MESH_ENTRY(exact_mesh_f32, "exact-mesh-f32", "float", "reports-boundary"),
     MESH_ENTRY(planted_mirrored, "planted-mirrored", "double", "reports-boundary"),
     MESH_ENTRY(alternates_on_surface, "alternates-on-surface", "double", "any"),
+    MESH_ENTRY(exact_mesh_half_open, "exact-mesh-half-open", "double", "half-open"),
+    MESH_ENTRY(closed_declared_half_open, "closed-declared-half-open", "double", "half-open"),
     {.name = 0}};
