@@ -25,6 +25,14 @@ int disagreements(Kind kind, std::uint64_t count, bool float_inputs) {
   return bad;
 }
 
+/// The same on `count` cases of the uniform baseline.
+int uniform_disagreements(Kind kind, std::uint64_t count) {
+  int bad = 0;
+  for (std::uint64_t i = 0; i < count; ++i)
+    bad += !oracles_difference(generate(kind, 7, i, GenOptions{false, true}).value).empty();
+  return bad;
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(oracle)
@@ -46,12 +54,7 @@ BOOST_AUTO_TEST_CASE(agree_on_meshes) {
   const std::uint64_t n = env ? std::strtoull(env, nullptr, 10) : 20000;
   BOOST_TEST(disagreements(Kind::point_in_polyhedron, n, false) == 0);
   BOOST_TEST(disagreements(Kind::point_in_polyhedron, 5000, true) == 0);
-  int bad = 0;
-  for (std::uint64_t i = 0; i < 5000; ++i) {
-    const Generated g = generate(Kind::point_in_polyhedron, 7, i, GenOptions{false, true});
-    bad += !oracles_difference(g.value).empty();
-  }
-  BOOST_TEST(bad == 0);
+  BOOST_TEST(uniform_disagreements(Kind::point_in_polyhedron, 5000) == 0);
 }
 
 // Multipolygons (holes touching the outer ring, shared and collinear edges,
@@ -59,12 +62,7 @@ BOOST_AUTO_TEST_CASE(agree_on_meshes) {
 // 50 000 more, and the uniform baseline's random rings.
 BOOST_AUTO_TEST_CASE(agree_on_multipolygons) {
   BOOST_TEST(disagreements(Kind::point_in_multipolygon, 50000, false) == 0);
-  int bad = 0;
-  for (std::uint64_t i = 0; i < 5000; ++i) {
-    const Generated g = generate(Kind::point_in_multipolygon, 7, i, GenOptions{false, true});
-    bad += !oracles_difference(g.value).empty();
-  }
-  BOOST_TEST(bad == 0);
+  BOOST_TEST(uniform_disagreements(Kind::point_in_multipolygon, 5000) == 0);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -102,8 +102,7 @@ static int exact_answer(const double* xyz, const unsigned* tri, size_t m, const 
   return on_surface(xyz, tri, m, q) ? 2 : half_open_winding(xyz, tri, m, q) != 0;
 }
 
-int exact_mesh_half_open(const double* xyz, size_t n, const unsigned* tri, size_t m, double qx, double qy,
-                         double qz) {
+int exact_mesh_half_open(const double* xyz, size_t n, const unsigned* tri, size_t m, double qx, double qy, double qz) {
   (void)n;
   const double q[3] = {qx, qy, qz};
   return half_open_winding(xyz, tri, m, q) != 0;
