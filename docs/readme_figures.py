@@ -24,6 +24,10 @@ ROWS = [
     ("woop-watertight/double/fma", "ray-triangle"),
     ("barycentric-cramer/double", "barycentric"),
     ("affine+barycentric-3d/double", "affine-barycentric"),
+    ("mesh-crossing-parity/double", "point-in-polyhedron"),
+    ("mesh-crossing-signed/double", "point-in-polyhedron"),
+    ("mesh-solid-angle/double", "point-in-polyhedron"),
+    ("mesh-generalized-winding/double", "point-in-polyhedron"),
 ]
 CLASSES = ["misclassified", "false-boundary", "boundary-policy", "partition", "watertight", "inconsistent",
            "affine-flip", "barycentric-error", "invalid-answer", "t-error"]

@@ -72,6 +72,7 @@ const std::pair<Kind, const char*> kSubjects[] = {
     {Kind::ray_polygon, "ray-plane+crossing-parity/double"},
     {Kind::barycentric, "barycentric-cramer/double"},
     {Kind::affine_barycentric, "affine+barycentric-3d/double"},
+    {Kind::point_in_polyhedron, "mesh-crossing-signed/double"},
 };
 constexpr std::size_t kPregenerated = 4096;
 
