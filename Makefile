@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 PKGS  := cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libboost-test-dev \
          libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev python3 python3-jsonschema python3-yaml \
-         chromium-headless-shell
+         chromium-headless-shell libembree-dev
 # CI builds set WERROR=ON: every warning is an error.
 WERROR ?= OFF
 SUDO  := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -62,10 +62,10 @@ test-asan: deps
 # Runs the Boost.Test suite of build $(1) with environment $(2): the oracle
 # suite beside the others, one core each. Under the sanitizers and gcov the
 # lazy-against-full agreement test runs 40 000 cases per kind instead of 10^6,
-# and the meshes' oracle agreement 4 000 double cases instead of 20 000 (ten
+# and the meshes' oracle agreement 10 000 double cases instead of 50 000 (ten
 # times slower; `make test` runs the full counts).
 define run_suite_in_two
-	@$(2) POLYAUDIT_AGREEMENT_CASES=40000 POLYAUDIT_MESH_AGREEMENT_CASES=4000 $(1)/tests/polyaudit_tests --run_test=oracle > $(1)/oracle.log 2>&1 & oracle=$$!; \
+	@$(2) POLYAUDIT_AGREEMENT_CASES=40000 POLYAUDIT_MESH_AGREEMENT_CASES=10000 $(1)/tests/polyaudit_tests --run_test=oracle > $(1)/oracle.log 2>&1 & oracle=$$!; \
 	$(2) POLYAUDIT_AGREEMENT_CASES=40000 $(1)/tests/polyaudit_tests --run_test='!oracle' > $(1)/others.log 2>&1; others=$$?; \
 	wait $$oracle; oracle=$$?; cat $(1)/others.log $(1)/oracle.log; \
 	echo "$(1): oracle suite exit $$oracle, the other suites exit $$others"; [ $$oracle -eq 0 ] && [ $$others -eq 0 ]

@@ -104,6 +104,10 @@ add_test(NAME token COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/token_test.sh $<TARG
          $<TARGET_FILE:test_exact>)
 add_test(NAME mesh_plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_plugin_test.sh $<TARGET_FILE:polyaudit>
          $<TARGET_FILE:test_mesh>)
+if(TARGET example_embree_ray)
+  add_test(NAME embree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/embree_test.sh $<TARGET_FILE:polyaudit>
+           $<TARGET_FILE:example_embree_ray>)
+endif()
 add_test(NAME hostile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_test.sh $<TARGET_FILE:polyaudit>)
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py)
 add_test(NAME schemas COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.sh $<TARGET_FILE:polyaudit>

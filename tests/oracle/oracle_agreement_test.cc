@@ -46,12 +46,12 @@ BOOST_AUTO_TEST_CASE(agree_on_generated_cases) {
 }
 
 // Meshes: the GMP oracle counts along rays of its own, the CGAL one along +x
-// with its tie rule, so the winding number is found two ways. 20 000 double
+// with its tie rule, so the winding number is found two ways. 50 000 double
 // cases, 5 000 float, 5 000 uniform by default; POLYAUDIT_MESH_AGREEMENT_CASES
 // sets the double count (the closing note's 10^6 run).
 BOOST_AUTO_TEST_CASE(agree_on_meshes) {
   const char* env = std::getenv("POLYAUDIT_MESH_AGREEMENT_CASES");
-  const std::uint64_t n = env ? std::strtoull(env, nullptr, 10) : 20000;
+  const std::uint64_t n = env ? std::strtoull(env, nullptr, 10) : 50000;
   BOOST_TEST(disagreements(Kind::point_in_polyhedron, n, false) == 0);
   BOOST_TEST(disagreements(Kind::point_in_polyhedron, 5000, true) == 0);
   BOOST_TEST(uniform_disagreements(Kind::point_in_polyhedron, 5000) == 0);
