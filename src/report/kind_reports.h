@@ -26,6 +26,7 @@ struct PlaneView {
   bool projected = false;               ///< poly is a 3D polygon dropped along axis
   bool ray_origins = false;             ///< the inset's dots are rays whose origins moved (no edges drawn)
   std::vector<std::size_t> ring_start;  ///< a multipolygon's rings (empty: one ring)
+  std::vector<unsigned> labels;  ///< each point's vertex number (a mesh's faces repeat vertices); empty: its index
 
   /// The rings as [first, last) spans of poly.
   std::vector<std::pair<std::size_t, std::size_t>> rings() const;

@@ -71,7 +71,8 @@ std::string overview_panel(const Case& c, const PlaneView& p, const Truth& truth
   for (std::size_t i = 0; i < p.poly.size(); ++i)
     s +=
         fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="3" fill="#1f3b73"/><text x="{:.3f}" y="{:.3f}">v{}</text>)~",
-                    X(p.poly[i].x), Y(p.poly[i].y), X(p.poly[i].x) + 5, Y(p.poly[i].y) - 5, i);
+                    X(p.poly[i].x), Y(p.poly[i].y), X(p.poly[i].x) + 5, Y(p.poly[i].y) - 5,
+                    p.labels.empty() ? unsigned(i) : p.labels[i]);
   s += fmt::format(R"~(<circle cx="{:.3f}" cy="{:.3f}" r="5" fill="none" stroke="#c0392b" stroke-width="2"/>)~",
                    X(p.focus.x), Y(p.focus.y));
   s += fmt::format(R"~(<text x="20" y="20" font-size="13">{}: exact {}{}</text>)~", name(c.kind),
@@ -306,7 +307,7 @@ PlaneView mesh_view(const Case& c, const Truth& t) {
   }
   const Point2 q = drop_axis(c.query3, p.axis);
   auto add_face = [&](const Face& f) {
-    for (unsigned v : f) p.poly.push_back(drop_axis(c.polygon3[v], p.axis));
+    for (unsigned v : f) p.poly.push_back(drop_axis(c.polygon3[v], p.axis)), p.labels.push_back(v);
     p.ring_start.push_back(p.poly.size());
   };
   p.ring_start = {0};
