@@ -61,7 +61,6 @@ std::vector<Z3> as_integers(const Polygon3& vertices, Point3 q) {
   return out;
 }
 
-
 /// q on the open segment (u, v).
 bool on_open_segment(const Z3& u, const Z3& v, const Z3& q) {
   const Z3 w = sub(v, u), r = sub(q, u);
