@@ -68,7 +68,8 @@ void encode_rings(const Case& c, ByteWriter& out);
 void encode_ray(const Case& c, ByteWriter& out);
 void encode_affine(const Case& c, ByteWriter& out);
 /// A mesh: one of the generator's solids with its coordinates from the
-/// bytes, or every vertex and face given (how encode writes one).
+/// bytes, or every vertex and face given (how encode writes one: up to
+/// 4 098 vertices and 8 192 faces round-trip).
 void decode_mesh(ByteReader& in, Case& c);
 void encode_mesh(const Case& c, ByteWriter& out);
 }  // namespace kind_bytes

@@ -520,11 +520,15 @@ void kind_bytes::decode_mesh(ByteReader& in, Case& c) {
     c.faces = m.faces;
     for (Point3 p : m.v) c.polygon3.push_back(in.more() ? Point3{in.value(), in.value(), in.value()} : p);
   } else {  // every vertex and face given: a mesh that is not closed becomes the tetrahedron of its first 4
-    const std::size_t n = 4 + (in.next() | std::size_t(in.next()) << 8) % 4096;
-    const std::size_t faces = 1 + (in.next() | std::size_t(in.next()) << 8) % 8192;
+    auto two = [&in] {  // low byte first, as encode_mesh writes them
+      const std::size_t low = in.next();
+      return low | std::size_t(in.next()) << 8;
+    };
+    const std::size_t n = 3 + two() % 4096;
+    const std::size_t faces = 1 + two() % 8192;
     for (std::size_t i = 0; i < faces; ++i) {
       Face& f = c.faces.emplace_back();
-      for (unsigned& v : f) v = unsigned((in.next() | std::size_t(in.next()) << 8) % n);
+      for (unsigned& v : f) v = unsigned(two() % n);
     }
     for (std::size_t i = 0; i < n; ++i) c.polygon3.push_back({in.value(), in.value(), in.value()});
     if (!mesh_defect(c.faces, n).empty()) c.faces = tetrahedron().faces, c.polygon3.resize(4);
@@ -535,7 +539,7 @@ void kind_bytes::decode_mesh(ByteReader& in, Case& c) {
 void kind_bytes::encode_mesh(const Case& c, ByteWriter& out) {
   auto two = [&](std::size_t v) { out.byte(std::uint8_t(v & 0xff)), out.byte(std::uint8_t(v >> 8)); };
   out.byte(128);
-  two(c.polygon3.size() - 4), two(c.faces.size() - 1);
+  two(c.polygon3.size() - 3), two(c.faces.size() - 1);
   for (const Face& f : c.faces)
     for (unsigned v : f) two(v);
   for (Point3 p : c.polygon3) out.value(p.x), out.value(p.y), out.value(p.z);
