@@ -27,7 +27,7 @@ namespace {
 struct ModuleCalls {
   std::uint64_t cgal = 0, gmp = 0, quick = 0, generate = 0, trivial = 0, write = 0, read = 0, coordinates = 0;
   std::uint64_t call = 0, compare = 0, compare_quick = 0, rewrite = 0, location = 0, slots = 0, draw = 0,
-                truth_json = 0;
+                truth_json = 0, cells_premise = 0;
 };
 ModuleCalls g_calls;
 
@@ -71,6 +71,9 @@ const KindModule& counting_module() {
     };
     c.coordinate_slots = [](Case& x, CoordinateSlots& k) { ++g_calls.slots, polygon_module().coordinate_slots(x, k); };
     c.draw = [](const Case& x, const SvgOptions& o) { return ++g_calls.draw, polygon_module().draw(x, o); };
+    c.cells_premise = [](const Case& x, const std::vector<Truth>& cells, int sharing, int covering, bool* shared) {
+      return ++g_calls.cells_premise, polygon_module().cells_premise(x, cells, sharing, covering, shared);
+    };
     c.truth_json = [](const Truth& t, FillRule rule, nlohmann::json& j) {
       ++g_calls.truth_json, polygon_module().truth_json(t, rule, j);
     };
@@ -211,7 +214,8 @@ BOOST_AUTO_TEST_CASE(the_later_stages_call_the_module_too) {
   BOOST_TEST(g_calls.call - before.call >= 2000u);  // the built-in, through the module's call
   BOOST_TEST(g_calls.compare_quick - before.compare_quick > 0u);
   BOOST_TEST(g_calls.rewrite - before.rewrite > 0u);
-  BOOST_TEST(g_calls.location - before.location > 0u);  // the buckets' location class
+  BOOST_TEST(g_calls.location - before.location > 0u);            // the buckets' location class
+  BOOST_TEST(g_calls.cells_premise - before.cells_premise > 0u);  // the cells cases' premise
   const Finding* plain = nullptr;
   for (const Finding& f : findings)
     if (!is_cells_case(f.value)) plain = &f;
