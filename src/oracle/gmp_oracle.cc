@@ -138,28 +138,15 @@ Degeneracies shape_classes(const std::vector<P2<N>>& poly) {
 
 // --- kinds ----------------------------------------------------------------------
 
-/// The polygon as integers: each double is m * 2^e exactly (|m| < 2^53), so
-/// scaling all of them by 2^-min(e) gives integers in the same configuration.
+/// The polygon as integers, scaled by one power of two (exact::scaled_integer).
 std::vector<Z2> as_integers(const Polygon2& poly) {
   int low = INT_MAX;
-  auto split = [](double v, long* m) {
-    int e = 0;
-    *m = long(std::ldexp(std::frexp(v, &e), 53));
-    return e - 53;
-  };
   long m = 0;
   for (Point2 p : poly)
     for (double v : {p.x, p.y})
-      if (v != 0) low = std::min(low, split(v, &m));
+      if (v != 0) low = std::min(low, exact::mantissa_unit(v, &m));
   std::vector<Z2> out;
-  auto scaled = [&](double v) {
-    if (v == 0) return mpz_class(0);
-    const int e = split(v, &m);
-    mpz_class z(m);
-    mpz_mul_2exp(z.get_mpz_t(), z.get_mpz_t(), mp_bitcnt_t(e - low));
-    return z;
-  };
-  for (Point2 p : poly) out.push_back({scaled(p.x), scaled(p.y)});
+  for (Point2 p : poly) out.push_back({exact::scaled_integer(p.x, low), exact::scaled_integer(p.y, low)});
   return out;
 }
 

@@ -16,6 +16,7 @@
 #include <gmpxx.h>
 
 #include "oracle/kind_truths.h"
+#include "oracle/rational.h"
 
 namespace polyaudit {
 namespace {
@@ -30,34 +31,22 @@ Z3 cross(const Z3& a, const Z3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - 
 mpz_class dot(const Z3& a, const Z3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 bool is_zero(const Z3& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0; }
 
-/// Each double is m * 2^e exactly (|m| < 2^53): the binary exponent of its
-/// last mantissa unit, and m.
-int split(double v, long* m) {
-  int e = 0;
-  *m = long(std::ldexp(std::frexp(v, &e), 53));
-  return e - 53;
-}
-
 /// The vertices and the query, all scaled by 2^-(the lowest unit) into integers.
 std::vector<Z3> as_integers(const Polygon3& vertices, Point3 q) {
   int low = INT_MAX;
   long m = 0;
   for (Point3 p : vertices)
     for (double v : {p.x, p.y, p.z})
-      if (v != 0) low = std::min(low, split(v, &m));
+      if (v != 0) low = std::min(low, exact::mantissa_unit(v, &m));
   for (double v : {q.x, q.y, q.z})
-    if (v != 0) low = std::min(low, split(v, &m));
-  auto scaled = [&](double v) {
-    if (v == 0) return mpz_class(0);
-    const int e = split(v, &m);
-    mpz_class z(m);
-    mpz_mul_2exp(z.get_mpz_t(), z.get_mpz_t(), mp_bitcnt_t(e - low));
-    return z;
+    if (v != 0) low = std::min(low, exact::mantissa_unit(v, &m));
+  auto z3 = [low](Point3 p) {
+    return Z3{exact::scaled_integer(p.x, low), exact::scaled_integer(p.y, low), exact::scaled_integer(p.z, low)};
   };
   std::vector<Z3> out;
   out.reserve(vertices.size() + 1);
-  for (Point3 p : vertices) out.push_back({scaled(p.x), scaled(p.y), scaled(p.z)});
-  out.push_back({scaled(q.x), scaled(q.y), scaled(q.z)});
+  for (Point3 p : vertices) out.push_back(z3(p));
+  out.push_back(z3(q));
   return out;
 }
 

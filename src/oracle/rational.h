@@ -3,6 +3,8 @@
 // stages that construct outside CGAL: the GMP oracle, the cells premise and
 // the SVG pictures.
 // Nothing rounds; predicates are signs of these exact expressions.
+#include <cmath>
+
 #include <gmpxx.h>
 
 #include "geom/types.h"
@@ -42,6 +44,24 @@ inline mpq_class line_y_at(const Q2& a, const Q2& b, const mpq_class& x) {
 /// Where v lies from lo (0) to hi (1), lo < hi, rounded to a double only at the end.
 inline double fraction(const mpq_class& lo, const mpq_class& hi, const mpq_class& v) {
   return mpq_class((v - lo) / (hi - lo)).get_d();
+}
+
+/// A double is m * 2^e exactly (|m| < 2^53): *m, and the exponent e of its
+/// last mantissa unit. Scaling every input by 2^-min(e) (scaled_integer)
+/// gives integers in the same configuration, whose products need no gcd.
+inline int mantissa_unit(double v, long* m) {
+  int e = 0;
+  *m = long(std::ldexp(std::frexp(v, &e), 53));
+  return e - 53;
+}
+/// v * 2^-low as an integer, low <= mantissa_unit(v) (0 stays 0).
+inline mpz_class scaled_integer(double v, int low) {
+  if (v == 0) return 0;
+  long m = 0;
+  const int e = mantissa_unit(v, &m);
+  mpz_class z(m);
+  mpz_mul_2exp(z.get_mpz_t(), z.get_mpz_t(), mp_bitcnt_t(e - low));
+  return z;
 }
 
 }  // namespace polyaudit::exact
