@@ -519,7 +519,8 @@ void kind_bytes::decode_mesh(ByteReader& in, Case& c) {
     const Mesh m = make_mesh(shape);
     c.faces = m.faces;
     for (Point3 p : m.v) c.polygon3.push_back(in.more() ? Point3{in.value(), in.value(), in.value()} : p);
-  } else {              // every vertex and face given: a mesh that is not closed becomes the tetrahedron of its first 4
+  } else {
+    // Every vertex and face given: a mesh that is not closed becomes the tetrahedron of its first 4
     auto two = [&in] {  // low byte first, as encode_mesh writes them
       const std::size_t low = in.next();
       return low | std::size_t(in.next()) << 8;
