@@ -256,7 +256,7 @@ void polyhedron_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
     auto place = [&](Point3 p) {
       const Point3 q = r(p);
       Point3 out{std::ldexp(q.x, e), std::ldexp(q.y, e), std::ldexp(q.z, e)};
-      if (opt.float_inputs) out = {double(float(out.x)), double(float(out.y)), double(float(out.z))};
+      if (opt.float_inputs) out = {gen::float_rounded(out.x), gen::float_rounded(out.y), gen::float_rounded(out.z)};
       return out;
     };
     for (Point3 p : mesh.v) c.polygon3.push_back(place(p));
@@ -452,7 +452,7 @@ GeneratedCells kind_generators::mesh_cells(Kind kind, Rng& rng, bool float_input
     const Rotation r = make_rotation(rng);
     auto place = [&](Point3 p) {
       Point3 out = r(p);
-      if (float_inputs) out = {double(float(out.x)), double(float(out.y)), double(float(out.z))};
+      if (float_inputs) out = {gen::float_rounded(out.x), gen::float_rounded(out.y), gen::float_rounded(out.z)};
       return out;
     };
     for (std::size_t k = 0; k < cells.size(); ++k)
@@ -497,7 +497,7 @@ void kind_generators::uniform_polyhedron(Rng& rng, bool float_inputs, Case& c) {
   const Rotation r = make_rotation(rng);
   auto on_grid = [&](double v) {  // 2^-16: every coordinate a float too
     const double g = std::ldexp(std::round(std::ldexp(v, 16)), -16);
-    return float_inputs ? double(float(g)) : g;
+    return float_inputs ? gen::float_rounded(g) : g;
   };
   Point3 lo{1e300, 1e300, 1e300}, hi = -1.0 * lo;
   for (Point3 p : mesh.v) {

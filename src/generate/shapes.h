@@ -98,6 +98,15 @@ Point3 random_direction(Rng& rng, Point3 n);
 /// translations, singular maps), rounded in double; *classes gets the families.
 Affine3 make_transform(Rng& rng, bool float_inputs, CaseClasses& classes);
 
+/// v rounded to float, through a volatile: GCC 12.2's SLP vectorizer drops
+/// the rounding of double(float(x)) done on two coordinates side by side, at
+/// -O2 and -O3 (the coordinates stay doubles, and the case changes with the
+/// build type).
+inline double float_rounded(double v) {
+  const volatile float f = float(v);
+  return f;
+}
+
 /// Tags a generated case's magnitude classes from its final coordinates,
 /// after turning some zeros into -0.0 (signed_zero).
 void finish(Rng& rng, Generated& g, bool float_inputs);
