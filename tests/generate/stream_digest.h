@@ -28,10 +28,10 @@ inline std::uint64_t digest(Kind kind) {
 
 inline const std::map<std::string, std::uint64_t>& pinned_stream_digests() {
   static const std::map<std::string, std::uint64_t> pinned = {
-      {"point-in-polygon", 0x6565544025e1db2eull},    {"point-in-convex-polygon", 0x9f05eef7c210b86eull},
-      {"point-in-triangle", 0xc75882fec85f0218ull},   {"point-in-multipolygon", 0xecf3e4c688c49d18ull},
-      {"ray-triangle", 0x42e35c25783ef6b3ull},        {"ray-polygon", 0x8b5553a50bc870a2ull},
-      {"barycentric", 0x63d2fd52567062b7ull},         {"affine-barycentric", 0x7552847e463b0732ull},
+      {"point-in-polygon", 0x6565544025e1db2eull},   {"point-in-convex-polygon", 0x9f05eef7c210b86eull},
+      {"point-in-triangle", 0xc75882fec85f0218ull},  {"point-in-multipolygon", 0xecf3e4c688c49d18ull},
+      {"ray-triangle", 0x42e35c25783ef6b3ull},       {"ray-polygon", 0x8b5553a50bc870a2ull},
+      {"barycentric", 0x63d2fd52567062b7ull},        {"affine-barycentric", 0x7552847e463b0732ull},
       {"point-in-polyhedron", 0x61d3bb3eea5fb83ull},
   };
   return pinned;
