@@ -27,6 +27,14 @@ void rotate_reverse(std::vector<P>& poly, Rewrite r, std::uint64_t salt) {
     std::rotate(poly.begin(), poly.begin() + 1 + salt % (poly.size() - 1), poly.end());
 }
 
+/// A 3D point, and every point of a list, scaled by 2^k; false unless exact.
+bool scale_point3(Point3& p, int k) { return scale_exact(p.x, k) && scale_exact(p.y, k) && scale_exact(p.z, k); }
+bool scale_points3(std::vector<Point3>& points, int k) {
+  for (Point3& p : points)
+    if (!scale_point3(p, k)) return false;
+  return true;
+}
+
 /// The power of two a scale rewrite multiplies by: 2^1 .. 2^8 or their inverses.
 int scale_of(std::uint64_t salt) { return int(1 + salt % 8) * (salt & 8 ? -1 : 1); }
 
@@ -82,12 +90,8 @@ bool ray(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
   *out = c;
   if (r != Rewrite::scale) return rotate_reverse(out->polygon3, r, salt), true;
   const int k = scale_of(salt);
-  bool ok = true;
-  for (Point3& p : out->polygon3) ok = ok && scale_exact(p.x, k) && scale_exact(p.y, k) && scale_exact(p.z, k);
   // the direction too, so that t is unchanged: a declared t range keeps the exact answer
-  return ok && scale_exact(out->ray.origin.x, k) && scale_exact(out->ray.origin.y, k) &&
-         scale_exact(out->ray.origin.z, k) && scale_exact(out->ray.direction.x, k) &&
-         scale_exact(out->ray.direction.y, k) && scale_exact(out->ray.direction.z, k);
+  return scale_points3(out->polygon3, k) && scale_point3(out->ray.origin, k) && scale_point3(out->ray.direction, k);
 }
 
 bool mesh(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
@@ -105,9 +109,7 @@ bool mesh(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
       return true;
     case Rewrite::scale: {
       const int k = scale_of(salt);
-      bool ok = true;
-      for (Point3& p : out->polygon3) ok = ok && scale_exact(p.x, k) && scale_exact(p.y, k) && scale_exact(p.z, k);
-      return ok && scale_exact(out->query3.x, k) && scale_exact(out->query3.y, k) && scale_exact(out->query3.z, k);
+      return scale_points3(out->polygon3, k) && scale_point3(out->query3, k);
     }
   }
   return false;

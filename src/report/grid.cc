@@ -226,8 +226,8 @@ void affine_map_case(bool near_vertex, Case& c) {
   c.transform.m = {{{0.6, -0.8, 0, 1}, {0.8, 0.6, 0, -2}, {0, 0, 1, 0}}};  // rotation by a 3-4-5 triple
 }
 
-void mesh_map_case(bool near_vertex,
-                   Case& c) {  // a skew tetrahedron (its products round); a vertex, or an edge's midpoint
+// A skew tetrahedron (its products round); at a vertex, or an edge's midpoint
+void mesh_map_case(bool near_vertex, Case& c) {
   c.polygon3 = {{0.1, 0.7, 0.3}, {2.3, 0.1, 0.2}, {0.4, 2.9, 0.6}, {0.3, 0.5, 3.1}};
   c.faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};  // outward: (b - a) x (c - a) away from the fourth vertex
   c.query3 = near_vertex ? c.polygon3[0] : 0.5 * (c.polygon3[0] + c.polygon3[1]);

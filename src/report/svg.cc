@@ -244,6 +244,13 @@ std::string cells_svg(const Case& c, const SvgOptions& opt) {
   return s + "</svg>\n";
 }
 
+/// A 3D point moved by (i, j) ulps in the two axes a view keeps.
+void step_in_view(Point3& o, const PlaneView& p, long i, long j, bool in_float) {
+  double* at[3] = {&o.x, &o.y, &o.z};
+  const int u = (p.axis + 1) % 3, w = (p.axis + 2) % 3;
+  *at[u] = step_ulps(*at[u], i, in_float), *at[w] = step_ulps(*at[w], j, in_float);
+}
+
 }  // namespace
 
 std::string case_svg(const Case& c, const SvgOptions& opt) {
@@ -325,9 +332,7 @@ PlaneView mesh_view(const Case& c, const Truth& t) {
 
 Case mesh_moved(const Case& c, const PlaneView& p, long i, long j, bool in_float) {
   Case m = c;
-  double* o[3] = {&m.query3.x, &m.query3.y, &m.query3.z};
-  const int u = (p.axis + 1) % 3, w = (p.axis + 2) % 3;
-  *o[u] = step_ulps(*o[u], i, in_float), *o[w] = step_ulps(*o[w], j, in_float);
+  step_in_view(m.query3, p, i, j, in_float);
   return m;
 }
 
@@ -339,9 +344,7 @@ Case planar_moved(const Case& c, const PlaneView&, long i, long j, bool in_float
 
 Case ray_moved(const Case& c, const PlaneView& p, long i, long j, bool in_float) {
   Case m = c;
-  double* o[3] = {&m.ray.origin.x, &m.ray.origin.y, &m.ray.origin.z};
-  const int u = (p.axis + 1) % 3, w = (p.axis + 2) % 3;
-  *o[u] = step_ulps(*o[u], i, in_float), *o[w] = step_ulps(*o[w], j, in_float);
+  step_in_view(m.ray.origin, p, i, j, in_float);
   return m;
 }
 
