@@ -38,7 +38,7 @@ ROWS = [
 ]
 CLASSES = ["misclassified", "false-boundary", "boundary-policy", "partition", "watertight", "inconsistent",
            "affine-flip", "barycentric-error", "invalid-answer", "t-error", "false-miss", "false-hit", "leak",
-           "wrong-face"]
+           "wrong-face", "self-hit", "skipped-surface"]
 
 
 def spaced(n):
@@ -63,8 +63,8 @@ def audit_block(report):
         "not a mismatch: it is not among the bucketed findings.",
         "",
         "| implementation | test | cases | buckets | misclassified | false-bnd | bnd-policy | partition | watertight | "
-        "inconsistent | affine-flip | bary-error | invalid | t-error | false-miss | false-hit | leak | wrong-face |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "inconsistent | affine-flip | bary-error | invalid | t-error | false-miss | false-hit | leak | wrong-face | self-hit | skipped |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for impl, test in ROWS:
         row = next((r for r in results if r["impl"] == impl and r["test"] == test), None)

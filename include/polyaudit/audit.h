@@ -34,6 +34,7 @@ struct AuditRequest {
   std::string scalar, policy, fill_rule, domain;
   std::optional<double> t_min, t_max;
   std::optional<bool> t_min_inclusive;
+  bool spawn_face = false;    ///< --spawn-face: a ray-mesh plugin has the spawn signature (plugin.h)
   int timeout_ms = 1000;      ///< --timeout-ms, per plugin call
   long plugin_memory_mb = 0;  ///< --plugin-memory: each plugin child's address space in MiB (0: no limit)
   /// The polyaudit executable that serves plugin calls in child processes:

@@ -1,4 +1,4 @@
-/* polyaudit's C plugin ABI, version 2: audit your own inside tests. Build a
+/* polyaudit's C plugin ABI, version 3: audit your own inside tests. Build a
  * shared library exporting a function of one of the signatures below and,
  * beside it, a descriptor that states its contract:
  *
@@ -23,7 +23,8 @@
  * exhausted memory limit is a finding, not the end of the audit.
  *
  * Stability: fields are only ever appended, and abi_version says which
- * exist. Zero or NULL in any field after `kind` means "the default". */
+ * exist (version 2 descriptors, without spawn_face, are still read). Zero or NULL in any field after `kind` means "the
+ * default". */
 #ifndef POLYAUDIT_PLUGIN_H
 #define POLYAUDIT_PLUGIN_H
 
@@ -33,7 +34,7 @@
 extern "C" {
 #endif
 
-#define POLYAUDIT_ABI_VERSION 2
+#define POLYAUDIT_ABI_VERSION 3
 
 /* Every kind: return POLYAUDIT_REFUSED for "I refuse this input" (a library
  * that throws on a polygon it considers invalid, say). A refusal is never
@@ -107,6 +108,22 @@ typedef int (*polyaudit_ray_mesh_fn)(const double* xyz, size_t n, const unsigned
 typedef int (*polyaudit_ray_mesh_f32_fn)(const float* xyz, size_t n, const unsigned* tri, size_t m,
                                          const float origin[3], const float dir[3], float* t, unsigned* face);
 
+/* ray-mesh with the spawn signature (declare spawn_face = 1): the same, and
+ * spawn_face, the face a secondary ray leaves, or -1 for a primary ray. A
+ * spawn case's origin is a point of that face as a lane rounds it (a few
+ * ulps off its plane, on either side), its direction a unit vector off the
+ * face; its nearest hit is the nearest face met exactly beyond the origin
+ * (t > 0, whatever the declared t range) other than spawn_face. Hitting
+ * spawn_face is self-hit; missing a face that lies beyond, skipped-surface.
+ * A function that is not told the face (the signature above) gets the same
+ * cases and is judged alike: it can only trade one class for the other. */
+typedef int (*polyaudit_ray_mesh_spawn_fn)(const double* xyz, size_t n, const unsigned* tri, size_t m,
+                                           const double origin[3], const double dir[3], long spawn_face, double* t,
+                                           unsigned* face);
+typedef int (*polyaudit_ray_mesh_spawn_f32_fn)(const float* xyz, size_t n, const unsigned* tri, size_t m,
+                                               const float origin[3], const float dir[3], long spawn_face, float* t,
+                                               unsigned* face);
+
 /* Any of the above, as stored in a table entry. */
 typedef void (*polyaudit_any_fn)(void);
 
@@ -141,6 +158,9 @@ struct polyaudit_info {
    *   magnitude=A..B every non-zero coordinate has A <= |x| <= B, where A and
    *                  B are numbers or powers of two written 2^E (2^-60..2^60) */
   const char* domain;
+  /* Version 3. ray-mesh: nonzero when fn has the spawn signature (above).
+   * A table's entries all have the version of its first. */
+  int spawn_face;
 };
 
 #ifdef __cplusplus

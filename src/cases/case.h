@@ -32,7 +32,10 @@ namespace polyaudit {
 ///    the triangle inside them that the ray hits;
 ///  - ray-mesh: polygon3 holds the mesh's vertices, faces its triangles (open
 ///    or closed, any index triples below the vertex count), ray the ray; the
-///    answer is the nearest hit within the implementation's t range.
+///    answer is the nearest hit within the implementation's t range. A
+///    spawn case (the spawn check) has spawn_face, the face its secondary
+///    ray leaves: its origin is a point of that face as a lane rounds it,
+///    and its answer is the nearest hit beyond the origin on another face.
 /// A cells case (a fan or mesh, for partition and watertight) has `cells`
 /// instead of a polygon: every cell around the one query or ray it shares.
 struct Case {
@@ -47,6 +50,7 @@ struct Case {
   std::vector<Face> faces;              ///< point-in-polyhedron and ray-mesh
   Box3 box;                             ///< ray-box only
   RayRange t_range{0, true};            ///< ray-box only: [min, max], both ends included
+  std::int64_t spawn_face = -1;         ///< ray-mesh only: the face a secondary ray leaves; -1: a primary ray
   /// A cells case: each cell's polygon (its query and ray are unused);
   /// cell_case() makes cell k a case of its own.
   std::vector<Case> cells;

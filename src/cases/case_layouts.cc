@@ -135,6 +135,11 @@ void write_ray(const Case& c, json& j) {
   j["ray"] = {{"origin", point(c.ray.origin)}, {"direction", point(c.ray.direction)}};
 }
 
+void write_mesh_ray(const Case& c, json& j) {
+  write_ray(c, j);
+  if (c.spawn_face >= 0) j["ray"]["spawn_face"] = c.spawn_face;
+}
+
 void write_affine(const Case& c, json& j) {
   j["query"] = point(c.query3);
   json rows = json::array();
@@ -155,18 +160,45 @@ bool read_point2(const CaseReader& r, const json& j, Case* c) {
   return q && r.point2(*q, "query", &c->query2);
 }
 
-bool read_ray(const CaseReader& r, const json& j, Case* c) {
-  const json* ray = r.member(j, "ray");
-  if (!ray) return false;
-  if (!ray->is_object()) return r.fail("ray", fmt::format("expected an object, got {}", ray->type_name()));
-  for (auto it = ray->begin(); it != ray->end(); ++it)
-    if (it.key() != "origin" && it.key() != "direction") return r.fail("ray." + it.key(), "unknown field");
-  const json* o = r.member(*ray, "origin");
+namespace {
+
+bool read_origin_direction(const CaseReader& r, const json& ray, Case* c) {
+  const json* o = r.member(ray, "origin");
   if (!o) return r.fail("ray.origin", "missing");
   if (!r.point3(*o, "ray.origin", &c->ray.origin)) return false;
-  const json* d = r.member(*ray, "direction");
+  const json* d = r.member(ray, "direction");
   if (!d) return r.fail("ray.direction", "missing");
   return r.point3(*d, "ray.direction", &c->ray.direction);
+}
+
+/// The "ray" object's origin and direction, and `more` (a field name, or null), which the caller reads.
+const json* ray_object(const CaseReader& r, const json& j, const char* more) {
+  const json* ray = r.member(j, "ray");
+  if (!ray) return nullptr;
+  if (!ray->is_object()) return r.fail("ray", fmt::format("expected an object, got {}", ray->type_name())), nullptr;
+  for (auto it = ray->begin(); it != ray->end(); ++it)
+    if (it.key() != "origin" && it.key() != "direction" && (!more || it.key() != more))
+      return r.fail("ray." + it.key(), "unknown field"), nullptr;
+  return ray;
+}
+
+}  // namespace
+
+bool read_ray(const CaseReader& r, const json& j, Case* c) {
+  const json* ray = ray_object(r, j, nullptr);
+  return ray && read_origin_direction(r, *ray, c);
+}
+
+bool read_mesh_ray(const CaseReader& r, const json& j, Case* c) {
+  const json* ray = ray_object(r, j, "spawn_face");
+  if (!ray || !read_origin_direction(r, *ray, c)) return false;
+  const auto spawn = ray->find("spawn_face");
+  if (spawn == ray->end()) return true;
+  if (!spawn->is_number_unsigned() || spawn->get<std::uint64_t>() >= c->faces.size())
+    return r.fail("ray.spawn_face",
+                  fmt::format("expected the index of a face (below {}), got {}", c->faces.size(), spawn->dump()));
+  c->spawn_face = spawn->get<std::int64_t>();
+  return true;
 }
 
 bool read_affine(const CaseReader& r, const json& j, Case* c) {
@@ -210,7 +242,9 @@ bool same_ray(const Case& a, const Case& b) {
          same(a.ray.direction, b.ray.direction);
 }
 
-bool same_ray_mesh(const Case& a, const Case& b) { return same_ray(a, b) && a.faces == b.faces; }
+bool same_ray_mesh(const Case& a, const Case& b) {
+  return same_ray(a, b) && a.faces == b.faces && a.spawn_face == b.spawn_face;
+}
 
 bool same_mesh(const Case& a, const Case& b) {
   return same_polygon(a.polygon3, b.polygon3) && a.faces == b.faces && same(a.query3, b.query3);

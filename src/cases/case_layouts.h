@@ -37,10 +37,14 @@ void write_point2(const Case& c, nlohmann::json& j);  ///< "query": [x, y]
 void write_ray(const Case& c, nlohmann::json& j);     ///< "ray": {"origin", "direction"}
 void write_affine(const Case& c, nlohmann::json& j);  ///< "query": [x, y, z], "transform": [A | d]
 void write_point3(const Case& c, nlohmann::json& j);  ///< "query": [x, y, z]
+/// ray-mesh: "ray" as write_ray, with "spawn_face" in a spawn case.
+void write_mesh_ray(const Case& c, nlohmann::json& j);
 bool read_point2(const CaseReader& r, const nlohmann::json& j, Case* c);
 bool read_ray(const CaseReader& r, const nlohmann::json& j, Case* c);
 bool read_affine(const CaseReader& r, const nlohmann::json& j, Case* c);
 bool read_point3(const CaseReader& r, const nlohmann::json& j, Case* c);
+/// After the mesh's faces: a spawn_face must name one of them.
+bool read_mesh_ray(const CaseReader& r, const nlohmann::json& j, Case* c);
 
 /// Every coordinate of the polygon, then of the query (a point, or a ray's
 /// origin and direction; not an affine transform), appended to v.

@@ -366,22 +366,49 @@ std::optional<Mismatches> compare_nearest(const NearestHits& n, const Case& c, c
   return *wrong ? bit(Mismatch::t_error) : 0;
 }
 
+/// The spawn check (a spawn case): whatever the implementation's t range,
+/// the nearest hits are the faces met exactly beyond the origin (t > 0); the
+/// truth holds no spawn face (oracle/raymesh.cc), and an answer naming it is
+/// self-hit. A miss, or a face met farther (`farther`: nullopt when the truth
+/// cannot tell), where a face lies beyond, is skipped-surface.
+const RayRange kBeyondOrigin{0, false};
+bool is_self_hit(const Case& c, const RayAnswer& a) {
+  return c.spawn_face >= 0 && a.hit != Hit::miss && a.face == c.spawn_face && int(a.hit) >= 0 && int(a.hit) <= 2 &&
+         std::isfinite(a.t);
+}
+template <class Farther>
+std::optional<Mismatches> spawn_classes(const Case& c, std::optional<Mismatches> m, Farther farther) {
+  if (c.spawn_face < 0 || !m) return m;
+  if (*m == bit(Mismatch::false_miss)) return bit(Mismatch::skipped_surface);
+  if (*m != bit(Mismatch::wrong_face)) return m;
+  const std::optional<bool> skipped = farther();
+  if (!skipped) return std::nullopt;
+  return *skipped ? bit(Mismatch::skipped_surface) : m;
+}
+
 /// The nearest hit of a mesh (ray-mesh), on the full truth.
 std::optional<Mismatches> compare_mesh_full(const Impl& impl, const Case& c, const Truth& truth, const ImplAnswer& got,
                                             const CompareOptions& opt) {
+  if (is_self_hit(c, got.ray)) return bit(Mismatch::self_hit);
   const double scale = t_scale_at_zero(c);
   mpq_class t_star;
-  const NearestHits n = nearest_in_range(truth, impl.t_range, opt.max_t_ulps, impl.lane, scale, &t_star);
-  return compare_nearest(n, c, got.ray, [&](double t) -> std::optional<bool> {
+  const RayRange& range = c.spawn_face >= 0 ? kBeyondOrigin : impl.t_range;
+  const NearestHits n = nearest_in_range(truth, range, opt.max_t_ulps, impl.lane, scale, &t_star);
+  const std::optional<Mismatches> m = compare_nearest(n, c, got.ray, [&](double t) -> std::optional<bool> {
     return t_error_ulps(t_star, t, impl.lane, scale) > opt.max_t_ulps;
+  });
+  return spawn_classes(c, m, [&]() -> std::optional<bool> {
+    return std::any_of(truth.hits.begin(), truth.hits.end(),
+                       [&](const FaceHit& h) { return h.face == got.ray.face && h.t > t_star; });
   });
 }
 
 /// The same on the lazy truth: decided only where its one nearest face lies clearly within the range.
 std::optional<Mismatches> compare_mesh_quick(const Impl& impl, const Case& c, const QuickTruth& q,
                                              const ImplAnswer& got, const CompareOptions& opt) {
+  if (is_self_hit(c, got.ray)) return bit(Mismatch::self_hit);
   NearestHits n;
-  const RayRange& r = impl.t_range;
+  const RayRange& r = c.spawn_face >= 0 ? kBeyondOrigin : impl.t_range;
   if (q.location.meet == PlaneMeet::crosses) {
     const bool above_min = q.t.lo > Wide(r.min), below_max = !std::isfinite(r.max) || q.t.hi <= Wide(r.max);
     if (!above_min || !below_max) return std::nullopt;
@@ -391,7 +418,9 @@ std::optional<Mismatches> compare_mesh_quick(const Impl& impl, const Case& c, co
     n.any = true, n.faces = {q.location.index};
   }
   const BoundedNumbers num{q};
-  return compare_nearest(n, c, got.ray, [&](double t) { return num.t_exceeds(t, impl.lane, opt.max_t_ulps); });
+  const std::optional<Mismatches> m =
+      compare_nearest(n, c, got.ray, [&](double t) { return num.t_exceeds(t, impl.lane, opt.max_t_ulps); });
+  return spawn_classes(c, m, [] { return std::optional<bool>(); });  // a farther face: the full truth knows
 }
 
 /// A box's hit and its entry and exit t (ray-box).
@@ -468,7 +497,9 @@ bool class_applies(const Impl& impl, Kind k, Mismatch m) {
     case Mismatch::false_hit: return impl.policy == Policy::conservative;
     case Mismatch::false_miss:
       return kind_row(k).answer == AnswerType::interval || kind_row(k).layout == Layout::triangles;
-    case Mismatch::wrong_face: return kind_row(k).layout == Layout::triangles;
+    case Mismatch::wrong_face:
+    case Mismatch::self_hit:
+    case Mismatch::skipped_surface: return kind_row(k).layout == Layout::triangles;
     case Mismatch::affine_flip: return is_transform_kind(k);
     case Mismatch::barycentric_error: return is_barycentric_kind(k);
     case Mismatch::t_error: return answers_t(k);
@@ -498,6 +529,8 @@ std::string_view name(Mismatch m) {
     case Mismatch::false_hit: return "false-hit";
     case Mismatch::wrong_face: return "wrong-face";
     case Mismatch::leak: return "leak";
+    case Mismatch::self_hit: return "self-hit";
+    case Mismatch::skipped_surface: return "skipped-surface";
   }
   return "?";
 }

@@ -39,6 +39,13 @@ enum class Mismatch : std::uint32_t {
   /// ray-mesh: a hit on a face that is not among the faces met at the
   /// smallest t within the range (a farther face, or one the ray misses)
   wrong_face = 1u << 16,
+  /// ray-mesh, a spawn case: the secondary ray hit the face it leaves
+  /// (self-intersection, "acne")
+  self_hit = 1u << 17,
+  /// ray-mesh, a spawn case: a miss or a farther face, where a face lies
+  /// exactly beyond the origin (closer than the implementation's t_min, or
+  /// than an offset origin, or lost otherwise)
+  skipped_surface = 1u << 18,
 };
 using Mismatches = std::uint32_t;
 
@@ -47,7 +54,7 @@ inline constexpr Mismatch kAllMismatches[] = {
     Mismatch::watertight,     Mismatch::inconsistent,   Mismatch::affine_flip,     Mismatch::barycentric_error,
     Mismatch::invalid_answer, Mismatch::crash,          Mismatch::timeout,         Mismatch::t_error,
     Mismatch::refused,        Mismatch::false_miss,     Mismatch::false_hit,       Mismatch::leak,
-    Mismatch::wrong_face};
+    Mismatch::wrong_face,     Mismatch::self_hit,       Mismatch::skipped_surface};
 
 /// The classes that are costs, not findings: counted per target (by_class),
 /// never logged, bucketed, minimized or in the exit status.

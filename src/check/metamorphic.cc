@@ -118,7 +118,13 @@ bool mesh(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
 
 bool ray_mesh(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
   if (r == Rewrite::repeat) return false;
-  if (r != Rewrite::scale) return mesh(c, r, salt, out);  // faces' corners and order turned, or every face reversed
+  if (r != Rewrite::scale) {  // faces' corners and order turned, or every face reversed
+    if (!mesh(c, r, salt, out)) return false;
+    const auto n = std::int64_t(c.faces.size()), rotation = std::int64_t(salt % c.faces.size());
+    if (c.spawn_face >= 0)  // the face a spawn case leaves, where it went
+      out->spawn_face = r == Rewrite::rotate ? (c.spawn_face - rotation + n) % n : n - 1 - c.spawn_face;
+    return true;
+  }
   *out = c;
   const int k = scale_of(salt);  // the direction too: every t stays
   return scale_points3(out->polygon3, k) && scale_point3(out->ray.origin, k) && scale_point3(out->ray.direction, k);

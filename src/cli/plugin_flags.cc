@@ -42,6 +42,9 @@ void add_plugin_options(CLI::App* sub, PluginFlags& f, bool with_test) {
   sub->add_flag("--t-min-inclusive", f.t_min_inclusive, "a ray plugin counts t = t-min as a hit");
   sub->add_flag("--t-min-exclusive", f.t_min_exclusive, "a ray plugin rejects t = t-min (the default)");
   sub->add_option("--t-max", f.t_max, "a ray plugin's largest t (overrides its descriptor; default inf)");
+  sub->add_flag("--spawn-face", f.spawn_face,
+                "a ray-mesh plugin without a descriptor has the spawn signature: it is told the face a secondary ray "
+                "leaves (plugin.h)");
   sub->add_option("--domain", f.domain,
                   "the inputs a plugin is documented for, e.g. simple,finite,magnitude=2^-60..2^60 (any: every "
                   "input; overrides its descriptor)");
@@ -54,6 +57,7 @@ bool plugin_fields(const PluginFlags& f, AuditRequest* a, std::string* err) {
   a->plugins = f.specs;
   a->scalar = f.scalar, a->policy = f.policy, a->fill_rule = f.fill_rule, a->domain = f.domain;
   a->timeout_ms = f.timeout_ms;
+  a->spawn_face = f.spawn_face;
   a->plugin_memory_mb = f.memory_mb;
   if (f.t_min_inclusive && f.t_min_exclusive) *err = "--t-min-inclusive and --t-min-exclusive contradict";
   if (f.t_min_inclusive || f.t_min_exclusive) a->t_min_inclusive = f.t_min_inclusive;

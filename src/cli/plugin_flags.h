@@ -15,7 +15,7 @@ struct PluginFlags {
   std::vector<std::string> specs;
   std::string test;  ///< --test, on the commands that are not campaigns (those have their own)
   std::string scalar, policy, fill_rule, t_min, t_max, domain;
-  bool t_min_inclusive = false, t_min_exclusive = false;
+  bool t_min_inclusive = false, t_min_exclusive = false, spawn_face = false;
   int timeout_ms = 1000;
   long memory_mb = 0;
 };

@@ -52,6 +52,8 @@ std::string_view name(CaseClass c) {
     case CaseClass::zero_direction: return "zero-direction";
     case CaseClass::bvh_node: return "bvh-node";
     case CaseClass::range_end: return "range-end";
+    case CaseClass::spawn: return "spawn";
+    case CaseClass::thin_layer: return "thin-layer";
   }
   return "?";
 }

@@ -66,10 +66,13 @@ enum class CaseClass : std::uint64_t {
   zero_direction = 1ull << 45,  ///< a direction component is +0 or -0
   bvh_node = 1ull << 46,        ///< a BVH node: the bounds of triangles, the ray at a point of one
   range_end = 1ull << 47,       ///< the t range ends at a slab plane's t, rounded
+  // ray-mesh
+  spawn = 1ull << 48,       ///< a secondary ray: its origin a face's point as the lane rounds it (spawn_face)
+  thin_layer = 1ull << 49,  ///< a spawn case with a face beyond the origin closer than 2^-4 of the mesh's size
 };
 using CaseClasses = std::uint64_t;
 
-inline constexpr int kCaseClassCount = 48;
+inline constexpr int kCaseClassCount = 50;
 
 /// The transform-family classes, in bit order.
 inline constexpr CaseClass kTransformFamilies[] = {CaseClass::rotation_rational,

@@ -343,7 +343,7 @@ void generate(Kind kind, std::uint64_t seed, std::uint64_t index, const GenOptio
     // Every field starts afresh; the vectors keep their storage
     Case& c = g.value;
     c.polygon2.clear(), c.polygon3.clear(), c.ring_start.clear(), c.faces.clear(), c.cells.clear();
-    c.query2 = {}, c.ray = {}, c.query3 = {}, c.transform = {};
+    c.query2 = {}, c.ray = {}, c.query3 = {}, c.transform = {}, c.spawn_face = -1;
     g.classes = 0;
     if (opt.uniform) return generate_uniform(kind, rng, opt.float_inputs, g);
     return kind_module(kind).generate(kind, rng, opt, g);

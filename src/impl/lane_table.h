@@ -357,8 +357,9 @@ void add_polyhedron_tests(const LaneTable& t) {
 }
 
 template <class T, MeshRayLoop<T> Loop>
-RayAnswer ray_mesh_entry(const Polygon3& vertices, const std::vector<Face>& faces, const Ray3& ray, Scratch& s) {
-  return Loop(lane_polygon<T>(vertices, s), faces, to_lane<T>(ray.origin), to_lane<T>(ray.direction));
+RayAnswer ray_mesh_entry(const Polygon3& vertices, const std::vector<Face>& faces, const Ray3& ray,
+                         std::int64_t spawn_face, Scratch& s) {
+  return Loop(lane_polygon<T>(vertices, s), faces, to_lane<T>(ray.origin), to_lane<T>(ray.direction), spawn_face);
 }
 
 /// The nearest hit on a mesh: the two ray/triangle anchors in a loop, and the last-hit-wins mutant.
@@ -374,6 +375,17 @@ void add_ray_mesh_tests(const LaneTable& t) {
   t.add("mesh-last-hit-moller-trumbore", "mutant: every face by Moller & Trumbore, the last face hit wins", mesh,
         Policy::closed, FillRule::evenodd)
       .ray_mesh = ray_mesh_entry<T, last_hit<T, moller_trumbore<T>>>;
+  // The spawn check's two cures of self-intersection: a fixed t_min, and the origin moved off the face
+  Impl& epsilon = t.add("mesh-spawn-epsilon-moller-trumbore",
+                        "hits at t > 0.001 only (Ray Tracing in One Weekend's acne cure), faces by Moller & Trumbore",
+                        mesh, Policy::closed, FillRule::evenodd);
+  epsilon.ray_mesh = ray_mesh_entry<T, nearest_past_epsilon<T, moller_trumbore<T>>>;
+  epsilon.t_range = RayRange{double(kAcneEpsilon<T>), false};
+  Impl& offset = t.add("mesh-spawn-offset-moller-trumbore",
+                       "secondary rays moved off their face (Waechter & Binder 2019), faces by Moller & Trumbore", mesh,
+                       Policy::closed, FillRule::evenodd);
+  offset.ray_mesh = ray_mesh_entry<T, nearest_from_offset<T, moller_trumbore<T>>>;
+  offset.spawn_face = true;
 }
 
 /// Ray against a box, the BVH node test: each conservative (impl/ray_box.h).

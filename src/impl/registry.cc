@@ -136,7 +136,7 @@ void polyhedron(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a) {
   a.side = impl.polyhedron(c.polygon3, c.faces, c.query3, s);
 }
 void ray_mesh(const Impl& impl, const Case& c, Scratch& s, ImplAnswer& a) {
-  a.ray = impl.ray_mesh(c.polygon3, c.faces, c.ray, s);
+  a.ray = impl.ray_mesh(c.polygon3, c.faces, c.ray, impl.spawn_face ? c.spawn_face : -1, s);
 }
 void ray_box(const Impl& impl, const Case& c, Scratch&, ImplAnswer& a) {
   a.ray = impl.ray_box(c.box, c.ray, c.t_range);

@@ -103,8 +103,10 @@ using BarycentricFn = BarycentricAnswer (*)(const Polygon2& tri, Point2 p, Scrat
 using AffineBarycentricFn = BarycentricAnswer (*)(const Polygon3& tri, Point3 p, const Affine3& f, Scratch& s);
 /// A closed triangle mesh (case.h): its vertices, its faces, the query.
 using PolyhedronTestFn = Side (*)(const Polygon3& vertices, const std::vector<Face>& faces, Point3 q, Scratch& s);
-/// A triangle mesh (its vertices and faces) and a ray: the nearest hit, its t and face.
-using RayMeshFn = RayAnswer (*)(const Polygon3& vertices, const std::vector<Face>& faces, const Ray3& ray, Scratch& s);
+/// A triangle mesh (its vertices and faces) and a ray: the nearest hit, its t and face. A spawn case's
+/// ray leaves face spawn_face (-1: a primary ray), which only an Impl with spawn_face set is told.
+using RayMeshFn = RayAnswer (*)(const Polygon3& vertices, const std::vector<Face>& faces, const Ray3& ray,
+                                std::int64_t spawn_face, Scratch& s);
 /// An axis-aligned box and a ray, asked within [t_min, t_max] (range.min, range.max).
 using RayBoxFn = RayAnswer (*)(const Box3& box, const Ray3& ray, const RayRange& range);
 /// The transform stage of an affine pipeline alone, in the lane's arithmetic.
@@ -122,6 +124,7 @@ struct Impl {
   RayRange t_range;           ///< ray kinds: the t counted as hits (the default is a renderer's, t > 0)
   Domain domain;              ///< the inputs it is documented for; cases outside are not asked
   bool available = true;      ///< false for the FMA lane on a CPU without FMA
+  bool spawn_face = false;    ///< ray-mesh: told the face a spawn case's ray leaves (a plugin: the spawn signature)
   std::string plugin;         ///< a plugin's library path; run by Scratch::external
   std::string plugin_entry;   ///< its symbol, or "polyaudit_plugins[K]"
   std::string plugin_output;  ///< a plugin's captured stdout and stderr (bounded, never parsed)

@@ -32,7 +32,8 @@ bool erase_in_ring(Case& c, std::size_t start, std::size_t chunk);
 /// A mesh: each vertex collapsed onto a neighbour, the faces that lose an
 /// edge dropped (the mesh stays closed); false below 4 faces.
 bool collapse_mesh_vertices(Case& c, std::size_t start, std::size_t chunk);
-/// A mesh's faces [start, start + chunk) dropped (its vertices stay; one face always does).
+/// A mesh's faces [start, start + chunk) dropped, with the vertices only they used (one face always
+/// stays, and a spawn case's spawn face: its index follows the renumbering).
 bool erase_faces(Case& c, std::size_t start, std::size_t chunk);
 /// A box has no vertices to erase: always false.
 bool erase_nothing(Case& c, std::size_t start, std::size_t chunk);

@@ -382,6 +382,9 @@ bool erase_faces(Case& c, std::size_t start, std::size_t chunk) {
   const std::size_t f = c.faces.size(), v = std::max<std::size_t>(1, c.polygon3.size());
   const std::size_t first = start * f / v, last = std::min(f, (start + chunk) * f / v);
   if (first >= last || last - first >= f) return false;  // one face stays
+  const auto spawn = std::size_t(c.spawn_face);
+  if (c.spawn_face >= 0 && spawn >= first && spawn < last) return false;  // a spawn case keeps the face it leaves
+  if (c.spawn_face >= 0 && spawn >= last) c.spawn_face -= std::int64_t(last - first);
   c.faces.erase(c.faces.begin() + std::ptrdiff_t(first), c.faces.begin() + std::ptrdiff_t(last));
   // Only the vertices the faces still use, renumbered in order
   std::vector<unsigned> index(c.polygon3.size(), ~0u);

@@ -9,6 +9,8 @@
 //    ray-triangle case accepts any answer there, and so does a mesh's;
 //  - location: the nearest hit's (the lowest face at the smallest t): meet
 //    crosses, t, its boundary and index (the face), winding 1; else a miss.
+// A spawn case's spawn face is no face of its truth: the secondary ray
+// leaving it must not meet it again (the spawn check, check/compare.cc).
 // The primary skips the faces whose lazy truth decides a miss (its decided
 // locations are the full truth's: lazy_truth.h); the GMP oracle skips those
 // whose edges' Plucker signs differ, in its own rationals.
@@ -98,6 +100,7 @@ Truth mesh_truth(const Case& c) {
   Case face;
   thread_local QuickTruth quick;
   for (std::size_t f = 0; f < c.faces.size(); ++f) {
+    if (std::int64_t(f) == c.spawn_face) continue;
     face_case(c, f, face);
     if (skip == Skip::lazy ? lazy_face(face, quick) == LazyFace::missed : line_misses(face)) continue;
     const Truth ft = FaceTruth(face);
@@ -130,6 +133,7 @@ bool ray_mesh(const Case& c, QuickTruth& q) {
   Bound best{}, second{};
   bool has_second = false;
   for (std::size_t f = 0; f < c.faces.size(); ++f) {
+    if (std::int64_t(f) == c.spawn_face) continue;
     face_case(c, f, face);
     const LazyFace lazy = lazy_face(face, face_q);
     if (lazy == LazyFace::undecided) return false;

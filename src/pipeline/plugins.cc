@@ -45,6 +45,9 @@ bool settle_signature(const PluginRequest& rq, const PluginEntry& e, PluginContr
                               *rq.single ? "float" : "double"),
            false;
   c->single = single.value_or(rq.single.value_or(false));
+  c->spawn_face = e.spawn_face || rq.spawn_face;
+  if (c->spawn_face && c->kind != Kind::ray_mesh)
+    return *err = fmt::format("the spawn signature (spawn_face) is ray-mesh's, not '{}'", name(c->kind)), false;
   return true;
 }
 
@@ -68,8 +71,9 @@ bool settle_t_range(const PluginRequest& rq, const PluginEntry& e, PluginContrac
 
 /// The whole contract of one entry.
 bool settle_contract(const PluginRequest& rq, const PluginEntry& e, PluginContract* c, std::string* err) {
-  if (e.has_descriptor && e.abi_version != 2)
-    return *err = fmt::format("descriptor field 'abi_version': this polyaudit reads version 2, got {}", e.abi_version),
+  if (e.has_descriptor && e.abi_version != 2 && e.abi_version != 3)
+    return *err = fmt::format("descriptor field 'abi_version': this polyaudit reads versions 2 and 3, got {}",
+                              e.abi_version),
            false;
   if (!settle_signature(rq, e, c, err) ||
       !settle(rq.policy, e.policy, Policy::closed, parse_policy, "policy", &c->policy, err) ||

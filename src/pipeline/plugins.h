@@ -23,6 +23,7 @@ struct PluginRequest {
   std::optional<FillRule> fill_rule;
   std::optional<double> t_min, t_max;
   std::optional<bool> t_min_inclusive;
+  bool spawn_face = false;  ///< --spawn-face: ray-mesh's spawn signature, for a plugin without a descriptor
   std::optional<std::string> domain;
   int timeout_ms = 1000;
   long memory_mb = 0;  ///< > 0: RLIMIT_AS of each plugin child, in MiB

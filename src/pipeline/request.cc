@@ -48,19 +48,20 @@ bool plugin_request_of(const AuditRequest& a, std::optional<Kind> kind, FieldNam
   rq->memory_mb = a.plugin_memory_mb;
   rq->server = a.executable.empty() ? self_executable() : a.executable;
   rq->t_min = a.t_min, rq->t_max = a.t_max, rq->t_min_inclusive = a.t_min_inclusive;
+  rq->spawn_face = a.spawn_face;
   if (!a.domain.empty()) rq->domain = a.domain == "any" ? "" : a.domain;
   if (!parse_field(a.scalar, {"--scalar", "scalar"}, names, parse_scalar, &rq->single, err) ||
       !parse_field(a.policy, {"--policy", "policy"}, names, parse_policy, &rq->policy, err) ||
       !parse_field(a.fill_rule, {"--fill-rule", "fill_rule"}, names, parse_fill_rule, &rq->fill_rule, err))
     return false;
   const bool conventions = rq->single || rq->policy || rq->fill_rule || rq->t_min || rq->t_max || rq->t_min_inclusive ||
-                           rq->domain || a.plugin_memory_mb;
+                           rq->domain || a.plugin_memory_mb || a.spawn_face;
   if (conventions && a.plugins.empty())
     *err = names == FieldNames::flags
-               ? "--scalar, --policy, --fill-rule, --t-*, --domain and --plugin-memory describe a plugin: give "
-                 "--plugin too"
-               : "AuditRequest's scalar, policy, fill_rule, t_*, domain and plugin_memory_mb describe a plugin: "
-                 "give plugins too";
+               ? "--scalar, --policy, --fill-rule, --t-*, --domain, --spawn-face and --plugin-memory describe a "
+                 "plugin: give --plugin too"
+               : "AuditRequest's scalar, policy, fill_rule, t_*, domain, spawn_face and plugin_memory_mb describe a "
+                 "plugin: give plugins too";
   return err->empty();
 }
 

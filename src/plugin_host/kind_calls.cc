@@ -115,6 +115,32 @@ std::int32_t ray_mesh_float(void* fn, std::vector<float>& f, const std::vector<d
   return r;
 }
 
+namespace {
+
+/// A spawn case's spawn face, sent after its faces (wire.cc), or -1.
+long spawn_face_of(const std::vector<unsigned>& faces) { return faces.size() % 3 == 1 ? long(faces.back()) : -1; }
+
+}  // namespace
+
+std::int32_t ray_mesh_spawn_double(void* fn, std::vector<double>& d, std::size_t n, double* values) {
+  const std::vector<unsigned>& faces = mesh_faces(d, n, 6);
+  unsigned face = 0;
+  const std::int32_t r = reinterpret_cast<polyaudit_ray_mesh_spawn_fn>(fn)(
+      d.data(), n, faces.data(), faces.size() / 3, &d[3 * n], &d[3 * n + 3], spawn_face_of(faces), &values[0], &face);
+  values[1] = double(face);
+  return r;
+}
+
+std::int32_t ray_mesh_spawn_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n,
+                                  float* values) {
+  const std::vector<unsigned>& faces = mesh_faces(d, n, 6);
+  unsigned face = 0;
+  const std::int32_t r = reinterpret_cast<polyaudit_ray_mesh_spawn_f32_fn>(fn)(
+      f.data(), n, faces.data(), faces.size() / 3, &f[3 * n], &f[3 * n + 3], spawn_face_of(faces), &values[0], &face);
+  values[1] = float(face);
+  return r;
+}
+
 std::int32_t box_double(void* fn, std::vector<double>& d, std::size_t, double* values) {
   // The box's six coordinates, the origin, the direction, t_min and t_max
   return reinterpret_cast<polyaudit_ray_box_fn>(fn)(&d[0], &d[6], &d[9], d[12], d[13], &values[0]);

@@ -21,6 +21,8 @@ std::int32_t barycentric_double(void* fn, std::vector<double>& d, std::size_t n,
 std::int32_t polyhedron_double(void* fn, std::vector<double>& d, std::size_t n, double* values);
 std::int32_t box_double(void* fn, std::vector<double>& d, std::size_t n, double* values);       ///< t, t_exit
 std::int32_t ray_mesh_double(void* fn, std::vector<double>& d, std::size_t n, double* values);  ///< t, face
+/// ray-mesh's spawn signature: also told a spawn case's spawn face (-1 for a primary ray).
+std::int32_t ray_mesh_spawn_double(void* fn, std::vector<double>& d, std::size_t n, double* values);
 
 /// The same for the _f32 signature, on f, d converted to floats exactly.
 std::int32_t polygon_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n, float* values);
@@ -34,6 +36,8 @@ std::int32_t polyhedron_float(void* fn, std::vector<float>& f, const std::vector
 std::int32_t box_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n, float* values);
 std::int32_t ray_mesh_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n,
                             float* values);
+std::int32_t ray_mesh_spawn_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n,
+                                  float* values);
 
 /// The answer of a return code and values, per answer type (a return code
 /// outside the answer set stays out of it: invalid-answer).

@@ -109,7 +109,7 @@ std::uint64_t case_hash(const Case& c) {
   for (Point2 p : c.polygon2) mix(p.x), mix(p.y);
   for (Point3 p : c.polygon3) mix(p.x), mix(p.y), mix(p.z);
   for (double v : {c.query2.x, c.query2.y, c.query3.x, c.query3.y, c.query3.z, c.ray.origin.x, c.ray.origin.y,
-                   c.ray.origin.z, c.ray.direction.x, c.ray.direction.y, c.ray.direction.z})
+                   c.ray.origin.z, c.ray.direction.x, c.ray.direction.y, c.ray.direction.z, double(c.spawn_face)})
     mix(v);
   return h ^ (h >> 32);
 }
@@ -121,7 +121,8 @@ std::vector<std::string> serve_args(const Impl& impl, Kind kind) {
           impl.plugin_entry,
           std::string(name(kind_row(kind).image)),
           impl.lane == Lane::float32 ? "float" : "double",
-          std::to_string(g_memory_mb)};
+          std::to_string(g_memory_mb),
+          impl.spawn_face ? "spawn" : "plain"};
 }
 
 /// A Scratch's connection to plugins: one child per plugin, restarted after a
@@ -258,6 +259,7 @@ PluginEntry entry_of(const std::string& path, const json& e) {
   out.t_min = bound_of(d.value("t_min", json()));
   out.t_max = bound_of(d.value("t_max", json()));
   out.t_min_inclusive = d.value("t_min_inclusive", false);
+  out.spawn_face = d.value("spawn_face", false);
   return out;
 }
 
@@ -342,6 +344,7 @@ Impl make_plugin_impl(const PluginEntry& entry, const std::string& name, const P
   i.policy = contract.policy;
   i.fill_rule = contract.fill_rule;
   i.t_range = contract.t_range;
+  i.spawn_face = contract.spawn_face;
   i.domain = contract.domain;
   i.lane = contract.single ? Lane::float32 : Lane::float64;
   i.plugin = entry.path;

@@ -41,6 +41,7 @@ struct PluginEntry {
   std::string name, kind, scalar, policy, fill_rule, domain;
   std::optional<double> t_min, t_max;
   bool t_min_inclusive = false;
+  bool spawn_face = false;  ///< ray-mesh's spawn signature (ABI version 3)
 };
 
 /// Reads the entries of a plugin in a child process (a missing library or
@@ -54,6 +55,7 @@ struct PluginContract {
   Policy policy = Policy::closed;
   FillRule fill_rule = FillRule::evenodd;
   RayRange t_range;
+  bool spawn_face = false;  ///< ray-mesh: the spawn signature, told a spawn case's face
   Domain domain;
 };
 

@@ -19,6 +19,7 @@
 
 #include "cases/hexfloat.h"
 #include "kinds/kind_module.h"
+#include "plugin_host/kind_calls.h"
 #include "plugin_host/plugin_host.h"
 #include "polyaudit/plugin.h"
 #include "wire.h"
@@ -42,6 +43,17 @@ long table_index(const std::string& entry) {
   return std::strtol(entry.c_str() + prefix.size(), nullptr, 10);
 }
 
+/// The size of a version 2 descriptor: the fields before spawn_face (a
+/// table's stride, when its entries are of version 2).
+constexpr std::size_t kVersion2Size = (offsetof(polyaudit_info, spawn_face) + alignof(polyaudit_info) - 1) /
+                                      alignof(polyaudit_info) * alignof(polyaudit_info);
+
+/// Entry k of a table whose entries have the first's version.
+const polyaudit_info& entry_at(const polyaudit_info* table, std::size_t k) {
+  const std::size_t stride = table[0].abi_version >= 3 ? sizeof(polyaudit_info) : kVersion2Size;
+  return *reinterpret_cast<const polyaudit_info*>(reinterpret_cast<const char*>(table) + k * stride);
+}
+
 json bound_json(double v) { return std::isfinite(v) ? json(hexfloat(v)) : json(v > 0 ? "inf" : "nan"); }
 
 /// A descriptor as JSON, fields that are NULL left out.
@@ -59,6 +71,7 @@ json info_json(const polyaudit_info& info) {
   j["t_min"] = bound_json(info.t_min);
   j["t_min_inclusive"] = info.t_min_inclusive != 0;
   j["t_max"] = bound_json(info.t_max);
+  if (info.abi_version >= 3) j["spawn_face"] = info.spawn_face != 0;  // a version 2 descriptor ends before it
   return j;
 }
 
@@ -67,14 +80,20 @@ const polyaudit_info* table_of(void* lib, const std::string& path, std::size_t* 
   *size = 0;
   const auto* table = static_cast<const polyaudit_info*>(::dlsym(lib, kTable));
   if (!table) return nullptr;
-  for (std::size_t k = 0; table[k].name; ++k) {
+  for (std::size_t k = 0; entry_at(table, k).name; ++k) {
+    const polyaudit_info& e = entry_at(table, k);
     if (k == kMaxTableEntries) {
       *err = fmt::format("{}: table '{}' has more than {} entries (is it ended by an entry whose name is NULL?)", path,
                          kTable, kMaxTableEntries);
       return nullptr;
     }
-    if (!table[k].fn) {
-      *err = fmt::format("{}: {}[{}] ('{}') has no fn", path, kTable, k, table[k].name);
+    if (!e.fn) {
+      *err = fmt::format("{}: {}[{}] ('{}') has no fn", path, kTable, k, e.name);
+      return nullptr;
+    }
+    if (e.abi_version != table[0].abi_version) {
+      *err = fmt::format("{}: {}[{}] ('{}') has abi_version {}, its first entry {}: a table's entries share one", path,
+                         kTable, k, e.name, e.abi_version, table[0].abi_version);
       return nullptr;
     }
     *size = k + 1;
@@ -83,7 +102,7 @@ const polyaudit_info* table_of(void* lib, const std::string& path, std::size_t* 
 }
 
 json table_entry(const polyaudit_info* table, std::size_t k) {
-  return {{"entry", fmt::format("{}[{}]", kTable, k)}, {"descriptor", info_json(table[k])}};
+  return {{"entry", fmt::format("{}[{}]", kTable, k)}, {"descriptor", info_json(entry_at(table, k))}};
 }
 
 /// The table entry `name` picks: "polyaudit_plugins[K]", a descriptor's
@@ -91,10 +110,10 @@ json table_entry(const polyaudit_info* table, std::size_t k) {
 long pick_entry(void* lib, const polyaudit_info* table, std::size_t size, const std::string& name) {
   if (const long k = table_index(name); k >= 0) return std::size_t(k) < size ? k : -1;
   for (std::size_t k = 0; k < size; ++k)
-    if (name == table[k].name) return long(k);
+    if (name == entry_at(table, k).name) return long(k);
   const void* fn = ::dlsym(lib, name.c_str());
   for (std::size_t k = 0; fn && k < size; ++k)
-    if (reinterpret_cast<const void*>(table[k].fn) == fn) return long(k);
+    if (reinterpret_cast<const void*>(entry_at(table, k).fn) == fn) return long(k);
   return -1;
 }
 
@@ -119,7 +138,7 @@ bool describe(void* lib, const std::string& path, const std::string& symbol, jso
   if (k >= 0) return out->push_back(table_entry(table, std::size_t(k))), true;
   if (table_index(symbol) >= 0 || !::dlsym(lib, symbol.c_str())) {
     std::string names;
-    for (std::size_t j = 0; j < size; ++j) names += fmt::format("{}{}", j ? ", " : "", table[j].name);
+    for (std::size_t j = 0; j < size; ++j) names += fmt::format("{}{}", j ? ", " : "", entry_at(table, j).name);
     *err = fmt::format("no symbol or table entry '{}' in {}{}", symbol, path,
                        names.empty() ? "" : fmt::format(" (its table has: {})", names));
     return false;
@@ -157,25 +176,31 @@ class InputBuffer {
   std::size_t pos_ = 0, end_ = 0;
 };
 
+/// How the child calls the function: its kind's signature, double or float.
+struct Signature {
+  decltype(KindModule::call_double) call_double;
+  decltype(KindModule::call_float) call_float;
+};
+
 /// One call of a double signature.
-Reply call_double(void* fn, Kind kind, std::vector<double>& d, std::size_t n) {
+Reply call_double(void* fn, const Signature& s, std::vector<double>& d, std::size_t n) {
   Reply r{};
-  r.ret = kind_module(kind).call_double(fn, d, n, r.values);
+  r.ret = s.call_double(fn, d, n, r.values);
   return r;
 }
 
 /// One call of a float signature: the cases are float-exact, so the
 /// conversion is exact; the float answers convert back exactly.
-Reply call_float(void* fn, Kind kind, const std::vector<double>& d, std::vector<float>& f, std::size_t n) {
+Reply call_float(void* fn, const Signature& s, const std::vector<double>& d, std::vector<float>& f, std::size_t n) {
   f.assign(d.begin(), d.end());
   Reply r{};
   float v[3] = {0, 0, 0};
-  r.ret = kind_module(kind).call_float(fn, f, d, n, v);
+  r.ret = s.call_float(fn, f, d, n, v);
   for (int k = 0; k < 3; ++k) r.values[k] = v[k];
   return r;
 }
 
-int serve(void* fn, Kind kind, bool single) {
+int serve(void* fn, const Signature& signature, bool single) {
   std::vector<double> d;
   std::vector<float> f;
   InputBuffer in;
@@ -184,7 +209,7 @@ int serve(void* fn, Kind kind, bool single) {
     if (!in.read(header, sizeof header)) return 0;  // the parent closed the pipe
     d.resize(header[1]);
     if (!in.read(d.data(), d.size() * sizeof(double))) return 0;
-    const Reply r = single ? call_float(fn, kind, d, f, header[0]) : call_double(fn, kind, d, header[0]);
+    const Reply r = single ? call_float(fn, signature, d, f, header[0]) : call_double(fn, signature, d, header[0]);
     if (!write_all(kReplyFd, &r, sizeof r)) return 0;
   }
 }
@@ -223,8 +248,8 @@ void limit_child(long memory_mb) {
 
 int serve_plugin(const std::vector<std::string>& args) {
   const bool describing = args.size() == 3 && args[0] == "describe";
-  if (!describing && !(args.size() == 6 && args[0] == "serve")) {
-    handshake(1, "serve-plugin: expected 'describe PATH SYMBOL' or 'serve PATH ENTRY KIND SCALAR MEMORY_MB'");
+  if (!describing && !(args.size() == 7 && args[0] == "serve")) {
+    handshake(1, "serve-plugin: expected 'describe PATH SYMBOL' or 'serve PATH ENTRY KIND SCALAR MEMORY_MB SIGNATURE'");
     return 2;
   }
   const std::string& path = args[1];
@@ -250,7 +275,7 @@ int serve_plugin(const std::vector<std::string>& args) {
   void* fn = nullptr;
   if (index >= 0) {
     const auto* table = static_cast<const polyaudit_info*>(::dlsym(lib, kTable));
-    if (table) fn = reinterpret_cast<void*>(table[index].fn);
+    if (table) fn = reinterpret_cast<void*>(entry_at(table, std::size_t(index)).fn);
   } else {
     fn = ::dlsym(lib, entry.c_str());
   }
@@ -258,8 +283,13 @@ int serve_plugin(const std::vector<std::string>& args) {
     handshake(1, fmt::format("no function '{}' in {}", entry, path));
     return 2;
   }
+  // The kind's signature, or ray-mesh's spawn signature (told the spawn face: the host allows it for ray-mesh only)
+  const KindModule& m = kind_module(*kind);
+  const bool spawn = args[6] == "spawn";
+  const Signature signature = spawn ? Signature{kind_calls::ray_mesh_spawn_double, kind_calls::ray_mesh_spawn_float}
+                                    : Signature{m.call_double, m.call_float};
   handshake(0, "");
-  return serve(fn, *kind, args[4] == "float");
+  return serve(fn, signature, args[4] == "float");
 }
 
 }  // namespace polyaudit

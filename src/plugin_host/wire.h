@@ -19,7 +19,8 @@ inline constexpr std::int32_t kMaxMessage = 1 << 20;
 
 /// A request is a header {vertex count, number of doubles}, then the doubles
 /// of case_coordinates (the order of the signature) and, for a multipolygon,
-/// its ring_start (rings + 1 integers, exact as doubles); the reply is:
+/// its ring_start (rings + 1 integers, exact as doubles), for a mesh its
+/// faces (3 integers each) and, for a spawn case, its spawn face; the reply is:
 struct Reply {
   std::int32_t ret;
   double values[3];  ///< t for rays, lambda for barycentric

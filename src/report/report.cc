@@ -241,6 +241,7 @@ json result_json(const Target& target, const TargetStats& s, double seconds, con
   if (std::error_code ec; !impl.plugin_output.empty() && std::filesystem::file_size(impl.plugin_output, ec) > 0 && !ec)
     e["plugin_output"] = impl.plugin_output;
   if (is_ray_kind(target.kind)) e["t_range"] = ray_range_json(impl.t_range);
+  if (impl.spawn_face) e["spawn_face"] = true;  // told a spawn case's face
   if (!impl.domain.everything()) e["domain"] = {{"declared", impl.domain.text}, {"skipped", s.domain_skipped}};
   e["cases"] = s.cases;
   e["seconds"] = seconds;
@@ -284,6 +285,7 @@ json contract_json(const Impl& impl) {
          {"policy", std::string(name(impl.policy))}};
   if (uses_fill_rule(kind)) j["fill_rule"] = std::string(name(impl.fill_rule));
   if (is_ray_kind(kind)) j["t_range"] = ray_range_json(impl.t_range);
+  if (impl.spawn_face) j["spawn_face"] = true;
   if (!impl.domain.everything()) j["domain"] = impl.domain.text;
   return j;
 }
@@ -331,9 +333,9 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
 }
 
 std::string report_table(const std::vector<Target>& targets, const CampaignResult& r) {
-  static constexpr const char* kShort[] = {"miscl",  "f-bnd",  "b-pol", "part",  "water", "incon",
-                                           "a-flip", "bary",   "inval", "crash", "tmout", "t-err",
-                                           "refus",  "f-miss", "f-hit", "leak",  "w-face"};
+  static constexpr const char* kShort[] = {"miscl", "f-bnd", "b-pol",  "part",  "water", "incon", "a-flip",
+                                           "bary",  "inval", "crash",  "tmout", "t-err", "refus", "f-miss",
+                                           "f-hit", "leak",  "w-face", "self",  "skip"};
   static_assert(std::size(kShort) == std::size(kAllMismatches));
   std::string out = fmt::format("{:<38} {:<23} {:>8} {:>7}", "implementation", "test", "cases", "mism");
   for (const char* c : kShort) out += fmt::format(" {:>6}", c);
@@ -357,7 +359,8 @@ std::string report_table(const std::vector<Target>& targets, const CampaignResul
       "classes: miscl=misclassified f-bnd=false-boundary b-pol=boundary-policy part=partition "
       "water=watertight incon=inconsistent a-flip=affine-flip bary=barycentric-error "
       "inval=invalid-answer tmout=timeout t-err=t-error refus=refused f-miss=false-miss f-hit=false-hit (a "
-      "conservative test's cost, not among mism) leak=leak w-face=wrong-face; – = cannot arise for this implementation "
+      "conservative test's cost, not among mism) leak=leak w-face=wrong-face self=self-hit skip=skipped-surface; – = "
+      "cannot arise for this implementation "
       "and test\n");
   out += fmt::format("oracle disagreements: {} (must be 0)\n", r.oracle_disagreements);
   return out;

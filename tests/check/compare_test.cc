@@ -5,6 +5,8 @@
 #include "campaign/campaign.h"
 #include "check/test_impls.h"
 #include "generate/generators.h"
+#include "kinds/kind_module.h"
+#include "oracle/lazy_truth.h"
 #include "test_print.h"
 
 using namespace polyaudit;
@@ -172,6 +174,49 @@ BOOST_AUTO_TEST_CASE(flips_are_attributed_to_their_cause) {
   }
   BOOST_TEST_MESSAGE("flips under an exact transform: " << flips);
   BOOST_TEST(flips > 0);
+}
+
+// The spawn check on hand-made spawn cases: face 0 (z = 0) is left from just
+// behind it, a thin layer (face 1, z = 2^-20) lies beyond, and a far face
+// (face 2, z = 3) behind that. Whatever the implementation's t range, the
+// nearest hit is the layer: face 0 again is self-hit, a miss or the far face
+// skipped-surface. The same case as a primary ray has face 0 as its nearest.
+BOOST_AUTO_TEST_CASE(spawn_cases_judge_self_hits_and_skipped_surfaces) {
+  Case c;
+  c.kind = Kind::ray_mesh;
+  c.polygon3 = {{0, 0, 0},       {4, 0, 0}, {0, 4, 0}, {0, 0, 0x1p-20}, {4, 0, 0x1p-20},
+                {0, 4, 0x1p-20}, {0, 0, 3}, {4, 0, 3}, {0, 4, 3}};
+  c.faces = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}};
+  c.ray = {{1, 1, -0x1p-60}, {0, 0, 1}};
+  c.spawn_face = 0;
+  Impl impl = make_impl("mesh", {Kind::ray_mesh}, Policy::closed);
+  impl.t_range = RayRange{0.001, false};  // an epsilon past the layer: not the spawn check's range
+  const KindModule& m = kind_module(Kind::ray_mesh);
+  const auto judge = [&](const Case& k, Hit hit, double t, std::int64_t face) {
+    ImplAnswer a;
+    a.ray = {hit, t, 0, face};
+    return m.compare(impl, k, cgal_truth(k), a, CompareOptions{});
+  };
+  const auto only = [](Mismatch x) { return Mismatches(x); };
+  BOOST_TEST(judge(c, Hit::hit, 0x1p-60, 0) == only(Mismatch::self_hit));
+  BOOST_TEST(judge(c, Hit::hit, 0x1p-20 + 0x1p-60, 1) == 0u);
+  BOOST_TEST(judge(c, Hit::miss, 0, -1) == only(Mismatch::skipped_surface));
+  BOOST_TEST(judge(c, Hit::hit, 3, 2) == only(Mismatch::skipped_surface));
+  BOOST_TEST(judge(c, Hit::hit, 2, 1) == only(Mismatch::t_error));
+  Case primary = c;
+  primary.spawn_face = -1;
+  impl.t_range = RayRange{0, false};
+  BOOST_TEST(judge(primary, Hit::hit, 0x1p-60, 0) == 0u);
+  BOOST_TEST(judge(primary, Hit::hit, 3, 2) == only(Mismatch::wrong_face));
+  // The lazy truth agrees where it decides, and never decides a farther face
+  QuickTruth q;
+  if (m.quick_truth(c, q)) {
+    ImplAnswer a;
+    a.ray = {Hit::hit, 0x1p-60, 0, 0};
+    BOOST_TEST(m.compare_quick(impl, c, q, a, CompareOptions{}).value_or(0) == only(Mismatch::self_hit));
+    a.ray = {Hit::hit, 3, 0, 2};
+    BOOST_TEST(!m.compare_quick(impl, c, q, a, CompareOptions{}).has_value());
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -3,7 +3,8 @@
 # ray/triangle test and its nearest hit on a mesh, default and robust,
 # audited as float ray-triangle and ray-mesh plugins. RTC_SCENE_FLAG_ROBUST
 # promises watertightness: no ray through a shared edge or vertex of a mesh
-# may miss every face there.
+# may miss every face there. The spawn check: told the face a secondary ray
+# leaves, the filtered entry never hits it again; not told, Embree does.
 # usage: embree_test.sh POLYAUDIT LIBEXAMPLE_EMBREE_RAY
 set -u
 source "$(dirname "$0")/lib.sh"
@@ -30,6 +31,8 @@ import json
 r = json.load(open("embree.json"))
 print(*(x["cases"] for x in r["results"] if x["impl"] in ("plugin:embree-mesh", "plugin:embree-mesh-robust")))'
 expect "... and no mesh call crashes" 0 '^0$' -- count plugin:embree-mesh-robust crash
+expect "told the spawn face, the filter passes over it: no self-hit" 0 '^0$' -- count plugin:embree-mesh-spawn self-hit
+expect "not told, a secondary ray hits its face again" 0 '^[1-9][0-9]*$' -- count plugin:embree-mesh self-hit
 
 echo "embree: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]

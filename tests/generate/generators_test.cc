@@ -1,4 +1,5 @@
 // The generators: deterministic, and every class they claim is really there.
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -163,6 +164,46 @@ BOOST_AUTO_TEST_CASE(ray_mesh_targets_are_met) {
   }
   BOOST_TEST(ties > 50);
   BOOST_TEST(misses > 50);
+}
+
+// A spawn case leaves its spawn face from a point within a few ulps of it
+// (the face's own exact ray truth would meet it at a t tiny against the
+// mesh's size, or behind the origin), and a thin-layer case has a face met
+// strictly beyond the origin (the origin on no other face) within 2^-4 of
+// the mesh's size (a unit direction: t is a distance). The spawn face is no
+// face of the truth.
+BOOST_AUTO_TEST_CASE(spawn_cases_leave_their_face) {
+  int spawns = 0, layers = 0, behind = 0;
+  for (std::uint64_t i = 0; i < 1500; ++i) {
+    const Generated g = generate(Kind::ray_mesh, kSeed, i, GenOptions{i % 2 == 1});
+    if (!has(g.classes, CaseClass::spawn)) continue;
+    ++spawns;
+    const Case& c = g.value;
+    auto ctx = [&] { return std::to_string(i) + ": " + case_to_json(c).dump(); };
+    BOOST_TEST_REQUIRE(c.spawn_face >= 0, ctx());
+    double size = 0;
+    for (Point3 p : c.polygon3) size = std::max({size, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+    Case own = c;  // the spawn face alone, as a ray-triangle case
+    own.kind = Kind::ray_triangle;
+    const Face& f = c.faces[std::size_t(c.spawn_face)];
+    own.polygon3 = {c.polygon3[f[0]], c.polygon3[f[1]], c.polygon3[f[2]]};
+    own.faces.clear(), own.spawn_face = -1;
+    const Truth face = cgal_truth(own);
+    BOOST_TEST_REQUIRE(face.meet != PlaneMeet::in_plane, ctx());
+    BOOST_TEST(std::fabs(mpq_class(face.t).get_d()) < size * 0x1p-16, ctx());
+    behind += face.t > 0;
+    const Truth t = cgal_truth(c);
+    for (const FaceHit& h : t.hits) BOOST_TEST(h.face != c.spawn_face, ctx());
+    if (has(g.classes, CaseClass::thin_layer)) {
+      ++layers;
+      BOOST_TEST_REQUIRE(!t.hits.empty(), ctx());
+      BOOST_TEST(t.hits.front().t > 0, ctx());
+      BOOST_TEST(mpq_class(t.hits.front().t).get_d() <= size * 0x1p-3 * (1 + 0x1p-8), ctx());
+    }
+  }
+  BOOST_TEST(spawns > 300);
+  BOOST_TEST(layers > 100);
+  BOOST_TEST(behind > spawns / 10);  // the rounded origin lies behind its face often (acne)
 }
 
 BOOST_AUTO_TEST_CASE(every_class_appears_early) {

@@ -1,7 +1,8 @@
 #pragma once
 // A digest of a kind's first 1000 cases (targeted, float, uniform, and
-// cells), and the pinned digests of the kinds frozen with generator
-// version 2: shared by the streams test and the dummy-kind test.
+// cells), and the pinned digests of the kinds' streams (ray-mesh's since
+// generator version 3, the spawn cases; the others' since version 2):
+// shared by the streams test and the dummy-kind test.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -33,7 +34,7 @@ inline const std::map<std::string, std::uint64_t>& pinned_stream_digests() {
       {"ray-triangle", 0x42e35c25783ef6b3ull},       {"ray-polygon", 0x8b5553a50bc870a2ull},
       {"barycentric", 0x63d2fd52567062b7ull},        {"affine-barycentric", 0x7552847e463b0732ull},
       {"point-in-polyhedron", 0x61d3bb3eea5fb83ull}, {"ray-box", 0x4b0bf15601f25a92ull},
-      {"ray-mesh", 0xac129696c7d799a7ull},
+      {"ray-mesh", 0x7c0c066e46dd4385ull},
   };
   return pinned;
 }

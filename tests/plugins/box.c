@@ -1,4 +1,6 @@
-/* Ray-box test plugins (ABI version 2, include/polyaudit/plugin.h):
+/* Ray-box test plugins, built as a plugin of ABI version 2 was (its
+ * descriptors of that version's layout, without spawn_face): a version 2
+ * table must still load (include/polyaudit/plugin.h):
  *  - exact-box, exact-box-f32: exact controls in GMP rationals under
  *    reports-boundary (a touch answered 2): every finding on them would be
  *    a false report;
@@ -88,34 +90,46 @@ int planted_shrunk(const double box[6], const double origin[3], const double dir
   return r;
 }
 
-const struct polyaudit_info polyaudit_plugins[] = {
-    {.abi_version = POLYAUDIT_ABI_VERSION,
+/* struct polyaudit_info as ABI version 2 had it: its fields up to domain. */
+struct polyaudit_info_v2 {
+  int abi_version;
+  const char* name;
+  polyaudit_any_fn fn;
+  const char *kind, *scalar, *policy, *fill_rule;
+  double t_min;
+  int t_min_inclusive;
+  double t_max;
+  const char* domain;
+};
+
+const struct polyaudit_info_v2 polyaudit_plugins[] = {
+    {.abi_version = 2,
      .name = "exact-box",
      .fn = (polyaudit_any_fn)exact_box_double,
      .kind = "ray-box",
      .policy = "reports-boundary"},
-    {.abi_version = POLYAUDIT_ABI_VERSION,
+    {.abi_version = 2,
      .name = "exact-box-f32",
      .fn = (polyaudit_any_fn)exact_box_float,
      .kind = "ray-box",
      .scalar = "float",
      .policy = "reports-boundary"},
-    {.abi_version = POLYAUDIT_ABI_VERSION,
+    {.abi_version = 2,
      .name = "exact-box-open",
      .fn = (polyaudit_any_fn)exact_box_open,
      .kind = "ray-box",
      .policy = "open"},
-    {.abi_version = POLYAUDIT_ABI_VERSION,
+    {.abi_version = 2,
      .name = "always-hit",
      .fn = (polyaudit_any_fn)always_hit,
      .kind = "ray-box",
      .policy = "conservative"},
-    {.abi_version = POLYAUDIT_ABI_VERSION,
+    {.abi_version = 2,
      .name = "planted-negative-zero",
      .fn = (polyaudit_any_fn)planted_negative_zero,
      .kind = "ray-box",
      .policy = "closed"},
-    {.abi_version = POLYAUDIT_ABI_VERSION,
+    {.abi_version = 2,
      .name = "planted-shrunk",
      .fn = (polyaudit_any_fn)planted_shrunk,
      .kind = "ray-box",

@@ -1,9 +1,14 @@
-/* Ray-mesh test plugins (ABI version 2, include/polyaudit/plugin.h):
- *  - exact-nearest, exact-nearest-f32: exact controls in GMP rationals, the
- *    nearest face hit at t > 0 (the default range), closed triangles, the
- *    lowest face of a tie: every finding on them would be a false report;
+/* Ray-mesh test plugins (ABI version 3, include/polyaudit/plugin.h):
+ *  - exact-nearest, exact-nearest-f32: exact controls in GMP rationals with
+ *    the spawn signature, the nearest face hit at t > 0 (the default range)
+ *    other than the spawn face, closed triangles, the lowest face of a tie:
+ *    every finding on them would be a false report;
  *  - planted-last-hit: exact per face, but the last face hit wins, as the
- *    bug reports have it: wrong-face.
+ *    bug reports have it: wrong-face;
+ *  - planted-not-told: exact, but with the plain signature: a secondary ray
+ *    whose rounded origin lies behind the face it leaves hits it (self-hit);
+ *  - planted-epsilon: exact, plain, hits at t > 0.001 only (declared): a
+ *    face beyond the origin closer than that is lost (skipped-surface).
  * Per face, Moller-Trumbore's solution in rationals: o + t d = a + u e1 + v e2. */
 #include <gmp.h>
 #include <polyaudit/plugin.h>
@@ -53,58 +58,89 @@ static int face_hit(const double* xyz, const unsigned* tri, const double* o, con
   return hit;
 }
 
-/* The nearest (or, planted, the last) face hit: its t and index. */
+/* The nearest (or, planted, the last) face hit past t_min, face `skip` passed over: its t and index. */
 static int mesh_hit(const double* xyz, const unsigned* tri, size_t m, const double* o, const double* d, int last,
-                    double* t, unsigned* face) {
-  mpq_t best, ft;
-  mpq_inits(best, ft, NULL);
+                    long skip, double t_min, double* t, unsigned* face) {
+  mpq_t best, ft, min;
+  mpq_inits(best, ft, min, NULL);
+  mpq_set_d(min, t_min);
   int found = 0;
   for (size_t f = 0; f < m; ++f) {
-    if (!face_hit(xyz, &tri[3 * f], o, d, ft)) continue;
+    if ((long)f == skip || !face_hit(xyz, &tri[3 * f], o, d, ft) || mpq_cmp(ft, min) <= 0) continue;
     if (!found || last || mpq_cmp(ft, best) < 0) mpq_set(best, ft), *face = (unsigned)f, found = 1;
   }
   if (found) *t = mpq_get_d(best);
-  mpq_clears(best, ft, NULL);
+  mpq_clears(best, ft, min, NULL);
   return found;
 }
 
 int exact_nearest(const double* xyz, size_t n, const unsigned* tri, size_t m, const double o[3], const double d[3],
-                  double* t, unsigned* face) {
+                  long spawn_face, double* t, unsigned* face) {
   (void)n;
-  return mesh_hit(xyz, tri, m, o, d, 0, t, face);
+  return mesh_hit(xyz, tri, m, o, d, 0, spawn_face, 0, t, face);
 }
 
 int planted_last_hit(const double* xyz, size_t n, const unsigned* tri, size_t m, const double o[3], const double d[3],
+                     long spawn_face, double* t, unsigned* face) {
+  (void)n;
+  return mesh_hit(xyz, tri, m, o, d, 1, spawn_face, 0, t, face);
+}
+
+int planted_not_told(const double* xyz, size_t n, const unsigned* tri, size_t m, const double o[3], const double d[3],
                      double* t, unsigned* face) {
   (void)n;
-  return mesh_hit(xyz, tri, m, o, d, 1, t, face);
+  return mesh_hit(xyz, tri, m, o, d, 0, -1, 0, t, face);
+}
+
+int planted_epsilon(const double* xyz, size_t n, const unsigned* tri, size_t m, const double o[3], const double d[3],
+                    double* t, unsigned* face) {
+  (void)n;
+  return mesh_hit(xyz, tri, m, o, d, 0, -1, 0.001, t, face);
 }
 
 int exact_nearest_f32(const float* xyz, size_t n, const unsigned* tri, size_t m, const float o[3], const float d[3],
-                      float* t, unsigned* face) {
+                      long spawn_face, float* t, unsigned* face) {
   static double v[3 * 4096 * 4];
   if (n > 4096 * 4) return POLYAUDIT_REFUSED;
   for (size_t k = 0; k < 3 * n; ++k) v[k] = xyz[k];
   const double od[3] = {o[0], o[1], o[2]}, dd[3] = {d[0], d[1], d[2]};
   double td = 0;
-  const int r = mesh_hit(v, tri, m, od, dd, 0, &td, face);
+  const int r = mesh_hit(v, tri, m, od, dd, 0, spawn_face, 0, &td, face);
   if (r) *t = (float)td;
   return r;
+}
+
+/* A ray-triangle function without a descriptor (the contract's checks name it with --test). */
+int undescribed_triangle(const double* xyz, size_t n, const double o[3], const double d[3], double* t) {
+  (void)xyz, (void)n, (void)o, (void)d, (void)t;
+  return 0;
 }
 
 const struct polyaudit_info polyaudit_plugins[] = {
     {.abi_version = POLYAUDIT_ABI_VERSION,
      .name = "exact-nearest",
      .fn = (polyaudit_any_fn)exact_nearest,
-     .kind = "ray-mesh"},
+     .kind = "ray-mesh",
+     .spawn_face = 1},
     {.abi_version = POLYAUDIT_ABI_VERSION,
      .name = "exact-nearest-f32",
      .fn = (polyaudit_any_fn)exact_nearest_f32,
      .kind = "ray-mesh",
-     .scalar = "float"},
+     .scalar = "float",
+     .spawn_face = 1},
     {.abi_version = POLYAUDIT_ABI_VERSION,
      .name = "planted-last-hit",
      .fn = (polyaudit_any_fn)planted_last_hit,
+     .kind = "ray-mesh",
+     .spawn_face = 1},
+    {.abi_version = POLYAUDIT_ABI_VERSION,
+     .name = "planted-not-told",
+     .fn = (polyaudit_any_fn)planted_not_told,
      .kind = "ray-mesh"},
+    {.abi_version = POLYAUDIT_ABI_VERSION,
+     .name = "planted-epsilon",
+     .fn = (polyaudit_any_fn)planted_epsilon,
+     .kind = "ray-mesh",
+     .t_min = 0.001},
     {0},
 };
