@@ -35,6 +35,8 @@ ROWS = [
     ("mesh-nearest-moller-trumbore/double", "ray-mesh"),
     ("mesh-nearest-woop/double", "ray-mesh"),
     ("mesh-last-hit-moller-trumbore/double", "ray-mesh"),
+    ("mesh-spawn-epsilon-moller-trumbore/double", "ray-mesh"),
+    ("mesh-spawn-offset-moller-trumbore/double", "ray-mesh"),
 ]
 CLASSES = ["misclassified", "false-boundary", "boundary-policy", "partition", "watertight", "inconsistent",
            "affine-flip", "barycentric-error", "invalid-answer", "t-error", "false-miss", "false-hit", "leak",

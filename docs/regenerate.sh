@@ -21,6 +21,8 @@ M=docs/maps
 "$PA" show tests/corpus/ray-polygon/63e9b7e39b881d26.json --impl ray-plane+crossing-parity/double \
   --svg $W/ray-polygon-watertight.svg
 "$PA" show $W/slab-divide-negative-zero.json --impl slab-divide/double --svg $W/slab-divide-negative-zero.svg
+"$PA" show tests/corpus/ray-mesh/de1bd5c6ba2581cb.json --impl mesh-nearest-moller-trumbore/float \
+  --svg $W/mesh-self-hit.svg
 
 # Danger maps, with their counts for the README
 : > "$BUILD/docs-maps.txt"

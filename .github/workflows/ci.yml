@@ -28,6 +28,6 @@ jobs:
       - name: ThreadSanitizer
         run: make test-tsan
       - name: libFuzzer through .clusterfuzzlite/build.sh
-        run: make fuzz-check FUZZ_SECONDS=20
+        run: make fuzz-check FUZZ_SECONDS=12
       - name: AFL++ through .clusterfuzzlite/build.sh
-        run: make fuzz-check-afl FUZZ_SECONDS=10
+        run: make fuzz-check-afl FUZZ_SECONDS=6

@@ -47,7 +47,7 @@ PlaneView mesh_view(const Case& c, const Truth& t);
 /// box and the triangle), the exact entry point, the dots moving the origin.
 PlaneView box_view(const Case& c, const Truth& t);
 /// A mesh seen along the ray's dominant axis: the faces the ray meets
-/// (every face when it meets none), the exact nearest hit.
+/// (every face when it meets none; a spawn case's spawn face first), the exact nearest hit.
 PlaneView ray_mesh_view(const Case& c, const Truth& t);
 /// The case with its focus moved by (i, j) ulps: the query, or the ray's
 /// origin in the plane's two axes.
