@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -96,49 +97,55 @@ std::int32_t polyhedron_float(void* fn, std::vector<float>& f, const std::vector
                                                            f[3 * n + 1], f[3 * n + 2]);
 }
 
-std::int32_t ray_mesh_double(void* fn, std::vector<double>& d, std::size_t n, double* values) {
-  const std::vector<unsigned>& faces = mesh_faces(d, n, 6);
-  unsigned face = 0;
-  const std::int32_t r = reinterpret_cast<polyaudit_ray_mesh_fn>(fn)(d.data(), n, faces.data(), faces.size() / 3,
-                                                                     &d[3 * n], &d[3 * n + 3], &values[0], &face);
-  values[1] = double(face);
-  return r;
-}
-
-std::int32_t ray_mesh_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n,
-                            float* values) {
-  const std::vector<unsigned>& faces = mesh_faces(d, n, 6);
-  unsigned face = 0;
-  const std::int32_t r = reinterpret_cast<polyaudit_ray_mesh_f32_fn>(fn)(f.data(), n, faces.data(), faces.size() / 3,
-                                                                         &f[3 * n], &f[3 * n + 3], &values[0], &face);
-  values[1] = float(face);  // exact below 2^24 faces
-  return r;
-}
-
 namespace {
 
 /// A spawn case's spawn face, sent after its faces (wire.cc), or -1.
 long spawn_face_of(const std::vector<unsigned>& faces) { return faces.size() % 3 == 1 ? long(faces.back()) : -1; }
 
-}  // namespace
+/// ray-mesh's two signatures in scalar S, as plugin.h declares them.
+template <class S>
+using PlainMeshFn = int (*)(const S*, std::size_t, const unsigned*, std::size_t, const S*, const S*, S*, unsigned*);
+template <class S>
+using SpawnMeshFn = int (*)(const S*, std::size_t, const unsigned*, std::size_t, const S*, const S*, long, S*,
+                            unsigned*);
+static_assert(std::is_same_v<PlainMeshFn<double>, polyaudit_ray_mesh_fn> &&
+              std::is_same_v<PlainMeshFn<float>, polyaudit_ray_mesh_f32_fn> &&
+              std::is_same_v<SpawnMeshFn<double>, polyaudit_ray_mesh_spawn_fn> &&
+              std::is_same_v<SpawnMeshFn<float>, polyaudit_ray_mesh_spawn_f32_fn>);
 
-std::int32_t ray_mesh_spawn_double(void* fn, std::vector<double>& d, std::size_t n, double* values) {
+/// A ray-mesh call in scalar S (xyz: the case's coordinates in S; the faces
+/// from d): the plain signature, or the spawn signature told the spawn face.
+template <class S, bool Spawn>
+std::int32_t mesh_call(void* fn, const S* xyz, const std::vector<double>& d, std::size_t n, S* values) {
   const std::vector<unsigned>& faces = mesh_faces(d, n, 6);
   unsigned face = 0;
-  const std::int32_t r = reinterpret_cast<polyaudit_ray_mesh_spawn_fn>(fn)(
-      d.data(), n, faces.data(), faces.size() / 3, &d[3 * n], &d[3 * n + 3], spawn_face_of(faces), &values[0], &face);
-  values[1] = double(face);
+  const S* o = &xyz[3 * n];
+  const std::int32_t r =
+      Spawn ? reinterpret_cast<SpawnMeshFn<S>>(fn)(xyz, n, faces.data(), faces.size() / 3, o, o + 3,
+                                                   spawn_face_of(faces), &values[0], &face)
+            : reinterpret_cast<PlainMeshFn<S>>(fn)(xyz, n, faces.data(), faces.size() / 3, o, o + 3, &values[0], &face);
+  values[1] = S(face);  // a float: exact below 2^24 faces
   return r;
+}
+
+}  // namespace
+
+std::int32_t ray_mesh_double(void* fn, std::vector<double>& d, std::size_t n, double* values) {
+  return mesh_call<double, false>(fn, d.data(), d, n, values);
+}
+
+std::int32_t ray_mesh_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n,
+                            float* values) {
+  return mesh_call<float, false>(fn, f.data(), d, n, values);
+}
+
+std::int32_t ray_mesh_spawn_double(void* fn, std::vector<double>& d, std::size_t n, double* values) {
+  return mesh_call<double, true>(fn, d.data(), d, n, values);
 }
 
 std::int32_t ray_mesh_spawn_float(void* fn, std::vector<float>& f, const std::vector<double>& d, std::size_t n,
                                   float* values) {
-  const std::vector<unsigned>& faces = mesh_faces(d, n, 6);
-  unsigned face = 0;
-  const std::int32_t r = reinterpret_cast<polyaudit_ray_mesh_spawn_f32_fn>(fn)(
-      f.data(), n, faces.data(), faces.size() / 3, &f[3 * n], &f[3 * n + 3], spawn_face_of(faces), &values[0], &face);
-  values[1] = float(face);
-  return r;
+  return mesh_call<float, true>(fn, f.data(), d, n, values);
 }
 
 std::int32_t box_double(void* fn, std::vector<double>& d, std::size_t, double* values) {
