@@ -373,7 +373,7 @@ PlaneView ray_mesh_view(const Case& c, const Truth& t) {
     for (unsigned v : c.faces[f]) p.poly.push_back(drop_axis(c.polygon3[v], p.axis)), p.labels.push_back(v);
     p.ring_start.push_back(p.poly.size());
   };
-  if (c.spawn_face >= 0) add_face(std::size_t(c.spawn_face));  // a spawn case: the face the ray leaves, first
+  if (c.spawn_face >= 0) add_face(std::size_t(c.spawn_face));     // a spawn case: the face the ray leaves, first
   for (const FaceHit& h : t.hits) add_face(std::size_t(h.face));  // the faces met, nearest first
   if (p.poly.empty())
     for (std::size_t f = 0; f < c.faces.size(); ++f) add_face(f);
