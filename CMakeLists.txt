@@ -142,6 +142,7 @@ target_link_libraries(pa_minimize PUBLIC pa_campaign)
 add_library(pa_report STATIC
   src/report/report.cc
   src/report/buckets.cc
+  src/report/bugs.cc
   src/report/html.cc
   src/report/jsonl.cc
   src/report/merge.cc

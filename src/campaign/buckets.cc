@@ -39,6 +39,7 @@ void add_to_bucket(Bucket& b, const Finding& f) {
   if (b.first_seconds < 0 || f.seconds < b.first_seconds) b.first_seconds = f.seconds;
   if (smaller(f, b.witness)) b.witness = f;
   keep_example(b.examples, f);
+  if (!f.echo_of.empty()) ++b.echo_of[f.echo_of];
 }
 
 void merge_bucket(Bucket& into, const Bucket& from) {
@@ -55,6 +56,7 @@ void merge_bucket(Bucket& into, const Bucket& from) {
     into.first_seconds = from.first_seconds;
   if (smaller(from.witness, into.witness)) into.witness = from.witness;
   for (const Finding& f : from.examples) keep_example(into.examples, f);
+  for (const auto& [id, n] : from.echo_of) into.echo_of[id] += n;
 }
 
 std::vector<const Bucket*> buckets_by_count(const std::map<std::string, Bucket>& buckets) {

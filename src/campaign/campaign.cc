@@ -43,6 +43,7 @@ struct Observation {
   const CellsTruth* cells_truth = nullptr;   ///< ... and exact truth (both oracles agreed)
   const Case* original = nullptr;            ///< an inconsistency: the case before the rewrite
   const ImplAnswer* original_got = nullptr;  ///< ... and its answer
+  std::string echo_of = {};                  ///< ... and its bucket, when it is a finding itself
 };
 
 /// Everything one worker thread owns, on cache lines of its own: a worker
@@ -281,13 +282,14 @@ class Campaign {
       std::optional<FlipCause> cause;
       // Only answers enter the drift tables and the rewrites' comparisons
       if (is_transform_kind(g.kind) && answered(got) && !record_drift(st, impl, gen, w, got, *m, &cause)) return;
+      std::string bucket;  // the finding's, if the case is one: its rewrites' inconsistencies echo it
       if (const Mismatches found = count_costs(st, *m, i, elapsed())) {
         const Truth* full = usable_full(w);
         if (!full) return;
         report(w, Observation{t, i, FindingSource::generated_case, gen.classes, &gen.value, full, got, found, cause},
-               &verified);
+               &verified, &bucket);
       }
-      if (checks_rewrites(i) && answered(got)) check_rewrites(w, t, i, gen, got);
+      if (checks_rewrites(i) && answered(got)) check_rewrites(w, t, i, gen, got, bucket);
     }
     if (checks_cells(i) && !opt_.uniform_inputs && has_cells_checks(g.kind)) check_cells_case(w, g, i);
   }
@@ -325,7 +327,8 @@ class Campaign {
     return true;
   }
 
-  void check_rewrites(Worker& w, std::size_t t, std::uint64_t i, const Generated& gen, const ImplAnswer& got) {
+  void check_rewrites(Worker& w, std::size_t t, std::uint64_t i, const Generated& gen, const ImplAnswer& got,
+                      const std::string& original_bucket) {
     std::vector<Inconsistency> broken;
     for (const Inconsistency& x :
          find_inconsistencies(*targets_[t].impl, gen.value, w.truth, got, i, w.scratch, &broken)) {
@@ -338,7 +341,7 @@ class Campaign {
                     x.got,
                     Mismatches(Mismatch::inconsistent),
                     std::nullopt};
-      o.original = &gen.value, o.original_got = &got;
+      o.original = &gen.value, o.original_got = &got, o.echo_of = original_bucket;
       report(w, o);
     }
     for (const Inconsistency& x : broken) disagree(w, "rewrite", x.value, w.truth.full(), &x.truth);
@@ -399,7 +402,8 @@ class Campaign {
 
   /// Reports an observation once the second oracle confirms it. *verified
   /// caches that oracle's verdict on the case for the other targets (-1: not asked yet).
-  void report(Worker& w, Observation o, int* verified = nullptr) {
+  /// Records a finding once the second oracle agrees; *bucket (if given) gets its bucket.
+  void report(Worker& w, Observation o, int* verified = nullptr, std::string* bucket = nullptr) {
     // No false reports: the second oracle must agree before anything is said
     // (a cells case's premise was already checked by both)
     if (!o.cells) {
@@ -424,11 +428,12 @@ class Campaign {
       f.claims = o.cells->claims;
     }
     f.flip_cause = o.flip_cause;
-    if (o.original) f.original = *o.original, f.original_got = *o.original_got;
+    if (o.original) f.original = *o.original, f.original_got = *o.original_got, f.echo_of = o.echo_of;
     f.seconds = elapsed();
     const Target& target = targets_[t];
     f.bucket_key = bucket_key(*target.impl, f.value, truth, m);
     f.bucket = bucket_id(*target.impl, target.kind, f.bucket_key);
+    if (bucket) *bucket = f.bucket;
     f.traits = case_traits(f.value, truth);
     TargetStats& st = w.stats[t];
     ++st.mismatches;

@@ -67,6 +67,9 @@ struct Finding {
   /// (value and got are the rewritten case's).
   std::optional<Case> original;
   ImplAnswer original_got;
+  /// An inconsistency whose original case is itself a finding: that
+  /// finding's bucket (the inconsistency echoes its bug; report/bugs.h).
+  std::string echo_of;
   BucketKey bucket_key;
   std::string bucket;                   ///< bucket_id of bucket_key
   Traits traits = 0;                    ///< of value
@@ -96,6 +99,9 @@ struct Bucket {
   double first_seconds = -1;
   Finding witness;                ///< the smallest finding (CaseMeasure::weight, then index), minimized later
   std::vector<Finding> examples;  ///< the lowest-index ones, up to kBucketExamples
+  /// Its inconsistencies whose original case was a finding: per bucket of
+  /// those originals, how many (Finding::echo_of).
+  std::map<std::string, std::uint64_t> echo_of;
 };
 inline constexpr std::size_t kBucketExamples = 3;
 /// Adds one finding to its bucket (or several buckets' findings, merged);

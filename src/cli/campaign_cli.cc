@@ -14,6 +14,7 @@
 #include "minimize/minimize.h"
 #include "pipeline/run.h"
 #include "plugin_host/plugin_host.h"
+#include "report/bugs.h"
 #include "report/report.h"
 
 namespace polyaudit::cli {
@@ -139,16 +140,11 @@ void print_summary(const CampaignFlags& f, const RunOutcome& out) {
   const std::vector<Target>& targets = out.targets;
   const CampaignResult& r = out.result;
   const Baseline* baseline = out.baseline ? &*out.baseline : nullptr;
-  if (!f.quiet) fmt::print("{}", buckets_text(targets, r, baseline, f.verbose ? ~std::size_t(0) : 5));
-  if (!f.quiet && !f.verbose)
-    for (std::size_t t = 0; t < targets.size(); ++t)
-      for (const Finding& w : r.stats[t].witnesses) {
-        const CaseSize size = case_size(w.value, w.truth.degeneracy);
-        fmt::print("mismatch: {} {} {} signature={} vertices={} bits={}{}\n", fmt::join(mismatch_names(w.classes), ","),
-                   targets[t].impl->name, replay_token(w, targets[t]), finding_signature(w, targets[t]), size.vertices,
-                   size.max_bits, w.minimized ? "" : " (as found)");
-      }
-  if (!f.quiet) fmt::print("{}{}", report_table(targets, r), affine_table(targets, r));
+  // By default the bugs alone; --verbose: every bucket (its findings printed as they came) and the tables
+  if (!f.quiet && !f.verbose) fmt::print("{}", bugs_text(targets, r));
+  if (!f.quiet && f.verbose)
+    fmt::print("{}{}{}", buckets_text(targets, r, baseline, ~std::size_t(0)), report_table(targets, r),
+               affine_table(targets, r));
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const Impl& impl = *targets[t].impl;
     if (printed_output(impl))
@@ -222,7 +218,8 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_option("--minimize-seconds", f.minimize_seconds, "minimizer bound per witness (within --seconds)");
   sub->add_flag("--uniform", f.uniform,
                 "baseline: uniform random inputs instead of the degeneracy-targeted generators");
-  sub->add_flag("--verbose", f.verbose, "a mismatch line for every finding, not only the first of each class");
+  sub->add_flag("--verbose", f.verbose,
+                "a mismatch line for every finding, every bucket and the class tables (the default prints the bugs)");
 }
 
 ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {

@@ -17,6 +17,7 @@
 #include "kinds/kind_module.h"
 #include "polyaudit/build_info.h"
 #include "report/buckets.h"
+#include "report/bugs.h"
 #include "report/kind_reports.h"
 
 namespace polyaudit {
@@ -196,6 +197,7 @@ json finding_record(const Finding& f, const Target& target) {
   // An inconsistency is two answers to two cases: the generated one and its rewrite
   if (f.original)
     j["original"] = {{"case", case_to_json(*f.original)}, {"got", answer_to_json(target.kind, f.original_got)}};
+  if (!f.echo_of.empty()) j["echo_of"] = f.echo_of;  // the original is a finding of that bucket
   return j;
 }
 
@@ -248,6 +250,7 @@ json result_json(const Target& target, const TargetStats& s, double seconds, con
   e["mismatches"] = s.mismatches;
   e["bucket_count"] = s.buckets.size();
   e["buckets"] = buckets_json(target, s, baseline);
+  e["bugs"] = bugs_json(target, target_bugs(target, s));
   const auto degeneracy_name = [](std::size_t i) { return name(kAllDegeneracies[i]); };
   e["by_class"] = counts(s.by_class, std::size(kAllMismatches), [](std::size_t i) { return name(kAllMismatches[i]); });
   e["by_degeneracy"] = counts(s.by_degeneracy, std::size(kAllDegeneracies), degeneracy_name);

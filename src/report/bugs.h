@@ -1,0 +1,62 @@
+#pragma once
+// Bugs: a target's buckets grouped by root cause, the level reports lead
+// with (README, "Bugs"). A bug is
+//  - the buckets of one target that differ only in magnitude band (the same
+//    classes and location): one fault seen at several scales, its bands
+//    listed with their counts;
+//  - with, as its metamorphic evidence, each inconsistent-only bucket most
+//    of whose findings' original cases are findings of one of its buckets
+//    (Finding::echo_of): the same fault seen twice, once on the case and
+//    once as the rewrite's disagreement with it;
+//  - a range limit when none of its findings is in the normal band: a
+//    failure of extreme magnitudes only (subnormal, tiny, huge, overflowing).
+// Its id is a hash of the target, the classes and the location (not the
+// band), so it is stable while a longer run adds bands to it. Bugs are
+// ranked: normal-band bugs first, range limits last, each by count, then
+// first detection, then id.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "campaign/campaign.h"
+
+namespace polyaudit {
+
+struct Bug {
+  std::string id;  ///< 16 hex digits
+  Mismatches classes = 0;
+  LocationClass location = LocationClass::strict;
+  std::map<MagnitudeBand, std::uint64_t> bands;  ///< its own buckets' findings per band
+  bool range_limit = false;
+  std::vector<const Bucket*> buckets;  ///< its own, largest first
+  std::vector<const Bucket*> echoes;   ///< the inconsistent-only buckets folded into it
+  std::uint64_t count = 0;             ///< its own buckets' findings
+  std::uint64_t echo_count = 0;        ///< the folded buckets' findings
+  std::uint64_t first_index = ~std::uint64_t(0);
+  double first_seconds = -1;
+  /// The bucket whose witness is the bug's: of the most realistic band it
+  /// has (normal, then huge, tiny, subnormal, overflowing), the smallest.
+  const Bucket* witness = nullptr;
+  std::string label() const;
+};
+
+/// The bugs of a target's buckets, ranked.
+std::vector<Bug> target_bugs(const Target& t, const TargetStats& s);
+
+/// A target's bugs in the JSON report (results[].bugs[]).
+nlohmann::json bugs_json(const Target& t, const std::vector<Bug>& bugs);
+
+}  // namespace polyaudit
+
+namespace polyaudit {
+
+/// The console's default (at most about 40 lines): with few targets with
+/// findings, each one's bugs (up to `per_target`, then "... N more");
+/// with many, a line per kind and the largest normal-band bugs over all
+/// targets. Then the oracle disagreements (must be 0).
+std::string bugs_text(const std::vector<Target>& targets, const CampaignResult& r, std::size_t per_target = 5);
+
+}  // namespace polyaudit
