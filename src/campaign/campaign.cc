@@ -342,6 +342,12 @@ class Campaign {
                     Mismatches(Mismatch::inconsistent),
                     std::nullopt};
       o.original = &gen.value, o.original_got = &got, o.echo_of = original_bucket;
+      // The original answered right: the rewrite's answer is the wrong one, a finding of its own bucket
+      if (o.echo_of.empty())
+        if (const Mismatches wrong =
+                compare(*targets_[t].impl, x.value, x.truth, x.got, opt_.compare) & ~kCostClasses)
+          o.echo_of = bucket_id(*targets_[t].impl, targets_[t].kind,
+                                bucket_key(*targets_[t].impl, x.value, x.truth, wrong));
       report(w, o);
     }
     for (const Inconsistency& x : broken) disagree(w, "rewrite", x.value, w.truth.full(), &x.truth);

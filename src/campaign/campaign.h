@@ -68,7 +68,8 @@ struct Finding {
   std::optional<Case> original;
   ImplAnswer original_got;
   /// An inconsistency whose original case is itself a finding: that
-  /// finding's bucket (the inconsistency echoes its bug; report/bugs.h).
+  /// finding's bucket; else, when the rewrite's answer is wrong, the bucket
+  /// that answer would be in. The inconsistency echoes that bug (report/bugs.h).
   std::string echo_of;
   BucketKey bucket_key;
   std::string bucket;                   ///< bucket_id of bucket_key

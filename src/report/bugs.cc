@@ -1,9 +1,11 @@
 #include "report/bugs.h"
 
 #include <algorithm>
+#include <optional>
 
 #include <fmt/format.h>
 
+#include "check/bucket.h"
 #include "io/text_file.h"
 #include "report/report.h"
 
@@ -31,22 +33,6 @@ std::string_view band_extent(MagnitudeBand b) {
 
 bool inconsistent_only(const Bucket& b) { return b.key.classes == Mismatches(Mismatch::inconsistent); }
 
-/// The bucket an inconsistent-only bucket echoes: the one most of its
-/// findings' originals belong to, if that is at least half of them and it
-/// is another bucket of this target (nullptr: none).
-const Bucket* echoed(const Bucket& b, const TargetStats& s) {
-  if (!inconsistent_only(b)) return nullptr;
-  std::uint64_t echoes = 0;
-  const std::pair<const std::string, std::uint64_t>* most = nullptr;
-  for (const auto& entry : b.echo_of) {
-    echoes += entry.second;
-    if (!most || entry.second > most->second) most = &entry;
-  }
-  if (!most || 2 * most->second < b.count || most->first == b.id) return nullptr;
-  const auto it = s.buckets.find(most->first);
-  return it == s.buckets.end() || inconsistent_only(it->second) ? nullptr : &it->second;
-}
-
 std::string bug_id(const Target& t, Mismatches classes, LocationClass location) {
   return content_hash(fmt::format("bug|{}|{}|{}|{}|{}", t.impl->name, name(t.impl->lane), name(t.kind),
                                   fmt::join(mismatch_names(classes), ","), name(location)));
@@ -70,31 +56,60 @@ std::string Bug::label() const {
     for (const auto& entry : bands) where.emplace_back(band_extent(entry.first));
     out = fmt::format("range limit: {}, only where {}", out, fmt::join(where, " or "));
   }
-  if (echo_count) out += fmt::format(", and {} inconsistencies of its rewrites", echo_count);
+  if (echo_count)
+    out += fmt::format(", and {} inconsistenc{} of its rewrites", echo_count, echo_count == 1 ? "y" : "ies");
   return witness ? out + trigger(*witness) : out;
 }
 
+namespace {
+
+using GroupKey = std::pair<Mismatches, LocationClass>;
+
+/// The group an inconsistent-only bucket echoes: the one that most of its
+/// findings' echoes (Finding::echo_of) fall in, in any band, if that is at
+/// least half of them (nullopt: none, or another inconsistent-only group).
+std::optional<GroupKey> echoed(const Target& t, const Bucket& b, const std::map<GroupKey, Bug>& groups) {
+  std::map<GroupKey, std::uint64_t> votes;
+  for (const auto& [id, n] : b.echo_of)
+    for (const auto& entry : groups)
+      for (MagnitudeBand band : kRealism)
+        if (bucket_id(*t.impl, t.kind, BucketKey{entry.first.first, entry.first.second, band}) == id)
+          votes[entry.first] += n;
+  const auto most = std::max_element(votes.begin(), votes.end(),
+                                     [](const auto& x, const auto& y) { return x.second < y.second; });
+  if (most == votes.end() || 2 * most->second < b.count || most->first.first == b.key.classes) return std::nullopt;
+  return most->first;
+}
+
+}  // namespace
+
 std::vector<Bug> target_bugs(const Target& t, const TargetStats& s) {
-  std::map<std::pair<Mismatches, LocationClass>, Bug> groups;
-  std::vector<std::pair<const Bucket*, const Bucket*>> folded;  // (echo, the bucket it echoes)
-  for (const Bucket* b : buckets_by_count(s.buckets)) {
-    if (const Bucket* of = echoed(*b, s)) {
-      folded.emplace_back(b, of);
-      continue;
-    }
-    Bug& bug = groups[{b->key.classes, b->key.location}];
-    bug.classes = b->key.classes, bug.location = b->key.location;
+  std::map<GroupKey, Bug> groups;
+  std::vector<const Bucket*> inconsistent;  // the inconsistent-only buckets, grouped last
+  const auto add = [&](const Bucket* b, GroupKey key) {
+    Bug& bug = groups[key];
+    bug.classes = key.first, bug.location = key.second;
     bug.buckets.push_back(b);
     bug.bands[b->key.band] += b->count;
     bug.count += b->count;
     bug.first_index = std::min(bug.first_index, b->first_index);
     if (bug.first_seconds < 0 || (b->first_seconds >= 0 && b->first_seconds < bug.first_seconds))
       bug.first_seconds = b->first_seconds;
+  };
+  for (const Bucket* b : buckets_by_count(s.buckets)) {
+    if (inconsistent_only(*b))
+      inconsistent.push_back(b);
+    else
+      add(b, {b->key.classes, b->key.location});
   }
-  for (const auto& [echo, of] : folded) {
-    Bug& bug = groups.at({of->key.classes, of->key.location});
-    bug.echoes.push_back(echo);
-    bug.echo_count += echo->count;
+  for (const Bucket* b : inconsistent) {
+    if (const std::optional<GroupKey> of = echoed(t, *b, groups)) {
+      Bug& bug = groups.at(*of);
+      bug.echoes.push_back(b);
+      bug.echo_count += b->count;
+    } else {
+      add(b, {b->key.classes, b->key.location});
+    }
   }
   std::vector<Bug> bugs;
   for (auto& [key, bug] : groups) {
@@ -155,7 +170,7 @@ namespace polyaudit {
 
 namespace {
 
-/// Up to this many targets with findings are listed bug by bug.
+/// Up to this many targets are listed bug by bug, with the class table.
 constexpr std::size_t kTargetsListed = 6;
 /// With more, the largest normal-band bugs over all targets.
 constexpr std::size_t kLargestBugs = 10;
@@ -179,9 +194,8 @@ std::string bugs_text(const std::vector<Target>& targets, const CampaignResult& 
   }
   std::string out = fmt::format("bugs: {} over {} targets ({} range limits), {} targets without findings\n", total,
                                 targets.size(), limits, targets.size() - with_findings);
-  if (with_findings <= kTargetsListed) {
+  if (targets.size() <= kTargetsListed) {
     for (std::size_t t = 0; t < targets.size(); ++t) {
-      if (bugs[t].empty()) continue;
       out += fmt::format("{} {} ({} cases): {} bug{}\n", targets[t].impl->name, name(targets[t].kind),
                          r.stats[t].cases, bugs[t].size(), bugs[t].size() == 1 ? "" : "s");
       for (std::size_t k = 0; k < bugs[t].size() && k < per_target; ++k) out += bug_line(targets[t], bugs[t][k]);
@@ -214,6 +228,8 @@ std::string bugs_text(const std::vector<Target>& targets, const CampaignResult& 
       out += fmt::format("  {} {} x{}  {}\n", targets[t].impl->name, name(targets[t].kind), b->count, b->label());
     }
   }
+  // Few targets: their class table too (it ends with the oracle disagreements)
+  if (targets.size() <= kTargetsListed) return out + report_table(targets, r) + affine_table(targets, r);
   out += fmt::format("oracle disagreements: {} (must be 0)\n", r.oracle_disagreements);
   return out;
 }

@@ -53,8 +53,8 @@ nlohmann::json bugs_json(const Target& t, const std::vector<Bug>& bugs);
 
 namespace polyaudit {
 
-/// The console's default (at most about 40 lines): with few targets with
-/// findings, each one's bugs (up to `per_target`, then "... N more");
+/// The console's default (at most about 45 lines): with few targets, each
+/// one's bugs (up to `per_target`, then "... N more") and the class table;
 /// with many, a line per kind and the largest normal-band bugs over all
 /// targets. Then the oracle disagreements (must be 0).
 std::string bugs_text(const std::vector<Target>& targets, const CampaignResult& r, std::size_t per_target = 5);

@@ -37,7 +37,7 @@ expect "... its classes: false-miss, inconsistent (a mirror turns +0 into -0) an
   '^false-miss inconsistent leak$' -- plugin_figure planted.json classes
 
 # 4. A conservative test that shrinks the exit: t-error (widening would be allowed)
-expect "planted-shrunk has t-errors only" 1 'mismatch: t-error plugin:planted-shrunk' -- "$PA" audit \
+expect "planted-shrunk has t-errors only" 1 'mismatch: t-error plugin:planted-shrunk' -- "$PA" audit --verbose \
   --plugin "$LIB:planted-shrunk" --cases 4000 --report shrunk.json
 expect "... and no other class" 0 '^t-error$' -- plugin_figure shrunk.json classes
 

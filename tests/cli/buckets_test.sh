@@ -25,6 +25,37 @@ for planted in clockwise:clockwise signed_zero:signed-zero huge:huge near_parall
   expect "planted $symbol: the largest bucket names $trigger" 0 "(^|[ ;:])$trigger( |;|$)" -- largest_label "$symbol.json"
 done
 
+# 1b. Bugs above buckets (report/bugs.h): each planted plugin's buckets fold into at most 5 bugs in the
+# normal band; the largest names its trigger (planted_huge's: its band); no bug is made only of
+# inconsistent (each echo folds into the bug its originals, or its rewrites' wrong answers, belong to);
+# every bug lists real buckets, and its counts add up to theirs
+for planted in clockwise:clockwise signed_zero:signed-zero huge:huge; do
+  symbol="planted_${planted%%:*}" trigger="${planted##*:}"
+  expect "planted $symbol: its bugs" 0 '^ok$' -- python3 - "$symbol.json" "$trigger" <<'PY'
+import json, sys
+result = json.load(open(sys.argv[1]))["results"][0]
+bugs, buckets = result["bugs"], {b["id"]: b for b in result["buckets"]}
+normal = [b for b in bugs if not b["range_limit"]]
+problems = []
+if not 1 <= len(normal) <= 5: problems.append(f"{len(normal)} normal-band bugs")
+if sys.argv[2] not in normal[0]["label"]: problems.append("largest: " + normal[0]["label"])
+if any(b["classes"] == ["inconsistent"] for b in bugs): problems.append("an inconsistent-only bug")
+if len(bugs) >= len(buckets): problems.append(f"{len(bugs)} bugs for {len(buckets)} buckets")
+for b in bugs:
+    own = [buckets[i] for i in b["buckets"]]
+    if sum(x["count"] for x in own) != b["count"] or sum(b["bands"].values()) != b["count"]:
+        problems.append("counts of " + b["id"])
+    if sum(buckets[i]["count"] for i in b["echoes"]) != b["echo_count"]: problems.append("echoes of " + b["id"])
+    if any(buckets[i]["key"]["classes"] != ["inconsistent"] for i in b["echoes"]): problems.append("echo " + b["id"])
+    if b["range_limit"] != ("normal" not in b["bands"]): problems.append("range limit " + b["id"])
+ranks = [(b["range_limit"], -b["count"]) for b in bugs]
+if ranks != sorted(ranks): problems.append("not ranked")
+print("ok" if not problems else problems)
+PY
+done
+expect "the console leads with the bugs" 0 '^bugs: [0-9]+ over 1 targets' -- "$PA" audit --plugin "$CONTRACTS:planted_clockwise" \
+  --cases 2000 --no-minimize
+
 # 2. Bounded logs: a few records per bucket, every bucket counted; --log-all keeps everything
 MINE=(--plugin "$EXAMPLES/libexample_point_crossing.so:crossing_test=mine" --test point-in-polygon --policy any)
 "$PA" audit "${MINE[@]}" --cases 8192 --no-minimize --quiet --log bounded.jsonl --report bounded.json > /dev/null 2>&1
@@ -80,7 +111,7 @@ expect "baseline: a planted regression is new, exit 1" 1 "[1-9][0-9]* new bucket
   -- "$PA" audit "${REGRESSED[@]}" --cases 8192 --quiet --baseline base.json --sarif s.json --junit j.xml \
   --markdown m.md --report regressed.json
 expect "baseline: the console marks the new bucket" 1 "NEW .*always: clockwise" \
-  -- "$PA" audit "${REGRESSED[@]}" --cases 8192 --baseline base.json
+  -- "$PA" audit --verbose "${REGRESSED[@]}" --cases 8192 --baseline base.json
 expect "baseline markdown" 0 "^\*\*[1-9][0-9]* new buckets since baseline\*\*" -- cat m.md
 python3 - s.json j.xml regressed.json <<'PY' || failures=$((failures + 1))
 import json, sys, xml.etree.ElementTree as ET

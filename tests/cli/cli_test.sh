@@ -22,9 +22,12 @@ expect fuzz-bad-shard 2 "--shard: expected K/N" -- "$PA" fuzz --shard 3/2 --case
 
 # An audit that finds mismatches exits 1, writes the log and the report
 expect audit-mismatches 1 '^mismatch: [a-z-]+ crossing-parity/double g3:5:[0-9]+:point-in-polygon' -- \
-  "$PA" audit --impl crossing-parity/double --test point-in-polygon --cases 512 --seed 5 --log log.jsonl --report report.json
+  "$PA" audit --verbose --impl crossing-parity/double --test point-in-polygon --cases 512 --seed 5 --log log.jsonl --report report.json
 expect audit-table 1 'oracle disagreements: 0' -- \
   "$PA" audit --impl crossing-parity/double --test point-in-polygon --cases 512 --seed 5
+# The built-ins' console fits a screen: at most 45 lines (bugs per kind, the largest ones; --verbose: the rest)
+"$PA" audit --cases 300 --no-minimize > builtins.txt 2>&1
+expect builtins-console 0 '^ok$' -- bash -c '[ "$(wc -l < builtins.txt)" -le 45 ] && grep -q "^bugs: " builtins.txt && echo ok'
 [ -s report.json ] && grep -q '"oracle_disagreements": 0' report.json && pass=$((pass + 1)) || { echo "FAIL report.json"; failures=$((failures + 1)); }
 # the log's records replay as cases through eval, bit for bit
 expect log-replays 0 'exact \(evenodd\)' -- "$PA" eval log.jsonl

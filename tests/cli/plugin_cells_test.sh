@@ -8,7 +8,7 @@ result() {  # result REPORT EXPR: evaluates EXPR on the report's first result (r
 
 # A half-open point plugin that claims every vertex it is asked: each cell sharing one claims it
 # (a case count, not seconds: minimizing its witnesses then has its own bound, even under a sanitizer)
-expect cells-partition 1 'partition plugin:pnpoly-claims-vertices' -- "$PA" audit \
+expect cells-partition 1 'partition plugin:pnpoly-claims-vertices' -- "$PA" audit --verbose \
   --plugin "$GOOD:pnpoly_claims_vertices" --cases 4096 --report part.json --log part.jsonl
 check cells-partition-early result part.json 'r["first_detection"]["partition"]["case_index"] < 512'
 check cells-partition-found result part.json 'r["by_class"]["partition"] > 0 and r["cells_checked"] > 0'
@@ -48,7 +48,7 @@ check cells-moller-leaks result moller.json 'r["by_class"]["watertight"] > 0'
 "$PA" audit --plugin "$GOOD:woop_double" --cases 60000 --report woop.json > /dev/null 2>&1
 check cells-woop-exact result woop.json 'r["cells_checked"] > 5000 and r["by_class"]["watertight"] == r.get("transformed_meshes",{}).get("watertight",0)'
 # A ray-polygon plugin that misses exactly on edges: the quads, pentagons and hexagons of closed meshes leak
-expect cells-ray-polygon 1 'watertight plugin:ray-polygon-strict' -- "$PA" audit --plugin "$GOOD:ray_polygon_strict" \
+expect cells-ray-polygon 1 'watertight plugin:ray-polygon-strict' -- "$PA" audit --verbose --plugin "$GOOD:ray_polygon_strict" \
   --seconds 4 --report rp.json
 check cells-ray-polygon-leaks py 'import json,sys
 r=json.load(open("rp.json"))["results"][0]

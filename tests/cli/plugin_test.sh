@@ -24,12 +24,12 @@ expect bary-plugin 1 'plugin:barycentric +barycentric' -- "$PA" audit --plugin "
   --test barycentric --cases 512
 
 # The barycentric plugin under affine maps: drift and flips by cause
-expect affine-plugin 1 'plugin:barycentric +rotation-rational' -- "$PA" audit --plugin "$EX/libexample_bary_cramer.so:barycentric" \
+expect affine-plugin 1 'plugin:barycentric +rotation-rational' -- "$PA" audit --verbose --plugin "$EX/libexample_bary_cramer.so:barycentric" \
   --test affine-barycentric --cases 512 --report affine.json
 check affine-report grep -q '"flips_transform_rounding"' affine.json
 
 # Isolation: a segfault on a vertex hit is a `crash` with that case; a hang is a `timeout`
-expect crash 1 '^mismatch: crash plugin:crash_on_vertex' -- "$PA" audit --plugin "$BAD:crash_on_vertex" --test point-in-triangle \
+expect crash 1 '^mismatch: crash plugin:crash_on_vertex' -- "$PA" audit --verbose --plugin "$BAD:crash_on_vertex" --test point-in-triangle \
   --policy reports-boundary --cases 256 --log crash.jsonl --report crash.json
 check crash-case-on-vertex grep -q '"classes":\["crash"\].*"degeneracy":\["on-vertex"' crash.jsonl
 check crash-report-complete grep -q '"cases": 256' crash.json
@@ -38,13 +38,13 @@ check crash-report-complete grep -q '"cases": 256' crash.json
 # 66: make test-tsan sets CRASH_REASON to say so.)
 CRASH_REASON="${CRASH_REASON:-killed by signal 11 \(SIGSEGV: }"
 check crash-reason-signal grep -Eq "\"got\":\\{\"outcome\":\"crash\",\"reason\":\"$CRASH_REASON" crash.jsonl
-expect exit-crash 1 '^mismatch: crash plugin:exits_on_vertex' -- "$PA" audit --plugin "$BAD:exits_on_vertex" \
+expect exit-crash 1 '^mismatch: crash plugin:exits_on_vertex' -- "$PA" audit --verbose --plugin "$BAD:exits_on_vertex" \
   --test point-in-triangle --policy reports-boundary --cases 256 --log exit.jsonl
 check crash-reason-exit grep -q '"got":{"outcome":"crash","reason":"exited with status 0"}' exit.jsonl
 # Plugins answer whole blocks per round trip: a crash or hang must still be pinned on its own case, never a neighbour
 only_on_vertex() { ! grep "\"classes\":\[\"$1\"\]" "$2" | grep -vq '"degeneracy":\[[^]]*"on-vertex"'; }
 check crash-only-on-vertex only_on_vertex crash crash.jsonl
-expect timeout 1 '^mismatch: timeout plugin:hang_on_vertex' -- "$PA" audit --plugin "$BAD:hang_on_vertex" --test point-in-triangle \
+expect timeout 1 '^mismatch: timeout plugin:hang_on_vertex' -- "$PA" audit --verbose --plugin "$BAD:hang_on_vertex" --test point-in-triangle \
   --policy reports-boundary --cases 64 --timeout-ms 50 --minimize-seconds 0.5 --log hang.jsonl
 check timeout-only-on-vertex only_on_vertex timeout hang.jsonl
 check timeout-logged grep -q '"classes":\["timeout"\]' hang.jsonl
@@ -58,7 +58,7 @@ expect point-fn-as-ray 1 'polyaudit: plugin:pnpoly_quiet fails a trivial case: o
 
 # More faults, each a crash whose record says what happened
 fault() {  # fault NAME SYMBOL REASON_REGEX CASES [FLAGS...]
-  expect "fault-$1" 1 "^mismatch: crash plugin:$2" -- "$PA" audit --plugin "$BAD:$2" --test point-in-triangle \
+  expect "fault-$1" 1 "^mismatch: crash plugin:$2" -- "$PA" audit --verbose --plugin "$BAD:$2" --test point-in-triangle \
     --policy reports-boundary --cases "$4" --log "$1.jsonl" "${@:5}"
   check "fault-$1-reason" grep -Eq "\"outcome\":\"crash\",\"reason\":\"$3" "$1.jsonl"
 }

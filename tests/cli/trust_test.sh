@@ -22,7 +22,7 @@ only() {  # only REPORT CLASS...: every class count outside CLASS... is 0
 
 # 1. A timed-out call is never compared: an exact plugin slow on 1 call in 16 has only timeouts,
 #    in the per-case check, the rewrites (inconsistent) and the cells checks (watertight, partition)
-expect slow-ray 1 'mismatch: timeout plugin:exact-ray-slow' -- "$PA" audit --plugin "$LIB:exact-ray-slow" \
+expect slow-ray 1 'mismatch: timeout plugin:exact-ray-slow' -- "$PA" audit --verbose --plugin "$LIB:exact-ray-slow" \
   --timeout-ms 100 --cases 512 --report slow-ray.json --log slow-ray.jsonl --no-minimize
 check slow-ray-only-timeouts only slow-ray.json timeout
 check slow-ray-timeouts report slow-ray.json 'r["by_class"].get("timeout", 0) > 0'
@@ -33,11 +33,11 @@ for line in open("slow-ray.jsonl"):
     r = json.loads(line)
     if r.get("record") == "bucket-count": continue
     sys.exit(r["classes"] != ["timeout"])'
-expect slow-point 1 'mismatch: timeout plugin:exact-point-slow' -- "$PA" audit --plugin "$LIB:exact-point-slow" \
+expect slow-point 1 'mismatch: timeout plugin:exact-point-slow' -- "$PA" audit --verbose --plugin "$LIB:exact-point-slow" \
   --timeout-ms 100 --cases 512 --report slow-point.json --no-minimize
 check slow-point-only-timeouts only slow-point.json timeout
 check slow-point-cells-unanswered report slow-point.json 'r["cells_unanswered"] > 0'
-expect slow-barycentric 1 'mismatch: timeout plugin:exact-barycentric-slow' -- "$PA" audit \
+expect slow-barycentric 1 'mismatch: timeout plugin:exact-barycentric-slow' -- "$PA" audit --verbose \
   --plugin "$LIB:exact-barycentric-slow" --timeout-ms 100 --cases 512 --report slow-bary.json --no-minimize
 check slow-barycentric-only-timeouts only slow-bary.json timeout
 
@@ -83,7 +83,7 @@ check refusals-no-findings report refuse.json 'r["refusals"] > 0 and r["mismatch
 expect refusals-outside-domain 0 'plugin:exact-point-refuses-repeats' -- "$PA" audit --plugin "$LIB:exact-point-refuses-repeats" \
   --domain simple --cases 8192 --report refuse-simple.json
 check refusals-none-when-simple report refuse-simple.json 'r["refusals"] == 0 and r["mismatches"] == 0'
-expect refused-inside-domain 1 'mismatch: refused plugin:exact-point-refuses-repeats' -- "$PA" audit \
+expect refused-inside-domain 1 'mismatch: refused plugin:exact-point-refuses-repeats' -- "$PA" audit --verbose \
   --plugin "$LIB:exact-point-refuses-repeats" --domain finite --cases 8192 --report refuse-finite.json
 check refused-only only refuse-finite.json refused
 # the OGC domain `valid`, decided exactly: an exact multipolygon plugin in it has nothing to report

@@ -23,7 +23,7 @@ check escape-name-refused grep -q "'\\\\x1b\[31mred' must be" esc.out
 check escape-name-no-raw-escape bash -c "! grep -q $'\x1b' esc.out"
 
 # kill(0, SIGTERM) in a plugin reaches its own process group only: the audit goes on, with crashes
-expect kill-group 1 "mismatch: crash plugin:kills_its_group" -- "$PA" audit --plugin "$LIB:kills_its_group" "${PNPOLY[@]}" \
+expect kill-group 1 "mismatch: crash plugin:kills_its_group" -- "$PA" audit --verbose --plugin "$LIB:kills_its_group" "${PNPOLY[@]}" \
   --log kill.jsonl
 check kill-group-reason grep -q 'killed by signal 15 (SIGTERM' kill.jsonl
 
