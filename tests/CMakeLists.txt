@@ -23,6 +23,7 @@ add_executable(polyaudit_tests
   corpus/corpus_test.cc
   minimize/minimize_test.cc
   report/formats_test.cc
+  report/bugs_test.cc
   report/merge_test.cc
   report/grid_test.cc
   pipeline/recorder_test.cc

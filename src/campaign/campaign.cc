@@ -344,10 +344,9 @@ class Campaign {
       o.original = &gen.value, o.original_got = &got, o.echo_of = original_bucket;
       // The original answered right: the rewrite's answer is the wrong one, a finding of its own bucket
       if (o.echo_of.empty())
-        if (const Mismatches wrong =
-                compare(*targets_[t].impl, x.value, x.truth, x.got, opt_.compare) & ~kCostClasses)
-          o.echo_of = bucket_id(*targets_[t].impl, targets_[t].kind,
-                                bucket_key(*targets_[t].impl, x.value, x.truth, wrong));
+        if (const Mismatches wrong = compare(*targets_[t].impl, x.value, x.truth, x.got, opt_.compare) & ~kCostClasses)
+          o.echo_of =
+              bucket_id(*targets_[t].impl, targets_[t].kind, bucket_key(*targets_[t].impl, x.value, x.truth, wrong));
       report(w, o);
     }
     for (const Inconsistency& x : broken) disagree(w, "rewrite", x.value, w.truth.full(), &x.truth);
@@ -409,7 +408,7 @@ class Campaign {
   /// Reports an observation once the second oracle confirms it. *verified
   /// caches that oracle's verdict on the case for the other targets (-1: not asked yet).
   /// Records a finding once the second oracle agrees; *bucket (if given) gets its bucket.
-  void report(Worker& w, Observation o, int* verified = nullptr, std::string* bucket = nullptr) {
+  void report(Worker& w, const Observation& o, int* verified = nullptr, std::string* bucket = nullptr) {
     // No false reports: the second oracle must agree before anything is said
     // (a cells case's premise was already checked by both)
     if (!o.cells) {

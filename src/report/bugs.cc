@@ -49,7 +49,8 @@ std::string trigger(const Bucket& b) {
 
 std::string Bug::label() const {
   std::string bands_text;
-  for (const auto& [band, n] : bands) bands_text += fmt::format("{}{} x{}", bands_text.empty() ? "" : ", ", name(band), n);
+  for (const auto& [band, n] : bands)
+    bands_text += fmt::format("{}{} x{}", bands_text.empty() ? "" : ", ", name(band), n);
   std::string out = fmt::format("{} {} ({})", fmt::join(mismatch_names(classes), " "), name(location), bands_text);
   if (range_limit) {
     std::vector<std::string> where;
@@ -75,8 +76,8 @@ std::optional<GroupKey> echoed(const Target& t, const Bucket& b, const std::map<
       for (MagnitudeBand band : kRealism)
         if (bucket_id(*t.impl, t.kind, BucketKey{entry.first.first, entry.first.second, band}) == id)
           votes[entry.first] += n;
-  const auto most = std::max_element(votes.begin(), votes.end(),
-                                     [](const auto& x, const auto& y) { return x.second < y.second; });
+  const auto most =
+      std::max_element(votes.begin(), votes.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
   if (most == votes.end() || 2 * most->second < b.count || most->first.first == b.key.classes) return std::nullopt;
   return most->first;
 }
@@ -196,8 +197,8 @@ std::string bugs_text(const std::vector<Target>& targets, const CampaignResult& 
                                 targets.size(), limits, targets.size() - with_findings);
   if (targets.size() <= kTargetsListed) {
     for (std::size_t t = 0; t < targets.size(); ++t) {
-      out += fmt::format("{} {} ({} cases): {} bug{}\n", targets[t].impl->name, name(targets[t].kind),
-                         r.stats[t].cases, bugs[t].size(), bugs[t].size() == 1 ? "" : "s");
+      out += fmt::format("{} {} ({} cases): {} bug{}\n", targets[t].impl->name, name(targets[t].kind), r.stats[t].cases,
+                         bugs[t].size(), bugs[t].size() == 1 ? "" : "s");
       for (std::size_t k = 0; k < bugs[t].size() && k < per_target; ++k) out += bug_line(targets[t], bugs[t][k]);
       if (bugs[t].size() > per_target) out += fmt::format("  ... {} more in the report\n", bugs[t].size() - per_target);
     }
@@ -208,8 +209,8 @@ std::string bugs_text(const std::vector<Target>& targets, const CampaignResult& 
     for (const auto& [kind, ts] : by_kind) {
       std::size_t n = 0, normal = 0, most = ts.front(), most_normal = 0;
       for (std::size_t t : ts) {
-        const auto normal_bugs = std::size_t(std::count_if(bugs[t].begin(), bugs[t].end(),
-                                                           [](const Bug& b) { return !b.range_limit; }));
+        const auto normal_bugs =
+            std::size_t(std::count_if(bugs[t].begin(), bugs[t].end(), [](const Bug& b) { return !b.range_limit; }));
         n += bugs[t].size(), normal += normal_bugs;
         if (normal_bugs > most_normal) most = t, most_normal = normal_bugs;
       }

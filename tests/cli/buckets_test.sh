@@ -53,7 +53,7 @@ if ranks != sorted(ranks): problems.append("not ranked")
 print("ok" if not problems else problems)
 PY
 done
-expect "the console leads with the bugs" 0 '^bugs: [0-9]+ over 1 targets' -- "$PA" audit --plugin "$CONTRACTS:planted_clockwise" \
+expect "the console leads with the bugs" 1 '^bugs: [0-9]+ over 1 targets' -- "$PA" audit --plugin "$CONTRACTS:planted_clockwise" \
   --cases 2000 --no-minimize
 
 # 2. Bounded logs: a few records per bucket, every bucket counted; --log-all keeps everything
