@@ -25,6 +25,7 @@
 #include "generate/kind_generators.h"
 #include "generate/rng.h"
 #include "generate/trivial.h"
+#include "geom/numerics.h"
 #include "shapes.h"
 
 namespace polyaudit {
@@ -67,12 +68,6 @@ Point3 lane_point(Point3 p, bool float_inputs) {
 
 double norm(Point3 v) { return std::sqrt(dot(v, v)); }
 
-/// The lane's unit in the last place at magnitude x (its inputs' lane: float or double).
-double lane_ulp(double x, bool float_inputs) {
-  x = std::fabs(x);
-  return float_inputs ? double(std::nextafter(float(x), INFINITY) - float(x)) : std::nextafter(x, INFINITY) - x;
-}
-
 /// A face of the mesh whose every height spans 2^10 of the lane's ulps of its
 /// coordinates, so that a point an eighth of the way in from its edges stays
 /// inside it once rounded (false: none found in a few tries).
@@ -86,7 +81,7 @@ bool pick_face(Rng& rng, const Case& c, bool float_inputs, std::size_t* f, Point
     double at = 0;
     for (Point3 p : {a, b, d}) at = std::max({at, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
     const double height = norm(*n) / longest;
-    if (std::isfinite(height) && height > 1024 * lane_ulp(at, float_inputs)) return true;
+    if (std::isfinite(height) && height > 1024 * ulp(at, float_inputs)) return true;
   }
   return false;
 }
@@ -134,9 +129,9 @@ bool spawn_case(Rng& rng, bool float_inputs, Generated& g) {
   if (rng.chance(1, 2)) {
     const double s = mesh_scale(c.polygon3);
     const Point3 o = c.ray.origin;
-    const double ulp = lane_ulp(std::max({std::fabs(o.x), std::fabs(o.y), std::fabs(o.z)}), float_inputs);
-    const double h = rng.chance(1, 3) ? double(rng.range(4, 64)) * ulp
-                                      : std::max(4 * ulp, std::ldexp(s, -int(rng.range(4, float_inputs ? 20 : 44))));
+    const double unit = ulp(std::max({std::fabs(o.x), std::fabs(o.y), std::fabs(o.z)}), float_inputs);
+    const double h = rng.chance(1, 3) ? double(rng.range(4, 64)) * unit
+                                      : std::max(4 * unit, std::ldexp(s, -int(rng.range(4, float_inputs ? 20 : 44))));
     if (h <= std::ldexp(s, -4)) add_layer(c, h, s / 4, float_inputs), add(g.classes, CaseClass::thin_layer);
   }
   return true;

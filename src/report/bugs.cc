@@ -165,10 +165,6 @@ json bugs_json(const Target& t, const std::vector<Bug>& bugs) {
   return out;
 }
 
-}  // namespace polyaudit
-
-namespace polyaudit {
-
 namespace {
 
 /// Up to this many targets are listed bug by bug, with the class table.
