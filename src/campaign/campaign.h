@@ -202,6 +202,7 @@ struct CampaignResult {
   std::vector<TargetStats> stats;    ///< parallel to the targets
   WitnessSummary minimized;          ///< the first witness of each class
   WitnessSummary minimized_buckets;  ///< every bucket's witness
+  WitnessSummary minimized_bugs;     ///< every bug's witness (report/bugs.h): a bucket's, counted in both
   std::uint64_t oracle_disagreements = 0;
   std::vector<Disagreement> disagreements;  ///< the first kDisagreementsKept, in case order per worker
   std::uint64_t blocks_done = 0;            ///< per group, for --resume

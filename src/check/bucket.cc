@@ -351,7 +351,11 @@ std::string bucket_label(const BucketKey& k, const Shared& always, const Shared&
   std::vector<std::string> parts = mismatch_names(k.classes);
   parts.emplace_back(name(k.location));
   parts.emplace_back(name(k.band));
-  std::string label = fmt::format("{}", fmt::join(parts, " "));
+  return fmt::format("{}", fmt::join(parts, " ")) + shared_label(k, always, mostly);
+}
+
+std::string shared_label(const BucketKey& k, const Shared& always, const Shared& mostly) {
+  std::string label;
   const std::vector<std::string> all = shared_names(k, always, {});
   const std::vector<std::string> most = shared_names(k, mostly, all);
   if (!all.empty()) label += fmt::format("; always: {}", fmt::join(all, " "));

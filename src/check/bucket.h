@@ -94,6 +94,8 @@ inline constexpr double kMostlyShare = 0.9;
 /// A person's name for the bucket: "misclassified on-edge huge; always:
 /// clockwise; mostly: collinear-edges" (mostly: in 90% of its findings, not all).
 std::string bucket_label(const BucketKey& key, const Shared& always, const Shared& mostly = {});
+/// The label's part after the key: "; always: ...; mostly: ..." (or "").
+std::string shared_label(const BucketKey& key, const Shared& always, const Shared& mostly);
 
 /// The key as JSON: classes, location, band (names).
 nlohmann::json bucket_key_json(const BucketKey& key);

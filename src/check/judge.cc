@@ -31,7 +31,8 @@ std::optional<Mismatches> judge_outcome(const Impl& impl, const Case& c, LazyTru
   return compare(impl, c, full, got, opt);
 }
 
-Mismatches judge_case(const Impl& impl, const Case& c, const CompareOptions& opt, Scratch& s, Truth* truth) {
+Mismatches judge_case(const Impl& impl, const Case& c, const CompareOptions& opt, Scratch& s, Truth* truth,
+                      bool rewrites) {
   if (is_cells_case(c)) return judge_cells(impl, c, s, truth);
   *truth = cgal_truth(c);
   // Outside the contract nothing is asked, so nothing can be wrong
@@ -43,7 +44,7 @@ Mismatches judge_case(const Impl& impl, const Case& c, const CompareOptions& opt
   Mismatches m = judge_outcome(impl, c, lazy, got, opt).value_or(0) & ~kCostClasses;
   // A few salts: rotations by several offsets, scales by several powers of two
   for (std::uint64_t salt : {0, 1, 2, 3, 9, 10})
-    if (!find_inconsistencies(impl, c, lazy, got, salt, s, nullptr).empty()) {
+    if (rewrites && !find_inconsistencies(impl, c, lazy, got, salt, s, nullptr).empty()) {
       m |= Mismatches(Mismatch::inconsistent);
       break;
     }

@@ -25,6 +25,9 @@ std::optional<Mismatches> judge_outcome(const Impl& impl, const Case& c, LazyTru
 /// on a cells case its partition or watertight check. *truth receives the
 /// exact truth (a cells case's: of the first cell the point touches). No
 /// cost class is among them: a conservative test's false hit is no finding.
-Mismatches judge_case(const Impl& impl, const Case& c, const CompareOptions& opt, Scratch& s, Truth* truth);
+/// Without `rewrites`, `inconsistent` is not looked for (the minimizer, for
+/// a finding without it: the rewrites ask impl six times more).
+Mismatches judge_case(const Impl& impl, const Case& c, const CompareOptions& opt, Scratch& s, Truth* truth,
+                      bool rewrites = true);
 
 }  // namespace polyaudit

@@ -161,12 +161,18 @@ void print_summary(const CampaignFlags& f, const RunOutcome& out) {
   for (const TargetStats& s : r.stats) buckets += s.buckets.size();
   fmt::print("polyaudit: {} cases, {} mismatches in {} distinct buckets, {} targets, {:.1f} s{}\n", cases, total,
              buckets, targets.size(), r.seconds, r.interrupted ? " (interrupted: partial report)" : "");
-  for (const auto& [what, m] :
-       {std::pair{"witnesses", &r.minimized}, std::pair{"bucket witnesses", &r.minimized_buckets}})
-    if (m->enabled && m->witnesses)
+  for (const auto& [what, m] : {std::pair{"witnesses", &r.minimized}, std::pair{"bug witnesses", &r.minimized_bugs},
+                                std::pair{"bucket witnesses", &r.minimized_buckets}}) {
+    if (!m->enabled || !m->witnesses) continue;
+    const std::string unreached =
+        m->not_reached ? fmt::format("; {} not reached within --seconds, kept as found", m->not_reached) : "";
+    if (m->verified)
       fmt::print("polyaudit: minimized {} of {} {}: median vertices={} bits={} ({} unconfirmed, kept as found){}\n",
-                 m->verified, m->witnesses, what, m->median_vertices, m->median_bits, m->unverified,
-                 m->not_reached ? fmt::format("; {} not reached within --seconds, kept as found", m->not_reached) : "");
+                 m->verified, m->witnesses, what, m->median_vertices, m->median_bits, m->unverified, unreached);
+    else  // no median over no witness
+      fmt::print("polyaudit: minimized 0 of {} {} ({} unconfirmed, kept as found){}\n", m->witnesses, what,
+                 m->unverified, unreached);
+  }
 }
 
 /// A live progress line on stderr.

@@ -34,6 +34,7 @@ std::function<ExitCode()> setup_minimize(CLI::App* sub) {
     opt.compare.max_ulps = f->max_ulps;
     opt.compare.max_t_ulps = f->max_t_ulps;
     ExitCode rc = ExitCode::ok;
+    Scratch s;  // one plugin child for every finding
     for (const RecordedFinding& in : input) {
       const std::string impl_name = f->impl.empty() ? in.impl : f->impl;
       const Impl* impl = find_impl(impl_name);
@@ -44,7 +45,6 @@ std::function<ExitCode()> setup_minimize(CLI::App* sub) {
                        : "no implementation '" + impl_name + "' for this case (its kind, domain or scalar)");
         return ExitCode::usage_or_input_error;
       }
-      Scratch s;
       Truth t;
       const Mismatches target = in.classes ? in.classes : judge_case(*impl, in.value, opt.compare, s, &t);
       if (!target) {
@@ -52,9 +52,12 @@ std::function<ExitCode()> setup_minimize(CLI::App* sub) {
         continue;
       }
       fmt::print("{}: {} {}\n", in.where, impl->name, fmt::join(mismatch_names(target), ","));
-      const Minimized m = minimize(*impl, in.value, target, opt, [](const MinimizeStep& st) {
-        fmt::print("minimize: {} vertices={} bits={}\n", st.pass, st.vertices, st.bits);
-      });
+      const Minimized m = minimize(
+          *impl, in.value, target, opt,
+          [](const MinimizeStep& st) {
+            fmt::print("minimize: {} vertices={} bits={}\n", st.pass, st.vertices, st.bits);
+          },
+          &s);
       if (!m.verified) {
         fmt::print(stderr, "polyaudit: INTERNAL ERROR: the second oracle disagrees on the minimized case\n");
         rc = ExitCode::internal_error;

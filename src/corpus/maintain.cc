@@ -45,7 +45,7 @@ CorpusStatus entry_for_finding(const RecordedFinding& in, const EntryOptions& op
   mo.seconds = opt.minimize_seconds;
   f.classes = in.classes ? in.classes : judge_case(*impl, in.value, mo.compare, s, &f.truth);
   if (opt.minimize && f.classes) {
-    const Minimized m = minimize(*impl, in.value, f.classes, mo);
+    const Minimized m = minimize(*impl, in.value, f.classes, mo, nullptr, &s);
     if (!m.verified) {
       *err = fmt::format("{}: the second oracle disagrees on the minimized case (internal error)", in.where);
       return CorpusStatus::input_error;

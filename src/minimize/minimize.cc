@@ -67,13 +67,15 @@ std::vector<double> simpler_values(double v, const std::vector<double>& others) 
 class Search {
  public:
   Search(const Impl& impl, const Case& c, Mismatches target, const MinimizeOptions& opt,
-         const std::function<void(const MinimizeStep&)>& on_step)
+         const std::function<void(const MinimizeStep&)>& on_step, Scratch& scratch)
       : impl_(impl),
         target_(target),
         opt_(opt),
         on_step_(on_step),
         deadline_(std::min(opt.deadline, Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                            std::chrono::duration<double>(opt.seconds)))) {
+                                                            std::chrono::duration<double>(opt.seconds)))),
+        scratch_(scratch),
+        rewrites_(has(target, Mismatch::inconsistent)) {
     out_.value = c;
     out_.classes = judge_case(impl_, c, opt_.compare, scratch_, &out_.truth);
     size_ = case_size(c, out_.truth.degeneracy);
@@ -108,7 +110,7 @@ class Search {
     if (const auto defect = kind_module(c.kind).defect; defect && !defect(c).empty()) return false;
     ++evaluations_;
     Truth t;
-    const Mismatches m = judge_case(impl_, c, opt_.compare, scratch_, &t);
+    const Mismatches m = judge_case(impl_, c, opt_.compare, scratch_, &t, rewrites_);
     if ((m & target_) != target_) return false;
     // The same failure, not another one: no degeneracy class the original lacks
     if ((t.degeneracy & ~original_degeneracy_) != 0) return false;
@@ -120,6 +122,24 @@ class Search {
     out_.steps.push_back(step);
     if (on_step_) on_step_(step);
     return true;
+  }
+
+  /// The first of `candidates` that accept() takes, if any. A plugin's
+  /// answers to all of them come first, in one round trip (a pass's
+  /// candidates differ in one value: most are asked, and one round trip per
+  /// candidate was most of a ray witness's minimizing time).
+  bool accept_first(const std::vector<Case>& candidates, const char* pass) {
+    if (candidates.empty() || exhausted()) return false;
+    ask_ahead(candidates);
+    for (const Case& c : candidates)
+      if (accept(c, pass)) return true;
+    return false;
+  }
+
+  /// A plugin's answers to these cases, in one round trip, for the accept() calls that follow.
+  void ask_ahead(const std::vector<Case>& candidates) {
+    if (scratch_.external && !impl_.plugin.empty() && candidates.size() > 1 && !is_cells_case(candidates[0]))
+      scratch_.external->prefetch(impl_, candidates, deadline_);
   }
 
   /// A multipolygon: each ring the finding does not need, keeping one.
@@ -183,17 +203,15 @@ class Search {
       std::vector<double> others;
       for (double* p : all)
         if (p != all[k]) others.push_back(*p);
+      std::vector<Case> candidates;
       for (double v : simpler_values(*all[k], others)) {
-        Case c = out_.value;
+        Case& c = candidates.emplace_back(out_.value);
         Coordinates cc = coordinates(c);
         std::vector<double*> ca = cc.positions;
         ca.insert(ca.end(), cc.directions.begin(), cc.directions.end());
         *ca[k] = v;
-        if (accept(c, "snap_coordinates")) {
-          any = true;
-          break;
-        }
       }
+      any |= accept_first(candidates, "snap_coordinates");
     }
     return any;
   }
@@ -211,16 +229,15 @@ class Search {
       std::vector<double> others;
       for (double o : values)
         if (o != v) others.push_back(o);
+      std::vector<Case> candidates;
       for (double target : simpler_values(v, others)) {
         Case c = out_.value;
         bool touched = false;
         for (double* p : coordinates(c).positions)
           if (std::bit_cast<std::uint64_t>(*p) == std::bit_cast<std::uint64_t>(v)) *p = target, touched = true;
-        if (touched && accept(c, "snap_shared_values")) {
-          any = true;
-          break;
-        }
+        if (touched) candidates.push_back(std::move(c));
       }
+      any |= accept_first(candidates, "snap_shared_values");
     }
     return any;
   }
@@ -235,11 +252,14 @@ class Search {
       const double anchor = round_to_bits(v, std::max(1, significant_bits(v) - 12));
       if (anchor == v || std::signbit(anchor) != std::signbit(v)) continue;
       const std::int64_t from = std::bit_cast<std::int64_t>(anchor), to = std::bit_cast<std::int64_t>(v);
-      for (std::int64_t dist = (to - from) / 2; dist != 0 && !exhausted(); dist /= 2) {
-        Case c = out_.value;
+      // Each candidate differs from the case only in this coordinate: all are built, and asked, at once
+      std::vector<Case> candidates;
+      for (std::int64_t dist = (to - from) / 2; dist != 0; dist /= 2) {
+        Case& c = candidates.emplace_back(out_.value);
         *coordinates(c).positions[k] = std::bit_cast<double>(from + dist);
-        if (accept(c, "shrink_ulps")) any = true;
       }
+      ask_ahead(candidates);
+      for (const Case& c : candidates) any |= accept(c, "shrink_ulps");
     }
     return any;
   }
@@ -250,6 +270,7 @@ class Search {
     const int dims = kind_row(out_.value.kind).dims;
     for (int axis = 0; axis < dims && !exhausted(); ++axis) {
       const double first = *coordinates(out_.value).positions[axis];
+      std::vector<Case> candidates;
       for (int b = 1; b <= 8; ++b) {
         const double shift = round_to_bits(first, b);
         if (shift == 0) continue;
@@ -260,11 +281,9 @@ class Search {
           exact &= exact_sum(*pos[i], -shift);
           *pos[i] -= shift;
         }
-        if (exact && accept(c, "translate")) {
-          any = true;
-          break;
-        }
+        if (exact) candidates.push_back(std::move(c));
       }
+      any |= accept_first(candidates, "translate");
     }
     auto rescale = [&](bool directions) {
       const Coordinates co = coordinates(out_.value);
@@ -273,6 +292,7 @@ class Search {
       for (double* p : vals)
         if (*p != 0) top = std::max(top, std::ilogb(*p));
       if (top == -1100 || top == 0) return;
+      std::vector<Case> candidates;
       for (int k : {-top, -top + 2, -top / 2}) {
         if (k == 0) continue;
         Case c = out_.value;
@@ -283,11 +303,9 @@ class Search {
           exact &= std::isfinite(s) && std::ldexp(s, -k) == *p;
           *p = s;
         }
-        if (exact && accept(c, "scale")) {
-          any = true;
-          return;
-        }
+        if (exact) candidates.push_back(std::move(c));
       }
+      any |= accept_first(candidates, "scale");
     };
     rescale(false);
     rescale(true);
@@ -303,15 +321,10 @@ class Search {
         const double v = out_.value.transform.m[i][j], identity = i == j ? 1 : 0;
         std::vector<double> candidates{identity};
         for (double s : simpler_values(v, {})) candidates.push_back(s);
-        for (double s : candidates) {
-          if (s == v) continue;
-          Case c = out_.value;
-          c.transform.m[i][j] = s;
-          if (accept(c, "simplify_transform")) {
-            any = true;
-            break;
-          }
-        }
+        std::vector<Case> cases;
+        for (double s : candidates)
+          if (s != v) cases.push_back(out_.value), cases.back().transform.m[i][j] = s;
+        any |= accept_first(cases, "simplify_transform");
       }
     return any;
   }
@@ -321,7 +334,8 @@ class Search {
   const MinimizeOptions& opt_;
   const std::function<void(const MinimizeStep&)>& on_step_;
   const Clock::time_point deadline_;
-  Scratch scratch_;
+  Scratch& scratch_;
+  const bool rewrites_;  ///< the metamorphic rewrites are asked only for a finding that needs them
   Minimized out_;
   CaseSize size_;
   Degeneracies original_degeneracy_ = 0;
@@ -349,8 +363,10 @@ bool simpler(const CaseSize& a, const CaseSize& b) {
 }
 
 Minimized minimize(const Impl& impl, const Case& c, Mismatches target, const MinimizeOptions& opt,
-                   const std::function<void(const MinimizeStep&)>& on_step) {
-  return Search(impl, c, target, opt, on_step).run();
+                   const std::function<void(const MinimizeStep&)>& on_step, Scratch* scratch) {
+  if (scratch) return Search(impl, c, target, opt, on_step, *scratch).run();
+  Scratch own;
+  return Search(impl, c, target, opt, on_step, own).run();
 }
 
 namespace kind_passes {

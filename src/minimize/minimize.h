@@ -53,8 +53,10 @@ struct Minimized {
 };
 
 /// Minimizes c for impl, keeping every class in `target`. Deterministic
-/// unless the wall-clock bound is reached first.
+/// unless the wall-clock bound is reached first. `scratch` (default: one of
+/// its own) carries the connection to a plugin's child: a caller minimizing
+/// many findings passes one, so that the child starts once.
 Minimized minimize(const Impl& impl, const Case& c, Mismatches target, const MinimizeOptions& opt,
-                   const std::function<void(const MinimizeStep&)>& on_step = nullptr);
+                   const std::function<void(const MinimizeStep&)>& on_step = nullptr, Scratch* scratch = nullptr);
 
 }  // namespace polyaudit

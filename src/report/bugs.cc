@@ -33,25 +33,54 @@ std::string_view band_extent(MagnitudeBand b) {
 
 bool inconsistent_only(const Bucket& b) { return b.key.classes == Mismatches(Mismatch::inconsistent); }
 
-std::string bug_id(const Target& t, Mismatches classes, LocationClass location) {
-  return content_hash(fmt::format("bug|{}|{}|{}|{}|{}", t.impl->name, name(t.impl->lane), name(t.kind),
-                                  fmt::join(mismatch_names(classes), ","), name(location)));
+/// The classes that judge a value, not a decision: where the point lies is not their cause.
+constexpr Mismatches kValueClasses = Mismatches(Mismatch::t_error) | Mismatches(Mismatch::barycentric_error);
+
+bool value_only(Mismatches classes) { return (classes & ~kValueClasses) == 0; }
+
+/// Where a bucket's fault lies, for grouping (bugs.h).
+std::string place_of(Mismatches classes, LocationClass l) {
+  if (value_only(classes)) return "anywhere";
+  if (l == LocationClass::near_edge || l == LocationClass::near_vertex) return "near-boundary";
+  return std::string(name(l));
 }
 
-/// What the label says after the classes and bands: the witness bucket's trigger ("always: ...").
-std::string trigger(const Bucket& b) {
-  const std::string label = b.label();
-  const std::size_t cut = label.find(';');
-  return cut == std::string::npos ? "" : label.substr(cut);
+std::string bug_id(const Target& t, Mismatches classes, const std::string& place, bool range_limit) {
+  return content_hash(fmt::format("bug|{}|{}|{}|{}|{}{}", t.impl->name, name(t.impl->lane), name(t.kind),
+                                  fmt::join(mismatch_names(classes), ","), place, range_limit ? "|range" : ""));
+}
+
+/// What the label says after the classes and bands ("; always: ...; mostly:
+/// ..."): what its findings share, over its normal-band buckets (a range
+/// limit's: all), as a bucket's label says it.
+std::string trigger(const Bug& bug) {
+  Shared always;
+  Prevalence prevalence;
+  bool first = true;
+  for (const Bucket* b : bug.buckets) {
+    if (!bug.range_limit && b->key.band != MagnitudeBand::normal) continue;
+    always = first ? b->always : common(always, b->always);
+    prevalence.add(b->prevalence);
+    first = false;
+  }
+  if (first) return "";
+  // The key's location and band are not named: a bug spans several
+  const BucketKey key{bug.classes, bug.buckets.front()->key.location, MagnitudeBand::normal};
+  return shared_label(key, always, prevalence.at_least(kMostlyShare));
+}
+
+template <class Key>
+std::string counts_text(const std::map<Key, std::uint64_t>& counts) {
+  std::string out;
+  for (const auto& [key, n] : counts) out += fmt::format("{}{} x{}", out.empty() ? "" : ", ", name(key), n);
+  return out;
 }
 
 }  // namespace
 
 std::string Bug::label() const {
-  std::string bands_text;
-  for (const auto& [band, n] : bands)
-    bands_text += fmt::format("{}{} x{}", bands_text.empty() ? "" : ", ", name(band), n);
-  std::string out = fmt::format("{} {} ({})", fmt::join(mismatch_names(classes), " "), name(location), bands_text);
+  std::string out = fmt::format("{} {} ({})", fmt::join(mismatch_names(classes), " "), place, counts_text(bands));
+  if (locations.size() > 1) out += " at " + counts_text(locations);
   if (range_limit) {
     std::vector<std::string> where;
     for (const auto& entry : bands) where.emplace_back(band_extent(entry.first));
@@ -59,74 +88,103 @@ std::string Bug::label() const {
   }
   if (echo_count)
     out += fmt::format(", and {} inconsistenc{} of its rewrites", echo_count, echo_count == 1 ? "y" : "ies");
-  return witness ? out + trigger(*witness) : out;
+  return out + trigger(*this);
 }
 
 namespace {
 
-using GroupKey = std::pair<Mismatches, LocationClass>;
+/// The buckets of one classes and location class (a wrong value's: of any
+/// location class, under strict): a bug, or part of its place's.
+using LocationKey = std::pair<Mismatches, LocationClass>;
+LocationKey location_key(const Bucket& b) {
+  return {b.key.classes, value_only(b.key.classes) ? LocationClass::strict : b.key.location};
+}
+struct LocationGroup {
+  std::vector<const Bucket*> buckets, echoes;
+  bool normal = false;  ///< a finding in the normal band
+};
 
 /// The group an inconsistent-only bucket echoes: the one that most of its
-/// findings' echoes (Finding::echo_of) fall in, in any band, if that is at
-/// least half of them (nullopt: none, or another inconsistent-only group).
-std::optional<GroupKey> echoed(const Target& t, const Bucket& b, const std::map<GroupKey, Bug>& groups) {
-  std::map<GroupKey, std::uint64_t> votes;
+/// findings' echoes (Finding::echo_of) fall in, if that is at least half of
+/// them and of other classes (nullopt: none, or another inconsistent-only group).
+std::optional<LocationKey> echoed(const Bucket& b, const std::map<std::string, LocationKey>& group_of) {
+  std::map<LocationKey, std::uint64_t> votes;
   for (const auto& [id, n] : b.echo_of)
-    for (const auto& entry : groups)
-      for (MagnitudeBand band : kRealism)
-        if (bucket_id(*t.impl, t.kind, BucketKey{entry.first.first, entry.first.second, band}) == id)
-          votes[entry.first] += n;
+    if (const auto it = group_of.find(id); it != group_of.end()) votes[it->second] += n;
   const auto most =
       std::max_element(votes.begin(), votes.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
   if (most == votes.end() || 2 * most->second < b.count || most->first.first == b.key.classes) return std::nullopt;
   return most->first;
 }
 
-}  // namespace
-
-std::vector<Bug> target_bugs(const Target& t, const TargetStats& s) {
-  std::map<GroupKey, Bug> groups;
-  std::vector<const Bucket*> inconsistent;  // the inconsistent-only buckets, grouped last
-  const auto add = [&](const Bucket* b, GroupKey key) {
-    Bug& bug = groups[key];
-    bug.classes = key.first, bug.location = key.second;
+void add_buckets(Bug& bug, const LocationGroup& g) {
+  for (const Bucket* b : g.buckets) {
     bug.buckets.push_back(b);
     bug.bands[b->key.band] += b->count;
+    bug.locations[b->key.location] += b->count;
     bug.count += b->count;
     bug.first_index = std::min(bug.first_index, b->first_index);
     if (bug.first_seconds < 0 || (b->first_seconds >= 0 && b->first_seconds < bug.first_seconds))
       bug.first_seconds = b->first_seconds;
-  };
+  }
+  for (const Bucket* b : g.echoes) bug.echoes.push_back(b), bug.echo_count += b->count;
+}
+
+}  // namespace
+
+std::vector<Bug> target_bugs(const Target& t, const TargetStats& s) {
+  // Buckets by classes and location class; then each inconsistent-only one
+  // into the group its echoes point to, or a group of its own
+  std::map<LocationKey, LocationGroup> groups;
+  std::map<std::string, LocationKey> group_of;
+  std::vector<const Bucket*> inconsistent;
   for (const Bucket* b : buckets_by_count(s.buckets)) {
-    if (inconsistent_only(*b))
+    if (inconsistent_only(*b)) {
       inconsistent.push_back(b);
-    else
-      add(b, {b->key.classes, b->key.location});
+      continue;
+    }
+    const LocationKey key = location_key(*b);
+    groups[key].buckets.push_back(b);
+    group_of[b->id] = key;
   }
   for (const Bucket* b : inconsistent) {
-    if (const std::optional<GroupKey> of = echoed(t, *b, groups)) {
-      Bug& bug = groups.at(*of);
-      bug.echoes.push_back(b);
-      bug.echo_count += b->count;
-    } else {
-      add(b, {b->key.classes, b->key.location});
-    }
+    if (const std::optional<LocationKey> of = echoed(*b, group_of))
+      groups.at(*of).echoes.push_back(b);
+    else
+      groups[location_key(*b)].buckets.push_back(b);
+  }
+  // Then the groups with a normal-band finding by place; the others are range limits of their own
+  std::map<std::tuple<Mismatches, std::string, bool>, Bug> bugs_by_key;
+  for (auto& [key, g] : groups) {
+    for (const Bucket* b : g.buckets) g.normal |= b->key.band == MagnitudeBand::normal;
+    const bool limit = !g.normal;
+    const std::string place =
+        limit && !value_only(key.first) ? std::string(name(key.second)) : place_of(key.first, key.second);
+    Bug& bug = bugs_by_key[{key.first, place, limit}];
+    bug.classes = key.first, bug.place = place, bug.range_limit = limit;
+    add_buckets(bug, g);
   }
   std::vector<Bug> bugs;
-  for (auto& [key, bug] : groups) {
-    bug.id = bug_id(t, bug.classes, bug.location);
-    bug.range_limit = !bug.bands.contains(MagnitudeBand::normal);
+  for (auto& [key, bug] : bugs_by_key) {
+    bug.id = bug_id(t, bug.classes, bug.place, bug.range_limit);
+    std::stable_sort(bug.buckets.begin(), bug.buckets.end(),
+                     [](const Bucket* a, const Bucket* b) { return a->count > b->count; });
     for (MagnitudeBand band : kRealism) {
-      for (const Bucket* b : bug.buckets)
-        if (b->key.band == band && (!bug.witness || measure_case(b->witness.value).weight() <
-                                                        measure_case(bug.witness->witness.value).weight()))
+      for (const Bucket* b : bug.buckets)  // largest first: the first of the band
+        if (b->key.band == band) {
           bug.witness = b;
+          break;
+        }
       if (bug.witness) break;
     }
     bugs.push_back(std::move(bug));
   }
-  std::sort(bugs.begin(), bugs.end(), [](const Bug& a, const Bug& b) {
+  const auto normal = [](const Bug& b) {
+    return b.bands.contains(MagnitudeBand::normal) ? b.bands.at(MagnitudeBand::normal) : 0;
+  };
+  std::sort(bugs.begin(), bugs.end(), [&](const Bug& a, const Bug& b) {
     if (a.range_limit != b.range_limit) return !a.range_limit;
+    if (normal(a) != normal(b)) return normal(a) > normal(b);
     if (a.count != b.count) return a.count > b.count;
     if (a.first_index != b.first_index) return a.first_index < b.first_index;
     return a.id < b.id;
@@ -137,8 +195,9 @@ std::vector<Bug> target_bugs(const Target& t, const TargetStats& s) {
 json bugs_json(const Target& t, const std::vector<Bug>& bugs) {
   json out = json::array();
   for (const Bug& bug : bugs) {
-    json bands = json::object(), buckets = json::array(), echoes = json::array();
+    json bands = json::object(), locations = json::object(), buckets = json::array(), echoes = json::array();
     for (const auto& [band, n] : bug.bands) bands[std::string(name(band))] = n;
+    for (const auto& [location, n] : bug.locations) locations[std::string(name(location))] = n;
     for (const Bucket* b : bug.buckets) buckets.push_back(b->id);
     for (const Bucket* b : bug.echoes) echoes.push_back(b->id);
     const Finding& w = bug.witness->witness;
@@ -146,7 +205,8 @@ json bugs_json(const Target& t, const std::vector<Bug>& bugs) {
     out.push_back({{"id", bug.id},
                    {"label", bug.label()},
                    {"classes", mismatch_names(bug.classes)},
-                   {"location", std::string(name(bug.location))},
+                   {"place", bug.place},
+                   {"locations", locations},
                    {"bands", bands},
                    {"range_limit", bug.range_limit},
                    {"buckets", buckets},

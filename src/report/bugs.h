@@ -1,19 +1,26 @@
 #pragma once
 // Bugs: a target's buckets grouped by root cause, the level reports lead
 // with (README, "Bugs"). A bug is
-//  - the buckets of one target that differ only in magnitude band (the same
-//    classes and location): one fault seen at several scales, its bands
-//    listed with their counts;
+//  - the buckets of one target with the same classes and the same place,
+//    whatever their magnitude band: one fault seen at several scales, its
+//    bands listed with their counts. The place is the location class on the
+//    boundary (on-edge, on-vertex, on-face: a convention's rule for each)
+//    and far from it (strict: no rounding of a boundary test explains it);
+//    near-edge and near-vertex are one place, "near-boundary" (a rounding
+//    fault misjudges points near an edge and near a vertex alike); a wrong
+//    value alone (t-error, barycentric-error) has one place, "anywhere";
 //  - with, as its metamorphic evidence, each inconsistent-only bucket most
 //    of whose findings' original cases are findings of one of its buckets
 //    (Finding::echo_of): the same fault seen twice, once on the case and
 //    once as the rewrite's disagreement with it;
-//  - a range limit when none of its findings is in the normal band: a
-//    failure of extreme magnitudes only (subnormal, tiny, huge, overflowing).
-// Its id is a hash of the target, the classes and the location (not the
-// band), so it is stable while a longer run adds bands to it. Bugs are
-// ranked: normal-band bugs first, range limits last, each by count, then
-// first detection, then id.
+//  - a range limit when a location class has findings in extreme bands only
+//    (subnormal, tiny, huge, overflowing): that location's buckets are a bug
+//    of their own, not folded into their place's.
+// Its id is a hash of the target, the classes and the place (a range
+// limit's: its location class), not of the bands, so it stays while a
+// longer run adds bands to it. Bugs are ranked: normal-band bugs first,
+// range limits last, each by its findings in the normal band, then by
+// count, then first detection, then id.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -28,8 +35,9 @@ namespace polyaudit {
 struct Bug {
   std::string id;  ///< 16 hex digits
   Mismatches classes = 0;
-  LocationClass location = LocationClass::strict;
-  std::map<MagnitudeBand, std::uint64_t> bands;  ///< its own buckets' findings per band
+  std::string place;                                 ///< "off-boundary", "anywhere", or a location class's name
+  std::map<LocationClass, std::uint64_t> locations;  ///< its own buckets' findings per location class
+  std::map<MagnitudeBand, std::uint64_t> bands;      ///< its own buckets' findings per band
   bool range_limit = false;
   std::vector<const Bucket*> buckets;  ///< its own, largest first
   std::vector<const Bucket*> echoes;   ///< the inconsistent-only buckets folded into it
@@ -38,7 +46,9 @@ struct Bug {
   std::uint64_t first_index = ~std::uint64_t(0);
   double first_seconds = -1;
   /// The bucket whose witness is the bug's: of the most realistic band it
-  /// has (normal, then huge, tiny, subnormal, overflowing), the smallest.
+  /// has (normal, then huge, tiny, subnormal, overflowing), the largest (a
+  /// count, unlike a witness's size, does not change as witnesses are
+  /// minimized: the minimizer and the report pick the same one).
   const Bucket* witness = nullptr;
   std::string label() const;
 };

@@ -332,6 +332,7 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
   };
   j["minimize"] = summary(r.minimized);
   j["minimize"]["buckets"] = summary(r.minimized_buckets);
+  j["minimize"]["bugs"] = summary(r.minimized_bugs);
   return j;
 }
 

@@ -21,7 +21,7 @@ largest_label() { plugin_figure "$1" label; }
 # 1. A planted bug that only one trait or band triggers is named by it
 for planted in clockwise:clockwise signed_zero:signed-zero huge:huge near_parallel:nearly-parallel; do
   symbol="planted_${planted%%:*}" trigger="${planted##*:}"
-  "$PA" audit --plugin "$CONTRACTS:$symbol" --cases 20000 --no-minimize --quiet --report "$symbol.json" > /dev/null 2>&1
+  "$PA" audit --plugin "$CONTRACTS:$symbol" --cases 100000 --no-minimize --quiet --report "$symbol.json" > /dev/null 2>&1
   expect "planted $symbol: the largest bucket names $trigger" 0 "(^|[ ;:])$trigger( |;|$)" -- largest_label "$symbol.json"
 done
 
@@ -29,7 +29,7 @@ done
 # normal band; the largest names its trigger (planted_huge's: its band); no bug is made only of
 # inconsistent (each echo folds into the bug its originals, or its rewrites' wrong answers, belong to);
 # every bug lists real buckets, and its counts add up to theirs
-for planted in clockwise:clockwise signed_zero:signed-zero huge:huge; do
+for planted in clockwise:clockwise signed_zero:signed-zero huge:huge near_parallel:nearly-parallel; do
   symbol="planted_${planted%%:*}" trigger="${planted##*:}"
   expect "planted $symbol: its bugs" 0 '^ok$' -- python3 - "$symbol.json" "$trigger" <<'PY'
 import json, sys
@@ -48,11 +48,27 @@ for b in bugs:
     if sum(buckets[i]["count"] for i in b["echoes"]) != b["echo_count"]: problems.append("echoes of " + b["id"])
     if any(buckets[i]["key"]["classes"] != ["inconsistent"] for i in b["echoes"]): problems.append("echo " + b["id"])
     if b["range_limit"] != ("normal" not in b["bands"]): problems.append("range limit " + b["id"])
-ranks = [(b["range_limit"], -b["count"]) for b in bugs]
+    if sum(b["locations"].values()) != b["count"]: problems.append("locations of " + b["id"])
+    if len({buckets[i]["key"]["classes"] == b["classes"] for i in b["buckets"]}) != 1: problems.append("classes of " + b["id"])
+ranks = [(b["range_limit"], -b["bands"].get("normal", 0), -b["count"]) for b in bugs]
 if ranks != sorted(ranks): problems.append("not ranked")
 print("ok" if not problems else problems)
 PY
 done
+# 1c. Every bug's witness is minimized, rays included (the minimizer asks a plugin a pass's candidates in
+# one round trip, and reaches every bug's witness before the other buckets'); no median over no witness
+"$PA" audit --plugin "$EXAMPLES/libexample_ray_moller.so:moller_trumbore" --test ray-triangle --policy closed \
+  --cases 20000 --quiet --report ray.json > ray.txt 2>&1
+expect "a ray plugin: every bug's witness minimized" 0 '^ok$' -- python3 - ray.json <<'PY'
+import json, sys
+report = json.load(open(sys.argv[1]))
+bugs, summary = report["results"][0]["bugs"], report["minimize"]["bugs"]
+problems = [b["id"] for b in bugs if not b["witness"]["minimized"]]
+if summary["witnesses"] != len(bugs) or summary["verified"] != len(bugs): problems.append(f"summary {summary}")
+if not bugs: problems.append("no bugs")
+print("ok" if not problems else problems)
+PY
+expect "the summary line of the bug witnesses" 0 "^polyaudit: minimized ([0-9]+) of \1 bug witnesses: median" -- cat ray.txt
 expect "the console leads with the bugs" 1 '^bugs: [0-9]+ over 1 targets' -- "$PA" audit --plugin "$CONTRACTS:planted_clockwise" \
   --cases 2000 --no-minimize
 
