@@ -141,7 +141,7 @@ void print_summary(const CampaignFlags& f, const RunOutcome& out) {
   const CampaignResult& r = out.result;
   const Baseline* baseline = out.baseline ? &*out.baseline : nullptr;
   // By default the bugs alone; --verbose: every bucket (its findings printed as they came) and the tables
-  if (!f.quiet && !f.verbose) fmt::print("{}", bugs_text(targets, r));
+  if (!f.quiet && !f.verbose) fmt::print("{}", bugs_text(targets, r, baseline));
   if (!f.quiet && f.verbose)
     fmt::print("{}{}{}", buckets_text(targets, r, baseline, ~std::size_t(0)), report_table(targets, r),
                affine_table(targets, r));
@@ -269,8 +269,11 @@ ExitCode run_campaign_command(const CampaignFlags& f, bool is_fuzz) {
   }
   if (!f.html.empty()) fmt::print("polyaudit: wrote HTML report {}\n", f.html);
   if (out.baseline) {
-    const std::size_t fresh = new_bucket_count(out.targets, out.result, &*out.baseline);
-    fmt::print("polyaudit: {} new bucket{} since the baseline {}\n", fresh, fresh == 1 ? "" : "s", f.baseline);
+    // Bugs decide: a known bug seen in a new band (a new bucket of it) is no regression
+    const std::size_t fresh = new_bug_count(out.targets, out.result, &*out.baseline);
+    const std::size_t buckets = new_bucket_count(out.targets, out.result, &*out.baseline);
+    fmt::print("polyaudit: {} new bug{} ({} new bucket{}) since the baseline {}\n", fresh, fresh == 1 ? "" : "s",
+               buckets, buckets == 1 ? "" : "s", f.baseline);
     return fresh ? ExitCode::mismatches_found : ExitCode::ok;
   }
   for (const TargetStats& s : out.result.stats)

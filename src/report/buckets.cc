@@ -29,6 +29,12 @@ std::string target_key(const Target& t) {
 
 namespace {
 
+/// The key of a report's result (its fields checked), as target_key says it.
+std::string target_key_of(const json& result) {
+  return fmt::format("{}|{}|{}", result["impl"].get<std::string>(), result["lane"].get<std::string>(),
+                     result["test"].get<std::string>());
+}
+
 /// Why a baseline's bucket cannot be carried into this run's report ("" if it can): the fields
 /// polyaudit reads or copies must have their report-schema types.
 std::string bucket_problem(const json& b) {
@@ -47,6 +53,19 @@ std::string bucket_problem(const json& b) {
                                                                           [](const json& c) { return c.is_string(); })))
       return "field 'key.classes': expected an array of class names";
   }
+  return "";
+}
+
+/// Why a baseline's bug cannot be compared with this run's ("" if it can).
+std::string bug_problem(const json& b) {
+  if (!b.is_object()) return "expected an object";
+  if (!b.contains("id") || !b["id"].is_string() || b["id"].get<std::string>().size() != 16)
+    return "field 'id': expected 16 hex digits";
+  if (b.contains("label") && !b["label"].is_string()) return "field 'label': expected a string";
+  if (b.contains("place") && !b["place"].is_string()) return "field 'place': expected a string";
+  if (b.contains("classes") && !(b["classes"].is_array() && std::all_of(b["classes"].begin(), b["classes"].end(),
+                                                                        [](const json& c) { return c.is_string(); })))
+    return "field 'classes': expected an array of class names";
   return "";
 }
 
@@ -83,14 +102,23 @@ bool read_baseline(const std::string& path, Baseline* out, std::string* err) {
         return bad(where, fmt::format("no '{}'", field));
     if (!e.contains("buckets") || !e["buckets"].is_array())
       return bad(where, "no 'buckets' (a report written before buckets existed)");
-    auto& known = out->buckets[fmt::format("{}|{}|{}", e["impl"].get<std::string>(), e["lane"].get<std::string>(),
-                                           e["test"].get<std::string>())];
+    auto& known = out->buckets[target_key_of(e)];
     for (std::size_t b = 0; b < e["buckets"].size(); ++b) {
       const json& bucket = e["buckets"][b];
       if (const std::string why = bucket_problem(bucket); !why.empty())
         return bad(fmt::format("{}.buckets[{}]", where, b), why);
       if (bucket.value("baseline", "") == "absent") continue;  // gone already in that run
       known[bucket["id"].get<std::string>()] = bucket;
+    }
+    if (!e.contains("bugs")) continue;  // a report written before bugs existed
+    if (!e["bugs"].is_array()) return bad(where + ".bugs", "expected an array");
+    auto& bugs = out->bugs[target_key_of(e)];
+    for (std::size_t b = 0; b < e["bugs"].size(); ++b) {
+      const json& bug = e["bugs"][b];
+      if (const std::string why = bug_problem(bug); !why.empty()) return bad(fmt::format("{}.bugs[{}]", where, b), why);
+      json& kept = bugs[bug["id"].get<std::string>()] = {{"id", bug["id"]}, {"label", bug.value("label", "")}};
+      for (const char* field : {"classes", "place"})
+        if (bug.contains(field)) kept[field] = bug[field];
     }
   }
   return true;

@@ -20,6 +20,9 @@ struct Baseline {
   std::optional<std::uint64_t> seed;  ///< the campaign's seed, as the report says
   std::uint64_t cases_per_kind = 0;   ///< a --cases run's count; 0: a timed run (not reproducible)
   std::map<std::string, std::map<std::string, nlohmann::json>> buckets;  ///< target -> id -> its entry
+  /// target -> id -> its bugs[] entry; a target is absent when its report listed no bugs (one
+  /// written before bugs existed: a bug is then known when each of its buckets is)
+  std::map<std::string, std::map<std::string, nlohmann::json>> bugs;
 };
 
 /// The largest baseline read (a report of `audit --report` is a few MiB at most).

@@ -7,6 +7,7 @@
 
 #include "check/bucket.h"
 #include "io/text_file.h"
+#include "report/buckets.h"
 #include "report/report.h"
 
 namespace polyaudit {
@@ -192,7 +193,43 @@ std::vector<Bug> target_bugs(const Target& t, const TargetStats& s) {
   return bugs;
 }
 
-json bugs_json(const Target& t, const std::vector<Bug>& bugs) {
+BugDiff diff_bugs(const Target& t, const TargetStats& s, const std::vector<Bug>& bugs, const Baseline* baseline) {
+  BugDiff d;
+  const std::string key = target_key(t);
+  const auto known_bugs =
+      baseline ? baseline->bugs.find(key) : std::map<std::string, std::map<std::string, json>>::const_iterator{};
+  const bool listed = baseline && known_bugs != baseline->bugs.end();
+  const BucketDiff buckets = diff_buckets(t, s, baseline);
+  for (const Bug& bug : bugs) {
+    bool known = false;
+    if (listed)
+      known = known_bugs->second.contains(bug.id);
+    else if (baseline)  // a baseline without bugs: known when each of its buckets is
+      known = std::all_of(bug.buckets.begin(), bug.buckets.end(), [&](const Bucket* b) {
+        return std::find(buckets.unchanged.begin(), buckets.unchanged.end(), b) != buckets.unchanged.end();
+      });
+    (known ? d.unchanged : d.fresh).push_back(&bug);
+  }
+  if (listed)
+    for (const auto& [id, entry] : known_bugs->second)
+      if (std::none_of(bugs.begin(), bugs.end(), [&](const Bug& b) { return b.id == id; })) d.absent.push_back(entry);
+  return d;
+}
+
+std::string_view bug_state(const BugDiff& d, const Bug& b) {
+  return std::find(d.unchanged.begin(), d.unchanged.end(), &b) != d.unchanged.end() ? "unchanged" : "new";
+}
+
+std::size_t new_bug_count(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline) {
+  std::size_t n = 0;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const std::vector<Bug> bugs = target_bugs(targets[t], r.stats[t]);
+    n += diff_bugs(targets[t], r.stats[t], bugs, baseline).fresh.size();
+  }
+  return n;
+}
+
+json bugs_json(const Target& t, const std::vector<Bug>& bugs, const BugDiff& d) {
   json out = json::array();
   for (const Bug& bug : bugs) {
     json bands = json::object(), locations = json::object(), buckets = json::array(), echoes = json::array();
@@ -220,7 +257,8 @@ json bugs_json(const Target& t, const std::vector<Bug>& bugs) {
                      {"token", replay_token(w, t)},
                      {"minimized", w.minimized},
                      {"vertices", m.vertices},
-                     {"bits", m.max_bits}}}});
+                     {"bits", m.max_bits}}},
+                   {"baseline", std::string(bug_state(d, bug))}});
   }
   return out;
 }
@@ -232,15 +270,16 @@ constexpr std::size_t kTargetsListed = 6;
 /// With more, the largest normal-band bugs over all targets.
 constexpr std::size_t kLargestBugs = 10;
 
-std::string bug_line(const Target& t, const Bug& b) {
+std::string bug_line(const Target& t, const Bug& b, std::string_view mark) {
   const Finding& w = b.witness->witness;
-  return fmt::format("  {} x{}  {}\n      witness {}{}\n", b.id, b.count, b.label(), replay_token(w, t),
+  return fmt::format("  {}{} x{}  {}\n      witness {}{}\n", b.id, mark, b.count, b.label(), replay_token(w, t),
                      w.minimized ? "" : " (as found)");
 }
 
 }  // namespace
 
-std::string bugs_text(const std::vector<Target>& targets, const CampaignResult& r, std::size_t per_target) {
+std::string bugs_text(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline,
+                      std::size_t per_target) {
   std::vector<std::vector<Bug>> bugs(targets.size());
   std::size_t with_findings = 0, total = 0, limits = 0;
   for (std::size_t t = 0; t < targets.size(); ++t) {
@@ -253,9 +292,17 @@ std::string bugs_text(const std::vector<Target>& targets, const CampaignResult& 
                                 targets.size(), limits, targets.size() - with_findings);
   if (targets.size() <= kTargetsListed) {
     for (std::size_t t = 0; t < targets.size(); ++t) {
-      out += fmt::format("{} {} ({} cases): {} bug{}\n", targets[t].impl->name, name(targets[t].kind), r.stats[t].cases,
+      const BugDiff d = diff_bugs(targets[t], r.stats[t], bugs[t], baseline);
+      out += fmt::format("{} {} ({} cases): {} bug{}", targets[t].impl->name, name(targets[t].kind), r.stats[t].cases,
                          bugs[t].size(), bugs[t].size() == 1 ? "" : "s");
-      for (std::size_t k = 0; k < bugs[t].size() && k < per_target; ++k) out += bug_line(targets[t], bugs[t][k]);
+      if (baseline)
+        out += fmt::format(" ({} new, {} unchanged, {} fixed since baseline)", d.fresh.size(), d.unchanged.size(),
+                           d.absent.size());
+      out += "\n";
+      for (std::size_t k = 0; k < bugs[t].size() && k < per_target; ++k) {
+        const std::string_view mark = !baseline ? "" : bug_state(d, bugs[t][k]) == "new" ? " NEW" : "    ";
+        out += bug_line(targets[t], bugs[t][k], mark);
+      }
       if (bugs[t].size() > per_target) out += fmt::format("  ... {} more in the report\n", bugs[t].size() - per_target);
     }
   } else {

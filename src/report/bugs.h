@@ -56,8 +56,24 @@ struct Bug {
 /// The bugs of a target's buckets, ranked.
 std::vector<Bug> target_bugs(const Target& t, const TargetStats& s);
 
-/// A target's bugs in the JSON report (results[].bugs[]).
-nlohmann::json bugs_json(const Target& t, const std::vector<Bug>& bugs);
+struct Baseline;
+
+/// A target's bugs against a baseline (none: every bug is new). A bug is
+/// known when the baseline lists its id, or, for a baseline written before
+/// bugs existed, when it knows each of its buckets.
+struct BugDiff {
+  std::vector<const Bug*> fresh, unchanged;  ///< in rank order
+  std::vector<nlohmann::json> absent;        ///< {id, label} of the baseline's bugs not found now
+};
+BugDiff diff_bugs(const Target& t, const TargetStats& s, const std::vector<Bug>& bugs, const Baseline* baseline);
+/// "new" or "unchanged", as SARIF's baselineState says it.
+std::string_view bug_state(const BugDiff& d, const Bug& b);
+/// How many bugs are new over every target.
+std::size_t new_bug_count(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline);
+
+/// A target's bugs in the JSON report (results[].bugs[], each with its
+/// baseline state; results[].bugs_absent: the baseline's bugs not found).
+nlohmann::json bugs_json(const Target& t, const std::vector<Bug>& bugs, const BugDiff& d);
 
 }  // namespace polyaudit
 
@@ -67,6 +83,9 @@ namespace polyaudit {
 /// one's bugs (up to `per_target`, then "... N more") and the class table;
 /// with many, a line per kind and the largest normal-band bugs over all
 /// targets. Then the oracle disagreements (must be 0).
-std::string bugs_text(const std::vector<Target>& targets, const CampaignResult& r, std::size_t per_target = 5);
+/// With a baseline, each target's line says how many bugs are new, unchanged
+/// and fixed, and a new bug is marked NEW.
+std::string bugs_text(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline,
+                      std::size_t per_target = 5);
 
 }  // namespace polyaudit

@@ -9,6 +9,7 @@
 #include "check/cells.h"
 #include "polyaudit/build_info.h"
 #include "report/buckets.h"
+#include "report/bugs.h"
 #include "report/report.h"
 
 namespace polyaudit {
@@ -20,13 +21,12 @@ std::string witness_text(const Finding& w, const Target& t) {
                      answer_to_json(t.kind, w.got).dump(), replay_token(w, t), case_to_json(w.value).dump());
 }
 
-/// A SARIF rule for a bucket: its classes and where the point lies.
-std::string rule_name(const BucketKey& k) {
-  return fmt::format("{}/{}", fmt::join(mismatch_names(k.classes), "+"), name(k.location));
-}
-std::string rule_name(const nlohmann::json& key) {
-  return fmt::format("{}/{}", fmt::join(key.value("classes", std::vector<std::string>{}), "+"),
-                     key.value("location", "strict"));
+/// A SARIF rule for a bug: its classes and its place.
+std::string rule_name(const Bug& b) { return fmt::format("{}/{}", fmt::join(mismatch_names(b.classes), "+"), b.place); }
+std::string rule_name(const nlohmann::json& bug) {
+  if (!bug.contains("classes") || !bug.contains("place")) return "unknown";
+  return fmt::format("{}/{}", fmt::join(bug["classes"].get<std::vector<std::string>>(), "+"),
+                     bug["place"].get<std::string>());
 }
 
 std::string utc_timestamp() {
@@ -51,8 +51,8 @@ std::string suite_properties(const Target& t) {
   return out + "    </properties>\n";
 }
 
-/// At most this many bucket rows in Markdown (a pull-request comment stays short).
-constexpr std::size_t kMarkdownBuckets = 50;
+/// At most this many bug rows in Markdown (a pull-request comment stays short).
+constexpr std::size_t kMarkdownBugs = 50;
 
 }  // namespace
 
@@ -92,33 +92,37 @@ std::string implementation_source(const Impl& impl) {
 }
 
 std::string report_markdown(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline) {
-  std::size_t distinct = 0;
-  for (const TargetStats& s : r.stats) distinct += s.buckets.size();
+  std::size_t distinct = 0, buckets = 0;
+  std::vector<std::vector<Bug>> bugs(targets.size());
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    bugs[t] = target_bugs(targets[t], r.stats[t]);
+    distinct += bugs[t].size(), buckets += r.stats[t].buckets.size();
+  }
   std::string md = "## polyaudit\n\n";
   if (baseline)
-    md += fmt::format("**{} new buckets since baseline** ({} distinct buckets in all)\n\n",
-                      new_bucket_count(targets, r, baseline), distinct);
+    md += fmt::format("**{} new bugs since baseline** ({} distinct bugs in all, {} buckets)\n\n",
+                      new_bug_count(targets, r, baseline), distinct, buckets);
   else
-    md += fmt::format("**{} distinct buckets**\n\n", distinct);
-  md += "| implementation | test | bucket | count | label | witness |" +
+    md += fmt::format("**{} distinct bugs** ({} buckets)\n\n", distinct, buckets);
+  md += "| implementation | test | bug | count | label | witness |" +
         std::string(baseline ? " baseline |\n|---|---|---|---:|---|---|---|\n" : "\n|---|---|---|---:|---|---|\n");
   std::size_t rows = 0, more = 0;
   for (std::size_t t = 0; t < targets.size(); ++t) {
-    const BucketDiff d = diff_buckets(targets[t], r.stats[t], baseline);
-    for (const Bucket* b : buckets_by_count(r.stats[t].buckets)) {
-      if (rows++ >= kMarkdownBuckets) {
+    const BugDiff d = diff_bugs(targets[t], r.stats[t], bugs[t], baseline);
+    for (const Bug& b : bugs[t]) {
+      if (rows++ >= kMarkdownBugs) {
         ++more;
         continue;
       }
-      md += fmt::format("| {} | {} | `{}` | {} | {} | `{}` |{}\n", targets[t].impl->name, name(targets[t].kind), b->id,
-                        b->count, b->label(), replay_token(b->witness, targets[t]),
-                        baseline ? fmt::format(" {} |", baseline_state(baseline, d, b)) : "");
+      md += fmt::format("| {} | {} | `{}` | {} | {} | `{}` |{}\n", targets[t].impl->name, name(targets[t].kind), b.id,
+                        b.count, b.label(), replay_token(b.witness->witness, targets[t]),
+                        baseline ? fmt::format(" {} |", bug_state(d, b)) : "");
     }
     for (const nlohmann::json& gone : d.absent)
       md += fmt::format("| {} | {} | `{}` | 0 | {} | – | fixed |\n", targets[t].impl->name, name(targets[t].kind),
                         gone["id"].get<std::string>(), gone.value("label", ""));
   }
-  if (more) md += fmt::format("\n{} more buckets in the JSON report.\n", more);
+  if (more) md += fmt::format("\n{} more bugs in the JSON report.\n", more);
   md +=
       "\n### Classes\n\n| implementation | test | policy | cases | mismatches | buckets | classes | first mismatch (s) "
       "|\n"
@@ -144,35 +148,48 @@ nlohmann::json report_sarif(const std::vector<Target>& targets, const CampaignRe
   using nlohmann::json;
   json rules = json::array(), results = json::array();
   std::set<std::string> rule_ids;
+  const auto location = [](const Target& t) {
+    return json{{"physicalLocation",
+                 {{"artifactLocation", {{"uri", implementation_source(*t.impl)}}}, {"region", {{"startLine", 1}}}}}};
+  };
   const auto add_result = [&](const Target& t, const std::string& rule, const std::string& text, const std::string& id,
-                              std::string_view state) {
+                              std::string_view state, json related) {
     if (rule_ids.insert(rule).second)
       rules.push_back({{"id", rule}, {"shortDescription", {{"text", "floating-point inside test: " + rule}}}});
     json res{{"ruleId", rule},
              {"level", state == "absent" ? "none" : "error"},
              {"message", {{"text", text}}},
-             {"locations", json::array({{{"physicalLocation",
-                                          {{"artifactLocation", {{"uri", implementation_source(*t.impl)}}},
-                                           {"region", {{"startLine", 1}}}}}}})},
-             {"partialFingerprints", {{"polyauditBucket/v1", id}}}};
+             {"locations", json::array({location(t)})},
+             {"partialFingerprints", {{"polyauditBug/v1", id}}}};
+    if (!related.empty()) res["relatedLocations"] = std::move(related);
     if (state == "absent") res["kind"] = "pass";
     if (baseline) res["baselineState"] = std::string(state);
     results.push_back(res);
   };
   for (std::size_t t = 0; t < targets.size(); ++t) {
-    const BucketDiff d = diff_buckets(targets[t], r.stats[t], baseline);
-    for (const Bucket* b : buckets_by_count(r.stats[t].buckets))
-      add_result(targets[t], rule_name(b->key),
-                 fmt::format("{} findings in bucket {} ({}); witness: {}", b->count, b->id, b->label(),
-                             witness_text(b->witness, targets[t])),
-                 b->id, baseline_state(baseline, d, b));
-    for (const json& gone : d.absent) {
-      const std::string rule = gone.contains("key") ? rule_name(gone["key"]) : "unknown";
-      add_result(
-          targets[t], rule,
-          fmt::format("bucket {} ({}) is no longer found", gone["id"].get<std::string>(), gone.value("label", "")),
-          gone["id"].get<std::string>(), "absent");
+    const std::vector<Bug> bugs = target_bugs(targets[t], r.stats[t]);
+    const BugDiff d = diff_bugs(targets[t], r.stats[t], bugs, baseline);
+    for (const Bug& b : bugs) {
+      // Its buckets (and the inconsistencies folded into it) as related locations, each with its own witness
+      json related = json::array();
+      for (const auto* list : {&b.buckets, &b.echoes})
+        for (const Bucket* bucket : *list) {
+          json loc = location(targets[t]);
+          loc["id"] = related.size();
+          loc["message"] = {{"text", fmt::format("bucket {} x{}: {}{}; witness {}", bucket->id, bucket->count,
+                                                 bucket->label(), list == &b.echoes ? " (its rewrites)" : "",
+                                                 replay_token(bucket->witness, targets[t]))}};
+          related.push_back(std::move(loc));
+        }
+      add_result(targets[t], rule_name(b),
+                 fmt::format("{} findings of bug {} ({}) in {} buckets; witness: {}", b.count, b.id, b.label(),
+                             b.buckets.size(), witness_text(b.witness->witness, targets[t])),
+                 b.id, bug_state(d, b), std::move(related));
     }
+    for (const json& gone : d.absent)
+      add_result(targets[t], rule_name(gone),
+                 fmt::format("bug {} ({}) is no longer found", gone["id"].get<std::string>(), gone.value("label", "")),
+                 gone["id"].get<std::string>(), "absent", json::array());
   }
   return {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
           {"version", "2.1.0"},
@@ -212,21 +229,23 @@ std::string report_junit(const std::vector<Target>& targets, const CampaignResul
         testcase(std::string(name(m)), "");  // with a baseline, the buckets below decide
       }
     }
-    // A bucket fails unless the baseline knows it; a fixed one passes
-    const BucketDiff d = diff_buckets(targets[t], s, baseline);
-    for (const Bucket* b : buckets_by_count(s.buckets)) {
-      const std::string case_name = fmt::format("bucket {} {}", b->id, b->label());
-      if (baseline_state(baseline, d, b) == "unchanged") {
-        testcase(case_name, fmt::format("<system-out>{} findings, known in the baseline</system-out>", b->count));
+    // A bug fails unless the baseline knows it; a fixed one passes
+    const std::vector<Bug> bugs = target_bugs(targets[t], s);
+    const BugDiff d = diff_bugs(targets[t], s, bugs, baseline);
+    for (const Bug& b : bugs) {
+      const std::string case_name = fmt::format("bug {} {}", b.id, b.label());
+      if (bug_state(d, b) == "unchanged") {
+        testcase(case_name, fmt::format("<system-out>{} findings, known in the baseline</system-out>", b.count));
         continue;
       }
       ++suite_failures;
-      testcase(case_name, fmt::format(R"(<failure message="{} findings in a new bucket" type="{}">{}</failure>)",
-                                      b->count, fmt::join(mismatch_names(b->key.classes), "+"),
-                                      xml_escape(witness_text(b->witness, targets[t]))));
+      testcase(case_name,
+               fmt::format(R"(<failure message="{} findings of a new bug in {} buckets" type="{}">{}</failure>)",
+                           b.count, b.buckets.size(), fmt::join(mismatch_names(b.classes), "+"),
+                           xml_escape(witness_text(b.witness->witness, targets[t]))));
     }
     for (const nlohmann::json& gone : d.absent)
-      testcase(fmt::format("bucket {} {}", gone["id"].get<std::string>(), gone.value("label", "")),
+      testcase(fmt::format("bug {} {}", gone["id"].get<std::string>(), gone.value("label", "")),
                "<system-out>fixed since the baseline</system-out>");
     tests += suite_tests, failures += suite_failures;
     body +=

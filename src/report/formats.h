@@ -11,23 +11,24 @@ namespace polyaudit {
 
 struct Baseline;
 
-/// Leads with "N distinct buckets" (with a baseline: "N new buckets since
-/// baseline"), a row per bucket, then a row per implementation and kind, then the witnesses.
+/// Leads with "N distinct bugs" (with a baseline: "N new bugs since
+/// baseline"), a row per bug (report/bugs.h), then a row per implementation
+/// and kind, then the witnesses.
 std::string report_markdown(const std::vector<Target>& targets, const CampaignResult& r,
                             const Baseline* baseline = nullptr);
 
-/// SARIF 2.1.0: one result per bucket; ruleId "<classes>/<location>";
-/// partialFingerprints carries the bucket id; with a baseline, baselineState
-/// is new or unchanged, and a result of kind "pass" is absent for every
-/// baseline bucket no longer found. The location is the plugin or the
-/// built-in's source header.
+/// SARIF 2.1.0: one result per bug; ruleId "<classes>/<place>";
+/// partialFingerprints carries the bug id ("polyauditBug/v1"); its buckets
+/// are relatedLocations; with a baseline, baselineState is new or unchanged,
+/// and a result of kind "pass" is absent for every baseline bug no longer
+/// found. The location is the plugin or the built-in's source header.
 nlohmann::json report_sarif(const std::vector<Target>& targets, const CampaignResult& r,
                             const Baseline* baseline = nullptr);
 
 /// JUnit XML (the attributes of Jenkins xUnit's junit-10.xsd): a testsuite
 /// per implementation and kind, with a testcase per mismatch class (skipped
 /// where it cannot arise; without a baseline, failed where found) and one per
-/// bucket (failed unless the baseline knows it; a fixed one passes).
+/// bug (failed unless the baseline knows it; a fixed one passes).
 std::string report_junit(const std::vector<Target>& targets, const CampaignResult& r,
                          const Baseline* baseline = nullptr);
 

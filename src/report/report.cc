@@ -250,7 +250,10 @@ json result_json(const Target& target, const TargetStats& s, double seconds, con
   e["mismatches"] = s.mismatches;
   e["bucket_count"] = s.buckets.size();
   e["buckets"] = buckets_json(target, s, baseline);
-  e["bugs"] = bugs_json(target, target_bugs(target, s));
+  const std::vector<Bug> bugs = target_bugs(target, s);
+  const BugDiff d = diff_bugs(target, s, bugs, baseline);
+  e["bugs"] = bugs_json(target, bugs, d);
+  if (baseline) e["bugs_absent"] = d.absent;
   const auto degeneracy_name = [](std::size_t i) { return name(kAllDegeneracies[i]); };
   e["by_class"] = counts(s.by_class, std::size(kAllMismatches), [](std::size_t i) { return name(kAllMismatches[i]); });
   e["by_degeneracy"] = counts(s.by_degeneracy, std::size(kAllDegeneracies), degeneracy_name);
@@ -321,6 +324,11 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
   for (const TargetStats& s : r.stats) buckets += s.buckets.size();
   j["buckets"] = {{"distinct", buckets}};
   if (baseline) j["buckets"].update({{"baseline", baseline->path}, {"new", new_bucket_count(targets, r, baseline)}});
+  std::size_t bugs = 0, limits = 0;
+  for (std::size_t t = 0; t < targets.size(); ++t)
+    for (const Bug& b : target_bugs(targets[t], r.stats[t])) ++bugs, limits += b.range_limit;
+  j["bugs"] = {{"distinct", bugs}, {"range_limits", limits}};
+  if (baseline) j["bugs"].update({{"baseline", baseline->path}, {"new", new_bug_count(targets, r, baseline)}});
   json results = json::array();
   for (std::size_t t = 0; t < targets.size(); ++t)
     results.push_back(result_json(targets[t], r.stats[t], r.seconds, baseline));

@@ -1,8 +1,8 @@
 #!/bin/bash
 # Buckets end to end, on plugins: planted bugs are named by their trigger;
 # bounded logs keep a few records per bucket and count the rest; merge adds
-# counts up; baselines tell new from known buckets in every format (SARIF
-# baselineState, JUnit per bucket with junit-10.xsd's attributes, Markdown);
+# counts up; baselines tell new from known bugs in every format (SARIF
+# baselineState, JUnit per bug with junit-10.xsd's attributes, Markdown);
 # --shard auto reads schedulers' array indices; a file-size limit stops a run
 # cleanly, and its resume loses nothing; a path that cannot be written is
 # refused before the run; the scale-out examples parse.
@@ -117,35 +117,53 @@ print(("" if ok else "FAIL ") + f"merge: {len(merged)} buckets, counts {'equal' 
 sys.exit(0 if ok else 1)
 PY
 
-# 4. Baselines: the same run knows every bucket; a planted regression is new
+# 4. Baselines work on bugs: the same run knows every bug; a planted regression is a new bug, in every format
 "$PA" audit "${MINE[@]}" --cases 8192 --quiet --report base.json > /dev/null 2>&1
-expect "baseline: same seed, 0 new buckets, exit 0" 0 "0 new buckets since the baseline" \
+expect "baseline: same seed, 0 new bugs, exit 0" 0 "0 new bugs \(0 new buckets\) since the baseline" \
   -- "$PA" audit "${MINE[@]}" --cases 8192 --quiet --baseline base.json --markdown same.md
-expect "baseline markdown leads with new buckets" 0 "^\*\*0 new buckets since baseline\*\*" -- cat same.md
+expect "baseline markdown leads with new bugs" 0 "^\*\*0 new bugs since baseline\*\*" -- cat same.md
 REGRESSED=(--plugin "$CONTRACTS:planted_clockwise=mine" --test point-in-polygon --policy any)
-expect "baseline: a planted regression is new, exit 1" 1 "[1-9][0-9]* new buckets? since the baseline" \
+expect "baseline: a planted regression is new, exit 1" 1 "[1-9][0-9]* new bugs? \([0-9]+ new buckets?\) since the baseline" \
   -- "$PA" audit "${REGRESSED[@]}" --cases 8192 --quiet --baseline base.json --sarif s.json --junit j.xml \
   --markdown m.md --report regressed.json
-expect "baseline: the console marks the new bucket" 1 "NEW .*always: clockwise" \
+expect "baseline: the console marks the new bug" 1 "NEW x[0-9]+ .*clockwise" \
+  -- "$PA" audit "${REGRESSED[@]}" --cases 8192 --baseline base.json
+expect "baseline: --verbose marks the new bucket" 1 "NEW .*always: clockwise" \
   -- "$PA" audit --verbose "${REGRESSED[@]}" --cases 8192 --baseline base.json
-expect "baseline markdown" 0 "^\*\*[1-9][0-9]* new buckets since baseline\*\*" -- cat m.md
-python3 - s.json j.xml regressed.json <<'PY' || failures=$((failures + 1))
+expect "baseline markdown" 0 "^\*\*[1-9][0-9]* new bugs since baseline\*\*" -- cat m.md
+# A baseline written before bugs existed (no bugs[]): a bug is known when each of its buckets is
+python3 -c 'import json, sys; r = json.load(open("base.json")); [e.pop("bugs") for e in r["results"]]; json.dump(r, open("old.json", "w"))'
+expect "baseline without bugs: known by their buckets" 0 "0 new bugs \(0 new buckets\) since the baseline" \
+  -- "$PA" audit "${MINE[@]}" --cases 8192 --quiet --baseline old.json
+python3 - s.json j.xml regressed.json base.json <<'PY' || failures=$((failures + 1))
 import json, sys, xml.etree.ElementTree as ET
-sarif, report = json.load(open(sys.argv[1])), json.load(open(sys.argv[3]))
+sarif, report, base = json.load(open(sys.argv[1])), json.load(open(sys.argv[3])), json.load(open(sys.argv[4]))
 bad = []
-states = [r.get("baselineState") for r in sarif["runs"][0]["results"]]
+results = sarif["runs"][0]["results"]
+states = [r.get("baselineState") for r in results]
 if not {"new", "unchanged"} <= set(states) or not set(states) <= {"new", "unchanged", "absent"}:
     bad.append(f"SARIF baselineState {sorted(set(map(str, states)))}")
-buckets = {b["id"]: b for r in report["results"] for b in r["buckets"]}
-for res in sarif["runs"][0]["results"]:
-    if buckets.get(res["partialFingerprints"]["polyauditBucket/v1"], {}).get("baseline") != res.get("baselineState"):
-        bad.append("a SARIF result's baselineState differs from the report's"); break
+bugs = {b["id"]: b for r in report["results"] for b in r["bugs"]}
+known = {b["id"] for r in base["results"] for b in r["bugs"]}
+for b in bugs.values():
+    if b["baseline"] != ("unchanged" if b["id"] in known else "new"): bad.append("a bug's baseline state"); break
+if report["bugs"]["new"] != sum(b["baseline"] == "new" for b in bugs.values()): bad.append("report bugs.new")
+absent = {a["id"] for r in report["results"] for a in r.get("bugs_absent", [])}
+if absent != known - set(bugs): bad.append(f"bugs_absent {sorted(absent)}, expected {sorted(known - set(bugs))}")
+# SARIF: one result per bug (and per absent bug), its buckets as related locations
+present = [r for r in results if r.get("kind") != "pass"]
+if sorted(r["partialFingerprints"]["polyauditBug/v1"] for r in present) != sorted(bugs): bad.append("SARIF results are not the bugs")
+for res in present:
+    b = bugs[res["partialFingerprints"]["polyauditBug/v1"]]
+    if b["baseline"] != res.get("baselineState"): bad.append("a SARIF result's baselineState differs from the report's"); break
+    if len(res.get("relatedLocations", [])) != len(b["buckets"]) + len(b["echoes"]): bad.append("SARIF related locations"); break
+if len(results) - len(present) != len(absent): bad.append("SARIF absent results")
 # JUnit: junit-10.xsd (Jenkins xUnit) requires testsuite name, tests, failures, errors;
 # testcase name and classname; property name and value. Counts must match the children.
 root = ET.parse(sys.argv[2]).getroot()
 for attr in ("tests", "failures", "errors", "time"):
     if attr not in root.attrib: bad.append(f"testsuites lacks {attr}")
-bucket_cases = 0
+bug_cases = 0
 for suite in root.iter("testsuite"):
     for attr in ("name", "tests", "failures", "errors", "skipped", "time", "timestamp", "hostname", "id", "package"):
         if attr not in suite.attrib: bad.append(f"testsuite lacks {attr}")
@@ -157,13 +175,15 @@ for suite in root.iter("testsuite"):
         if "name" not in p.attrib or "value" not in p.attrib: bad.append("property without name or value")
     for c in cases:
         if "name" not in c.attrib or "classname" not in c.attrib: bad.append("testcase without name or classname")
-        if c.get("name", "").startswith("bucket "):
-            bucket_cases += 1
-            state = buckets[c.get("name").split()[1]]["baseline"]
-            if (c.find("failure") is not None) != (state == "new"): bad.append(f"bucket testcase of a {state} bucket")
+        if c.get("name", "").startswith("bug "):
+            bug_id = c.get("name").split()[1]
+            if bug_id in absent: continue
+            bug_cases += 1
+            state = bugs[bug_id]["baseline"]
+            if (c.find("failure") is not None) != (state == "new"): bad.append(f"bug testcase of a {state} bug")
     if [e.tag for e in suite][:1] != ["properties"] or [e.tag for e in suite][-2:] != ["system-out", "system-err"]:
         bad.append("testsuite children out of junit-10.xsd order")
-if bucket_cases != len(buckets): bad.append(f"{bucket_cases} bucket testcases for {len(buckets)} buckets")
+if bug_cases != len(bugs): bad.append(f"{bug_cases} bug testcases for {len(bugs)} bugs")
 for b in sorted(set(bad)): print("FAIL baseline formats:", b)
 sys.exit(1 if bad else 0)
 PY

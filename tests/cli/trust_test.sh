@@ -98,7 +98,7 @@ check repeated-and-closed-rings report mp.json 'r["cases_by_class"]["repeated-ri
 # 5. Reproducible baselines: without --seconds a baseline reruns its seed and case count
 "$PA" audit --plugin "$EX/libexample_point_crossing.so:crossing_test" --test point-in-polygon --policy half-open \
   --cases 3000 --seed 7 --report base.json > /dev/null 2>&1
-expect baseline-rerun 0 'polyaudit: 0 new buckets since the baseline' -- "$PA" audit --plugin \
+expect baseline-rerun 0 'polyaudit: 0 new bugs \(0 new buckets\) since the baseline' -- "$PA" audit --plugin \
   "$EX/libexample_point_crossing.so:crossing_test" --test point-in-polygon --policy half-open --baseline base.json --report rerun.json
 check baseline-same-run python3 -c 'import json; a=json.load(open("base.json")); b=json.load(open("rerun.json")); exit(not (a["seed"]==b["seed"]==7 and a["results"][0]["cases"]==b["results"][0]["cases"]))'
 expect baseline-timed-warns 1 'new. buckets may be rarer ones, not regressions' -- "$PA" audit --plugin \

@@ -5,6 +5,7 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "report/bugs.h"
 #include "report/formats.h"
 
 using namespace polyaudit;
@@ -65,6 +66,7 @@ BOOST_AUTO_TEST_CASE(sarif_has_the_2_1_0_structure) {
   std::set<std::string> rules;
   for (const auto& rule : run["tool"]["driver"]["rules"]) rules.insert(rule["id"].get<std::string>());
   std::set<std::string> fingerprints;
+  std::size_t related = 0;
   for (const auto& res : run["results"]) {
     BOOST_TEST(res["ruleId"].is_string());
     BOOST_TEST(rules.count(res["ruleId"].get<std::string>()) == 1u);  // every result's rule is declared
@@ -73,16 +75,24 @@ BOOST_AUTO_TEST_CASE(sarif_has_the_2_1_0_structure) {
     const auto& loc = res["locations"][0]["physicalLocation"];
     BOOST_TEST(loc["artifactLocation"]["uri"].is_string());
     BOOST_TEST(loc["region"]["startLine"].get<int>() >= 1);
-    const std::string id = res["partialFingerprints"]["polyauditBucket/v1"].get<std::string>();
-    BOOST_TEST(fingerprints.insert(id).second, "one result per bucket");
+    const std::string id = res["partialFingerprints"]["polyauditBug/v1"].get<std::string>();
+    BOOST_TEST(fingerprints.insert(id).second, "one result per bug");
     BOOST_TEST(!res.contains("baselineState"));  // only against a baseline
+    related += res["relatedLocations"].size();
+    for (const auto& rel : res["relatedLocations"])
+      BOOST_TEST(rel["message"]["text"].get<std::string>().find("bucket ") == 0u);
   }
-  std::size_t buckets = 0;
-  for (const TargetStats& st : r.stats) buckets += st.buckets.size();
-  BOOST_TEST(fingerprints.size() == buckets);
+  std::size_t bugs = 0, buckets = 0;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    bugs += target_bugs(targets[t], r.stats[t]).size();
+    buckets += r.stats[t].buckets.size();
+  }
+  BOOST_TEST(fingerprints.size() == bugs);
+  BOOST_TEST(bugs < buckets);      // bugs group buckets
+  BOOST_TEST(related == buckets);  // every bucket is a related location of its bug
 }
 
-BOOST_AUTO_TEST_CASE(junit_is_well_formed_with_a_testcase_per_class_and_bucket) {
+BOOST_AUTO_TEST_CASE(junit_is_well_formed_with_a_testcase_per_class_and_bug) {
   const std::vector<Target> targets = select_targets({"barycentric-cramer/double", "halfspace-convex/double"}, {});
   const CampaignResult r = audit(targets);
   const std::string xml = report_junit(targets, r);
@@ -91,10 +101,10 @@ BOOST_AUTO_TEST_CASE(junit_is_well_formed_with_a_testcase_per_class_and_bucket) 
   const std::regex testcase("<testcase ");
   const std::ptrdiff_t cases =
       std::distance(std::sregex_iterator(xml.begin(), xml.end(), testcase), std::sregex_iterator());
-  std::size_t buckets = 0;
-  for (const TargetStats& st : r.stats) buckets += st.buckets.size();
-  BOOST_TEST(buckets > 0u);
-  BOOST_TEST(cases == std::ptrdiff_t(targets.size() * std::size(kAllMismatches) + buckets));
+  std::size_t bugs = 0;
+  for (std::size_t t = 0; t < targets.size(); ++t) bugs += target_bugs(targets[t], r.stats[t]).size();
+  BOOST_TEST(bugs > 0u);
+  BOOST_TEST(cases == std::ptrdiff_t(targets.size() * std::size(kAllMismatches) + bugs));
   // junit-10.xsd requires errors on every testsuite
   const std::regex suite(R"(<testsuite name="[^"]+" tests="\d+" failures="\d+" errors="0" skipped="\d+" time=)");
   BOOST_TEST(std::distance(std::sregex_iterator(xml.begin(), xml.end(), suite), std::sregex_iterator()) ==
