@@ -12,6 +12,7 @@ struct CorpusFlags {
   std::string dir = "tests/corpus";
   std::vector<std::string> files;
   bool no_minimize = false;
+  bool classes_only = false;
   double seconds = 2;
   std::string seeds_out;
   PluginFlags plugin;
@@ -28,7 +29,8 @@ ExitCode run_add(const CorpusFlags& f) {
   AddResult added;
   std::vector<std::string> notices;
   std::string err;
-  const CorpusStatus st = add_findings(f.dir, f.files, EntryOptions{!f.no_minimize, f.seconds}, &added, &notices, &err);
+  const EntryOptions opt{!f.no_minimize, f.seconds, f.classes_only ? ReportWitnesses::classes : ReportWitnesses::bugs};
+  const CorpusStatus st = add_findings(f.dir, f.files, opt, &added, &notices, &err);
   for (const std::string& n : notices) fmt::print(stderr, "polyaudit: {}\n", n);
   for (const std::string& path : added.added) fmt::print("corpus: added {}\n", path);
   if (st != CorpusStatus::ok) return exit_code(st, err);
@@ -62,10 +64,13 @@ ExitCode run_seeds(const CorpusFlags& f) {
 std::function<ExitCode()> setup_corpus(CLI::App* sub) {
   auto f = std::make_shared<CorpusFlags>();
   sub->require_subcommand(1);
-  CLI::App* add = sub->add_subcommand("add", "add findings (log, report, case) to the corpus, minimized");
+  CLI::App* add =
+      sub->add_subcommand("add", "add findings (log, report: each bug's witness, case) to the corpus, minimized");
   add->add_option("files", f->files, "JSONL logs, JSON reports or case files")->required();
   add->add_option("--dir", f->dir, "corpus directory");
   add->add_flag("--no-minimize", f->no_minimize, "record the cases as found");
+  add->add_flag("--classes-only", f->classes_only,
+                "from a JSON report, add the first witness of each class (default: each bug's witness)");
   add->add_option("--minimize-seconds", f->seconds, "minimizer bound per finding");
   add_plugin_options(add, f->plugin, true);
   CLI::App* update = sub->add_subcommand("update", "re-record every entry after a deliberate change; print the diff");

@@ -7,7 +7,8 @@
 
 namespace polyaudit {
 
-bool read_findings(const std::string& path, std::vector<RecordedFinding>* out, std::string* notice, std::string* err) {
+bool read_findings(const std::string& path, std::vector<RecordedFinding>* out, std::string* notice, std::string* err,
+                   ReportWitnesses which) {
   std::string text;
   if (!read_text_file(path, &text, err)) return false;
   JsonRecords records;
@@ -18,7 +19,7 @@ bool read_findings(const std::string& path, std::vector<RecordedFinding>* out, s
   }
   *notice = partial_line_notice(path, records);
   if (records.layout == JsonLayout::document && is_report(records.records[0].value))
-    return findings_from_report(records.records[0].value, path, out, err);
+    return findings_from_report(records.records[0].value, which, path, out, err);
   for (const JsonRecord& r : records.records) {
     if (is_summary_record(r.value)) continue;
     // A corpus entry names its finding in "found_by"; a log record is its own origin

@@ -67,7 +67,7 @@ CorpusStatus add_findings(const std::string& dir, const std::vector<std::string>
   for (const std::string& file : files) {
     std::vector<RecordedFinding> input;
     std::string notice;
-    if (!read_findings(file, &input, &notice, err)) return CorpusStatus::input_error;
+    if (!read_findings(file, &input, &notice, err, opt.from_reports)) return CorpusStatus::input_error;
     if (!notice.empty()) notices->push_back(notice);
     for (const RecordedFinding& in : input) {
       CorpusEntry e;

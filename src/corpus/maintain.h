@@ -14,7 +14,8 @@ enum class CorpusStatus { ok, input_error, write_error };
 
 struct EntryOptions {
   bool minimize = true;
-  double minimize_seconds = 2;  ///< bound per finding
+  double minimize_seconds = 2;                           ///< bound per finding
+  ReportWitnesses from_reports = ReportWitnesses::bugs;  ///< which witnesses of a JSON report are added
 };
 
 /// The entry for a finding: minimized (when it names an implementation and

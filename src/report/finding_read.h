@@ -33,8 +33,14 @@ bool finding_from_json(const nlohmann::json& record, const nlohmann::json& origi
 /// True when j is a JSON report (report_json's output).
 bool is_report(const nlohmann::json& j);
 
-/// Every witness of a JSON report, with its implementation and classes.
-bool findings_from_report(const nlohmann::json& report, const std::string& path, std::vector<RecordedFinding>* out,
-                          std::string* err);
+/// Which witnesses of a JSON report are its findings.
+enum class ReportWitnesses {
+  bugs,    ///< each bug's (results[].bugs[].witness: its bucket's), or, in a report without bugs, the classes'
+  classes  ///< the first witness of each class (results[].witnesses[])
+};
+
+/// The witnesses of a JSON report, with their implementation and classes.
+bool findings_from_report(const nlohmann::json& report, ReportWitnesses which, const std::string& path,
+                          std::vector<RecordedFinding>* out, std::string* err);
 
 }  // namespace polyaudit

@@ -69,6 +69,15 @@ if not bugs: problems.append("no bugs")
 print("ok" if not problems else problems)
 PY
 expect "the summary line of the bug witnesses" 0 "^polyaudit: minimized ([0-9]+) of \1 bug witnesses: median" -- cat ray.txt
+# 1d. corpus add REPORT: one entry per bug's witness; --classes-only: per class witness (a plugin's, with --plugin)
+RAY=(--plugin "$EXAMPLES/libexample_ray_moller.so:moller_trumbore" --test ray-triangle --policy closed)
+bugs_in() { python3 -c 'import json, sys; r = json.load(open(sys.argv[1]))["results"][0]; print(len(r[sys.argv[2]]))' "$@"; }
+expect "corpus add: an entry per bug" 0 "^corpus: ([0-9]+) added, ([0-9]+) already present$" \
+  -- "$PA" corpus add ray.json --dir bug-corpus "${RAY[@]}"
+expect "corpus add: every bug's witness" 0 "^$(bugs_in ray.json bugs)\$" -- bash -c 'ls bug-corpus/ray-triangle | wc -l'
+expect "corpus add --classes-only: an entry per class witness" 0 "^corpus: $(bugs_in ray.json witnesses) added" \
+  -- "$PA" corpus add ray.json --classes-only --dir class-corpus "${RAY[@]}"
+expect "replay: the bug corpus answers as recorded" 0 "replay: [0-9]+ entries, 0 differ" -- "$PA" replay bug-corpus "${RAY[@]}"
 expect "the console leads with the bugs" 1 '^bugs: [0-9]+ over 1 targets' -- "$PA" audit --plugin "$CONTRACTS:planted_clockwise" \
   --cases 2000 --no-minimize
 
