@@ -60,8 +60,11 @@ struct AuditRequest {
   bool log_all = false;                              ///< --log-all
   bool log_each_signature_once = false;              ///< a log record per signature (as `fuzz` logs)
   std::size_t log_examples = 8;                      ///< --log-examples: records kept per bucket
-  std::string baseline;                              ///< --baseline REPORT.json: which buckets are new
+  std::string baseline;                              ///< --baseline REPORT.json: which bugs are new
   std::string report, markdown, sarif, junit, html;  ///< --report, --markdown, --sarif, --junit, --html
+  /// --range LO..HI (e.g. "2^-20..2^20"): a report filter, not a domain. Every case still runs and is
+  /// judged; a finding with a non-zero coordinate outside LO <= |x| <= HI is counted, not reported
+  std::string range;
 };
 
 /// One verified finding: every double as a hexfloat (exact), in JSON text.

@@ -441,6 +441,10 @@ class Campaign {
     if (bucket) *bucket = f.bucket;
     f.traits = case_traits(f.value, truth);
     TargetStats& st = w.stats[t];
+    if (!in_report_range(f.value)) {  // judged, counted, not reported
+      ++st.range_filtered;
+      return;
+    }
     ++st.mismatches;
     ++mismatches_;
     for (std::size_t c = 0; c < std::size(kAllMismatches); ++c)
@@ -457,6 +461,15 @@ class Campaign {
       std::lock_guard<std::mutex> lock(mu_);
       sink_(f, targets_[t]);
     }
+  }
+
+  /// Every non-zero coordinate within --range (true without one).
+  bool in_report_range(const Case& c) const {
+    const CampaignOptions::ReportRange& r = opt_.report_range;
+    if (r.text.empty()) return true;
+    for (double v : case_coordinates(c))
+      if (v != 0 && !(std::fabs(v) >= r.min && std::fabs(v) <= r.max)) return false;
+    return true;
   }
 
   /// Counts the cost classes of m (a conservative test's false hits) for
@@ -494,6 +507,7 @@ class Campaign {
       const TargetStats& a = w.stats[t];
       TargetStats& b = r.stats[t];
       b.cases += a.cases, b.mismatches += a.mismatches, b.domain_skipped += a.domain_skipped;
+      b.range_filtered += a.range_filtered;
       for (std::size_t c = 0; c < std::size(kAllMismatches); ++c) {
         b.by_class[c] += a.by_class[c];
         if (a.first_index_by_class[c] != TargetStats::kNever)

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -124,6 +125,7 @@ inline constexpr std::uint64_t kDegeneracySample = 64;
 struct TargetStats {
   std::uint64_t cases = 0, mismatches = 0;
   std::uint64_t domain_skipped = 0;  ///< generated cases outside the implementation's declared domain
+  std::uint64_t range_filtered = 0;  ///< findings outside --range: counted here alone
   std::uint64_t by_class[std::size(kAllMismatches)] = {};
   std::uint64_t by_degeneracy[std::size(kAllDegeneracies)] = {};  ///< of mismatching cases
   /// Degeneracy classes of a sample of the cases: every kDegeneracySample-th
@@ -159,6 +161,12 @@ struct CampaignOptions {
   std::uint32_t shard = 0, shards = 1;  ///< this shard of the index space, K/N
   std::uint64_t first_block = 0;        ///< resume: blocks already done per group
   bool uniform_inputs = false;          ///< the baseline generator (no fans or mesh corners)
+  /// --range: findings with a non-zero coordinate outside min <= |x| <= max are counted
+  /// (TargetStats::range_filtered), not bucketed, logged or reported; text empty: none filtered
+  struct ReportRange {
+    std::string text;
+    double min = 0, max = std::numeric_limits<double>::infinity();
+  } report_range;
   CompareOptions compare;
   const std::atomic<bool>* stop = nullptr;   ///< set by Ctrl-C
   const std::atomic<bool>* abort = nullptr;  ///< set on a failed write: stop at once

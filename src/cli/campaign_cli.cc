@@ -109,6 +109,7 @@ bool make_request(const CampaignFlags& f, bool is_fuzz, RunRequest* rq, std::str
   a.test = f.test;
   a.seed = f.seed, a.cases = f.cases, a.seconds = f.seconds, a.jobs = f.jobs;
   a.uniform = f.uniform;
+  a.range = f.range;
   a.max_ulps = f.max_ulps, a.max_t_ulps = f.max_t_ulps;
   a.minimize = !f.no_minimize;
   a.minimize_seconds = f.minimize_seconds;
@@ -149,6 +150,9 @@ void print_summary(const CampaignFlags& f, const RunOutcome& out) {
     const Impl& impl = *targets[t].impl;
     if (printed_output(impl))
       fmt::print("polyaudit: {} printed output, captured in {}\n", impl.name, impl.plugin_output);
+    if (const std::uint64_t n = r.stats[t].range_filtered)
+      fmt::print("polyaudit: {} {}: {} findings outside --range {} counted, not reported (their cases ran)\n",
+                 impl.name, name(targets[t].kind), n, f.range);
     if (const std::uint64_t n = r.stats[t].refusals)
       fmt::print("polyaudit: {} refused {} of {} {} cases ({}; never compared)\n", impl.name, n, r.stats[t].cases,
                  name(targets[t].kind),
@@ -222,6 +226,9 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   sub->add_flag("--quiet", f.quiet, "print only the summary line");
   sub->add_flag("--no-minimize", f.no_minimize, "keep witnesses as found");
   sub->add_option("--minimize-seconds", f.minimize_seconds, "minimizer bound per witness (within --seconds)");
+  sub->add_option("--range", f.range,
+                  "report only findings whose coordinates lie within LO..HI in magnitude, e.g. 2^-20..2^20 (a report "
+                  "filter, not a domain: every case still runs; the rest are counted)");
   sub->add_flag("--uniform", f.uniform,
                 "baseline: uniform random inputs instead of the degeneracy-targeted generators");
   sub->add_flag("--verbose", f.verbose,

@@ -24,6 +24,7 @@ struct CampaignFlags {
   std::size_t log_examples = 8;
   bool progress = true, no_progress = false, quiet = false, verbose = false;
   bool no_minimize = false, uniform = false;
+  std::string range;
   double minimize_seconds = 2;
   double max_t_ulps = -1;  ///< -1: not given (8)
   PluginFlags plugin;      ///< users' plugins

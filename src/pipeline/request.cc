@@ -83,6 +83,17 @@ bool run_request_of(const AuditRequest& a, FieldNames names, RunRequest* rq, std
   opt.shard = a.shard, opt.shards = a.shards;
   opt.jobs = a.jobs > 0 ? a.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
   opt.uniform_inputs = a.uniform;
+  if (!a.range.empty()) {
+    // The magnitude item of a domain, parsed as --domain parses it
+    std::string why;
+    const std::optional<Domain> d = parse_domain("magnitude=" + a.range, &why);
+    if (!d || d->min_magnitude > d->max_magnitude) {
+      *err = fmt::format("{}: expected LO..HI, magnitudes such as 2^-20..2^20, got '{}'{}",
+                         Field{"--range", "range"}.in(names), a.range, why.empty() ? "" : " (" + why + ")");
+      return false;
+    }
+    opt.report_range = {a.range, d->min_magnitude, d->max_magnitude};
+  }
   if (a.max_ulps >= 0) opt.compare.max_ulps = a.max_ulps;
   if (a.max_t_ulps >= 0) opt.compare.max_t_ulps = a.max_t_ulps;
   rq->minimize = a.minimize;

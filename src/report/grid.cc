@@ -174,10 +174,12 @@ bool write_map_png(const DangerMap& m, const std::string& path, std::string* err
 }
 
 std::string map_svg(const DangerMap& m) {
-  const int px = 2, top = 40, w = m.size * px;
+  // At least 200 px of map, and wide enough for its title (monospace 11 px: under 7 px a character)
+  const int px = std::max(2, (200 + m.size - 1) / m.size), top = 40, w = m.size * px;
+  const int width = std::max({w, 560, 7 * int(m.title.size())}) + 20, height = w + top + 60;
   std::string s = fmt::format(
-      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" font-family="monospace" font-size="11">)~",
-      std::max(w, 560) + 20, w + top + 60);
+      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="{0}" height="{1}" viewBox="0 0 {0} {1}" font-family="monospace" font-size="11">)~",
+      width, height);
   s += fmt::format(R"~(<rect width="100%" height="100%" fill="white"/><text x="10" y="16">{}</text>)~",
                    xml_escape(m.title));
   s += fmt::format(R"~(<text x="10" y="32">{}</text>)~", map_counts(m));

@@ -1,8 +1,13 @@
 #pragma once
 // The HTML report: one self-contained page (no external assets, works
-// offline) with the buckets of every implementation, each bucket's witness
-// drawn inline, the danger maps and the affine table, filtered and sorted by
-// a few lines of plain JavaScript.
+// offline), for a person: the run's figures, a table of contents, an
+// overview (a row per implementation and test: its bugs and its findings per
+// class, each a link to its section); then per target a plot of its findings
+// per magnitude band and location class, its bugs (each with its witness
+// drawn inline, the exact and received answers, the coordinates as hexfloats
+// and decimals, the token), its buckets, and the implementation's danger
+// maps; then the affine table. Filtered and sorted by a few lines of plain
+// JavaScript; every picture scales to its container (viewBox).
 #include <string>
 #include <vector>
 
@@ -12,10 +17,12 @@ namespace polyaudit {
 
 struct Baseline;
 
-/// Pictures are drawn for every bucket up to this many buckets in all; past
-/// it, for the largest kHtmlPicturesPerTarget of each target (the page says so).
+/// Witnesses are drawn for every bug up to this many bugs in all; past it,
+/// for the first kHtmlPicturesPerTarget bugs of each target (the page says so).
 inline constexpr std::size_t kHtmlAllPictures = 400;
 inline constexpr std::size_t kHtmlPicturesPerTarget = 8;
+/// The danger maps' doubles per side (drawn 4 px each: 200 px).
+inline constexpr int kHtmlMapSize = 50;
 
 std::string report_html(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline);
 

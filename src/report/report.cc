@@ -245,6 +245,7 @@ json result_json(const Target& target, const TargetStats& s, double seconds, con
   if (is_ray_kind(target.kind)) e["t_range"] = ray_range_json(impl.t_range);
   if (impl.spawn_face) e["spawn_face"] = true;  // told a spawn case's face
   if (!impl.domain.everything()) e["domain"] = {{"declared", impl.domain.text}, {"skipped", s.domain_skipped}};
+  if (s.range_filtered) e["range_filtered"] = s.range_filtered;
   e["cases"] = s.cases;
   e["seconds"] = seconds;
   e["mismatches"] = s.mismatches;
@@ -318,6 +319,7 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
     for (const Disagreement& d : r.disagreements) cases.push_back(disagreement_record(d));
     j["oracle_disagreement_cases"] = cases;
   }
+  if (!opt.report_range.text.empty()) j["range"] = opt.report_range.text;
   j["max_ulps"] = opt.compare.max_ulps;
   j["max_t_ulps"] = opt.compare.max_t_ulps;
   std::size_t buckets = 0;

@@ -204,7 +204,7 @@ std::string cells_svg(const Case& c, const SvgOptions& opt) {
   Scratch scratch;
   const CellsVerdict verdict = opt.impl ? check_cells(*opt.impl, c, truth, scratch) : CellsVerdict{};
   std::string s =
-      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
+      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" viewBox="0 0 860 520" font-family="monospace" font-size="11">)~";
   s += R"~(<rect width="860" height="520" fill="white"/>)~";
   std::string labels;
   for (std::size_t k = 0; k < views.size(); ++k) {
@@ -292,7 +292,7 @@ std::string plane(const Case& c, const SvgOptions& opt) {
   const PlaneView p = kind_module(c.kind).plane_view(c, truth);
   const Box b = bounds(p);
   std::string s =
-      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" font-family="monospace" font-size="11">)~";
+      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="520" viewBox="0 0 860 520" font-family="monospace" font-size="11">)~";
   s += R"~(<rect width="860" height="520" fill="white"/>)~";
   s += overview_panel(c, p, truth, b);
   s += inset_panel(c, p, b, opt);
@@ -425,7 +425,7 @@ std::string affine(const Case& c, const SvgOptions& opt) {
   rounded.polygon3 = image;
   rounded.query3 = q;
   std::string s =
-      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="500" font-family="monospace" font-size="11"><rect width="860" height="500" fill="white"/>)~";
+      R"~(<svg xmlns="http://www.w3.org/2000/svg" width="860" height="500" viewBox="0 0 860 500" font-family="monospace" font-size="11"><rect width="860" height="500" fill="white"/>)~";
   s += fmt::format(
       R"~(<text x="10" y="16" font-size="13">affine-barycentric: before and after f(p) = A p + d, rounded in double</text>)~");
   s += triangle_panel(c.polygon3, c.query3, 0, "before: exact " + location_name(truth, FillRule::evenodd), "#1f3b73");

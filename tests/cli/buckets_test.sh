@@ -78,6 +78,29 @@ expect "corpus add: every bug's witness" 0 "^$(bugs_in ray.json bugs)\$" -- bash
 expect "corpus add --classes-only: an entry per class witness" 0 "^corpus: $(bugs_in ray.json witnesses) added" \
   -- "$PA" corpus add ray.json --classes-only --dir class-corpus "${RAY[@]}"
 expect "replay: the bug corpus answers as recorded" 0 "replay: [0-9]+ entries, 0 differ" -- "$PA" replay bug-corpus "${RAY[@]}"
+# 1e. --range is a report filter, not a domain: the same cases run; the findings outside are counted, not reported
+PN=(--plugin "$EXAMPLES/libexample_point_crossing.so:crossing_test" --test point-in-polygon --policy half-open --cases 20000 --quiet)
+"$PA" audit "${PN[@]}" --report whole.json > /dev/null 2>&1
+expect "--range: the filtered findings are counted" 1 "findings outside --range 2\^-20..2\^20 counted, not reported" \
+  -- "$PA" audit "${PN[@]}" --range '2^-20..2^20' --report ranged.json
+expect "--range: a bad range is exit 2" 2 "^polyaudit: --range: expected LO..HI" -- "$PA" audit "${PN[@]}" --range 2^20..2^-20
+expect "--range: the report says what was filtered" 0 '^ok$' -- python3 - whole.json ranged.json <<'PY'
+import json, sys
+whole, ranged = (json.load(open(p)) for p in sys.argv[1:3])
+w, r = whole["results"][0], ranged["results"][0]
+problems = []
+if r["cases"] != w["cases"]: problems.append("the cases differ")
+if r["mismatches"] + r.get("range_filtered", 0) != w["mismatches"] or not r.get("range_filtered"): problems.append("counts")
+if ranged.get("range") != "2^-20..2^20": problems.append("no range in the report")
+def coordinates(v):
+    if isinstance(v, dict): return [x for y in v.values() for x in coordinates(y)]
+    if isinstance(v, list): return [x for y in v for x in coordinates(y)]
+    return [float.fromhex(v)] if isinstance(v, str) and "0x" in v else []
+for b in r["buckets"]:
+    if any(x and not 2**-20 <= abs(x) <= 2**20 for e in b["examples"] for x in coordinates(e["case"])): problems.append("a finding outside")
+if len(r["bugs"]) >= len(w["bugs"]): problems.append("no bug filtered")
+print("ok" if not problems else problems)
+PY
 expect "the console leads with the bugs" 1 '^bugs: [0-9]+ over 1 targets' -- "$PA" audit --plugin "$CONTRACTS:planted_clockwise" \
   --cases 2000 --no-minimize
 
