@@ -39,26 +39,29 @@ WitnessSummary summarize(const std::vector<const Finding*>& work, std::size_t un
   return sum;
 }
 
-}  // namespace
-
-void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& result, const MinimizeOptions& opt,
-                        int jobs) {
-  struct Work {
-    std::size_t target;
-    Finding* finding;
-    bool in_bucket;  ///< a bucket's witness: it stays in its bucket
-  };
+/// One witness to minimize, and where it stands in the order.
+struct Work {
+  std::size_t target;
+  Finding* finding;
+  bool in_bucket;  ///< a bucket's witness: it stays in its bucket
+};
+struct WorkOrder {
   std::vector<Work> work;
+  std::size_t class_witnesses = 0, bug_witnesses = 0;  ///< the ends of the first two runs of `work`
+};
+
+/// The deadline's priority (witnesses.h): the class witnesses, single cases
+/// first; every bug's witness, each target's first bug before any second;
+/// the other buckets' witnesses, the largest first.
+WorkOrder work_order(const std::vector<Target>& targets, CampaignResult& result) {
+  WorkOrder o;
   for (std::size_t t = 0; t < result.stats.size(); ++t)
-    for (Finding& f : result.stats[t].witnesses) work.push_back({t, &f, false});
-  // Single cases first: a cells witness costs a truth per cell per step, so a
-  // short deadline reaches the many cheap ones before the few dear ones
-  std::stable_sort(work.begin(), work.end(), [](const Work& a, const Work& b) {
+    for (Finding& f : result.stats[t].witnesses) o.work.push_back({t, &f, false});
+  // A cells witness costs a truth per cell per step, so a short deadline reaches the many cheap ones first
+  std::stable_sort(o.work.begin(), o.work.end(), [](const Work& a, const Work& b) {
     return !is_cells_case(a.finding->value) && is_cells_case(b.finding->value);
   });
-  const std::size_t class_witnesses = work.size();
-  // Then every bug's witness (report/bugs.h), each target's first bug before
-  // any target's second, so that a short deadline reaches every target's leads
+  o.class_witnesses = o.work.size();
   std::vector<std::vector<Bug>> bugs(result.stats.size());
   std::size_t most = 0;
   for (std::size_t t = 0; t < result.stats.size(); ++t)
@@ -67,9 +70,8 @@ void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& resu
   for (std::size_t rank = 0; rank < most; ++rank)
     for (std::size_t t = 0; t < result.stats.size(); ++t)
       if (rank < bugs[t].size() && leads.insert(bugs[t][rank].witness).second)
-        work.push_back({t, &result.stats[t].buckets.at(bugs[t][rank].witness->id).witness, true});
-  const std::size_t bug_witnesses = work.size();
-  // Then every other bucket's witness, the largest buckets first
+        o.work.push_back({t, &result.stats[t].buckets.at(bugs[t][rank].witness->id).witness, true});
+  o.bug_witnesses = o.work.size();
   std::vector<Work> rest;
   for (std::size_t t = 0; t < result.stats.size(); ++t)
     for (auto& [id, b] : result.stats[t].buckets)
@@ -78,39 +80,47 @@ void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& resu
     return result.stats[a.target].buckets.at(a.finding->bucket).count >
            result.stats[b.target].buckets.at(b.finding->bucket).count;
   });
-  work.insert(work.end(), rest.begin(), rest.end());
-  std::vector<char> unconfirmed(work.size(), 0);
+  o.work.insert(o.work.end(), rest.begin(), rest.end());
+  return o;
+}
+
+/// Minimizes one witness in place; false when the second oracle does not confirm the result (kept as found).
+bool minimize_one(const Impl& impl, Finding& f, bool in_bucket, const MinimizeOptions& opt, Scratch& s) {
+  MinimizeOptions bounded = opt;
+  if (in_bucket)
+    bounded.keep = [&impl, &f](const Case& c, const Truth& t) {
+      return bucket_key(impl, c, t, f.classes) == f.bucket_key;
+    };
+  const Minimized m = minimize(impl, f.value, f.classes, bounded, nullptr, &s);
+  if (!m.verified) return false;
+  f.value = m.value;
+  f.truth = m.truth;
+  f.minimized = true;
+  if (!is_cells_case(m.value)) {
+    f.got = run_impl(impl, m.value, s);
+    return true;
+  }
+  // A cells witness: every cell's answer and truth again, on the minimized cells
+  const CellsTruth ct = cells_truth(m.value, CellsOracles::both);
+  const CellsVerdict v = check_cells(impl, m.value, ct, s);
+  const std::size_t first = first_touched_cell(ct.cells);
+  f.cell_truths = ct.cells, f.cell_answers = v.answers, f.claims = v.claims;
+  f.truth = ct.cells[first];
+  if (first < v.answers.size()) f.got = v.answers[first];
+  return true;
+}
+
+}  // namespace
+
+void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& result, const MinimizeOptions& opt,
+                        int jobs) {
+  const WorkOrder o = work_order(targets, result);
+  std::vector<char> unconfirmed(o.work.size(), 0);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     Scratch s;
-    for (std::size_t k = next++; k < work.size() && std::chrono::steady_clock::now() < opt.deadline; k = next++) {
-      Finding& f = *work[k].finding;
-      const Impl& impl = *targets[work[k].target].impl;
-      MinimizeOptions bounded = opt;
-      if (work[k].in_bucket)
-        bounded.keep = [&impl, &f](const Case& c, const Truth& t) {
-          return bucket_key(impl, c, t, f.classes) == f.bucket_key;
-        };
-      const Minimized m = minimize(impl, f.value, f.classes, bounded, nullptr, &s);
-      if (!m.verified) {
-        unconfirmed[k] = 1;
-        continue;
-      }
-      f.value = m.value;
-      f.truth = m.truth;
-      f.minimized = true;
-      if (!is_cells_case(m.value)) {
-        f.got = run_impl(impl, m.value, s);
-        continue;
-      }
-      // A cells witness: every cell's answer and truth again, on the minimized cells
-      const CellsTruth ct = cells_truth(m.value, CellsOracles::both);
-      const CellsVerdict v = check_cells(impl, m.value, ct, s);
-      const std::size_t first = first_touched_cell(ct.cells);
-      f.cell_truths = ct.cells, f.cell_answers = v.answers, f.claims = v.claims;
-      f.truth = ct.cells[first];
-      if (first < v.answers.size()) f.got = v.answers[first];
-    }
+    for (std::size_t k = next++; k < o.work.size() && std::chrono::steady_clock::now() < opt.deadline; k = next++)
+      unconfirmed[k] = !minimize_one(*targets[o.work[k].target].impl, *o.work[k].finding, o.work[k].in_bucket, opt, s);
   };
   std::vector<std::thread> threads;
   for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
@@ -118,12 +128,12 @@ void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& resu
   const auto summary = [&](std::size_t from, std::size_t to) {
     std::vector<const Finding*> findings;
     std::size_t n = 0;
-    for (std::size_t k = from; k < to; ++k) findings.push_back(work[k].finding), n += unconfirmed[k];
+    for (std::size_t k = from; k < to; ++k) findings.push_back(o.work[k].finding), n += unconfirmed[k];
     return summarize(findings, n);
   };
-  result.minimized = summary(0, class_witnesses);
-  result.minimized_bugs = summary(class_witnesses, bug_witnesses);
-  result.minimized_buckets = summary(class_witnesses, work.size());
+  result.minimized = summary(0, o.class_witnesses);
+  result.minimized_bugs = summary(o.class_witnesses, o.bug_witnesses);
+  result.minimized_buckets = summary(o.class_witnesses, o.work.size());
 }
 
 }  // namespace polyaudit
