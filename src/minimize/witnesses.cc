@@ -47,21 +47,14 @@ struct Work {
 };
 struct WorkOrder {
   std::vector<Work> work;
-  std::size_t class_witnesses = 0, bug_witnesses = 0;  ///< the ends of the first two runs of `work`
+  std::size_t bug_witnesses = 0, class_witnesses = 0;  ///< the ends of the first two runs of `work`
 };
 
-/// The deadline's priority (witnesses.h): the class witnesses, single cases
-/// first; every bug's witness, each target's first bug before any second;
-/// the other buckets' witnesses, the largest first.
+/// The deadline's priority (witnesses.h): every bug's witness, each
+/// target's first bug before any second; the class witnesses, single cases
+/// first; the other buckets' witnesses, the largest first.
 WorkOrder work_order(const std::vector<Target>& targets, CampaignResult& result) {
   WorkOrder o;
-  for (std::size_t t = 0; t < result.stats.size(); ++t)
-    for (Finding& f : result.stats[t].witnesses) o.work.push_back({t, &f, false});
-  // A cells witness costs a truth per cell per step, so a short deadline reaches the many cheap ones first
-  std::stable_sort(o.work.begin(), o.work.end(), [](const Work& a, const Work& b) {
-    return !is_cells_case(a.finding->value) && is_cells_case(b.finding->value);
-  });
-  o.class_witnesses = o.work.size();
   std::vector<std::vector<Bug>> bugs(result.stats.size());
   std::size_t most = 0;
   for (std::size_t t = 0; t < result.stats.size(); ++t)
@@ -72,6 +65,14 @@ WorkOrder work_order(const std::vector<Target>& targets, CampaignResult& result)
       if (rank < bugs[t].size() && leads.insert(bugs[t][rank].witness).second)
         o.work.push_back({t, &result.stats[t].buckets.at(bugs[t][rank].witness->id).witness, true});
   o.bug_witnesses = o.work.size();
+  const auto first = o.work.end() - o.work.begin();
+  for (std::size_t t = 0; t < result.stats.size(); ++t)
+    for (Finding& f : result.stats[t].witnesses) o.work.push_back({t, &f, false});
+  // A cells witness costs a truth per cell per step, so a short deadline reaches the many cheap ones first
+  std::stable_sort(o.work.begin() + first, o.work.end(), [](const Work& a, const Work& b) {
+    return !is_cells_case(a.finding->value) && is_cells_case(b.finding->value);
+  });
+  o.class_witnesses = o.work.size();
   std::vector<Work> rest;
   for (std::size_t t = 0; t < result.stats.size(); ++t)
     for (auto& [id, b] : result.stats[t].buckets)
@@ -125,15 +126,17 @@ void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& resu
   std::vector<std::thread> threads;
   for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
-  const auto summary = [&](std::size_t from, std::size_t to) {
+  const auto summary = [&](std::size_t from, std::size_t to, bool buckets) {
     std::vector<const Finding*> findings;
     std::size_t n = 0;
-    for (std::size_t k = from; k < to; ++k) findings.push_back(o.work[k].finding), n += unconfirmed[k];
+    for (std::size_t k = 0; k < o.work.size(); ++k)
+      if ((k >= from && k < to) || (buckets && o.work[k].in_bucket))
+        findings.push_back(o.work[k].finding), n += unconfirmed[k];
     return summarize(findings, n);
   };
-  result.minimized = summary(0, o.class_witnesses);
-  result.minimized_bugs = summary(o.class_witnesses, o.bug_witnesses);
-  result.minimized_buckets = summary(o.class_witnesses, o.work.size());
+  result.minimized_bugs = summary(0, o.bug_witnesses, false);
+  result.minimized = summary(o.bug_witnesses, o.class_witnesses, false);
+  result.minimized_buckets = summary(0, 0, true);  // the bugs' witnesses and every other bucket's
 }
 
 }  // namespace polyaudit

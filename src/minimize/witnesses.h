@@ -9,9 +9,9 @@ namespace polyaudit {
 /// Minimizes every witness of a campaign in place (a cells witness over its
 /// cells, with every cell's answer and truth taken again), over `jobs` threads, and
 /// records the figures in result.minimized, minimized_bugs and
-/// minimized_buckets. The order is the deadline's priority: the class
-/// witnesses, then every bug's witness (the first bug of every target before
-/// any second), then the other buckets' witnesses, the largest first. A witness whose minimized form
+/// minimized_buckets. The order is the deadline's priority: every bug's
+/// witness (the first bug of every target before any second; report/bugs.h),
+/// then the class witnesses, then the other buckets' witnesses, the largest first. A witness whose minimized form
 /// the second oracle does not confirm keeps its original case and counts as
 /// unverified; one not reached before opt.deadline is kept as found.
 void minimize_witnesses(const std::vector<Target>& targets, CampaignResult& result, const MinimizeOptions& opt,

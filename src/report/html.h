@@ -20,7 +20,7 @@ struct Baseline;
 /// Witnesses are drawn for every bug up to this many bugs in all; past it,
 /// for the first kHtmlPicturesPerTarget bugs of each target (the page says so).
 inline constexpr std::size_t kHtmlAllPictures = 400;
-inline constexpr std::size_t kHtmlPicturesPerTarget = 8;
+inline constexpr std::size_t kHtmlPicturesPerTarget = 3;
 /// The danger maps' doubles per side (drawn 4 px each: 200 px).
 inline constexpr int kHtmlMapSize = 50;
 
