@@ -28,7 +28,7 @@ std::function<ExitCode()> setup_list(CLI::App* sub) {
     if (!load_plugins(*plugin, false)) return ExitCode::usage_or_input_error;
     fmt::print("{:<38} {:<10} {:<16} {:<8} {}\n", "implementation", "lane", "policy", "fill", "kinds");
     for (const Impl& i : registered_impls()) {
-      if (!plugin->specs.empty() && i.plugin.empty()) continue;
+      if (!plugin->all().empty() && i.plugin.empty()) continue;
       std::string kinds;
       for (Kind k : i.kinds) {
         if (!kinds.empty()) kinds += ',';
@@ -37,7 +37,7 @@ std::function<ExitCode()> setup_list(CLI::App* sub) {
       fmt::print("{:<38} {:<10} {:<16} {:<8} {}{}{}\n", i.name, name(i.lane), name(i.policy), name(i.fill_rule), kinds,
                  plugin_conventions(i), i.available ? "" : "  (unavailable: no FMA on this CPU)");
     }
-    if (!plugin->specs.empty()) return ExitCode::ok;
+    if (!plugin->all().empty()) return ExitCode::ok;
     fmt::print("\nkinds:");
     for (Kind k : all_kinds()) fmt::print(" {}", name(k));
     fmt::print("\npolicies:");

@@ -5,10 +5,10 @@
 namespace polyaudit::cli {
 
 std::function<ExitCode()> setup_serve_plugin(CLI::App* sub) {
-  auto args = std::make_shared<std::vector<std::string>>();
-  sub->add_option("args", *args)->required();
+  // Every argument verbatim: a process plugin's command (after "--") may hold options of its own
+  sub->prefix_command();
   sub->group("");  // internal: not in the help
-  return [args] { return static_cast<ExitCode>(serve_plugin(*args)); };
+  return [sub] { return static_cast<ExitCode>(serve_plugin(sub->remaining())); };
 }
 
 }  // namespace polyaudit::cli

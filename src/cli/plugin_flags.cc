@@ -31,6 +31,10 @@ void add_plugin_options(CLI::App* sub, PluginFlags& f, bool with_test) {
                   "audit your own function: PATH.so[:SYMBOL][=NAME] (no SYMBOL: every entry of the library's "
                   "polyaudit_plugins table; repeatable)")
       ->allow_extra_args(false);  // one value per --plugin: a positional after it is not a plugin
+  sub->add_option("--plugin-exec", f.commands,
+                  "audit code in any language: a command (\"python3 mine.py\") that speaks polyaudit's process "
+                  "protocol (docs/protocol.md; adapters in bindings/); every entry it describes; repeatable")
+      ->allow_extra_args(false);
   if (with_test) sub->add_option("--test", f.test, "the kind of a plugin without a descriptor");
   sub->add_option("--scalar", f.scalar, "a plugin's signature without a descriptor: double (default) or float");
   sub->add_option("--policy", f.policy,
@@ -54,7 +58,7 @@ void add_plugin_options(CLI::App* sub, PluginFlags& f, bool with_test) {
 }
 
 bool plugin_fields(const PluginFlags& f, AuditRequest* a, std::string* err) {
-  a->plugins = f.specs;
+  a->plugins = f.all();
   a->scalar = f.scalar, a->policy = f.policy, a->fill_rule = f.fill_rule, a->domain = f.domain;
   a->timeout_ms = f.timeout_ms;
   a->spawn_face = f.spawn_face;

@@ -13,6 +13,13 @@ namespace polyaudit::cli {
 
 struct PluginFlags {
   std::vector<std::string> specs;
+  std::vector<std::string> commands;  ///< --plugin-exec: process plugins (docs/protocol.md)
+  /// Every plugin: the libraries, then the commands as "exec:CMD" specs
+  std::vector<std::string> all() const {
+    std::vector<std::string> out = specs;
+    for (const std::string& c : commands) out.push_back("exec:" + c);
+    return out;
+  }
   std::string test;  ///< --test, on the commands that are not campaigns (those have their own)
   std::string scalar, policy, fill_rule, t_min, t_max, domain;
   bool t_min_inclusive = false, t_min_exclusive = false, spawn_face = false;

@@ -83,9 +83,12 @@ enum class Outcome {
 };
 
 /// An implementation's answer to a case; only the member of the case's kind is set.
+/// ImplAnswer::exit_status of a process plugin that replied to another request than the one due.
+inline constexpr int kBrokeProtocol = -2;
+
 struct ImplAnswer {
   Outcome outcome = Outcome::answered;
-  int exit_status = -1;  ///< crashed plugins: the child's wait status (-1: unknown)
+  int exit_status = -1;  ///< crashed plugins: the child's wait status (-1: unknown; kBrokeProtocol)
   Side side = Side::outside;
   RayAnswer ray;
   BarycentricAnswer bary;
@@ -128,6 +131,8 @@ struct Impl {
   std::string plugin;         ///< a plugin's library path; run by Scratch::external
   std::string plugin_entry;   ///< its symbol, or "polyaudit_plugins[K]"
   std::string plugin_output;  ///< a plugin's captured stdout and stderr (bounded, never parsed)
+  /// A process plugin's command (docs/protocol.md): its argv; empty for a library
+  std::vector<std::string> plugin_command;
   PointTestFn point = nullptr;
   MultipolygonTestFn multipolygon = nullptr;
   RayTestFn ray = nullptr;

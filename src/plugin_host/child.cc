@@ -66,6 +66,7 @@ bool open_pipes(int to_child[2], int from_child[2], std::string* err) {
 bool Child::start(const std::string& server, const std::vector<std::string>& args, const std::string& capture,
                   int timeout_ms, std::string* message, std::string* err) {
   load_timed_out_ = false;
+  sent_ = answered_ = 0;
   int to_child[2], from_child[2];
   if (!open_pipes(to_child, from_child, err)) return false;
   posix_spawn_file_actions_t fa;
@@ -130,7 +131,7 @@ bool Child::start(const std::string& server, const std::vector<std::string>& arg
 
 Outcome Child::ask(const Case& c, int timeout_ms, Reply* reply) {
   std::vector<char> request;
-  append_request(c, &request);
+  append_request(c, sent_++, &request);
   if (!write_all(in_, request.data(), request.size())) return died();
   return receive(reply, timeout_ms);
 }
@@ -144,9 +145,10 @@ std::vector<Outcome> Child::ask_batch(const std::vector<Case>& cases, int timeou
     std::size_t last = first;
     while (last < cases.size()) {
       const std::size_t before = request.size();
-      append_request(cases[last], &request);
+      append_request(cases[last], sent_++, &request);
       if (request.size() > kBatchBytes) {
         request.resize(before);
+        --sent_;
         break;
       }
       ++last;
@@ -189,6 +191,12 @@ Outcome Child::receive(Reply* reply, int timeout_ms, std::size_t expected) {
   }
   std::memcpy(reply, rx_.data(), sizeof *reply);
   rx_.erase(rx_.begin(), rx_.begin() + sizeof *reply);
+  if (reply->seq != answered_++) {  // an extra reply, or one skipped: no answer of it can be trusted
+    stop();
+    broke_protocol_ = true;
+    return Outcome::crashed;
+  }
+  broke_protocol_ = false;
   return Outcome::answered;
 }
 

@@ -28,6 +28,9 @@ class Child {
   bool running() const { return pid_ > 0; }
   /// The wait status of the last child that crashed (-1: unknown).
   int exit_status() const { return exit_status_; }
+  /// The last failure was a reply to another request than the one due (a
+  /// process plugin breaking the protocol: it is stopped, never believed).
+  bool broke_protocol() const { return broke_protocol_; }
 
   /// Sends one case; the outcome says whether it answered within timeout_ms.
   Outcome ask(const Case& c, int timeout_ms, Reply* reply);
@@ -48,9 +51,11 @@ class Child {
   Outcome receive(Reply* reply, int timeout_ms, std::size_t expected = 0);
   Outcome died();
 
+  std::uint32_t sent_ = 0, answered_ = 0;  ///< requests sent and replies taken since start(): the next seq
   pid_t pid_ = -1;
   int exit_status_ = -1;
   bool load_timed_out_ = false;
+  bool broke_protocol_ = false;
   int in_ = -1, out_ = -1;
   std::vector<char> rx_;  ///< received bytes not yet taken as a reply
 };

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include <fmt/format.h>
@@ -169,7 +170,10 @@ void hit_answer(std::int32_t ret, const double* values, ImplAnswer& a) {
 void mesh_hit_answer(std::int32_t ret, const double* values, ImplAnswer& a) {
   a.ray.hit = hit_of(ret);
   a.ray.t = values[0];
-  a.ray.face = std::int64_t(values[1]);
+  // A process plugin's face may be any double: one that is no index is an invalid answer, not a conversion's UB
+  const double face = values[1];
+  a.ray.face = face >= 0 && face < 0x1p53 && face == std::floor(face) ? std::int64_t(face)
+                                                                      : std::numeric_limits<std::int64_t>::max();
 }
 
 void box_answer(std::int32_t ret, const double* values, ImplAnswer& a) {

@@ -114,8 +114,47 @@ std::uint64_t case_hash(const Case& c) {
   return h ^ (h >> 32);
 }
 
+/// The serve-plugin arguments that run a process plugin's command in a mode
+/// (docs/protocol.md), with its memory limit, after polyaudit's own.
+std::vector<std::string> exec_args(const std::vector<std::string>& command, const char* mode, long memory_mb,
+                                   std::string entry, std::string kind, std::string scalar, std::string signature) {
+  std::vector<std::string> args{"exec",          mode, std::to_string(memory_mb), std::move(entry), std::move(kind),
+                                std::move(scalar), std::move(signature), "--"};
+  args.insert(args.end(), command.begin(), command.end());
+  return args;
+}
+
+/// Why a process plugin's description is not one ("" if it is): an array of
+/// {"entry": string, "descriptor": {...}} whose fields have their types.
+std::string description_problem(const json& entries) {
+  if (!entries.is_array()) return "expected a JSON array of entries";
+  if (entries.empty()) return "no entry";
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const json& e = entries[k];
+    const auto where = [k](const char* field) { return fmt::format("field '[{}].{}'", k, field); };
+    if (!e.is_object() || !e.contains("entry") || !e["entry"].is_string() || e["entry"].get<std::string>().empty())
+      return where("entry") + ": expected a name";
+    if (!e.contains("descriptor") || !e["descriptor"].is_object()) return where("descriptor") + ": expected an object";
+    const json& d = e["descriptor"];
+    for (const char* text : {"name", "kind", "scalar", "policy", "fill_rule", "domain", "t_min", "t_max"})
+      if (d.contains(text) && !d[text].is_string())
+        return fmt::format("field '[{}].descriptor.{}': expected a string", k, text);
+    for (const char* flag : {"t_min_inclusive", "spawn_face"})
+      if (d.contains(flag) && !d[flag].is_boolean())
+        return fmt::format("field '[{}].descriptor.{}': expected true or false", k, flag);
+    if (!d.contains("abi_version") || !d["abi_version"].is_number_integer())
+      return fmt::format("field '[{}].descriptor.abi_version': expected an integer", k);
+    if (!d.contains("kind")) return fmt::format("field '[{}].descriptor.kind': missing", k);
+  }
+  return "";
+}
+
 /// The child's arguments for serving an Impl.
 std::vector<std::string> serve_args(const Impl& impl, Kind kind) {
+  if (!impl.plugin_command.empty())
+    return exec_args(impl.plugin_command, "serve", g_memory_mb, impl.plugin_entry,
+                     std::string(name(kind_row(kind).image)), impl.lane == Lane::float32 ? "float" : "double",
+                     impl.spawn_face ? "spawn" : "plain");
   return {"serve",
           impl.plugin,
           impl.plugin_entry,
@@ -151,7 +190,7 @@ class ProcessCaller : public ExternalCaller {
       o = Outcome::timed_out;  // a constructor that hangs: a timeout, within the budget
     else
       o = Outcome::host_failed;  // a library that loaded before cannot now: the host's limits, never a plugin crash
-    return answer_of(c.kind, o, r, p.child.exit_status());
+    return answer_of(c.kind, o, r, p.child.broke_protocol() ? kBrokeProtocol : p.child.exit_status());
   }
 
   void prefetch(const Impl& impl, const std::vector<Case>& given,
@@ -167,7 +206,8 @@ class ProcessCaller : public ExternalCaller {
     if (!start(impl, p, p.cases[0].kind)) return;  // each call() reports the crash itself
     const std::vector<Outcome> outcomes = p.child.ask_batch(p.cases, g_timeout_ms, deadline, &p.replies);
     for (std::size_t k = 0; k < outcomes.size(); ++k) {
-      p.answers.push_back(answer_of(p.cases[k].kind, outcomes[k], p.replies[k], p.child.exit_status()));
+      p.answers.push_back(answer_of(p.cases[k].kind, outcomes[k], p.replies[k],
+                                    p.child.broke_protocol() ? kBrokeProtocol : p.child.exit_status()));
       p.prefetched.emplace(case_hash(p.cases[k]), k);
     }
   }
@@ -298,7 +338,43 @@ std::string printable(std::string_view s) {
   return out;
 }
 
+namespace {
+
+/// A command line split at blanks outside single or double quotes (no other shell syntax).
+bool split_command(std::string_view line, std::vector<std::string>* argv, std::string* err) {
+  std::string word;
+  bool in_word = false;
+  char quote = 0;
+  for (const char c : line) {
+    if (quote) {
+      if (c == quote)
+        quote = 0;
+      else
+        word += c;
+    } else if (c == '\'' || c == '"') {
+      quote = c, in_word = true;
+    } else if (c == ' ' || c == '\t') {
+      if (in_word) argv->push_back(word), word.clear(), in_word = false;
+    } else {
+      word += c, in_word = true;
+    }
+  }
+  if (quote) return *err = fmt::format("an unclosed {} quote", quote), false;
+  if (in_word) argv->push_back(word);
+  if (argv->empty()) return *err = "no command", false;
+  return true;
+}
+
+}  // namespace
+
 bool parse_plugin_spec(const std::string& text, PluginSpec* out, std::string* err) {
+  if (text.rfind(kExecPrefix, 0) == 0) {
+    out->path = text.substr(kExecPrefix.size());
+    std::string why;
+    if (!split_command(out->path, &out->command, &why))
+      return *err = fmt::format("--plugin-exec '{}': {}", printable(out->path), why), false;
+    return true;
+  }
   std::string rest = text;
   const std::size_t slash = rest.rfind('/');
   const std::size_t tail = slash == std::string::npos ? 0 : slash + 1;
@@ -323,15 +399,24 @@ bool parse_plugin_spec(const std::string& text, PluginSpec* out, std::string* er
 bool describe_plugin(const PluginSpec& spec, std::vector<PluginEntry>* out, std::string* err) {
   Child c;
   std::string message;
-  if (!c.start(g_server, {"describe", spec.path, spec.symbol.empty() ? "-" : spec.symbol}, "", load_timeout_ms(),
-               &message, err))
-    return false;
+  const std::vector<std::string> args = spec.command.empty()
+                                            ? std::vector<std::string>{"describe", spec.path,
+                                                                       spec.symbol.empty() ? "-" : spec.symbol}
+                                            : exec_args(spec.command, "describe", 0, "-", "-", "-", "-");
+  if (!c.start(g_server, args, "", load_timeout_ms(), &message, err)) return false;
   const json entries = json::parse(message, nullptr, false);
-  if (!entries.is_array()) {
+  if (!spec.command.empty()) {
+    // A process plugin's own words: checked field by field (docs/schema/protocol-describe.schema.json)
+    if (const std::string why = description_problem(entries); !why.empty())
+      return *err = fmt::format("its handshake: {}", why), false;
+  } else if (!entries.is_array()) {
     *err = "the plugin server's description is not JSON";  // an internal error, never the user's
     return false;
   }
-  for (const json& e : entries) out->push_back(entry_of(spec.path, e));
+  for (const json& e : entries) {
+    out->push_back(entry_of(spec.path, e));
+    out->back().command = spec.command;
+  }
   return true;
 }
 
@@ -349,6 +434,7 @@ Impl make_plugin_impl(const PluginEntry& entry, const std::string& name, const P
   i.lane = contract.single ? Lane::float32 : Lane::float64;
   i.plugin = entry.path;
   i.plugin_entry = entry.entry;
+  i.plugin_command = entry.command;
   i.plugin_output = output_capture_path(i.name);
   if (capture_files().empty()) std::atexit(remove_empty_captures);
   capture_files().push_back(i.plugin_output);

@@ -24,18 +24,25 @@ std::string printable(std::string_view s);
 
 /// A `--plugin PATH[:SYMBOL][=NAME]` argument.
 struct PluginSpec {
-  std::string path;    ///< the shared library
+  std::string path;    ///< the shared library (a process plugin: its command line, as given)
   std::string symbol;  ///< empty: every entry of its `polyaudit_plugins` table
   std::string name;    ///< empty: the descriptor's name, else the symbol
+  /// A process plugin ("exec:CMD ARGS...", --plugin-exec): the command's argv, split at
+  /// blanks outside quotes (docs/protocol.md); empty for a library
+  std::vector<std::string> command;
 };
-/// Parses a --plugin argument; false and *err when PATH or NAME is malformed.
+/// The prefix of a process plugin's spec: "exec:CMD ARGS..." (what --plugin-exec CMD adds).
+inline constexpr std::string_view kExecPrefix = "exec:";
+/// Parses a --plugin argument (or "exec:CMD"); false and *err when PATH,
+/// NAME or the command is malformed.
 bool parse_plugin_spec(const std::string& text, PluginSpec* out, std::string* err);
 
 /// What a library says about one of its functions: a descriptor's fields as
 /// declared (empty or nullopt: not declared, or no descriptor at all).
 struct PluginEntry {
   std::string path;
-  std::string entry;  ///< the symbol, or "polyaudit_plugins[K]"
+  std::string entry;  ///< the symbol, or "polyaudit_plugins[K]" (a process plugin's: the name it gave)
+  std::vector<std::string> command;  ///< a process plugin's argv (PluginSpec::command)
   bool has_descriptor = false;
   int abi_version = 0;
   std::string name, kind, scalar, policy, fill_rule, domain;

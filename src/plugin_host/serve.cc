@@ -205,11 +205,12 @@ int serve(void* fn, const Signature& signature, bool single) {
   std::vector<float> f;
   InputBuffer in;
   for (;;) {
-    std::uint32_t header[2];
+    std::uint32_t header[3];
     if (!in.read(header, sizeof header)) return 0;  // the parent closed the pipe
     d.resize(header[1]);
     if (!in.read(d.data(), d.size() * sizeof(double))) return 0;
-    const Reply r = single ? call_float(fn, signature, d, f, header[0]) : call_double(fn, signature, d, header[0]);
+    Reply r = single ? call_float(fn, signature, d, f, header[0]) : call_double(fn, signature, d, header[0]);
+    r.seq = header[2];
     if (!write_all(kReplyFd, &r, sizeof r)) return 0;
   }
 }
@@ -246,7 +247,28 @@ void limit_child(long memory_mb) {
 
 }  // namespace
 
+/// A process plugin (docs/protocol.md): `exec MODE MEMORY_MB ENTRY KIND
+/// SCALAR SIGNATURE -- CMD ARGS...` runs CMD in place of this process, its
+/// protocol descriptors (3, 4) and captured output inherited, told what to do
+/// by the environment, under the memory limit when serving.
+int exec_plugin(const std::vector<std::string>& args) {
+  const std::string& mode = args[1];
+  if (mode == "serve") limit_child(std::strtol(args[2].c_str(), nullptr, 10));
+  ::setenv("POLYAUDIT_PROTOCOL", "1", 1);
+  ::setenv("POLYAUDIT_MODE", mode.c_str(), 1);
+  for (auto [var, k] : {std::pair{"POLYAUDIT_ENTRY", 3}, {"POLYAUDIT_KIND", 4}, {"POLYAUDIT_SCALAR", 5},
+                        {"POLYAUDIT_SIGNATURE", 6}})
+    if (args[std::size_t(k)] != "-") ::setenv(var, args[std::size_t(k)].c_str(), 1);
+  std::vector<char*> argv;
+  for (std::size_t k = 8; k < args.size(); ++k) argv.push_back(const_cast<char*>(args[k].c_str()));
+  argv.push_back(nullptr);
+  ::execvp(argv[0], argv.data());
+  handshake(1, fmt::format("cannot run '{}': {}", args[8], std::strerror(errno)));
+  return 2;
+}
+
 int serve_plugin(const std::vector<std::string>& args) {
+  if (args.size() >= 9 && args[0] == "exec" && args[7] == "--") return exec_plugin(args);
   const bool describing = args.size() == 3 && args[0] == "describe";
   if (!describing && !(args.size() == 7 && args[0] == "serve")) {
     handshake(1, "serve-plugin: expected 'describe PATH SYMBOL' or 'serve PATH ENTRY KIND SCALAR MEMORY_MB SIGNATURE'");

@@ -28,13 +28,13 @@ bool read_all(int fd, void* data, std::size_t n) {
   return true;
 }
 
-void append_request(const Case& c, std::vector<char>* out) {
+void append_request(const Case& c, std::uint32_t seq, std::vector<char>* out) {
   std::vector<double> data = case_coordinates(c);
   for (std::size_t s : c.ring_start) data.push_back(double(s));  // a multipolygon's rings, after its query
   for (const Face& f : c.faces)                                  // a mesh's faces, likewise
     for (unsigned v : f) data.push_back(double(v));
   if (c.spawn_face >= 0) data.push_back(double(c.spawn_face));  // a spawn case's face, after them (3 m + 1 values)
-  const std::uint32_t header[2] = {std::uint32_t(vertex_count(c)), std::uint32_t(data.size())};
+  const std::uint32_t header[3] = {std::uint32_t(vertex_count(c)), std::uint32_t(data.size()), seq};
   const char* h = reinterpret_cast<const char*>(header);
   const char* d = reinterpret_cast<const char*>(data.data());
   out->insert(out->end(), h, h + sizeof header);

@@ -55,6 +55,7 @@ json family_json(const TargetStats& s) {
 }  // namespace
 
 std::string crash_reason(int wait_status) {
+  if (wait_status == kBrokeProtocol) return "it broke the protocol: a reply to another request than the one due";
   if (wait_status < 0) return "the plugin's process stopped answering";
   if (WIFSIGNALED(wait_status)) {
     const int sig = WTERMSIG(wait_status);
