@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 PKGS  := cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libboost-test-dev \
          libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev python3 python3-jsonschema python3-yaml \
-         chromium-headless-shell libembree-dev
+         chromium-headless-shell libembree-dev python3-shapely nodejs
 # CI builds set WERROR=ON: every warning is an error.
 WERROR ?= OFF
 SUDO  := $(shell [ "$$(id -u)" = 0 ] || echo sudo)

@@ -141,3 +141,6 @@ if(benchmark_FOUND)
   add_dependencies(polyaudit_bench polyaudit example_point_crossing)
   set_target_properties(polyaudit_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
+# Process plugins (docs/protocol.md): the Python and Node.js adapters, real libraries, hostile children
+add_test(NAME exec_plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/exec_plugin_test.sh $<TARGET_FILE:polyaudit>
+         ${PROJECT_SOURCE_DIR})

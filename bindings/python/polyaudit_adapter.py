@@ -132,8 +132,8 @@ _CALLS = {"point-in-polygon": _point, "point-in-multipolygon": _multipolygon, "r
           "barycentric": _barycentric, "point-in-polyhedron": _polyhedron, "ray-box": _ray_box,
           "ray-mesh": _ray_mesh}
 
-_REPLY = struct.Struct("=iI3d")  # code, the request's sequence number, three values
-_HEADER = struct.Struct("=III")  # vertices, doubles, sequence number
+_REPLY = struct.Struct("<iI3d")  # code, the request's sequence number, three values
+_HEADER = struct.Struct("<III")  # vertices, doubles, sequence number
 
 
 def _reply(answer):
@@ -149,7 +149,7 @@ def _reply(answer):
 
 def _handshake(out, status, message):
     data = message.encode()
-    out.write(struct.pack("=ii", status, len(data)) + data)
+    out.write(struct.pack("<ii", status, len(data)) + data)
     out.flush()
 
 
@@ -186,6 +186,6 @@ def run():
         body = _read(requests, 8 * count)
         if body is None:
             sys.exit(0)
-        d = struct.unpack("=%dd" % count, body)
+        d = struct.unpack("<%dd" % count, body)
         code, values = _reply(call(fn, n, d, spawn))
         out.write(_REPLY.pack(code, seq, *values))  # one by one: a crash is always the case being answered

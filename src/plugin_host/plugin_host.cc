@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -24,6 +25,7 @@
 
 #include "cases/hexfloat.h"
 #include "child.h"
+#include "io/text_file.h"
 #include "generate/trivial.h"
 #include "geom/affine.h"
 #include "geom/project.h"
@@ -403,7 +405,17 @@ bool describe_plugin(const PluginSpec& spec, std::vector<PluginEntry>* out, std:
                                             ? std::vector<std::string>{"describe", spec.path,
                                                                        spec.symbol.empty() ? "-" : spec.symbol}
                                             : exec_args(spec.command, "describe", 0, "-", "-", "-", "-");
-  if (!c.start(g_server, args, "", load_timeout_ms(), &message, err)) return false;
+  // A process plugin's output while describing is kept, so that a failure can say why (a traceback)
+  const std::string capture = spec.command.empty() ? "" : output_capture_path("describe");
+  const bool started = c.start(g_server, args, capture, load_timeout_ms(), &message, err);
+  if (!capture.empty()) {
+    std::string said;
+    std::string ignored;
+    if (!started && read_text_file(capture, &said, &ignored) && !said.empty())
+      *err += fmt::format("; its output ends: {}", printable(said.substr(said.size() > 600 ? said.size() - 600 : 0)));
+    std::remove(capture.c_str());
+  }
+  if (!started) return false;
   const json entries = json::parse(message, nullptr, false);
   if (!spec.command.empty()) {
     // A process plugin's own words: checked field by field (docs/schema/protocol-describe.schema.json)

@@ -1,0 +1,73 @@
+"""Hostile process plugins (tests/cli/exec_plugin_test.sh): each mode breaks
+the protocol (docs/protocol.md) one way. Usage: hostile_child.py MODE."""
+import os
+import struct
+import sys
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bindings", "python"))
+import polyaudit_adapter as pa  # noqa: E402
+
+mode = sys.argv[1]
+out = os.fdopen(4, "wb", buffering=0)
+if mode == "hang-handshake":
+    time.sleep(3600)
+if mode == "oversized-handshake":
+    out.write(struct.pack("<ii", 0, 1 << 30))
+    sys.exit(0)
+if mode == "not-json":
+    out.write(struct.pack("<ii", 0, 5) + b"{{{{{")
+    sys.exit(0)
+if mode == "bad-field":
+    pa._handshake(out, 0, '[{"entry": "x", "descriptor": {"abi_version": 3, "kind": "point-in-polygon", "name": 5}}]')
+    sys.exit(0)
+if mode == "closes-fds":
+    os.close(3)
+    os.close(4)
+    time.sleep(3600)
+
+answers = {
+    # prints on stdout and stderr between replies, then answers as PNPOLY does
+    "prints": lambda polygon, q: (print("noise " * 50), sys.stderr.write("more noise\n"), pnpoly(polygon, q))[2],
+    "exits": lambda polygon, q: sys.exit(3) if len(polygon) >= 6 else pnpoly(polygon, q),
+    "hangs": lambda polygon, q: time.sleep(3600) if len(polygon) >= 6 else pnpoly(polygon, q),
+}
+
+
+def pnpoly(polygon, point):
+    x, y = point
+    inside, j = False, len(polygon) - 1
+    for i in range(len(polygon)):
+        (xi, yi), (xj, yj) = polygon[i], polygon[j]
+        if (yi > y) != (yj > y) and x < (xj - xi) * (y - yi) / (yj - yi) + xi:
+            inside = not inside
+        j = i
+    return 1 if inside else 0
+
+
+if mode in answers:
+    pa.plugin(kind="point-in-polygon", name="hostile-" + mode, policy="any")(answers[mode])
+    pa.run()
+
+# The wire itself: after a proper handshake, replies that lie
+if os.environ.get("POLYAUDIT_MODE") == "describe":
+    pa._handshake(out, 0, '[{"entry": "hostile-%s", "descriptor": {"abi_version": 3, "kind": "point-in-polygon", '
+                          '"name": "hostile-%s", "policy": "any"}}]' % (mode, mode))
+    sys.exit(0)
+pa._handshake(out, 0, "")
+requests = os.fdopen(3, "rb")
+while True:
+    header = requests.read(12)
+    if len(header) < 12:
+        sys.exit(0)
+    n, count, seq = struct.unpack("<III", header)
+    requests.read(8 * count)
+    if mode == "truncated-reply":
+        out.write(struct.pack("<iI", 1, seq))  # half a reply, then gone
+        sys.exit(0)
+    if mode == "extra-reply":  # two replies per request: the second would answer the next case
+        out.write(struct.pack("<iI3d", 1, seq, 0, 0, 0) * 2)
+    elif mode == "wrong-seq":
+        out.write(struct.pack("<iI3d", 1, seq + 7, 0, 0, 0))
+    elif mode == "nan-code":  # a NaN's bits where the int is due: an answer outside the kind's
+        out.write(struct.pack("<d", float("nan"))[4:] + struct.pack("<I3d", seq, 0, 0, 0))
