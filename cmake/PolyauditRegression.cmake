@@ -9,9 +9,10 @@
 # names a plugin that is not given. Optional: TEST KIND (for plugins without
 # a descriptor), POLYAUDIT EXE (default: POLYAUDIT_EXECUTABLE, else the
 # installed package's polyaudit::cli, else the polyaudit on the PATH). PLUGINS take polyaudit's --plugin syntax,
-# PATH[:SYMBOL][=NAME], and generator expressions.
+# PATH[:SYMBOL][=NAME], and generator expressions; PLUGIN_EXECS process plugins' commands (--plugin-exec,
+# docs/protocol.md), e.g. PLUGIN_EXECS "node ${CMAKE_CURRENT_SOURCE_DIR}/mine.mjs".
 function(polyaudit_add_regression)
-  cmake_parse_arguments(PA "" "NAME;CORPUS;TEST;POLYAUDIT" "PLUGINS" ${ARGN})
+  cmake_parse_arguments(PA "" "NAME;CORPUS;TEST;POLYAUDIT" "PLUGINS;PLUGIN_EXECS" ${ARGN})
   if(NOT PA_NAME OR NOT PA_CORPUS)
     message(FATAL_ERROR "polyaudit_add_regression: NAME and CORPUS are required")
   endif()
@@ -27,6 +28,9 @@ function(polyaudit_add_regression)
   set(args replay "${PA_CORPUS}")
   foreach(plugin IN LISTS PA_PLUGINS)
     list(APPEND args --plugin "${plugin}")
+  endforeach()
+  foreach(command IN LISTS PA_PLUGIN_EXECS)
+    list(APPEND args --plugin-exec "${command}")
   endforeach()
   if(PA_TEST)
     list(APPEND args --test "${PA_TEST}")

@@ -13,8 +13,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -25,10 +25,10 @@
 
 #include "cases/hexfloat.h"
 #include "child.h"
-#include "io/text_file.h"
 #include "generate/trivial.h"
 #include "geom/affine.h"
 #include "geom/project.h"
+#include "io/text_file.h"
 #include "polyaudit/plugin.h"
 
 namespace polyaudit {
@@ -120,8 +120,14 @@ std::uint64_t case_hash(const Case& c) {
 /// (docs/protocol.md), with its memory limit, after polyaudit's own.
 std::vector<std::string> exec_args(const std::vector<std::string>& command, const char* mode, long memory_mb,
                                    std::string entry, std::string kind, std::string scalar, std::string signature) {
-  std::vector<std::string> args{"exec",          mode, std::to_string(memory_mb), std::move(entry), std::move(kind),
-                                std::move(scalar), std::move(signature), "--"};
+  std::vector<std::string> args{"exec",
+                                mode,
+                                std::to_string(memory_mb),
+                                std::move(entry),
+                                std::move(kind),
+                                std::move(scalar),
+                                std::move(signature),
+                                "--"};
   args.insert(args.end(), command.begin(), command.end());
   return args;
 }
@@ -401,10 +407,9 @@ bool parse_plugin_spec(const std::string& text, PluginSpec* out, std::string* er
 bool describe_plugin(const PluginSpec& spec, std::vector<PluginEntry>* out, std::string* err) {
   Child c;
   std::string message;
-  const std::vector<std::string> args = spec.command.empty()
-                                            ? std::vector<std::string>{"describe", spec.path,
-                                                                       spec.symbol.empty() ? "-" : spec.symbol}
-                                            : exec_args(spec.command, "describe", 0, "-", "-", "-", "-");
+  const std::vector<std::string> args =
+      spec.command.empty() ? std::vector<std::string>{"describe", spec.path, spec.symbol.empty() ? "-" : spec.symbol}
+                           : exec_args(spec.command, "describe", 0, "-", "-", "-", "-");
   // A process plugin's output while describing is kept, so that a failure can say why (a traceback)
   const std::string capture = spec.command.empty() ? "" : output_capture_path("describe");
   const bool started = c.start(g_server, args, capture, load_timeout_ms(), &message, err);

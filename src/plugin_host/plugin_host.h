@@ -41,7 +41,7 @@ bool parse_plugin_spec(const std::string& text, PluginSpec* out, std::string* er
 /// declared (empty or nullopt: not declared, or no descriptor at all).
 struct PluginEntry {
   std::string path;
-  std::string entry;  ///< the symbol, or "polyaudit_plugins[K]" (a process plugin's: the name it gave)
+  std::string entry;                 ///< the symbol, or "polyaudit_plugins[K]" (a process plugin's: the name it gave)
   std::vector<std::string> command;  ///< a process plugin's argv (PluginSpec::command)
   bool has_descriptor = false;
   int abi_version = 0;

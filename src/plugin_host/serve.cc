@@ -256,8 +256,8 @@ int exec_plugin(const std::vector<std::string>& args) {
   if (mode == "serve") limit_child(std::strtol(args[2].c_str(), nullptr, 10));
   ::setenv("POLYAUDIT_PROTOCOL", "1", 1);
   ::setenv("POLYAUDIT_MODE", mode.c_str(), 1);
-  for (auto [var, k] : {std::pair{"POLYAUDIT_ENTRY", 3}, {"POLYAUDIT_KIND", 4}, {"POLYAUDIT_SCALAR", 5},
-                        {"POLYAUDIT_SIGNATURE", 6}})
+  for (auto [var, k] :
+       {std::pair{"POLYAUDIT_ENTRY", 3}, {"POLYAUDIT_KIND", 4}, {"POLYAUDIT_SCALAR", 5}, {"POLYAUDIT_SIGNATURE", 6}})
     if (args[std::size_t(k)] != "-") ::setenv(var, args[std::size_t(k)].c_str(), 1);
   std::vector<char*> argv;
   for (std::size_t k = 8; k < args.size(); ++k) argv.push_back(const_cast<char*>(args[k].c_str()));

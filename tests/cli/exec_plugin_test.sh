@@ -118,5 +118,34 @@ if not r["extra-reply"]["by_class"].get("crash", 0) or not all("broke the protoc
     problems.append(f"extra-reply {reasons(r['extra-reply'], 'crash')}")
 print("ok" if not problems else problems)
 PY
+# The same in Node.js: output captured, a thrown exception a crash, a spin a timeout
+for mode in prints throws spins; do
+  timeout 300 "$PA" audit --plugin-exec "node $SRC/tests/hostile/hostile_child.mjs $mode" --cases 300 --timeout-ms 300 \
+    --no-minimize --quiet --report "node-$mode.json" > /dev/null 2>&1
+done
+expect "hostile node children: findings, not invented answers" 0 '^ok$' -- python3 - <<'PY'
+import json
+r = {m: json.load(open(f"node-{m}.json"))["results"][0] for m in ("prints", "throws", "spins")}
+problems = [m for m in r if r[m]["cases"] != 300]
+if r["prints"]["by_class"].get("crash", 0) or "noise" not in open(r["prints"]["plugin_output"]).read(): problems.append("prints")
+if not r["throws"]["by_class"].get("crash", 0): problems.append("throws")
+if not r["spins"]["by_class"].get("timeout", 0): problems.append("spins")
+if "a polygon too long" not in open(r["throws"]["plugin_output"]).read(): problems.append("the exception's message")
+print("ok" if not problems else problems)
+PY
+
+# 6. The CMake regression helper replays a Node plugin's corpus (PLUGIN_EXECS)
+mkdir -p helper
+cat > helper/CMakeLists.txt <<CMAKE
+cmake_minimum_required(VERSION 3.16)
+project(node_regression NONE)
+enable_testing()
+list(APPEND CMAKE_MODULE_PATH "$SRC/cmake")
+include(PolyauditRegression)
+polyaudit_add_regression(NAME node-corpus CORPUS "$WORK/node-corpus" POLYAUDIT "$PA"
+                         PLUGIN_EXECS "node $SRC/examples/node/pip_libraries.mjs")
+CMAKE
+expect "the CMake helper: a Node plugin's corpus replays" 0 '100% tests passed' -- bash -c \
+  "cmake -S helper -B helper/build > /dev/null && ctest --test-dir helper/build --output-on-failure"
 echo "exec plugins: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -59,6 +59,18 @@ BOOST_AUTO_TEST_CASE(replies_in_fragments_are_put_together_in_order) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(a_reply_to_another_request_breaks_the_protocol) {
+  // The first request gets two replies: the second carries its sequence number, not the next one's
+  Child child;
+  start(child, "extra-reply-on-first");
+  Reply r{};
+  BOOST_TEST((child.ask(triangle(1), 10000, &r) == Outcome::answered));
+  BOOST_TEST(!child.broke_protocol());
+  BOOST_TEST((child.ask(triangle(2), 10000, &r) == Outcome::crashed));
+  BOOST_TEST(child.broke_protocol());
+  BOOST_TEST(!child.running());  // stopped: none of its later bytes is believed
+}
+
 BOOST_AUTO_TEST_CASE(a_broken_handshake_fails_the_start_with_the_reason) {
   std::string message, err;
   Child refused;

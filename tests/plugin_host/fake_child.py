@@ -26,12 +26,12 @@ def read_exactly(n):
 
 
 def request():
-    vertices, count = struct.unpack("@II", read_exactly(8))
-    return vertices, struct.unpack(f"@{count}d", read_exactly(8 * count))
+    vertices, count, seq = struct.unpack("@III", read_exactly(12))
+    return vertices, struct.unpack(f"@{count}d", read_exactly(8 * count)), seq
 
 
-def reply(ret, values, byte_by_byte=False):
-    data = struct.pack("@i3d", ret, *values)
+def reply(ret, seq, values, byte_by_byte=False):
+    data = struct.pack("@iI3d", ret, seq, *values)
     if not byte_by_byte:
         os.write(REP, data)
         return
@@ -50,7 +50,7 @@ if mode == "handshake-hangs":
 handshake(0, b"ready")
 answered = 0
 while True:
-    vertices, values = request()
+    vertices, values, seq = request()
     if mode == "hangs-on-second" and answered == 1:
         time.sleep(30)
     if mode == "dies-on-second" and answered == 1:
@@ -61,6 +61,8 @@ while True:
     if mode == "closes-but-lives" and answered == 1:
         os.close(REP)
         time.sleep(30)
+    if mode == "extra-reply-on-first" and answered == 0:  # a reply too many: it would answer the next request
+        reply(vertices, seq, (0, 0, 0))
     # Echo: the vertex count, and the request's first three doubles
-    reply(vertices, (list(values) + [0, 0, 0])[:3], byte_by_byte=(mode == "fragments"))
+    reply(vertices, seq, (list(values) + [0, 0, 0])[:3], byte_by_byte=(mode == "fragments"))
     answered += 1
