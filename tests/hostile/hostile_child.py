@@ -27,7 +27,7 @@ if mode == "closes-fds":
     time.sleep(3600)
 
 answers = {
-    # prints on stdout and stderr between replies, then answers as PNPOLY does
+    # prints on stdout and stderr between replies, then answers
     "prints": lambda polygon, q: (print("noise " * 50), sys.stderr.write("more noise\n"), pnpoly(polygon, q))[2],
     "exits": lambda polygon, q: sys.exit(3) if len(polygon) >= 6 else pnpoly(polygon, q),
     "hangs": lambda polygon, q: time.sleep(3600) if len(polygon) >= 6 else pnpoly(polygon, q),
@@ -35,14 +35,9 @@ answers = {
 
 
 def pnpoly(polygon, point):
-    x, y = point
-    inside, j = False, len(polygon) - 1
-    for i in range(len(polygon)):
-        (xi, yi), (xj, yj) = polygon[i], polygon[j]
-        if (yi > y) != (yj > y) and x < (xj - xi) * (y - yi) / (yj - yi) + xi:
-            inside = not inside
-        j = i
-    return 1 if inside else 0
+    """Not PNPOLY: the bounding-box test, enough to answer the probe's trivial cases."""
+    xs, ys = [p[0] for p in polygon], [p[1] for p in polygon]
+    return 1 if min(xs) < point[0] < max(xs) and min(ys) < point[1] < max(ys) else 0
 
 
 if mode in answers:
