@@ -93,6 +93,9 @@ PY
 expect "node: corpus add and replay" 0 'replay: [0-9]+ entries, 0 differ' -- bash -c \
   "\"$PA\" corpus add node.json --dir node-corpus ${NODE[*]@Q} > /dev/null && \"$PA\" replay node-corpus ${NODE[*]@Q}"
 
+expect "node: a baseline of the same run knows every bug" 0 '0 new bugs \(0 new buckets\) since the baseline' \
+  -- "$PA" audit "${NODE[@]}" --baseline node.json --quiet
+
 # 5. Hostile children: a clear error (exit 2), or findings for the case at fault; never a hang
 for bad in "hang-handshake:did not load within" "oversized-handshake:died while loading" \
   "not-json:its handshake: expected a JSON array" "bad-field:field '\\[0\\].descriptor.name': expected a string" \
