@@ -468,8 +468,12 @@ SignatureCheck check_signature(const Impl& impl) {
   // a declared magnitude range can exclude them
   if (!(impl.domain.min_magnitude <= 1 && impl.domain.max_magnitude >= 9)) return out;
   const double t = trivial_t(impl.t_range);
-  const std::string signature = fmt::format("the {} signature of include/polyaudit/plugin.h ({})", name(kind),
-                                            impl.lane == Lane::float32 ? "float" : "double");
+  // A process plugin's "signature" is the protocol's layout for the kind, and its output says more
+  const std::string signature =
+      impl.plugin_command.empty() ? fmt::format("the {} signature of include/polyaudit/plugin.h ({})", name(kind),
+                                                impl.lane == Lane::float32 ? "float" : "double")
+                                  : fmt::format("the arguments and answers docs/protocol.md gives {} (its output: {})",
+                                                name(kind), impl.plugin_output);
   bool inside = true;
   int non_answers = 0, cases = 0;
   for (const Case& c : trivial_cases(kind, impl.t_range)) {
