@@ -130,20 +130,20 @@ bool register_plugins(const PluginRequest& rq, std::vector<const Impl*>* out, st
   if (rq.memory_mb < 0) return *err = "--plugin-memory must be positive", false;
   enable_plugins(rq.server, rq.timeout_ms, rq.memory_mb);
   for (const std::string& spec_text : rq.specs) {
-    // How the user gave it: --plugin PATH..., or --plugin-exec CMD (a process plugin)
-    const std::string text = spec_text.rfind(kExecPrefix, 0) == 0
-                                 ? fmt::format("-exec '{}'", spec_text.substr(kExecPrefix.size()))
-                                 : " " + spec_text;
+    // How the user gave it, for its errors: --plugin PATH..., or --plugin-exec 'CMD' (a process plugin)
+    const std::string flag = spec_text.rfind(kExecPrefix, 0) == 0
+                                 ? fmt::format("--plugin-exec '{}'", spec_text.substr(kExecPrefix.size()))
+                                 : "--plugin " + spec_text;
     PluginSpec spec;
     std::vector<PluginEntry> entries;
     std::string why;
     if (!parse_plugin_spec(spec_text, &spec, err)) return false;
-    if (!describe_plugin(spec, &entries, &why)) return *err = fmt::format("--plugin{}: {}", text, why), false;
+    if (!describe_plugin(spec, &entries, &why)) return *err = fmt::format("{}: {}", flag, why), false;
     if (!spec.name.empty() && entries.size() > 1)
-      return *err = fmt::format("--plugin{}: =NAME names one function; the table has {}", text, entries.size()), false;
+      return *err = fmt::format("{}: =NAME names one function; the table has {}", flag, entries.size()), false;
     for (const PluginEntry& e : entries) {
       PluginContract contract;
-      const std::string label = fmt::format("--plugin{} ({})", text, e.entry);
+      const std::string label = fmt::format("{} ({})", flag, e.entry);
       if (!settle_contract(rq, e, &contract, &why)) return *err = fmt::format("{}: {}", label, why), false;
       const std::string name = entry_name(spec, e);
       if (!valid_plugin_name(name))

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -195,24 +196,22 @@ std::vector<Bug> target_bugs(const Target& t, const TargetStats& s) {
 
 BugDiff diff_bugs(const Target& t, const TargetStats& s, const std::vector<Bug>& bugs, const Baseline* baseline) {
   BugDiff d;
-  const std::string key = target_key(t);
-  const auto known_bugs =
-      baseline ? baseline->bugs.find(key) : std::map<std::string, std::map<std::string, json>>::const_iterator{};
-  const bool listed = baseline && known_bugs != baseline->bugs.end();
+  const std::map<std::string, json>* listed = nullptr;  // the baseline's bugs of this target, if it lists bugs
+  if (baseline)
+    if (const auto it = baseline->bugs.find(target_key(t)); it != baseline->bugs.end()) listed = &it->second;
   const BucketDiff buckets = diff_buckets(t, s, baseline);
+  const std::set<const Bucket*> known_buckets(buckets.unchanged.begin(), buckets.unchanged.end());
   for (const Bug& bug : bugs) {
-    bool known = false;
-    if (listed)
-      known = known_bugs->second.contains(bug.id);
-    else if (baseline)  // a baseline without bugs: known when each of its buckets is
-      known = std::all_of(bug.buckets.begin(), bug.buckets.end(), [&](const Bucket* b) {
-        return std::find(buckets.unchanged.begin(), buckets.unchanged.end(), b) != buckets.unchanged.end();
-      });
+    // A baseline without bugs: a bug is known when each of its buckets is
+    const bool known = listed ? listed->contains(bug.id)
+                              : baseline && std::all_of(bug.buckets.begin(), bug.buckets.end(),
+                                                        [&](const Bucket* b) { return known_buckets.contains(b); });
     (known ? d.unchanged : d.fresh).push_back(&bug);
   }
   if (listed)
-    for (const auto& [id, entry] : known_bugs->second)
-      if (std::none_of(bugs.begin(), bugs.end(), [&](const Bug& b) { return b.id == id; })) d.absent.push_back(entry);
+    for (const auto& known : *listed)  // (clang 14 cannot capture a structured binding)
+      if (std::none_of(bugs.begin(), bugs.end(), [&](const Bug& b) { return b.id == known.first; }))
+        d.absent.push_back(known.second);
   return d;
 }
 

@@ -214,6 +214,45 @@ std::string overview(const std::vector<Target>& targets, const CampaignResult& r
   return out + "</tbody></table></section>\n";
 }
 
+/// A target's section: its figures, plot, bugs and buckets, and its implementation's danger maps when with_maps.
+std::string target_section(const Target& tg, std::size_t t, const TargetStats& s, const std::vector<Bug>& bugs_of,
+                           const Baseline* baseline, bool every_picture, bool with_maps) {
+  std::string out;
+  const BucketDiff d = diff_buckets(tg, s, baseline);
+  const BugDiff bd = diff_bugs(tg, s, bugs_of, baseline);
+  out += fmt::format(
+      "<section class=\"target\" id=\"t-{5}\" data-impl=\"{0}\" data-kind=\"{1}\">\n<h2>{0} &middot; "
+      "{1}</h2>\n<p>{2} "
+      "cases, {3} mismatches, {6} bugs in {4} distinct buckets</p>\n",
+      escape(tg.impl->name), name(tg.kind), s.cases, s.mismatches, s.buckets.size(), t, bugs_of.size());
+  if (!s.buckets.empty()) out += "<figure class=\"plot\">" + findings_plot(s) + "</figure>\n";
+  for (std::size_t k = 0; k < bugs_of.size(); ++k)
+    out += bug_block(tg, bugs_of[k], baseline ? bug_state(bd, bugs_of[k]) : "",
+                     every_picture || k < kHtmlPicturesPerTarget);
+  for (const nlohmann::json& gone : bd.absent)
+    out += fmt::format(
+        "<div class=\"bug\" data-classes=\"\"><h4><code>{}</code> {}</h4><p>fixed since the baseline (or not "
+        "reached)</p></div>\n",
+        escape(gone["id"].get<std::string>()), escape(gone.value("label", "")));
+  out += fmt::format(
+      "<details class=\"buckets\"><summary>{} buckets</summary><table "
+      "class=\"buckets\"><thead><tr><th>bucket</th><th "
+      "data-num=\"1\">count</th><th>label</th><th data-num=\"1\">first "
+      "case</th><th>baseline</th><th>witness</th></tr>"
+      "</thead><tbody>\n",
+      s.buckets.size());
+  for (const Bucket* b : buckets_by_count(s.buckets))
+    out += bucket_row(tg, *b, baseline ? baseline_state(baseline, d, b) : "");
+  for (const nlohmann::json& gone : d.absent)
+    out += fmt::format(
+        R"(<tr class="bucket" data-classes=""><td><code>{}</code></td><td class="n">0</td><td>{}</td><td class="n"></td><td>fixed</td><td></td></tr>)"
+        "\n",
+        escape(gone["id"].get<std::string>()), escape(gone.value("label", "")));
+  out += "</tbody></table></details>\n";
+  if (with_maps) out += danger_maps(*tg.impl);
+  return out + "</section>\n";
+}
+
 }  // namespace
 
 std::string report_html(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline) {
@@ -256,50 +295,17 @@ std::string report_html(const std::vector<Target>& targets, const CampaignResult
       "<p>Implementation <select id=\"impl\">{}</select> class <select id=\"cls\">{}</select> (click a column "
       "header to sort)</p>\n",
       options(impls, "all"), options(classes, "all"));
+  // One pair of danger maps per implementation, under its first target
   std::set<std::string> mapped;
-  for (std::size_t t = 0; t < targets.size(); ++t) {
-    const Target& tg = targets[t];
-    const TargetStats& s = r.stats[t];
-    const BucketDiff d = diff_buckets(tg, s, baseline);
-    const BugDiff bd = diff_bugs(tg, s, bugs[t], baseline);
-    body += fmt::format(
-        "<section class=\"target\" id=\"t-{5}\" data-impl=\"{0}\" data-kind=\"{1}\">\n<h2>{0} &middot; "
-        "{1}</h2>\n<p>{2} "
-        "cases, {3} mismatches, {6} bugs in {4} distinct buckets</p>\n",
-        escape(tg.impl->name), name(tg.kind), s.cases, s.mismatches, s.buckets.size(), t, bugs[t].size());
-    if (!s.buckets.empty()) body += "<figure class=\"plot\">" + findings_plot(s) + "</figure>\n";
-    for (std::size_t k = 0; k < bugs[t].size(); ++k)
-      body += bug_block(tg, bugs[t][k], baseline ? bug_state(bd, bugs[t][k]) : "",
-                        every_picture || k < kHtmlPicturesPerTarget);
-    for (const nlohmann::json& gone : bd.absent)
-      body += fmt::format(
-          "<div class=\"bug\" data-classes=\"\"><h4><code>{}</code> {}</h4><p>fixed since the baseline (or not "
-          "reached)</p></div>\n",
-          escape(gone["id"].get<std::string>()), escape(gone.value("label", "")));
-    body += fmt::format(
-        "<details class=\"buckets\"><summary>{} buckets</summary><table "
-        "class=\"buckets\"><thead><tr><th>bucket</th><th "
-        "data-num=\"1\">count</th><th>label</th><th data-num=\"1\">first "
-        "case</th><th>baseline</th><th>witness</th></tr>"
-        "</thead><tbody>\n",
-        s.buckets.size());
-    for (const Bucket* b : buckets_by_count(s.buckets))
-      body += bucket_row(tg, *b, baseline ? baseline_state(baseline, d, b) : "");
-    for (const nlohmann::json& gone : d.absent)
-      body += fmt::format(
-          R"(<tr class="bucket" data-classes=""><td><code>{}</code></td><td class="n">0</td><td>{}</td><td class="n"></td><td>fixed</td><td></td></tr>)"
-          "\n",
-          escape(gone["id"].get<std::string>()), escape(gone.value("label", "")));
-    body += "</tbody></table></details>\n";
-    // One pair of danger maps per implementation, under its first target
-    if (mapped.insert(tg.impl->name).second) body += danger_maps(*tg.impl);
-    body += "</section>\n";
-  }
+  for (std::size_t t = 0; t < targets.size(); ++t)
+    body += target_section(targets[t], t, r.stats[t], bugs[t], baseline, every_picture,
+                           mapped.insert(targets[t].impl->name).second);
   if (!affine.empty())
     body += "<section id=\"affine\"><h2>Affine pipelines</h2><pre>" + escape(affine) + "</pre></section>\n";
   return fmt::format(
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><meta name=\"viewport\" "
-      "content=\"width=device-width\"><title>polyaudit report</title>\n<style>{}</style>\n<script>{}</script></head>\n"
+      "content=\"width=device-width\"><title>polyaudit "
+      "report</title>\n<style>{}</style>\n<script>{}</script></head>\n"
       "<body>\n{}</body></html>\n",
       kStyle, kScript, body);
 }
