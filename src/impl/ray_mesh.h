@@ -72,9 +72,12 @@ RayAnswer nearest_past_epsilon(std::span<const Vec3<T>> v, std::span<const Face>
 template <class T>
 Vec3<T> offset_origin(Vec3<T> p, Vec3<T> n) {
   using Bits = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
+  using Word = std::make_unsigned_t<Bits>;
   const auto one = [](T x, T nx) {
     const auto steps = Bits(T(256) * nx);
-    const T moved = std::bit_cast<T>(Bits(std::bit_cast<Bits>(x) + (x < 0 ? -steps : steps)));
+    // The paper's integer add on the bits, in unsigned arithmetic: it wraps
+    // (at -0 the signed add overflows; that value is not used, |x| < 1/32)
+    const T moved = std::bit_cast<T>(Word(std::bit_cast<Word>(x) + Word(x < 0 ? -steps : steps)));
     return std::fabs(x) < T(1) / T(32) ? x + nx / T(65536) : moved;
   };
   return {one(p.x, n.x), one(p.y, n.y), one(p.z, n.z)};
