@@ -145,6 +145,7 @@ bench: deps
 	$(call install_missing,libbenchmark-dev)
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j $(JOBS) --target polyaudit_bench
+	[ -d examples/node/node_modules ] || (cd examples/node && npm ci --no-audit --no-fund)
 	./$(BUILD)/polyaudit_bench --json $(BUILD)/bench.json
 
 clean:

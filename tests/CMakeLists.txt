@@ -137,7 +137,8 @@ if(benchmark_FOUND)
   add_executable(polyaudit_bench EXCLUDE_FROM_ALL bench/bench.cc bench/scale.cc)
   target_link_libraries(polyaudit_bench PRIVATE pa_pipeline benchmark::benchmark)
   target_compile_definitions(polyaudit_bench PRIVATE POLYAUDIT_EXE="$<TARGET_FILE:polyaudit>"
-                             POLYAUDIT_PLUGIN_DIR="${CMAKE_BINARY_DIR}/examples")
+                             POLYAUDIT_PLUGIN_DIR="${CMAKE_BINARY_DIR}/examples"
+                             POLYAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(polyaudit_bench polyaudit example_point_crossing)
   set_target_properties(polyaudit_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()

@@ -21,6 +21,23 @@
 // direction, tMin, tMax) -> 0 | [code, tEnter, tExit], ray-mesh as (vertices,
 // faces, origin, direction[, spawnFace]) -> 0 | [code, t, face]. Every kind
 // may return REFUSED (-1).
+//
+// The Float64Array batch form, plugin({ ..., batch: true }, fn): fn takes the
+// same arguments, each a flat typed array of N cases one after the other
+// (Float64Array; faces and a spawn face Int32Array), then N. The N cases
+// share one layout (the same vertex and face counts). It returns the C ABI's
+// answers: N codes (any array-like), or [codes, values] with values N * k
+// numbers (k <= 3 per case: t; tEnter, tExit; t, face; or l0, l1, l2 with
+// code 0, and code 1 for a degenerate triangle). point-in-multipolygon has no
+// batch form. A batch that throws is bisected: the cases before the one that
+// throws are answered, so polyaudit names that case.
+//
+// POLYAUDIT_MODE=loop times fn alone on pre-decoded cases: the requests on
+// descriptor 3 are read to their end and decoded first, then fn is called on
+// them for POLYAUDIT_LOOP_SECONDS (with POLYAUDIT_LOOP_DECODE=1, each call's
+// arguments built from its doubles again), and the handshake's message is
+// {"cases": calls, "seconds": elapsed}. `make bench` compares it with the
+// audit's rate over the protocol.
 import fs from 'node:fs';
 
 export const PROTOCOL = 1;
@@ -41,7 +58,9 @@ export function plugin(contract, fn) {
     if (contract[key] !== undefined) d[field] = contract[key] === Infinity ? 'inf' : hexfloat(contract[key]);
   if (contract.tMinInclusive) d.t_min_inclusive = true;
   if (contract.spawnFace) d.spawn_face = true;
-  entries.push({ name: d.name, descriptor: d, fn });
+  if (contract.batch && contract.kind === 'point-in-multipolygon')
+    throw new Error('point-in-multipolygon has no batch form: its rings differ case by case');
+  entries.push({ name: d.name, descriptor: d, fn, batch: Boolean(contract.batch) });
   return fn;
 }
 
@@ -64,45 +83,124 @@ const pairs = (d, n, at = 0) => Array.from({ length: n }, (_, i) => [d[at + 2 * 
 const triples = (d, n, at = 0) => Array.from({ length: n }, (_, i) => [d[at + 3 * i], d[at + 3 * i + 1], d[at + 3 * i + 2]]);
 const faces = (d, at) => triples(d, Math.floor((d.length - at) / 3), at);
 
-// Each image kind (POLYAUDIT_KIND): its function called on a request's n and doubles (the wire layout)
-const CALLS = {
-  'point-in-polygon': (fn, n, d) => fn(pairs(d, n), [d[2 * n], d[2 * n + 1]]),
-  'point-in-multipolygon': (fn, n, d) => {
+// Each image kind (POLYAUDIT_KIND): its function's arguments from a request's n and doubles (the wire layout)
+const ARGS = {
+  'point-in-polygon': (n, d) => [pairs(d, n), [d[2 * n], d[2 * n + 1]]],
+  'point-in-multipolygon': (n, d) => {
     const xy = pairs(d, n);
     const starts = Array.from(d.subarray(2 * n + 2));
     if (starts.length === 0) starts.push(0);
     const rings = [];
     for (let k = 0; k + 1 < starts.length; ++k) rings.push(xy.slice(starts[k], starts[k + 1]));
-    return fn(rings, [d[2 * n], d[2 * n + 1]]);
+    return [rings, [d[2 * n], d[2 * n + 1]]];
   },
-  'ray-triangle': (fn, n, d) => fn(triples(d, n), [d[3 * n], d[3 * n + 1], d[3 * n + 2]],
-                                   [d[3 * n + 3], d[3 * n + 4], d[3 * n + 5]]),
-  'barycentric': (fn, n, d) => {
-    const lambda = fn(pairs(d, 3), [d[6], d[7]]);
-    if (lambda === null || lambda === undefined) return [1];
-    if (lambda === REFUSED) return REFUSED;
-    return [0, ...lambda];
-  },
-  'point-in-polyhedron': (fn, n, d) => fn(triples(d, n), faces(d, 3 * n + 3), [d[3 * n], d[3 * n + 1], d[3 * n + 2]]),
-  'ray-box': (fn, n, d) => fn([d[0], d[1], d[2]], [d[3], d[4], d[5]], [d[6], d[7], d[8]], [d[9], d[10], d[11]],
-                              d[12], d[13]),
-  'ray-mesh': (fn, n, d, spawn) => {
+  'ray-triangle': (n, d) => [triples(d, n), [d[3 * n], d[3 * n + 1], d[3 * n + 2]],
+                             [d[3 * n + 3], d[3 * n + 4], d[3 * n + 5]]],
+  'barycentric': (n, d) => [pairs(d, 3), [d[6], d[7]]],
+  'point-in-polyhedron': (n, d) => [triples(d, n), faces(d, 3 * n + 3), [d[3 * n], d[3 * n + 1], d[3 * n + 2]]],
+  'ray-box': (n, d) => [[d[0], d[1], d[2]], [d[3], d[4], d[5]], [d[6], d[7], d[8]], [d[9], d[10], d[11]], d[12], d[13]],
+  'ray-mesh': (n, d, spawn) => {
     const rest = d.length - (3 * n + 6);
-    const f = triples(d, Math.floor(rest / 3), 3 * n + 6);
-    const args = [triples(d, n), f, [d[3 * n], d[3 * n + 1], d[3 * n + 2]], [d[3 * n + 3], d[3 * n + 4], d[3 * n + 5]]];
+    const args = [triples(d, n), triples(d, Math.floor(rest / 3), 3 * n + 6), [d[3 * n], d[3 * n + 1], d[3 * n + 2]],
+                  [d[3 * n + 3], d[3 * n + 4], d[3 * n + 5]]];
     if (spawn) args.push(rest % 3 === 1 ? d[d.length - 1] : -1);
-    return fn(...args);
+    return args;
   },
 };
 
-function readExactly(fd, buffer) {
-  let got = 0;
-  while (got < buffer.length) {
-    const n = fs.readSync(fd, buffer, got, buffer.length - got, null);
-    if (n === 0) return false;  // polyaudit closed the pipe
-    got += n;
+/** [code, ...values] from what a scalar function returned (barycentric: lambdas, or null). */
+function resultOf(image, result) {
+  if (image === 'barycentric') {
+    if (result === null || result === undefined) return [1];
+    return result === REFUSED ? [REFUSED] : [0, ...result];
   }
-  return true;
+  return Array.isArray(result) ? result : [result];
+}
+
+// Each image kind's arguments as column ranges of a request's doubles: [first, end, integer?]
+function columns(image, n, count) {
+  const c = (first, end, integer = false) => [first, end, integer];
+  switch (image) {
+    case 'point-in-polygon': return [c(0, 2 * n), c(2 * n, 2 * n + 2)];
+    case 'ray-triangle': return [c(0, 3 * n), c(3 * n, 3 * n + 3), c(3 * n + 3, 3 * n + 6)];
+    case 'barycentric': return [c(0, 6), c(6, 8)];
+    case 'point-in-polyhedron': return [c(0, 3 * n), c(3 * n + 3, count, true), c(3 * n, 3 * n + 3)];
+    case 'ray-box': return [c(0, 3), c(3, 6), c(6, 9), c(9, 12), c(12, 13), c(13, 14)];
+    default: {  // ray-mesh: one more value when the case has a spawn face
+      const spawn = (count - 3 * n - 6) % 3;
+      return [c(0, 3 * n), c(3 * n + 6, count - spawn, true), c(3 * n, 3 * n + 3), c(3 * n + 3, 3 * n + 6)];
+    }
+  }
+}
+
+/** The [code, ...values] of each of a run's requests (one layout), by one call of fn. */
+function batchAnswers(fn, image, spawn, run) {
+  const { n, count } = run[0];
+  const N = run.length;
+  const args = columns(image, n, count).map(([first, end, integer]) => {
+    const width = end - first;
+    const a = integer ? new Int32Array(N * width) : new Float64Array(N * width);
+    for (let k = 0; k < N; ++k) for (let i = 0; i < width; ++i) a[k * width + i] = run[k].d[first + i];
+    return a;
+  });
+  if (spawn) {
+    const rem = (count - 3 * n - 6) % 3;
+    args.push(Int32Array.from(run, (r) => (rem === 1 ? r.d[count - 1] : -1)));
+  }
+  const result = fn(...args, N);
+  const [codes, values] = Array.isArray(result) && result.length === 2 && typeof result[0] === 'object' && result[0] !== null
+    ? result : [result, null];
+  const k = values ? Math.floor(values.length / N) : 0;
+  return Array.from({ length: N }, (_, i) => [Number(codes[i]), ...(k ? Array.from(values.subarray
+    ? values.subarray(i * k, i * k + k) : values.slice(i * k, i * k + k)) : [])]);
+}
+
+/** answer(result) for each request of the run, in order; a throw is narrowed to its case, then rethrown. */
+function answerBisected(fn, image, spawn, run, answer) {
+  let results;
+  try {
+    results = batchAnswers(fn, image, spawn, run);
+  } catch (e) {
+    if (run.length === 1) throw e;
+    const half = run.length >> 1;
+    answerBisected(fn, image, spawn, run.slice(0, half), answer);
+    answerBisected(fn, image, spawn, run.slice(half), answer);
+    return;
+  }
+  for (const r of results) answer(r);
+}
+
+/** The run's requests cut where their layout (n, count) changes. */
+function runsOf(chunk) {
+  const runs = [];
+  for (const r of chunk) {
+    const last = runs[runs.length - 1];
+    if (last && last[0].n === r.n && last[0].count === r.count) last.push(r);
+    else runs.push([r]);
+  }
+  return runs;
+}
+
+/** Each chunk of complete requests as they come ({ n, count, seq, d }), until polyaudit closes the pipe. */
+function* requests(fd) {
+  const buffer = Buffer.alloc(1 << 20);
+  let pending = Buffer.alloc(0);
+  for (;;) {
+    const got = fs.readSync(fd, buffer, 0, buffer.length, null);
+    if (got === 0) return;
+    pending = Buffer.concat([pending, buffer.subarray(0, got)]);
+    const chunk = [];
+    let at = 0;
+    while (pending.length - at >= 12) {
+      const n = pending.readUInt32LE(at), count = pending.readUInt32LE(at + 4), seq = pending.readUInt32LE(at + 8);
+      if (pending.length - at - 12 < 8 * count) break;
+      const body = Buffer.from(pending.subarray(at + 12, at + 12 + 8 * count));  // a copy, 8-byte aligned
+      chunk.push({ n, count, seq, d: new Float64Array(body.buffer, body.byteOffset, count) });
+      at += 12 + 8 * count;
+    }
+    pending = pending.subarray(at);
+    if (chunk.length) yield chunk;
+  }
 }
 
 function writeAll(fd, buffer) {
@@ -120,7 +218,7 @@ function handshake(status, message) {
 /** Speaks the protocol on descriptors 3 and 4 as POLYAUDIT_MODE says. */
 export function run() {
   const mode = process.env.POLYAUDIT_MODE;
-  if (process.env.POLYAUDIT_PROTOCOL !== String(PROTOCOL) || !['describe', 'serve'].includes(mode)) {
+  if (process.env.POLYAUDIT_PROTOCOL !== String(PROTOCOL) || !['describe', 'serve', 'loop'].includes(mode)) {
     process.stderr.write(`this program is a polyaudit plugin: run it as polyaudit audit --plugin-exec "node ${process.argv.slice(1).join(' ')}"\n`);
     process.exit(2);
   }
@@ -129,26 +227,75 @@ export function run() {
     process.exit(0);
   }
   const chosen = entries.find((e) => e.name === process.env.POLYAUDIT_ENTRY);
-  const call = CALLS[process.env.POLYAUDIT_KIND];
-  if (!chosen || !call) {
-    handshake(1, `no entry '${process.env.POLYAUDIT_ENTRY}' of kind '${process.env.POLYAUDIT_KIND}' in this program`);
+  const image = process.env.POLYAUDIT_KIND;
+  if (!chosen || !ARGS[image]) {
+    handshake(1, `no entry '${process.env.POLYAUDIT_ENTRY}' of kind '${image}' in this program`);
     process.exit(2);
   }
   const spawn = process.env.POLYAUDIT_SIGNATURE === 'spawn';
+  if (mode === 'loop') loop(chosen, image, spawn);
   handshake(0, '');
-  const header = Buffer.alloc(12);
-  const reply = Buffer.alloc(32);
-  for (;;) {
-    if (!readExactly(REQUEST_FD, header)) process.exit(0);
-    const n = header.readUInt32LE(0), count = header.readUInt32LE(4), seq = header.readUInt32LE(8);
-    const body = Buffer.alloc(8 * count);
-    if (!readExactly(REQUEST_FD, body)) process.exit(0);
-    const d = new Float64Array(body.buffer, body.byteOffset, count);
-    const result = call(chosen.fn, n, d, spawn);
-    const [code, ...values] = Array.isArray(result) ? result : [result];
-    reply.writeInt32LE(Number(code) | 0, 0);
-    reply.writeUInt32LE(seq, 4);
-    for (let k = 0; k < 3; ++k) reply.writeDoubleLE(k < values.length ? Number(values[k]) : 0, 8 + 8 * k);
-    writeAll(REPLY_FD, reply);  // one by one: a crash is always the case being answered
+  const replies = new Replies();
+  for (const chunk of requests(REQUEST_FD)) {
+    try {
+      if (!chosen.batch) {
+        for (const r of chunk) replies.keep(r.seq, resultOf(image, chosen.fn(...ARGS[image](r.n, r.d, spawn))));
+        continue;
+      }
+      for (const run of runsOf(chunk)) {
+        let k = 0;
+        answerBisected(chosen.fn, image, spawn, run, (result) => replies.keep(run[k++].seq, result));
+      }
+    } finally {
+      replies.flush();  // the chunk's answers, those before a case that threw included
+    }
   }
+  process.exit(0);
+}
+
+/** Replies to descriptor 4, kept and written together: at the end of a chunk, or once the first kept one
+ *  is 10 ms old (a slow function's answers come well within polyaudit's timeout). A crash loses the kept
+ *  ones; polyaudit then asks the case it blames again, alone (docs/protocol.md). */
+class Replies {
+  constructor() { this.buffer = Buffer.alloc(32 * 1024); this.used = 0; this.since = 0; }
+  keep(seq, [code, ...values]) {
+    if (this.used + 32 > this.buffer.length) this.flush();
+    if (this.used === 0) this.since = performance.now();
+    const at = this.used;
+    this.buffer.writeInt32LE(Number(code) | 0, at);
+    this.buffer.writeUInt32LE(seq, at + 4);
+    for (let k = 0; k < 3; ++k) this.buffer.writeDoubleLE(k < values.length ? Number(values[k]) : 0, at + 8 + 8 * k);
+    this.used += 32;
+    if (performance.now() - this.since > 10) this.flush();
+  }
+  flush() {
+    if (this.used) writeAll(REPLY_FD, this.buffer.subarray(0, this.used));
+    this.used = 0;
+  }
+}
+
+/** POLYAUDIT_MODE=loop: fn alone, on requests decoded before the clock starts. */
+function loop(chosen, image, spawn) {
+  const all = [...requests(REQUEST_FD)].flat();
+  const seconds = Number(process.env.POLYAUDIT_LOOP_SECONDS ?? '2');
+  let once;
+  if (chosen.batch) {
+    const runs = runsOf(all);
+    once = () => { for (const run of runs) batchAnswers(chosen.fn, image, spawn, run); };
+  } else if (process.env.POLYAUDIT_LOOP_DECODE === '1') {  // each call's arguments built from its doubles
+    once = () => { for (const r of all) chosen.fn(...ARGS[image](r.n, r.d, spawn)); };
+  } else {
+    const decoded = all.map((r) => ARGS[image](r.n, r.d, spawn));
+    const fn = chosen.fn;
+    once = () => { for (const args of decoded) fn(...args); };
+  }
+  let calls = 0;
+  const start = process.hrtime.bigint();
+  const elapsed = () => Number(process.hrtime.bigint() - start) / 1e9;
+  while (calls === 0 || elapsed() < seconds) {
+    once();
+    calls += all.length;
+  }
+  handshake(0, JSON.stringify({ cases: calls, seconds: elapsed() }));
+  process.exit(0);
 }

@@ -64,7 +64,7 @@ bool open_pipes(int to_child[2], int from_child[2], std::string* err) {
 }  // namespace
 
 bool Child::start(const std::string& server, const std::vector<std::string>& args, const std::string& capture,
-                  int timeout_ms, std::string* message, std::string* err) {
+                  int timeout_ms, std::string* message, std::string* err, const std::vector<char>* input) {
   load_timed_out_ = false;
   sent_ = answered_ = 0;
   int to_child[2], from_child[2];
@@ -102,6 +102,16 @@ bool Child::start(const std::string& server, const std::vector<std::string>& arg
     pid_ = -1;
     stop();
     return false;
+  }
+  // The loop mode's requests, all before its handshake (their end: the pipe closed)
+  if (input) {
+    if (!write_all(in_, input->data(), input->size())) {
+      *err = "the plugin server died while reading its requests";
+      stop();
+      return false;
+    }
+    ::close(in_);
+    in_ = -1;
   }
   // Handshake: status, then a message, within the timeout of a call (a library constructor may hang)
   std::int32_t status = -1, len = 0;

@@ -19,9 +19,10 @@ class Child {
   /// Starts `<server> serve-plugin ARGS...` in a session of its own, its
   /// stdout and stderr appended to `capture` (none: /dev/null), and reads its
   /// handshake within timeout_ms. False and *err (the child's own words) on
-  /// failure; *message is the handshake's message.
+  /// failure; *message is the handshake's message. `input`, if given, is written
+  /// to the child and its pipe closed before the handshake (the loop mode).
   bool start(const std::string& server, const std::vector<std::string>& args, const std::string& capture,
-             int timeout_ms, std::string* message, std::string* err);
+             int timeout_ms, std::string* message, std::string* err, const std::vector<char>* input = nullptr);
   /// The last start() failed because the library did not load in time.
   bool load_timed_out() const { return load_timed_out_; }
 

@@ -158,12 +158,12 @@ std::string description_problem(const json& entries) {
 }
 
 /// The child's arguments for serving an Impl.
-std::vector<std::string> serve_args(const Impl& impl, Kind kind) {
+std::vector<std::string> serve_args(const Impl& impl, Kind kind, const char* mode = "serve") {
   if (!impl.plugin_command.empty())
-    return exec_args(impl.plugin_command, "serve", g_memory_mb, impl.plugin_entry,
+    return exec_args(impl.plugin_command, mode, g_memory_mb, impl.plugin_entry,
                      std::string(name(kind_row(kind).image)), impl.lane == Lane::float32 ? "float" : "double",
                      impl.spawn_face ? "spawn" : "plain");
-  return {"serve",
+  return {mode,
           impl.plugin,
           impl.plugin_entry,
           std::string(name(kind_row(kind).image)),
@@ -214,6 +214,9 @@ class ProcessCaller : public ExternalCaller {
     if (!start(impl, p, p.cases[0].kind)) return;  // each call() reports the crash itself
     const std::vector<Outcome> outcomes = p.child.ask_batch(p.cases, g_timeout_ms, deadline, &p.replies);
     for (std::size_t k = 0; k < outcomes.size(); ++k) {
+      // A child writes its replies a batch at a time (docs/protocol.md): a fault names the first
+      // unanswered case, which need not be the one at fault. That case is asked again alone (call()).
+      if (outcomes[k] != Outcome::answered) break;
       p.answers.push_back(answer_of(p.cases[k].kind, outcomes[k], p.replies[k],
                                     p.child.broke_protocol() ? kBrokeProtocol : p.child.exit_status()));
       p.prefetched.emplace(case_hash(p.cases[k]), k);
@@ -250,6 +253,67 @@ class ProcessCaller : public ExternalCaller {
 };
 
 std::unique_ptr<ExternalCaller> make_caller() { return std::make_unique<ProcessCaller>(); }
+
+/// The loop mode's rate, from its handshake's message.
+std::optional<double> loop_rate(const std::string& message, std::string* err) {
+  const json j = json::parse(message, nullptr, false);
+  if (!j.is_object() || !j.value("cases", json()).is_number() || !j.value("seconds", json()).is_number() ||
+      j["seconds"].get<double>() <= 0) {
+    *err = fmt::format("the loop's answer is not {{\"cases\": N, \"seconds\": S}}: {}", printable(message));
+    return std::nullopt;
+  }
+  return j["cases"].get<double>() / j["seconds"].get<double>();
+}
+
+}  // namespace
+
+std::optional<double> plugin_alone_rate(const Impl& impl, const std::vector<Case>& cases, double seconds,
+                                        std::string* err) {
+  if (cases.empty() || (impl.plugin.empty() && impl.plugin_command.empty())) {
+    *err = "not a plugin, or no case";
+    return std::nullopt;
+  }
+  std::vector<char> requests;
+  for (std::size_t k = 0; k < cases.size(); ++k) append_request(cases[k], std::uint32_t(k), &requests);
+  ::setenv("POLYAUDIT_LOOP_SECONDS", fmt::format("{}", seconds).c_str(), 1);
+  Child child;
+  std::string message;
+  const int timeout_ms = load_timeout_ms() + int(seconds * 1000) * 3;
+  if (!child.start(g_server, serve_args(impl, cases.front().kind, "loop"), impl.plugin_output, timeout_ms, &message,
+                   err, &requests))
+    return std::nullopt;
+  child.stop();
+  return loop_rate(message, err);
+}
+
+std::optional<double> plugin_served_rate(const Impl& impl, const std::vector<Case>& cases, double seconds,
+                                         std::string* err) {
+  if (cases.empty() || (impl.plugin.empty() && impl.plugin_command.empty())) {
+    *err = "not a plugin, or no case";
+    return std::nullopt;
+  }
+  Child child;
+  if (!child.start(g_server, serve_args(impl, cases.front().kind), impl.plugin_output, load_timeout_ms(), nullptr,
+                   err))
+    return std::nullopt;
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now(), end = start + std::chrono::duration_cast<Clock::duration>(
+                                                    std::chrono::duration<double>(seconds));
+  std::uint64_t answered = 0;
+  std::vector<Reply> replies;
+  while (Clock::now() < end) {
+    replies.clear();
+    const std::vector<Outcome> outcomes = child.ask_batch(cases, g_timeout_ms, Clock::time_point::max(), &replies);
+    if (outcomes.size() != cases.size() || outcomes.back() != Outcome::answered) {
+      *err = "the plugin did not answer every case";
+      return std::nullopt;
+    }
+    answered += outcomes.size();
+  }
+  return double(answered) / std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+namespace {
 
 /// Every capture file of this run, for the clean-up at exit.
 std::vector<std::string>& capture_files() {

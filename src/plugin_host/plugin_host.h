@@ -96,4 +96,17 @@ void enable_plugins(const std::string& server, int timeout_ms, long memory_mb);
 /// serve PATH ENTRY KIND SCALAR MEMORY_MB`). Returns the exit status.
 int serve_plugin(const std::vector<std::string>& args);
 
+/// The calls per second of a plugin's function alone on `cases` (one kind),
+/// for about `seconds`: its child in the loop mode (docs/protocol.md), which
+/// decodes every case first and then calls the function without the wire.
+/// make bench sets it against the audit's rate. nullopt and *err if it fails.
+std::optional<double> plugin_alone_rate(const Impl& impl, const std::vector<Case>& cases, double seconds,
+                                        std::string* err);
+/// The cases per second that a plugin's child answers over the protocol, the
+/// same `cases` asked in batches again and again for about `seconds`: the
+/// wire's and the adapter's cost next to plugin_alone_rate, without the
+/// campaign's (generators, oracles, judge).
+std::optional<double> plugin_served_rate(const Impl& impl, const std::vector<Case>& cases, double seconds,
+                                         std::string* err);
+
 }  // namespace polyaudit

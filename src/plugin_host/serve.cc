@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstring>
 
@@ -170,6 +172,8 @@ class InputBuffer {
     }
     return true;
   }
+  /// Nothing read and not yet taken: the next read() waits for the parent.
+  bool drained() const { return pos_ == end_; }
 
  private:
   char buf_[64 * 1024];
@@ -200,19 +204,68 @@ Reply call_float(void* fn, const Signature& s, const std::vector<double>& d, std
   return r;
 }
 
+/// Answers requests until the parent closes the pipe. Replies are kept and
+/// written together once every request read so far is answered (before a
+/// read that would wait), or 10 ms after the first kept one: a crash loses
+/// the kept ones, and the host asks the case it blames again, alone.
 int serve(void* fn, const Signature& signature, bool single) {
   std::vector<double> d;
   std::vector<float> f;
+  std::vector<Reply> kept;
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point since;
   InputBuffer in;
+  const auto flush = [&] {
+    const bool ok = kept.empty() || write_all(kReplyFd, kept.data(), kept.size() * sizeof(Reply));
+    kept.clear();
+    return ok;
+  };
   for (;;) {
+    if (in.drained() && !flush()) return 0;
     std::uint32_t header[3];
     if (!in.read(header, sizeof header)) return 0;  // the parent closed the pipe
     d.resize(header[1]);
     if (!in.read(d.data(), d.size() * sizeof(double))) return 0;
-    Reply r = single ? call_float(fn, signature, d, f, header[0]) : call_double(fn, signature, d, header[0]);
-    r.seq = header[2];
-    if (!write_all(kReplyFd, &r, sizeof r)) return 0;
+    if (kept.empty()) since = Clock::now();
+    kept.push_back(single ? call_float(fn, signature, d, f, header[0]) : call_double(fn, signature, d, header[0]));
+    kept.back().seq = header[2];
+    if (Clock::now() - since > std::chrono::milliseconds(10) && !flush()) return 0;
   }
+}
+
+/// The loop mode (docs/protocol.md): the requests read to their end and
+/// kept, then the function called on them, as serve() calls it but without
+/// the wire, for POLYAUDIT_LOOP_SECONDS (default 2); the handshake's message
+/// says {"cases": calls, "seconds": elapsed}. `make bench` sets it against
+/// the audit's rate over the wire.
+int loop(void* fn, const Signature& signature, bool single) {
+  struct Request {
+    std::uint32_t n;
+    std::vector<double> d;
+  };
+  std::vector<Request> all;
+  InputBuffer in;
+  for (std::uint32_t header[3]; in.read(header, sizeof header);) {
+    all.push_back({header[0], std::vector<double>(header[1])});
+    if (!in.read(all.back().d.data(), all.back().d.size() * sizeof(double))) break;
+  }
+  const char* given = std::getenv("POLYAUDIT_LOOP_SECONDS");
+  const double seconds = given ? std::strtod(given, nullptr) : 2.0;
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  std::uint64_t calls = 0;
+  std::vector<double> d;
+  std::vector<float> f;
+  while (!all.empty() && (calls == 0 || elapsed() < seconds))
+    for (const Request& r : all) {
+      d = r.d;  // as serve() reads each request into its buffer
+      const Reply reply = single ? call_float(fn, signature, d, f, r.n) : call_double(fn, signature, d, r.n);
+      asm volatile("" : : "r"(reply.ret) : "memory");
+      ++calls;
+    }
+  handshake(0, json{{"cases", calls}, {"seconds", elapsed()}}.dump());
+  return 0;
 }
 
 /// Takes CAP_SYS_RESOURCE from the child for good (bounding, effective,
@@ -270,8 +323,10 @@ int exec_plugin(const std::vector<std::string>& args) {
 int serve_plugin(const std::vector<std::string>& args) {
   if (args.size() >= 9 && args[0] == "exec" && args[7] == "--") return exec_plugin(args);
   const bool describing = args.size() == 3 && args[0] == "describe";
-  if (!describing && !(args.size() == 7 && args[0] == "serve")) {
-    handshake(1, "serve-plugin: expected 'describe PATH SYMBOL' or 'serve PATH ENTRY KIND SCALAR MEMORY_MB SIGNATURE'");
+  if (!describing && !(args.size() == 7 && (args[0] == "serve" || args[0] == "loop"))) {
+    handshake(1,
+              "serve-plugin: expected 'describe PATH SYMBOL' or '{serve|loop} PATH ENTRY KIND SCALAR MEMORY_MB "
+              "SIGNATURE'");
     return 2;
   }
   const std::string& path = args[1];
@@ -310,6 +365,7 @@ int serve_plugin(const std::vector<std::string>& args) {
   const bool spawn = args[6] == "spawn";
   const Signature signature = spawn ? Signature{kind_calls::ray_mesh_spawn_double, kind_calls::ray_mesh_spawn_float}
                                     : Signature{m.call_double, m.call_float};
+  if (args[0] == "loop") return loop(fn, signature, args[4] == "float");
   handshake(0, "");
   return serve(fn, signature, args[4] == "float");
 }

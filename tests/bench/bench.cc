@@ -7,13 +7,15 @@
 //  2. the orientation predicate: naive double, the static filter + CGAL,
 //     CGAL Epick, Epeck and plain GMP rationals;
 //  3. thread scaling, 1 thread against all;
-//  4. a plugin audit (isolated child process) against the same algorithm built in;
+//  4. a plugin audit (isolated child process) against the same algorithm built in,
+//     and a plugin's audit (C, and Node's adapter) against its function alone;
 //  5. time to first detection of each class per built-in, targeted against uniform;
 //  6. heap allocations per case (a counting operator new), and the peak RSS
 //     of a `polyaudit fuzz` campaign of --rss-seconds (default 600), sampled
 //     every second.
 // At the end, every ratio of issue 16 beside its target, met or missed.
 // Usage: polyaudit_bench [--json FILE] [--polyaudit EXE] [--plugins DIR] [--seconds S] [--rss-seconds S]
+//                        [--only scale|protocol]
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -37,6 +39,7 @@
 #include "oracle/predicates.h"
 #include "pipeline/plugins.h"
 #include "pipeline/run.h"
+#include "plugin_host/plugin_host.h"
 #include "scale.h"
 
 #include <optional>
@@ -404,6 +407,57 @@ void plugin_against_builtin(int cores, const std::string& exe, const std::string
   }
 }
 
+/// A plugin's audit rate (one thread, one child, over the protocol) against its
+/// function alone on the same pre-decoded cases (the protocol's loop mode).
+void audit_against_alone(const std::string& exe, const std::string& spec, const std::string& impl_name,
+                         const std::string& what, std::optional<double> target, const std::string& key, json& out) {
+  fmt::print("\n== {}: audit over the protocol against the function alone, point-in-polygon, 1 thread ==\n", what);
+  PluginRequest request;
+  request.specs = {spec};
+  request.kind = Kind::point_in_polygon;
+  request.server = exe;
+  std::vector<const Impl*> loaded;
+  std::string why;
+  if (!register_plugins(request, &loaded, &why)) {
+    fmt::print("not measured: {}\n", why);
+    return;
+  }
+  const Impl* impl = nullptr;
+  for (const Impl* i : loaded)
+    if (i->name == impl_name) impl = i;
+  std::vector<Case> cases = pregenerate(Kind::point_in_polygon, false);
+  double audit = 0, served = 0, alone = 0, decoding = 0;
+  for (int k = 0; impl && k < 3; ++k) {  // interleaved, best of 3 each
+    audit = std::max(audit, time_campaign({{impl, Kind::point_in_polygon}}, 0, 1, false, 2.0).target_cases_per_second);
+    served = std::max(served, plugin_served_rate(*impl, cases, 1.0, &why).value_or(0));
+    ::unsetenv("POLYAUDIT_LOOP_DECODE");
+    alone = std::max(alone, plugin_alone_rate(*impl, cases, 1.0, &why).value_or(0));
+    ::setenv("POLYAUDIT_LOOP_DECODE", "1", 1);  // the adapters' loop builds each call's arguments again
+    decoding = std::max(decoding, plugin_alone_rate(*impl, cases, 1.0, &why).value_or(0));
+    ::unsetenv("POLYAUDIT_LOOP_DECODE");
+  }
+  if (!impl || alone <= 0 || served <= 0) {
+    fmt::print("not measured: {}\n", impl ? why : "no entry " + impl_name);
+    return;
+  }
+  fmt::print(
+      "the function alone {:.0f} calls/s on pre-decoded arguments, {:.0f} with their decoding; served over the "
+      "protocol {:.0f} cases/s (ratio {:.3f}; {:.3f} to the decoding loop); the whole audit {:.0f} cases/s (ratio "
+      "{:.4f}); best of 3 interleaved runs each\n",
+      alone, decoding, served, served / alone, served / decoding, audit, audit / alone);
+  out[key] = {{"alone", alone}, {"alone_decoding", decoding}, {"served", served},         {"ratio", served / alone},
+              {"ratio_to_decoding", served / decoding},            {"audit", audit}, {"audit_ratio", audit / alone}};
+  if (target) out[key].update(goal(what + ": served against alone", served / alone, *target));
+}
+
+/// The process protocol: Node's adapter (target 0.3) and a C plugin, each against its function alone.
+void protocol_figures(const std::string& exe, const std::string& plugins, json& out) {
+  audit_against_alone(exe, fmt::format("{}node {}/examples/node/pip_libraries.mjs", kExecPrefix, POLYAUDIT_SOURCE_DIR),
+                      "plugin:npm-point-in-polygon", "Node adapter, npm point-in-polygon", 0.3, "node_adapter", out);
+  audit_against_alone(exe, plugins + "/libexample_point_crossing.so:crossing_test", "plugin:crossing_test",
+                      "C plugin, crossing test", std::nullopt, "c_plugin_protocol", out);
+}
+
 /// Whole runs against their --seconds budget.
 void runs_within_budget(int cores, json& out) {
   // --seconds bounds the whole run: campaign, minimizer and outputs, as `audit` runs them
@@ -527,6 +581,12 @@ int main(int argc, char** argv) {
     std::ofstream(json_path) << out.dump(1) << "\n";
     return 0;
   }
+  if (arg(argc, argv, "--only", "") == "protocol") {  // the process protocol's figures alone
+    protocol_figures(exe, plugins, out);
+    goals_met(out);
+    std::ofstream(json_path) << out.dump(1) << "\n";
+    return 0;
+  }
 
   // 1 and 2: Google Benchmark on the implementations alone and the predicates
   for (auto [kind, impl_name] : kSubjects) {
@@ -546,6 +606,7 @@ int main(int argc, char** argv) {
   const std::vector<Target> all = select_targets({}, {});
   thread_scaling(all, cores, out);
   plugin_against_builtin(cores, exe, plugins, out);
+  protocol_figures(exe, plugins, out);
   runs_within_budget(cores, out);
   first_detection(all, cores, detect_seconds, out);
   allocations(out);

@@ -137,6 +137,39 @@ if "a polygon too long" not in open(r["throws"]["plugin_output"]).read(): proble
 print("ok" if not problems else problems)
 PY
 
+# 5b. Batch forms: NumPy PNPOLY and npm's flat point-in-polygon answer exactly as their scalar forms;
+# a batch that raises, throws or exits is bisected (adapter) or asked again case by case (polyaudit),
+# so every crash finding is a case at fault (a query with x < 0), none another
+"$PA" audit --plugin-exec "$PY $SRC/examples/python/pnpoly_numpy.py" "${PNPOLY[@]}" --impl '*pnpoly*' \
+  --cases 4000 --no-minimize --quiet --report batch-py.json > /dev/null 2>&1
+"$PA" audit --plugin-exec "node $SRC/examples/node/pip_flat_batch.mjs" "${NODE[@]}" --impl '*npm-point-in-polygon*' \
+  --cases 4000 --no-minimize --quiet --report batch-node.json > /dev/null 2>&1
+for mode in batch-raises batch-exits; do
+  timeout 300 "$PA" audit --plugin-exec "$HOSTILE $mode" --cases 300 --timeout-ms 300 --no-minimize --quiet \
+    --report "$mode.json" --log "$mode.jsonl" --log-all > /dev/null 2>&1
+done
+for mode in batch-throws batch-exits; do
+  timeout 300 "$PA" audit --plugin-exec "node $SRC/tests/hostile/hostile_child.mjs $mode" --cases 300 --timeout-ms 300 \
+    --no-minimize --quiet --report "node-$mode.json" --log "node-$mode.jsonl" --log-all > /dev/null 2>&1
+done
+expect "batch forms: the scalar forms' findings; faults named on their own cases" 0 '^ok$' -- python3 - <<'PY'
+import json
+problems = []
+for report, batch, scalar in (("batch-py.json", "numpy-pnpoly", "py-pnpoly"),
+                              ("batch-node.json", "npm-point-in-polygon-flat", "npm-point-in-polygon")):
+    r = {x["impl"]: x for x in json.load(open(report))["results"]}
+    b, s = r["plugin:" + batch], r["plugin:" + scalar]
+    if b["cases"] != 4000 or b["by_class"] != s["by_class"] or not b["by_class"].get("misclassified"):
+        problems.append(f"{batch} {b['by_class']} against {s['by_class']}")
+for name in ("batch-raises", "batch-exits", "node-batch-throws", "node-batch-exits"):
+    result = json.load(open(name + ".json"))["results"][0]
+    crashes = [json.loads(l) for l in open(name + ".jsonl") if '"crash"' in l and '"case"' in l]
+    wrong = [c for c in crashes if not float.fromhex(c["case"]["query"][0]) < 0]
+    if result["cases"] != 300 or not crashes or wrong or len(crashes) != result["by_class"].get("crash"):
+        problems.append(f"{name}: {len(crashes)} crashes, {len(wrong)} on a case not at fault")
+print("ok" if not problems else problems)
+PY
+
 # 6. The CMake regression helper replays a Node plugin's corpus (PLUGIN_EXECS)
 mkdir -p helper
 cat > helper/CMakeLists.txt <<CMAKE

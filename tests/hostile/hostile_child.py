@@ -44,6 +44,28 @@ if mode in answers:
     pa.plugin(kind="point-in-polygon", name="hostile-" + mode, policy="any")(answers[mode])
     pa.run()
 
+
+def batch(fault):
+    """A batch form that faults (raises, or exits at once) on a whole batch when one of its queries has x < 0."""
+
+    def answer(polygons, points):
+        import numpy as np
+        if (points[:, 0] < 0).any():
+            fault()
+        return np.array([pnpoly(p, q) for p, q in zip(polygons, points)])
+
+    return answer
+
+
+def raise_value_error():
+    raise ValueError("a query with x < 0")
+
+
+batch_faults = {"batch-raises": raise_value_error, "batch-exits": lambda: os._exit(3)}
+if mode in batch_faults:
+    pa.plugin(kind="point-in-polygon", name="hostile-" + mode, policy="any", batch=True)(batch(batch_faults[mode]))
+    pa.run()
+
 # The wire itself: after a proper handshake, replies that lie
 if os.environ.get("POLYAUDIT_MODE") == "describe":
     pa._handshake(out, 0, '[{"entry": "hostile-%s", "descriptor": {"abi_version": 3, "kind": "point-in-polygon", '
