@@ -160,9 +160,8 @@ std::string description_problem(const json& entries) {
 /// The child's arguments for serving an Impl.
 std::vector<std::string> serve_args(const Impl& impl, Kind kind, const char* mode = "serve") {
   if (!impl.plugin_command.empty())
-    return exec_args(impl.plugin_command, mode, g_memory_mb, impl.plugin_entry,
-                     std::string(name(kind_row(kind).image)), impl.lane == Lane::float32 ? "float" : "double",
-                     impl.spawn_face ? "spawn" : "plain");
+    return exec_args(impl.plugin_command, mode, g_memory_mb, impl.plugin_entry, std::string(name(kind_row(kind).image)),
+                     impl.lane == Lane::float32 ? "float" : "double", impl.spawn_face ? "spawn" : "plain");
   return {mode,
           impl.plugin,
           impl.plugin_entry,
@@ -293,12 +292,11 @@ std::optional<double> plugin_served_rate(const Impl& impl, const std::vector<Cas
     return std::nullopt;
   }
   Child child;
-  if (!child.start(g_server, serve_args(impl, cases.front().kind), impl.plugin_output, load_timeout_ms(), nullptr,
-                   err))
+  if (!child.start(g_server, serve_args(impl, cases.front().kind), impl.plugin_output, load_timeout_ms(), nullptr, err))
     return std::nullopt;
   using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now(), end = start + std::chrono::duration_cast<Clock::duration>(
-                                                    std::chrono::duration<double>(seconds));
+  const auto start = Clock::now(),
+             end = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   std::uint64_t answered = 0;
   std::vector<Reply> replies;
   while (Clock::now() < end) {

@@ -445,8 +445,13 @@ void audit_against_alone(const std::string& exe, const std::string& spec, const 
       "protocol {:.0f} cases/s (ratio {:.3f}; {:.3f} to the decoding loop); the whole audit {:.0f} cases/s (ratio "
       "{:.4f}); best of 3 interleaved runs each\n",
       alone, decoding, served, served / alone, served / decoding, audit, audit / alone);
-  out[key] = {{"alone", alone}, {"alone_decoding", decoding}, {"served", served},         {"ratio", served / alone},
-              {"ratio_to_decoding", served / decoding},            {"audit", audit}, {"audit_ratio", audit / alone}};
+  out[key] = {{"alone", alone},
+              {"alone_decoding", decoding},
+              {"served", served},
+              {"ratio", served / alone},
+              {"ratio_to_decoding", served / decoding},
+              {"audit", audit},
+              {"audit_ratio", audit / alone}};
   if (target) out[key].update(goal(what + ": served against alone", served / alone, *target));
 }
 
