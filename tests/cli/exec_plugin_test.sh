@@ -3,7 +3,7 @@
 # handshakes validated against the protocol's schema; real libraries audited
 # through them with their findings asserted (PNPOLY in Python, shapely's
 # predicates on GEOS, npm's point-in-polygon and turf); every command that
-# takes --plugin takes --plugin-exec (eval, minimize, corpus add, replay);
+# takes --plugin takes --plugin-exec (eval, minimize, corpus add, replay, grid);
 # hostile children each get a clear error or a crash or timeout finding,
 # and none hangs the audit or has an answer invented for it.
 # usage: exec_plugin_test.sh POLYAUDIT SOURCE_DIR
@@ -54,6 +54,8 @@ expect "python: eval" 0 'plugin:py-pnpoly' -- "$PA" eval --token g3:1:5:point-in
 expect "python: minimize" 0 'minimized: ' -- "$PA" minimize py.json "${PNPOLY[@]}"
 expect "python: corpus add" 0 'corpus: [1-9][0-9]* added' -- "$PA" corpus add py.json --dir py-corpus "${PNPOLY[@]}"
 expect "python: replay" 0 'replay: [0-9]+ entries, 0 differ' -- "$PA" replay py-corpus "${PNPOLY[@]}"
+expect "python: grid (a danger map)" 0 'plugin:py-pnpoly on point-in-polygon, near an edge: correct=[0-9]+ .*wrong-side=[1-9]' \
+  -- "$PA" grid "${PNPOLY[@]}" --impl plugin:py-pnpoly --near edge --size 32 --svg grid.svg
 
 # 3. shapely (GEOS): exact in the normal band; its failures are range limits only
 describe "$PY" "$SRC/examples/python/shapely_predicates.py"
