@@ -54,7 +54,10 @@ struct alignas(64) Worker {
   Generated generated;                   ///< the case at hand, its storage reused from case to case
   Case rewritten;                        ///< a rewrite of it, likewise
   std::vector<Case> block_cases, asked;  ///< a block's cases for the plugins (reused, elements too)
-  LazyTruth truth;                       ///< its truth, likewise
+  /// The block's generated cases as prefetch_plugins made them, so run_case need not generate them again
+  std::vector<Generated> block_generated;
+  std::uint64_t block_first = ~std::uint64_t(0);  ///< the index of block_generated[0] (none: all ones)
+  LazyTruth truth;                                ///< its truth, likewise
   std::vector<TargetStats> stats;
   std::uint64_t disagreements = 0;
   std::vector<Disagreement> disagreement_cases;  ///< the first kDisagreementsKept
@@ -120,7 +123,7 @@ class Campaign {
 
   bool out_of_budget() const {
     if ((opt_.stop && opt_.stop->load()) || (opt_.abort && opt_.abort->load()) ||
-        (opt_.host_failed && opt_.host_failed->load()))
+        (opt_.host_failed && opt_.host_failed->load()) || (opt_.budget_spent && opt_.budget_spent->load()))
       return true;
     return opt_.cases == 0 && elapsed() >= opt_.seconds;
   }
@@ -194,13 +197,16 @@ class Campaign {
       w.block_cases[n++] = c;
     };
     bool generated = false;
+    w.block_first = ~std::uint64_t(0);
     for (std::size_t t : g.targets) {
       const Impl& impl = *targets_[t].impl;
       if (impl.plugin.empty()) continue;
+      if (!generated) w.block_first = block * kBlockSize, w.block_generated.resize(kBlockSize);
       for (std::uint64_t i = block * kBlockSize; !generated && i < (block + 1) * kBlockSize; ++i) {
         if (opt_.cases != 0 && i >= opt_.cases) break;
-        generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs, opt_.uniform_inputs}, &w.generated);
-        const Case& c = w.generated.value;
+        Generated& kept = w.block_generated[i - block * kBlockSize];
+        generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs, opt_.uniform_inputs}, &kept);
+        const Case& c = kept.value;
         keep(c);
         if (checks_rewrites(i))
           for (Rewrite r : kAllRewrites)
@@ -248,8 +254,10 @@ class Campaign {
   }
 
   void run_case(Worker& w, const Group& g, std::uint64_t i) {
-    Generated& gen = w.generated;
-    generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs, opt_.uniform_inputs}, &gen);
+    // A block prefetched for plugins was generated then: its cases are kept
+    const bool kept = w.block_first != ~std::uint64_t(0) && i - w.block_first < w.block_generated.size();
+    Generated& gen = kept ? w.block_generated[i - w.block_first] : w.generated;
+    if (!kept) generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs, opt_.uniform_inputs}, &gen);
     LazyTruth& truth = w.truth;
     truth.reset(gen.value);
     // The degeneracy table counts a sample of the cases: the lazy truth has no classes
@@ -499,12 +507,13 @@ class Campaign {
     st.witnesses.push_back(f);
   }
 
-  void merge(const Worker& w, CampaignResult& r) {
+  /// Adds a finished worker's counts to r; its buckets are moved (the worker is spent).
+  void merge(Worker& w, CampaignResult& r) {
     r.oracle_disagreements += w.disagreements;
     for (const Disagreement& d : w.disagreement_cases)
       if (r.disagreements.size() < kDisagreementsKept) r.disagreements.push_back(d);
     for (std::size_t t = 0; t < targets_.size(); ++t) {
-      const TargetStats& a = w.stats[t];
+      TargetStats& a = w.stats[t];
       TargetStats& b = r.stats[t];
       b.cases += a.cases, b.mismatches += a.mismatches, b.domain_skipped += a.domain_skipped;
       b.range_filtered += a.range_filtered;
@@ -523,7 +532,13 @@ class Campaign {
           (b.first_mismatch_seconds < 0 || a.first_mismatch_seconds < b.first_mismatch_seconds))
         b.first_mismatch_seconds = a.first_mismatch_seconds;
       for (const Finding& f : a.witnesses) keep_witness(b, f);
-      for (const auto& [id, bucket] : a.buckets) merge_bucket(b.buckets[id], bucket);
+      for (auto& [id, bucket] : a.buckets) {
+        Bucket& into = b.buckets[id];
+        if (into.count == 0)
+          into = std::move(bucket);  // merge_bucket's copy, without copying the findings
+        else
+          merge_bucket(into, bucket);
+      }
       b.cells_checked += a.cells_checked, b.cells_unanswered += a.cells_unanswered, b.refusals += a.refusals;
       b.transformed_corners += a.transformed_corners, b.transformed_leaks += a.transformed_leaks;
       for (std::size_t k = 0; k < kFamilySlots; ++k) {

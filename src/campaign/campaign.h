@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -170,6 +171,8 @@ struct CampaignOptions {
   CompareOptions compare;
   const std::atomic<bool>* stop = nullptr;   ///< set by Ctrl-C
   const std::atomic<bool>* abort = nullptr;  ///< set on a failed write: stop at once
+  /// set when the rest of a timed run's budget is needed to write its outputs: stop as at the deadline
+  const std::atomic<bool>* budget_spent = nullptr;
   /// set when polyaudit itself could not run a plugin call (descriptors, processes): stop at once
   const std::atomic<bool>* host_failed = nullptr;
 };
@@ -214,8 +217,24 @@ struct CampaignResult {
   std::uint64_t oracle_disagreements = 0;
   std::vector<Disagreement> disagreements;  ///< the first kDisagreementsKept, in case order per worker
   std::uint64_t blocks_done = 0;            ///< per group, for --resume
-  double seconds = 0;
+  double seconds = 0;                       ///< the campaign's
   bool interrupted = false;
+  /// The whole command's time and its parts, filled in by the pipeline (pipeline/run.h) as it goes.
+  struct Timing {
+    double start_up = 0;  ///< before the campaign: reading the request, loading and probing plugins
+    double campaign = 0;  ///< the campaign's wall time, its workers' merge included (seconds: without it)
+    double minimize = 0;
+    double log = 0;                  ///< the log's and checkpoint's last records
+    double outputs = 0;              ///< the outputs written so far
+    double budget = 0;               ///< --seconds of a timed run (0: a run to a case count)
+    std::size_t maps_not_drawn = 0;  ///< implementations whose HTML danger maps the budget left out
+    std::chrono::steady_clock::time_point command_start = std::chrono::steady_clock::now();
+    /// Where a timed run's danger maps stop: --seconds, less the time the JSON report will take
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+    double elapsed() const {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - command_start).count();
+    }
+  } timing;
 };
 
 /// The targets of every available registered implementation (built-in or

@@ -163,8 +163,15 @@ void print_summary(const CampaignFlags& f, const RunOutcome& out) {
   for (const TargetStats& s : r.stats) total += s.mismatches, cases += s.cases;
   std::size_t buckets = 0;
   for (const TargetStats& s : r.stats) buckets += s.buckets.size();
-  fmt::print("polyaudit: {} cases, {} mismatches in {} distinct buckets, {} targets, {:.1f} s{}\n", cases, total,
-             buckets, targets.size(), r.seconds, r.interrupted ? " (interrupted: partial report)" : "");
+  const CampaignResult::Timing& tm = r.timing;
+  fmt::print(
+      "polyaudit: {} cases, {} mismatches in {} distinct buckets, {} targets, {:.1f} s (start-up {:.1f}, campaign "
+      "{:.1f}, minimizer {:.1f}, log {:.1f}, outputs {:.1f}){}\n",
+      cases, total, buckets, targets.size(), tm.elapsed(), tm.start_up, tm.campaign, tm.minimize, tm.log, tm.outputs,
+      r.interrupted ? " (interrupted: partial report)" : "");
+  if (tm.maps_not_drawn)
+    fmt::print("polyaudit: the HTML report leaves out the danger maps of {} implementations: --seconds had run out\n",
+               tm.maps_not_drawn);
   for (const auto& [what, m] : {std::pair{"witnesses", &r.minimized}, std::pair{"bug witnesses", &r.minimized_bugs},
                                 std::pair{"bucket witnesses", &r.minimized_buckets}}) {
     if (!m->enabled || !m->witnesses) continue;
@@ -196,8 +203,9 @@ void add_campaign_options(CLI::App* sub, CampaignFlags& f) {
   f.seed_option = sub->add_option("--seed", f.seed, "campaign seed (with --baseline: the baseline's)");
   f.seconds_option =
       sub->add_option("--seconds", f.seconds,
-                      "time budget of the campaign and the minimizer (the campaign stops at 90% of it); start-up, "
-                      "plugin probes and writing the outputs come on top")
+                      "time budget of the whole command: start-up and plugin probes, the campaign, the minimizer (the "
+                      "last 10%) and the outputs (10% more when any is written; the HTML's danger maps stop at the "
+                      "budget)")
           ->check(CLI::Range(0.0, 1e7));
   sub->add_option("--cases", f.cases, "cases per kind (overrides --seconds; deterministic)")
       ->check(CLI::Range(std::uint64_t(0), std::uint64_t(1) << 48));

@@ -127,7 +127,7 @@ void Recorder::on_finding(const Finding& f, const Target& t, const RunEvents& ev
   std::lock_guard<std::mutex> lock(mu_);
   if (failed_) return;  // stopping: nothing after the failure is recorded
   Logged& b = buckets_[f.bucket];
-  ++b.seen;
+  if (b.seen++ == 0) bucket_count_ = buckets_.size();
   if (b.header.is_null()) b.header = header_of(f, t);
   pending_[local_block(f)].push_back(f.bucket);
   if (ev.on_finding) ev.on_finding(f, t);

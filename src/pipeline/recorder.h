@@ -44,6 +44,9 @@ class Recorder {
   /// and a record per kept oracle disagreement (with both truths).
   void finish(std::uint64_t blocks_done, const std::vector<Disagreement>& disagreements);
 
+  /// The distinct buckets found so far (read from any thread).
+  std::size_t bucket_count() const { return bucket_count_; }
+
   /// Set at the first failed write: the campaign stops at once.
   const std::atomic<bool>& failed() const { return failed_; }
   /// Empty, or what failed, what is safe, and how to go on.
@@ -75,6 +78,7 @@ class Recorder {
   double checkpointed_at_ = 0;
   std::uint64_t resumed_records_ = 0;
   std::atomic<bool> failed_{false};
+  std::atomic<std::size_t> bucket_count_{0};
   std::string error_;
   int log_lock_ = -1, checkpoint_lock_ = -1;  ///< one run per log and per checkpoint
 };

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <mutex>
 #include <set>
 
@@ -18,6 +20,26 @@ namespace polyaudit {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+Clock::duration as_duration(double seconds) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+bool has_outputs(const OutputPaths& o) {
+  return !o.report.empty() || !o.markdown.empty() || !o.sarif.empty() || !o.junit.empty() || !o.html.empty();
+}
+
+/// About how long the outputs take to write for this many buckets: per
+/// bucket, as measured on 2 cores (make bench's budget_wall checks it); the
+/// HTML's danger maps are not counted, they stop at the deadline themselves.
+double output_estimate(const OutputPaths& o, std::size_t buckets) {
+  double per_bucket = 0;
+  if (!o.report.empty()) per_bucket += 2.5e-4;
+  if (!o.html.empty()) per_bucket += 1.2e-4;
+  for (const std::string* other : {&o.markdown, &o.sarif, &o.junit})
+    if (!other->empty()) per_bucket += 2e-5;
+  return per_bucket * double(buckets);
+}
 
 RunOutcome fail(RunStatus status, std::string error) {
   RunOutcome out;
@@ -125,24 +147,48 @@ RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
   opt.abort = &recorder.failed();
   opt.host_failed = &plugin_host_failed();
 
-  // The campaign leaves the minimizer its share of a timed budget
-  if (rq.minimize && opt.cases == 0) opt.seconds = rq.campaign.seconds * (1 - kMinimizeShare);
+  // --seconds bounds the whole command: start-up so far, the campaign, the minimizer's share, and the
+  // outputs' share when there are outputs to write
+  const double budget = rq.campaign.seconds, start_up = seconds_since(start);
+  const double output_share = has_outputs(rq.outputs) ? kOutputShare : 0;
+  const double minimize_share = rq.minimize ? kMinimizeShare : 0;
+  if (opt.cases == 0) opt.seconds = std::max(kLeastCampaign, budget * (1 - minimize_share - output_share) - start_up);
+  // Many buckets make long outputs: the campaign stops early when writing them needs the rest of the budget
+  std::atomic<bool> budget_spent{false};
+  opt.budget_spent = &budget_spent;
+  const auto outputs_need_the_rest = [&] {
+    return opt.cases == 0 &&
+           seconds_since(start) + output_estimate(rq.outputs, recorder.bucket_count()) >= budget * (1 - minimize_share);
+  };
   out.result = run_campaign(
       out.targets, opt, [&](const Finding& f, const Target& t) { recorder.on_finding(f, t, ev); },
       [&](const Progress& p) {
         recorder.on_progress(p);
+        if (outputs_need_the_rest()) budget_spent = true;
         if (ev.on_progress) ev.on_progress(p);
       });
+  CampaignResult::Timing& timing = out.result.timing;
+  timing.command_start = start, timing.start_up = start_up;
+  timing.campaign = seconds_since(start) - start_up;  // its workers' merge included
+  // The HTML's danger maps stop early enough for the JSON report, written after it, to end within the budget
+  OutputPaths report_alone;
+  report_alone.report = rq.outputs.report;
+  if (opt.cases == 0)
+    timing.budget = budget,
+    timing.deadline = start + as_duration(budget - output_estimate(report_alone, recorder.bucket_count()));
   if (rq.minimize && !recorder.failed() && !plugin_host_failed()) {
+    const Clock::time_point minimize_start = Clock::now();
     MinimizeOptions mo;
     mo.seconds = rq.minimize_seconds;
     mo.compare = opt.compare;
-    if (opt.cases == 0)
-      mo.deadline =
-          start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(rq.campaign.seconds));
+    const double output_reserve = std::max(budget * output_share, output_estimate(rq.outputs, recorder.bucket_count()));
+    if (opt.cases == 0) mo.deadline = start + as_duration(budget - output_reserve);
     minimize_witnesses(out.targets, out.result, mo, opt.jobs);
+    timing.minimize = seconds_since(minimize_start);
   }
+  const Clock::time_point log_start = Clock::now();
   recorder.finish(out.result.blocks_done, out.result.disagreements);
+  timing.log = seconds_since(log_start);
   const Baseline* baseline = out.baseline ? &*out.baseline : nullptr;
   if (!recorder.error().empty())
     out.status = RunStatus::output_error, out.error = recorder.error();

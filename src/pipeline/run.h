@@ -22,8 +22,9 @@ struct RunRequest {
   std::vector<std::string> impl_globs;
   std::optional<Kind> kind;  ///< none: every kind
   PluginRequest plugins;
-  /// seconds bounds the whole run: the campaign stops early enough for the
-  /// minimizer to finish by then (unless cases > 0, which runs to the count).
+  /// seconds bounds the whole command: start-up, the campaign, the minimizer
+  /// (kMinimizeShare) and the outputs (kOutputShare), unless cases > 0, which
+  /// runs to the count.
   CampaignOptions campaign;
   bool minimize = true;
   double minimize_seconds = 2;  ///< bound per witness, within the run's budget
@@ -67,6 +68,10 @@ struct RunOutcome {
 
 /// The fraction of a timed run's budget kept for the minimizer.
 inline constexpr double kMinimizeShare = 0.1;
+/// The fraction kept for writing the outputs (report, HTML, ...), when any is asked for.
+inline constexpr double kOutputShare = 0.1;
+/// The shortest campaign of a timed run, however much of the budget start-up took.
+inline constexpr double kLeastCampaign = 0.1;
 
 /// Runs the whole pipeline for `request`.
 RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev);

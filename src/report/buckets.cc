@@ -160,17 +160,18 @@ json bucket_json(const Target& t, const Bucket& b, std::string_view state) {
   witness["bits"] = bits;
   json examples = json::array();
   for (const Finding& f : b.examples) examples.push_back(finding_record(f, t));
-  return {{"id", b.id},
-          {"label", b.label()},
-          {"key", bucket_key_json(b.key)},
-          {"always", shared_json(b.always)},
-          {"mostly", shared_json(b.prevalence.at_least(kMostlyShare))},
-          {"count", b.count},
-          {"first_index", b.first_index},
-          {"first_seconds", b.first_seconds},
-          {"witness", witness},
-          {"examples", examples},
-          {"baseline", std::string(state)}};
+  json j{{"id", b.id},
+         {"label", b.label()},
+         {"key", bucket_key_json(b.key)},
+         {"always", shared_json(b.always)},
+         {"mostly", shared_json(b.prevalence.at_least(kMostlyShare))},
+         {"count", b.count},
+         {"first_index", b.first_index},
+         {"first_seconds", b.first_seconds},
+         {"baseline", std::string(state)}};
+  j["witness"] = std::move(witness);  // moved, not copied (an initializer list copies)
+  j["examples"] = std::move(examples);
+  return j;
 }
 
 json buckets_json(const Target& t, const TargetStats& s, const Baseline* baseline) {

@@ -2,6 +2,7 @@
 
 #include <png.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -56,8 +57,7 @@ Case base_case(Kind kind, bool near_vertex) {
   return c;
 }
 
-std::pair<Side, Side> sides(const Impl& impl, const Case& c, Scratch& s) {
-  const Truth t = cgal_truth(c);
+std::pair<Side, Side> sides(const Impl& impl, const Case& c, const Truth& t, Scratch& s) {
   const ImplAnswer a = run_impl(impl, c, s);
   const KindModule& m = kind_module(c.kind);
   return {m.truth_side(t, impl.fill_rule, impl.t_range), m.answer_side(a)};
@@ -135,24 +135,37 @@ Kind triangle_kind(const Impl& impl) {
 
 }  // namespace
 
-DangerMap implementation_map(const Impl& impl, bool near_vertex, int size) {
+const std::vector<Truth>& MapTruths::of(const std::vector<Case>& cases, bool near_vertex, bool float_steps) {
+  std::vector<Truth>& t = truths_[{cases.front().kind, near_vertex, float_steps, cases.size()}];
+  if (t.empty())
+    for (const Case& c : cases) t.push_back(cgal_truth(c));
+  return t;
+}
+
+DangerMap implementation_map(const Impl& impl, bool near_vertex, int size, MapTruths* truths) {
   const Kind kind = triangle_kind(impl);
   const Case base = base_case(kind, near_vertex);
   DangerMap m;
   m.size = size;
   m.title = fmt::format("{} on {}, near {}", impl.name, name(kind), near_vertex ? "a vertex" : "an edge");
   Scratch s;
+  std::vector<Case> cases;
   for (int j = 0; j < size; ++j)
-    for (int i = 0; i < size; ++i) {
-      // the float lane steps in float ulps, so its inputs lose nothing on entry
-      const Case c = kind_module(base.kind).map_step(base, i - size / 2, j - size / 2, impl.lane == Lane::float32);
-      const auto [exact, got] = sides(impl, c, s);
-      Cell cell = classify_sign(sign_of(exact), sign_of(got));
-      // a boundary point answered as the policy allows is correct
-      if (exact == Side::boundary && got != Side::boundary && boundary_answer_allowed(impl.policy, got))
-        cell = Cell::correct_zero;
-      m.cells.push_back(cell);
-    }
+    for (int i = 0; i < size; ++i)  // the float lane steps in float ulps, so its inputs lose nothing on entry
+      cases.push_back(kind_module(base.kind).map_step(base, i - size / 2, j - size / 2, impl.lane == Lane::float32));
+  // A plugin is asked the whole map in batches, not a round trip per point
+  if (s.external && !impl.plugin.empty())
+    s.external->prefetch(impl, cases, std::chrono::steady_clock::time_point::max());
+  MapTruths own;
+  const std::vector<Truth>& exact_truths = (truths ? *truths : own).of(cases, near_vertex, impl.lane == Lane::float32);
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const auto [exact, got] = sides(impl, cases[k], exact_truths[k], s);
+    Cell cell = classify_sign(sign_of(exact), sign_of(got));
+    // a boundary point answered as the policy allows is correct
+    if (exact == Side::boundary && got != Side::boundary && boundary_answer_allowed(impl.policy, got))
+      cell = Cell::correct_zero;
+    m.cells.push_back(cell);
+  }
   count(m);
   return m;
 }

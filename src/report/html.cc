@@ -1,6 +1,8 @@
 #include "report/html.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <set>
 
@@ -12,6 +14,7 @@
 #include "polyaudit/build_info.h"
 #include "report/buckets.h"
 #include "report/bugs.h"
+#include "report/each_target.h"
 #include "report/formats.h"
 #include "report/grid.h"
 #include "report/report.h"
@@ -179,10 +182,11 @@ std::string findings_plot(const TargetStats& s) {
   return svg + "</svg>\n";
 }
 
-std::string danger_maps(const Impl& impl) {
+std::string danger_maps(const Impl& impl, MapTruths& truths) {
   std::string out = R"(<div class="maps">)";
   for (bool near_vertex : {false, true})
-    out += "<figure class=\"map\">" + map_svg(implementation_map(impl, near_vertex, kHtmlMapSize)) + "</figure>";
+    out +=
+        "<figure class=\"map\">" + map_svg(implementation_map(impl, near_vertex, kHtmlMapSize, &truths)) + "</figure>";
   return out + "</div>\n";
 }
 
@@ -214,9 +218,10 @@ std::string overview(const std::vector<Target>& targets, const CampaignResult& r
   return out + "</tbody></table></section>\n";
 }
 
-/// A target's section: its figures, plot, bugs and buckets, and its implementation's danger maps when with_maps.
+/// A target's section: its figures, plot, bugs and buckets, and its implementation's danger maps when
+/// `maps` is given (their exact truths kept there for the next implementation's).
 std::string target_section(const Target& tg, std::size_t t, const TargetStats& s, const std::vector<Bug>& bugs_of,
-                           const Baseline* baseline, bool every_picture, bool with_maps) {
+                           const Baseline* baseline, bool every_picture, MapTruths* maps) {
   std::string out;
   const BucketDiff d = diff_buckets(tg, s, baseline);
   const BugDiff bd = diff_bugs(tg, s, bugs_of, baseline);
@@ -249,13 +254,14 @@ std::string target_section(const Target& tg, std::size_t t, const TargetStats& s
         "\n",
         escape(gone["id"].get<std::string>()), escape(gone.value("label", "")));
   out += "</tbody></table></details>\n";
-  if (with_maps) out += danger_maps(*tg.impl);
+  if (maps) out += danger_maps(*tg.impl, *maps);
   return out + "</section>\n";
 }
 
 }  // namespace
 
-std::string report_html(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline) {
+std::string report_html(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline,
+                        std::size_t* maps_not_drawn) {
   std::size_t buckets = 0, bug_total = 0, mismatches = 0, cases = 0;
   std::set<std::string> impls, classes;
   std::vector<std::vector<Bug>> bugs(targets.size());
@@ -297,9 +303,26 @@ std::string report_html(const std::vector<Target>& targets, const CampaignResult
       options(impls, "all"), options(classes, "all"));
   // One pair of danger maps per implementation, under its first target
   std::set<std::string> mapped;
-  for (std::size_t t = 0; t < targets.size(); ++t)
-    body += target_section(targets[t], t, r.stats[t], bugs[t], baseline, every_picture,
-                           mapped.insert(targets[t].impl->name).second);
+  std::vector<bool> with_maps(targets.size());
+  for (std::size_t t = 0; t < targets.size(); ++t) with_maps[t] = mapped.insert(targets[t].impl->name).second;
+  // The sections on every core, each worker with its own kept map truths; joined in target order
+  std::vector<std::string> sections(targets.size());
+  std::atomic<std::size_t> left_out{0};
+  for_each_target<MapTruths>(targets.size(), [&](MapTruths& truths, std::size_t t) {
+    const bool in_time = std::chrono::steady_clock::now() < r.timing.deadline;
+    sections[t] = target_section(targets[t], t, r.stats[t], bugs[t], baseline, every_picture,
+                                 with_maps[t] && in_time ? &truths : nullptr);
+    if (with_maps[t] && !in_time) {
+      ++left_out;
+      sections[t].insert(sections[t].size() - std::string_view("</section>\n").size(),
+                         fmt::format("<p class=\"maps-left-out\">Danger maps left out: the --seconds budget had run "
+                                     "out (<code>polyaudit grid --impl {} --near edge --svg map.svg</code> draws "
+                                     "one).</p>\n",
+                                     escape(targets[t].impl->name)));
+    }
+  });
+  if (maps_not_drawn) *maps_not_drawn = left_out;
+  for (const std::string& section : sections) body += section;
   if (!affine.empty())
     body += "<section id=\"affine\"><h2>Affine pipelines</h2><pre>" + escape(affine) + "</pre></section>\n";
   return fmt::format(

@@ -24,6 +24,10 @@ inline constexpr std::size_t kHtmlPicturesPerTarget = 3;
 /// The danger maps' doubles per side (drawn 4 px each: 200 px).
 inline constexpr int kHtmlMapSize = 50;
 
-std::string report_html(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline);
+/// The page. Danger maps are drawn only until r.timing.deadline (--seconds):
+/// past it an implementation's section says its maps were left out, and
+/// *maps_not_drawn (if given) counts those implementations.
+std::string report_html(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline,
+                        std::size_t* maps_not_drawn = nullptr);
 
 }  // namespace polyaudit

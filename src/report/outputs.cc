@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -72,17 +73,22 @@ bool check_one_role_per_file(const std::vector<std::pair<std::string, std::strin
   return true;
 }
 
-bool write_outputs(const OutputPaths& paths, const std::vector<Target>& targets, const CampaignResult& r,
+bool write_outputs(const OutputPaths& paths, const std::vector<Target>& targets, CampaignResult& r,
                    const CampaignOptions& opt, const Baseline* baseline, std::string* err) {
+  // The JSON report last: its timing then covers every other output
   const std::pair<const std::string*, std::function<std::string()>> outputs[] = {
-      {&paths.report, [&] { return report_json(targets, r, opt, baseline).dump(1) + "\n"; }},
       {&paths.markdown, [&] { return report_markdown(targets, r, baseline); }},
       {&paths.sarif, [&] { return report_sarif(targets, r, baseline).dump(1) + "\n"; }},
       {&paths.junit, [&] { return report_junit(targets, r, baseline); }},
-      {&paths.html, [&] { return report_html(targets, r, baseline); }},
+      {&paths.html, [&] { return report_html(targets, r, baseline, &r.timing.maps_not_drawn); }},
+      {&paths.report, [&] { return report_json_text(targets, r, opt, baseline); }},
   };
-  for (const auto& [path, text] : outputs)
+  const auto start = std::chrono::steady_clock::now();
+  for (const auto& [path, text] : outputs) {
+    r.timing.outputs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!path->empty() && !write_file_atomically(*path, text(), err)) return false;
+  }
+  r.timing.outputs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;
 }
 

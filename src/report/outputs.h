@@ -28,11 +28,13 @@ bool check_output_paths(const std::vector<std::pair<std::string, std::string>>& 
 /// canonical path. False and *err ("--log and --report name one file: x").
 bool check_one_role_per_file(const std::vector<std::pair<std::string, std::string>>& flag_and_path, std::string* err);
 
-/// Writes every requested output of a finished campaign. False and *err
-/// (naming the file) at the first that cannot be written; those before it
-/// are complete.
+/// Writes every requested output of a finished campaign, the JSON report
+/// last, and keeps r.timing.outputs up to date as it goes (so the report
+/// says what the others took). The HTML draws danger maps only until
+/// r.timing.deadline. False and *err (naming the file) at the first that
+/// cannot be written; those before it are complete.
 struct Baseline;
-bool write_outputs(const OutputPaths& paths, const std::vector<Target>& targets, const CampaignResult& r,
+bool write_outputs(const OutputPaths& paths, const std::vector<Target>& targets, CampaignResult& r,
                    const CampaignOptions& opt, const Baseline* baseline, std::string* err);
 
 }  // namespace polyaudit

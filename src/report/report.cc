@@ -18,6 +18,7 @@
 #include "polyaudit/build_info.h"
 #include "report/buckets.h"
 #include "report/bugs.h"
+#include "report/each_target.h"
 #include "report/kind_reports.h"
 
 namespace polyaudit {
@@ -137,10 +138,17 @@ json expected_to_json(const Impl& impl, const Truth& t) {
   return j;
 }
 
-std::string finding_signature(const Finding& f, const Target& target) {
+namespace {
+/// The signature of a finding whose case is `case_json` (case_to_json of f.value).
+std::string signature_of(const Finding& f, const Target& target, const json& case_json) {
   const std::string key = fmt::format("{}|{}|{}|{}|{}", target.impl->name, name(target.kind), f.classes,
-                                      f.truth.degeneracy, case_to_json(f.value).dump());
+                                      f.truth.degeneracy, case_json.dump());
   return content_hash(key);
+}
+}  // namespace
+
+std::string finding_signature(const Finding& f, const Target& target) {
+  return signature_of(f, target, case_to_json(f.value));
 }
 
 std::string replay_token(const Finding& f, const Target& target) {
@@ -175,8 +183,9 @@ json finding_record(const Finding& f, const Target& target) {
   json j;
   j["seed"] = f.seed;
   j["index"] = f.index;
+  json case_json = case_to_json(f.value);
   j["token"] = replay_token(f, target);
-  j["signature"] = finding_signature(f, target);
+  j["signature"] = signature_of(f, target, case_json);
   j["implementation"] = impl.name;
   j["lane"] = std::string(name(impl.lane));
   j["kind"] = std::string(name(target.kind));
@@ -192,7 +201,7 @@ json finding_record(const Finding& f, const Target& target) {
   j["traits"] = trait_names(f.traits);
   if (f.flip_cause) j["flip_cause"] = std::string(name(*f.flip_cause));
   if (f.claims >= 0) j["cells"] = cells_json(impl, target.kind, f);
-  j["case"] = case_to_json(f.value);
+  j["case"] = std::move(case_json);
   j["expected"] = expected_to_json(impl, f.truth);
   j["got"] = answer_to_json(target.kind, f.got);
   // An inconsistency is two answers to two cases: the generated one and its rewrite
@@ -216,23 +225,27 @@ json first_detection_json(const TargetStats& s) {
 
 json witnesses_json(const Target& target, const TargetStats& s) {
   json w = json::array();
-  for (const Finding& f : s.witnesses)
-    w.push_back({{"class", mismatch_names(f.classes)},
-                 {"degeneracy", degeneracy_names(f.truth.degeneracy)},
-                 {"token", replay_token(f, target)},
-                 {"source", std::string(name(f.source))},
-                 {"minimized", f.minimized},
-                 {"signature", finding_signature(f, target)},
-                 {"case", case_to_json(f.value)},
-                 {"expected", expected_to_json(*target.impl, f.truth)},
-                 {"got", answer_to_json(target.kind, f.got)}});
+  for (const Finding& f : s.witnesses) {
+    json case_json = case_to_json(f.value);
+    json one{{"class", mismatch_names(f.classes)},
+             {"degeneracy", degeneracy_names(f.truth.degeneracy)},
+             {"token", replay_token(f, target)},
+             {"source", std::string(name(f.source))},
+             {"minimized", f.minimized},
+             {"signature", signature_of(f, target, case_json)},
+             {"expected", expected_to_json(*target.impl, f.truth)},
+             {"got", answer_to_json(target.kind, f.got)}};
+    one["case"] = std::move(case_json);
+    w.push_back(std::move(one));
+  }
   for (std::size_t k = 0; k < s.witnesses.size(); ++k)
     if (s.witnesses[k].claims >= 0) w[k]["cells"] = cells_json(*target.impl, target.kind, s.witnesses[k]);
   return w;
 }
 
 /// One entry of the report's "results": a target's counts, first detections and witnesses.
-json result_json(const Target& target, const TargetStats& s, double seconds, const Baseline* baseline) {
+json result_json(const Target& target, const TargetStats& s, const std::vector<Bug>& bugs, double seconds,
+                 const Baseline* baseline) {
   const Impl& impl = *target.impl;
   json e;
   e["impl"] = impl.name;
@@ -252,7 +265,6 @@ json result_json(const Target& target, const TargetStats& s, double seconds, con
   e["mismatches"] = s.mismatches;
   e["bucket_count"] = s.buckets.size();
   e["buckets"] = buckets_json(target, s, baseline);
-  const std::vector<Bug> bugs = target_bugs(target, s);
   const BugDiff d = diff_bugs(target, s, bugs, baseline);
   e["bugs"] = bugs_json(target, bugs, d);
   if (baseline) e["bugs_absent"] = d.absent;
@@ -298,8 +310,28 @@ json contract_json(const Impl& impl) {
   return j;
 }
 
-json report_json(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt,
-                 const Baseline* baseline) {
+namespace {
+
+/// Each target's entry of "results", built on every core (the bulk of a large report), in target order;
+/// *bug_count and *limits count their bugs and range limits.
+std::vector<json> result_entries(const std::vector<Target>& targets, const CampaignResult& r, const Baseline* baseline,
+                                 std::size_t* bug_count, std::size_t* limits) {
+  std::vector<json> entries(targets.size());
+  std::vector<std::vector<Bug>> bugs(targets.size());
+  struct None {};
+  for_each_target<None>(targets.size(), [&](None&, std::size_t t) {
+    bugs[t] = target_bugs(targets[t], r.stats[t]);
+    entries[t] = result_json(targets[t], r.stats[t], bugs[t], r.seconds, baseline);
+  });
+  *bug_count = *limits = 0;
+  for (const std::vector<Bug>& of_target : bugs)
+    for (const Bug& b : of_target) ++*bug_count, *limits += b.range_limit;
+  return entries;
+}
+
+/// The report but its "results" (an empty array), given the bugs' counts.
+json report_head(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt,
+                 const Baseline* baseline, std::size_t bug_count, std::size_t limits) {
   json j;
   j["tool"] = "polyaudit";
   j["version"] = build::version;
@@ -312,7 +344,14 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
   j["seed"] = opt.seed;
   j["cases_per_kind"] = opt.cases;  // 0: a timed run
   j["shard"] = fmt::format("{}/{}", opt.shard, opt.shards);
-  j["seconds"] = r.seconds;
+  j["seconds"] = r.timing.elapsed();
+  j["timing"] = {{"start_up", r.timing.start_up},
+                 {"campaign", r.timing.campaign},
+                 {"minimize", r.timing.minimize},
+                 {"log", r.timing.log},
+                 {"outputs", r.timing.outputs}};
+  if (r.timing.budget > 0) j["timing"]["budget"] = r.timing.budget;
+  if (r.timing.maps_not_drawn) j["timing"]["maps_not_drawn"] = r.timing.maps_not_drawn;
   j["interrupted"] = r.interrupted;
   j["oracle_disagreements"] = r.oracle_disagreements;
   if (!r.disagreements.empty()) {
@@ -327,15 +366,9 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
   for (const TargetStats& s : r.stats) buckets += s.buckets.size();
   j["buckets"] = {{"distinct", buckets}};
   if (baseline) j["buckets"].update({{"baseline", baseline->path}, {"new", new_bucket_count(targets, r, baseline)}});
-  std::size_t bugs = 0, limits = 0;
-  for (std::size_t t = 0; t < targets.size(); ++t)
-    for (const Bug& b : target_bugs(targets[t], r.stats[t])) ++bugs, limits += b.range_limit;
-  j["bugs"] = {{"distinct", bugs}, {"range_limits", limits}};
+  j["bugs"] = {{"distinct", bug_count}, {"range_limits", limits}};
   if (baseline) j["bugs"].update({{"baseline", baseline->path}, {"new", new_bug_count(targets, r, baseline)}});
-  json results = json::array();
-  for (std::size_t t = 0; t < targets.size(); ++t)
-    results.push_back(result_json(targets[t], r.stats[t], r.seconds, baseline));
-  j["results"] = results;
+  j["results"] = json::array();
   const auto summary = [](const WitnessSummary& m) {
     return json{{"enabled", m.enabled},        {"witnesses", m.witnesses},     {"verified", m.verified},
                 {"unverified", m.unverified},  {"not_reached", m.not_reached}, {"median_vertices", m.median_vertices},
@@ -345,6 +378,52 @@ json report_json(const std::vector<Target>& targets, const CampaignResult& r, co
   j["minimize"]["buckets"] = summary(r.minimized_buckets);
   j["minimize"]["bugs"] = summary(r.minimized_bugs);
   return j;
+}
+
+}  // namespace
+
+json report_json(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt,
+                 const Baseline* baseline) {
+  std::size_t bug_count = 0, limits = 0;
+  std::vector<json> entries = result_entries(targets, r, baseline, &bug_count, &limits);
+  json j = report_head(targets, r, opt, baseline, bug_count, limits);
+  for (json& e : entries) j["results"].push_back(std::move(e));
+  return j;
+}
+
+std::string report_json_text(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt,
+                             const Baseline* baseline) {
+  // Each entry built, written and freed on every core (its DOM never held with the others'), indented as
+  // report_json(...).dump(1) indents it, two levels deep
+  std::vector<std::string> texts(targets.size());
+  std::vector<std::size_t> bugs(targets.size()), limits(targets.size());
+  struct None {};
+  for_each_target<None>(targets.size(), [&](None&, std::size_t t) {
+    const std::vector<Bug> of_target = target_bugs(targets[t], r.stats[t]);
+    bugs[t] = of_target.size();
+    limits[t] =
+        std::size_t(std::count_if(of_target.begin(), of_target.end(), [](const Bug& b) { return b.range_limit; }));
+    const std::string one = result_json(targets[t], r.stats[t], of_target, r.seconds, baseline).dump(1);
+    std::string& out = texts[t];
+    out.reserve(one.size() + one.size() / 8);
+    out += "  ";
+    for (char c : one) {
+      out += c;
+      if (c == '\n') out += "  ";  // a JSON string holds no raw newline: every one is the layout's
+    }
+  });
+  std::size_t bug_count = 0, limit_count = 0, size = 0;
+  for (std::size_t t = 0; t < targets.size(); ++t)
+    bug_count += bugs[t], limit_count += limits[t], size += texts[t].size();
+  const std::string head = report_head(targets, r, opt, baseline, bug_count, limit_count).dump(1);
+  const std::string empty = "\"results\": []";
+  const std::size_t at = head.find(empty);
+  std::string out;
+  out.reserve(head.size() + size + 4 * texts.size() + 16);
+  out.append(head, 0, at).append("\"results\": [");
+  for (std::size_t t = 0; t < texts.size(); ++t) out.append(t ? ",\n" : "\n").append(texts[t]);
+  out.append(texts.empty() ? "]" : "\n ]").append(head, at + empty.size()).append("\n");
+  return out;
 }
 
 std::string report_table(const std::vector<Target>& targets, const CampaignResult& r) {

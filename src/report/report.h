@@ -49,6 +49,9 @@ nlohmann::json disagreement_record(const Disagreement& d);
 struct Baseline;
 nlohmann::json report_json(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt,
                            const Baseline* baseline = nullptr);
+/// report_json(...).dump(1) + "\n", the same text, built and written on every core.
+std::string report_json_text(const std::vector<Target>& targets, const CampaignResult& r, const CampaignOptions& opt,
+                             const Baseline* baseline = nullptr);
 
 /// The robustness table printed by `polyaudit audit`.
 std::string report_table(const std::vector<Target>& targets, const CampaignResult& r);

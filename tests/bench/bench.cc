@@ -15,11 +15,13 @@
 //     every second.
 // At the end, every ratio of issue 16 beside its target, met or missed.
 // Usage: polyaudit_bench [--json FILE] [--polyaudit EXE] [--plugins DIR] [--seconds S] [--rss-seconds S]
-//                        [--only scale|protocol]
+//                        [--only scale|protocol|budget|threads]
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -372,15 +374,29 @@ void predicate_costs(Collector& collector, json& out) {
     }
 }
 
-/// Every built-in on one thread against every core.
+/// Every built-in on one thread against every core: the one- and all-thread
+/// campaigns interleaved, three times each, and the median of the three
+/// ratios (each of a pair run back to back), so one disturbed run cannot
+/// decide it.
 void thread_scaling(const std::vector<Target>& all, int cores, json& out) {
-  fmt::print("\n== threads: every built-in, 1 thread against {} ==\n", cores);
-  const auto [one, many] = best_of_interleaved(all, 1, all, cores, 2.0);
-  const double scaling = one > 0 ? many / one : 0;
-  fmt::print("1 thread {:.0f}/s, {} threads {:.0f}/s (best of 3 interleaved runs each): scaling {:.2f}x\n", one, cores,
-             many, scaling);
-  out["threads"] = {{"one", one}, {"all", many}, {"cores", cores}, {"scaling", scaling}};
-  out["threads"].update(goal(fmt::format("threads, {} against 1", cores), scaling, 1.8));
+  fmt::print("\n== threads: every built-in, 1 thread against {} (3 interleaved pairs, the median ratio) ==\n", cores);
+  std::vector<double> ratios;
+  json pairs = json::array();
+  for (int k = 0; k < 3; ++k) {
+    const double one = time_campaign(all, 0, 1, false, 2.0).target_cases_per_second;
+    const double many = time_campaign(all, 0, cores, false, 2.0).target_cases_per_second;
+    ratios.push_back(one > 0 ? many / one : 0);
+    pairs.push_back({{"one", one}, {"all", many}, {"ratio", ratios.back()}});
+    fmt::print("pair {}: 1 thread {:.0f}/s, {} threads {:.0f}/s: {:.2f}x\n", k + 1, one, cores, many, ratios.back());
+  }
+  std::vector<std::size_t> order{0, 1, 2};
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ratios[a] < ratios[b]; });
+  const json& median = pairs[order[1]];
+  const double scaling = ratios[order[1]];
+  fmt::print("scaling, the median of 3: {:.2f}x\n", scaling);
+  out["threads"] = {{"one", median["one"]}, {"all", median["all"]}, {"cores", cores},
+                    {"scaling", scaling},   {"pairs", pairs},       {"statistic", "median of 3 interleaved pairs"}};
+  out["threads"].update(goal(fmt::format("threads, {} against 1 (median of 3 pairs)", cores), scaling, 1.8));
 }
 
 /// A plugin in its child process against the same test built in.
@@ -492,6 +508,44 @@ void runs_within_budget(int cores, json& out) {
   out["budget"] = budget;
 }
 
+/// The wall time of `polyaudit audit --seconds S` with every output on, for
+/// the built-ins and for a plugin, against S + 0.5 s: the whole command,
+/// start-up, campaign, minimization and outputs (HTML included).
+void budget_wall(const std::string& exe, const std::string& plugins, json& out) {
+  fmt::print("\n== audit --seconds S with every output on, its wall time against S + 0.5 s ==\n");
+  const std::string dir = fmt::format("/tmp/polyaudit-bench-{}", ::getpid());
+  json runs = json::array();
+  for (const bool plugin : {false, true})
+    for (const double seconds : {5.0, 10.0}) {
+      std::vector<std::string> argv{exe, "audit", "--seconds", fmt::format("{}", seconds), "--quiet"};
+      if (plugin)
+        argv.insert(argv.end(), {"--plugin", plugins + "/libexample_point_crossing.so:crossing_test", "--test",
+                                 "point-in-polygon"});
+      const std::vector<std::string> outputs{"report", "html", "markdown", "sarif", "junit", "log"};
+      for (const std::string& o : outputs) argv.insert(argv.end(), {"--" + o, fmt::format("{}/out.{}", dir, o)});
+      ::mkdir(dir.c_str(), 0700);
+      std::string command;
+      for (const std::string& a : argv) command += "'" + a + "' ";
+      const auto start = std::chrono::steady_clock::now();
+      const int rc = std::system((command + "> /dev/null 2>&1").c_str());
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double target = seconds + 0.5;
+      const std::string what = plugin ? "a plugin" : "the built-ins";
+      fmt::print("--seconds {:.0f}, {}: {:.2f} s wall (exit {}), target {:.1f} s\n", seconds, what, wall,
+                 WEXITSTATUS(rc), target);
+      runs.push_back({{"seconds", seconds},
+                      {"wall", wall},
+                      {"outputs", outputs},
+                      {"subject", what},
+                      {"target", target},
+                      {"met", wall <= target}});
+      g_goals.push_back(
+          {fmt::format("--seconds {:.0f}, {}, every output: (S + 0.5) / wall", seconds, what), target / wall, 1});
+      std::system(fmt::format("rm -rf '{}'", dir).c_str());
+    }
+  out["budget_wall"] = runs;
+}
+
 /// Time to first detection: targeted generators against uniform.
 void first_detection(const std::vector<Target>& all, int cores, double detect_seconds, json& out) {
   fmt::print("\n== time to first detection, {} s each, {} threads: targeted generators against uniform ==\n",
@@ -586,8 +640,11 @@ int main(int argc, char** argv) {
     std::ofstream(json_path) << out.dump(1) << "\n";
     return 0;
   }
-  if (arg(argc, argv, "--only", "") == "protocol") {  // the process protocol's figures alone
-    protocol_figures(exe, plugins, out);
+  const std::string only = arg(argc, argv, "--only", "");
+  if (only == "protocol" || only == "budget" || only == "threads") {  // one section alone
+    if (only == "protocol") protocol_figures(exe, plugins, out);
+    if (only == "budget") budget_wall(exe, plugins, out);
+    if (only == "threads") thread_scaling(select_targets({}, {}), cores, out);
     goals_met(out);
     std::ofstream(json_path) << out.dump(1) << "\n";
     return 0;
@@ -613,6 +670,7 @@ int main(int argc, char** argv) {
   plugin_against_builtin(cores, exe, plugins, out);
   protocol_figures(exe, plugins, out);
   runs_within_budget(cores, out);
+  budget_wall(exe, plugins, out);
   first_detection(all, cores, detect_seconds, out);
   allocations(out);
   fuzz_memory(exe, rss_seconds, out);

@@ -101,6 +101,30 @@ BOOST_AUTO_TEST_CASE(log_records_and_report_have_the_fixed_fields) {
   for (const char* field : {"class", "degeneracy", "case", "expected", "got"}) BOOST_TEST(w.contains(field), field);
 }
 
+// The report's text, its entries built and written on every core, is the DOM's dump(1) but for the
+// command's running time
+BOOST_AUTO_TEST_CASE(report_text_written_in_parallel_is_the_dom_s_dump) {
+  const std::vector<Target> targets{{&crossing(), Kind::point_in_polygon},
+                                    {find_impl("woop-watertight/float"), Kind::ray_triangle},
+                                    {find_impl("moller-trumbore/double"), Kind::ray_triangle}};
+  Run r = run(targets, 0, 1, 2);
+  CampaignOptions opt;
+  opt.seed = 11;
+  const auto without_time = [](std::string text) {
+    const std::size_t at = text.find("\n \"seconds\": ");
+    BOOST_TEST_REQUIRE(at != std::string::npos);
+    return text.erase(at, text.find('\n', at + 1) - at);
+  };
+  const std::string text = report_json_text(targets, r.result, opt);
+  const std::string dom = report_json(targets, r.result, opt).dump(1) + "\n";
+  BOOST_TEST(nlohmann::json::parse(text)["results"].size() == 3);
+  BOOST_TEST(without_time(text) == without_time(dom));
+  // No target: an empty array
+  const std::string none = report_json_text({}, CampaignResult{}, opt);
+  BOOST_TEST(nlohmann::json::parse(none)["results"].empty());
+  BOOST_TEST(without_time(none) == without_time(report_json({}, CampaignResult{}, opt).dump(1) + "\n"));
+}
+
 BOOST_AUTO_TEST_CASE(jsonl_log_is_flushed_per_record) {
   const std::string path = "campaign_test_log.jsonl";
   std::string err;
