@@ -41,6 +41,49 @@ double output_estimate(const OutputPaths& o, std::size_t buckets) {
   return per_bucket * double(buckets);
 }
 
+/// --seconds over the whole command (run.h): the campaign's share, and when
+/// the campaign, the minimizer and the danger maps stop. Untimed (a --cases
+/// run): no deadline.
+class Budget {
+ public:
+  Budget(const RunRequest& rq, Clock::time_point start)
+      : rq_(rq),
+        start_(start),
+        timed_(rq.campaign.cases == 0),
+        seconds_(rq.campaign.seconds),
+        output_share_(has_outputs(rq.outputs) ? kOutputShare : 0),
+        minimize_share_(rq.minimize ? kMinimizeShare : 0) {
+    report_alone_.report = rq.outputs.report;
+  }
+  bool timed() const { return timed_; }
+  double seconds() const { return seconds_; }
+  /// The campaign's share, less start-up so far.
+  double campaign_seconds(double start_up) const {
+    return std::max(kLeastCampaign, seconds_ * (1 - minimize_share_ - output_share_) - start_up);
+  }
+  /// Writing the outputs of `buckets` needs the rest: many buckets make long outputs, so the campaign stops.
+  bool outputs_need_the_rest(std::size_t buckets) const {
+    return timed_ && seconds_since(start_) + output_estimate(rq_.outputs, buckets) >= seconds_ * (1 - minimize_share_);
+  }
+  /// The minimizer stops where the outputs' share (or their estimate) begins.
+  Clock::time_point minimize_deadline(std::size_t buckets) const {
+    if (!timed_) return Clock::time_point::max();
+    return start_ + as_duration(seconds_ - std::max(seconds_ * output_share_, output_estimate(rq_.outputs, buckets)));
+  }
+  /// The HTML's danger maps stop early enough for the JSON report, written after it, to end within the budget.
+  Clock::time_point maps_deadline(std::size_t buckets) const {
+    if (!timed_) return Clock::time_point::max();
+    return start_ + as_duration(seconds_ - output_estimate(report_alone_, buckets));
+  }
+
+ private:
+  const RunRequest& rq_;
+  const Clock::time_point start_;
+  const bool timed_;
+  const double seconds_, output_share_, minimize_share_;
+  OutputPaths report_alone_;
+};
+
 RunOutcome fail(RunStatus status, std::string error) {
   RunOutcome out;
   out.status = status;
@@ -147,42 +190,30 @@ RunOutcome run_audit(const RunRequest& rq, const RunEvents& ev) {
   opt.abort = &recorder.failed();
   opt.host_failed = &plugin_host_failed();
 
-  // --seconds bounds the whole command: start-up so far, the campaign, the minimizer's share, and the
-  // outputs' share when there are outputs to write
-  const double budget = rq.campaign.seconds, start_up = seconds_since(start);
-  const double output_share = has_outputs(rq.outputs) ? kOutputShare : 0;
-  const double minimize_share = rq.minimize ? kMinimizeShare : 0;
-  if (opt.cases == 0) opt.seconds = std::max(kLeastCampaign, budget * (1 - minimize_share - output_share) - start_up);
-  // Many buckets make long outputs: the campaign stops early when writing them needs the rest of the budget
+  // --seconds bounds the whole command: start-up so far, the campaign, the minimizer and the outputs
+  const Budget budget(rq, start);
+  const double start_up = seconds_since(start);
+  if (budget.timed()) opt.seconds = budget.campaign_seconds(start_up);
   std::atomic<bool> budget_spent{false};
   opt.budget_spent = &budget_spent;
-  const auto outputs_need_the_rest = [&] {
-    return opt.cases == 0 &&
-           seconds_since(start) + output_estimate(rq.outputs, recorder.bucket_count()) >= budget * (1 - minimize_share);
-  };
   out.result = run_campaign(
       out.targets, opt, [&](const Finding& f, const Target& t) { recorder.on_finding(f, t, ev); },
       [&](const Progress& p) {
         recorder.on_progress(p);
-        if (outputs_need_the_rest()) budget_spent = true;
+        if (budget.outputs_need_the_rest(recorder.bucket_count())) budget_spent = true;
         if (ev.on_progress) ev.on_progress(p);
       });
   CampaignResult::Timing& timing = out.result.timing;
   timing.command_start = start, timing.start_up = start_up;
   timing.campaign = seconds_since(start) - start_up;  // its workers' merge included
-  // The HTML's danger maps stop early enough for the JSON report, written after it, to end within the budget
-  OutputPaths report_alone;
-  report_alone.report = rq.outputs.report;
-  if (opt.cases == 0)
-    timing.budget = budget,
-    timing.deadline = start + as_duration(budget - output_estimate(report_alone, recorder.bucket_count()));
+  timing.budget = budget.timed() ? budget.seconds() : 0;
+  timing.deadline = budget.maps_deadline(recorder.bucket_count());
   if (rq.minimize && !recorder.failed() && !plugin_host_failed()) {
     const Clock::time_point minimize_start = Clock::now();
     MinimizeOptions mo;
     mo.seconds = rq.minimize_seconds;
     mo.compare = opt.compare;
-    const double output_reserve = std::max(budget * output_share, output_estimate(rq.outputs, recorder.bucket_count()));
-    if (opt.cases == 0) mo.deadline = start + as_duration(budget - output_reserve);
+    mo.deadline = budget.minimize_deadline(recorder.bucket_count());
     minimize_witnesses(out.targets, out.result, mo, opt.jobs);
     timing.minimize = seconds_since(minimize_start);
   }

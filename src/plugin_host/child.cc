@@ -113,7 +113,11 @@ bool Child::start(const std::string& server, const std::vector<std::string>& arg
     ::close(in_);
     in_ = -1;
   }
-  // Handshake: status, then a message, within the timeout of a call (a library constructor may hang)
+  return read_handshake(timeout_ms, message, err);
+}
+
+/// The handshake: status, then a message, within the timeout of a call (a library constructor may hang).
+bool Child::read_handshake(int timeout_ms, std::string* message, std::string* err) {
   std::int32_t status = -1, len = 0;
   std::string msg;
   int got = read_within(out_, &status, sizeof status, timeout_ms);

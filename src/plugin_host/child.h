@@ -50,6 +50,7 @@ class Child {
  private:
   static constexpr std::size_t kBatchBytes = 32 * 1024;
   Outcome receive(Reply* reply, int timeout_ms, std::size_t expected = 0);
+  bool read_handshake(int timeout_ms, std::string* message, std::string* err);
   Outcome died();
 
   std::uint32_t sent_ = 0, answered_ = 0;  ///< requests sent and replies taken since start(): the next seq
