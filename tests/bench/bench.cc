@@ -15,7 +15,7 @@
 //     every second.
 // At the end, every ratio of issue 16 beside its target, met or missed.
 // Usage: polyaudit_bench [--json FILE] [--polyaudit EXE] [--plugins DIR] [--seconds S] [--rss-seconds S]
-//                        [--only scale|protocol|budget|threads]
+//                        [--only scale|protocol|budget|threads|plugin]
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -641,8 +641,9 @@ int main(int argc, char** argv) {
     return 0;
   }
   const std::string only = arg(argc, argv, "--only", "");
-  if (only == "protocol" || only == "budget" || only == "threads") {  // one section alone
+  if (only == "protocol" || only == "budget" || only == "threads" || only == "plugin") {  // one section alone
     if (only == "protocol") protocol_figures(exe, plugins, out);
+    if (only == "plugin") plugin_against_builtin(cores, exe, plugins, out);
     if (only == "budget") budget_wall(exe, plugins, out);
     if (only == "threads") thread_scaling(select_targets({}, {}), cores, out);
     goals_met(out);
