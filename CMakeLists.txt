@@ -109,7 +109,8 @@ add_library(pa_plugin_host STATIC
   src/plugin_host/child.cc
   src/plugin_host/serve.cc
   src/plugin_host/wire.cc
-  src/plugin_host/kind_calls.cc)
+  src/plugin_host/kind_calls.cc
+  src/plugin_host/batch_calls.cc)
 target_link_libraries(pa_plugin_host PUBLIC pa_impl pa_generate ${CMAKE_DL_LIBS})
 
 # Stage 3: the comparator and the multi-answer checks (no CGAL).

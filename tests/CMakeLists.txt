@@ -86,6 +86,8 @@ add_test_plugin(test_mesh plugins/mesh.c LIBS gmp)
 add_test_plugin(test_box plugins/box.c LIBS gmp m)
 # Ray-mesh plugins (GMP): exact controls, the last-hit-wins bug
 add_test_plugin(test_raymesh plugins/raymesh.c LIBS gmp)
+# Batch forms (SYMBOL_batch): the same code scalar and batched, and a batch that aborts
+add_test_plugin(test_batch plugins/batch.c LIBS m)
 
 # Hostile plugins and a hostile name (tests/hostile/): the box, the outputs, the escapes
 add_library(test_hostile MODULE hostile/hostile.c ${PROJECT_SOURCE_DIR}/examples/plugins/point_crossing.c)
@@ -97,6 +99,8 @@ target_link_libraries(hostile_report PRIVATE pa_cli)
 
 # End-to-end: the binary's exit codes, messages and files
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:polyaudit>)
+add_test(NAME batch_plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_plugin_test.sh $<TARGET_FILE:polyaudit>
+         $<TARGET_FILE:test_batch>)
 add_test(NAME plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_test.sh $<TARGET_FILE:polyaudit>
          ${CMAKE_BINARY_DIR}/examples $<TARGET_FILE:test_misbehaving> $<TARGET_FILE:custom_audit>
          $<TARGET_FILE:test_contracts>)

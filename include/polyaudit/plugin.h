@@ -124,6 +124,25 @@ typedef int (*polyaudit_ray_mesh_spawn_f32_fn)(const float* xyz, size_t n, const
                                                const float origin[3], const float dir[3], long spawn_face, float* t,
                                                unsigned* face);
 
+/* Batch forms (optional; point-in-polygon, point-in-convex-polygon,
+ * point-in-triangle, ray-triangle and ray-polygon). A library that exports
+ * SYMBOL_batch beside a function SYMBOL has the batch form called instead, on
+ * `count` cases of one layout (n vertices each) at a time, as structure of
+ * arrays: SIMD or packet code audited in its real form. answers[k] gets what
+ * the scalar function returns for case k (and t[k] its t). Every case goes
+ * through it, a case asked alone too (count 1). A crash in a batch is pinned
+ * on its case: polyaudit asks the case it blames again, alone.
+ *   point kinds: xy holds count polygons (polygon k at xy + 2 n k), q count
+ *     queries (qx, qy at q + 2 k);
+ *   ray kinds: xyz holds count polygons (at xyz + 3 n k), origins and dirs
+ *     count points each (at + 3 k). */
+typedef void (*polyaudit_point_batch_fn)(const double* xy, size_t n, const double* q, size_t count, int* answers);
+typedef void (*polyaudit_point_batch_f32_fn)(const float* xy, size_t n, const float* q, size_t count, int* answers);
+typedef void (*polyaudit_ray_batch_fn)(const double* xyz, size_t n, const double* origins, const double* dirs,
+                                       size_t count, int* answers, double* t);
+typedef void (*polyaudit_ray_batch_f32_fn)(const float* xyz, size_t n, const float* origins, const float* dirs,
+                                           size_t count, int* answers, float* t);
+
 /* Any of the above, as stored in a table entry. */
 typedef void (*polyaudit_any_fn)(void);
 

@@ -21,6 +21,7 @@
 
 #include "cases/hexfloat.h"
 #include "kinds/kind_module.h"
+#include "plugin_host/batch_calls.h"
 #include "plugin_host/kind_calls.h"
 #include "plugin_host/plugin_host.h"
 #include "polyaudit/plugin.h"
@@ -233,6 +234,37 @@ int serve(void* fn, const Signature& signature, bool single) {
   }
 }
 
+/// Answers requests by a batch form (plugin.h) until the parent closes the
+/// pipe: every request read so far (at least one), cut into runs of one
+/// layout, each run one call; the replies written together.
+int serve_batches(const BatchForm& b) {
+  InputBuffer in;
+  std::vector<Request> requests;
+  std::vector<Reply> replies;
+  for (;;) {
+    std::size_t count = 0;
+    do {
+      if (count == requests.size()) requests.emplace_back();
+      Request& r = requests[count];
+      std::uint32_t header[3];
+      if (!in.read(header, sizeof header)) return 0;  // the parent closed the pipe
+      r.n = header[0], r.seq = header[2];
+      r.d.resize(header[1]);
+      if (!in.read(r.d.data(), r.d.size() * sizeof(double))) return 0;
+      ++count;
+    } while (!in.drained());
+    replies.clear();
+    for (std::size_t first = 0, last = 0; first < count; first = last) {
+      for (last = first + 1;
+           last < count && requests[last].n == requests[first].n && requests[last].d.size() == requests[first].d.size();
+           ++last) {
+      }
+      answer_batch(b, requests, first, last, &replies);
+    }
+    if (!write_all(kReplyFd, replies.data(), replies.size() * sizeof(Reply))) return 0;
+  }
+}
+
 /// The loop mode (docs/protocol.md): the requests read to their end and
 /// kept, then the function called on them, as serve() calls it but without
 /// the wire, for POLYAUDIT_LOOP_SECONDS (default 2); the handshake's message
@@ -365,9 +397,14 @@ int serve_plugin(const std::vector<std::string>& args) {
   const bool spawn = args[6] == "spawn";
   const Signature signature = spawn ? Signature{kind_calls::ray_mesh_spawn_double, kind_calls::ray_mesh_spawn_float}
                                     : Signature{m.call_double, m.call_float};
+  // A batch form beside a symbol (plugin.h), for the point and ray images, plain signature
+  BatchForm batch;
+  const bool point_image = *kind == Kind::point_in_polygon, ray_image = *kind == Kind::ray_triangle;
+  if (index < 0 && !spawn && (point_image || ray_image))
+    batch = {::dlsym(lib, (entry + "_batch").c_str()), ray_image, args[4] == "float"};
   if (args[0] == "loop") return loop(fn, signature, args[4] == "float");
   handshake(0, "");
-  return serve(fn, signature, args[4] == "float");
+  return batch.fn ? serve_batches(batch) : serve(fn, signature, args[4] == "float");
 }
 
 }  // namespace polyaudit

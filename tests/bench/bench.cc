@@ -399,11 +399,16 @@ void thread_scaling(const std::vector<Target>& all, int cores, json& out) {
   out["threads"].update(goal(fmt::format("threads, {} against 1 (median of 3 pairs)", cores), scaling, 1.8));
 }
 
-/// A plugin in its child process against the same test built in.
-void plugin_against_builtin(int cores, const std::string& exe, const std::string& plugins, json& out) {
-  fmt::print("\n== plugin (isolated child) against built-in, crossing test, point-in-polygon, {} threads ==\n", cores);
+/// A plugin in its child process against the same test built in: its scalar
+/// form (crossing_test, key plugin_vs_builtin, target 0.7) or its batch form
+/// (crossing_soa, key batch_plugin_vs_builtin, target 0.9).
+void plugin_against_builtin(int cores, const std::string& exe, const std::string& plugins, json& out,
+                            bool batch = false) {
+  fmt::print("\n== {} plugin (isolated child) against built-in, crossing test, point-in-polygon, {} threads ==\n",
+             batch ? "batch" : "scalar", cores);
   PluginRequest request;
-  request.specs = {plugins + "/libexample_point_crossing.so:crossing_test"};
+  request.specs = {
+      plugins + (batch ? "/libexample_point_crossing.so:crossing_soa" : "/libexample_point_crossing.so:crossing_test")};
   request.kind = Kind::point_in_polygon;
   request.policy = Policy::half_open;
   request.server = exe;
@@ -416,8 +421,10 @@ void plugin_against_builtin(int cores, const std::string& exe, const std::string
                             select_targets({"crossing-parity/double"}, {Kind::point_in_polygon}), cores, 2.0);
     const double ratio = b > 0 ? p / b : 0;
     fmt::print("plugin {:.0f}/s, built-in {:.0f}/s (best of 3 interleaved runs each): ratio {:.2f}\n", p, b, ratio);
-    out["plugin_vs_builtin"] = {{"plugin", p}, {"builtin", b}, {"ratio", ratio}};
-    out["plugin_vs_builtin"].update(goal("plugin against built-in", ratio, 0.7));
+    const char* key = batch ? "batch_plugin_vs_builtin" : "plugin_vs_builtin";
+    out[key] = {{"plugin", p}, {"builtin", b}, {"ratio", ratio}};
+    out[key].update(
+        goal(batch ? "batch plugin against built-in" : "plugin against built-in", ratio, batch ? 0.9 : 0.7));
   } else {
     fmt::print("plugin not measured: {}\n", why);
   }
@@ -643,7 +650,8 @@ int main(int argc, char** argv) {
   const std::string only = arg(argc, argv, "--only", "");
   if (only == "protocol" || only == "budget" || only == "threads" || only == "plugin") {  // one section alone
     if (only == "protocol") protocol_figures(exe, plugins, out);
-    if (only == "plugin") plugin_against_builtin(cores, exe, plugins, out);
+    if (only == "plugin")
+      plugin_against_builtin(cores, exe, plugins, out), plugin_against_builtin(cores, exe, plugins, out, true);
     if (only == "budget") budget_wall(exe, plugins, out);
     if (only == "threads") thread_scaling(select_targets({}, {}), cores, out);
     goals_met(out);
@@ -669,6 +677,7 @@ int main(int argc, char** argv) {
   const std::vector<Target> all = select_targets({}, {});
   thread_scaling(all, cores, out);
   plugin_against_builtin(cores, exe, plugins, out);
+  plugin_against_builtin(cores, exe, plugins, out, true);
   protocol_figures(exe, plugins, out);
   runs_within_budget(cores, out);
   budget_wall(exe, plugins, out);
