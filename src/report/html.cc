@@ -277,7 +277,7 @@ std::string report_html(const std::vector<Target>& targets, const CampaignResult
   std::string body = fmt::format(
       "<pre id=\"script-errors\" data-errors=\"0\" style=\"display:none\"></pre>\n<h1>polyaudit report</h1>\n<p "
       "id=\"summary\">polyaudit {}: {} cases, {} mismatches: <b>{} bugs</b> in {} distinct buckets{}, {} targets, "
-      "{:.1f} s; oracle disagreements: {} (must be 0).</p>\n",
+      "a {:.1f} s campaign; oracle disagreements: {} (must be 0).</p>\n",
       build::version, cases, mismatches, bug_total, buckets,
       baseline
           ? fmt::format(", <b class=\"new\">{} new bugs since the baseline</b>", new_bug_count(targets, r, baseline))
