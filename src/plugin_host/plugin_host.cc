@@ -264,14 +264,18 @@ std::optional<double> loop_rate(const std::string& message, std::string* err) {
   return j["cases"].get<double>() / j["seconds"].get<double>();
 }
 
+/// A plugin's rate can be measured on `cases`: it is a plugin, and there are cases (else *err says which).
+bool measurable(const Impl& impl, const std::vector<Case>& cases, std::string* err) {
+  if (!cases.empty() && (!impl.plugin.empty() || !impl.plugin_command.empty())) return true;
+  *err = "not a plugin, or no case";
+  return false;
+}
+
 }  // namespace
 
 std::optional<double> plugin_alone_rate(const Impl& impl, const std::vector<Case>& cases, double seconds,
                                         std::string* err) {
-  if (cases.empty() || (impl.plugin.empty() && impl.plugin_command.empty())) {
-    *err = "not a plugin, or no case";
-    return std::nullopt;
-  }
+  if (!measurable(impl, cases, err)) return std::nullopt;
   std::vector<char> requests;
   for (std::size_t k = 0; k < cases.size(); ++k) append_request(cases[k], std::uint32_t(k), &requests);
   ::setenv("POLYAUDIT_LOOP_SECONDS", fmt::format("{}", seconds).c_str(), 1);
@@ -287,10 +291,7 @@ std::optional<double> plugin_alone_rate(const Impl& impl, const std::vector<Case
 
 std::optional<double> plugin_served_rate(const Impl& impl, const std::vector<Case>& cases, double seconds,
                                          std::string* err) {
-  if (cases.empty() || (impl.plugin.empty() && impl.plugin_command.empty())) {
-    *err = "not a plugin, or no case";
-    return std::nullopt;
-  }
+  if (!measurable(impl, cases, err)) return std::nullopt;
   Child child;
   if (!child.start(g_server, serve_args(impl, cases.front().kind), impl.plugin_output, load_timeout_ms(), nullptr, err))
     return std::nullopt;
