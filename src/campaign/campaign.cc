@@ -52,7 +52,7 @@ struct Observation {
 struct alignas(64) Worker {
   Scratch scratch;
   Generated generated;                   ///< the case at hand, its storage reused from case to case
-  Case rewritten;                        ///< a rewrite of it, likewise
+  CaseRewrites rewrites;                 ///< its rewrites, likewise (built when the case is asked them)
   std::vector<Case> block_cases, asked;  ///< a block's cases for the plugins (reused, elements too)
   /// The block's generated cases as prefetch_plugins made them, so run_case need not generate them again
   std::vector<Generated> block_generated;
@@ -181,8 +181,6 @@ class Campaign {
     }
   }
 
-  /// Every fourth case is also asked under its metamorphic rewrites (salted by its index).
-  static bool checks_rewrites(std::uint64_t i) { return i % 4 == 0; }
   /// Every eighth index also gives a cells case (fan, subdivision, mesh corner).
   static bool checks_cells(std::uint64_t i) { return i % 8 == 0; }
 
@@ -208,9 +206,11 @@ class Campaign {
         generate(g.kind, opt_.seed, i, GenOptions{g.float_inputs, opt_.uniform_inputs}, &kept);
         const Case& c = kept.value;
         keep(c);
-        if (checks_rewrites(i))
-          for (Rewrite r : kAllRewrites)
-            if (rewrite_case(c, r, i, &w.rewritten)) keep(w.rewritten);
+        if (asks_rewrites(c, i)) {
+          w.rewrites.build(c, i);
+          for (std::size_t k = 0; k < std::size(kAllRewrites); ++k)
+            if (w.rewrites.built[k]) keep(w.rewrites.value[k]);
+        }
         if (checks_cells(i) && !opt_.uniform_inputs && has_cells_checks(g.kind)) {
           const Case cells = generate_cells(g.kind, opt_.seed, i, g.float_inputs).value;
           for (std::size_t k = 0; k < cells.cells.size(); ++k) keep(cell_case(cells, k));
@@ -264,6 +264,8 @@ class Campaign {
     const bool sampled = i % kDegeneracySample == 0;
     if (sampled && !usable_full(w)) return;
     int verified = -1;  // the second oracle's verdict on this case, once for all targets
+    const bool rewrites = asks_rewrites(gen.value, i);  // metamorphic.h's sample
+    if (rewrites) w.rewrites.build(gen.value, i);
     for (std::size_t t : g.targets) {
       const Impl& impl = *targets_[t].impl;
       TargetStats& st = w.stats[t];
@@ -291,13 +293,13 @@ class Campaign {
       // Only answers enter the drift tables and the rewrites' comparisons
       if (is_transform_kind(g.kind) && answered(got) && !record_drift(st, impl, gen, w, got, *m, &cause)) return;
       std::string bucket;  // the finding's, if the case is one: its rewrites' inconsistencies echo it
-      if (const Mismatches found = count_costs(st, *m, i, elapsed())) {
+      if (const Mismatches found = (*m & kCostClasses) ? count_costs(st, *m, i, elapsed()) : *m) {
         const Truth* full = usable_full(w);
         if (!full) return;
         report(w, Observation{t, i, FindingSource::generated_case, gen.classes, &gen.value, full, got, found, cause},
                &verified, &bucket);
       }
-      if (checks_rewrites(i) && answered(got)) check_rewrites(w, t, i, gen, got, bucket);
+      if (rewrites && answered(got)) ++st.rewrite_sampled, check_rewrites(w, t, i, gen, got, bucket);
     }
     if (checks_cells(i) && !opt_.uniform_inputs && has_cells_checks(g.kind)) check_cells_case(w, g, i);
   }
@@ -339,7 +341,7 @@ class Campaign {
                       const std::string& original_bucket) {
     std::vector<Inconsistency> broken;
     for (const Inconsistency& x :
-         find_inconsistencies(*targets_[t].impl, gen.value, w.truth, got, i, w.scratch, &broken)) {
+         find_inconsistencies(*targets_[t].impl, w.rewrites, w.truth, got, w.scratch, &broken)) {
       Observation o{t,
                     i,
                     source_of(x.rewrite),
@@ -527,7 +529,7 @@ class Campaign {
         b.cases_by_degeneracy[d] += a.cases_by_degeneracy[d];
       }
       for (int c = 0; c < kCaseClassCount; ++c) b.cases_by_class[c] += a.cases_by_class[c];
-      b.degeneracy_sampled += a.degeneracy_sampled;
+      b.degeneracy_sampled += a.degeneracy_sampled, b.rewrite_sampled += a.rewrite_sampled;
       if (a.first_mismatch_seconds >= 0 &&
           (b.first_mismatch_seconds < 0 || a.first_mismatch_seconds < b.first_mismatch_seconds))
         b.first_mismatch_seconds = a.first_mismatch_seconds;

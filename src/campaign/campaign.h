@@ -133,6 +133,8 @@ struct TargetStats {
   /// index (the lazy truth does not compute them); degeneracy_sampled counts it.
   std::uint64_t cases_by_degeneracy[std::size(kAllDegeneracies)] = {};
   std::uint64_t degeneracy_sampled = 0;
+  /// Cases asked under their metamorphic rewrites (check/metamorphic.h's sample, kRewriteSample).
+  std::uint64_t rewrite_sampled = 0;
   std::uint64_t cases_by_class[kCaseClassCount] = {};
   double first_mismatch_seconds = -1;
   /// Time to first detection of each class: the lowest case index that shows

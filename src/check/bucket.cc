@@ -61,8 +61,12 @@ LocationClass near_planar(const Case& c, double h) {
   const auto in_box = [&](Point2 v) { return v.x >= lo.x && v.x <= hi.x && v.y >= lo.y && v.y <= hi.y; };
   for (Point2 v : c.polygon2)
     if (in_box(v)) return LocationClass::near_vertex;
-  for (std::size_t i = 0; i < c.polygon2.size(); ++i)
-    if (box_meets_segment(lo, hi, c.polygon2[i], c.polygon2[ring_next(c, i)])) return LocationClass::near_edge;
+  for (std::size_t k = 0; k < ring_count(c); ++k) {
+    const auto [first, last] = ring_span(c, k);
+    for (std::size_t i = first; i < last; ++i)
+      if (box_meets_segment(lo, hi, c.polygon2[i], c.polygon2[i + 1 == last ? first : i + 1]))
+        return LocationClass::near_edge;
+  }
   return LocationClass::strict;
 }
 
@@ -290,6 +294,29 @@ Traits box(const Case& c, const Truth&) {
   for (double v : {d.x, d.y, d.z})
     if (v != 0 && std::fabs(v) <= 0x1p-20 * largest) return std::uint32_t(Trait::nearly_parallel);
   return 0;
+}
+
+/// How near a boundary is near, relative to a case's largest coordinate, for the rewrites' sample.
+constexpr double kRewriteNear = 0x1p-10;
+
+bool planar_near_boundary(const Case& c) {
+  double scale = std::max(std::fabs(c.query2.x), std::fabs(c.query2.y));
+  for (Point2 v : c.polygon2) scale = std::max({scale, std::fabs(v.x), std::fabs(v.y)});
+  return !(scale <= DBL_MAX) || near_planar(c, kRewriteNear * scale) != LocationClass::strict;
+}
+
+bool ray_near_boundary(const Case& c) {
+  const Point3 o = c.ray.origin, d = c.ray.direction;
+  const Point3 n = newell_normal(c.polygon3);
+  double scale = max_norm(o);
+  for (Point3 v : c.polygon3) scale = std::max(scale, max_norm(v));
+  const double along = dot(n, d), size = max_norm(n) * max_norm(d);
+  if (!(std::fabs(along) > kRewriteNear * size)) return true;  // nearly parallel (or not finite)
+  const double t = dot(n, c.polygon3.front() - o) / along;
+  if (!(std::fabs(t) * max_norm(d) > kRewriteNear * scale)) return true;  // the origin near the plane
+  if (t < 0) return false;                                                // the plane well behind
+  const Point3 p = o + t * d;
+  return near_spatial(c.polygon3, p, kRewriteNear * std::max(scale, max_norm(p))) != LocationClass::strict;
 }
 
 Traits planar(const Case& c, const Truth&) { return planar_traits(c); }

@@ -113,6 +113,13 @@ LocationClass near_box_entry(const Case& c, const Truth& t, bool in_float);
 Traits box(const Case& c, const Truth& t);
 /// A mesh's nearest hit: near a vertex or an edge of the nearest face, by its exact hit point.
 LocationClass near_mesh_hit(const Case& c, const Truth& t, bool in_float);
+/// Whether a case lies within 2^-10 of its scale of a boundary, in doubles
+/// and without its truth (metamorphic.h's sample: where a rewrite may
+/// change a rounded answer): a planar query near a vertex or an edge; a ray
+/// nearly parallel to its plane, with its origin near the plane, or with its
+/// rounded hit point near a vertex or an edge.
+bool planar_near_boundary(const Case& c);
+bool ray_near_boundary(const Case& c);
 Traits none(const Case& c, const Truth& t);
 }  // namespace polyaudit::kind_buckets
 

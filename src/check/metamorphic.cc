@@ -12,10 +12,15 @@
 namespace polyaudit {
 namespace {
 
-/// Scales v by 2^k; false unless exact and finite (no overflow or precision lost).
-bool scale_exact(double& v, int k) {
-  const double s = std::ldexp(v, k);
-  if (!std::isfinite(s) || std::ldexp(s, -k) != v) return false;
+/// A scale by 2^k: the power of two and its inverse (|k| <= 8: both exact).
+struct Scale {
+  double by, back;
+};
+
+/// Scales v; false unless exact and finite (no overflow, or precision lost to underflow).
+bool scale_exact(double& v, Scale k) {
+  const double s = v * k.by;
+  if (!std::isfinite(s) || s * k.back != v) return false;
   v = s;
   return true;
 }
@@ -29,19 +34,22 @@ void rotate_reverse(std::vector<P>& poly, Rewrite r, std::uint64_t salt) {
 }
 
 /// A 3D point, and every point of a list, scaled by 2^k; false unless exact.
-bool scale_point3(Point3& p, int k) { return scale_exact(p.x, k) && scale_exact(p.y, k) && scale_exact(p.z, k); }
-bool scale_points3(std::vector<Point3>& points, int k) {
+bool scale_point3(Point3& p, Scale k) { return scale_exact(p.x, k) && scale_exact(p.y, k) && scale_exact(p.z, k); }
+bool scale_points3(std::vector<Point3>& points, Scale k) {
   for (Point3& p : points)
     if (!scale_point3(p, k)) return false;
   return true;
 }
 
 /// The power of two a scale rewrite multiplies by: 2^1 .. 2^8 or their inverses.
-int scale_of(std::uint64_t salt) { return int(1 + salt % 8) * (salt & 8 ? -1 : 1); }
+Scale scale_of(std::uint64_t salt) {
+  const int k = int(1 + salt % 8) * (salt & 8 ? -1 : 1);
+  return {std::ldexp(1.0, k), std::ldexp(1.0, -k)};
+}
 
 /// A 2D case scaled by 2^k: every vertex and the query.
 bool scale_points2(Case& c, std::uint64_t salt) {
-  const int k = scale_of(salt);
+  const Scale k = scale_of(salt);
   bool ok = true;
   for (Point2& p : c.polygon2) ok = ok && scale_exact(p.x, k) && scale_exact(p.y, k);
   return ok && scale_exact(c.query2.x, k) && scale_exact(c.query2.y, k);
@@ -90,7 +98,7 @@ bool ray(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
   if (r == Rewrite::repeat) return false;
   *out = c;
   if (r != Rewrite::scale) return rotate_reverse(out->polygon3, r, salt), true;
-  const int k = scale_of(salt);
+  const Scale k = scale_of(salt);
   // the direction too, so that t is unchanged: a declared t range keeps the exact answer
   return scale_points3(out->polygon3, k) && scale_point3(out->ray.origin, k) && scale_point3(out->ray.direction, k);
 }
@@ -109,7 +117,7 @@ bool mesh(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
       std::reverse(f.begin(), f.end());
       return true;
     case Rewrite::scale: {
-      const int k = scale_of(salt);
+      const Scale k = scale_of(salt);
       return scale_points3(out->polygon3, k) && scale_point3(out->query3, k);
     }
   }
@@ -126,7 +134,7 @@ bool ray_mesh(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
     return true;
   }
   *out = c;
-  const int k = scale_of(salt);  // the direction too: every t stays
+  const Scale k = scale_of(salt);  // the direction too: every t stays
   return scale_points3(out->polygon3, k) && scale_point3(out->ray.origin, k) && scale_point3(out->ray.direction, k);
 }
 
@@ -146,7 +154,7 @@ bool box(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
       return true;
     }
     case Rewrite::scale: {
-      const int k = scale_of(salt);
+      const Scale k = scale_of(salt);
       for (Point3* p : points)
         if (!scale_point3(*p, k)) return false;
       return true;
@@ -158,10 +166,31 @@ bool box(const Case& c, Rewrite r, std::uint64_t salt, Case* out) {
 
 }  // namespace kind_rewrites
 
+void CaseRewrites::build(const Case& c, std::uint64_t salt) {
+  original = &c;
+  for (std::size_t k = 0; k < std::size(kAllRewrites); ++k)
+    built[k] = rewrite_case(c, kAllRewrites[k], salt, &value[k]);
+}
+
+bool asks_rewrites(const Case& c, std::uint64_t index) {
+  if (index % kRewriteEvery != 0) return false;
+  if (index % kRewriteSampleEvery == 0) return true;
+  const auto near = kind_module(c.kind).near_boundary;
+  return !near || near(c);
+}
+
 std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c, LazyTruth& truth,
                                                 const ImplAnswer& got, std::uint64_t salt, Scratch& s,
                                                 std::vector<Inconsistency>* broken) {
+  thread_local CaseRewrites rewrites;  // reused: their cases keep their storage
+  rewrites.build(c, salt);
+  return find_inconsistencies(impl, rewrites, truth, got, s, broken);
+}
+
+std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const CaseRewrites& rewrites, LazyTruth& truth,
+                                                const ImplAnswer& got, Scratch& s, std::vector<Inconsistency>* broken) {
   std::vector<Inconsistency> out;
+  const Case& c = *rewrites.original;
   const KindModule& m = kind_module(c.kind);
   if (!m.rewrite) return out;
   if (!answered(got)) return out;  // a non-answer is never compared, not even with itself
@@ -174,9 +203,10 @@ std::vector<Inconsistency> find_inconsistencies(const Impl& impl, const Case& c,
     return !(exact(t) == Side::boundary && impl.policy == Policy::any) &&
            !(exact(t) == Side::outside && impl.policy == Policy::conservative);
   };
-  thread_local Case rc;  // reused: a rewrite is asked of most cases, an inconsistency is rare
-  for (Rewrite r : kAllRewrites) {
-    if (!rewrite_case(c, r, salt, &rc) || !in_contract(impl, rc)) continue;
+  for (std::size_t k = 0; k < std::size(kAllRewrites); ++k) {
+    const Rewrite r = kAllRewrites[k];
+    const Case& rc = rewrites.value[k];
+    if (!rewrites.built[k] || !in_contract(impl, rc)) continue;
     const ImplAnswer again = run_impl(impl, rc, s);
     if (!answered(again)) continue;  // a non-answer: nothing to compare
     if (m.same_answer(again, got)) continue;

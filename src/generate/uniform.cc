@@ -28,20 +28,43 @@ struct Grid {
 
 using gen::IPoint;
 
-/// n random points, sorted by exact angle around the origin (a polygon that
-/// may self-intersect when the origin is outside their hull), or their convex hull.
+/// The point of pseudo-angle u in [0, 8r) on the boundary of the square
+/// [-r, r]^2, counter-clockwise from its corner (r, -r): monotone in the
+/// true angle around the origin, in integers.
+IPoint on_square(std::int64_t u, std::int64_t r) {
+  if (u < 2 * r) return {r, u - r};
+  if (u < 4 * r) return {3 * r - u, r};
+  if (u < 6 * r) return {-r, 5 * r - u};
+  return {u - 7 * r, -r};
+}
+
+/// n random points in counter-clockwise order around the origin (a polygon
+/// that may self-intersect when the origin is outside their hull), drawn in
+/// that order instead of sorted: pseudo-angles (on_square) at the
+/// normalized sums of n + 1 random gaps from a random start, each at a
+/// radius whose fraction is the larger of two uniform draws (so uniform by
+/// area). Or, for a convex kind, the convex hull of n uniform points.
 void random_polygon(Rng& rng, const Grid& g, std::size_t n, bool convex, std::vector<IPoint>& p) {
   p.resize(n);
-  for (IPoint& v : p) v = {g.k(rng), g.k(rng)};
   if (convex) {
+    for (IPoint& v : p) v = {g.k(rng), g.k(rng)};
     p = gen::convex_hull(p);  // retried by the caller when fewer than 3 remain
     return;
   }
-  auto upper = [](IPoint v) { return v.second > 0 || (v.second == 0 && v.first > 0); };
-  std::sort(p.begin(), p.end(), [&](IPoint a, IPoint b) {
-    if (upper(a) != upper(b)) return upper(a);
-    return gen::icross({0, 0}, a, b) > 0;
-  });
+  const std::int64_t r = std::int64_t(1) << g.bits, turn = 8 * r;
+  constexpr std::int64_t kGap = std::int64_t(1) << 20;  // sums below 2^25: exact doubles
+  thread_local std::vector<std::int64_t> sums;          // the gaps' partial sums, sums[0] = 0
+  sums.assign(1, 0);
+  for (std::size_t k = 0; k < n; ++k) sums.push_back(sums.back() + 1 + std::int64_t(rng.below(kGap)));
+  const std::int64_t total = sums.back() + 1 + std::int64_t(rng.below(kGap));
+  const std::int64_t start = std::int64_t(rng.below(std::uint64_t(turn)));
+  const double per_sum = double(turn) / double(total);  // IEEE products, the same on every machine: no division
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto u = (start + std::int64_t(double(sums[k]) * per_sum)) & (turn - 1);  // turn: a power of two
+    const IPoint s = on_square(u, r);
+    const std::int64_t radius = std::max(rng.range(0, r), rng.range(0, r));
+    p[k] = {(s.first * radius) >> g.bits, (s.second * radius) >> g.bits};  // below 2^58 before the shift
+  }
 }
 
 /// Appends p's points to out, on the grid.

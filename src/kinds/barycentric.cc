@@ -53,6 +53,7 @@ const KindModule& barycentric_module() {
       .accepts_any_answer = &kind_comparisons::side_accepts_any,
       .same_answer = &kind_comparisons::same_side,
       .rewrite = nullptr,
+      .near_boundary = nullptr,
       .near_location = &kind_buckets::near_planar_query,
       .traits = &kind_buckets::planar,
       .in_domain = &kind_domains::planar,

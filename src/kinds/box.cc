@@ -53,6 +53,7 @@ const KindModule& box_module() {
       .accepts_any_answer = &kind_comparisons::side_accepts_any,
       .same_answer = &kind_comparisons::same_hit,
       .rewrite = &kind_rewrites::box,
+      .near_boundary = nullptr,
       .near_location = &kind_buckets::near_box_entry,
       .traits = &kind_buckets::box,
       .in_domain = &kind_domains::box,

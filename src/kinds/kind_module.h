@@ -122,6 +122,9 @@ struct KindModule {
   /// An exact rewrite that keeps the answer (check/metamorphic.h); nullptr
   /// for a kind with none (its inconsistent class is never checked).
   bool (*rewrite)(const Case& c, Rewrite r, std::uint64_t salt, Case* out);
+  /// Whether a case is near a boundary, where a rewrite may change a rounded
+  /// answer (metamorphic.h's sample); nullptr: every case counts as near.
+  bool (*near_boundary)(const Case& c);
   /// A bucket's location class for a case on no vertex or edge (near one, or
   /// strict), and the layout's traits of a case (check/bucket.h).
   LocationClass (*near_location)(const Case& c, const Truth& t, bool in_float);

@@ -1,5 +1,7 @@
 #include "kinds/kind_table.h"
 
+#include <array>
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
@@ -44,6 +46,16 @@ std::uint64_t stream_of_name(std::string_view name) {
   return kFrozenStreams + h % (256 - kFrozenStreams);  // 8 bits (shifted by 48 or 56), none frozen
 }
 
+/// Every row by its kind's number, for kind_row's lookup on the hot path
+/// (no static guard, no deque arithmetic); published as rows are added.
+constexpr std::size_t kMaxKinds = 256;
+std::array<std::atomic<const KindRow*>, kMaxKinds> g_rows{};
+
+void publish(const KindRow& row) {
+  if (std::size_t(row.kind) >= kMaxKinds) std::abort();  // more kinds than streams
+  g_rows[std::size_t(row.kind)].store(&row, std::memory_order_release);
+}
+
 /// The table: the rows above, then any registered kind (a deque: rows never move).
 std::deque<KindRow>& table() {
   static std::deque<KindRow> t = [] {
@@ -53,6 +65,7 @@ std::deque<KindRow>& table() {
       if (i >= kFrozenStreams && kRows[i].stream != stream_of_name(kRows[i].name)) std::abort();  // not its name's
       d.push_back(kRows[i]);
     }
+    for (const KindRow& r : d) publish(r);
     return d;
   }();
   return t;
@@ -70,9 +83,12 @@ std::vector<Kind>& kinds() {
 }  // namespace
 
 const KindRow& kind_row(Kind k) {
-  const std::deque<KindRow>& t = table();
-  if (std::size_t(k) >= t.size()) std::abort();  // not a kind: a caller's bug
-  return t[std::size_t(k)];
+  const std::size_t i = std::size_t(k);
+  const KindRow* row = i < kMaxKinds ? g_rows[i].load(std::memory_order_acquire) : nullptr;
+  if (row) return *row;
+  const std::deque<KindRow>& t = table();  // the first lookup builds the table
+  if (i >= t.size()) std::abort();         // not a kind: a caller's bug
+  return t[i];
 }
 
 const KindModule& kind_module(Kind k) {
@@ -109,6 +125,7 @@ Kind register_kind(KindRow row) {
   if (row.image == old) row.image = k;
   row.stream = stream_of_name(row.name);
   t.push_back(row);
+  publish(t.back());
   every.push_back(k);
   return k;
 }

@@ -53,6 +53,7 @@ const KindModule& multipolygon_module() {
       .accepts_any_answer = &kind_comparisons::side_accepts_any,
       .same_answer = &kind_comparisons::same_side,
       .rewrite = &kind_rewrites::rings,
+      .near_boundary = &kind_buckets::planar_near_boundary,
       .near_location = &kind_buckets::near_planar_query,
       .traits = &kind_buckets::planar,
       .in_domain = &kind_domains::rings,

@@ -53,6 +53,7 @@ const KindModule& polyhedron_module() {
       .accepts_any_answer = &kind_comparisons::side_accepts_any,
       .same_answer = &kind_comparisons::same_side,
       .rewrite = &kind_rewrites::mesh,
+      .near_boundary = nullptr,
       .near_location = &kind_buckets::near_mesh_query,
       .traits = &kind_buckets::mesh,
       .in_domain = &kind_domains::mesh,

@@ -53,6 +53,7 @@ const KindModule& ray_module() {
       .accepts_any_answer = &kind_comparisons::hit_accepts_any,
       .same_answer = &kind_comparisons::same_hit,
       .rewrite = &kind_rewrites::ray,
+      .near_boundary = &kind_buckets::ray_near_boundary,
       .near_location = &kind_buckets::near_hit_point,
       .traits = &kind_buckets::ray,
       .in_domain = &kind_domains::spatial,

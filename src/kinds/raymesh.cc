@@ -53,6 +53,7 @@ const KindModule& raymesh_module() {
       .accepts_any_answer = &kind_comparisons::side_accepts_any,
       .same_answer = &kind_comparisons::same_hit,
       .rewrite = &kind_rewrites::ray_mesh,
+      .near_boundary = nullptr,
       .near_location = &kind_buckets::near_mesh_hit,
       .traits = &kind_buckets::none,
       .in_domain = &kind_domains::mesh,

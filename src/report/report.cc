@@ -14,6 +14,7 @@
 #include "campaign/token.h"
 #include "cases/case_json.h"
 #include "cases/hexfloat.h"
+#include "check/metamorphic.h"
 #include "kinds/kind_module.h"
 #include "polyaudit/build_info.h"
 #include "report/buckets.h"
@@ -273,6 +274,7 @@ json result_json(const Target& target, const TargetStats& s, const std::vector<B
   e["by_degeneracy"] = counts(s.by_degeneracy, std::size(kAllDegeneracies), degeneracy_name);
   e["cases_by_degeneracy"] = counts(s.cases_by_degeneracy, std::size(kAllDegeneracies), degeneracy_name);
   e["degeneracy_sample"] = {{"every", kDegeneracySample}, {"cases", s.degeneracy_sampled}};
+  e["rewrite_sample"] = {{"rule", kRewriteSample}, {"cases", s.rewrite_sampled}};
   e["cases_by_class"] =
       counts(s.cases_by_class, kCaseClassCount, [](std::size_t i) { return name(CaseClass(std::uint64_t(1) << i)); });
   if (is_transform_kind(target.kind)) e["affine"] = family_json(s);

@@ -15,7 +15,7 @@
 //     every second.
 // At the end, every ratio of issue 16 beside its target, met or missed.
 // Usage: polyaudit_bench [--json FILE] [--polyaudit EXE] [--plugins DIR] [--seconds S] [--rss-seconds S]
-//                        [--only scale|protocol|budget|threads|plugin]
+//                        [--only scale|campaign|protocol|budget|threads|plugin]
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -664,7 +664,7 @@ int main(int argc, char** argv) {
     const std::vector<Target> t = select_targets({impl_name}, {kind});
     for (bool uniform : {true, false}) register_impl_alone(kind, *t.at(0).impl, uniform);
   }
-  register_orientations();
+  if (only != "campaign") register_orientations();
   int gb_argc = 1;
   benchmark::Initialize(&gb_argc, argv);
   Collector collector;
@@ -673,6 +673,11 @@ int main(int argc, char** argv) {
 
   campaign_against_impl(collector, out);
   campaign_all_targets(out);
+  if (only == "campaign") {  // the campaign against the implementations alone, this section only
+    goals_met(out);
+    std::ofstream(json_path) << out.dump(1) << "\n";
+    return 0;
+  }
   predicate_costs(collector, out);
   const std::vector<Target> all = select_targets({}, {});
   thread_scaling(all, cores, out);
