@@ -10,7 +10,7 @@ namespace polyaudit {
 
 /// The version of the generators' output: a change to what (seed, index)
 /// gives bumps it, so that a checkpoint of older cases is not resumed.
-inline constexpr int kGeneratorVersion = 3;
+inline constexpr int kGeneratorVersion = 4;
 
 /// The number of a kind's case stream, fixed by the kind's name for good:
 /// adding or reordering kinds changes no case, so replay tokens and pinned

@@ -21,7 +21,7 @@ expect audit-bad-option 2 'not-an-option' -- "$PA" audit --not-an-option
 expect fuzz-bad-shard 2 "--shard: expected K/N" -- "$PA" fuzz --shard 3/2 --cases 64
 
 # An audit that finds mismatches exits 1, writes the log and the report
-expect audit-mismatches 1 '^mismatch: [a-z-]+ crossing-parity/double g3:5:[0-9]+:point-in-polygon' -- \
+expect audit-mismatches 1 '^mismatch: [a-z-]+ crossing-parity/double g4:5:[0-9]+:point-in-polygon' -- \
   "$PA" audit --verbose --impl crossing-parity/double --test point-in-polygon --cases 512 --seed 5 --log log.jsonl --report report.json
 expect audit-table 1 'oracle disagreements: 0' -- \
   "$PA" audit --impl crossing-parity/double --test point-in-polygon --cases 512 --seed 5

@@ -50,7 +50,7 @@ print("ok" if not problems else problems)
 PY
 
 # 2. Every command: eval, minimize, corpus add, replay
-expect "python: eval" 0 'plugin:py-pnpoly' -- "$PA" eval --token g3:1:5:point-in-polygon "${PNPOLY[@]}"
+expect "python: eval" 0 'plugin:py-pnpoly' -- "$PA" eval --token g4:1:5:point-in-polygon "${PNPOLY[@]}"
 expect "python: minimize" 0 'minimized: ' -- "$PA" minimize py.json "${PNPOLY[@]}"
 expect "python: corpus add" 0 'corpus: [1-9][0-9]* added' -- "$PA" corpus add py.json --dir py-corpus "${PNPOLY[@]}"
 expect "python: replay" 0 'replay: [0-9]+ entries, 0 differ' -- "$PA" replay py-corpus "${PNPOLY[@]}"

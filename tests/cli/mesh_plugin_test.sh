@@ -34,7 +34,7 @@ res = [x for x in r["results"] if x["impl"].startswith("plugin:")][0]
 print(res["buckets"][0]["label"])' planted.json
 
 # The partition check: solids sharing a face, a point on it claimed by both under half-open
-expect "closed-declared-half-open breaks the partition" 1 'mismatch: partition plugin:closed-declared-half-open g3:[0-9]+:[0-9]+:point-in-polyhedron(:float)?:cells' \
+expect "closed-declared-half-open breaks the partition" 1 'mismatch: partition plugin:closed-declared-half-open g4:[0-9]+:[0-9]+:point-in-polyhedron(:float)?:cells' \
   -- "$PA" audit --verbose --plugin "$LIB:closed-declared-half-open" --cases 6000 --report partition.json
 expect "... and only it" 0 '^partition$' -- python3 -c '
 import json, sys
@@ -44,7 +44,7 @@ print(" ".join(k for k, v in res["by_class"].items() if v))' partition.json
 
 # 3. Determinism: asked again, the answer changed (the repeat rewrite), where any answer would do
 expect "alternating answers on the surface are inconsistent under repeat" 1 \
-  'mismatch: inconsistent plugin:alternates-on-surface g3:[0-9]+:[0-9]+:point-in-polyhedron(:float)?:repeat' \
+  'mismatch: inconsistent plugin:alternates-on-surface g4:[0-9]+:[0-9]+:point-in-polyhedron(:float)?:repeat' \
   -- "$PA" audit --verbose --plugin "$LIB:alternates-on-surface" --cases 6000 --report alternates.json
 expect "... and it is its only class" 0 '^inconsistent$' -- python3 -c '
 import json, sys

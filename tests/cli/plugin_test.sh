@@ -126,7 +126,7 @@ expect bad-domain 2 "domain item 'round'" -- "$PA" audit --plugin "$BAD:pnpoly_q
 # A program on the C++ API (examples/custom_audit): its plugin audited in-process, the buckets read off the report
 expect custom-binary 1 'plugin:mine-halfspace-eps on point-in-convex-polygon: 512 cases, [1-9][0-9]* mismatches' -- \
   "$CUSTOM" "$EX/libmine_halfspace.so" 512
-expect custom-binary-buckets 1 '  bucket [0-9a-f]{16} x[0-9]+ .* witness g3:1:[0-9]+:point-in-convex-polygon' -- \
+expect custom-binary-buckets 1 '  bucket [0-9a-f]{16} x[0-9]+ .* witness g4:1:[0-9]+:point-in-convex-polygon' -- \
   "$CUSTOM" "$EX/libmine_halfspace.so" 512
 expect custom-binary-input-error 2 'custom_audit: .*libnothing.so' -- "$CUSTOM" "$EX/libnothing.so" 512
 

@@ -38,7 +38,7 @@ check custom-configure cmake -S custom_audit -B build/custom -DCMAKE_PREFIX_PATH
 check custom-build cmake --build build/custom
 expect custom-audit 1 'plugin:mine-halfspace-eps on point-in-convex-polygon: 2000 cases, [1-9][0-9]* mismatches' -- \
   build/custom/custom_audit build/custom/libmine_halfspace.so 2000
-expect custom-audit-server 1 'witness g3:1:[0-9]+:point-in-convex-polygon' -- \
+expect custom-audit-server 1 'witness g4:1:[0-9]+:point-in-convex-polygon' -- \
   env PATH=/nonexistent build/custom/custom_audit build/custom/libmine_halfspace.so 2000
 expect find-package 0 'polyaudit: the installed package in .*/prefix/lib/cmake/polyaudit' -- \
   cmake -S regression -B build/installed -DCMAKE_PREFIX_PATH="$PWD/prefix"

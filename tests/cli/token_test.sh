@@ -46,15 +46,15 @@ if replays plugin.jsonl probe > out 2>&1; then pass=$((pass + 1)); else
 # Tokens of no or another generator version are refused, never replayed as another case
 expect no-version 2 "no generator version.*the case itself is kept with the finding" -- \
   "$PA" eval --token 7:12:point-in-polygon
-expect old-version 2 "minted by generator version 1, and this polyaudit has version 3" -- \
+expect old-version 2 "minted by generator version 1, and this polyaudit has version 4" -- \
   "$PA" eval --token g1:7:12:point-in-polygon
-expect bad-kind 2 "unknown kind 'point-in-circle'" -- "$PA" eval --token g3:7:12:point-in-circle
-expect bad-index 2 "INDEX 'x' is not" -- "$PA" eval --token g3:7:x:point-in-polygon
-expect bad-source 2 "unknown field 'twice'" -- "$PA" eval --token g3:7:12:point-in-polygon:twice
-expect no-cells 2 "no cells cases for barycentric" -- "$PA" eval --token g3:7:12:barycentric:cells
-expect probe-range 2 "has 2 trivial cases" -- "$PA" eval --token g3:probe:2:ray-triangle
+expect bad-kind 2 "unknown kind 'point-in-circle'" -- "$PA" eval --token g4:7:12:point-in-circle
+expect bad-index 2 "INDEX 'x' is not" -- "$PA" eval --token g4:7:x:point-in-polygon
+expect bad-source 2 "unknown field 'twice'" -- "$PA" eval --token g4:7:12:point-in-polygon:twice
+expect no-cells 2 "no cells cases for barycentric" -- "$PA" eval --token g4:7:12:barycentric:cells
+expect probe-range 2 "has 2 trivial cases" -- "$PA" eval --token g4:probe:2:ray-triangle
 expect no-input 2 "give case files or --token" -- "$PA" eval
-expect good 0 '^g3:7:12:point-in-polygon: \{"kind":"point-in-polygon"' -- "$PA" eval --token g3:7:12:point-in-polygon
+expect good 0 '^g4:7:12:point-in-polygon: \{"kind":"point-in-polygon"' -- "$PA" eval --token g4:7:12:point-in-polygon
 
 echo "token: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -57,9 +57,9 @@ check t0-no-t-error report t0.json 'r["by_class"].get("t-error", 0) == 0'
 expect holes-ignored 1 'polyaudit: plugin:multipolygon-ignores-holes fails a trivial case: on the point \(4, 4\)' -- \
   "$PA" audit --plugin "$LIB:multipolygon-ignores-holes" --cases 2048 --report holes.json --log holes.jsonl
 check holes-misclassified report holes.json 'r["by_class"].get("misclassified", 0) > 0'
-# ... and the trivial case itself is its first witness, token g3:probe:1 (the point in the hole)
-check holes-probe-witness grep -q '"token":"g3:probe:1:point-in-multipolygon"' holes.jsonl
-check holes-probe-first report holes.json 'any(w["token"] == "g3:probe:1:point-in-multipolygon" for w in r["witnesses"])'
+# ... and the trivial case itself is its first witness, token g4:probe:1 (the point in the hole)
+check holes-probe-witness grep -q '"token":"g4:probe:1:point-in-multipolygon"' holes.jsonl
+check holes-probe-first report holes.json 'any(w["token"] == "g4:probe:1:point-in-multipolygon" for w in r["witnesses"])'
 # replay reports a deliberately changed plugin, never refuses it: record exact-segment's answers, replay always-misses
 printf '%s\n' '{"kind":"ray-triangle","triangle":[[0,0,0],[4,0,0],[0,4,0]],"ray":{"origin":[1,1,0.5],"direction":[0,0,-1]}}' > hit.json
 expect corpus-of-plugin 0 'corpus: 1 added' -- "$PA" corpus add hit.json --dir corpus --no-minimize --plugin "$EX/libexample_ray_moller.so:moller_trumbore=ray" --test ray-triangle

@@ -29,10 +29,10 @@ inline std::uint64_t digest(Kind kind) {
 
 inline const std::map<std::string, std::uint64_t>& pinned_stream_digests() {
   static const std::map<std::string, std::uint64_t> pinned = {
-      {"point-in-polygon", 0x6565544025e1db2eull},   {"point-in-convex-polygon", 0x9f05eef7c210b86eull},
-      {"point-in-triangle", 0xc75882fec85f0218ull},  {"point-in-multipolygon", 0xecf3e4c688c49d18ull},
-      {"ray-triangle", 0x42e35c25783ef6b3ull},       {"ray-polygon", 0x8b5553a50bc870a2ull},
-      {"barycentric", 0x63d2fd52567062b7ull},        {"affine-barycentric", 0x7552847e463b0732ull},
+      {"point-in-polygon", 0xce7877f71424d02bull},   {"point-in-convex-polygon", 0x9f05eef7c210b86eull},
+      {"point-in-triangle", 0x9728e6fdd21c84a6ull},  {"point-in-multipolygon", 0xdd8106ce753f4a97ull},
+      {"ray-triangle", 0x9c1d465501aa73aaull},       {"ray-polygon", 0xbcbaffd5c078cf62ull},
+      {"barycentric", 0xba527f483f2fe904ull},        {"affine-barycentric", 0x5c77b60dfb96bc2bull},
       {"point-in-polyhedron", 0x61d3bb3eea5fb83ull}, {"ray-box", 0x4b0bf15601f25a92ull},
       {"ray-mesh", 0x7c0c066e46dd4385ull},
   };
