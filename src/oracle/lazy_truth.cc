@@ -10,6 +10,7 @@
 
 #include <CGAL/Interval_nt.h>
 
+#include <bit>
 #include <climits>
 #include <cmath>
 #include <cstdint>
@@ -52,11 +53,20 @@ using i128 = __int128;
 
 int sign(i128 v) { return (v > 0) - (v < 0); }
 
-/// The exponent of x's lowest set bit (x finite and nonzero).
+/// The exponent of x's lowest set bit (x finite and nonzero), from its bits.
 int lowest_bit(double x) {
-  int e = 0;
-  const double f = std::frexp(std::fabs(x), &e);  // f in [0.5, 1): 53 bits as an integer
-  return e - 53 + __builtin_ctzll(std::uint64_t(std::ldexp(f, 53)));
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  const int field = int((bits >> 52) & 0x7ff);
+  const std::uint64_t fraction = bits & ((std::uint64_t(1) << 52) - 1);
+  if (field == 0) return -1074 + __builtin_ctzll(fraction);  // subnormal: fraction * 2^-1074
+  return field - 1075 + __builtin_ctzll(fraction | std::uint64_t(1) << 52);
+}
+
+/// x * 2^-shift, exactly for a result of 1 or more in magnitude (no
+/// underflow): by a product with the power of two where it is a double.
+double unscaled(double x, int shift) {
+  if (shift < -1023 || shift > 1022) return std::ldexp(x, -shift);
+  return x * std::bit_cast<double>(std::uint64_t(1023 - shift) << 52);
 }
 
 /// The finest grid of some doubles: the lowest set bit over all of them (0 if all are 0).
@@ -74,30 +84,36 @@ struct V3 {
   bool operator==(const V3& o) const { return x == o.x && y == o.y && z == o.z; }
 };
 
-/// Exact integer arithmetic that notes an overflow instead of wrapping: the
-/// caller asks ok() at the end and falls back when any step overflowed.
-class Exact {
+/// Exact integer arithmetic. Checked, it notes an overflow instead of
+/// wrapping: the caller asks ok() at the end and falls back when any step
+/// overflowed. Unchecked, for integers the caller has bounded so that no
+/// step can overflow (ray_exact's inputs below 2^40), and always ok.
+template <bool Checked>
+class IntArith {
  public:
   bool ok() const { return ok_; }
   /// x / 2^shift: an integer when shift is at most x's lowest bit; below 2^100 or not ok.
   i128 of(double x, int shift) {
     if (x == 0) return 0;
-    const double s = std::ldexp(x, -shift);
+    const double s = unscaled(x, shift);
     if (!(std::fabs(s) < 0x1p100)) return fail();
-    return i128(s);
+    return std::fabs(s) < 0x1p62 ? i128(std::int64_t(s)) : i128(s);  // a 64-bit conversion is inline
   }
   V3 of(Point3 p, int shift) { return {of(p.x, shift), of(p.y, shift), of(p.z, shift)}; }
   i128 mul(i128 a, i128 b) {
+    if constexpr (!Checked) return a * b;
     i128 r = 0;
     if (__builtin_mul_overflow(a, b, &r)) return fail();
     return r;
   }
   i128 add(i128 a, i128 b) {
+    if constexpr (!Checked) return a + b;
     i128 r = 0;
     if (__builtin_add_overflow(a, b, &r)) return fail();
     return r;
   }
   i128 sub(i128 a, i128 b) {
+    if constexpr (!Checked) return a - b;
     i128 r = 0;
     if (__builtin_sub_overflow(a, b, &r)) return fail();
     return r;
@@ -119,6 +135,8 @@ class Exact {
   }
   bool ok_ = true;
 };
+using Exact = IntArith<true>;
+using Bounded = IntArith<false>;
 
 /// The sign of a / b - 2^e for a, b > 0, exactly (a shift that would
 /// overflow puts its side beyond the other: both are below 2^127).
@@ -267,50 +285,61 @@ bool locate_interval_hit(const Polygon3& poly, int axis, const std::array<I, 2>&
   return true;
 }
 
-/// The largest polygon the integer path takes (its points live on the stack).
+/// The largest polygon the integer path takes (its points live in fixed arrays).
 constexpr std::size_t kExactVertices = 64;
 
-/// Where the ray meets the polygon, in exact integers: points relative to
-/// the origin on the grid of their finest coordinate, the direction on its
-/// own. With P_i = v_i - o and D the direction:
-///  - the plane's normal N = (P_a - P_0) x (P_b - P_0), N . D = 0 for a ray
-///    parallel to it, sign(t) = sign(N . P_0) sign(N . D);
-///  - the hit point is v_i when P_i x D = 0, and on the line of edge (i, j)
-///    when det[P_i, P_j, D] = 0; between its ends when (D x P)_m changes
-///    sign from P_i to P_j, for an axis m along which it varies;
-///  - det[P_i, P_j, D] is sign(N . D) times the orientation of (v_i, v_j,
-///    hit) in the plane, so PNPOLY's rule counts crossings of the line
-///    {(D x P)_k = 0} through the hit point, which gives +-winding.
-/// False when a product would overflow 127 bits: the intervals decide then.
-bool ray_exact(const Case& c, std::size_t a, std::size_t b, QuickTruth& q) {
-  const Polygon3& poly = c.polygon3;
-  const std::size_t n = poly.size();
-  if (n > kExactVertices) return false;
-  GridShift gp, gd;
-  for (Point3 p : poly) gp.add(p);
-  gp.add(c.ray.origin), gd.add(c.ray.direction);
-  Exact e;
-  const V3 o = e.of(c.ray.origin, gp.value()), d = e.of(c.ray.direction, gd.value());
+/// The points relative to the origin and the direction as integers.
+struct RayIntegers {
   std::array<V3, kExactVertices> p;
-  for (std::size_t i = 0; i < n; ++i) p[i] = e.sub(e.of(poly[i], gp.value()), o);
+  std::size_t n = 0;
+  V3 d;
+  int shift_p = 0, shift_d = 0;  ///< the grids: p's unit is 2^shift_p, d's 2^shift_d
+};
+
+/// Every component below 2^40 in magnitude: then no step of ray_locate
+/// overflows (its largest value, a 3-term dot of a 41-bit difference and
+/// an 83-bit cross product, stays below 2^126).
+bool fits_bounded(const RayIntegers& r) {
+  constexpr i128 kBound = i128(1) << 40;
+  const auto small = [&](const V3& v) {
+    return v.x > -kBound && v.x < kBound && v.y > -kBound && v.y < kBound && v.z > -kBound && v.z < kBound;
+  };
+  for (std::size_t i = 0; i < r.n; ++i)
+    if (!small(r.p[i])) return false;
+  return small(r.d);
+}
+
+/// ray_exact's location on the integers, in arithmetic A (Exact or
+/// Bounded): false when a step overflowed. C_i = D x P_i is computed once
+/// per vertex: det[P_i, P_j, D] = -P_i . C_j, D x (P_j - P_i) = C_j - C_i.
+template <class A>
+bool ray_locate(const RayIntegers& r, std::size_t a, std::size_t b, QuickTruth& q) {
+  A e;
+  const std::size_t n = r.n;
+  const std::array<V3, kExactVertices>& p = r.p;
+  const V3& d = r.d;
+  std::array<V3, kExactVertices> cd;  // D x P_i
+  for (std::size_t i = 0; i < n; ++i) cd[i] = e.cross(d, p[i]);
   const V3 nrm = e.cross(e.sub(p[a], p[0]), e.sub(p[b], p[0]));
   bool planar = true;
   for (std::size_t i = 1; i < n; ++i) planar = planar && (i == a || i == b || e.dot(nrm, e.sub(p[i], p[0])) == 0);
   const i128 nd = e.dot(nrm, d), num = e.dot(nrm, p[0]);
   // the line {(D x P)_k = 0} for an axis k the direction is not along
   const int k = (d.y != 0 || d.z != 0) ? 0 : 1;
+  const auto component = [](const V3& v, int m) { return m == 0 ? v.x : (m == 1 ? v.y : v.z); };
   int vertex = -1, edge = -1;
   long w = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const V3 &pi = p[i], &pj = p[i + 1 == n ? 0 : i + 1];
-    if (vertex < 0 && e.cross(pi, d) == V3{}) vertex = int(i);
-    const int s = sign(e.dot(pi, e.cross(pj, d)));
-    if (edge < 0 && s == 0 && !(pi == pj)) {
-      const V3 along = e.cross(d, e.sub(pj, pi));
+    const std::size_t j = i + 1 == n ? 0 : i + 1;
+    const V3 &ci = cd[i], &cj = cd[j];
+    if (vertex < 0 && ci == V3{}) vertex = int(i);
+    const int s = -sign(e.dot(p[i], cj));  // det[P_i, P_j, D]
+    if (edge < 0 && s == 0 && !(p[i] == p[j])) {
+      const V3 along = e.sub(cj, ci);
       const int m = along.x != 0 ? 0 : (along.y != 0 ? 1 : 2);
-      if (sign(e.cross(d, pi, m)) * sign(e.cross(d, pj, m)) <= 0) edge = int(i);
+      if (sign(component(ci, m)) * sign(component(cj, m)) <= 0) edge = int(i);
     }
-    const bool i_above = e.cross(d, pi, k) > 0, j_above = e.cross(d, pj, k) > 0;
+    const bool i_above = component(ci, k) > 0, j_above = component(cj, k) > 0;
     if (i_above == j_above) continue;
     const int o_side = s * sign(nd);
     if (!i_above && o_side > 0) ++w;
@@ -335,7 +364,7 @@ bool ray_exact(const Case& c, std::size_t a, std::size_t b, QuickTruth& q) {
   }
   // num is on the points' grid cubed, nd on its square times the direction's
   q.t = quotient(num, nd);
-  q.t = {std::ldexp(q.t.lo, gp.value() - gd.value()), std::ldexp(q.t.hi, gp.value() - gd.value())};
+  q.t = {std::ldexp(q.t.lo, r.shift_p - r.shift_d), std::ldexp(q.t.hi, r.shift_p - r.shift_d)};
   t.meet = t_sign < 0 ? PlaneMeet::behind : PlaneMeet::crosses;
   if (t_sign < 0) return true;
   if (vertex >= 0) t.boundary = Boundary::vertex, t.index = vertex;
@@ -343,6 +372,34 @@ bool ray_exact(const Case& c, std::size_t a, std::size_t b, QuickTruth& q) {
   t.winding = t.boundary == Boundary::none ? w : 0;
   mark_boundary(t);
   return true;
+}
+
+/// Where the ray meets the polygon, in exact integers: points relative to
+/// the origin on the grid of their finest coordinate, the direction on its
+/// own. With P_i = v_i - o and D the direction:
+///  - the plane's normal N = (P_a - P_0) x (P_b - P_0), N . D = 0 for a ray
+///    parallel to it, sign(t) = sign(N . P_0) sign(N . D);
+///  - the hit point is v_i when P_i x D = 0, and on the line of edge (i, j)
+///    when det[P_i, P_j, D] = 0; between its ends when (D x P)_m changes
+///    sign from P_i to P_j, for an axis m along which it varies;
+///  - det[P_i, P_j, D] is sign(N . D) times the orientation of (v_i, v_j,
+///    hit) in the plane, so PNPOLY's rule counts crossings of the line
+///    {(D x P)_k = 0} through the hit point, which gives +-winding.
+/// False when a product would overflow 127 bits: the intervals decide then.
+bool ray_exact(const Case& c, std::size_t a, std::size_t b, QuickTruth& q) {
+  const Polygon3& poly = c.polygon3;
+  if (poly.size() > kExactVertices) return false;
+  GridShift gp, gd;
+  for (Point3 p : poly) gp.add(p);
+  gp.add(c.ray.origin), gd.add(c.ray.direction);
+  thread_local RayIntegers r;  // a few kB: not on the stack of every case
+  r.n = poly.size(), r.shift_p = gp.value(), r.shift_d = gd.value();
+  Exact e;
+  const V3 o = e.of(c.ray.origin, r.shift_p);
+  r.d = e.of(c.ray.direction, r.shift_d);
+  for (std::size_t i = 0; i < r.n; ++i) r.p[i] = e.sub(e.of(poly[i], r.shift_p), o);
+  if (!e.ok()) return false;
+  return fits_bounded(r) ? ray_locate<Bounded>(r, a, b, q) : ray_locate<Exact>(r, a, b, q);
 }
 
 bool ray_quick(const Case& c, QuickTruth& q) {
