@@ -121,7 +121,7 @@ std::vector<const Bucket*> buckets_by_count(const std::map<std::string, Bucket>&
 
 /// Counts for one target.
 /// Every how many case indices the full truth is taken for the degeneracy table.
-inline constexpr std::uint64_t kDegeneracySample = 64;
+inline constexpr std::uint64_t kDegeneracySample = 256;
 
 struct TargetStats {
   std::uint64_t cases = 0, mismatches = 0;

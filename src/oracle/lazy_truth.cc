@@ -364,7 +364,8 @@ bool ray_locate(const RayIntegers& r, std::size_t a, std::size_t b, QuickTruth& 
   }
   // num is on the points' grid cubed, nd on its square times the direction's
   q.t = quotient(num, nd);
-  q.t = {std::ldexp(q.t.lo, r.shift_p - r.shift_d), std::ldexp(q.t.hi, r.shift_p - r.shift_d)};
+  if (r.shift_p != r.shift_d)  // on one grid (the generators' cases) t is the quotient itself
+    q.t = {std::ldexp(q.t.lo, r.shift_p - r.shift_d), std::ldexp(q.t.hi, r.shift_p - r.shift_d), q.t.open};
   t.meet = t_sign < 0 ? PlaneMeet::behind : PlaneMeet::crosses;
   if (t_sign < 0) return true;
   if (vertex >= 0) t.boundary = Boundary::vertex, t.index = vertex;
