@@ -12,10 +12,19 @@ std::int64_t icross(IPoint o, IPoint a, IPoint b) {
 }
 
 std::vector<IPoint> convex_hull(std::vector<IPoint> pts) {
+  std::vector<IPoint> h;
+  convex_hull_of(pts, h);
+  return h;
+}
+
+void convex_hull_of(std::vector<IPoint>& pts, std::vector<IPoint>& h) {
   std::sort(pts.begin(), pts.end());
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return pts;
-  std::vector<IPoint> h(2 * pts.size());
+  if (pts.size() < 3) {
+    h.assign(pts.begin(), pts.end());
+    return;
+  }
+  h.resize(2 * pts.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     while (k >= 2 && icross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
@@ -26,7 +35,6 @@ std::vector<IPoint> convex_hull(std::vector<IPoint> pts) {
     h[k++] = pts[i];
   }
   h.resize(k - 1);
-  return h;
 }
 
 namespace {

@@ -19,6 +19,8 @@ std::int64_t icross(IPoint o, IPoint a, IPoint b);
 
 /// Andrew's monotone chain on exact integers; anticlockwise, no collinear points.
 std::vector<IPoint> convex_hull(std::vector<IPoint> pts);
+/// The same into *hull, reusing its storage; sorts pts (and drops its duplicates).
+void convex_hull_of(std::vector<IPoint>& pts, std::vector<IPoint>& hull);
 
 /// Which polygons a kind may use.
 enum class ShapeFamily { triangle, convex, any };

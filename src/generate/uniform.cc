@@ -48,7 +48,9 @@ void random_polygon(Rng& rng, const Grid& g, std::size_t n, bool convex, std::ve
   p.resize(n);
   if (convex) {
     for (IPoint& v : p) v = {g.k(rng), g.k(rng)};
-    p = gen::convex_hull(p);  // retried by the caller when fewer than 3 remain
+    thread_local std::vector<IPoint> hull;  // reused: it and p trade their storage
+    gen::convex_hull_of(p, hull);           // retried by the caller when fewer than 3 remain
+    p.swap(hull);
     return;
   }
   const std::int64_t r = std::int64_t(1) << g.bits, turn = 8 * r;
@@ -58,7 +60,7 @@ void random_polygon(Rng& rng, const Grid& g, std::size_t n, bool convex, std::ve
   for (std::size_t k = 0; k < n; ++k) sums.push_back(sums.back() + 1 + std::int64_t(rng.below(kGap)));
   const std::int64_t total = sums.back() + 1 + std::int64_t(rng.below(kGap));
   const std::int64_t start = std::int64_t(rng.below(std::uint64_t(turn)));
-  const double per_sum = double(turn) / double(total);  // IEEE products, the same on every machine: no division
+  const double per_sum = double(turn) / double(total);  // IEEE arithmetic: the same on every machine
   for (std::size_t k = 0; k < n; ++k) {
     const auto u = (start + std::int64_t(double(sums[k]) * per_sum)) & (turn - 1);  // turn: a power of two
     const IPoint s = on_square(u, r);
