@@ -482,8 +482,9 @@ void audit_against_alone(const std::string& exe, const std::string& spec, const 
 void protocol_figures(const std::string& exe, const std::string& plugins, json& out) {
   audit_against_alone(exe, fmt::format("{}node {}/examples/node/pip_libraries.mjs", kExecPrefix, POLYAUDIT_SOURCE_DIR),
                       "plugin:npm-point-in-polygon", "Node adapter, npm point-in-polygon", 0.3, "node_adapter", out);
-  audit_against_alone(exe, plugins + "/libexample_point_crossing.so:crossing_test", "plugin:crossing_test",
-                      "C plugin, crossing test", std::nullopt, "c_plugin_protocol", out);
+  // a name of its own: the plugin sections before registered the same function as plugin:crossing_test
+  audit_against_alone(exe, plugins + "/libexample_point_crossing.so:crossing_test=crossing-protocol",
+                      "plugin:crossing-protocol", "C plugin, crossing test", std::nullopt, "c_plugin_protocol", out);
 }
 
 /// Whole runs against their --seconds budget.
