@@ -280,8 +280,8 @@ class Campaign {
         for (std::size_t d = 0; d < std::size(kAllDegeneracies); ++d)
           if (has(truth.full().degeneracy, kAllDegeneracies[d])) ++st.cases_by_degeneracy[d];
       }
-      for (int c = 0; c < kCaseClassCount; ++c)
-        if (gen.classes & (std::uint64_t(1) << c)) ++st.cases_by_class[c];
+      for (std::uint64_t set = gen.classes; set != 0; set &= set - 1)  // its classes' bits alone
+        ++st.cases_by_class[__builtin_ctzll(set)];
       const ImplAnswer got = run_impl(impl, gen.value, w.scratch);
       if (got.outcome == Outcome::refused) ++st.refusals;
       const std::optional<Mismatches> m = judge_outcome(impl, gen.value, truth, got, opt_.compare);
@@ -313,6 +313,7 @@ class Campaign {
     if (quick) {
       if (quick->location.triangle_degenerate || quick->location.image_degenerate) return true;
       err = quick_barycentric_error_ulps(*quick, got.bary, impl.lane);
+      if (!err) err = error_alike_in_tables(st, gen, *quick, got, impl.lane);
     }
     const bool flip = has(m, Mismatch::affine_flip);
     const Truth* full = nullptr;
@@ -335,6 +336,20 @@ class Campaign {
     }
     if (flip) *cause_out = cause;
     return true;
+  }
+
+  /// An error the drift tables of every family of the case would add alike
+  /// (one bin, below the maximum) anywhere within the lazy truth's bounds:
+  /// they are then exactly what the full truth's error would make them.
+  static std::optional<double> error_alike_in_tables(const TargetStats& st, const Generated& gen,
+                                                     const QuickTruth& quick, const ImplAnswer& got, Lane lane) {
+    const auto bounds = quick_barycentric_error_bounds(quick, got.bary, lane);
+    if (!bounds || !std::isfinite(bounds->second)) return std::nullopt;
+    for (std::size_t f = 0; f < kFamilySlots; ++f) {
+      if (f < std::size(kTransformFamilies) && !has(gen.classes, kTransformFamilies[f])) continue;
+      if (!st.families[f].ulps.adds_alike(bounds->first, bounds->second)) return std::nullopt;
+    }
+    return bounds->first;
   }
 
   void check_rewrites(Worker& w, std::size_t t, std::uint64_t i, const Generated& gen, const ImplAnswer& got,

@@ -25,6 +25,9 @@ class UlpHistogram {
     count_ += o.count_;
     max_ = std::max(max_, o.max_);
   }
+  /// Every error in [lo, hi] would be added alike: one bin, and none above
+  /// the maximum so far (so the error itself need not be known).
+  bool adds_alike(double lo, double hi) const { return !bins_.empty() && lo >= 0 && hi <= max_ && bin(lo) == bin(hi); }
   std::uint64_t count() const { return count_; }
   double max() const { return max_; }
   /// The error of rank round(q (count - 1)) in sorted order: its bin's

@@ -650,6 +650,20 @@ bool hit_accepts_any(const Truth& t) {
 }
 }  // namespace kind_comparisons
 
+std::optional<std::pair<double, double>> quick_barycentric_error_bounds(const QuickTruth& quick,
+                                                                        const BarycentricAnswer& got, Lane lane) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (got.degenerate) return std::pair{inf, inf};
+  const std::optional<std::pair<Wide, Wide>> worst = largest_distance(got, quick.lambda);
+  if (!worst) return std::pair{inf, inf};
+  const double unit = largest_ulp(quick.lambda, lane);
+  if (unit == 0) return std::nullopt;
+  // unit is a power of two: the quotients are exact but for the rounding to
+  // double, outward (the lower end rounds down, the upper end up)
+  const Wide lo = worst->first / unit, hi = worst->second / unit;
+  return std::pair{std::nextafter(double(lo), 0.0), std::nextafter(double(hi), inf)};
+}
+
 std::optional<double> quick_barycentric_error_ulps(const QuickTruth& quick, const BarycentricAnswer& got, Lane lane) {
   if (got.degenerate) return std::numeric_limits<double>::infinity();
   const std::optional<std::pair<Wide, Wide>> worst = largest_distance(got, quick.lambda);

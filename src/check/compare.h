@@ -101,6 +101,11 @@ std::optional<Mismatches> compare_quick(const Impl& impl, const Case& c, const Q
 /// drift tables' statistic, whose quantiles are binned to 4.4 % anyway);
 /// nullopt when the bounds are wider than that.
 std::optional<double> quick_barycentric_error_ulps(const QuickTruth& quick, const BarycentricAnswer& got, Lane lane);
+/// Bounds lo <= error <= hi on barycentric_error_ulps from the lazy truth's
+/// bounds, however wide (infinite for a "degenerate" answer); nullopt when
+/// the ulp itself is not decided (the largest lambda's binade).
+std::optional<std::pair<double, double>> quick_barycentric_error_bounds(const QuickTruth& quick,
+                                                                        const BarycentricAnswer& got, Lane lane);
 
 /// Why an affine-flip happened: the transform's rounding moved the point
 /// across an edge (the exact test on the rounded image already disagrees

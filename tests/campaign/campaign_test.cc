@@ -9,8 +9,13 @@
 #include <boost/test/unit_test.hpp>
 #include <filesystem>
 
+#include "campaign/campaign.h"
+#include "campaign/ulp_histogram.h"
+#include "check/compare.h"
 #include "check/test_impls.h"
+#include "generate/generators.h"
 #include "io/text_file.h"
+#include "oracle/oracle.h"
 #include "report/jsonl.h"
 #include "report/report.h"
 
@@ -206,6 +211,55 @@ BOOST_AUTO_TEST_CASE(atomic_writes_leave_no_temp_file) {
   BOOST_TEST(!write_file_atomically("/nonexistent/dir/report.json", "{}", &err));
   BOOST_TEST(err.find("/nonexistent/dir/report.json: cannot write") == 0, err);
   fs::remove_all(dir);
+}
+
+// The affine drift tables add an error known only within bounds when every
+// error there would land alike: one bin (a sixteenth of an octave) and not
+// above the maximum so far. Then the table is what the exact error makes it.
+BOOST_AUTO_TEST_CASE(an_error_within_bounds_is_added_only_where_every_error_there_lands_alike) {
+  UlpHistogram h;
+  BOOST_TEST(!h.adds_alike(1.0, 1.0));  // empty: the maximum is not known
+  h.add(4.0);
+  BOOST_TEST(h.adds_alike(1.0, 1.01));   // within one bin, below the maximum
+  BOOST_TEST(!h.adds_alike(1.0, 1.1));   // across a bin's edge (2^(1/16) = 1.044)
+  BOOST_TEST(!h.adds_alike(3.99, 4.1));  // above the maximum: it would move
+  BOOST_TEST(h.adds_alike(4.0, 4.0));
+  BOOST_TEST(!h.adds_alike(-1.0, 1.0));
+  h.add(1.0);
+  BOOST_TEST(h.max() == 4.0);
+}
+
+// And the campaign's drift tables with that rule are those of the full
+// truth: here, against each case's error from the full truth alone.
+BOOST_AUTO_TEST_CASE(the_affine_drift_tables_are_those_of_the_full_truth) {
+  const std::vector<Target> targets = select_targets({"affine+barycentric-3d/double"}, {Kind::affine_barycentric});
+  BOOST_TEST_REQUIRE(targets.size() == 1u);
+  const Impl& impl = *targets.front().impl;
+  for (bool uniform : {true, false}) {
+    CampaignOptions opt;
+    opt.seed = 3, opt.cases = 3000, opt.jobs = 1, opt.uniform_inputs = uniform;
+    const CampaignResult r = run_campaign(targets, opt, nullptr, nullptr);
+    UlpHistogram exact;  // every case's error from the full truth
+    std::uint64_t failed = 0;
+    Scratch scratch;
+    for (std::uint64_t i = 0; i < opt.cases; ++i) {
+      const Generated g = generate(Kind::affine_barycentric, opt.seed, i, GenOptions{false, uniform});
+      const ImplAnswer got = run_impl(impl, g.value, scratch);
+      if (!answered(got)) continue;
+      const Truth t = cgal_truth(g.value);
+      if (t.triangle_degenerate || t.image_degenerate) continue;
+      const double err = barycentric_error_ulps(t, got.bary, impl.lane);
+      if (std::isfinite(err))
+        exact.add(err);
+      else
+        ++failed;
+    }
+    const FamilyStats& all = r.stats.front().families.back();  // the slot of every case
+    BOOST_TEST(all.ulps.count() == exact.count());
+    BOOST_TEST(all.failed == failed);
+    BOOST_TEST(all.ulps.max() == exact.max());
+    for (double q : {0.1, 0.5, 0.9, 0.99}) BOOST_TEST(all.ulps.quantile(q) == exact.quantile(q), "quantile " << q);
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()
