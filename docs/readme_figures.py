@@ -51,13 +51,14 @@ def audit_block(report):
     results = report["results"]
     cases = sum(r["cases"] for r in results)
     mismatches = sum(r["mismatches"] for r in results)
-    m = report["minimize"]
+    m = report["minimize"]["bugs"]  # the minimizer takes the bugs' witnesses first
+    campaign = report["timing"]["campaign"]  # report["seconds"] is the whole command's
     per_row = round(sum(r["cases"] for r in results) / max(1, len(results)))
     lines = [
-        f"`make audit` ({report['seconds']:.0f} s of campaign, seed {report['seed']}) on this machine: {spaced(cases)} cases over {len(results)}",
+        f"`make audit` ({campaign:.0f} s of campaign, seed {report['seed']}) on this machine: {spaced(cases)} cases over {len(results)}",
         f"(implementation, kind) targets, {spaced(mismatches)} mismatches in {spaced(report['buckets']['distinct'])} "
         f"distinct buckets, {report['oracle_disagreements']} oracle",
-        f"disagreements, {m['verified']} of {m['witnesses']} witnesses minimized (median {m['median_vertices']:g} "
+        f"disagreements, {m['verified']} of {m['witnesses']} bug witnesses minimized (median {m['median_vertices']:g} "
         f"vertices, {m['median_bits']:g} significant",
         f"bits). Counts are mismatches per class out of about {spaced(per_row)} cases per row; – marks a class",
         "that cannot arise for that row (partition, watertight and leak are checked on the cells cases: fans,",
