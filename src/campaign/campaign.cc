@@ -293,7 +293,7 @@ class Campaign {
       // Only answers enter the drift tables and the rewrites' comparisons
       if (is_transform_kind(g.kind) && answered(got) && !record_drift(st, impl, gen, w, got, *m, &cause)) return;
       std::string bucket;  // the finding's, if the case is one: its rewrites' inconsistencies echo it
-      if (const Mismatches found = (*m & kCostClasses) ? count_costs(st, *m, i, elapsed()) : *m) {
+      if (const Mismatches found = count_costs(st, *m, i)) {
         const Truth* full = usable_full(w);
         if (!full) return;
         report(w, Observation{t, i, FindingSource::generated_case, gen.classes, &gen.value, full, got, found, cause},
@@ -325,7 +325,7 @@ class Campaign {
     }
     const FlipCause cause = flip ? flip_cause(impl, gen.value, *full) : FlipCause::inside_test;
     for (std::size_t f = 0; f < kFamilySlots; ++f) {
-      if (f < std::size(kTransformFamilies) && !has(gen.classes, kTransformFamilies[f])) continue;
+      if (!in_family(gen, f)) continue;
       FamilyStats& fs = st.families[f];
       ++fs.cases;
       if (std::isfinite(*err))
@@ -338,6 +338,11 @@ class Campaign {
     return true;
   }
 
+  /// Whether an affine case counts in family slot f (the last slot: every case).
+  static bool in_family(const Generated& gen, std::size_t f) {
+    return f >= std::size(kTransformFamilies) || has(gen.classes, kTransformFamilies[f]);
+  }
+
   /// An error the drift tables of every family of the case would add alike
   /// (one bin, below the maximum) anywhere within the lazy truth's bounds:
   /// they are then exactly what the full truth's error would make them.
@@ -345,10 +350,8 @@ class Campaign {
                                                      const QuickTruth& quick, const ImplAnswer& got, Lane lane) {
     const auto bounds = quick_barycentric_error_bounds(quick, got.bary, lane);
     if (!bounds || !std::isfinite(bounds->second)) return std::nullopt;
-    for (std::size_t f = 0; f < kFamilySlots; ++f) {
-      if (f < std::size(kTransformFamilies) && !has(gen.classes, kTransformFamilies[f])) continue;
-      if (!st.families[f].ulps.adds_alike(bounds->first, bounds->second)) return std::nullopt;
-    }
+    for (std::size_t f = 0; f < kFamilySlots; ++f)
+      if (in_family(gen, f) && !st.families[f].ulps.adds_alike(bounds->first, bounds->second)) return std::nullopt;
     return bounds->first;
   }
 
@@ -499,7 +502,10 @@ class Campaign {
 
   /// Counts the cost classes of m (a conservative test's false hits) for
   /// case i; returns the rest, the findings.
-  static Mismatches count_costs(TargetStats& st, Mismatches m, std::uint64_t i, double seconds) {
+  /// Counts m's cost classes and returns the rest (the clock is read only for a cost: it is per target-case).
+  Mismatches count_costs(TargetStats& st, Mismatches m, std::uint64_t i) const {
+    if ((m & kCostClasses) == 0) return m;
+    const double seconds = elapsed();
     for (std::size_t c = 0; c < std::size(kAllMismatches); ++c)
       if (has(m & kCostClasses, kAllMismatches[c])) {
         ++st.by_class[c];

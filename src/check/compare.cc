@@ -650,30 +650,40 @@ bool hit_accepts_any(const Truth& t) {
 }
 }  // namespace kind_comparisons
 
-std::optional<std::pair<double, double>> quick_barycentric_error_bounds(const QuickTruth& quick,
-                                                                        const BarycentricAnswer& got, Lane lane) {
-  constexpr double inf = std::numeric_limits<double>::infinity();
+namespace {
+/// The lazy truth's bounds on barycentric_error_ulps, in long double (infinite
+/// for a "degenerate" answer); nullopt when the ulp itself is not decided.
+/// The ulp is a power of two: dividing by it is exact.
+std::optional<std::pair<Wide, Wide>> quick_error_in_ulps(const QuickTruth& quick, const BarycentricAnswer& got,
+                                                         Lane lane) {
+  constexpr Wide inf = std::numeric_limits<Wide>::infinity();
   if (got.degenerate) return std::pair{inf, inf};
   const std::optional<std::pair<Wide, Wide>> worst = largest_distance(got, quick.lambda);
   if (!worst) return std::pair{inf, inf};
   const double unit = largest_ulp(quick.lambda, lane);
   if (unit == 0) return std::nullopt;
-  // unit is a power of two: the quotients are exact but for the rounding to
-  // double, outward (the lower end rounds down, the upper end up)
-  const Wide lo = worst->first / unit, hi = worst->second / unit;
-  return std::pair{std::nextafter(double(lo), 0.0), std::nextafter(double(hi), inf)};
+  return std::pair{worst->first / unit, worst->second / unit};
+}
+}  // namespace
+
+std::optional<std::pair<double, double>> quick_barycentric_error_bounds(const QuickTruth& quick,
+                                                                        const BarycentricAnswer& got, Lane lane) {
+  const auto e = quick_error_in_ulps(quick, got, lane);
+  if (!e) return std::nullopt;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (std::isinf(e->second)) return std::pair{inf, inf};
+  // rounded to double outward: the lower end down, the upper end up
+  return std::pair{std::nextafter(double(e->first), 0.0), std::nextafter(double(e->second), inf)};
 }
 
 std::optional<double> quick_barycentric_error_ulps(const QuickTruth& quick, const BarycentricAnswer& got, Lane lane) {
-  if (got.degenerate) return std::numeric_limits<double>::infinity();
-  const std::optional<std::pair<Wide, Wide>> worst = largest_distance(got, quick.lambda);
-  if (!worst) return std::numeric_limits<double>::infinity();
-  const double unit = largest_ulp(quick.lambda, lane);
-  if (unit == 0) return std::nullopt;
-  const auto [lo, hi] = *worst;
+  const auto e = quick_error_in_ulps(quick, got, lane);
+  if (!e) return std::nullopt;
+  const auto [lo, hi] = *e;
+  if (std::isinf(hi)) return std::numeric_limits<double>::infinity();
   // The statistic to 1/256 ulp (a finding's error is exact: it takes the full truth)
-  if ((hi - lo) / unit > 0x1p-8L) return std::nullopt;
-  return double(hi / unit);
+  if (hi - lo > 0x1p-8L) return std::nullopt;
+  return double(hi);
 }
 
 }  // namespace polyaudit
