@@ -14,6 +14,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "exact_kernel.h"
@@ -150,6 +151,23 @@ int compare_with_power(i128 a, i128 b, int e) {
   return sign(scaled - b);
 }
 
+/// |v| (below 2^127) in long double, rounded once: inline for 64 bits.
+long double magnitude(i128 v) {
+  const i128 a = v < 0 ? -v : v;
+  return a < (i128(1) << 63) ? static_cast<long double>(std::int64_t(a)) : static_cast<long double>(a);
+}
+
+/// Whether a power of two may lie within 2^-60 relative of q > 0 (finite,
+/// normal): q's 64-bit significand is then within 2^5 of 2^63 or of 2^64.
+/// x87's extended format keeps the significand whole in its low 8 bytes.
+bool near_power_of_two(long double q) {
+  static_assert(std::numeric_limits<long double>::digits == 64, "x87 extended precision");
+  std::uint64_t significand = 0;
+  std::memcpy(&significand, &q, sizeof significand);
+  constexpr std::uint64_t kTop = std::uint64_t(1) << 63, kNear = 64;
+  return significand < kTop + kNear || significand > ~std::uint64_t(0) - kNear;
+}
+
 /// num / den (den != 0) to 2^-60 relative: each conversion to long double
 /// and the division round once, to 2^-64 each. A power of two inside the
 /// bounds is placed exactly, so that the bounds share the quotient's binade
@@ -159,19 +177,21 @@ Bound quotient(i128 num, i128 den) {
   if (num == 0) return {0, 0};
   if (num <= -kMin || den <= -kMin) return {-HUGE_VALL, HUGE_VALL};  // |x| below 2^126 for the negations
   const bool negative = (num < 0) != (den < 0);
-  const i128 an = num < 0 ? -num : num, ad = den < 0 ? -den : den;
-  const long double q = static_cast<long double>(an) / static_cast<long double>(ad);
+  const long double q = magnitude(num) / magnitude(den);
   long double lo = q * (1 - 0x1p-60L), hi = q * (1 + 0x1p-60L);
   bool open = false;
-  int k = 0;
-  std::frexp(q, &k);  // q in [2^(k-1), 2^k)
-  for (int e : {k - 1, k}) {
-    const long double power = std::ldexp(1.0L, e);
-    if (power < lo || power > hi) continue;
-    const int side = compare_with_power(an, ad, e);
-    if (side == 0) lo = hi = power;
-    if (side > 0) lo = power;
-    if (side < 0) hi = power, open = true;
+  if (near_power_of_two(q)) {
+    const i128 an = num < 0 ? -num : num, ad = den < 0 ? -den : den;
+    int k = 0;
+    std::frexp(q, &k);  // q in [2^(k-1), 2^k)
+    for (int e : {k - 1, k}) {
+      const long double power = std::ldexp(1.0L, e);
+      if (power < lo || power > hi) continue;
+      const int side = compare_with_power(an, ad, e);
+      if (side == 0) lo = hi = power;
+      if (side > 0) lo = power;
+      if (side < 0) hi = power, open = true;
+    }
   }
   return negative ? Bound{-hi, -lo, open} : Bound{lo, hi, open};
 }

@@ -2,9 +2,14 @@
 // and absent for an exact implementation built on the oracle.
 #include <boost/test/unit_test.hpp>
 
+#include <bit>
+#include <cfloat>
+#include <cmath>
+
 #include "campaign/campaign.h"
 #include "check/test_impls.h"
 #include "generate/generators.h"
+#include "geom/numerics.h"
 #include "kinds/kind_module.h"
 #include "oracle/lazy_truth.h"
 #include "test_print.h"
@@ -117,6 +122,29 @@ BOOST_AUTO_TEST_CASE(barycentric_ulps_are_normwise) {
   got.lambda[2] = std::nextafter(0.25, 1.0);  // 2^-54 off; the unit is ulp(1/2) = 2^-53
   BOOST_TEST(barycentric_error_ulps(exact, got, Lane::float64) == 0.5);
   BOOST_TEST(barycentric_error_ulps(exact, got, Lane::float32) < 1e-8);
+}
+
+/// The definition ulp() computes from the bits: 2^(e - p) for |x| in
+/// [2^(e-1), 2^e), and the subnormal spacing at and below the least normal.
+double ulp_by_definition(double x, bool in_float) {
+  const int digits = in_float ? 24 : 53, min_exp = in_float ? -126 : -1022;
+  int e = min_exp + 1;
+  if (x != 0) std::frexp(std::fabs(x), &e);
+  return std::ldexp(1.0, std::max(e - 1, min_exp) - digits + 1);
+}
+
+BOOST_AUTO_TEST_CASE(ulp_from_the_bits_is_the_definition) {
+  std::vector<double> xs{0.0, -0.0, 1.0, -1.0, 0x1p-1022, 0x1p-1074, 0x1.fffffffffffffp-1023, DBL_MAX, FLT_MAX,
+                         0x1p-126, 0x1.fffffep-127, 0x1p-149, 0x1p-150, 3.0, 0.1};
+  std::uint64_t state = 0x9e3779b97f4a7c15;
+  for (int i = 0; i < 100000; ++i) {  // random bit patterns: every binade, both signs
+    state = state * 6364136223846793005 + 1442695040888963407;
+    const double x = std::bit_cast<double>(state);
+    if (std::isfinite(x)) xs.push_back(x);
+  }
+  for (double x : xs)
+    for (bool in_float : {false, true})
+      BOOST_TEST_REQUIRE(ulp(x, in_float) == ulp_by_definition(x, in_float), std::hexfloat << x << " " << in_float);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
