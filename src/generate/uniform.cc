@@ -3,7 +3,9 @@
 // campaign on it takes to find each class shows what the degeneracy-targeted
 // generators buy.
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "generate/generators.h"
 #include "generate/kind_generators.h"
@@ -19,7 +21,7 @@ namespace {
 /// small integers a, b stays exact, which keeps 3D polygons planar. At 29
 /// bits the hull's integer cross products stay below 2^62.
 struct Grid {
-  explicit Grid(int b) : bits(b), unit(std::ldexp(1.0, -b)) {}
+  explicit Grid(int b) : bits(b), unit(std::bit_cast<double>(std::uint64_t(1023 - b) << 52)) {}  // 2^-b
   int bits;
   double unit;
   std::int64_t k(Rng& rng) const { return rng.range(-(std::int64_t(1) << bits), std::int64_t(1) << bits); }
@@ -55,14 +57,14 @@ void random_polygon(Rng& rng, const Grid& g, std::size_t n, bool convex, std::ve
   }
   const std::int64_t r = std::int64_t(1) << g.bits, turn = 8 * r;
   constexpr std::int64_t kGap = std::int64_t(1) << 20;  // sums below 2^25: exact doubles
-  thread_local std::vector<std::int64_t> sums;          // the gaps' partial sums, sums[0] = 0
-  sums.assign(1, 0);
-  for (std::size_t k = 0; k < n; ++k) sums.push_back(sums.back() + 1 + std::int64_t(rng.below(kGap)));
-  const std::int64_t total = sums.back() + 1 + std::int64_t(rng.below(kGap));
+  // The gaps' partial sums, the k-th (from 0) held in p[k].first until vertex k replaces it
+  std::int64_t sum = 0;
+  for (IPoint& v : p) v.first = sum, sum += 1 + std::int64_t(rng.below(kGap));
+  const std::int64_t total = sum + 1 + std::int64_t(rng.below(kGap));
   const std::int64_t start = std::int64_t(rng.below(std::uint64_t(turn)));
   const double per_sum = double(turn) / double(total);  // IEEE arithmetic: the same on every machine
   for (std::size_t k = 0; k < n; ++k) {
-    const auto u = (start + std::int64_t(double(sums[k]) * per_sum)) & (turn - 1);  // turn: a power of two
+    const auto u = (start + std::int64_t(double(p[k].first) * per_sum)) & (turn - 1);  // turn: a power of two
     const IPoint s = on_square(u, r);
     const std::int64_t radius = std::max(rng.range(0, r), rng.range(0, r));
     p[k] = {(s.first * radius) >> g.bits, (s.second * radius) >> g.bits};  // below 2^58 before the shift
@@ -94,8 +96,9 @@ struct UniformStart {
 
 UniformStart uniform_start(Rng& rng, bool float_inputs, Kind kind) {
   const Grid g(float_inputs ? 20 : 29);
-  const bool convex = kind_row(kind).convex && kind_row(kind).layout == Layout::polygon;
-  const std::size_t n = kind_row(kind).layout == Layout::triangle ? 3 : 3 + rng.below(10);
+  const KindRow& row = kind_row(kind);
+  const bool convex = row.convex && row.layout == Layout::polygon;
+  const std::size_t n = row.layout == Layout::triangle ? 3 : 3 + rng.below(10);
   thread_local std::vector<IPoint> poly;  // reused from case to case
   do random_polygon(rng, g, convex ? n + 3 : n, convex, poly);
   while (poly.size() < 3);
