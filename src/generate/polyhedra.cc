@@ -96,9 +96,17 @@ Mesh prism(const std::vector<std::pair<double, double>>& base) {
   return m;
 }
 
-/// The surface of a union of unit cubes (scaled by 2), each square split
-/// along a diagonal the rng picks: faces between a cube and empty space.
-Mesh voxels(const std::vector<std::array<int, 3>>& cubes, Rng& rng) {
+/// The surface of a union of unit cubes (scaled by 2): its vertices and
+/// its squares (faces between a cube and empty space), each square's
+/// corners counterclockwise seen from outside.
+struct VoxelSurface {
+  Polygon3 v;
+  std::vector<std::array<unsigned, 4>> squares;
+  bool convex = true;
+};
+
+VoxelSurface voxel_surface(const std::vector<std::array<int, 3>>& cubes) {
+  VoxelSurface out;
   Mesh m;
   std::map<std::tuple<double, double, double>, unsigned> index;
   auto filled = [&](std::array<int, 3> c) { return std::find(cubes.begin(), cubes.end(), c) != cubes.end(); };
@@ -119,27 +127,48 @@ Mesh voxels(const std::vector<std::array<int, 3>>& cubes, Rng& rng) {
         // e_u x e_w = e_a: (0,0) (1,0) (1,1) (0,1) faces +a; reversed it faces -a
         std::array<unsigned, 4> q{corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1)};
         if (s < 0) std::swap(q[1], q[3]);
-        if (rng.chance(1, 2))
-          m.faces.push_back({q[0], q[1], q[2]}), m.faces.push_back({q[0], q[2], q[3]});
-        else
-          m.faces.push_back({q[0], q[1], q[3]}), m.faces.push_back({q[1], q[2], q[3]});
+        out.squares.push_back(q);
       }
-  m.convex = cubes.size() == 1;
-  return m;
+  out.v = std::move(m.v);
+  out.convex = cubes.size() == 1;
+  return out;
 }
 
-Mesh make_mesh(Rng& rng) {
+/// The voxel solid with each square split along a diagonal the rng picks, in
+/// the squares' order, into *m (its storage reused).
+void split_squares(const VoxelSurface& surface, Rng& rng, Mesh& m) {
+  m.v = surface.v, m.convex = surface.convex;
+  m.faces.clear();
+  for (const std::array<unsigned, 4>& q : surface.squares)
+    if (rng.chance(1, 2))
+      m.faces.push_back({q[0], q[1], q[2]}), m.faces.push_back({q[0], q[2], q[3]});
+    else
+      m.faces.push_back({q[0], q[1], q[3]}), m.faces.push_back({q[1], q[2], q[3]});
+}
+
+/// One of the generator's solids, drawn by rng. The fixed solids are built
+/// once, the voxel solids' squares once and their diagonals anew. The
+/// reference is to this thread's storage, valid until its next call.
+const Mesh& make_mesh(Rng& rng) {
+  static const Mesh kTetrahedron = tetrahedron(), kOctahedron = octahedron(4), kSphere = sphere();
+  static const Mesh kTriangularPrism = prism({{0, 0}, {4, 0}, {0, 4}});
+  static const Mesh kPentagonalPrism = prism({{4, 0}, {1, 4}, {-3, 2}, {-3, -2}, {1, -4}});
+  static const Mesh kHexagonalPrism = prism({{4, 0}, {2, 3}, {-2, 3}, {-4, 0}, {-2, -3}, {2, -3}});
+  static const VoxelSurface kCube = voxel_surface({{0, 0, 0}});
+  static const VoxelSurface kL = voxel_surface({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}});  // stepped in z too
+  static const VoxelSurface kTunnel =  // a ring of eight cubes around a tunnel along z
+      voxel_surface({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}, {2, 1, 0}, {0, 2, 0}, {1, 2, 0}, {2, 2, 0}});
+  thread_local Mesh voxels;
   switch (rng.below(9)) {
-    case 0: return tetrahedron();
-    case 1: return octahedron(4);
-    case 2: return voxels({{0, 0, 0}}, rng);
-    case 3: return sphere();
-    case 4: return prism({{0, 0}, {4, 0}, {0, 4}});
-    case 5: return prism({{4, 0}, {1, 4}, {-3, 2}, {-3, -2}, {1, -4}});
-    case 6: return prism({{4, 0}, {2, 3}, {-2, 3}, {-4, 0}, {-2, -3}, {2, -3}});
-    case 7: return voxels({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, rng);  // an L-solid, stepped in z too
-    default:  // a ring of eight cubes around a tunnel along z
-      return voxels({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}, {2, 1, 0}, {0, 2, 0}, {1, 2, 0}, {2, 2, 0}}, rng);
+    case 0: return kTetrahedron;
+    case 1: return kOctahedron;
+    case 2: return split_squares(kCube, rng, voxels), voxels;
+    case 3: return kSphere;
+    case 4: return kTriangularPrism;
+    case 5: return kPentagonalPrism;
+    case 6: return kHexagonalPrism;
+    case 7: return split_squares(kL, rng, voxels), voxels;
+    default: return split_squares(kTunnel, rng, voxels), voxels;
   }
 }
 
@@ -243,7 +272,7 @@ Point3 aligned_query(Rng& rng, const Case& c, CaseClasses& classes) {
 void polyhedron_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
   Case& c = g.value;
   c.kind = kind;
-  const Mesh mesh = make_mesh(rng);
+  const Mesh& mesh = make_mesh(rng);
   add(g.classes, mesh.convex ? CaseClass::convex : CaseClass::non_convex);
   if (mesh.v.size() >= 64) add(g.classes, CaseClass::large_n);
   c.faces = mesh.faces;
@@ -493,10 +522,10 @@ void kind_generators::polyhedron(Kind kind, Rng& rng, const GenOptions& opt, Gen
 }
 
 void kind_generators::uniform_polyhedron(Rng& rng, bool float_inputs, Case& c) {
-  const Mesh mesh = make_mesh(rng);
+  const Mesh& mesh = make_mesh(rng);
   const Rotation r = make_rotation(rng);
-  auto on_grid = [&](double v) {  // 2^-16: every coordinate a float too
-    const double g = std::ldexp(std::round(std::ldexp(v, 16)), -16);
+  auto on_grid = [&](double v) {                        // 2^-16: every coordinate a float too
+    const double g = std::round(v * 0x1p16) * 0x1p-16;  // exact scalings: |v| is far from both ends
     return float_inputs ? gen::float_rounded(g) : g;
   };
   Point3 lo{1e300, 1e300, 1e300}, hi = -1.0 * lo;
@@ -516,7 +545,7 @@ void kind_bytes::decode_mesh(ByteReader& in, Case& c) {
   const std::uint8_t mode = in.next();
   if (mode < 128) {  // a solid of the generator's, its coordinates replaced while bytes last
     Rng shape(mode, 0);
-    const Mesh m = make_mesh(shape);
+    const Mesh& m = make_mesh(shape);
     c.faces = m.faces;
     for (Point3 p : m.v) c.polygon3.push_back(in.more() ? Point3{in.value(), in.value(), in.value()} : p);
   } else {

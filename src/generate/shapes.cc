@@ -7,10 +7,6 @@
 
 namespace polyaudit::gen {
 
-std::int64_t icross(IPoint o, IPoint a, IPoint b) {
-  return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
-}
-
 std::vector<IPoint> convex_hull(std::vector<IPoint> pts) {
   std::vector<IPoint> h;
   convex_hull_of(pts, h);

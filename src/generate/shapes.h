@@ -15,7 +15,9 @@ namespace polyaudit::gen {
 
 /// A point of the integer grid, and the exact sign of the turn o, a, b.
 using IPoint = std::pair<std::int64_t, std::int64_t>;
-std::int64_t icross(IPoint o, IPoint a, IPoint b);
+inline std::int64_t icross(IPoint o, IPoint a, IPoint b) {
+  return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
+}
 
 /// Andrew's monotone chain on exact integers; anticlockwise, no collinear points.
 std::vector<IPoint> convex_hull(std::vector<IPoint> pts);

@@ -209,6 +209,29 @@ double impl_alone_rate(const Impl& impl, const std::vector<Case>& cases, double 
   return double(n) / elapsed;
 }
 
+/// A campaign's rate against its implementations' rate alone, measured as
+/// three interleaved pairs (alone, then the campaign, back to back); the
+/// row is the pair of the median ratio, so that one disturbed measurement
+/// cannot decide it.
+struct PairedRates {
+  double alone = 0, campaign = 0, ratio = 0;
+  json pairs = json::array();
+};
+template <class Alone, class Campaign>
+PairedRates median_of_three_pairs(Alone alone, Campaign campaign) {
+  std::vector<PairedRates> runs;
+  PairedRates out;
+  for (int k = 0; k < 3; ++k) {
+    PairedRates& r = runs.emplace_back();
+    r.alone = alone(), r.campaign = campaign();
+    r.ratio = r.alone > 0 ? r.campaign / r.alone : 0;
+    out.pairs.push_back({{"alone", r.alone}, {"campaign", r.campaign}, {"ratio", r.ratio}});
+  }
+  std::sort(runs.begin(), runs.end(), [](const PairedRates& a, const PairedRates& b) { return a.ratio < b.ratio; });
+  out.alone = runs[1].alone, out.campaign = runs[1].campaign, out.ratio = runs[1].ratio;
+  return out;
+}
+
 /// The best rate of each of two campaigns over interleaved repeats: on a
 /// shared machine the best run is the one least disturbed by others.
 std::pair<double, double> best_of_interleaved(const std::vector<Target>& a, int jobs_a, const std::vector<Target>& b,
@@ -304,26 +327,28 @@ std::string arg(int argc, char** argv, const char* flag, std::string fallback) {
 }
 
 /// The campaign's cost over the implementation alone, one target.
-void campaign_against_impl(Collector& collector, json& out) {
-  fmt::print("\n== campaign (one target, 1 thread) against the implementation alone ==\n");
+void campaign_against_impl(json& out) {
+  fmt::print("\n== campaign (one target, 1 thread) against the implementation alone (median of 3 pairs) ==\n");
   fmt::print("{:<26} {:<11} {:>14} {:>14} {:>8}\n", "kind", "mix", "impl alone/s", "campaign/s", "ratio");
   for (auto [kind, impl_name] : kSubjects) {
     const std::vector<Target> t = select_targets({impl_name}, {kind});
     for (bool uniform : {true, false}) {
       const std::string mix = uniform ? "generic" : "degenerate";
-      const double alone = collector.items_per_second[fmt::format("impl/{}/{}", name(kind), mix)];
-      const CampaignRate c = time_campaign(t, 0, 1, uniform, 1.0);
-      const double ratio = alone > 0 ? c.target_cases_per_second / alone : 0;
-      fmt::print("{:<26} {:<11} {:>14.0f} {:>14.0f} {:>8.4f}\n", name(kind), mix, alone, c.target_cases_per_second,
-                 ratio);
+      const std::vector<Case> cases = pregenerate(kind, uniform);
+      const PairedRates r =
+          median_of_three_pairs([&] { return impl_alone_rate(*t[0].impl, cases, 0.3); },
+                                [&] { return time_campaign(t, 0, 1, uniform, 1.0).target_cases_per_second; });
+      fmt::print("{:<26} {:<11} {:>14.0f} {:>14.0f} {:>8.4f}\n", name(kind), mix, r.alone, r.campaign, r.ratio);
       json row = {{"kind", name(kind)},
                   {"impl", impl_name},
                   {"mix", mix},
-                  {"impl_alone_per_second", alone},
-                  {"campaign_per_second", c.target_cases_per_second},
-                  {"ratio", ratio}};
+                  {"impl_alone_per_second", r.alone},
+                  {"campaign_per_second", r.campaign},
+                  {"ratio", r.ratio},
+                  {"pairs", r.pairs},
+                  {"statistic", "median of 3 interleaved pairs"}};
       if (const auto g = one_target_goal(kind, uniform))
-        row.update(goal(fmt::format("one target, {} {}", name(kind), mix), ratio, *g));
+        row.update(goal(fmt::format("one target, {} {}", name(kind), mix), r.ratio, *g));
       out["campaign_vs_impl"].push_back(row);
     }
   }
@@ -331,7 +356,8 @@ void campaign_against_impl(Collector& collector, json& out) {
 
 /// The same with every double-input target of a kind, as audit runs them.
 void campaign_all_targets(json& out) {
-  fmt::print("\n== campaign with every double-input target of a kind (as audit runs it), 1 thread ==\n");
+  fmt::print(
+      "\n== campaign with every double-input target of a kind (as audit runs it), 1 thread, median of 3 pairs ==\n");
   fmt::print("{:<26} {:<11} {:>8} {:>14} {:>14} {:>8}\n", "kind", "mix", "targets", "impls alone/s", "campaign/s",
              "ratio");
   for (const auto& subject : kSubjects) {
@@ -339,21 +365,27 @@ void campaign_all_targets(json& out) {
     const std::vector<Target> targets = select_targets({"*/double", "*/double/fma"}, {kind});
     for (bool uniform : {true, false}) {
       const std::vector<Case> cases = pregenerate(kind, uniform);
-      double seconds_per_case = 0;  // every target once, alone
-      for (const Target& t : targets) seconds_per_case += 1 / impl_alone_rate(*t.impl, cases, 0.1);
-      const CampaignRate c = time_campaign(targets, 0, 1, uniform, 1.0);
-      const double campaign_cases = c.target_cases_per_second / double(targets.size());
-      const double ratio = campaign_cases * seconds_per_case;
+      auto alone = [&] {  // cases per second with every target once, alone
+        double seconds_per_case = 0;
+        for (const Target& t : targets) seconds_per_case += 1 / impl_alone_rate(*t.impl, cases, 0.1);
+        return 1 / seconds_per_case;
+      };
+      auto campaign = [&] {
+        return time_campaign(targets, 0, 1, uniform, 1.0).target_cases_per_second / double(targets.size());
+      };
+      const PairedRates r = median_of_three_pairs(alone, campaign);
       const std::string mix = uniform ? "generic" : "degenerate";
-      fmt::print("{:<26} {:<11} {:>8} {:>14.0f} {:>14.0f} {:>8.4f}\n", name(kind), mix, targets.size(),
-                 1 / seconds_per_case, campaign_cases, ratio);
+      fmt::print("{:<26} {:<11} {:>8} {:>14.0f} {:>14.0f} {:>8.4f}\n", name(kind), mix, targets.size(), r.alone,
+                 r.campaign, r.ratio);
       json row = {{"kind", name(kind)},
                   {"mix", mix},
                   {"targets", targets.size()},
-                  {"impls_alone_cases_per_second", 1 / seconds_per_case},
-                  {"campaign_cases_per_second", campaign_cases},
-                  {"ratio", ratio}};
-      row.update(goal(fmt::format("all targets, {} {}", name(kind), mix), ratio, all_targets_goal(kind, uniform)));
+                  {"impls_alone_cases_per_second", r.alone},
+                  {"campaign_cases_per_second", r.campaign},
+                  {"ratio", r.ratio},
+                  {"pairs", r.pairs},
+                  {"statistic", "median of 3 interleaved pairs"}};
+      row.update(goal(fmt::format("all targets, {} {}", name(kind), mix), r.ratio, all_targets_goal(kind, uniform)));
       out["campaign_all_targets_vs_impls"].push_back(row);
     }
   }
@@ -672,7 +704,7 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&collector);
   for (const auto& [n, v] : collector.items_per_second) out["items_per_second"][n] = v;
 
-  campaign_against_impl(collector, out);
+  campaign_against_impl(out);
   campaign_all_targets(out);
   if (only == "campaign") {  // the campaign against the implementations alone, this section only
     goals_met(out);

@@ -134,8 +134,21 @@ double ulp_by_definition(double x, bool in_float) {
 }
 
 BOOST_AUTO_TEST_CASE(ulp_from_the_bits_is_the_definition) {
-  std::vector<double> xs{0.0, -0.0, 1.0, -1.0, 0x1p-1022, 0x1p-1074, 0x1.fffffffffffffp-1023, DBL_MAX, FLT_MAX,
-                         0x1p-126, 0x1.fffffep-127, 0x1p-149, 0x1p-150, 3.0, 0.1};
+  std::vector<double> xs{0.0,
+                         -0.0,
+                         1.0,
+                         -1.0,
+                         0x1p-1022,
+                         0x1p-1074,
+                         0x1.fffffffffffffp-1023,
+                         DBL_MAX,
+                         FLT_MAX,
+                         0x1p-126,
+                         0x1.fffffep-127,
+                         0x1p-149,
+                         0x1p-150,
+                         3.0,
+                         0.1};
   std::uint64_t state = 0x9e3779b97f4a7c15;
   for (int i = 0; i < 100000; ++i) {  // random bit patterns: every binade, both signs
     state = state * 6364136223846793005 + 1442695040888963407;
