@@ -157,14 +157,33 @@ long double magnitude(i128 v) {
   return a < (i128(1) << 63) ? static_cast<long double>(std::int64_t(a)) : static_cast<long double>(a);
 }
 
-/// Whether a power of two may lie within 2^-60 relative of q > 0 (finite,
-/// normal): q's 64-bit significand is then within 2^5 of 2^63 or of 2^64.
-/// x87's extended format keeps the significand whole in its low 8 bytes.
-bool near_power_of_two(long double q) {
-  static_assert(std::numeric_limits<long double>::digits == 64, "x87 extended precision");
+/// x87's extended format: the 64-bit significand whole (its leading bit
+/// explicit) in the low 8 bytes, the sign and 15-bit biased exponent above.
+struct Extended {
   std::uint64_t significand = 0;
-  std::memcpy(&significand, &q, sizeof significand);
+  std::uint16_t sign_exponent = 0;
+};
+static_assert(std::numeric_limits<long double>::digits == 64, "x87 extended precision");
+Extended bits_of(long double x) {
+  Extended e;
+  std::memcpy(&e.significand, &x, sizeof e.significand);
+  std::memcpy(&e.sign_exponent, reinterpret_cast<const char*>(&x) + sizeof e.significand, sizeof e.sign_exponent);
+  return e;
+}
+/// 2^e for a normal e (|e| below 16382).
+long double power_of_two(int e) {
+  long double x = 0;
+  const Extended b{std::uint64_t(1) << 63, std::uint16_t(e + 16383)};
+  std::memcpy(&x, &b.significand, sizeof b.significand);
+  std::memcpy(reinterpret_cast<char*>(&x) + sizeof b.significand, &b.sign_exponent, sizeof b.sign_exponent);
+  return x;
+}
+
+/// Whether a power of two may lie within 2^-60 relative of q > 0 (finite,
+/// normal): q's significand is then within 2^5 of 2^63 or of 2^64.
+bool near_power_of_two(long double q) {
   constexpr std::uint64_t kTop = std::uint64_t(1) << 63, kNear = 64;
+  const std::uint64_t significand = bits_of(q).significand;
   return significand < kTop + kNear || significand > ~std::uint64_t(0) - kNear;
 }
 
@@ -182,10 +201,9 @@ Bound quotient(i128 num, i128 den) {
   bool open = false;
   if (near_power_of_two(q)) {
     const i128 an = num < 0 ? -num : num, ad = den < 0 ? -den : den;
-    int k = 0;
-    std::frexp(q, &k);  // q in [2^(k-1), 2^k)
+    const int k = int(bits_of(q).sign_exponent & 0x7fff) - 16383 + 1;  // q in [2^(k-1), 2^k): normal, positive
     for (int e : {k - 1, k}) {
-      const long double power = std::ldexp(1.0L, e);
+      const long double power = power_of_two(e);
       if (power < lo || power > hi) continue;
       const int side = compare_with_power(an, ad, e);
       if (side == 0) lo = hi = power;
