@@ -14,6 +14,7 @@
 #include "kinds/kind_module.h"
 #include "oracle/kind_truths.h"
 #include "oracle/oracle.h"
+#include "oracle/rational.h"
 
 namespace polyaudit {
 namespace {
@@ -21,6 +22,7 @@ namespace {
 using oracle::Epick;
 using oracle::epick;
 using oracle::exact;
+using oracle::Integer;
 using oracle::orient;
 using oracle::Rational;
 
@@ -163,10 +165,12 @@ Truth multipolygon_truth(const Case& c) {
 
 // --- ray kinds -----------------------------------------------------------------
 
-Rational::Point_2 drop_axis(const Rational::Point_3& p, int axis) {
-  if (axis == 0) return {p.y(), p.z()};
-  if (axis == 1) return {p.z(), p.x()};
-  return {p.x(), p.y()};
+/// The coordinates other than `axis`, in cyclic order.
+template <class N>
+std::pair<N, N> drop_axis(const N& x, const N& y, const N& z, int axis) {
+  if (axis == 0) return {y, z};
+  if (axis == 1) return {z, x};
+  return {x, y};
 }
 
 Truth ray_truth(const Case& c) {
@@ -195,41 +199,59 @@ Truth ray_truth(const Case& c) {
       t.meet = PlaneMeet::undefined;
       return t;
     }
-  const Rational::Point_3 v0 = exact(c.polygon3[0]);
-  const Rational::Vector_3 nrm = CGAL::cross_product(exact(c.polygon3[a]) - v0, exact(c.polygon3[b]) - v0);
+  // Every coordinate is integer * 2^low on one grid: the plane, t and the
+  // hit point are integer expressions, with no gcd until t and the hit
+  // point are stored as rationals
+  exact::Grid grid;
+  for (Point3 p : c.polygon3) grid.add(p);
+  grid.add(c.ray.origin), grid.add(c.ray.direction);
+  auto point = [&grid](Point3 p) {
+    exact::Z3 z = grid.integers(p);
+    return Integer::Point_3(z.x, z.y, z.z);
+  };
+  const Integer::Point_3 v0 = point(c.polygon3[0]);
+  const Integer::Vector_3 nrm = CGAL::cross_product(point(c.polygon3[a]) - v0, point(c.polygon3[b]) - v0);
 
   // Project by dropping the dominant axis of the exact normal (ties: lowest axis)
-  const mpq_class ax = abs(nrm.x()), ay = abs(nrm.y()), az = abs(nrm.z());
+  const mpz_class ax = abs(nrm.x()), ay = abs(nrm.y()), az = abs(nrm.z());
   const int axis = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
   std::vector<Epick::Point_2> flat;
-  std::vector<Rational::Point_2> flat_exact;
   for (Point3 p : c.polygon3) {
-    const Rational::Point_2 q = drop_axis(exact(p), axis);
-    flat_exact.push_back(q);
-    flat.push_back({q.x().get_d(), q.y().get_d()});  // exact: coordinates are doubles
+    const auto [x, y] = drop_axis(p.x, p.y, p.z, axis);
+    flat.push_back({x, y});
   }
   t.degeneracy |= shape_classes_2(flat);
 
-  const Rational::Point_3 o = exact(c.ray.origin);
-  const Rational::Vector_3 d = exact(c.ray.direction) - CGAL::ORIGIN;
-  const mpq_class nd = nrm * d;
-  const mpq_class num = nrm * (v0 - o);
+  const Integer::Point_3 o = point(c.ray.origin);
+  const Integer::Vector_3 d = point(c.ray.direction) - CGAL::ORIGIN;
+  mpz_class nd = nrm * d, num = nrm * (v0 - o);
   if (sgn(nd) == 0) {
     const bool in_plane = sgn(num) == 0;
     t.meet = in_plane ? PlaneMeet::in_plane : PlaneMeet::parallel;
     add(t.degeneracy, in_plane ? Degeneracy::ray_in_plane : Degeneracy::ray_parallel);
     return t;
   }
-  t.t = num / nd;
-  const Rational::Point_3 hit = o + t.t * d;
-  t.hit_point = {hit.x(), hit.y(), hit.z()};
-  if (sgn(t.t) < 0) {
+  if (sgn(nd) < 0) nd = -nd, num = -num;  // t = num / nd with nd > 0: the hit point's weight
+  t.t = mpq_class(num, nd);
+  t.t.canonicalize();
+  // The hit point in homogeneous integers: (nd o + num d) / nd, on the grid
+  const Integer::Point_3 hit((nd * o.x() + num * d.x()), (nd * o.y() + num * d.y()), (nd * o.z() + num * d.z()));
+  t.hit_point = {grid.value(hit.x(), nd), grid.value(hit.y(), nd), grid.value(hit.z(), nd)};
+  if (sgn(num) < 0) {
     t.meet = PlaneMeet::behind;
     return t;
   }
-  t.meet = sgn(t.t) == 0 ? PlaneMeet::origin_on_plane : PlaneMeet::crosses;
+  t.meet = sgn(num) == 0 ? PlaneMeet::origin_on_plane : PlaneMeet::crosses;
   if (t.meet == PlaneMeet::origin_on_plane) add(t.degeneracy, Degeneracy::origin_on_plane);
-  locate_2d<Rational>(flat_exact, drop_axis(hit, axis), t);
+  // Located with the polygon scaled by the weight: every point an integer, the configuration the same
+  std::vector<Integer::Point_2> flat_scaled;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Integer::Point_3 v = point(c.polygon3[i]);
+    const auto [x, y] = drop_axis(v.x(), v.y(), v.z(), axis);
+    flat_scaled.push_back({x * nd, y * nd});
+  }
+  const auto [hx, hy] = drop_axis(hit.x(), hit.y(), hit.z(), axis);
+  locate_2d<Integer>(flat_scaled, Integer::Point_2(hx, hy), t);
   t.half_open_winding = 0;  // depends on the projection: not part of a ray's truth
   return t;
 }

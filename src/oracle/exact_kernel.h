@@ -2,7 +2,10 @@
 // The only place polyaudit includes CGAL (private to src/oracle).
 //  - Epick: CGAL's exact predicates on the double inputs, filtered.
 //  - Rational: CGAL's Cartesian kernel over GMP rationals, for constructed
-//    points (the ray/plane hit point, transformed points, lambda).
+//    points (transformed points, lambda).
+//  - Integer: CGAL's Cartesian kernel over GMP integers, for a case's
+//    doubles scaled onto one power-of-two grid (the ray/plane hit point in
+//    homogeneous integers): ring operations only, no gcd.
 //  - orient(): orientation by Epick's filtered predicate.
 #ifdef __FAST_MATH__
 #error "the exact oracle must not be compiled with -ffast-math"
@@ -18,6 +21,7 @@ namespace polyaudit::oracle {
 
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Rational = CGAL::Simple_cartesian<mpq_class>;
+using Integer = CGAL::Simple_cartesian<mpz_class>;
 
 /// Double inputs as Epick points (no rounding: they are the doubles themselves).
 inline Epick::Point_2 epick(Point2 p) { return {p.x, p.y}; }

@@ -5,7 +5,6 @@
 #error "the exact oracle must not be compiled with -ffast-math"
 #endif
 
-#include <climits>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -28,8 +27,10 @@ using exact::q2;
 using exact::Q2;
 using exact::q3;
 using exact::Q3;
+using exact::scaled_integer;
 using exact::sub;
 using exact::Z2;
+using exact::Z3;
 
 /// Sign of the area of (a, b, c): +1 anticlockwise.
 template <class N>
@@ -51,14 +52,18 @@ bool in_box(const P2<N>& a, const P2<N>& b, const P2<N>& c) {
 // --- 2D location: quadrant counting for the winding number --------------------
 
 /// Quadrant of v around q, half-open so every v != q has exactly one.
-int quadrant(const Q2& v, const Q2& q) {
+template <class N>
+int quadrant(const P2<N>& v, const P2<N>& q) {
   if (v.x > q.x && v.y >= q.y) return 0;
   if (v.x <= q.x && v.y > q.y) return 1;
   if (v.x < q.x && v.y <= q.y) return 2;
   return 3;
 }
 
-void locate(const std::vector<Q2>& poly, const Q2& q, Truth& t) {
+/// Where q lies against the ring, in rationals or in integers (the same
+/// configuration scaled).
+template <class N>
+void locate(const std::vector<P2<N>>& poly, const P2<N>& q, Truth& t) {
   const std::size_t n = poly.size();
   t.boundary = Boundary::none;
   t.index = -1;
@@ -68,15 +73,15 @@ void locate(const std::vector<Q2>& poly, const Q2& q, Truth& t) {
       break;
     }
   for (std::size_t i = 0; i < n && t.boundary == Boundary::none; ++i) {
-    const Q2 &a = poly[i], &b = poly[(i + 1) % n];
+    const P2<N>&a = poly[i], &b = poly[(i + 1) % n];
     if (!(a == b) && orient(a, b, q) == 0 && in_box(a, b, q)) t.boundary = Boundary::edge, t.index = int(i);
   }
   // PNPOLY's rule, with the crossing abscissa as an exact rational
   long half_open = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Q2 &a = poly[i], &b = poly[(i + 1) % n];
+    const P2<N>&a = poly[i], &b = poly[(i + 1) % n];
     if ((a.y > q.y) == (b.y > q.y)) continue;
-    const mpq_class x_cross = (b.x - a.x) * (q.y - a.y) / (b.y - a.y) + a.x;
+    const mpq_class x_cross = mpq_class((b.x - a.x) * (q.y - a.y)) / mpq_class(b.y - a.y) + a.x;
     if (q.x < x_cross) half_open += b.y > a.y ? 1 : -1;
   }
   t.half_open_winding = half_open;
@@ -87,7 +92,7 @@ void locate(const std::vector<Q2>& poly, const Q2& q, Truth& t) {
   }
   long quarter_turns = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Q2 &a = poly[i], &b = poly[(i + 1) % n];
+    const P2<N>&a = poly[i], &b = poly[(i + 1) % n];
     const int delta = (quadrant(b, q) - quadrant(a, q) + 4) % 4;
     if (delta == 1)
       quarter_turns += 1;
@@ -138,15 +143,12 @@ Degeneracies shape_classes(const std::vector<P2<N>>& poly) {
 
 // --- kinds ----------------------------------------------------------------------
 
-/// The polygon as integers, scaled by one power of two (exact::scaled_integer).
+/// The polygon as integers, scaled by one power of two (exact::Grid).
 std::vector<Z2> as_integers(const Polygon2& poly) {
-  int low = INT_MAX;
-  long m = 0;
-  for (Point2 p : poly)
-    for (double v : {p.x, p.y})
-      if (v != 0) low = std::min(low, exact::mantissa_unit(v, &m));
+  exact::Grid grid;
+  for (Point2 p : poly) grid.add(p.x), grid.add(p.y);
   std::vector<Z2> out;
-  for (Point2 p : poly) out.push_back({exact::scaled_integer(p.x, low), exact::scaled_integer(p.y, low)});
+  for (Point2 p : poly) out.push_back({scaled_integer(p.x, grid.exponent()), scaled_integer(p.y, grid.exponent())});
   return out;
 }
 
@@ -171,21 +173,27 @@ Truth multipolygon_truth(const Case& c) {
 }
 
 /// Keeps the two coordinates other than `axis`, in cyclic order.
-Q2 drop(const Q3& p, int axis) {
+Z2 drop(const Z3& p, int axis) {
   if (axis == 0) return {p.y, p.z};
   if (axis == 1) return {p.z, p.x};
   return {p.x, p.y};
 }
 
+/// Every coordinate of the case is integer * 2^low on one grid (the same
+/// configuration in integers): the plane, t and the hit point are integer
+/// expressions, with no gcd until t and the hit point are stored.
 Truth ray_truth(const Case& c) {
   Truth t;
   t.kind = c.kind;
-  std::vector<Q3> poly;
-  for (Point3 p : c.polygon3) poly.push_back(q3(p));
+  exact::Grid grid;
+  for (Point3 p : c.polygon3) grid.add(p);
+  grid.add(c.ray.origin), grid.add(c.ray.direction);
+  std::vector<Z3> poly;
+  for (Point3 p : c.polygon3) poly.push_back(grid.integers(p));
   const std::size_t n = poly.size();
   for (std::size_t i = 0; i < n; ++i)
     if (poly[i] == poly[(i + 1) % n]) add(t.degeneracy, Degeneracy::zero_length_edge);
-  Q3 nrm{0, 0, 0};
+  Z3 nrm{0, 0, 0};
   std::size_t a = 0;
   for (std::size_t i = 1; i < n && a == 0; ++i)
     if (!(poly[i] == poly[0])) a = i;
@@ -195,35 +203,38 @@ Truth ray_truth(const Case& c) {
     add(t.degeneracy, Degeneracy::degenerate_polygon);
     return t;
   }
-  for (const Q3& v : poly)
+  for (const Z3& v : poly)
     if (sgn(dot(nrm, sub(v, poly[0]))) != 0) {
       add(t.degeneracy, Degeneracy::non_planar);
       return t;
     }
   // Project along the first axis the plane is not parallel to (not the dominant one)
   const int axis = sgn(nrm.x) != 0 ? 0 : (sgn(nrm.y) != 0 ? 1 : 2);
-  std::vector<Q2> flat;
+  std::vector<Z2> flat;
   flat.reserve(poly.size());
-  for (const Q3& v : poly) flat.push_back(drop(v, axis));
+  for (const Z3& v : poly) flat.push_back(drop(v, axis));
   t.degeneracy |= shape_classes(flat);
 
-  const Q3 o = q3(c.ray.origin), d = q3(c.ray.direction);
-  const mpq_class nd = dot(nrm, d), num = dot(nrm, sub(poly[0], o));
+  const Z3 o = grid.integers(c.ray.origin), d = grid.integers(c.ray.direction);
+  mpz_class nd = dot(nrm, d), num = dot(nrm, sub(poly[0], o));
   if (sgn(nd) == 0) {
     const bool in_plane = sgn(num) == 0;
     t.meet = in_plane ? PlaneMeet::in_plane : PlaneMeet::parallel;
     add(t.degeneracy, in_plane ? Degeneracy::ray_in_plane : Degeneracy::ray_parallel);
     return t;
   }
-  t.t = num / nd;
-  const Q3 hit{o.x + t.t * d.x, o.y + t.t * d.y, o.z + t.t * d.z};
-  t.hit_point = {hit.x, hit.y, hit.z};
-  if (sgn(t.t) < 0) {
+  if (sgn(nd) < 0) nd = -nd, num = -num;  // t = num / nd, nd > 0: the hit point's weight
+  t.t = mpq_class(num, nd);
+  t.t.canonicalize();
+  const Z3 hit{nd * o.x + num * d.x, nd * o.y + num * d.y, nd * o.z + num * d.z};  // times nd, on the grid
+  t.hit_point = {grid.value(hit.x, nd), grid.value(hit.y, nd), grid.value(hit.z, nd)};
+  if (sgn(num) < 0) {
     t.meet = PlaneMeet::behind;
     return t;
   }
-  t.meet = sgn(t.t) == 0 ? PlaneMeet::origin_on_plane : PlaneMeet::crosses;
+  t.meet = sgn(num) == 0 ? PlaneMeet::origin_on_plane : PlaneMeet::crosses;
   if (t.meet == PlaneMeet::origin_on_plane) add(t.degeneracy, Degeneracy::origin_on_plane);
+  for (Z2& v : flat) v.x *= nd, v.y *= nd;  // the polygon at the hit point's weight: all integers
   locate(flat, drop(hit, axis), t);
   t.half_open_winding = 0;
   return t;

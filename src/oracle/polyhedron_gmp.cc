@@ -9,7 +9,6 @@
 #error "the exact oracle must not be compiled with -ffast-math"
 #endif
 
-#include <climits>
 #include <cmath>
 #include <cstdint>
 
@@ -21,32 +20,21 @@
 namespace polyaudit {
 namespace {
 
-/// A point or vector of space in exact integers.
-struct Z3 {
-  mpz_class x, y, z;
-  bool operator==(const Z3& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-Z3 sub(const Z3& a, const Z3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Z3 cross(const Z3& a, const Z3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-mpz_class dot(const Z3& a, const Z3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-bool is_zero(const Z3& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0; }
+using exact::cross;
+using exact::dot;
+using exact::is_zero;
+using exact::sub;
+using exact::Z3;
 
 /// The vertices and the query, all scaled by 2^-(the lowest unit) into integers.
 std::vector<Z3> as_integers(const Polygon3& vertices, Point3 q) {
-  int low = INT_MAX;
-  long m = 0;
-  for (Point3 p : vertices)
-    for (double v : {p.x, p.y, p.z})
-      if (v != 0) low = std::min(low, exact::mantissa_unit(v, &m));
-  for (double v : {q.x, q.y, q.z})
-    if (v != 0) low = std::min(low, exact::mantissa_unit(v, &m));
-  auto z3 = [low](Point3 p) {
-    return Z3{exact::scaled_integer(p.x, low), exact::scaled_integer(p.y, low), exact::scaled_integer(p.z, low)};
-  };
+  exact::Grid grid;
+  for (Point3 p : vertices) grid.add(p);
+  grid.add(q);
   std::vector<Z3> out;
   out.reserve(vertices.size() + 1);
-  for (Point3 p : vertices) out.push_back(z3(p));
-  out.push_back(z3(q));
+  for (Point3 p : vertices) out.push_back(grid.integers(p));
+  out.push_back(grid.integers(q));
   return out;
 }
 
