@@ -143,23 +143,22 @@ Degeneracies shape_classes(const std::vector<P2<N>>& poly) {
 
 // --- kinds ----------------------------------------------------------------------
 
-/// The polygon as integers, scaled by one power of two (exact::Grid).
-std::vector<Z2> as_integers(const Polygon2& poly) {
-  exact::Grid grid;
-  for (Point2 p : poly) grid.add(p.x), grid.add(p.y);
-  std::vector<Z2> out;
-  for (Point2 p : poly) out.push_back({scaled_integer(p.x, grid.exponent()), scaled_integer(p.y, grid.exponent())});
-  return out;
-}
-
+/// The polygon and the query on one power-of-two grid: integers in the same
+/// configuration, whose products need no gcd.
 Truth point_truth(const Case& c) {
   Truth t;
   t.kind = c.kind;
-  std::vector<Q2> poly;
-  for (Point2 p : c.polygon2) poly.push_back(q2(p));
-  const Q2 q = q2(c.query2);
-  t.degeneracy = shape_classes(as_integers(c.polygon2));
-  for (const Q2& v : poly)
+  exact::Grid grid;
+  for (Point2 p : c.polygon2) grid.add(p.x), grid.add(p.y);
+  grid.add(c.query2.x), grid.add(c.query2.y);
+  auto integers = [&grid](Point2 p) {
+    return Z2{scaled_integer(p.x, grid.exponent()), scaled_integer(p.y, grid.exponent())};
+  };
+  std::vector<Z2> poly;
+  for (Point2 p : c.polygon2) poly.push_back(integers(p));
+  const Z2 q = integers(c.query2);
+  t.degeneracy = shape_classes(poly);
+  for (const Z2& v : poly)
     if (v.y == q.y) add(t.degeneracy, Degeneracy::ray_through_vertex);
   locate(poly, q, t);
   return t;
