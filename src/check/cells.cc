@@ -242,9 +242,14 @@ CellsTruth cells_truth(const Case& c, CellsOracles oracles) {
   QuickTruth quick;
   for (std::size_t k = 0; k < c.cells.size(); ++k) {
     const Case cell = cell_case(c, k);
-    const bool lazy = oracles == CellsOracles::lazy && !rays;  // a point cell's lazy truth always decides
+    // The lazy truth where it decides and no rational of the truth is read:
+    // a point cell (it always decides); a ray cell off its boundary, but not
+    // the first (the range check reads its t). The covering check reads a
+    // boundary cell's hit point.
+    const bool lazy = oracles == CellsOracles::lazy && (!rays || k > 0);
     if (lazy) quick_truth(cell, &quick);
-    out.cells.push_back(lazy && quick.decided ? quick.location : cgal_truth(cell));
+    const bool quick_will_do = lazy && quick.decided && (!rays || quick.location.boundary == Boundary::none);
+    out.cells.push_back(quick_will_do ? quick.location : cgal_truth(cell));
     const Truth& t = out.cells.back();
     if (!t.internal_error.empty()) return out.premise = Premise::oracles_disagree, out;
     if (oracles == CellsOracles::both && !truth_difference(t, gmp_truth(cell)).empty())

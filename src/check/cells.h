@@ -33,7 +33,8 @@ struct CellsTruth {
 ///    turning around it exactly once (seen along the ray, in 3D).
 /// Which truths of the cells the premise is decided on.
 enum class CellsOracles {
-  lazy,     ///< point cells: the lazy truth's exact locations (no rationals, no classes); ray cells: primary
+  lazy,     ///< the lazy truth's exact locations (no rationals, no classes) where they decide; the
+            ///< primary's for a ray case's first cell (its t) and its cells on their boundary (the hit point)
   primary,  ///< the primary oracle's full truths
   both,     ///< the primary's, each also agreeing with the GMP oracle's
 };

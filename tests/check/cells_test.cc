@@ -168,6 +168,7 @@ BOOST_AUTO_TEST_CASE(the_lazy_premise_is_the_full_one) {
         BOOST_TEST(int(lazy.cells[c].boundary) == int(full.cells[c].boundary));
         BOOST_TEST(lazy.cells[c].index == full.cells[c].index);
         BOOST_TEST(lazy.cells[c].winding == full.cells[c].winding);
+        BOOST_TEST(int(lazy.cells[c].meet) == int(full.cells[c].meet));
       }
     }
   }
