@@ -33,11 +33,12 @@ using gen::IPoint;
 /// The point of pseudo-angle u in [0, 8r) on the boundary of the square
 /// [-r, r]^2, counter-clockwise from its corner (r, -r): monotone in the
 /// true angle around the origin, in integers.
-IPoint on_square(std::int64_t u, std::int64_t r) {
-  if (u < 2 * r) return {r, u - r};
-  if (u < 4 * r) return {3 * r - u, r};
-  if (u < 6 * r) return {-r, 5 * r - u};
-  return {u - 7 * r, -r};
+IPoint on_square(std::int64_t u, std::int64_t r, int bits) {
+  // Side s = floor(u / 2r) (r = 2^bits): x = a u + b r, y = c u + d r, without a branch
+  static constexpr std::int64_t kA[4] = {0, -1, 0, 1}, kB[4] = {1, 3, -1, -7};
+  static constexpr std::int64_t kC[4] = {1, 0, -1, 0}, kD[4] = {-1, 1, 5, -1};
+  const auto s = std::size_t(u >> (bits + 1)) & 3;
+  return {kA[s] * u + kB[s] * r, kC[s] * u + kD[s] * r};
 }
 
 /// n random points in counter-clockwise order around the origin (a polygon
@@ -65,7 +66,7 @@ void random_polygon(Rng& rng, const Grid& g, std::size_t n, bool convex, std::ve
   const double per_sum = double(turn) / double(total);  // IEEE arithmetic: the same on every machine
   for (std::size_t k = 0; k < n; ++k) {
     const auto u = (start + std::int64_t(double(p[k].first) * per_sum)) & (turn - 1);  // turn: a power of two
-    const IPoint s = on_square(u, r);
+    const IPoint s = on_square(u, r, g.bits);
     const std::int64_t radius = std::max(rng.range(0, r), rng.range(0, r));
     p[k] = {(s.first * radius) >> g.bits, (s.second * radius) >> g.bits};  // below 2^58 before the shift
   }

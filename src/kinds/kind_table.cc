@@ -46,14 +46,12 @@ std::uint64_t stream_of_name(std::string_view name) {
   return kFrozenStreams + h % (256 - kFrozenStreams);  // 8 bits (shifted by 48 or 56), none frozen
 }
 
-/// Every row by its kind's number, for kind_row's lookup on the hot path
-/// (no static guard, no deque arithmetic); published as rows are added.
-constexpr std::size_t kMaxKinds = 256;
-std::array<std::atomic<const KindRow*>, kMaxKinds> g_rows{};
+using kind_table_detail::kMaxKinds;
 
+/// Makes a row visible to kind_row's inline lookup (no static guard, no deque arithmetic).
 void publish(const KindRow& row) {
   if (std::size_t(row.kind) >= kMaxKinds) std::abort();  // more kinds than streams
-  g_rows[std::size_t(row.kind)].store(&row, std::memory_order_release);
+  kind_table_detail::rows[std::size_t(row.kind)].store(&row, std::memory_order_release);
 }
 
 /// The table: the rows above, then any registered kind (a deque: rows never move).
@@ -82,10 +80,10 @@ std::vector<Kind>& kinds() {
 
 }  // namespace
 
-const KindRow& kind_row(Kind k) {
+std::array<std::atomic<const KindRow*>, kMaxKinds> kind_table_detail::rows{};
+
+const KindRow& kind_table_detail::first_lookup(Kind k) {
   const std::size_t i = std::size_t(k);
-  const KindRow* row = i < kMaxKinds ? g_rows[i].load(std::memory_order_acquire) : nullptr;
-  if (row) return *row;
   const std::deque<KindRow>& t = table();  // the first lookup builds the table
   if (i >= t.size()) std::abort();         // not a kind: a caller's bug
   return t[i];

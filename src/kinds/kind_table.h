@@ -3,6 +3,9 @@
 // asks about a kind (its name, case stream, case layout, answer, checks).
 // The rest of the tree asks the row, never the kind by name, so that a new
 // kind is a new row (CONTRIBUTING.md, "Add a kind").
+#include <array>
+#include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -74,8 +77,21 @@ struct KindRow {
   PolicySet policies = kUsualPolicies;
 };
 
+namespace kind_table_detail {
+/// Every published row by its Kind's value, for the inline lookup below; a
+/// kind not yet published (before the table's first use) goes the slow way.
+inline constexpr std::size_t kMaxKinds = 256;
+extern std::array<std::atomic<const KindRow*>, kMaxKinds> rows;
+const KindRow& first_lookup(Kind k);
+}  // namespace kind_table_detail
+
 /// The row of a kind (every Kind value that exists has one).
-const KindRow& kind_row(Kind k);
+inline const KindRow& kind_row(Kind k) {
+  const std::size_t i = std::size_t(k);
+  const KindRow* row =
+      i < kind_table_detail::kMaxKinds ? kind_table_detail::rows[i].load(std::memory_order_acquire) : nullptr;
+  return row ? *row : kind_table_detail::first_lookup(k);
+}
 /// Every kind, in table order.
 const std::vector<Kind>& all_kinds();
 
