@@ -1,8 +1,10 @@
 #include "check/compare.h"
 
+#include <bit>
 #include <cassert>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 
@@ -110,10 +112,13 @@ std::pair<Wide, Wide> distance(double got, const Bound& b) {
   return {std::min(a, c), std::max(a, c)};
 }
 
+/// The double next to d (finite, nonzero) toward zero: its magnitude's bits less one.
+double next_toward_zero(double d) { return std::bit_cast<double>(std::bit_cast<std::uint64_t>(d) - 1); }
+
 /// x rounded toward zero to a double: never across a power of two away from zero.
 double toward_zero(Wide x) {
   double d = double(x);
-  if (std::fabs(Wide(d)) > std::fabs(x)) d = std::nextafter(d, 0.0);
+  if (std::fabs(Wide(d)) > std::fabs(x)) d = next_toward_zero(d);  // d != 0: it is beyond x
   return d;
 }
 
@@ -125,7 +130,7 @@ double common_ulp(Wide lo, Wide hi, Lane lane, bool open = false) {
   double a = toward_zero(lo), b = toward_zero(hi);
   if ((a < 0) != (b < 0) || a == 0 || b == 0) return 0;
   double& larger = std::fabs(a) > std::fabs(b) ? a : b;
-  if (open) larger = std::nextafter(larger, 0.0);
+  if (open) larger = next_toward_zero(larger);
   const double u = lane_ulp(a, lane);
   return lane_ulp(b, lane) == u ? u : 0;
 }
