@@ -1,10 +1,12 @@
 #include "campaign/campaign.h"
 
+#include <algorithm>
 #include <cassert>
 #include <chrono>
 #include <cmath>
 #include <mutex>
 #include <set>
+#include <span>
 #include <thread>
 
 #include "check/cells.h"
@@ -57,7 +59,9 @@ struct alignas(64) Worker {
   /// The block's generated cases as prefetch_plugins made them, so run_case need not generate them again
   std::vector<Generated> block_generated;
   std::uint64_t block_first = ~std::uint64_t(0);  ///< the index of block_generated[0] (none: all ones)
-  LazyTruth truth;                                ///< its truth, likewise
+  /// ... and its cells cases, of every eighth index (checks_cells), so check_cells_case need not either
+  std::vector<GeneratedCells> block_cells;
+  LazyTruth truth;  ///< its truth, likewise
   std::vector<TargetStats> stats;
   std::uint64_t disagreements = 0;
   std::vector<Disagreement> disagreement_cases;  ///< the first kDisagreementsKept
@@ -182,7 +186,14 @@ class Campaign {
   }
 
   /// Every eighth index also gives a cells case (fan, subdivision, mesh corner).
-  static bool checks_cells(std::uint64_t i) { return i % 8 == 0; }
+  static constexpr std::uint64_t kCellsEvery = 8;
+  static_assert(kBlockSize % kCellsEvery == 0, "a block's cells cases are every eighth of its indices");
+  static bool checks_cells(std::uint64_t i) { return i % kCellsEvery == 0; }
+  /// The cells case of index i kept by prefetch_plugins, or nullptr when its block was not prefetched.
+  static const GeneratedCells* kept_cells(const Worker& w, std::uint64_t i) {
+    const bool kept = w.block_first != ~std::uint64_t(0) && i - w.block_first < w.block_generated.size();
+    return kept ? &w.block_cells[(i - w.block_first) / kCellsEvery] : nullptr;
+  }
 
   /// Out-of-process targets answer a whole block (its cases and their
   /// rewrites) in a few round trips instead of one per case.
@@ -199,7 +210,10 @@ class Campaign {
     for (std::size_t t : g.targets) {
       const Impl& impl = *targets_[t].impl;
       if (impl.plugin.empty()) continue;
-      if (!generated) w.block_first = block * kBlockSize, w.block_generated.resize(kBlockSize);
+      if (!generated) {
+        w.block_first = block * kBlockSize;
+        w.block_generated.resize(kBlockSize), w.block_cells.resize(kBlockSize / kCellsEvery);
+      }
       for (std::uint64_t i = block * kBlockSize; !generated && i < (block + 1) * kBlockSize; ++i) {
         if (opt_.cases != 0 && i >= opt_.cases) break;
         Generated& kept = w.block_generated[i - block * kBlockSize];
@@ -212,17 +226,23 @@ class Campaign {
             if (w.rewrites.built[k]) keep(w.rewrites.value[k]);
         }
         if (checks_cells(i) && !opt_.uniform_inputs && has_cells_checks(g.kind)) {
-          const Case cells = generate_cells(g.kind, opt_.seed, i, g.float_inputs).value;
-          for (std::size_t k = 0; k < cells.cells.size(); ++k) keep(cell_case(cells, k));
+          GeneratedCells& cells = w.block_cells[(i - w.block_first) / kCellsEvery];
+          cells = generate_cells(g.kind, opt_.seed, i, g.float_inputs);
+          for (std::size_t k = 0; k < cells.value.cells.size(); ++k) keep(cell_case(cells.value, k));
         }
       }
       generated = true;
       // Outside its contract a case is never sent: a plugin's preconditions may crash it
+      const std::span<const Case> cases(w.block_cases.data(), n);
+      if (std::all_of(cases.begin(), cases.end(), [&](const Case& c) { return in_contract(impl, c); })) {
+        w.scratch.external->prefetch(impl, cases, deadline());
+        continue;
+      }
       std::size_t m = 0;
-      for (std::size_t k = 0; k < n; ++k) {
-        if (!in_contract(impl, w.block_cases[k])) continue;
+      for (const Case& c : cases) {
+        if (!in_contract(impl, c)) continue;
         if (m == w.asked.size()) w.asked.emplace_back();
-        w.asked[m++] = w.block_cases[k];
+        w.asked[m++] = c;
       }
       w.asked.resize(m);
       w.scratch.external->prefetch(impl, w.asked, deadline());
@@ -385,7 +405,10 @@ class Campaign {
   /// point cells); a finding is reported only once both oracles' full
   /// truths give the same premise, and with those truths.
   void check_cells_case(Worker& w, const Group& g, std::uint64_t i) {
-    const GeneratedCells gen = generate_cells(g.kind, opt_.seed, i, g.float_inputs);
+    GeneratedCells fresh;
+    const GeneratedCells* kept = kept_cells(w, i);
+    if (!kept) fresh = generate_cells(g.kind, opt_.seed, i, g.float_inputs);
+    const GeneratedCells& gen = kept ? *kept : fresh;
     std::optional<CellsTruth> truth, confirmed;
     for (std::size_t t : g.targets) {
       const Impl& impl = *targets_[t].impl;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,8 +35,7 @@ class ExternalCaller {
   /// `deadline`; a later call() on a bitwise-equal case returns a stored
   /// answer, each once (a case given twice, as the repeat rewrite is, gets
   /// two answers; asked more often, it is asked anew). Optional.
-  virtual void prefetch(const Impl& impl, const std::vector<Case>& cases,
-                        std::chrono::steady_clock::time_point deadline) {
+  virtual void prefetch(const Impl& impl, std::span<const Case> cases, std::chrono::steady_clock::time_point deadline) {
     (void)impl, (void)cases, (void)deadline;
   }
 };

@@ -18,6 +18,7 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -182,13 +183,10 @@ class ProcessCaller : public ExternalCaller {
     if (affine) projected = as_barycentric_call(impl, given);
     const Case& c = affine ? projected : given;
     Plugin& p = plugin(impl);
-    const auto range = p.prefetched.equal_range(case_hash(c));
-    // Each prefetched answer is used once: a case asked again (the repeat rewrite) gets its own answer
-    for (auto it = range.first; it != range.second; ++it)
-      if (!p.used[it->second] && bitwise_equal(p.cases[it->second], c)) {
-        p.used[it->second] = true;
-        return p.answers[it->second];
-      }
+    if (const std::optional<std::size_t> k = p.find(c)) {
+      p.used[*k] = true;  // each prefetched answer is used once: a case asked again gets its own
+      return p.answers[*k];
+    }
     Reply r{};
     Outcome o = Outcome::crashed;
     if (start(impl, p, c.kind))
@@ -200,10 +198,11 @@ class ProcessCaller : public ExternalCaller {
     return answer_of(c.kind, o, r, p.child.broke_protocol() ? kBrokeProtocol : p.child.exit_status());
   }
 
-  void prefetch(const Impl& impl, const std::vector<Case>& given,
+  void prefetch(const Impl& impl, std::span<const Case> given,
                 std::chrono::steady_clock::time_point deadline) override {
     Plugin& p = plugin(impl);
     p.prefetched.clear();  // the containers keep their storage from block to block
+    p.indexed = false, p.next = 0;
     if (given.empty()) return;
     p.cases.resize(given.size());
     for (std::size_t k = 0; k < given.size(); ++k)
@@ -218,18 +217,35 @@ class ProcessCaller : public ExternalCaller {
       if (outcomes[k] != Outcome::answered) break;
       p.answers.push_back(answer_of(p.cases[k].kind, outcomes[k], p.replies[k],
                                     p.child.broke_protocol() ? kBrokeProtocol : p.child.exit_status()));
-      p.prefetched.emplace(case_hash(p.cases[k]), k);
     }
   }
 
  private:
   struct Plugin {
     Child child;
-    std::vector<Case> cases;  ///< the last prefetched batch, its answers, and where each case is
+    std::vector<Case> cases;  ///< the last prefetched batch and its answers
     std::vector<Reply> replies;
     std::vector<ImplAnswer> answers;
     std::vector<bool> used;  ///< answers already returned
+    /// The campaign asks a block's cases in the order it prefetched them: the
+    /// next unused answer is looked at first, and the index by hash is built
+    /// only when a case is asked out of that order.
+    std::size_t next = 0;
+    bool indexed = false;
     std::unordered_multimap<std::uint64_t, std::size_t> prefetched;
+
+    /// The unused prefetched answer to a case bitwise equal to c, if any.
+    std::optional<std::size_t> find(const Case& c) {
+      if (next < answers.size() && !used[next] && bitwise_equal(cases[next], c)) return next++;
+      if (!indexed) {
+        for (std::size_t k = 0; k < answers.size(); ++k) prefetched.emplace(case_hash(cases[k]), k);
+        indexed = true;
+      }
+      const auto range = prefetched.equal_range(case_hash(c));
+      for (auto it = range.first; it != range.second; ++it)
+        if (!used[it->second] && bitwise_equal(cases[it->second], c)) return next = it->second + 1, it->second;
+      return std::nullopt;
+    }
   };
   /// impl's child and batch; the last one asked is remembered (one lookup per block, not per case).
   Plugin& plugin(const Impl& impl) {
