@@ -79,8 +79,17 @@ function hexfloat(v) {
   return `${sign}0x${lead}${digits ? '.' + digits : ''}p${exp - 1023 >= 0 ? '+' : ''}${exp - 1023}`;
 }
 
-const pairs = (d, n, at = 0) => Array.from({ length: n }, (_, i) => [d[at + 2 * i], d[at + 2 * i + 1]]);
-const triples = (d, n, at = 0) => Array.from({ length: n }, (_, i) => [d[at + 3 * i], d[at + 3 * i + 1], d[at + 3 * i + 2]]);
+// Fresh arrays on every call (a function may keep or change its arguments), built by plain loops
+function pairs(d, n, at = 0) {
+  const out = new Array(n);
+  for (let i = 0; i < n; ++i) out[i] = [d[at + 2 * i], d[at + 2 * i + 1]];
+  return out;
+}
+function triples(d, n, at = 0) {
+  const out = new Array(n);
+  for (let i = 0; i < n; ++i) out[i] = [d[at + 3 * i], d[at + 3 * i + 1], d[at + 3 * i + 2]];
+  return out;
+}
 const faces = (d, at) => triples(d, Math.floor((d.length - at) / 3), at);
 
 // Each image kind (POLYAUDIT_KIND): its function's arguments from a request's n and doubles (the wire layout)
@@ -188,15 +197,25 @@ function* requests(fd) {
   for (;;) {
     const got = fs.readSync(fd, buffer, 0, buffer.length, null);
     if (got === 0) return;
-    pending = Buffer.concat([pending, buffer.subarray(0, got)]);
-    const chunk = [];
-    let at = 0;
+    pending = pending.length ? Buffer.concat([pending, buffer.subarray(0, got)]) : Buffer.from(buffer.subarray(0, got));
+    // The complete requests' headers first, then every body copied into one aligned Float64Array
+    const heads = [];
+    let at = 0, doubles = 0;
     while (pending.length - at >= 12) {
       const n = pending.readUInt32LE(at), count = pending.readUInt32LE(at + 4), seq = pending.readUInt32LE(at + 8);
       if (pending.length - at - 12 < 8 * count) break;
-      const body = Buffer.from(pending.subarray(at + 12, at + 12 + 8 * count));  // a copy, 8-byte aligned
-      chunk.push({ n, count, seq, d: new Float64Array(body.buffer, body.byteOffset, count) });
+      heads.push({ n, count, seq, from: at + 12 });
+      doubles += count;
       at += 12 + 8 * count;
+    }
+    const all = new Float64Array(doubles);
+    const bytes = new Uint8Array(all.buffer);
+    const chunk = [];
+    let to = 0;
+    for (const { n, count, seq, from } of heads) {
+      bytes.set(pending.subarray(from, from + 8 * count), 8 * to);
+      chunk.push({ n, count, seq, d: all.subarray(to, to + count) });
+      to += count;
     }
     pending = pending.subarray(at);
     if (chunk.length) yield chunk;
@@ -258,13 +277,14 @@ export function run() {
  *  ones; polyaudit then asks the case it blames again, alone (docs/protocol.md). */
 class Replies {
   constructor() { this.buffer = Buffer.alloc(32 * 1024); this.used = 0; this.since = 0; }
-  keep(seq, [code, ...values]) {
+  /** result: [code, ...values] (at most 3 values) */
+  keep(seq, result) {
     if (this.used + 32 > this.buffer.length) this.flush();
     if (this.used === 0) this.since = performance.now();
     const at = this.used;
-    this.buffer.writeInt32LE(Number(code) | 0, at);
+    this.buffer.writeInt32LE(Number(result[0]) | 0, at);
     this.buffer.writeUInt32LE(seq, at + 4);
-    for (let k = 0; k < 3; ++k) this.buffer.writeDoubleLE(k < values.length ? Number(values[k]) : 0, at + 8 + 8 * k);
+    for (let k = 1; k <= 3; ++k) this.buffer.writeDoubleLE(k < result.length ? Number(result[k]) : 0, at + 8 * k);
     this.used += 32;
     if (performance.now() - this.since > 10) this.flush();
   }

@@ -87,13 +87,17 @@ Case cell_case(const Case& c, std::size_t k) {
   return cell;
 }
 
-std::vector<double> case_coordinates(const Case& c) {
-  std::vector<double> v;
+void append_coordinates(const Case& c, std::vector<double>& v) {
   for (const Case& cell : c.cells) {
     for (Point2 p : cell.polygon2) v.insert(v.end(), {p.x, p.y});
     for (Point3 p : cell.polygon3) v.insert(v.end(), {p.x, p.y, p.z});
   }
   kind_module(c.kind).coordinates(c, v);
+}
+
+std::vector<double> case_coordinates(const Case& c) {
+  std::vector<double> v;
+  append_coordinates(c, v);
   return v;
 }
 

@@ -80,6 +80,8 @@ Case cell_case(const Case& c, std::size_t k);
 /// in order), then the query point or the ray's origin and direction (not an
 /// affine transform).
 std::vector<double> case_coordinates(const Case& c);
+/// The same appended to *out (which keeps its storage: hot paths reuse one).
+void append_coordinates(const Case& c, std::vector<double>& out);
 
 /// Significant bits of a double's mantissa (0 for zero, 1 for powers of two).
 int significant_bits(double d);

@@ -64,10 +64,19 @@ bool valid_rings(const Case& c) {
   return rings_touch_at_most_once(views, DoubleGeometry{});
 }
 
+/// c's coordinates in this thread's reused buffer (valid until its next
+/// call): the contract is asked per target-case.
+const std::vector<double>& coordinates_of(const Case& c) {
+  thread_local std::vector<double> v;
+  v.clear();
+  append_coordinates(c, v);
+  return v;
+}
+
 }  // namespace
 
 bool float_exact(const Case& c) {
-  for (double v : case_coordinates(c))
+  for (double v : coordinates_of(c))
     if (std::isfinite(v) && double(float(v)) != v) return false;
   if (is_transform_kind(c.kind))
     for (const auto& row : c.transform.m)
@@ -83,7 +92,7 @@ namespace {
 /// The coordinates within the declared magnitudes (and finite), then the
 /// polygon p (the case's, in its plane) simple, convex, non-degenerate as declared.
 bool coordinates_and_polygon_in_domain(const Domain& d, const Case& c, const Polygon2& p) {
-  for (double v : case_coordinates(c)) {
+  for (double v : coordinates_of(c)) {
     if (d.finite && !std::isfinite(v)) return false;
     if (v != 0 && (std::fabs(v) < d.min_magnitude || std::fabs(v) > d.max_magnitude)) return false;
   }

@@ -29,7 +29,9 @@ bool read_all(int fd, void* data, std::size_t n) {
 }
 
 void append_request(const Case& c, std::uint32_t seq, std::vector<char>* out) {
-  std::vector<double> data = case_coordinates(c);
+  thread_local std::vector<double> data;  // reused: no allocation per request
+  data.clear();
+  append_coordinates(c, data);
   for (std::size_t s : c.ring_start) data.push_back(double(s));  // a multipolygon's rings, after its query
   for (const Face& f : c.faces)                                  // a mesh's faces, likewise
     for (unsigned v : f) data.push_back(double(v));
