@@ -61,6 +61,14 @@ bool open_pipes(int to_child[2], int from_child[2], std::string* err) {
   return false;
 }
 
+/// A pipe's capacity: 64 KiB asked for (Linux's default, which a user over
+/// the pipe-pages limit does not get), then what the kernel gives.
+std::size_t pipe_capacity(int fd) {
+  (void)::fcntl(fd, F_SETPIPE_SZ, 64 * 1024);  // refused over the limit: the size stays as it is
+  const int size = ::fcntl(fd, F_GETPIPE_SZ);
+  return size > 0 ? std::size_t(size) : 4096;  // unknown: one page, the least a pipe has
+}
+
 }  // namespace
 
 bool Child::start(const std::string& server, const std::vector<std::string>& args, const std::string& capture,
@@ -94,6 +102,8 @@ bool Child::start(const std::string& server, const std::vector<std::string>& arg
   ::close(to_child[0]);
   ::close(from_child[1]);
   in_ = to_child[1], out_ = from_child[0];
+  batch_bytes_ = std::min(kBatchBytes, pipe_capacity(in_) / 2);
+  batch_cases_ = std::max<std::size_t>(1, pipe_capacity(out_) / 2 / sizeof(Reply));
   if (rc != 0) {
     *err = fmt::format(
         "polyaudit cannot start a plugin child ({}): {} (raise `ulimit -u` or `ulimit -n`, or lower "
@@ -159,8 +169,9 @@ std::vector<Outcome> Child::ask_batch(const std::vector<Case>& cases, int timeou
     std::size_t last = first;
     while (last < cases.size()) {
       const std::size_t before = request.size();
+      if (last - first == batch_cases_) break;
       append_request(cases[last], sent_++, &request);
-      if (request.size() > kBatchBytes) {
+      if (request.size() > batch_bytes_) {
         request.resize(before);
         --sent_;
         break;

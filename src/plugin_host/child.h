@@ -36,8 +36,10 @@ class Child {
   /// Sends one case; the outcome says whether it answered within timeout_ms.
   Outcome ask(const Case& c, int timeout_ms, Reply* reply);
 
-  /// Sends several requests in writes of at most kBatchBytes (less than a
-  /// pipe's capacity, so a write cannot block on a hung child), then reads
+  /// Sends several requests in writes of at most half the request pipe's
+  /// capacity (kBatchBytes at most), so a write cannot block on a hung child,
+  /// and no more requests than half the reply pipe holds replies of, so the
+  /// child cannot block on its replies while polyaudit writes; then reads
   /// the replies one by one, each within the timeout. Returns the outcomes of
   /// a prefix of the cases, up to and including the first that did not answer
   /// (the child answers in order, so that one crashed or hung on it). Past
@@ -59,7 +61,8 @@ class Child {
   bool load_timed_out_ = false;
   bool broke_protocol_ = false;
   int in_ = -1, out_ = -1;
-  std::vector<char> rx_;  ///< received bytes not yet taken as a reply
+  std::size_t batch_bytes_ = kBatchBytes, batch_cases_ = kBatchBytes / 32;  ///< from the pipes' capacities
+  std::vector<char> rx_;                                                    ///< received bytes not yet taken as a reply
 };
 
 }  // namespace polyaudit::plugin_wire
