@@ -87,12 +87,12 @@ Case cell_case(const Case& c, std::size_t k) {
   return cell;
 }
 
-void append_coordinates(const Case& c, std::vector<double>& v) {
+void append_coordinates(const Case& c, std::vector<double>& out) {
   for (const Case& cell : c.cells) {
-    for (Point2 p : cell.polygon2) v.insert(v.end(), {p.x, p.y});
-    for (Point3 p : cell.polygon3) v.insert(v.end(), {p.x, p.y, p.z});
+    for (Point2 p : cell.polygon2) out.insert(out.end(), {p.x, p.y});
+    for (Point3 p : cell.polygon3) out.insert(out.end(), {p.x, p.y, p.z});
   }
-  kind_module(c.kind).coordinates(c, v);
+  kind_module(c.kind).coordinates(c, out);
 }
 
 std::vector<double> case_coordinates(const Case& c) {

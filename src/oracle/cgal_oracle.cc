@@ -173,6 +173,60 @@ std::pair<N, N> drop_axis(const N& x, const N& y, const N& z, int axis) {
   return {x, y};
 }
 
+/// A ray case's doubles on one power-of-two grid, as CGAL integer points:
+/// every coordinate is integer * 2^low there, so the plane, t and the hit
+/// point are integer expressions, with no gcd until t and the hit point are
+/// stored as rationals.
+struct RayIntegers {
+  exact::Grid grid;
+  explicit RayIntegers(const Case& c) {
+    for (Point3 p : c.polygon3) grid.add(p);
+    grid.add(c.ray.origin), grid.add(c.ray.direction);
+  }
+  Integer::Point_3 operator()(Point3 p) const {
+    const exact::Z3 z = grid.integers(p);
+    return {z.x, z.y, z.z};
+  }
+};
+
+/// The ray against the plane through v0 with normal nrm: where it meets it,
+/// t, the hit point, and the hit point's place in the polygon projected
+/// along `axis`.
+void meet_and_locate(const Case& c, const RayIntegers& point, const Integer::Point_3& v0, const Integer::Vector_3& nrm,
+                     int axis, Truth& t) {
+  const Integer::Point_3 o = point(c.ray.origin);
+  const Integer::Vector_3 d = point(c.ray.direction) - CGAL::ORIGIN;
+  mpz_class nd = nrm * d, num = nrm * (v0 - o);
+  if (sgn(nd) == 0) {
+    const bool in_plane = sgn(num) == 0;
+    t.meet = in_plane ? PlaneMeet::in_plane : PlaneMeet::parallel;
+    add(t.degeneracy, in_plane ? Degeneracy::ray_in_plane : Degeneracy::ray_parallel);
+    return;
+  }
+  if (sgn(nd) < 0) nd = -nd, num = -num;  // t = num / nd with nd > 0: the hit point's weight
+  t.t = mpq_class(num, nd);
+  t.t.canonicalize();
+  // The hit point in homogeneous integers: (nd o + num d) / nd, on the grid
+  const Integer::Point_3 hit((nd * o.x() + num * d.x()), (nd * o.y() + num * d.y()), (nd * o.z() + num * d.z()));
+  t.hit_point = {point.grid.value(hit.x(), nd), point.grid.value(hit.y(), nd), point.grid.value(hit.z(), nd)};
+  if (sgn(num) < 0) {
+    t.meet = PlaneMeet::behind;
+    return;
+  }
+  t.meet = sgn(num) == 0 ? PlaneMeet::origin_on_plane : PlaneMeet::crosses;
+  if (t.meet == PlaneMeet::origin_on_plane) add(t.degeneracy, Degeneracy::origin_on_plane);
+  // Located with the polygon scaled by the weight: every point an integer, the configuration the same
+  std::vector<Integer::Point_2> flat_scaled;
+  for (Point3 p : c.polygon3) {
+    const Integer::Point_3 v = point(p);
+    const auto [x, y] = drop_axis(v.x(), v.y(), v.z(), axis);
+    flat_scaled.push_back({x * nd, y * nd});
+  }
+  const auto [hx, hy] = drop_axis(hit.x(), hit.y(), hit.z(), axis);
+  locate_2d<Integer>(flat_scaled, Integer::Point_2(hx, hy), t);
+  t.half_open_winding = 0;  // depends on the projection: not part of a ray's truth
+}
+
 Truth ray_truth(const Case& c) {
   Truth t;
   t.kind = c.kind;
@@ -199,16 +253,7 @@ Truth ray_truth(const Case& c) {
       t.meet = PlaneMeet::undefined;
       return t;
     }
-  // Every coordinate is integer * 2^low on one grid: the plane, t and the
-  // hit point are integer expressions, with no gcd until t and the hit
-  // point are stored as rationals
-  exact::Grid grid;
-  for (Point3 p : c.polygon3) grid.add(p);
-  grid.add(c.ray.origin), grid.add(c.ray.direction);
-  auto point = [&grid](Point3 p) {
-    exact::Z3 z = grid.integers(p);
-    return Integer::Point_3(z.x, z.y, z.z);
-  };
+  const RayIntegers point(c);
   const Integer::Point_3 v0 = point(c.polygon3[0]);
   const Integer::Vector_3 nrm = CGAL::cross_product(point(c.polygon3[a]) - v0, point(c.polygon3[b]) - v0);
 
@@ -221,38 +266,7 @@ Truth ray_truth(const Case& c) {
     flat.push_back({x, y});
   }
   t.degeneracy |= shape_classes_2(flat);
-
-  const Integer::Point_3 o = point(c.ray.origin);
-  const Integer::Vector_3 d = point(c.ray.direction) - CGAL::ORIGIN;
-  mpz_class nd = nrm * d, num = nrm * (v0 - o);
-  if (sgn(nd) == 0) {
-    const bool in_plane = sgn(num) == 0;
-    t.meet = in_plane ? PlaneMeet::in_plane : PlaneMeet::parallel;
-    add(t.degeneracy, in_plane ? Degeneracy::ray_in_plane : Degeneracy::ray_parallel);
-    return t;
-  }
-  if (sgn(nd) < 0) nd = -nd, num = -num;  // t = num / nd with nd > 0: the hit point's weight
-  t.t = mpq_class(num, nd);
-  t.t.canonicalize();
-  // The hit point in homogeneous integers: (nd o + num d) / nd, on the grid
-  const Integer::Point_3 hit((nd * o.x() + num * d.x()), (nd * o.y() + num * d.y()), (nd * o.z() + num * d.z()));
-  t.hit_point = {grid.value(hit.x(), nd), grid.value(hit.y(), nd), grid.value(hit.z(), nd)};
-  if (sgn(num) < 0) {
-    t.meet = PlaneMeet::behind;
-    return t;
-  }
-  t.meet = sgn(num) == 0 ? PlaneMeet::origin_on_plane : PlaneMeet::crosses;
-  if (t.meet == PlaneMeet::origin_on_plane) add(t.degeneracy, Degeneracy::origin_on_plane);
-  // Located with the polygon scaled by the weight: every point an integer, the configuration the same
-  std::vector<Integer::Point_2> flat_scaled;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Integer::Point_3 v = point(c.polygon3[i]);
-    const auto [x, y] = drop_axis(v.x(), v.y(), v.z(), axis);
-    flat_scaled.push_back({x * nd, y * nd});
-  }
-  const auto [hx, hy] = drop_axis(hit.x(), hit.y(), hit.z(), axis);
-  locate_2d<Integer>(flat_scaled, Integer::Point_2(hx, hy), t);
-  t.half_open_winding = 0;  // depends on the projection: not part of a ray's truth
+  meet_and_locate(c, point, v0, nrm, axis, t);
   return t;
 }
 
