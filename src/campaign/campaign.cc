@@ -524,8 +524,8 @@ class Campaign {
   }
 
   /// Counts the cost classes of m (a conservative test's false hits) for
-  /// case i; returns the rest, the findings.
-  /// Counts m's cost classes and returns the rest (the clock is read only for a cost: it is per target-case).
+  /// case i; returns the rest, the findings. The clock is read only for a
+  /// cost (this runs per target-case).
   Mismatches count_costs(TargetStats& st, Mismatches m, std::uint64_t i) const {
     if ((m & kCostClasses) == 0) return m;
     const double seconds = elapsed();

@@ -27,9 +27,9 @@ struct Mesh {
 };
 
 /// The mesh's vertex at p (added once).
-unsigned vertex_at(Mesh& m, std::map<std::tuple<double, double, double>, unsigned>& index, Point3 p) {
-  const auto [it, added] = index.try_emplace({p.x, p.y, p.z}, unsigned(m.v.size()));
-  if (added) m.v.push_back(p);
+unsigned vertex_at(Polygon3& v, std::map<std::tuple<double, double, double>, unsigned>& index, Point3 p) {
+  const auto [it, added] = index.try_emplace({p.x, p.y, p.z}, unsigned(v.size()));
+  if (added) v.push_back(p);
   return it->second;
 }
 
@@ -107,7 +107,6 @@ struct VoxelSurface {
 
 VoxelSurface voxel_surface(const std::vector<std::array<int, 3>>& cubes) {
   VoxelSurface out;
-  Mesh m;
   std::map<std::tuple<double, double, double>, unsigned> index;
   auto filled = [&](std::array<int, 3> c) { return std::find(cubes.begin(), cubes.end(), c) != cubes.end(); };
   for (const auto& c : cubes)
@@ -122,14 +121,13 @@ VoxelSurface voxel_surface(const std::vector<std::array<int, 3>>& cubes) {
         auto corner = [&](int du, int dw) {
           std::array<int, 3> p = base;
           p[u] += du, p[w] += dw;
-          return vertex_at(m, index, {2.0 * p[0], 2.0 * p[1], 2.0 * p[2]});
+          return vertex_at(out.v, index, {2.0 * p[0], 2.0 * p[1], 2.0 * p[2]});
         };
         // e_u x e_w = e_a: (0,0) (1,0) (1,1) (0,1) faces +a; reversed it faces -a
         std::array<unsigned, 4> q{corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1)};
         if (s < 0) std::swap(q[1], q[3]);
         out.squares.push_back(q);
       }
-  out.v = std::move(m.v);
   out.convex = cubes.size() == 1;
   return out;
 }
@@ -337,7 +335,7 @@ void polyhedron_case(Kind kind, Rng& rng, const GenOptions& opt, Generated& g) {
 struct CellBuilder {
   Mesh m;
   std::map<std::tuple<double, double, double>, unsigned> index;
-  unsigned at(Point3 p) { return vertex_at(m, index, p); }
+  unsigned at(Point3 p) { return vertex_at(m.v, index, p); }
   void triangle(Point3 a, Point3 b, Point3 c) { m.faces.push_back({at(a), at(b), at(c)}); }
   void quad(Point3 a, Point3 b, Point3 c, Point3 d) {  // a, b, c, d around it
     const Point3 q[4] = {a, b, c, d};

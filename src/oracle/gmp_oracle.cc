@@ -27,7 +27,6 @@ using exact::q2;
 using exact::Q2;
 using exact::q3;
 using exact::Q3;
-using exact::scaled_integer;
 using exact::sub;
 using exact::Z2;
 using exact::Z3;
@@ -149,14 +148,11 @@ Truth point_truth(const Case& c) {
   Truth t;
   t.kind = c.kind;
   exact::Grid grid;
-  for (Point2 p : c.polygon2) grid.add(p.x), grid.add(p.y);
-  grid.add(c.query2.x), grid.add(c.query2.y);
-  auto integers = [&grid](Point2 p) {
-    return Z2{scaled_integer(p.x, grid.exponent()), scaled_integer(p.y, grid.exponent())};
-  };
+  for (Point2 p : c.polygon2) grid.add(p);
+  grid.add(c.query2);
   std::vector<Z2> poly;
-  for (Point2 p : c.polygon2) poly.push_back(integers(p));
-  const Z2 q = integers(c.query2);
+  for (Point2 p : c.polygon2) poly.push_back(grid.integers(p));
+  const Z2 q = grid.integers(c.query2);
   t.degeneracy = shape_classes(poly);
   for (const Z2& v : poly)
     if (v.y == q.y) add(t.degeneracy, Degeneracy::ray_through_vertex);

@@ -85,9 +85,11 @@ struct Grid {
     long m = 0;
     if (v != 0) low = std::min(low, mantissa_unit(v, &m));
   }
+  void add(Point2 p) { add(p.x), add(p.y); }
   void add(Point3 p) { add(p.x), add(p.y), add(p.z); }
   /// The grid's exponent (0 when every double added was 0).
   int exponent() const { return low == INT_MAX ? 0 : low; }
+  Z2 integers(Point2 p) const { return {scaled_integer(p.x, exponent()), scaled_integer(p.y, exponent())}; }
   Z3 integers(Point3 p) const {
     return {scaled_integer(p.x, exponent()), scaled_integer(p.y, exponent()), scaled_integer(p.z, exponent())};
   }

@@ -209,23 +209,25 @@ double impl_alone_rate(const Impl& impl, const std::vector<Case>& cases, double 
   return double(n) / elapsed;
 }
 
-/// A campaign's rate against its implementations' rate alone, measured as
-/// three interleaved pairs (alone, then the campaign, back to back); the
-/// row is the pair of the median ratio, so that one disturbed measurement
-/// cannot decide it.
+/// A rate against another (a campaign against its implementations alone;
+/// two threads against one), measured as three interleaved pairs (the first,
+/// then the second, back to back); the figure is the pair of the median
+/// ratio, so that one disturbed measurement cannot decide it.
 struct PairedRates {
-  double alone = 0, campaign = 0, ratio = 0;
+  double alone = 0, campaign = 0, ratio = 0;  ///< the first rate, the second, second / first
   json pairs = json::array();
 };
+/// `names`: each pair's keys for the two rates in bench.json.
 template <class Alone, class Campaign>
-PairedRates median_of_three_pairs(Alone alone, Campaign campaign) {
+PairedRates median_of_three_pairs(Alone alone, Campaign campaign,
+                                  std::pair<const char*, const char*> names = {"alone", "campaign"}) {
   std::vector<PairedRates> runs;
   PairedRates out;
   for (int k = 0; k < 3; ++k) {
     PairedRates& r = runs.emplace_back();
     r.alone = alone(), r.campaign = campaign();
     r.ratio = r.alone > 0 ? r.campaign / r.alone : 0;
-    out.pairs.push_back({{"alone", r.alone}, {"campaign", r.campaign}, {"ratio", r.ratio}});
+    out.pairs.push_back({{names.first, r.alone}, {names.second, r.campaign}, {"ratio", r.ratio}});
   }
   std::sort(runs.begin(), runs.end(), [](const PairedRates& a, const PairedRates& b) { return a.ratio < b.ratio; });
   out.alone = runs[1].alone, out.campaign = runs[1].campaign, out.ratio = runs[1].ratio;
@@ -412,23 +414,16 @@ void predicate_costs(Collector& collector, json& out) {
 /// decide it.
 void thread_scaling(const std::vector<Target>& all, int cores, json& out) {
   fmt::print("\n== threads: every built-in, 1 thread against {} (3 interleaved pairs, the median ratio) ==\n", cores);
-  std::vector<double> ratios;
-  json pairs = json::array();
-  for (int k = 0; k < 3; ++k) {
-    const double one = time_campaign(all, 0, 1, false, 2.0).target_cases_per_second;
-    const double many = time_campaign(all, 0, cores, false, 2.0).target_cases_per_second;
-    ratios.push_back(one > 0 ? many / one : 0);
-    pairs.push_back({{"one", one}, {"all", many}, {"ratio", ratios.back()}});
-    fmt::print("pair {}: 1 thread {:.0f}/s, {} threads {:.0f}/s: {:.2f}x\n", k + 1, one, cores, many, ratios.back());
-  }
-  std::vector<std::size_t> order{0, 1, 2};
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ratios[a] < ratios[b]; });
-  const json& median = pairs[order[1]];
-  const double scaling = ratios[order[1]];
-  fmt::print("scaling, the median of 3: {:.2f}x\n", scaling);
-  out["threads"] = {{"one", median["one"]}, {"all", median["all"]}, {"cores", cores},
-                    {"scaling", scaling},   {"pairs", pairs},       {"statistic", "median of 3 interleaved pairs"}};
-  out["threads"].update(goal(fmt::format("threads, {} against 1 (median of 3 pairs)", cores), scaling, 1.8));
+  const PairedRates r = median_of_three_pairs(
+      [&] { return time_campaign(all, 0, 1, false, 2.0).target_cases_per_second; },
+      [&] { return time_campaign(all, 0, cores, false, 2.0).target_cases_per_second; }, {"one", "all"});
+  for (std::size_t k = 0; k < r.pairs.size(); ++k)
+    fmt::print("pair {}: 1 thread {:.0f}/s, {} threads {:.0f}/s: {:.2f}x\n", k + 1, r.pairs[k]["one"].get<double>(),
+               cores, r.pairs[k]["all"].get<double>(), r.pairs[k]["ratio"].get<double>());
+  fmt::print("scaling, the median of 3: {:.2f}x\n", r.ratio);
+  out["threads"] = {{"one", r.alone},     {"all", r.campaign}, {"cores", cores},
+                    {"scaling", r.ratio}, {"pairs", r.pairs},  {"statistic", "median of 3 interleaved pairs"}};
+  out["threads"].update(goal(fmt::format("threads, {} against 1 (median of 3 pairs)", cores), r.ratio, 1.8));
 }
 
 /// A plugin in its child process against the same test built in: its scalar
